@@ -1,0 +1,35 @@
+"""Exception family of the :mod:`cosim` package.
+
+Each error also subclasses the builtin it resembles, so callers may catch either
+(``except ValueError`` keeps working), as python-control does. The CLI maps
+:class:`ScenarioError` (bad scenario file or option) to exit code 2; a run that
+fails for any other :class:`CosimError` exits with code 1.
+"""
+
+from __future__ import annotations
+
+__all__ = ["BusError", "CosimError", "MessageError", "ScenarioError", "SumoError"]
+
+
+class CosimError(Exception):
+    """Base class of every error raised by :mod:`cosim`."""
+
+
+class ScenarioError(CosimError, ValueError):
+    """A scenario folder, ``scenario.toml`` or command-line override is invalid.
+
+    The message names the file, the dotted key, the offending value and what was
+    expected. The CLI maps it to exit code 2 (bad input).
+    """
+
+
+class BusError(CosimError, RuntimeError):
+    """The Zenoh bus failed: session not opened, peer lost, deadline missed."""
+
+
+class MessageError(CosimError, ValueError):
+    """A message on the bus is malformed, stale, duplicate or physically implausible."""
+
+
+class SumoError(CosimError, RuntimeError):
+    """SUMO (libsumo) could not be started or failed during a run."""
