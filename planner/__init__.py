@@ -1,4 +1,7 @@
-"""Intersection crossing planner: lane geometry, FCFS scheduling, trajectories (numpy/scipy only)."""
+"""Intersection crossing planner: lane geometry, FCFS scheduling, trajectories.
+
+A pure library (numpy and scipy only).
+"""
 
 from planner.errors import (
     GeometryError,

@@ -85,7 +85,8 @@ def find_conflict_areas(
     if not (vehicle_width > 0.0 and lateral_margin >= 0.0 and spacing > 0.0):
         raise GeometryError(
             f"find_conflict_areas: vehicle_width = {vehicle_width!r}, lateral_margin = "
-            f"{lateral_margin!r}, spacing = {spacing!r}: expected width > 0, margin >= 0, spacing > 0"
+            f"{lateral_margin!r}, spacing = {spacing!r}: expected width > 0, margin >= 0, "
+            "spacing > 0"
         )
     threshold = vehicle_width + lateral_margin
     ordered = sorted(movements, key=lambda m: m.id)

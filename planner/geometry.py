@@ -14,6 +14,7 @@ converts a SUMO lane position).
 
 from __future__ import annotations
 
+import itertools
 import logging
 from collections.abc import Iterable
 from dataclasses import dataclass, field
@@ -127,7 +128,7 @@ class Movement:
                 f"Movement.lanes of {self.id!r} = {[x.id for x in lanes]}: expected a normal "
                 "incoming lane, internal lanes, and a normal outgoing lane"
             )
-        for before, after in zip(lanes[:-1], lanes[1:], strict=True):
+        for before, after in itertools.pairwise(lanes):
             gap = float(np.hypot(*(after.shape[0] - before.shape[-1])))
             if gap > 0.5:
                 raise GeometryError(
@@ -295,7 +296,8 @@ class JunctionGeometry:
             for key in (conflict.movement_a, conflict.movement_b):
                 if key not in by_id:
                     raise GeometryError(
-                        f"JunctionGeometry.conflicts: {conflict.id!r} names unknown movement {key!r}"
+                        f"JunctionGeometry.conflicts: {conflict.id!r} names unknown movement "
+                        f"{key!r}"
                     )
                 grouped[key].append(conflict)
         object.__setattr__(self, "movements", movements)

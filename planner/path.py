@@ -187,8 +187,8 @@ def smooth_path(
     dense = np.zeros(count, dtype=bool)
     if np.any(curved):
         reach = int(np.ceil(3.0 * smoothing_length / step))
-        for index in np.flatnonzero(curved):
-            dense[max(0, index - reach) : index + reach + 1] = True
+        for hot in np.flatnonzero(curved):
+            dense[max(0, hot - reach) : hot + reach + 1] = True
     chosen = [0]
     for index in range(1, count - 1):
         spacing = sample_spacing if dense[index] else straight_knot_spacing

@@ -69,7 +69,7 @@ def _raw_to_smooth(movement: Movement, path: SmoothPath) -> tuple[np.ndarray, np
     smooth = np.empty_like(raw)
     window = round(10.0 / 0.05)
     for k, (s_raw, point) in enumerate(zip(raw, points, strict=True)):
-        centre = int(round(s_raw / 0.05))
+        centre = round(s_raw / 0.05)
         low, high = max(0, centre - window), min(dense.size, centre + window + 1)
         distance = np.hypot(*(dense_points[low:high] - point).T)
         smooth[k] = dense[low + int(np.argmin(distance))]

@@ -247,13 +247,14 @@ class CrossingPlanner:
             lower, intervals = forbidden_arrivals(
                 route, self.params, plan.crossing_speed, smooth[vid], reservations
             )
+            current = plan
             if not is_allowed(plan.arrival_time, lower, intervals):
-                plan = self._schedule(
+                current = self._schedule(
                     t, states[vid], smooth[vid], plan.order, plan.revision + 1, reservations
                 )
-                self._plans[vid] = plan
-                changed.append(plan)
-            reservations.append(self._slot(plan, smooth[vid]))
+                self._plans[vid] = current
+                changed.append(current)
+            reservations.append(self._slot(current, smooth[vid]))
         newcomers = [state for vid, state in states.items() if vid not in self._plans]
         newcomers.sort(
             key=lambda st: (

@@ -99,7 +99,8 @@ class SpeedProfile:
             )
         if coefficients.shape != (4, breaks.size - 1):
             raise TrajectoryError(
-                f"SpeedProfile.coefficients: shape {coefficients.shape}: expected (4, {breaks.size - 1})"
+                f"SpeedProfile.coefficients: shape {coefficients.shape}: "
+                f"expected (4, {breaks.size - 1})"
             )
         if not (np.all(np.isfinite(breaks)) and np.all(np.isfinite(coefficients))):
             raise TrajectoryError("SpeedProfile: expected finite breaks and coefficients")

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
 
@@ -46,7 +47,8 @@ class Trajectory:
     def __post_init__(self) -> None:
         if not isinstance(self.path, SmoothPath) or not isinstance(self.profile, SpeedProfile):
             raise TrajectoryError(
-                f"Trajectory(path={type(self.path).__name__}, profile={type(self.profile).__name__}): "
+                f"Trajectory(path={type(self.path).__name__}, "
+                f"profile={type(self.profile).__name__}): "
                 "expected a SmoothPath and a SpeedProfile"
             )
 
@@ -110,9 +112,11 @@ class Trajectory:
         missing -= set(arrays)
         if missing:
             raise TrajectoryError(f"Trajectory.from_arrays: missing keys {sorted(missing)}")
+        # The constructors validate shape and values; the casts only inform the type checker.
+        a = cast(Mapping[str, np.ndarray], arrays)
         return cls(
-            SmoothPath(arrays["path_breaks"], arrays["path_coefficients"]),
-            SpeedProfile(arrays["profile_breaks"], arrays["profile_coefficients"]),
+            SmoothPath(a["path_breaks"], a["path_coefficients"]),
+            SpeedProfile(a["profile_breaks"], a["profile_coefficients"]),
         )
 
 
@@ -120,7 +124,7 @@ _ROW_OFFSET = 1.0e7  # separates rows in the flattened batch search [s] and [m]
 
 
 def _pad(rows: Sequence[np.ndarray], width: int, fill: float) -> np.ndarray:
-    out = np.full((len(rows), width) + rows[0].shape[1:], fill)
+    out = np.full((len(rows), width, *rows[0].shape[1:]), fill)
     for k, row in enumerate(rows):
         out[k, : row.shape[0]] = row
     return out

@@ -54,7 +54,8 @@ def require_points(
         ) from None
     if array.ndim != 2 or array.shape[1] != 2 or array.shape[0] < minimum:
         raise error(
-            f"{type(owner).__name__}.{name}: shape {array.shape}: expected (n, 2) with n >= {minimum}"
+            f"{type(owner).__name__}.{name}: shape {array.shape}: "
+            f"expected (n, 2) with n >= {minimum}"
         )
     if not np.all(np.isfinite(array)):
         raise error(f"{type(owner).__name__}.{name}: expected finite coordinates, got NaN/inf")
