@@ -13,29 +13,31 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from cbf.errors import FilterParameterError
-
-# Slots of FilterParams.vector() (read by the compiled row assembly).
-(
-    F_DMIN,
-    F_RADIUS,
+from cbf._kernel_core import (
+    F_AMAX,
+    F_AMIN,
     F_BRAKE,
+    F_DMAX,
+    F_DMIN,
+    F_DRATE,
+    F_GAMMA_U,
+    F_JERK,
     F_KAPPA1,
     F_KAPPA2,
-    F_GAMMA_U,
+    F_OFFSET,
+    F_RADIUS,
     F_SHARE,
+    F_VSTILL,
     F_WHEELBASE,
-    F_AMIN,
-    F_AMAX,
-    F_DMAX,
-    F_DRATE,
-    F_JERK,
-    F_ZFLOOR,
     F_WJERK,
     F_WSTEER,
-    F_OFFSET,
-) = range(17)
-N_FILTER = 17
+    F_ZFLOOR,
+    N_FILTER,
+)
+from cbf.errors import FilterParameterError
+
+# The slots F_* of FilterParams.vector() are defined in cbf._kernel_core, next to
+# the compiled code that reads them (numba freezes globals into cached code).
 
 
 def _finite(obj: object, name: str) -> float:
@@ -155,6 +157,11 @@ class FilterParams:
         rows finite once the spacing is already violated).
     bounds : InputBounds
         Input and input-rate bounds.
+    standstill_speed : float
+        v_still [m/s]: a vehicle at ``vx <= v_still`` with a braking command
+        (``a < 0``) is standing, or in the last v_still of its stop. The barrier
+        model gives it no acceleration and no authority (it cannot reverse), and
+        the standstill rule applies (docs/safety_filter.md, section 6).
     """
 
     d_min: float = 5.0
@@ -174,6 +181,7 @@ class FilterParams:
     barrier_offset: float = 0.5
     distance_floor: float = 1.0e-3
     bounds: InputBounds = field(default_factory=InputBounds)
+    standstill_speed: float = 0.1
 
     def __post_init__(self) -> None:
         _positive(
@@ -192,6 +200,10 @@ class FilterParams:
             "barrier_offset",
             "distance_floor",
         )
+        if _finite(self, "standstill_speed") < 0.0:
+            raise FilterParameterError(
+                f"FilterParams.standstill_speed = {self.standstill_speed!r}: expected a number >= 0"
+            )
         if _finite(self, "margin") < 0.0:
             raise FilterParameterError(
                 f"FilterParams.margin = {self.margin!r}: expected a number >= 0"
@@ -235,28 +247,26 @@ class FilterParams:
     def vector(self) -> np.ndarray:
         """Packed float64 vector for the compiled row assembly (slots ``F_*``)."""
         b = self.bounds
-        return np.array(
-            [
-                self.d_min + self.margin,
-                self.sensing_radius,
-                self.braking_decel,
-                self.kappa1,
-                self.kappa2,
-                self.gamma_input,
-                self.shared_responsibility if self.responsibility == "fixed" else 0.0,
-                self.wheelbase,
-                b.a_min,
-                b.a_max,
-                b.delta_max,
-                b.delta_rate_max,
-                b.jerk_max,
-                self.distance_floor,
-                self.weight_jerk,
-                self.weight_steer_rate,
-                self.barrier_offset,
-            ],
-            dtype=np.float64,
-        )
+        v = np.empty(N_FILTER, dtype=np.float64)
+        v[F_DMIN] = self.d_min + self.margin
+        v[F_RADIUS] = self.sensing_radius
+        v[F_BRAKE] = self.braking_decel
+        v[F_KAPPA1] = self.kappa1
+        v[F_KAPPA2] = self.kappa2
+        v[F_GAMMA_U] = self.gamma_input
+        v[F_SHARE] = self.shared_responsibility if self.responsibility == "fixed" else 0.0
+        v[F_WHEELBASE] = self.wheelbase
+        v[F_AMIN] = b.a_min
+        v[F_AMAX] = b.a_max
+        v[F_DMAX] = b.delta_max
+        v[F_DRATE] = b.delta_rate_max
+        v[F_JERK] = b.jerk_max
+        v[F_ZFLOOR] = self.distance_floor
+        v[F_WJERK] = self.weight_jerk
+        v[F_WSTEER] = self.weight_steer_rate
+        v[F_OFFSET] = self.barrier_offset
+        v[F_VSTILL] = self.standstill_speed
+        return v
 
     def sqrt_weights(self) -> np.ndarray:
         """Square roots of the cost weights, shape (2,) [s^3/m, s/rad]."""

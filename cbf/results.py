@@ -6,6 +6,7 @@ made read-only so a result cannot be changed after the fact.
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 from dataclasses import dataclass
 
@@ -19,6 +20,7 @@ class FilterStatus(enum.IntEnum):
     ACTIVE = 1  # QP solved, output differs from the nominal
     INFEASIBLE = 2  # rows infeasible: documented fallback (max braking, zero steering rate)
     INVALID_INPUT = 3  # non-finite ego state, input or nominal: fallback, no NaN out
+    HOLD = 4  # at rest on its brakes, standstill rule applied: holds, QP solved (not an emergency)
 
 
 @dataclass(frozen=True)
@@ -47,14 +49,14 @@ class FilterResult:
     Attributes
     ----------
     status : FilterStatus
-        See :class:`FilterStatus`.
+        See :class:`FilterStatus` (HOLD: see docs/safety_filter.md, standstill rule).
     udot : (2,) ndarray
         Safe input rate (jerk [m/s^3], steering rate [rad/s]) = nominal + v.
     v : (2,) ndarray
         Correction applied to the nominal rate (same units).
     slack : float
         Largest violation [m/s^3] of a spacing row by ``udot``; 0 unless the
-        status is INFEASIBLE or INVALID_INPUT (the only places slack is used).
+        status is INFEASIBLE (the only place slack is used).
     active : (K + 4,) bool ndarray
         Rows with a positive multiplier (spacing rows, then a >= lo, a <= hi,
         delta >= lo, delta <= hi).
@@ -151,9 +153,19 @@ def make_fleet_result(**fields) -> FleetResult:
     """Build a :class:`FleetResult`, marking the (freshly allocated) arrays read-only.
 
     The arrays are owned by the result (the filter allocates them per call), so
-    they are frozen in place rather than copied.
+    they are frozen in place rather than copied. The instance is filled through
+    its ``__dict__`` in one step (what the generated frozen ``__init__`` does field
+    by field, at a tenth of the cost); the field set is checked, so a missing or
+    misspelt field still fails.
     """
+    if fields.keys() != _FLEET_FIELDS:
+        raise TypeError(f"FleetResult fields {sorted(fields)}: expected {sorted(_FLEET_FIELDS)}")
     for value in fields.values():
         if isinstance(value, np.ndarray):
             value.setflags(write=False)
-    return FleetResult(**fields)
+    result = object.__new__(FleetResult)
+    result.__dict__.update(fields)
+    return result
+
+
+_FLEET_FIELDS = frozenset(f.name for f in dataclasses.fields(FleetResult))

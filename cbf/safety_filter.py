@@ -26,9 +26,10 @@ import time
 
 import numpy as np
 
+from cbf._kernel_core import finite_rows
 from cbf.barriers import assemble_rows
 from cbf.errors import FilterInputError
-from cbf.filter_kernel import filter_fleet
+from cbf.filter_kernel import fallback, filter_fleet
 from cbf.params import FilterParams
 from cbf.reference_qp import ReferenceQP
 from cbf.results import FilterStatus, FleetResult, make_fleet_result
@@ -41,9 +42,10 @@ REFERENCE_ZERO = 1e-9  # |v| below this from the interior-point reference is zer
 
 def _array(a, tail: tuple[int, ...], name: str, M: int | None = None) -> np.ndarray:
     arr = np.ascontiguousarray(a, dtype=np.float64)
-    if arr.ndim != 1 + len(tail) or arr.shape[1:] != tail or (M is not None and arr.shape[0] != M):
+    shape = arr.shape
+    if shape[1:] != tail or len(shape) != 1 + len(tail) or (M is not None and shape[0] != M):
         want = ", ".join(["M" if M is None else str(M), *map(str, tail)])
-        raise FilterInputError(f"{name} has shape {arr.shape}: expected ({want})")
+        raise FilterInputError(f"{name} has shape {shape}: expected ({want})")
     return arr
 
 
@@ -110,6 +112,7 @@ class SafetyFilter:
         self._K = self.params.max_neighbours
         self._reference = ReferenceQP(self._K, self._sw) if backend == "reference" else None
         self._warm = np.full((0, 2), -1, dtype=np.int64)
+        self._automated = np.ones(0, dtype=np.bool_)
 
     def filter(self, X, U, Phi, automated=None, controlled=None) -> FleetResult:
         """Filter the nominal rates of the controlled vehicles.
@@ -141,7 +144,7 @@ class SafetyFilter:
         U = _array(U, (2,), "U", M)
         Phi = _array(Phi, (2,), "Phi", M)
         if automated is None:
-            coop = np.ones(M, dtype=np.bool_)
+            coop = self._all_automated(M)
         else:
             coop = np.ascontiguousarray(automated, dtype=np.bool_)
             if coop.shape != (M,):
@@ -150,18 +153,19 @@ class SafetyFilter:
             ctrl = np.flatnonzero(coop)
         else:
             ctrl = np.ascontiguousarray(controlled, dtype=np.int64).reshape(-1)
-            if ctrl.size and (ctrl.min() < 0 or ctrl.max() >= M):
-                raise FilterInputError(f"controlled = {ctrl!r}: indices must lie in [0, {M})")
         N, K = ctrl.shape[0], self._K
         if self._warm.shape[0] != N:
             self._warm = np.full((N, 2), -1, dtype=np.int64)
+        # fresh arrays per call: the result owns them and freezes them in place
         udot = np.empty((N, 2))
         V = np.empty((N, 2))
         slack = np.empty(N)
-        lam = np.empty((N, K + 4))
+        active = np.empty((N, K + 4), dtype=np.bool_)
         status = np.empty(N, dtype=np.int8)
         nbr = np.empty((N, K), dtype=np.int64)
-        dist, H1, H2 = np.empty((N, K)), np.empty((N, K)), np.empty((N, K))
+        dist = np.empty((N, K))
+        H1 = np.empty((N, K))
+        H2 = np.empty((N, K))
         dropped = np.empty(N, dtype=np.int64)
         if self._reference is None:
             n_invalid = filter_fleet(
@@ -172,12 +176,11 @@ class SafetyFilter:
                 ctrl,
                 self._prm,
                 self._sw,
-                K,
                 self._warm,
                 udot,
                 V,
                 slack,
-                lam,
+                active,
                 status,
                 nbr,
                 dist,
@@ -187,8 +190,10 @@ class SafetyFilter:
             )
         else:
             n_invalid = self._reference_call(
-                X, U, Phi, coop, ctrl, udot, V, slack, lam, status, nbr, dist, H1, H2, dropped
+                X, U, Phi, coop, ctrl, udot, V, slack, active, status, nbr, dist, H1, H2, dropped
             )
+        if n_invalid < 0:
+            raise FilterInputError(f"controlled = {ctrl!r}: indices must lie in [0, {M})")
         if n_invalid:
             log.warning("%d of %d vehicles have non-finite data; excluded", n_invalid, M)
         return make_fleet_result(
@@ -196,7 +201,7 @@ class SafetyFilter:
             udot=udot,
             v=V,
             slack=slack,
-            active=lam > 0.0,
+            active=active,
             neighbours=nbr,
             distance=dist,
             h1=H1,
@@ -206,46 +211,35 @@ class SafetyFilter:
             solve_time_s=time.perf_counter() - t0,
         )
 
+    def _all_automated(self, M: int) -> np.ndarray:
+        """Read-only all-True mask of length M (cached: the default of every call)."""
+        mask = self._automated
+        if mask.shape[0] != M:
+            mask = np.ones(M, dtype=np.bool_)
+            mask.setflags(write=False)
+            self._automated = mask
+        return mask
+
     def _reference_call(
-        self, X, U, Phi, coop, ctrl, udot, V, slack, lam, status, nbr, dist, H1, H2, dropped
+        self, X, U, Phi, coop, ctrl, udot, V, slack, active, status, nbr, dist, H1, H2, dropped
     ) -> int:
-        """Same rows and fallback as the fast path, QPs solved by cvxpy one by one."""
+        """Same rows, statuses and fallback as the fast path; QPs solved by cvxpy."""
         M, N, K = X.shape[0], ctrl.shape[0], self._K
-        valid = (
-            np.isfinite(X).all(axis=1) & np.isfinite(U).all(axis=1) & np.isfinite(Phi).all(axis=1)
-        )
-        c, s = np.cos(X[:, 2]), np.sin(X[:, 2])
-        Vel = np.ascontiguousarray(
-            np.stack([c * X[:, 3] - s * X[:, 4], s * X[:, 3] + c * X[:, 4]], axis=1)
-        )
+        if N and (ctrl.min() < 0 or ctrl.max() >= M):
+            return -1
+        valid = np.empty(M, dtype=np.bool_)
+        finite_rows(X, U, Phi, valid)
         G, b = np.empty((N, K, 2)), np.empty((N, K))
         lo, hi = np.empty((N, 2)), np.empty((N, 2))
+        hold = np.empty(N, dtype=np.bool_)
         dropped[:] = assemble_rows(
-            np.ascontiguousarray(X[:, :2]),
-            Vel,
-            np.ascontiguousarray(X[:, 2]),
-            np.ascontiguousarray(X[:, 3]),
-            U,
-            Phi,
-            coop,
-            valid,
-            ctrl,
-            self._prm,
-            K,
-            G,
-            b,
-            nbr,
-            dist,
-            H1,
-            H2,
-            lo,
-            hi,
+            X, U, Phi, coop, valid, ctrl, self._prm, G, b, nbr, dist, H1, H2, lo, hi, hold
         )
         reference = self._reference
         if reference is None:  # only reachable on the reference backend
             raise FilterInputError("reference call without a reference QP")
         ego_ok = valid[ctrl]
-        lam[:] = 0.0
+        lam = np.zeros((N, K + 4))
         V[:] = 0.0
         optimal = np.zeros(N, dtype=bool)
         for q in np.flatnonzero(ego_ok):
@@ -256,36 +250,26 @@ class SafetyFilter:
             lam[q] = np.where(sol.multipliers < REFERENCE_ZERO, 0.0, sol.multipliers)
         udot[:] = Phi[ctrl] + V
         status[:] = np.where(np.all(V == 0.0, axis=1), FilterStatus.INACTIVE, FilterStatus.ACTIVE)
+        status[hold] = FilterStatus.HOLD
         slack[:] = 0.0
         bad = ~optimal
         if bad.any():
             self._fallback(ctrl, U, Phi, ego_ok, bad, G, b, V, udot, slack, lam, status)
+        active[:] = lam > 0.0
         return int(M - np.count_nonzero(valid))
 
     def _fallback(self, ctrl, U, Phi, ego_ok, bad, G, b, V, udot, slack, lam, status) -> None:
-        """Maximum braking ramp, zero steering rate (clipped into the input box)."""
-        bnd = self.params.bounds
-        g = self.params.gamma_input
+        """Maximum braking ramp, zero steering rate (the fast path's fallback)."""
+        jmax = self.params.bounds.jerk_max
         for q in np.flatnonzero(bad):
             i = ctrl[q]
             lam[q] = 0.0
             if ego_ok[q]:
-                a, delta = U[i]
-                jerk = min(max(-g * (a - bnd.a_min), -bnd.jerk_max), bnd.jerk_max)
-                lo_d = min(
-                    max(-g * (delta + bnd.delta_max), -bnd.delta_rate_max), bnd.delta_rate_max
-                )
-                hi_d = min(
-                    max(g * (bnd.delta_max - delta), -bnd.delta_rate_max), bnd.delta_rate_max
-                )
-                udot[q] = (jerk, min(max(0.0, lo_d), hi_d))
-                V[q] = udot[q] - Phi[i]
-                viol = b[q] - G[q] @ V[q]
-                slack[q] = max(0.0, float(viol.max()))
+                slack[q] = fallback(U[i], Phi[i], self._prm, G[q], b[q], udot[q], V[q])
                 status[q] = FilterStatus.INFEASIBLE
                 log.debug("vehicle %d: QP infeasible, fallback braking, slack %.3g", i, slack[q])
             else:
-                udot[q] = (-bnd.jerk_max, 0.0)
+                udot[q] = (-jmax, 0.0)
                 V[q] = 0.0
                 slack[q] = 0.0
                 status[q] = FilterStatus.INVALID_INPUT

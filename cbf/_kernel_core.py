@@ -1,0 +1,784 @@
+r"""Every compiled (numba) function of ``cbf``, in one self-contained module.
+
+Why one module: numba's on-disk cache (``cache=True``) keys a function's cached
+machine code on the source file it is defined in. It does not notice when a
+jitted callee defined in *another* file changes, nor when a global constant
+imported from another module changes (globals are frozen into the compiled
+code). With every jitted function and every constant they read defined here,
+and nothing imported from the rest of ``cbf``, any edit that can change the
+compiled code changes this file and so invalidates the whole cache.
+``tests/cbf/test_cbf_purity.py`` enforces both rules.
+
+The numpy-level faces stay where they were: :mod:`cbf.barriers` (barrier model),
+:mod:`cbf.planar_qp` (the exact QP solver, :class:`~cbf.planar_qp.PlanarQP`),
+:mod:`cbf.filter_kernel` (one fleet call) and :mod:`cbf.safety_filter`.
+
+Contents, with the equations in docs/safety_filter.md:
+
+* barrier model of one vehicle (``kinematics``) and of one pair (``pair``);
+* input box from the integral input barriers (``input_box``);
+* row assembly of a fleet, with the standstill rule (``assemble_rows``);
+* the exact two-variable QP (``solve_scaled``, ``solve_one``, ``solve_batch``);
+* one fleet filter call: rows, QPs, statuses, fallback (``filter_fleet``).
+
+The hot path uses scalar cores that return tuples, so it allocates no small
+arrays per vehicle or per pair; the array-returning functions
+(``vehicle_kinematics``, ``pair_barrier``) are kept for the tests.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+# ---------------------------------------------------------------------------
+# Constants read by compiled code (must live in this file, see the docstring).
+# ---------------------------------------------------------------------------
+
+# Slots of FilterParams.vector() (cbf.params builds the vector from these).
+(
+    F_DMIN,
+    F_RADIUS,
+    F_BRAKE,
+    F_KAPPA1,
+    F_KAPPA2,
+    F_GAMMA_U,
+    F_SHARE,
+    F_WHEELBASE,
+    F_AMIN,
+    F_AMAX,
+    F_DMAX,
+    F_DRATE,
+    F_JERK,
+    F_ZFLOOR,
+    F_WJERK,
+    F_WSTEER,
+    F_OFFSET,
+    F_VSTILL,
+) = range(18)
+N_FILTER = 18
+
+# FilterStatus codes (cbf.results.FilterStatus has the same values; a test checks).
+INACTIVE, ACTIVE, INFEASIBLE, INVALID_INPUT, HOLD = 0, 1, 2, 3, 4
+
+# Exact planar QP.
+FEAS_TOL = 1.0e-10  # primal feasibility tolerance [units of z]
+LAM_TOL = 1.0e-12  # multiplier sign tolerance
+PARALLEL_TOL = 1.0e-14  # sin^2 of the angle below which two rows are parallel
+ZERO_ROW = 1.0e-12  # a row with |g| below this is a constant: 0 >= b (neutral if b <= this)
+STATUS_OPTIMAL = 0
+STATUS_INFEASIBLE = 1
+
+NEUTRAL_RHS = -1.0  # right-hand side of an unused (neutralised) row: 0 . v >= -1
+NO_AUTHORITY = 1.0e-24  # |G|^2 below this: the ego's rate cannot move the row
+
+# Columns of the per-vehicle kinematics work array (see _fleet_kinematics).
+KX, KY, KVX, KVY, KAX, KAY, KJX, KJY, KB00, KB10, KB01, KB11, KSTILL = range(13)
+N_KIN = 13
+
+
+# ---------------------------------------------------------------------------
+# Barrier model
+# ---------------------------------------------------------------------------
+
+
+@njit(cache=True)
+def kinematics(psi, V, a, delta, adot, deltadot, L, v_still):
+    """Scalar core of :func:`vehicle_kinematics`.
+
+    Returns ``(ax, ay, jx, jy, B00, B10, B01, B11, still)``: world acceleration
+    [m/s^2], world jerk [m/s^3] under the given rate, ``B = d jerk / d udot`` and
+    1.0 if the vehicle stands (or is stopping) on its brakes, else 0.0.
+    """
+    c = math.cos(psi)
+    s = math.sin(psi)
+    if V <= v_still and a < 0.0:  # noqa: SIM300 (V is the speed, not a constant)
+        # standing (or in the last v_still of a stop) on the brakes: the plant
+        # clips vx >= 0, so braking cannot move the car backwards, and at this
+        # speed neither the brake nor the steering moves it measurably. The
+        # model is a point at constant (tiny) velocity with no authority.
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0
+    t = math.tan(delta)
+    kappa = t / L
+    dkappa = (1.0 + t * t) / L
+    lat = V * V * kappa
+    ax = a * c - lat * s
+    ay = a * s + lat * c
+    jt = -(V**3) * kappa * kappa
+    jn = 3.0 * a * V * kappa
+    B00 = c
+    B10 = s
+    B01 = -V * V * dkappa * s
+    B11 = V * V * dkappa * c
+    jx = jt * c - jn * s + B00 * adot + B01 * deltadot
+    jy = jt * s + jn * c + B10 * adot + B11 * deltadot
+    return ax, ay, jx, jy, B00, B10, B01, B11, 0.0
+
+
+@njit(cache=True)
+def vehicle_kinematics(psi, V, a, delta, adot, deltadot, L, v_still=0.0):
+    """Acceleration and jerk of the barrier model for one vehicle.
+
+    Parameters
+    ----------
+    psi : float
+        Heading [rad].
+    V : float
+        Speed along the heading [m/s].
+    a, delta : float
+        Input: acceleration command [m/s^2], steering angle [rad].
+    adot, deltadot : float
+        Input rate: jerk [m/s^3], steering rate [rad/s].
+    L : float
+        Wheelbase of the curvature model [m].
+    v_still : float
+        Standstill speed [m/s]: at ``V <= v_still`` with ``a < 0`` the vehicle is
+        standing (or stopping) on its brakes; acceleration, jerk and B are zero.
+
+    Returns
+    -------
+    acc : (2,) ndarray
+        World acceleration [m/s^2].
+    jerk : (2,) ndarray
+        World jerk [m/s^3] under the given input rate.
+    B : (2, 2) ndarray
+        d(jerk)/d(udot): columns [m/s^3 per m/s^3, m/s^3 per rad/s].
+    """
+    ax, ay, jx, jy, B00, B10, B01, B11, _ = kinematics(psi, V, a, delta, adot, deltadot, L, v_still)
+    acc = np.empty(2)
+    jerk = np.empty(2)
+    B = np.empty((2, 2))
+    acc[0] = ax
+    acc[1] = ay
+    jerk[0] = jx
+    jerk[1] = jy
+    B[0, 0] = B00
+    B[1, 0] = B10
+    B[0, 1] = B01
+    B[1, 1] = B11
+    return acc, jerk, B
+
+
+@njit(cache=True)
+def pair(dpx, dpy, dvx, dvy, dax, day, djx, djy, d_min, A, kappa1, z0, z_floor):
+    """Scalar core of :func:`pair_barrier`: returns ``(r, nx, ny, h1, h2, h2dot)``."""
+    r = math.sqrt(dpx * dpx + dpy * dpy)
+    r = max(r, 1.0e-9)
+    nx = dpx / r
+    ny = dpy / r
+    rd = nx * dvx + ny * dvy
+    na = nx * dax + ny * day
+    vv = dvx * dvx + dvy * dvy
+    va = dvx * dax + dvy * day
+    w = vv - rd * rd
+    rdd = na + w / r
+    nj = nx * djx + ny * djy
+    rddd = nj + (3.0 * va - rd * na - 2.0 * rd * rdd) / r - w * rd / (r * r)
+    s = math.sqrt(2.0 * A * max(r - d_min + z0, z_floor))
+    h1 = rd + s - math.sqrt(2.0 * A * z0)
+    h1dot = rdd + A * rd / s
+    h2 = h1dot + kappa1 * h1
+    h2dot = rddd + A * rdd / s - A * A * rd * rd / (s * s * s) + kappa1 * h1dot
+    return r, nx, ny, h1, h2, h2dot
+
+
+@njit(cache=True)
+def pair_barrier(dp, dv, da, dj, d_min, A, kappa1, z0, z_floor):
+    """Spacing barriers of one pair from relative motion (ego minus neighbour).
+
+    Parameters
+    ----------
+    dp, dv, da, dj : (2,) ndarray
+        Relative position [m], velocity [m/s], acceleration [m/s^2], jerk [m/s^3].
+    d_min : float
+        Minimum distance d [m].
+    A : float
+        Braking budget [m/s^2].
+    kappa1 : float
+        Class-K gain of h1 [1/s].
+    z0 : float
+        Offset [m] of the square root: ``sigma(z) = sqrt(2 A (z + z0)) - sqrt(2 A z0)``
+        has the finite slope ``A / sqrt(2 A z0)`` at z = r - d = 0, which bounds the
+        jerk the row can demand near the boundary.
+    z_floor : float
+        Floor on ``z + z0`` inside the square root [m] (spacing already violated).
+
+    Returns
+    -------
+    r : float
+        Distance [m].
+    n : (2,) ndarray
+        Unit vector from neighbour to ego.
+    h1 : float
+        Velocity-level barrier [m/s].
+    h2 : float
+        Acceleration-level barrier [m/s^2].
+    h2dot : float
+        Time derivative of h2 [m/s^3] under the given relative jerk.
+    """
+    r, nx, ny, h1, h2, h2dot = pair(
+        dp[0], dp[1], dv[0], dv[1], da[0], da[1], dj[0], dj[1], d_min, A, kappa1, z0, z_floor
+    )
+    n = np.empty(2)
+    n[0] = nx
+    n[1] = ny
+    return r, n, h1, h2, h2dot
+
+
+@njit(cache=True)
+def input_box(u, phi, prm, lo, hi):
+    """Box on the correction v from the input barriers and rate bounds.
+
+    ``udot = phi + v`` must satisfy, per component (a first, delta second),
+    ``max(-rate, -gamma (u - u_min)) <= udot <= min(rate, gamma (u_max - u))``,
+    each side clipped to ``[-rate, rate]`` so the box is never empty.
+
+    Parameters
+    ----------
+    u : (2,) ndarray
+        Input (a [m/s^2], delta [rad]).
+    phi : (2,) ndarray
+        Nominal rate (jerk [m/s^3], steering rate [rad/s]).
+    prm : ndarray
+        ``FilterParams.vector()``.
+    lo, hi : (2,) ndarray
+        Output: bounds on v, written in place.
+    """
+    g = prm[F_GAMMA_U]
+    jmax = prm[F_JERK]
+    dr = prm[F_DRATE]
+    lo[0] = min(max(-g * (u[0] - prm[F_AMIN]), -jmax), jmax) - phi[0]
+    hi[0] = min(max(g * (prm[F_AMAX] - u[0]), -jmax), jmax) - phi[0]
+    lo[1] = min(max(-g * (u[1] + prm[F_DMAX]), -dr), dr) - phi[1]
+    hi[1] = min(max(g * (prm[F_DMAX] - u[1]), -dr), dr) - phi[1]
+
+
+# ---------------------------------------------------------------------------
+# Row assembly
+# ---------------------------------------------------------------------------
+
+
+@njit(cache=True)
+def finite_rows(X, U, Phi, valid):
+    """``valid[m]`` = every entry of X[m], U[m], Phi[m] is finite."""
+    for m in range(X.shape[0]):
+        ok = True
+        for c in range(6):
+            if not math.isfinite(X[m, c]):
+                ok = False
+        for c in range(2):
+            if not (math.isfinite(U[m, c]) and math.isfinite(Phi[m, c])):
+                ok = False
+        valid[m] = ok
+
+
+@njit(cache=True)
+def _fleet_kinematics(X, U, Udot, valid, L, v_still, kin):
+    """Position, world velocity, barrier-model acceleration, jerk, B of every vehicle."""
+    for m in range(X.shape[0]):
+        if not valid[m]:
+            continue
+        c = math.cos(X[m, 2])
+        s = math.sin(X[m, 2])
+        ax, ay, jx, jy, B00, B10, B01, B11, still = kinematics(
+            X[m, 2], X[m, 3], U[m, 0], U[m, 1], Udot[m, 0], Udot[m, 1], L, v_still
+        )
+        kin[m, KX] = X[m, 0]
+        kin[m, KY] = X[m, 1]
+        kin[m, KVX] = c * X[m, 3] - s * X[m, 4]
+        kin[m, KVY] = s * X[m, 3] + c * X[m, 4]
+        kin[m, KAX] = ax
+        kin[m, KAY] = ay
+        kin[m, KJX] = jx
+        kin[m, KJY] = jy
+        kin[m, KB00] = B00
+        kin[m, KB10] = B10
+        kin[m, KB01] = B01
+        kin[m, KB11] = B11
+        kin[m, KSTILL] = still
+
+
+@njit(cache=True)
+def assemble_rows(X, U, Udot, coop, valid, ctrl, prm, G, b, nbr, dist, H1, H2, lo, hi, hold):
+    """Spacing rows and input boxes of every controlled vehicle (one compiled pass).
+
+    Parameters
+    ----------
+    X : (M, 6) ndarray
+        Plant states (X, Y, psi, vx, vy, omega) of all vehicles.
+    U : (M, 2) ndarray
+        Inputs (a, delta).
+    Udot : (M, 2) ndarray
+        Nominal input rates (ego rows) or assumed rates (neighbours).
+    coop : (M,) bool ndarray
+        True for automated (cooperative) vehicles.
+    valid : (M,) bool ndarray
+        False for vehicles with non-finite data (they produce no row).
+    ctrl : (N,) int ndarray
+        Indices of the vehicles filtered in this call.
+    prm : ndarray
+        ``FilterParams.vector()``.
+    G, b, nbr, dist, H1, H2, lo, hi : ndarray
+        Outputs, shapes (N, K, 2), (N, K), (N, K), (N, K), (N, K), (N, K), (N, 2),
+        (N, 2). Unused rows: G = 0, b = -1, nbr = -1, dist = h1 = h2 = inf.
+    hold : (N,) bool ndarray
+        Output: True where the standstill rule replaced a row (status HOLD).
+
+    Returns
+    -------
+    dropped : (N,) int ndarray
+        Neighbours inside the sensing radius left out because K rows were full.
+
+    Notes
+    -----
+    Standstill rule. A vehicle standing on its brakes (vx <= 0, a < 0) stays put
+    whatever its rate, so its spacing rows have no authority (G = 0). Such a row
+    with b > 0 (the pair is inside the barrier and nobody can correct it now)
+    would make the QP infeasible although the vehicle is doing the only thing it
+    can: not moving. The row is replaced by what "not making it worse" means for
+    this vehicle. If driving off would close the gap (``n . e < 0``), the hold
+    row ``adot <= -gamma a`` (integral barrier on ``-a >= 0``: the brake is not
+    released while the row is violated). Otherwise, it is neutral (driving off
+    opens the gap; the moving-vehicle row takes over once a > 0).
+    """
+    N = ctrl.shape[0]
+    M = X.shape[0]
+    K = b.shape[1]
+    d_min = prm[F_DMIN]
+    R = prm[F_RADIUS]
+    A = prm[F_BRAKE]
+    k1 = prm[F_KAPPA1]
+    k2 = prm[F_KAPPA2]
+    zf = prm[F_ZFLOOR]
+    z0 = prm[F_OFFSET]
+    share = prm[F_SHARE]
+    gam = prm[F_GAMMA_U]
+    a_min = prm[F_AMIN]
+    jmax = prm[F_JERK]
+    iw0 = 1.0 / prm[F_WJERK]
+    iw1 = 1.0 / prm[F_WSTEER]
+    dropped = np.zeros(N, dtype=np.int64)
+    kin = np.empty((M, N_KIN))
+    _fleet_kinematics(X, U, Udot, valid, prm[F_WHEELBASE], prm[F_VSTILL], kin)
+    for q in range(N):
+        i = ctrl[q]
+        hold[q] = False
+        for k in range(K):
+            G[q, k, 0] = 0.0
+            G[q, k, 1] = 0.0
+            b[q, k] = NEUTRAL_RHS
+            nbr[q, k] = -1
+            dist[q, k] = np.inf
+            H1[q, k] = np.inf
+            H2[q, k] = np.inf
+        input_box(U[i], Udot[i], prm, lo[q], hi[q])
+        if not valid[i]:
+            continue
+        still = kin[i, KSTILL] > 0.0
+        count = 0
+        for j in range(M):
+            if j == i or not valid[j]:
+                continue
+            dx = kin[i, KX] - kin[j, KX]
+            dy = kin[i, KY] - kin[j, KY]
+            if dx * dx + dy * dy > R * R:
+                continue
+            r, nx, ny, h1, h2, h2dot = pair(
+                dx,
+                dy,
+                kin[i, KVX] - kin[j, KVX],
+                kin[i, KVY] - kin[j, KVY],
+                kin[i, KAX] - kin[j, KAX],
+                kin[i, KAY] - kin[j, KAY],
+                kin[i, KJX] - kin[j, KJX],
+                kin[i, KJY] - kin[j, KJY],
+                d_min,
+                A,
+                k1,
+                z0,
+                zf,
+            )
+            g0 = nx * kin[i, KB00] + ny * kin[i, KB10]
+            g1 = nx * kin[i, KB01] + ny * kin[i, KB11]
+            if not coop[j]:
+                rho = 1.0
+            elif share > 0.0:
+                rho = share
+            else:
+                # authority split: the pair's joint min-norm correction of this row
+                # (neighbour row = -n^T B_j; both vehicles compute the same split)
+                e0 = nx * kin[j, KB00] + ny * kin[j, KB10]
+                e1 = nx * kin[j, KB01] + ny * kin[j, KB11]
+                ai = g0 * g0 * iw0 + g1 * g1 * iw1
+                aj = e0 * e0 * iw0 + e1 * e1 * iw1
+                rho = ai / (ai + aj) if ai + aj > 0.0 else 0.5
+            rhs = -rho * (h2dot + k2 * h2)
+            replaced = False
+            if still and rhs > 0.0 and g0 * g0 + g1 * g1 <= NO_AUTHORITY:
+                # standstill rule (see Notes)
+                replaced = True
+                if nx * math.cos(X[i, 2]) + ny * math.sin(X[i, 2]) < 0.0:
+                    # hold row adot <= ub: at rest keep a <= 0 (a_hold = 0); still
+                    # rolling (0 < V <= v_still), brake towards a_hold = a_min / 2
+                    a_hold = 0.0 if X[i, 3] <= 0.0 else 0.5 * a_min
+                    ub = min(max(-gam * (U[i, 0] - a_hold), -jmax), jmax)
+                    g0 = -1.0
+                    g1 = 0.0
+                    rhs = Udot[i, 0] - ub
+                else:
+                    g0 = 0.0
+                    g1 = 0.0
+                    rhs = NEUTRAL_RHS
+            if count < K:
+                slot = count
+                count += 1
+            else:
+                dropped[q] += 1
+                slot = 0
+                for k in range(1, K):
+                    if H1[q, k] > H1[q, slot]:
+                        slot = k
+                if H1[q, slot] <= h1:
+                    continue
+            hold[q] = hold[q] or replaced
+            G[q, slot, 0] = g0
+            G[q, slot, 1] = g1
+            b[q, slot] = rhs
+            nbr[q, slot] = j
+            dist[q, slot] = r
+            H1[q, slot] = h1
+            H2[q, slot] = h2
+    return dropped
+
+
+# ---------------------------------------------------------------------------
+# Exact planar QP: min |z|^2 s.t. g z >= b (see cbf.planar_qp for the method)
+# ---------------------------------------------------------------------------
+
+
+@njit(cache=True)
+def _check(gn, bn, used, z0, z1):
+    for k in range(gn.shape[0]):
+        if used[k] and gn[k, 0] * z0 + gn[k, 1] * z1 < bn[k] - FEAS_TOL:
+            return False
+    return True
+
+
+@njit(cache=True)
+def _try(gn, bn, used, k, j, z, lam):
+    """KKT test of the active set {k, j} (-1 = absent). Writes z, lam on success."""
+    if k < 0:
+        if _check(gn, bn, used, 0.0, 0.0):
+            z[0] = 0.0
+            z[1] = 0.0
+            return True
+        return False
+    if j < 0:
+        lk = bn[k]
+        if lk < -LAM_TOL:
+            return False
+        z0 = lk * gn[k, 0]
+        z1 = lk * gn[k, 1]
+        if _check(gn, bn, used, z0, z1):
+            z[0] = z0
+            z[1] = z1
+            lam[k] = max(lk, 0.0)
+            return True
+        return False
+    c = gn[k, 0] * gn[j, 0] + gn[k, 1] * gn[j, 1]
+    det = 1.0 - c * c
+    if det <= PARALLEL_TOL:
+        return False
+    lk = (bn[k] - c * bn[j]) / det
+    ll = (bn[j] - c * bn[k]) / det
+    if lk < -LAM_TOL or ll < -LAM_TOL:
+        return False
+    z0 = lk * gn[k, 0] + ll * gn[j, 0]
+    z1 = lk * gn[k, 1] + ll * gn[j, 1]
+    if _check(gn, bn, used, z0, z1):
+        z[0] = z0
+        z[1] = z1
+        lam[k] = max(lk, 0.0)
+        lam[j] = max(ll, 0.0)
+        return True
+    return False
+
+
+@njit(cache=True)
+def solve_scaled(g, b, warm, z, lam, gn, bn, used):
+    """Solve ``min |z|^2 s.t. g z >= b`` exactly.
+
+    Parameters
+    ----------
+    g : (m, 2) ndarray
+        Row normals (any scale; all-zero rows are neutral if ``b <= 0``).
+    b : (m,) ndarray
+        Right-hand sides.
+    warm : (2,) int ndarray
+        Previous active set (-1 = none); updated in place.
+    z : (2,) ndarray
+        Output: minimiser.
+    lam : (m,) ndarray
+        Output: multipliers of the normalised rows (> 0 marks an active row).
+    gn, bn, used : ndarray
+        Work arrays of shapes (m, 2), (m,), (m,) bool.
+
+    Returns
+    -------
+    int
+        ``STATUS_OPTIMAL`` or ``STATUS_INFEASIBLE``.
+    """
+    m = g.shape[0]
+    for k in range(m):
+        lam[k] = 0.0
+    for k in range(m):
+        nrm = math.hypot(g[k, 0], g[k, 1])
+        if nrm > ZERO_ROW:
+            gn[k, 0] = g[k, 0] / nrm
+            gn[k, 1] = g[k, 1] / nrm
+            bn[k] = b[k] / nrm
+            used[k] = True
+        else:
+            used[k] = False
+            if b[k] > ZERO_ROW:
+                z[0] = 0.0
+                z[1] = 0.0
+                return STATUS_INFEASIBLE
+    k0 = warm[0]
+    k1 = warm[1]
+    if (
+        k0 < m
+        and k1 < m
+        and (k0 < 0 or used[k0])
+        and (k1 < 0 or used[k1])
+        and _try(gn, bn, used, k0, k1, z, lam)
+    ):
+        return STATUS_OPTIMAL
+    for k in range(m):
+        lam[k] = 0.0
+    if _try(gn, bn, used, -1, -1, z, lam):
+        warm[0] = -1
+        warm[1] = -1
+        return STATUS_OPTIMAL
+    for k in range(m):
+        if used[k] and bn[k] > 0.0 and _try(gn, bn, used, k, -1, z, lam):
+            warm[0] = k
+            warm[1] = -1
+            return STATUS_OPTIMAL
+        lam[k] = 0.0
+    for k in range(m):
+        if not used[k]:
+            continue
+        for j in range(k + 1, m):
+            # an optimal pair has a row violated at z = 0: if g_k z = b_k <= 0 and
+            # g_j z = b_j <= 0 with z = lk g_k + ll g_j, lk, ll >= 0, then |z|^2 <= 0
+            if used[j] and (bn[k] > 0.0 or bn[j] > 0.0) and _try(gn, bn, used, k, j, z, lam):
+                warm[0] = k
+                warm[1] = j
+                return STATUS_OPTIMAL
+            lam[k] = 0.0
+            lam[j] = 0.0
+    z[0] = 0.0
+    z[1] = 0.0
+    return STATUS_INFEASIBLE
+
+
+@njit(cache=True)
+def solve_one(Gq, bq, loq, hiq, sw, warm, v, lam, g, bb, gn, bn, used, z):
+    """The filter QP of one vehicle in v; returns ``STATUS_*``.
+
+    ``min v^T W v s.t. Gq v >= bq, loq <= v <= hiq`` with ``W = diag(sw)^2``,
+    solved in ``z = W^(1/2) v``. ``lam`` (K + 4,) receives the multipliers in the
+    cvxpy convention (rows: spacing, a >= lo, a <= hi, delta >= lo, delta <= hi);
+    ``g, bb, gn, bn, used, z`` are work arrays of shapes (K + 4, 2), (K + 4,),
+    (K + 4, 2), (K + 4,), (K + 4,) bool and (2,).
+    """
+    K = bq.shape[0]
+    for k in range(K):
+        g[k, 0] = Gq[k, 0] / sw[0]
+        g[k, 1] = Gq[k, 1] / sw[1]
+        bb[k] = bq[k]
+    g[K, 0] = 1.0
+    g[K, 1] = 0.0
+    bb[K] = sw[0] * loq[0]
+    g[K + 1, 0] = -1.0
+    g[K + 1, 1] = 0.0
+    bb[K + 1] = -sw[0] * hiq[0]
+    g[K + 2, 0] = 0.0
+    g[K + 2, 1] = 1.0
+    bb[K + 2] = sw[1] * loq[1]
+    g[K + 3, 0] = 0.0
+    g[K + 3, 1] = -1.0
+    bb[K + 3] = -sw[1] * hiq[1]
+    status = solve_scaled(g, bb, warm, z, lam, gn, bn, used)
+    # multipliers of the unit-normal rows -> of min v^T W v s.t. G v >= b (as cvxpy)
+    for k in range(K):
+        nrm = math.hypot(g[k, 0], g[k, 1])
+        lam[k] = 2.0 * lam[k] / nrm if nrm > ZERO_ROW else 0.0
+    lam[K] *= 2.0 * sw[0]
+    lam[K + 1] *= 2.0 * sw[0]
+    lam[K + 2] *= 2.0 * sw[1]
+    lam[K + 3] *= 2.0 * sw[1]
+    v[0] = z[0] / sw[0]
+    v[1] = z[1] / sw[1]
+    return status
+
+
+@njit(cache=True)
+def solve_batch(G, b, lo, hi, sw, warm, V, lam, status):
+    """Solve the filter QP of N vehicles in one compiled call.
+
+    Parameters
+    ----------
+    G : (N, K, 2) ndarray
+        Spacing rows in v (``G v >= b``).
+    b : (N, K) ndarray
+        Right-hand sides [m/s^3].
+    lo, hi : (N, 2) ndarray
+        Box on v (jerk [m/s^3], steering rate [rad/s]).
+    sw : (2,) ndarray
+        Square roots of the cost weights.
+    warm : (N, 2) int ndarray
+        Warm-start active sets, updated in place.
+    V : (N, 2) ndarray
+        Output: corrections v.
+    lam : (N, K + 4) ndarray
+        Output: multipliers of ``min v^T W v s.t. G v >= b, lo <= v <= hi`` (the
+        cvxpy convention), rows in the order spacing, a >= lo, a <= hi,
+        delta >= lo, delta <= hi.
+    status : (N,) int ndarray
+        Output: ``STATUS_*`` per vehicle.
+    """
+    N, K = b.shape
+    m = K + 4
+    g = np.empty((m, 2))
+    bb = np.empty(m)
+    gn = np.empty((m, 2))
+    bn = np.empty(m)
+    used = np.empty(m, dtype=np.bool_)
+    z = np.empty(2)
+    for q in range(N):
+        status[q] = solve_one(
+            G[q], b[q], lo[q], hi[q], sw, warm[q], V[q], lam[q], g, bb, gn, bn, used, z
+        )
+
+
+# ---------------------------------------------------------------------------
+# One fleet call
+# ---------------------------------------------------------------------------
+
+
+@njit(cache=True)
+def fallback(U_i, Phi_i, prm, Gq, bq, udot_q, v_q):
+    """Maximum braking ramp, zero steering rate (clipped into its box).
+
+    Writes the rate and the correction; returns the slack: the largest violation
+    [m/s^3] of a spacing row by the returned rate (0 if none).
+    """
+    g = prm[F_GAMMA_U]
+    jmax = prm[F_JERK]
+    drate = prm[F_DRATE]
+    a = U_i[0]
+    d = U_i[1]
+    udot_q[0] = min(max(-g * (a - prm[F_AMIN]), -jmax), jmax)
+    lo_d = min(max(-g * (d + prm[F_DMAX]), -drate), drate)
+    hi_d = min(max(g * (prm[F_DMAX] - d), -drate), drate)
+    udot_q[1] = min(max(0.0, lo_d), hi_d)
+    v_q[0] = udot_q[0] - Phi_i[0]
+    v_q[1] = udot_q[1] - Phi_i[1]
+    worst = 0.0
+    for k in range(bq.shape[0]):
+        viol = bq[k] - Gq[k, 0] * v_q[0] - Gq[k, 1] * v_q[1]
+        worst = max(worst, viol)
+    return worst
+
+
+@njit(cache=True)
+def filter_fleet(
+    X, U, Phi, coop, ctrl, prm, sw, warm, udot, V, slack, active, status, nbr, dist, H1, H2, dropped
+):
+    """Filter the controlled vehicles; every output array is written in place.
+
+    Parameters
+    ----------
+    X, U, Phi : ndarray
+        (M, 6) plant states, (M, 2) inputs, (M, 2) nominal / assumed rates.
+    coop : (M,) bool ndarray
+        Automated (cooperative) vehicles.
+    ctrl : (N,) int ndarray
+        Vehicles to filter.
+    prm, sw : ndarray
+        ``FilterParams.vector()`` and ``FilterParams.sqrt_weights()``.
+    warm : (N, 2) int ndarray
+        Warm-start active sets (updated).
+    udot, V, slack, active, status, nbr, dist, H1, H2, dropped : ndarray
+        Outputs (see :class:`cbf.results.FleetResult`); K is ``nbr.shape[1]``.
+
+    Returns
+    -------
+    int
+        Number of vehicles with non-finite data, or -1 (nothing written) if an
+        index in ``ctrl`` is outside ``[0, M)``.
+    """
+    M = X.shape[0]
+    N = ctrl.shape[0]
+    K = nbr.shape[1]
+    m = K + 4
+    for q in range(N):
+        if ctrl[q] < 0 or ctrl[q] >= M:
+            return -1
+    valid = np.empty(M, dtype=np.bool_)
+    finite_rows(X, U, Phi, valid)
+    G = np.empty((N, K, 2))
+    b = np.empty((N, K))
+    lo = np.empty((N, 2))
+    hi = np.empty((N, 2))
+    hold = np.empty(N, dtype=np.bool_)
+    dropped[:] = assemble_rows(
+        X, U, Phi, coop, valid, ctrl, prm, G, b, nbr, dist, H1, H2, lo, hi, hold
+    )
+    g = np.empty((m, 2))
+    bb = np.empty(m)
+    gn = np.empty((m, 2))
+    bn = np.empty(m)
+    used = np.empty(m, dtype=np.bool_)
+    z = np.empty(2)
+    lam = np.empty(m)
+    jmax = prm[F_JERK]
+    for q in range(N):
+        i = ctrl[q]
+        slack[q] = 0.0
+        ok = False
+        if valid[i]:
+            qp = solve_one(G[q], b[q], lo[q], hi[q], sw, warm[q], V[q], lam, g, bb, gn, bn, used, z)
+            ok = qp == STATUS_OPTIMAL
+        if ok:
+            udot[q, 0] = Phi[i, 0] + V[q, 0]
+            udot[q, 1] = Phi[i, 1] + V[q, 1]
+            if hold[q]:
+                status[q] = HOLD
+            elif V[q, 0] == 0.0 and V[q, 1] == 0.0:
+                status[q] = INACTIVE
+            else:
+                status[q] = ACTIVE
+            for k in range(m):
+                active[q, k] = lam[k] > 0.0
+            continue
+        for k in range(m):
+            active[q, k] = False
+        if valid[i]:
+            slack[q] = fallback(U[i], Phi[i], prm, G[q], b[q], udot[q], V[q])
+            status[q] = INFEASIBLE
+        else:
+            udot[q, 0] = -jmax
+            udot[q, 1] = 0.0
+            V[q, 0] = 0.0
+            V[q, 1] = 0.0
+            status[q] = INVALID_INPUT
+    n_invalid = 0
+    for m_ in range(M):
+        if not valid[m_]:
+            n_invalid += 1
+    return n_invalid
