@@ -1,0 +1,300 @@
+"""The one module that wraps Eclipse Zenoh.
+
+Nodes see a :class:`Bus` (one Zenoh session) with publishers, inboxes and
+liveliness. The embedded default is a peer session listening on loopback only,
+without multicast scouting; distributed runs pass the standard Zenoh flags
+(:func:`add_zenoh_arguments`): ``-m/--mode``, ``-e/--connect``, ``-l/--listen``,
+``-c/--config``, ``--no-multicast-scouting``.
+
+Callbacks only hand samples to the node loop: a subscriber's callback appends
+``(key, payload bytes)`` to an :class:`Inbox` (a thread-safe FIFO) that the node
+drains when it is ready. Control traffic is reliable with blocking congestion
+control (Zenoh's default drops under load).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import queue
+import threading
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import zenoh
+
+from cosim.errors import BusError
+
+log = logging.getLogger(__name__)
+
+MODES = ("peer", "client")
+DEFAULT_LISTEN = ("tcp/127.0.0.1:0",)
+
+
+@dataclass(frozen=True)
+class BusConfig:
+    """How to open the session.
+
+    Parameters
+    ----------
+    mode : {"peer", "client"}
+    connect, listen : tuple of str
+        Zenoh endpoints (``tcp/127.0.0.1:7447``); ``listen`` defaults to a free
+        loopback port in peer mode and to nothing in client mode.
+    config_file : Path or None
+        A Zenoh JSON5 configuration file, applied first; flags override it.
+    multicast_scouting : bool
+        Off by default: peers find each other through ``connect``/``listen``.
+    """
+
+    mode: str = "peer"
+    connect: tuple[str, ...] = ()
+    listen: tuple[str, ...] | None = None
+    config_file: Path | None = None
+    multicast_scouting: bool = False
+    extra: dict[str, str] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.mode not in MODES:
+            raise BusError(f"mode = {self.mode!r}: expected one of {MODES}")
+
+    def to_zenoh(self) -> zenoh.Config:
+        """The :class:`zenoh.Config` of this configuration."""
+        if self.config_file is not None:
+            path = Path(self.config_file)
+            if not path.is_file():
+                raise BusError(f"--config {path}: no such Zenoh configuration file")
+            try:
+                conf = zenoh.Config.from_file(str(path))
+            except Exception as exc:
+                raise BusError(f"--config {path}: not a valid Zenoh configuration: {exc}") from None
+        else:
+            conf = zenoh.Config()
+        listen = self.listen
+        if listen is None:
+            listen = DEFAULT_LISTEN if self.mode == "peer" else ()
+        settings = {
+            "mode": json.dumps(self.mode),
+            "scouting/multicast/enabled": json.dumps(self.multicast_scouting),
+            **self.extra,
+        }
+        if self.connect:
+            settings["connect/endpoints"] = json.dumps(list(self.connect))
+        if listen or self.config_file is None:
+            settings["listen/endpoints"] = json.dumps(list(listen))
+        for key, value in settings.items():
+            try:
+                conf.insert_json5(key, value)
+            except Exception as exc:
+                raise BusError(f"Zenoh setting {key} = {value}: rejected: {exc}") from None
+        return conf
+
+    @classmethod
+    def from_args(cls, args: argparse.Namespace) -> BusConfig:
+        """Configuration from the flags of :func:`add_zenoh_arguments`."""
+        return cls(
+            mode=args.mode,
+            connect=tuple(args.connect or ()),
+            listen=tuple(args.listen) if args.listen else None,
+            config_file=args.config,
+            multicast_scouting=not args.no_multicast_scouting and args.multicast_scouting,
+        )
+
+
+def add_zenoh_arguments(parser: argparse.ArgumentParser) -> None:
+    """Add the standard Zenoh flags to ``parser``."""
+    g = parser.add_argument_group("zenoh")
+    g.add_argument("-m", "--mode", choices=MODES, default="peer", help="session mode")
+    g.add_argument(
+        "-e", "--connect", action="append", metavar="ENDPOINT", help="endpoint to connect to"
+    )
+    g.add_argument(
+        "-l", "--listen", action="append", metavar="ENDPOINT", help="endpoint to listen on"
+    )
+    g.add_argument("-c", "--config", type=Path, metavar="FILE", help="Zenoh JSON5 config file")
+    g.add_argument(
+        "--no-multicast-scouting",
+        action="store_true",
+        help="disable multicast scouting (the default; kept for Zenoh's standard flag set)",
+    )
+    g.add_argument(
+        "--multicast-scouting", action="store_true", help="enable multicast scouting on the LAN"
+    )
+
+
+class Inbox:
+    """FIFO of ``(key, payload)`` pairs filled by a subscriber callback."""
+
+    def __init__(self, activity: threading.Event | None = None) -> None:
+        self._queue: queue.SimpleQueue[tuple[str, bytes]] = queue.SimpleQueue()
+        self.activity = activity
+
+    def _push(self, sample: zenoh.Sample) -> None:
+        self._queue.put((str(sample.key_expr), sample.payload.to_bytes()))
+        if self.activity is not None:
+            self.activity.set()
+
+    def get(self, timeout: float | None = None) -> tuple[str, bytes] | None:
+        """Next pair, waiting up to ``timeout`` seconds of wall time (None: forever)."""
+        try:
+            return self._queue.get(timeout=timeout)
+        except queue.Empty:
+            return None
+
+    def get_nowait(self) -> tuple[str, bytes] | None:
+        """Next pair if one is waiting, else None."""
+        try:
+            return self._queue.get_nowait()
+        except queue.Empty:
+            return None
+
+    def drain(self) -> list[tuple[str, bytes]]:
+        """Every waiting pair, in arrival order."""
+        out = []
+        while True:
+            item = self.get_nowait()
+            if item is None:
+                return out
+            out.append(item)
+
+
+class LivelinessInbox(Inbox):
+    """FIFO of ``(key, alive)`` liveliness events (``alive`` False when a token is gone)."""
+
+    def _push(self, sample: zenoh.Sample) -> None:  # type: ignore[override]
+        self._queue.put((str(sample.key_expr), sample.kind == zenoh.SampleKind.PUT))  # type: ignore[arg-type]
+        if self.activity is not None:
+            self.activity.set()
+
+
+class Publisher:
+    """A declared publisher (reliable, blocking congestion control)."""
+
+    def __init__(self, session: zenoh.Session, key: str) -> None:
+        self.key = key
+        self._pub = session.declare_publisher(
+            key,
+            congestion_control=zenoh.CongestionControl.BLOCK,
+            reliability=zenoh.Reliability.RELIABLE,
+        )
+
+    def put(self, payload: bytes) -> None:
+        """Publish ``payload``."""
+        self._pub.put(payload)
+
+    def undeclare(self) -> None:
+        """Drop the publisher."""
+        self._pub.undeclare()
+
+
+class Bus:
+    """One Zenoh session of one node process; use as a context manager.
+
+    Parameters
+    ----------
+    config : BusConfig
+    """
+
+    def __init__(self, config: BusConfig | None = None) -> None:
+        self.config = config or BusConfig()
+        self._session: zenoh.Session | None = None
+        self._declared: list = []
+        self._publishers: dict[str, Publisher] = {}
+        # set by every inbox of this session when a sample arrives: lets one thread
+        # wait for "anything new" across several inboxes without spinning
+        self.activity = threading.Event()
+
+    def __enter__(self) -> Bus:
+        self.open()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def open(self) -> None:
+        """Open the session (raises BusError with Zenoh's reason)."""
+        conf = self.config.to_zenoh()
+        try:
+            self._session = zenoh.open(conf)
+        except Exception as exc:
+            raise BusError(f"cannot open a Zenoh session ({self.config}): {exc}") from None
+
+    @property
+    def session(self) -> zenoh.Session:
+        if self._session is None:
+            raise BusError("the bus is not open")
+        return self._session
+
+    @property
+    def zid(self) -> str:
+        """This session's Zenoh id."""
+        return str(self.session.zid())
+
+    def close(self) -> None:
+        """Undeclare everything and close the session."""
+        if self._session is None:
+            return
+        for entity in reversed(self._declared):
+            try:
+                entity.undeclare()
+            except Exception as exc:  # closing must not raise over the caller's error
+                log.debug("undeclare failed: %s", exc)
+        self._declared.clear()
+        self._publishers.clear()
+        self._session.close()
+        self._session = None
+
+    def publisher(self, key: str) -> Publisher:
+        """The publisher of ``key`` (declared once, reused)."""
+        pub = self._publishers.get(key)
+        if pub is None:
+            pub = self._publishers[key] = Publisher(self.session, key)
+            self._declared.append(pub)
+        return pub
+
+    def drop_publisher(self, key: str) -> None:
+        """Undeclare the publisher of ``key`` if there is one."""
+        pub = self._publishers.pop(key, None)
+        if pub is not None:
+            self._declared.remove(pub)
+            pub.undeclare()
+
+    def put(self, key: str, payload: bytes) -> None:
+        """Publish ``payload`` on ``key`` through its declared publisher."""
+        self.publisher(key).put(payload)
+
+    def subscribe(self, key: str, inbox: Inbox | None = None) -> Inbox:
+        """Subscribe to ``key`` (may contain wildcards); samples go to ``inbox``."""
+        inbox = inbox or Inbox(self.activity)
+        sub = self.session.declare_subscriber(key, inbox._push)
+        self._declared.append(sub)
+        return inbox
+
+    def token(self, key: str):
+        """Declare a liveliness token on ``key`` (gone when the session closes or dies)."""
+        tok = self.session.liveliness().declare_token(key)
+        self._declared.append(tok)
+        return tok
+
+    def watch_liveliness(self, key: str) -> LivelinessInbox:
+        """Liveliness events on ``key`` (with history: tokens alive now are reported)."""
+        inbox = LivelinessInbox(self.activity)
+        sub = self.session.liveliness().declare_subscriber(key, inbox._push, history=True)
+        self._declared.append(sub)
+        return inbox
+
+    def alive(self, key: str, timeout: float = 1.0) -> list[str]:
+        """Keys of the liveliness tokens alive now under ``key``."""
+        replies = self.session.liveliness().get(key, timeout=timeout)
+        out = []
+        for reply in replies:
+            if reply.ok is not None:
+                out.append(str(reply.ok.key_expr))
+        return out
+
+
+def endpoints(values: Sequence[str] | None) -> tuple[str, ...]:
+    """Normalise a flag list to a tuple."""
+    return tuple(values or ())

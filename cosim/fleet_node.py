@@ -1,0 +1,196 @@
+"""Fleet node: hosts automated vehicles, answers every world step with their states.
+
+Inputs (one inbox, arrival order kept): ``world`` (snapshot k, joins and leaves),
+``vehicle/*/plan`` (references), ``planner/done`` (plans of step k complete).
+The fleet advances its vehicles from ``t_k`` to ``t_k + dt_sumo`` once it has the
+snapshot of step k, the planner's done of step k and every plan revision the
+done message lists for its vehicles, so the result never depends on the order
+messages arrive in. Each vehicle's complete state is then published on
+``vehicle/<id>/state`` with ``step = k``.
+"""
+
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+
+from cosim import messages as msg
+from cosim.bus import Bus
+from cosim.errors import MessageError
+from cosim.fleet import Fleet, Neighbours, Vehicle, VehicleStep
+from cosim.keys import Keys
+from cosim.planner_node import trajectory_arrays
+from cosim.stats import RejectCounter
+from planner import Trajectory, TrajectoryError
+
+log = logging.getLogger(__name__)
+
+
+def state_message(run: str, step: int, t: float, fleet: str, s: VehicleStep) -> msg.VehicleState:
+    """The bus message of one vehicle's step."""
+    return msg.VehicleState(
+        schema=msg.SCHEMA,
+        run=run,
+        step=step,
+        t=t,
+        id=s.id,
+        fleet=fleet,
+        X=s.X.tolist(),
+        U=s.U.tolist(),
+        udot=s.udot.tolist(),
+        plan_revision=s.revision,
+        reference=s.reference.tolist(),
+        error=s.error.tolist(),
+        filter=msg.FilterStats(
+            active=s.active,
+            infeasible=s.infeasible,
+            invalid=s.invalid,
+            intervention=s.intervention,
+            slack=s.slack,
+            barrier=s.barrier,
+            distance=s.distance,
+        ),
+        nr_us=s.nr_us,
+        qp_us=s.qp_us,
+    )
+
+
+class FleetNode:
+    """A fleet on the bus.
+
+    Parameters
+    ----------
+    bus : Bus
+    keys : Keys
+    name : str
+        Fleet name (unique in the run).
+    fleet : Fleet
+    dt_sumo : float
+        SUMO step [s].
+    """
+
+    def __init__(self, bus: Bus, keys: Keys, name: str, fleet: Fleet, dt_sumo: float) -> None:
+        self.bus, self.keys, self.name, self.fleet = bus, keys, name, fleet
+        self.dt_sumo = dt_sumo
+        self.inbox = bus.subscribe(keys.world)
+        bus.subscribe(keys.planner_done, self.inbox)
+        bus.subscribe(keys.all_plans, self.inbox)
+        self.token = bus.token(keys.alive(name))
+        self.rejected = RejectCounter(name)
+        self._world: msg.World | None = None
+        self._done: msg.PlannerDone | None = None
+        self._plans: dict[str, msg.Plan] = {}
+        self.last_step = -1
+        self.steps = 0
+
+    def pump(self, timeout: float | None = 0.0) -> int:
+        """Handle waiting messages; returns the number of steps answered."""
+        answered = 0
+        item = self.inbox.get(timeout) if timeout else self.inbox.get_nowait()
+        while item is not None:
+            answered += self._handle(*item)
+            item = self.inbox.get_nowait()
+        return answered
+
+    def _handle(self, key: str, payload: bytes) -> int:
+        kind = (
+            msg.World
+            if key == self.keys.world
+            else (msg.PlannerDone if key == self.keys.planner_done else msg.Plan)
+        )
+        try:
+            m = msg.decode(kind, payload)
+        except MessageError as exc:
+            self.rejected.count(key, msg.reason(exc), exc)
+            return 0
+        if m.run != self.keys.run:
+            self.rejected.count(key, "foreign_run")
+            return 0
+        if m.step <= self.last_step:
+            self.rejected.count(key, "stale")
+            return 0
+        if isinstance(m, msg.World):
+            if self._world is not None and m.step <= self._world.step:
+                self.rejected.count(key, "duplicate")
+                return 0
+            self._world = m
+        elif isinstance(m, msg.PlannerDone):
+            if self._done is not None and m.step <= self._done.step:
+                self.rejected.count(key, "duplicate")
+                return 0
+            self._done = m
+        else:
+            if self.keys.vehicle_of(key) != m.id:
+                self.rejected.count(key, "wrong_vehicle")
+                return 0
+            old = self._plans.get(m.id)
+            if old is not None and m.revision <= old.revision:
+                self.rejected.count(key, "duplicate")
+                return 0
+            self._plans[m.id] = m
+        return self._try_step()
+
+    def _ready(self) -> bool:
+        w, d = self._world, self._done
+        if w is None or d is None or w.step != d.step:
+            return False
+        mine = set(self.fleet.vehicles) | {j.id for j in w.joined if j.fleet == self.name}
+        for vid in mine - set(w.left):
+            want = d.revisions.get(vid)
+            have = self._plans.get(vid)
+            if want is not None and (have is None or have.revision < want):
+                return False
+        return True
+
+    def _try_step(self) -> int:
+        if not self._ready():
+            return 0
+        world = self._world
+        assert world is not None  # _ready checked it
+        self._world = self._done = None
+        self.step(world)
+        return 1
+
+    def step(self, world: msg.World) -> None:
+        """Apply joins, leaves and plans of ``world``, advance, publish states."""
+        self.last_step = world.step
+        rows = {vid: i for i, vid in enumerate(world.ids)}
+        X = np.asarray(world.X).reshape(-1, 6)
+        U = np.asarray(world.U).reshape(-1, 2)
+        for vid in world.left:
+            if self.fleet.remove(vid) is not None:
+                self.bus.drop_publisher(self.keys.state(vid))
+            self._plans.pop(vid, None)
+        for join in world.joined:
+            if join.fleet != self.name or join.id not in rows:
+                continue
+            plan = self._plans.get(join.id)
+            if plan is None:
+                log.warning("%s: %s joined without a plan; not taken", self.name, join.id)
+                continue
+            i = rows[join.id]
+            self.fleet.add(
+                Vehicle(join.id, X[i].copy(), U[i].copy(), np.zeros(2), self._trajectory(plan), -1)
+            )
+        for vid, vehicle in self.fleet.vehicles.items():
+            plan = self._plans.get(vid)
+            if plan is not None and plan.revision > vehicle.revision:
+                self.fleet.set_plan(vid, self._trajectory(plan), plan.revision)
+        others = [i for i, vid in enumerate(world.ids) if vid not in self.fleet.vehicles]
+        neighbours = Neighbours(
+            X[others], U[others], np.asarray(world.automated, dtype=bool)[others]
+        )
+        t1 = world.t + self.dt_sumo
+        for s in self.fleet.step(world.t, neighbours):
+            self.bus.put(
+                self.keys.state(s.id),
+                msg.encode(state_message(self.keys.run, world.step, t1, self.name, s)),
+            )
+        self.steps += 1
+
+    def _trajectory(self, plan: msg.Plan) -> Trajectory:
+        try:
+            return Trajectory.from_arrays(trajectory_arrays(plan))
+        except (TrajectoryError, ValueError) as exc:
+            raise MessageError(f"Plan for {plan.id}: not a valid trajectory: {exc}") from None

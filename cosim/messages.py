@@ -1,0 +1,220 @@
+"""Typed messages of the bus and their codec (msgspec, MessagePack).
+
+Every message carries ``schema`` (:data:`SCHEMA`), ``run``, ``step`` and the
+simulated time ``t`` [s]. Decoding validates types, array lengths and
+finiteness and raises :class:`~cosim.errors.MessageError` naming the message
+type and the field; a node counts and drops such a message (it never crashes a
+node, never moves a vehicle).
+
+Units: positions [m], angles [rad] counter-clockwise from east, speeds [m/s],
+plant state ``X = (x, y, psi, vx, vy, omega)`` of the centre of gravity, input
+``U = (a [m/s^2], delta [rad])``, rate ``udot = (jerk [m/s^3], steering rate [rad/s])``.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TypeVar
+
+import msgspec
+
+from cosim.errors import MessageError
+
+SCHEMA = 1
+MAX_PAYLOAD = 4 * 1024 * 1024  # bytes: larger payloads are rejected before decoding
+N_STATE = 6
+N_INPUT = 2
+
+
+def _finite(name: str, values) -> None:
+    for v in values:
+        if not math.isfinite(v):
+            raise ValueError(f"{name} contains {v!r}: expected finite numbers")
+
+
+def _length(name: str, values, n: int) -> None:
+    if len(values) != n:
+        raise ValueError(f"{name} has {len(values)} values: expected {n}")
+
+
+class Header(msgspec.Struct, kw_only=True, forbid_unknown_fields=True):
+    """Fields every message carries."""
+
+    schema: int
+    run: str
+    step: int
+    t: float
+
+    def __post_init__(self) -> None:
+        if self.schema != SCHEMA:
+            raise ValueError(f"schema = {self.schema}: expected {SCHEMA}")
+        if self.step < 0:
+            raise ValueError(f"step = {self.step}: expected >= 0")
+        if not math.isfinite(self.t):
+            raise ValueError(f"t = {self.t!r}: expected a finite time")
+
+
+class Join(msgspec.Struct, forbid_unknown_fields=True):
+    """An automated vehicle handed to the fleets at this step."""
+
+    id: str
+    movement: str
+    fleet: str
+
+
+class World(Header, kw_only=True):
+    """World snapshot after SUMO step ``step`` (time ``t``): every vehicle.
+
+    Rows are aligned: vehicle ``i`` is ``ids[i]``, its plant state is
+    ``X[6 i : 6 i + 6]`` and its input ``U[2 i : 2 i + 2]``. Automated vehicles
+    carry their fleet-integrated state; SUMO-driven ones the kinematic state
+    derived from SUMO (``vy = 0``, ``delta`` from the yaw rate).
+    ``movement`` is the junction movement (empty if none), ``s`` the arc length
+    of the reference point along it (NaN allowed only when ``movement`` is empty).
+    """
+
+    ids: list[str]
+    automated: list[bool]
+    controlled: list[bool]
+    X: list[float]
+    U: list[float]
+    movement: list[str]
+    s: list[float]
+    joined: list[Join] = []
+    left: list[str] = []
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        n = len(self.ids)
+        for name, n_per in (("automated", 1), ("controlled", 1), ("movement", 1), ("s", 1)):
+            _length(name, getattr(self, name), n * n_per)
+        _length("X", self.X, N_STATE * n)
+        _length("U", self.U, N_INPUT * n)
+        _finite("X", self.X)
+        _finite("U", self.U)
+        for i, (m, s) in enumerate(zip(self.movement, self.s, strict=True)):
+            if m and not math.isfinite(s):
+                raise ValueError(f"s[{i}] = {s!r} for movement {m!r}: expected a finite arc length")
+
+
+class Plan(Header, kw_only=True):
+    """Reference trajectory of one vehicle (:meth:`planner.Trajectory.to_arrays`)."""
+
+    id: str
+    revision: int
+    status: str
+    arrival_time: float
+    path_breaks: list[float]
+    path_coefficients: list[float]  # (4, n, 2) row-major
+    profile_breaks: list[float]
+    profile_coefficients: list[float]  # (4, m) row-major
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        n = len(self.path_breaks) - 1
+        m = len(self.profile_breaks) - 1
+        if n < 1 or m < 1:
+            raise ValueError("path_breaks and profile_breaks need at least 2 values each")
+        _length("path_coefficients", self.path_coefficients, 8 * n)
+        _length("profile_coefficients", self.profile_coefficients, 4 * m)
+        for name in ("path_breaks", "path_coefficients", "profile_breaks", "profile_coefficients"):
+            _finite(name, getattr(self, name))
+
+
+class PlannerDone(Header, kw_only=True):
+    """All plans of step ``step`` are published; ``revisions`` = current plan of each vehicle."""
+
+    revisions: dict[str, int]
+
+
+class Assign(Header, kw_only=True):
+    """Owner fleet of every automated vehicle under control."""
+
+    owner: dict[str, str]
+
+
+class FilterStats(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
+    """Safety-filter activity of one vehicle over the substeps of one SUMO step."""
+
+    active: int = 0  # substeps with the QP output different from the nominal
+    infeasible: int = 0  # substeps that took the documented fallback
+    invalid: int = 0  # substeps with non-finite data
+    intervention: float = 0.0  # max |udot - udot_nominal| (jerk [m/s^3] weighted as in the QP)
+    slack: float = 0.0  # max slack used
+    barrier: float = math.inf  # min spacing barrier h1 over the substeps (inf: no neighbour)
+    distance: float = math.inf  # min distance to a neighbour seen by the filter [m]
+
+
+class VehicleState(Header, kw_only=True):
+    """Full state of one automated vehicle at time ``t`` (after step ``step - 1``).
+
+    Complete, so that any fleet can resume the vehicle from it: plant ``X``,
+    input ``U`` (the tracker's memory), last rate ``udot`` and the plan revision.
+    """
+
+    id: str
+    fleet: str
+    X: list[float]
+    U: list[float]
+    udot: list[float]
+    plan_revision: int
+    reference: list[float]  # r(t) [m]
+    error: list[float]  # (position, lateral, longitudinal) error against r(t) [m]
+    filter: FilterStats
+    nr_us: float  # tracker compute per vehicle-substep [us]
+    qp_us: float  # filter compute per vehicle-substep [us]
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        for name, n in (("X", N_STATE), ("U", N_INPUT), ("udot", N_INPUT), ("reference", 2)):
+            values = getattr(self, name)
+            _length(name, values, n)
+            _finite(name, values)
+        _length("error", self.error, 3)
+
+
+M = TypeVar("M", bound=Header)
+_ENCODER = msgspec.msgpack.Encoder()
+_DECODERS: dict[type, msgspec.msgpack.Decoder] = {}
+
+
+def encode(message: msgspec.Struct) -> bytes:
+    """MessagePack bytes of ``message``."""
+    return _ENCODER.encode(message)
+
+
+def decode(kind: type[M], data: bytes | bytearray | memoryview) -> M:
+    """Decode and validate a ``kind`` message.
+
+    Raises
+    ------
+    MessageError
+        Payload too large, malformed, wrong schema, missing or bad field; the
+        message names the type and the field.
+    """
+    if len(data) > MAX_PAYLOAD:
+        raise MessageError(f"{kind.__name__}: payload of {len(data)} bytes exceeds {MAX_PAYLOAD}")
+    decoder = _DECODERS.get(kind)
+    if decoder is None:
+        decoder = _DECODERS[kind] = msgspec.msgpack.Decoder(kind)
+    try:
+        return decoder.decode(data)
+    except (msgspec.DecodeError, msgspec.ValidationError, ValueError, TypeError) as exc:
+        raise MessageError(f"{kind.__name__}: {exc}") from None
+
+
+def reason(exc: MessageError) -> str:
+    """A short, stable category of a decode error (for counting per key and reason)."""
+    text = str(exc)
+    for tag, needle in (
+        ("too_large", "exceeds"),
+        ("schema", "schema ="),
+        ("missing_field", "missing required field"),
+        ("non_finite", "expected finite"),
+        ("bad_length", "values: expected"),
+        ("malformed", "truncated"),
+        ("malformed", "MessagePack"),
+    ):
+        if needle in text:
+            return tag
+    return "invalid"

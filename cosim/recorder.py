@@ -1,0 +1,177 @@
+"""Per-step columnar record of a run, streamed to Parquet as the run goes.
+
+Three tables, each a folder of Parquet parts under ``<run>/record/``:
+
+* ``vehicles``: one row per vehicle and SUMO step (every vehicle in the network:
+  state, input, reference, tracking error, filter activity, compute times);
+* ``steps``: one row per SUMO step (wall time, counts, minimum distance);
+* ``events``: joins, releases, plans, collisions, rejected messages, handovers.
+
+A part is written and closed every ``chunk_steps`` steps, so memory stays flat
+and a killed run leaves every completed part readable (the manifest says
+whether the run completed). Read a table with :func:`read_table`.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pyarrow as pa
+import pyarrow.parquet as pq
+
+VEHICLE_SCHEMA = pa.schema(
+    [
+        ("step", pa.int32()),
+        ("t", pa.float64()),  # s
+        ("id", pa.string()),
+        ("automated", pa.bool_()),  # vehicle type under co-simulation control
+        ("controlled", pa.bool_()),  # currently driven by a fleet
+        ("fleet", pa.string()),
+        ("movement", pa.string()),
+        ("s", pa.float64()),  # m, arc length of the reference point along the movement
+        ("x", pa.float64()),  # m, centre of gravity
+        ("y", pa.float64()),
+        ("psi", pa.float64()),  # rad, CCW from east
+        ("vx", pa.float64()),  # m/s
+        ("vy", pa.float64()),
+        ("omega", pa.float64()),  # rad/s
+        ("a", pa.float64()),  # m/s^2
+        ("delta", pa.float64()),  # rad
+        ("jerk", pa.float64()),  # m/s^3, applied input rate
+        ("steer_rate", pa.float64()),  # rad/s
+        ("length", pa.float64()),  # m
+        ("width", pa.float64()),  # m
+        ("plan_revision", pa.int32()),
+        ("ref_x", pa.float64()),  # m, planner reference r(t)
+        ("ref_y", pa.float64()),
+        ("err_pos", pa.float64()),  # m
+        ("err_lat", pa.float64()),  # m
+        ("err_lon", pa.float64()),  # m
+        ("cbf_active", pa.int16()),  # substeps with an active row
+        ("cbf_infeasible", pa.int16()),
+        ("cbf_invalid", pa.int16()),
+        ("cbf_intervention", pa.float64()),  # max |udot - phi|
+        ("cbf_slack", pa.float64()),
+        ("cbf_barrier", pa.float64()),  # min h1 [m/s]
+        ("cbf_distance", pa.float64()),  # min neighbour distance seen by the filter [m]
+        ("nr_us", pa.float64()),  # us per vehicle-substep
+        ("qp_us", pa.float64()),
+    ]
+)
+STEP_SCHEMA = pa.schema(
+    [
+        ("step", pa.int32()),
+        ("t", pa.float64()),
+        ("wall_ms", pa.float64()),  # wall time of the whole step [ms]
+        ("sumo_ms", pa.float64()),  # of which in SUMO
+        ("wait_ms", pa.float64()),  # of which waiting for fleets (embedded: computing them)
+        ("vehicles", pa.int32()),
+        ("controlled", pa.int32()),
+        ("min_distance", pa.float64()),  # m, over pairs involving an automated vehicle
+        ("min_pair", pa.string()),
+        ("overlaps", pa.int32()),  # footprint overlaps this step
+    ]
+)
+EVENT_SCHEMA = pa.schema(
+    [
+        ("step", pa.int32()),
+        ("t", pa.float64()),
+        ("vehicle", pa.string()),
+        ("kind", pa.string()),
+        ("detail", pa.string()),
+    ]
+)
+TABLES = {"vehicles": VEHICLE_SCHEMA, "steps": STEP_SCHEMA, "events": EVENT_SCHEMA}
+
+
+class _Table:
+    def __init__(self, folder: Path, schema: pa.Schema) -> None:
+        self.folder = folder
+        self.schema = schema
+        self.columns: dict[str, list] = {name: [] for name in schema.names}
+        self.parts = 0
+        self.rows = 0
+        folder.mkdir(parents=True, exist_ok=True)
+
+    def append(self, row: dict) -> None:
+        for name, column in self.columns.items():
+            column.append(row[name])
+
+    def extend(self, columns: dict[str, list]) -> None:
+        for name, column in self.columns.items():
+            column.extend(columns[name])
+
+    def pending(self) -> int:
+        return len(next(iter(self.columns.values())))
+
+    def flush(self) -> None:
+        n = self.pending()
+        if n == 0:
+            return
+        table = pa.table(self.columns, schema=self.schema)
+        path = self.folder / f"part-{self.parts:05d}.parquet"
+        tmp = path.with_suffix(".tmp")
+        pq.write_table(table, tmp, compression="zstd")
+        tmp.replace(path)  # a part is either complete or absent
+        self.parts += 1
+        self.rows += n
+        for column in self.columns.values():
+            column.clear()
+
+
+class Recorder:
+    """Streams the three tables of a run.
+
+    Parameters
+    ----------
+    run_dir : Path
+    chunk_steps : int
+        Steps per Parquet part.
+    """
+
+    def __init__(self, run_dir: Path, chunk_steps: int = 600) -> None:
+        self.dir = Path(run_dir) / "record"
+        self.chunk_steps = int(chunk_steps)
+        self.tables = {name: _Table(self.dir / name, schema) for name, schema in TABLES.items()}
+        self._steps_since_flush = 0
+
+    def vehicles(self, columns: dict[str, list]) -> None:
+        """Append vehicle rows (column lists of equal length)."""
+        self.tables["vehicles"].extend(columns)
+
+    def step(self, row: dict) -> None:
+        """Append the step row; flushes a part every ``chunk_steps`` steps."""
+        self.tables["steps"].append(row)
+        self._steps_since_flush += 1
+        if self._steps_since_flush >= self.chunk_steps:
+            self.flush()
+
+    def event(self, step: int, t: float, vehicle: str, kind: str, detail: str = "") -> None:
+        """Append one event."""
+        self.tables["events"].append(
+            {"step": step, "t": t, "vehicle": vehicle, "kind": kind, "detail": detail}
+        )
+
+    def flush(self) -> None:
+        """Write the pending rows of every table as new parts."""
+        for table in self.tables.values():
+            table.flush()
+        self._steps_since_flush = 0
+
+    def close(self) -> dict[str, int]:
+        """Flush; returns the row count of each table."""
+        self.flush()
+        return {name: t.rows for name, t in self.tables.items()}
+
+
+def read_table(run_dir: Path, name: str) -> pa.Table:
+    """All parts of table ``name`` of a run folder, in order (empty table if none)."""
+    folder = Path(run_dir) / "record" / name
+    parts = sorted(folder.glob("part-*.parquet"))
+    if not parts:
+        return TABLES[name].empty_table()
+    return pa.concat_tables([pq.read_table(p) for p in parts])
+
+
+NAN = math.nan

@@ -1,0 +1,212 @@
+"""One co-simulation run, embedded: sim, planner and one fleet in one process.
+
+The three nodes talk over one Zenoh session (peer mode, loopback, no multicast
+scouting) exactly as they would across processes; the sim node pumps the
+in-process nodes while it waits for the step's states, so the run is
+deterministic and the same code serves the distributed run.
+
+The run folder gets ``config.json`` (the resolved scenario), ``manifest.json``
+(versions, seed, git commit, host, command; ``complete`` false until the end),
+``record/`` (Parquet, streamed), SUMO's outputs and ``report.json``.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import json
+import logging
+import os
+import platform
+import secrets
+import socket
+import subprocess
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from importlib import metadata
+from pathlib import Path
+
+from cbf import SafetyFilter
+from cosim.bus import Bus, BusConfig
+from cosim.fleet import Fleet
+from cosim.fleet_node import FleetNode
+from cosim.keys import Keys
+from cosim.planner_node import PlannerNode
+from cosim.recorder import Recorder
+from cosim.report import build_report, write_report
+from cosim.sim_node import SimNode
+from cosim.sumo_bridge import SumoBridge
+from planner import CrossingPlanner
+from sumo_scenarios.network import read_junction
+from tracker.fleet_kernel import FleetKernel
+
+log = logging.getLogger(__name__)
+
+PACKAGES = (
+    "eclipse-sumo",
+    "libsumo",
+    "eclipse-zenoh",
+    "numpy",
+    "numba",
+    "cvxpy",
+    "clarabel",
+    "msgspec",
+    "pyarrow",
+)
+EMBEDDED_FLEET = "fleet-0"
+
+
+def run_name() -> str:
+    """A fresh run name: UTC time plus 4 random hex digits."""
+    return dt.datetime.now(dt.UTC).strftime("%Y%m%dT%H%M%S") + "-" + secrets.token_hex(2)
+
+
+def git_commit() -> str:
+    """The source tree's commit (with ``-dirty``), or ``unknown``."""
+    root = Path(__file__).resolve().parent.parent
+    try:
+        head = subprocess.run(
+            ["git", "-C", str(root), "rev-parse", "HEAD"],
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=True,
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=True,
+        ).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return head + ("-dirty" if dirty else "")
+
+
+def manifest(scenario, name: str, argv: list[str] | None) -> dict:
+    versions = {}
+    for pkg in PACKAGES:
+        try:
+            versions[pkg] = metadata.version(pkg)
+        except metadata.PackageNotFoundError:
+            versions[pkg] = None
+    return {
+        "schema": "manifest/1",
+        "run": name,
+        "scenario": scenario.name,
+        "scenario_source": str(scenario.source),
+        "seed": scenario.run.seed,
+        "git_commit": git_commit(),
+        "host": socket.gethostname(),
+        "platform": platform.platform(),
+        "python": sys.version.split()[0],
+        "cpu_count": os.cpu_count(),
+        "versions": versions,
+        "command": argv,
+        "started_utc": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
+        "complete": False,
+    }
+
+
+def write_json(path: Path, data: dict) -> None:
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(json.dumps(data, indent=2, default=str) + "\n")
+    tmp.replace(path)
+
+
+@dataclass(frozen=True)
+class RunOutcome:
+    """Where a run went and whether it met the safety spec."""
+
+    run_dir: Path
+    report: dict
+    passed: bool
+
+
+def make_fleet(scenario, cbf_enabled: bool) -> Fleet:
+    """The fleet computation of a scenario."""
+    kernel = FleetKernel(scenario.plant, scenario.predictor, scenario.tracker, scenario.limits)
+    safety = SafetyFilter(scenario.cbf) if cbf_enabled else None
+    return Fleet(kernel, safety, scenario.run.dt_ctrl, scenario.run.substeps)
+
+
+def run_embedded(
+    scenario,
+    out_dir: Path,
+    name: str | None = None,
+    progress: Callable[[float, float, dict], None] | None = None,
+    argv: list[str] | None = None,
+    bus_config: BusConfig | None = None,
+) -> RunOutcome:
+    """Run ``scenario`` for ``scenario.run.duration`` seconds into ``out_dir``."""
+    name = name or run_name()
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    cbf_enabled = scenario.cbf_enabled
+    write_json(out_dir / "config.json", scenario.resolved())
+    man = manifest(scenario, name, argv)
+    write_json(out_dir / "manifest.json", man)
+    geometry = read_junction(
+        scenario.files.net,
+        scenario.control_zone.junction,
+        vehicle_width=scenario.planner.vehicle_width,
+        lateral_margin=scenario.planner.lateral_margin,
+    )
+    keys = Keys(name)
+    recorder = Recorder(out_dir)
+    bridge = SumoBridge(
+        scenario.files.sumocfg,
+        out_dir,
+        scenario.run.dt_sumo,
+        scenario.run.seed,
+        scenario.automated_types,
+    )
+    wall0 = time.perf_counter()
+    duration = scenario.run.duration
+    steps = round(duration / scenario.run.dt_sumo)
+    with Bus(bus_config or BusConfig()) as bus:
+        planner_node = PlannerNode(bus, keys, CrossingPlanner(geometry, scenario.planner))
+        fleet_node = FleetNode(
+            bus, keys, EMBEDDED_FLEET, make_fleet(scenario, cbf_enabled), scenario.run.dt_sumo
+        )
+        sim = SimNode(
+            bus,
+            keys,
+            bridge,
+            geometry,
+            scenario,
+            recorder,
+            [EMBEDDED_FLEET],
+            local_nodes=[planner_node.pump, fleet_node.pump],
+        )
+        bridge.start()
+        try:
+            for _ in range(steps):
+                row = sim.step()
+                if progress is not None:
+                    progress(row["t"], duration, row)
+        finally:
+            bridge.close()
+            for step, t, vid, kind, detail in planner_node.events:
+                recorder.event(step, t, vid, kind, detail)
+            rows = recorder.close()
+    wall = time.perf_counter() - wall0
+    rejected = {
+        "sim": sim.rejected.as_dict(),
+        "planner": planner_node.rejected.as_dict(),
+        EMBEDDED_FLEET: fleet_node.rejected.as_dict(),
+    }
+    report = build_report(
+        out_dir, scenario, sim, wall_s=wall, rejected=rejected, cbf_enabled=cbf_enabled
+    )
+    write_report(out_dir, report)
+    man.update(
+        complete=True,
+        finished_utc=dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
+        wall_s=wall,
+        record_rows=rows,
+    )
+    write_json(out_dir / "manifest.json", man)
+    return RunOutcome(out_dir, report, bool(report["pass"]))

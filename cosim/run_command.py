@@ -1,0 +1,141 @@
+"""``cosim run``: a SUMO intersection scenario, headless, with its report.
+
+Exit codes: 0 the run met the safety spec, 1 it did not (or it broke off),
+2 bad input (scenario, option). The run folder's path is printed last.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+import time
+from pathlib import Path
+
+from cosim.errors import CosimError, ScenarioError
+from cosim.run import run_embedded, run_name
+from cosim.scenario import available_scenarios, load_scenario
+from cosim.summary import summary_text
+
+log = logging.getLogger(__name__)
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+DEFAULT_SCENARIO = "four_way"
+DEFAULT_OUT = Path("runs")
+
+
+def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
+    p = sub.add_parser(
+        name, help="run a scenario headless and write its run folder", description=__doc__
+    )
+    p.add_argument(
+        "scenario",
+        nargs="?",
+        default=DEFAULT_SCENARIO,
+        help=f"scenario name ({', '.join(available_scenarios())}) or folder "
+        f"(default {DEFAULT_SCENARIO})",
+    )
+    p.add_argument("--until", type=float, help="simulated seconds to run (default: run.duration)")
+    p.add_argument("--seed", type=int, help="SUMO seed (default: run.seed)")
+    p.add_argument("--out", type=Path, help="run folder (default: runs/<scenario>-<run name>)")
+    p.add_argument("--run", dest="run_name", help="run name on the bus (default: generated)")
+    p.add_argument("--no-cbf", action="store_true", help="disable the safety filter")
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a scenario setting, e.g. tracker.alpha=10 (repeatable)",
+    )
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+class Progress:
+    """One-line progress bar on stderr (only on a terminal unless forced)."""
+
+    WIDTH = 30
+
+    def __init__(self, stream=sys.stderr, enabled: bool | None = None) -> None:
+        self.stream = stream
+        self.enabled = stream.isatty() if enabled is None else enabled
+        self.start = time.perf_counter()
+        self._last = -1.0
+
+    def __call__(self, t: float, total: float, row: dict) -> None:
+        if not self.enabled:
+            return
+        now = time.perf_counter()
+        if now - self._last < 0.2 and t < total - 1e-9:
+            return
+        self._last = now
+        frac = min(1.0, t / total) if total > 0 else 1.0
+        filled = int(self.WIDTH * frac)
+        rtf = t / max(now - self.start, 1e-9)
+        self.stream.write(
+            f"\r[{'#' * filled}{'.' * (self.WIDTH - filled)}] {100 * frac:5.1f}% "
+            f"t={t:7.1f}/{total:.0f} s  RTF {rtf:6.1f}  vehicles {row['vehicles']:3d} "
+            f"controlled {row['controlled']:3d}  min gap {row['min_distance']:6.2f} m"
+        )
+        self.stream.flush()
+
+    def close(self) -> None:
+        if self.enabled:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+def parse_sets(items: list[str]) -> dict[str, str]:
+    out = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise ScenarioError(f"--set {item!r}: expected KEY=VALUE, e.g. tracker.alpha=10")
+        out[key.strip()] = value.strip()
+    return out
+
+
+def run(args: argparse.Namespace) -> int:
+    try:
+        overrides: dict[str, object] = dict(parse_sets(args.set))
+        if args.until is not None:
+            overrides["run.duration"] = args.until
+        if args.seed is not None:
+            overrides["run.seed"] = args.seed
+        if args.no_cbf:
+            overrides["cbf.enabled"] = False
+        scenario = load_scenario(args.scenario, overrides)
+    except ScenarioError as exc:
+        print(f"cosim run: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    name = args.run_name or run_name()
+    out = args.out or DEFAULT_OUT / f"{scenario.name}-{name}"
+    if out.exists() and any(out.iterdir()):
+        print(
+            f"cosim run: --out {out}: folder exists and is not empty; "
+            "expected a new or empty folder (nothing was overwritten)",
+            file=sys.stderr,
+        )
+        return EXIT_BAD_INPUT
+    print(
+        f"cosim run: scenario {scenario.name}, run {name}, seed {scenario.run.seed}, "
+        f"{scenario.run.duration:g} s, safety filter {'on' if scenario.cbf_enabled else 'OFF'}",
+        file=sys.stderr,
+    )
+    progress = Progress(enabled=None if not args.quiet else False)
+    try:
+        outcome = run_embedded(scenario, out, name, progress=progress, argv=sys.argv)
+    except CosimError as exc:
+        progress.close()
+        print(f"cosim run: {exc}", file=sys.stderr)
+        print(f"run folder (incomplete): {out}")
+        return EXIT_FAILED
+    except KeyboardInterrupt:
+        progress.close()
+        print(
+            f"cosim run: interrupted; partial record in {out} (manifest: complete = false)",
+            file=sys.stderr,
+        )
+        return EXIT_FAILED
+    progress.close()
+    print(summary_text(outcome.report))
+    print(f"run folder: {outcome.run_dir}")
+    return EXIT_OK if outcome.passed else EXIT_FAILED

@@ -1,0 +1,463 @@
+"""Sim node: owns SUMO, the clock and the recorder.
+
+One SUMO step ``k`` (DESIGN.md):
+
+1. step SUMO; read every vehicle; automated vehicles entering the control zone
+   join (SUMO stops driving them, a fleet takes them from SUMO's state),
+   controlled ones that arrived or passed the release distance leave;
+2. publish the world snapshot of step k (controlled vehicles with the state
+   their fleet published, SUMO-driven ones converted from SUMO);
+3. wait until every controlled vehicle's state for step k is in (the deadline
+   is wall time; in the embedded run the in-process nodes are pumped here);
+4. write the controlled vehicles' poses and speeds into SUMO (``moveToXY``,
+   ``setSpeed``) for step k+1; record.
+
+SUMO-driven vehicles get a kinematic state: ``vx`` = SUMO speed, ``vy = 0``,
+yaw rate from the heading change over the last step, acceleration from SUMO,
+and the steering angle of that yaw rate on the kinematic bicycle.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from cosim import frames
+from cosim import messages as msg
+from cosim.bus import Bus
+from cosim.errors import MessageError
+from cosim.keys import Keys
+from cosim.recorder import Recorder
+from cosim.safety_check import overlapping, pair_distances
+from cosim.stats import RejectCounter
+from cosim.sumo_bridge import SumoBridge, SumoVehicle
+from planner import JunctionGeometry, Movement
+from planner.errors import GeometryError
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class Tracked:
+    """What the sim node keeps about one vehicle in the network."""
+
+    id: str
+    automated: bool
+    length: float
+    width: float
+    route: tuple[str, ...]
+    movement: Movement | None = None
+    psi_prev: float | None = None
+    controlled: bool = False
+    released: bool = False
+    fleet: str = ""
+    state: msg.VehicleState | None = None  # last state from its fleet
+
+
+@dataclass
+class SafetyTally:
+    """Running safety figures of the run."""
+
+    d_min: float
+    min_distance: float = math.inf
+    min_where: tuple = ()
+    violation_steps: int = 0
+    violation_pairs: set = field(default_factory=set)
+    overlaps: list = field(default_factory=list)  # (step, t, a, b)
+    sumo_collisions: list = field(default_factory=list)  # (step, t, collider, victim, type)
+
+
+class SimNode:
+    """SUMO on the bus.
+
+    Parameters
+    ----------
+    bus : Bus
+    keys : Keys
+    bridge : SumoBridge
+    geometry : JunctionGeometry
+    scenario : cosim.scenario.Scenario
+    recorder : Recorder
+    fleets : list of str
+        Fleet names to assign joining vehicles to (round robin by load).
+    local_nodes : list of callables
+        In-process nodes' ``pump`` (embedded run), called while waiting.
+    deadline : float
+        Wall seconds to wait for the states of one step.
+    """
+
+    def __init__(
+        self,
+        bus: Bus,
+        keys: Keys,
+        bridge: SumoBridge,
+        geometry: JunctionGeometry,
+        scenario,
+        recorder: Recorder,
+        fleets: list[str],
+        local_nodes: list[Callable[[], int]] = (),  # type: ignore[assignment]
+        deadline: float = 5.0,
+    ) -> None:
+        self.bus, self.keys, self.bridge, self.geometry = bus, keys, bridge, geometry
+        self.scenario = scenario
+        self.recorder = recorder
+        self.fleets = list(fleets)
+        self.local_nodes = list(local_nodes)
+        self.deadline = deadline
+        self.zone = scenario.control_zone
+        self.front_offset = scenario.planner.reference_to_front
+        self.wheelbase = scenario.plant.lf + scenario.plant.lr
+        self.automated_types = set(scenario.automated_types)
+        self.dt = scenario.run.dt_sumo
+        self.world_pub = bus.publisher(keys.world)
+        self.states = bus.subscribe(keys.all_states)
+        self.rejected = RejectCounter("sim")
+        self.tally = SafetyTally(scenario.cbf.d_min)
+        self.vehicles: dict[str, Tracked] = {}
+        self.step_index = 0
+        self.joined_total = 0
+        self.left_total = 0
+        self.deadline_misses = 0
+        self.automated_seen: set[str] = set()
+        self.human_seen: set[str] = set()
+
+    # --- per-vehicle bookkeeping -------------------------------------------------
+    def _movement(self, tr: Tracked, sv: SumoVehicle) -> Movement | None:
+        """The vehicle's junction movement: fixed once controlled, else from lane and route."""
+        if tr.movement is not None and tr.controlled:
+            return tr.movement
+        edge = sv.lane.rsplit("_", 1)[0]
+        ahead = tr.route[tr.route.index(edge) + 1 :] if edge in tr.route else tr.route
+        found = self.geometry.movement_for(sv.lane, ahead)
+        if found is not None:
+            tr.movement = found
+        return tr.movement
+
+    def _arc_length(self, movement: Movement, sv: SumoVehicle, xy: np.ndarray) -> float:
+        """Arc length of the reference point; projection when SUMO's lane is off the path."""
+        try:
+            return movement.arc_length(sv.lane, sv.lane_pos) - self.front_offset
+        except GeometryError:
+            poly = movement.polyline()
+            seg = np.diff(poly, axis=0)
+            seg_len = np.hypot(seg[:, 0], seg[:, 1])
+            rel = xy - poly[:-1]
+            u = np.clip(np.einsum("ij,ij->i", rel, seg) / np.maximum(seg_len**2, 1e-12), 0, 1)
+            d = np.hypot(*(poly[:-1] + u[:, None] * seg - xy).T)
+            i = int(np.argmin(d))
+            return float(np.concatenate(([0.0], np.cumsum(seg_len)))[i] + u[i] * seg_len[i])
+
+    def _in_zone(self, movement: Movement, s: float) -> bool:
+        s_front = s + self.front_offset
+        return (s_front >= movement.junction_entry - self.zone.radius) and (
+            s <= movement.junction_exit + self.zone.release_distance
+        )
+
+    def _assign(self) -> str:
+        load = {f: 0 for f in self.fleets}
+        for tr in self.vehicles.values():
+            if tr.controlled and tr.fleet in load:
+                load[tr.fleet] += 1
+        return min(self.fleets, key=lambda f: (load[f], self.fleets.index(f)))
+
+    # --- the step ----------------------------------------------------------------
+    def step(self) -> dict:
+        """One SUMO step; returns the step's figures."""
+        w0 = time.perf_counter()
+        view = self.bridge.step()
+        w1 = time.perf_counter()
+        k, t = self.step_index, view.time
+        left: list[str] = []
+        for vid in view.arrived:
+            tr = self.vehicles.pop(vid, None)
+            if tr is not None and tr.controlled:
+                left.append(vid)
+                self.recorder.event(k, t, vid, "leave", "arrived")
+            self.bridge.forget(vid)
+        for collider, victim, kind in view.collisions:
+            self.tally.sumo_collisions.append((k, t, collider, victim, kind))
+            self.recorder.event(k, t, collider, "sumo_collision", f"{victim} {kind}")
+        for vid in view.departed:
+            sv = view.vehicles[vid]
+            length, width = self.bridge.dimensions(vid)
+            automated = sv.type_id in self.automated_types
+            self.vehicles[vid] = Tracked(vid, automated, length, width, self.bridge.route(vid))
+            (self.automated_seen if automated else self.human_seen).add(vid)
+        ids = sorted(view.vehicles)
+        M = len(ids)
+        X = np.zeros((M, 6))
+        U = np.zeros((M, 2))
+        movement_ids: list[str] = []
+        s_list: list[float] = []
+        automated = np.zeros(M, dtype=bool)
+        controlled = np.zeros(M, dtype=bool)
+        joined: list[msg.Join] = []
+        for i, vid in enumerate(ids):
+            sv, tr = view.vehicles[vid], self.vehicles[vid]
+            automated[i] = tr.automated
+            if tr.controlled and tr.state is not None:
+                X[i] = tr.state.X
+                U[i] = tr.state.U
+            else:
+                x, y, psi = frames.sumo_pose_to_reference(
+                    sv.x_front, sv.y_front, sv.angle_deg, 0.5 * tr.length
+                )
+                omega = 0.0
+                if tr.psi_prev is not None:
+                    omega = float(frames.wrap_pi(psi - tr.psi_prev)) / self.dt
+                delta = math.atan(self.wheelbase * omega / sv.speed) if sv.speed > 0.5 else 0.0
+                X[i] = (x, y, psi, sv.speed, 0.0, omega)
+                U[i] = (sv.accel, delta)
+            tr.psi_prev = float(X[i, 2])
+            movement = self._movement(tr, sv)
+            s = math.nan
+            in_zone = False
+            if movement is not None:
+                s = self._arc_length(movement, sv, X[i, :2])
+                in_zone = self._in_zone(movement, s)
+            if tr.controlled and (not in_zone) and s > movement.junction_entry:  # type: ignore[union-attr]
+                tr.controlled, tr.released = False, True
+                self.bridge.release_control(vid)
+                left.append(vid)
+                self.recorder.event(k, t, vid, "leave", f"released at s = {s:.1f} m")
+            elif tr.automated and not tr.controlled and not tr.released and in_zone:
+                tr.controlled = True
+                tr.fleet = self._assign()
+                tr.state = None
+                self.bridge.take_control(vid)
+                joined.append(msg.Join(vid, movement.id, tr.fleet))  # type: ignore[union-attr]
+                self.joined_total += 1
+                self.recorder.event(k, t, vid, "join", f"{movement.id} -> {tr.fleet}")  # type: ignore[union-attr]
+            controlled[i] = tr.controlled
+            in_scope = in_zone and (tr.controlled or not tr.automated)
+            movement_ids.append(movement.id if (movement is not None and in_scope) else "")
+            s_list.append(s if in_scope else math.nan)
+        self.left_total += len(left)
+        world = msg.World(
+            schema=msg.SCHEMA,
+            run=self.keys.run,
+            step=k,
+            t=t,
+            ids=ids,
+            automated=automated.tolist(),
+            controlled=controlled.tolist(),
+            X=X.ravel().tolist(),
+            U=U.ravel().tolist(),
+            movement=movement_ids,
+            s=s_list,
+            joined=joined,
+            left=left,
+        )
+        self.world_pub.put(msg.encode(world))
+        expected = {vid for i, vid in enumerate(ids) if controlled[i]}
+        w2 = time.perf_counter()
+        previous = {vid: self.vehicles[vid].state for vid in expected}
+        states = self._collect(k, expected)
+        w3 = time.perf_counter()
+        self._write_back(states)
+        self._record(k, t, ids, X, U, automated, controlled, movement_ids, s_list, previous)
+        d_min, pair, n_overlap = self._safety(k, t, ids, X, automated)
+        w4 = time.perf_counter()
+        row = {
+            "step": k,
+            "t": t,
+            "wall_ms": (w4 - w0) * 1e3,
+            "sumo_ms": (w1 - w0) * 1e3,
+            "wait_ms": (w3 - w2) * 1e3,
+            "vehicles": M,
+            "controlled": len(expected),
+            "min_distance": d_min,
+            "min_pair": pair,
+            "overlaps": n_overlap,
+        }
+        self.recorder.step(row)
+        self.step_index += 1
+        return row
+
+    def _collect(self, k: int, expected: set[str]) -> dict[str, msg.VehicleState]:
+        """States of step k from the fleets, until all expected are in or the deadline."""
+        got: dict[str, msg.VehicleState] = {}
+        end = time.perf_counter() + self.deadline
+        activity = self.bus.activity
+        while True:
+            activity.clear()  # before looking, so an arrival during the look is not lost
+            for pump in self.local_nodes:
+                pump()
+            self._drain(k, got, expected)
+            if expected <= got.keys():
+                return got
+            remaining = end - time.perf_counter()
+            if remaining <= 0:
+                missing = sorted(expected - got.keys())
+                self.deadline_misses += 1
+                log.warning("step %d: no state from %s before the deadline", k, missing[:5])
+                return got
+            activity.wait(remaining)
+
+    def _drain(self, k, got, expected) -> None:
+        for item in self.states.drain():
+            self._accept(k, item, got, expected)
+
+    def _accept(self, k, item, got, expected) -> None:
+        key, payload = item
+        try:
+            m = msg.decode(msg.VehicleState, payload)
+        except MessageError as exc:
+            self.rejected.count(key, msg.reason(exc), exc)
+            return
+        if m.run != self.keys.run:
+            self.rejected.count(key, "foreign_run")
+        elif self.keys.vehicle_of(key) != m.id:
+            self.rejected.count(key, "wrong_vehicle")
+        elif m.step < k:
+            self.rejected.count(key, "stale")
+        elif m.step > k:
+            self.rejected.count(key, "future")
+        elif m.id in got:
+            self.rejected.count(key, "duplicate")
+        elif m.id not in expected:
+            self.rejected.count(key, "not_controlled")
+        elif m.fleet != self.vehicles[m.id].fleet:
+            self.rejected.count(key, "not_owner")
+        else:
+            got[m.id] = m
+
+    def _write_back(self, states: dict[str, msg.VehicleState]) -> None:
+        if not states:
+            return
+        ids = list(states)
+        X = np.array([states[v].X for v in ids])
+        offsets = np.array([0.5 * self.vehicles[v].length for v in ids])
+        xf, yf, ang = frames.reference_pose_to_sumo(X[:, 0], X[:, 1], X[:, 2], offsets)
+        self.bridge.move(ids, np.atleast_1d(xf), np.atleast_1d(yf), np.atleast_1d(ang), X[:, 3])
+        for vid in ids:
+            self.vehicles[vid].state = states[vid]
+
+    def _record(self, k, t, ids, X, U, automated, controlled, movement_ids, s_list, previous):
+        """Rows of step k: the state at t and what its fleet reported with it (step k-1)."""
+        cols: dict[str, list] = {name: [] for name in self.recorder.tables["vehicles"].columns}
+        nan = math.nan
+        for i, vid in enumerate(ids):
+            tr = self.vehicles[vid]
+            prev = previous.get(vid)
+            cols["step"].append(k)
+            cols["t"].append(t)
+            cols["id"].append(vid)
+            cols["automated"].append(bool(automated[i]))
+            cols["controlled"].append(bool(controlled[i]))
+            cols["fleet"].append(tr.fleet if controlled[i] else "")
+            cols["movement"].append(movement_ids[i])
+            cols["s"].append(s_list[i])
+            for j, name in enumerate(("x", "y", "psi", "vx", "vy", "omega")):
+                cols[name].append(float(X[i, j]))
+            cols["a"].append(float(U[i, 0]))
+            cols["delta"].append(float(U[i, 1]))
+            cols["length"].append(tr.length)
+            cols["width"].append(tr.width)
+            if prev is not None and prev.step == k - 1:
+                f = prev.filter
+                vals = (
+                    prev.udot[0],
+                    prev.udot[1],
+                    prev.plan_revision,
+                    prev.reference[0],
+                    prev.reference[1],
+                    prev.error[0],
+                    prev.error[1],
+                    prev.error[2],
+                    f.active,
+                    f.infeasible,
+                    f.invalid,
+                    f.intervention,
+                    f.slack,
+                    f.barrier,
+                    f.distance,
+                    prev.nr_us,
+                    prev.qp_us,
+                )
+            else:
+                vals = (
+                    nan,
+                    nan,
+                    -1,
+                    nan,
+                    nan,
+                    nan,
+                    nan,
+                    nan,
+                    0,
+                    0,
+                    0,
+                    nan,
+                    nan,
+                    nan,
+                    nan,
+                    nan,
+                    nan,
+                )
+            for name, value in zip(
+                (
+                    "jerk",
+                    "steer_rate",
+                    "plan_revision",
+                    "ref_x",
+                    "ref_y",
+                    "err_pos",
+                    "err_lat",
+                    "err_lon",
+                    "cbf_active",
+                    "cbf_infeasible",
+                    "cbf_invalid",
+                    "cbf_intervention",
+                    "cbf_slack",
+                    "cbf_barrier",
+                    "cbf_distance",
+                    "nr_us",
+                    "qp_us",
+                ),
+                vals,
+                strict=True,
+            ):
+                cols[name].append(value)
+        self.recorder.vehicles(cols)
+
+    def _safety(self, k, t, ids, X, automated) -> tuple[float, str, int]:
+        if len(ids) < 2:
+            return math.inf, "", 0
+        ii, jj, d = pair_distances(X[:, :2], automated)
+        if d.size == 0:
+            return math.inf, "", 0
+        p = int(np.argmin(d))
+        pair = f"{ids[ii[p]]}|{ids[jj[p]]}"
+        if d[p] < self.tally.min_distance:
+            self.tally.min_distance = float(d[p])
+            self.tally.min_where = (
+                k,
+                t,
+                ids[ii[p]],
+                ids[jj[p]],
+                float(X[ii[p], 0]),
+                float(X[ii[p], 1]),
+            )
+        close = d < self.tally.d_min
+        if close.any():
+            self.tally.violation_steps += 1
+            for q in np.flatnonzero(close):
+                self.tally.violation_pairs.add((ids[ii[q]], ids[jj[q]]))
+        lengths = np.array([self.vehicles[v].length for v in ids])
+        widths = np.array([self.vehicles[v].width for v in ids])
+        half_diagonal = 0.5 * np.hypot(lengths, widths)
+        near = d < half_diagonal[ii] + half_diagonal[jj]  # farther apart, rectangles cannot touch
+        n_overlap = 0
+        if near.any():
+            hit = overlapping(X[:, :2], X[:, 2], lengths, widths, ii[near], jj[near])
+            for a, b in zip(ii[near][hit], jj[near][hit], strict=True):
+                self.tally.overlaps.append((k, t, ids[a], ids[b]))
+                self.recorder.event(k, t, ids[a], "overlap", ids[b])
+            n_overlap = int(hit.sum())
+        return float(d[p]), pair, n_overlap

@@ -1,0 +1,59 @@
+"""One-screen text summary of a ``report.json``."""
+
+from __future__ import annotations
+
+
+def _m(value, unit: str = "m", digits: int = 2) -> str:
+    return "n/a" if value is None else f"{value:.{digits}f} {unit}"
+
+
+def _cm(value) -> str:
+    return "n/a" if value is None else f"{100 * value:.1f} cm"
+
+
+def summary_text(report: dict) -> str:
+    """The summary block printed at the end of ``cosim run``."""
+    v = report["vehicles"]
+    tr = report["tracking"]["overall"]
+    timing = report["timing"]
+    cbf = report.get("cbf")
+    where = report.get("min_distance_where") or {}
+    lines = [
+        f"== {report['scenario']} (seed {report['seed']}): "
+        f"{'PASS' if report['pass'] else 'FAIL'} ==",
+        *(f"   {r}" for r in report["reasons"]),
+        f"simulated {report['simulated_s']:.1f} s in {report['wall_s']:.1f} s wall "
+        f"(RTF {report['rtf']:.1f})"
+        if report.get("rtf")
+        else "simulated 0 s",
+        f"vehicles: {v['automated']} automated ({v['automated_completed']} completed), "
+        f"{v['sumo_driven']} SUMO-driven ({v['sumo_driven_completed']} completed), "
+        f"up to {v['max_controlled_at_once']} controlled at once",
+        f"safety: collisions {report['collisions']['count']}, "
+        f"min distance {_m(report['min_distance_m'])}"
+        + (f" ({' / '.join(where['vehicles'])} at t = {where['t']:.1f} s)" if where else "")
+        + f", steps below {report['d_min_m']:g} m: {report['spacing_violations']}",
+        f"tracking (position / lateral): RMS {_cm(tr['position']['rms'])} / "
+        f"{_cm(tr['lateral']['rms'])}, p95 {_cm(tr['position']['p95'])} / "
+        f"{_cm(tr['lateral']['p95'])}, peak {_cm(tr['position']['peak'])} / "
+        f"{_cm(tr['lateral']['peak'])}",
+    ]
+    if cbf:
+        lines.append(
+            f"safety filter: active in {100 * cbf['active_fraction']:.1f} % of vehicle-substeps, "
+            f"infeasible {cbf['infeasible']}, max slack {_m(cbf['slack_max'], '', 3)}"
+        )
+    else:
+        lines.append("safety filter: OFF")
+    ssm = report["ssm"]["overall"]
+    lines.append(
+        f"SSM: min TTC {_m(ssm['min_ttc_s'], 's')}, max DRAC {_m(ssm['max_drac_mps2'], 'm/s^2')}, "
+        f"min PET {_m(ssm['min_pet_s'], 's')} ({ssm['conflicts']} conflicts)"
+    )
+    lines.append(
+        f"timing per SUMO step: p50 {_m(timing['wall_ms_per_step']['p50'], 'ms')}, "
+        f"p99 {_m(timing['wall_ms_per_step']['p99'], 'ms')}; NR p50 "
+        f"{_m(timing['nr_us_per_vehicle_substep']['p50'], 'us', 1)}, QP p50 "
+        f"{_m(timing['qp_us_per_vehicle_substep']['p50'], 'us', 1)} per vehicle-substep"
+    )
+    return "\n".join(lines)

@@ -1,0 +1,295 @@
+"""The one module that owns libsumo: start, step, read, write back, close.
+
+SUMO runs headless with the options that keep evidence (DESIGN.md):
+
+* ``--collision.check-junctions true --collision.action warn``: physical
+  collisions on junctions are detected and recorded, nothing is removed;
+* ``--time-to-teleport -1``: no teleports (a stuck vehicle stays stuck, visibly);
+* the SSM device on the automated vehicle types only (TTC, DRAC, PET);
+* ``tripinfo``, ``collision``, ``statistic`` and ``ssm`` outputs and SUMO's log
+  in the run folder.
+
+Positions here are SUMO's own (front bumper, degrees clockwise from north);
+:mod:`cosim.frames` converts them. A vehicle under co-simulation control gets
+speed mode 0 and lane-change mode 0 (SUMO neither brakes nor changes lanes for
+it), is placed by ``moveToXY`` on its route (``keepRoute=1``) and has its speed
+set, so SUMO-driven vehicles see its true position and speed. Released vehicles
+get SUMO's default modes back and continue under SUMO's driver model.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+from pathlib import Path
+
+import libsumo
+import numpy as np
+from libsumo import constants as tc
+
+from cosim.errors import SumoError
+
+log = logging.getLogger(__name__)
+
+SPEED_MODE_DEFAULT = 31
+LANE_CHANGE_MODE_DEFAULT = 1621
+KEEP_ROUTE = 1  # moveToXY: map onto the vehicle's route
+SSM_MEASURES = "TTC DRAC PET"
+_SUBSCRIBED = (
+    tc.VAR_POSITION,
+    tc.VAR_ANGLE,
+    tc.VAR_SPEED,
+    tc.VAR_ACCELERATION,
+    tc.VAR_LANE_ID,
+    tc.VAR_LANEPOSITION,
+)
+_SSM_TYPE_PARAMS = {
+    "has.ssm.device": "true",
+    "device.ssm.measures": SSM_MEASURES,
+    "device.ssm.thresholds": "3.0 3.0 2.0",
+    "device.ssm.range": "50.0",
+    "device.ssm.extratime": "5.0",
+    "device.ssm.trajectories": "false",
+    "device.ssm.geo": "false",
+    "device.ssm.write-positions": "false",
+    "device.ssm.write-lane-positions": "false",
+    "device.ssm.exclude-conflict-types": "",
+}
+OUTPUT_FILES = {
+    "tripinfo": "tripinfo.xml",
+    "collision": "collisions.xml",
+    "statistic": "statistics.xml",
+    "ssm": "ssm.xml",
+    "log": "sumo.log",
+}
+
+
+@dataclass(frozen=True)
+class SumoVehicle:
+    """One vehicle as SUMO reports it after a step (SUMO frame)."""
+
+    id: str
+    type_id: str
+    x_front: float  # m
+    y_front: float  # m
+    angle_deg: float  # degrees clockwise from north
+    speed: float  # m/s
+    accel: float  # m/s^2
+    lane: str
+    lane_pos: float  # m, front bumper along the lane
+
+
+@dataclass
+class StepView:
+    """What one SUMO step produced."""
+
+    time: float
+    vehicles: dict[str, SumoVehicle]
+    departed: list[str]
+    arrived: list[str]
+    collisions: list[tuple[str, str, str]]  # (collider, victim, type)
+
+
+class SumoBridge:
+    """libsumo session of one run.
+
+    Parameters
+    ----------
+    sumocfg : Path
+        The scenario's SUMO configuration.
+    out_dir : Path
+        Run folder; SUMO's outputs are written there.
+    dt_sumo : float
+        Step length [s] (overrides the sumocfg).
+    seed : int
+        SUMO ``--seed``.
+    automated_types : tuple of str
+        vType ids under co-simulation control (equipped with the SSM device).
+    extra_args : tuple of str
+        More SUMO options (appended last).
+    """
+
+    def __init__(
+        self,
+        sumocfg: Path,
+        out_dir: Path,
+        dt_sumo: float,
+        seed: int,
+        automated_types: tuple[str, ...],
+        extra_args: tuple[str, ...] = (),
+        ssm: bool = True,
+    ) -> None:
+        self.sumocfg = Path(sumocfg)
+        self.out_dir = Path(out_dir)
+        self.dt_sumo = float(dt_sumo)
+        self.seed = int(seed)
+        self.automated_types = tuple(automated_types)
+        self.extra_args = tuple(extra_args)
+        self.ssm = ssm
+        self._open = False
+        self._types: dict[str, str] = {}
+        self._routes: dict[str, tuple[str, ...]] = {}
+        self._dims: dict[str, tuple[float, float]] = {}
+
+    def command(self) -> list[str]:
+        """The SUMO command line of this run."""
+        out = self.out_dir
+        cmd = [
+            "sumo",
+            "-c",
+            str(self.sumocfg),
+            "--step-length",
+            repr(self.dt_sumo),
+            "--seed",
+            str(self.seed),
+            "--collision.check-junctions",
+            "true",
+            "--collision.action",
+            "warn",
+            "--time-to-teleport",
+            "-1",
+            "--tripinfo-output",
+            str(out / OUTPUT_FILES["tripinfo"]),
+            "--collision-output",
+            str(out / OUTPUT_FILES["collision"]),
+            "--statistic-output",
+            str(out / OUTPUT_FILES["statistic"]),
+            "--log",
+            str(out / OUTPUT_FILES["log"]),
+            "--no-step-log",
+            "true",
+            "--duration-log.disable",
+            "true",
+            "--device.ssm.probability",
+            "0",
+            "--device.ssm.file",
+            str(out / OUTPUT_FILES["ssm"]),
+            "--no-warnings",
+            "false",
+        ]
+        return cmd + list(self.extra_args)
+
+    def start(self) -> None:
+        """Start SUMO (raises SumoError with SUMO's message)."""
+        if self._open:
+            raise SumoError("SUMO is already running in this process")
+        self.out_dir.mkdir(parents=True, exist_ok=True)
+        try:
+            libsumo.start(self.command())
+        except Exception as exc:
+            raise SumoError(f"SUMO did not start with {self.sumocfg}: {exc}") from None
+        self._open = True
+        if self.ssm:
+            known = set(libsumo.vehicletype.getIDList())
+            for type_id in self.automated_types:
+                if type_id not in known:
+                    continue  # distributions define types lazily; checked at departure
+                for key, value in _SSM_TYPE_PARAMS.items():
+                    libsumo.vehicletype.setParameter(type_id, key, value)
+
+    @property
+    def time(self) -> float:
+        """Current SUMO time [s]."""
+        return float(libsumo.simulation.getTime())
+
+    def step(self) -> StepView:
+        """Advance SUMO by one step and read every vehicle."""
+        try:
+            libsumo.simulationStep()
+        except Exception as exc:
+            raise SumoError(f"SUMO step at t = {self.time:.2f} s failed: {exc}") from None
+        departed = list(libsumo.simulation.getDepartedIDList())
+        for vid in departed:
+            libsumo.vehicle.subscribe(vid, _SUBSCRIBED)
+            self._types[vid] = libsumo.vehicle.getTypeID(vid)
+            self._routes[vid] = tuple(libsumo.vehicle.getRoute(vid))
+            self._dims[vid] = (libsumo.vehicle.getLength(vid), libsumo.vehicle.getWidth(vid))
+        arrived = list(libsumo.simulation.getArrivedIDList())
+        collisions = [(c.collider, c.victim, c.type) for c in libsumo.simulation.getCollisions()]
+        vehicles = {}
+        for vid, r in libsumo.vehicle.getAllSubscriptionResults().items():
+            x, y = r[tc.VAR_POSITION]
+            vehicles[vid] = SumoVehicle(
+                vid,
+                self._types[vid],
+                x,
+                y,
+                r[tc.VAR_ANGLE],
+                r[tc.VAR_SPEED],
+                r[tc.VAR_ACCELERATION],
+                r[tc.VAR_LANE_ID],
+                r[tc.VAR_LANEPOSITION],
+            )
+        for vid in arrived:
+            self._types.pop(vid, None)
+        return StepView(self.time, vehicles, departed, arrived, collisions)
+
+    def route(self, vehicle_id: str) -> tuple[str, ...]:
+        """Edges of the vehicle's route (read at departure)."""
+        return self._routes[vehicle_id]
+
+    def dimensions(self, vehicle_id: str) -> tuple[float, float]:
+        """Length and width [m] (read at departure)."""
+        return self._dims[vehicle_id]
+
+    def forget(self, vehicle_id: str) -> None:
+        """Drop cached data of a vehicle that has left."""
+        self._routes.pop(vehicle_id, None)
+        self._dims.pop(vehicle_id, None)
+
+    def take_control(self, vehicle_id: str) -> None:
+        """SUMO stops driving ``vehicle_id``: no speed checks, no lane changes."""
+        libsumo.vehicle.setSpeedMode(vehicle_id, 0)
+        libsumo.vehicle.setLaneChangeMode(vehicle_id, 0)
+
+    def release_control(self, vehicle_id: str) -> None:
+        """Hand ``vehicle_id`` back to SUMO's driver model."""
+        libsumo.vehicle.setSpeed(vehicle_id, -1.0)
+        libsumo.vehicle.setSpeedMode(vehicle_id, SPEED_MODE_DEFAULT)
+        libsumo.vehicle.setLaneChangeMode(vehicle_id, LANE_CHANGE_MODE_DEFAULT)
+
+    def move(
+        self,
+        vehicle_ids: list[str],
+        x_front: np.ndarray,
+        y_front: np.ndarray,
+        angle_deg: np.ndarray,
+        speed: np.ndarray,
+    ) -> list[str]:
+        """Place controlled vehicles (SUMO frame) for the next step; returns ids SUMO refused."""
+        refused = []
+        for i, vid in enumerate(vehicle_ids):
+            try:
+                libsumo.vehicle.setSpeed(vid, max(0.0, float(speed[i])))
+                libsumo.vehicle.moveToXY(
+                    vid,
+                    "",
+                    -1,
+                    float(x_front[i]),
+                    float(y_front[i]),
+                    float(angle_deg[i]),
+                    KEEP_ROUTE,
+                )
+            except libsumo.TraCIException as exc:
+                log.warning("SUMO refused to move %s: %s", vid, exc)
+                refused.append(vid)
+        return refused
+
+    def lane_shapes(self) -> dict[str, list[tuple[float, float]]]:
+        """Centre-line shape of every non-internal lane (for maps and dashboards)."""
+        return {
+            lane: [tuple(p) for p in libsumo.lane.getShape(lane)]
+            for lane in libsumo.lane.getIDList()
+        }
+
+    def pending(self) -> int:
+        """Vehicles still to be inserted or running."""
+        return int(libsumo.simulation.getMinExpectedNumber())
+
+    def close(self) -> None:
+        """Close SUMO (flushes its outputs); safe to call twice."""
+        if self._open:
+            try:
+                libsumo.close()
+            finally:
+                self._open = False
