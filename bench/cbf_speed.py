@@ -10,12 +10,18 @@ solved by
 * ``limit``  - the same compiled enumeration on a batch of QPs in one call,
   divided by the batch size: the cost of the arithmetic without the per-call
   Python overhead (the floor the fast path can approach);
+* ``clarabel_direct`` - Clarabel called directly (no cvxpy) on the same scaled
+  matrices, built once, then per QP a warm ``update(A=..., b=...)`` and
+  ``solve()``: the "Clarabel direct" option of the issue, measured;
 
 and, for the whole filter (rows from states + QP + result object):
 
 * ``filter_call``       - :meth:`cbf.SafetyFilter.filter`, one vehicle, K neighbours;
 * ``fleet_per_vehicle`` - the same with all K + 1 vehicles filtered in one call,
-  divided by K + 1.
+  divided by K + 1;
+* ``whole_call_per_vehicle_us`` - :meth:`cbf.SafetyFilter.filter` for a fleet
+  of 1 vehicle (alone) and of 20 vehicles (80 m x 80 m, K = 8 rows each), per
+  vehicle: the figure the co-simulation pays per vehicle-step.
 
 Each figure is the median over ``--repeats`` repeats of the mean over a batch of
 calls (the machine is shared and noisy). ``--json`` prints one JSON object on the
@@ -29,7 +35,9 @@ import json
 import platform
 import time
 
+import clarabel
 import numpy as np
+import scipy.sparse as sp
 
 from cbf import FilterParams, PlanarQP, ReferenceQP, SafetyFilter
 from cbf.planar_qp import solve_batch
@@ -51,6 +59,45 @@ def instances(K: int, rng: np.random.Generator):
         lo, hi = np.minimum(lo, -0.1), np.maximum(hi, 0.1)
         out.append((G, b, lo, hi))
     return out
+
+
+class ClarabelDirect:
+    """The filter QP in z = W^(1/2) v handed to Clarabel directly, built once.
+
+    ``min |z|^2  s.t.  -g z + s = -b, s >= 0`` with the K spacing rows and the
+    four box rows; the sparsity pattern stores every entry, so each solve is a
+    value update of A and b (Clarabel's warm ``update``) and ``solve()``.
+    """
+
+    def __init__(self, K: int, sw: np.ndarray) -> None:
+        self.K, self.sw, m = K, sw, K + 4
+        settings = clarabel.DefaultSettings()
+        settings.verbose = False
+        settings.presolve_enable = False  # keeps the stored pattern fixed
+        ones = np.ones((m, 2))
+        A = sp.csc_matrix((ones.ravel(order="F"), (np.tile(np.arange(m), 2), np.repeat([0, 1], m))))
+        self.solver = clarabel.DefaultSolver(
+            sp.csc_matrix(2.0 * np.eye(2)),
+            np.zeros(2),
+            A,
+            np.zeros(m),
+            [clarabel.NonnegativeConeT(m)],
+            settings,
+        )
+        self.A = np.zeros((m, 2))
+        self.A[K:] = [[-1.0, 0.0], [1.0, 0.0], [0.0, -1.0], [0.0, 1.0]]
+        self.b = np.zeros(m)
+
+    def solve(self, G, b, lo, hi) -> np.ndarray | None:
+        K, sw = self.K, self.sw
+        self.A[:K] = -G / sw
+        self.b[:K] = -b
+        self.b[K:] = [-sw[0] * lo[0], sw[0] * hi[0], -sw[1] * lo[1], sw[1] * hi[1]]
+        self.solver.update(A=self.A.ravel(order="F"), b=self.b)
+        sol = self.solver.solve()
+        if str(sol.status) != "Solved":
+            return None
+        return np.asarray(sol.x) / sw
 
 
 def per_call_us(fn, calls: int, repeats: int) -> tuple[float, list[float]]:
@@ -110,20 +157,47 @@ def measure(K: int, rng: np.random.Generator, sw: np.ndarray, repeats: int):
         solve_batch(Gb, bb, lob, hib, sw, warm, Vb, lamb, stb)
 
     lim_batch, lim_raw = per_call_us(batch, 20, repeats)
+    cla = ClarabelDirect(K, sw)
+    cla_diff = 0.0
+    for q in inst[:16]:
+        x, ref_sol = cla.solve(*q), fast.solve(*q)
+        if x is not None and ref_sol.optimal:
+            cla_diff = max(cla_diff, float(np.abs(x - ref_sol.v).max()))
+    nxt_c = cycle(inst)
+    cd, cd_raw = per_call_us(lambda: cla.solve(*nxt_c()), 300, repeats)
     X, U, Phi = fleet_state(K, rng)
     flt, fleet = SafetyFilter(), SafetyFilter()
     automated = np.ones(K + 1, dtype=bool)
     ego, everyone = np.array([0]), np.arange(K + 1)
     fc, _ = per_call_us(lambda: flt.filter(X, U, Phi, automated, ego), 2000, repeats)
     fl, _ = per_call_us(lambda: fleet.filter(X, U, Phi, automated, everyone), 1000, repeats)
-    row = {"cvxpy": cv, "fast": fa, "limit": lim_batch / B}
+    row = {"cvxpy": cv, "fast": fa, "limit": lim_batch / B, "clarabel_direct": cd}
     whole = {
         "filter_call": fc,
         "fleet_per_vehicle": fl / (K + 1),
         "fast_vs_cvxpy_max_abs_diff": agree,
+        "clarabel_direct_vs_fast_max_abs_diff": cla_diff,
     }
-    raw = {"cvxpy": cv_raw, "fast": fa_raw, "limit": [x / B for x in lim_raw]}
+    raw = {
+        "cvxpy": cv_raw,
+        "fast": fa_raw,
+        "limit": [x / B for x in lim_raw],
+        "clarabel_direct": cd_raw,
+    }
     return row, whole, raw
+
+
+def whole_call(n: int, rng: np.random.Generator, repeats: int) -> float:
+    """Whole filter call for a fleet of n vehicles, per vehicle [us]."""
+    X = np.zeros((n, 6))
+    X[:, :2] = rng.uniform(-40.0, 40.0, (n, 2))
+    X[:, 2] = rng.uniform(-np.pi, np.pi, n)
+    X[:, 3] = rng.uniform(5.0, 12.0, n)
+    U = np.zeros((n, 2))
+    Phi = np.stack([rng.uniform(-5, 5, n), rng.uniform(-0.2, 0.2, n)], axis=1)
+    flt, automated, everyone = SafetyFilter(), np.ones(n, dtype=bool), np.arange(n)
+    us, _ = per_call_us(lambda: flt.filter(X, U, Phi, automated, everyone), 2000, repeats)
+    return us / n
 
 
 def run(repeats: int) -> dict:
@@ -136,10 +210,12 @@ def run(repeats: int) -> dict:
         k: {"cvxpy": v["cvxpy"] / v["limit"], "fast": v["fast"] / v["limit"]}
         for k, v in table.items()
     }
+    fleets = {str(n): whole_call(n, rng, repeats) for n in (1, 20)}
     return {
         "us_per_filter_call": table,
         "ratio_to_limit": ratios,
         "whole_filter_us": extra,
+        "whole_call_per_vehicle_us": fleets,
         "repeats": repeats,
         "statistic": "median over repeats of the mean per call",
         "samples_us": raw,
@@ -153,18 +229,21 @@ def run(repeats: int) -> dict:
 
 def print_table(res: dict) -> None:
     print(
-        f"{'K':>3} | {'cvxpy us':>10} | {'fast us':>8} | {'limit us':>8} | "
-        f"{'cvxpy/limit':>11} | {'fast/limit':>10} | {'filter us':>9} | {'fleet us/veh':>12}"
+        f"{'K':>3} | {'cvxpy us':>10} | {'clarabel us':>11} | {'fast us':>8} | "
+        f"{'limit us':>8} | {'cvxpy/limit':>11} | {'fast/limit':>10} | {'filter us':>9} | "
+        f"{'fleet us/veh':>12}"
     )
-    print("-" * 92)
+    print("-" * 108)
     for k, v in res["us_per_filter_call"].items():
         r = res["ratio_to_limit"][k]
         w = res["whole_filter_us"][k]
         print(
-            f"{k:>3} | {v['cvxpy']:10.1f} | {v['fast']:8.2f} | {v['limit']:8.3f} | "
-            f"{r['cvxpy']:11.0f} | {r['fast']:10.1f} | {w['filter_call']:9.2f} | "
-            f"{w['fleet_per_vehicle']:12.2f}"
+            f"{k:>3} | {v['cvxpy']:10.1f} | {v['clarabel_direct']:11.1f} | {v['fast']:8.2f} | "
+            f"{v['limit']:8.3f} | {r['cvxpy']:11.0f} | {r['fast']:10.1f} | "
+            f"{w['filter_call']:9.2f} | {w['fleet_per_vehicle']:12.2f}"
         )
+    f = res["whole_call_per_vehicle_us"]
+    print(f"whole call per vehicle: fleet of 1 {f['1']:.2f} us, fleet of 20 {f['20']:.2f} us")
 
 
 def main(argv: list[str] | None = None) -> int:
