@@ -9,9 +9,11 @@ apart. "Reach the goal or stop safely": at the end every vehicle is within
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
-from cbf_scenarios import CASES, simulate
+from cbf_scenarios import CASES, head_on, simulate
 
 from cbf import FilterStatus
 
@@ -22,6 +24,10 @@ STOP_SPEED_TOL_MPS = 0.05  # speed counted as "at rest"
 BRAKE_BUDGET_MPS2 = 4.0  # FilterParams.braking_decel
 FAR_MARGIN_M = 25.0  # "far": every pair has this much room beyond its braking distance [m]
 RATE_EQ_TOL = 1e-12  # equality of filtered and nominal rates [m/s^3, rad/s]
+MAX_INFEASIBLE_STEPS = 0  # vehicle-steps with the fallback per case (was 37-46 % at rest)
+LONG_HOLD_S = 60.0  # a long head-on run: the held pair must not creep
+CREEP_TOL_M = 1e-3  # allowed change of the held distance over the long run [m]
+STANDSTILL_MPS = 0.1  # FilterParams.standstill_speed
 
 
 @pytest.fixture(scope="module", params=CASES, ids=lambda mk: mk.__name__)
@@ -81,3 +87,31 @@ def test_filter_acts_and_reports(runs):
     assert np.count_nonzero(statuses == FilterStatus.INVALID_INPUT) == 0
     for r in filtered.results:
         assert np.isfinite(r.udot).all() and np.isfinite(r.slack).all()
+
+
+def test_no_fallback_in_closed_loop_and_waiting_is_hold(runs):
+    """Waiting at rest inside the barrier is HOLD (counted apart), never INFEASIBLE."""
+    case, _, filtered = runs
+    tracked = np.flatnonzero(case.tracked)
+    statuses = np.concatenate([r.status for r in filtered.results])
+    assert np.count_nonzero(statuses == FilterStatus.INFEASIBLE) <= MAX_INFEASIBLE_STEPS
+    for k, r in enumerate(filtered.results):
+        held = tracked[r.status == FilterStatus.HOLD]
+        # HOLD only for cars at (or within standstill_speed of) rest, braking
+        assert np.all(filtered.X[k, held, 3] <= STANDSTILL_MPS)
+        assert np.all(filtered.U[k, held, 0] < 0.0)
+        assert np.all(r.slack == 0.0)
+
+
+def test_a_held_pair_does_not_creep():
+    """Regression: two cars stopped head-on chattered near vx = 0 and crept to 4.95 m.
+
+    Each car's model counted the other's braking at a few mm/s as reversing, so
+    each in turn accelerated; over 80 s the gap shrank from 5.10 m to 4.95 m.
+    """
+    case = dataclasses.replace(head_on(), duration=LONG_HOLD_S)
+    run = simulate(case, use_filter=True)
+    d = run.distances()[:, 0, 1]
+    assert d.min() >= D_MIN_M - SPACING_TOL_M
+    settled = run.t >= LONG_HOLD_S / 2
+    assert d[settled].max() - d[settled].min() <= CREEP_TOL_M

@@ -25,6 +25,7 @@ from cbf import CbfError, FilterParameterError, FilterParams, InputBounds
         ({"sensing_radius": 30.0}, "sensing_radius", "30.0"),  # < braking reach
         ({"kappa2": 0.0}, "kappa2", "0.0"),
         ({"bounds": (1, 2)}, "bounds", "(1, 2)"),
+        ({"standstill_speed": -0.1}, "standstill_speed", "-0.1"),
     ],
 )
 def test_filter_params_reject_bad_values(kwargs, field, value):

@@ -130,7 +130,7 @@ def test_output_satisfies_rows_and_filtering_is_idempotent(seed, n):
     automated = rng.random(n) < 0.7
     flt = SafetyFilter()
     first = flt.filter(X, U, Phi, automated=automated, controlled=np.arange(n))
-    ok = np.isin(first.status, (FilterStatus.INACTIVE, FilterStatus.ACTIVE))
+    ok = np.isin(first.status, (FilterStatus.INACTIVE, FilterStatus.ACTIVE, FilterStatus.HOLD))
     b = FilterParams().bounds
     assert np.all(np.abs(first.udot[:, 0]) <= b.jerk_max + 1e-9)
     assert np.all(np.abs(first.udot[:, 1]) <= b.delta_rate_max + 1e-9)
