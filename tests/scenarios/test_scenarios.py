@@ -1,7 +1,11 @@
-"""Scenario folders: files present, scenario.toml schema, SUMO runs clean for 300 s."""
+"""Scenario folders: files present, scenario.toml schema, SUMO runs clean for 300 s.
+
+The generated demand itself (headways, counts, split) is checked in test_demand.py.
+"""
 
 from __future__ import annotations
 
+import itertools
 import subprocess
 import sys
 import tomllib
@@ -28,6 +32,50 @@ TABLES = {
     "limits",
 }
 DEMAND_REL_TOL = 0.15  # inserted vehicles vs nominal demand over 300 s
+H_MIN = 1.5  # s, minimum time between two insertions on one approach (both lanes)
+INSERT_TOL = 1e-6  # s, float parsing of the tripinfo depart attribute
+AUTOMATED_VTYPE = {
+    "id": "automated",
+    "vClass": "passenger",
+    "length": "4.8",
+    "width": "1.8",
+    "minGap": "2.5",
+    "accel": "3.0",
+    "decel": "6.0",
+    "emergencyDecel": "9.0",
+    "maxSpeed": "20.0",
+    "sigma": "0.0",
+    "speedFactor": "1.0",
+    "speedDev": "0.0",
+    "tau": "1.0",
+    "carFollowModel": "Krauss",
+    "lcStrategic": "1.0",
+    "lcSpeedGain": "0.0",
+    "lcKeepRight": "0.0",
+    "color": "0,170,255",
+}
+HUMAN_VTYPE = {
+    "id": "human",
+    "vClass": "passenger",
+    "length": "4.8",
+    "width": "1.8",
+    "minGap": "2.5",
+    "accel": "2.6",
+    "decel": "4.5",
+    "emergencyDecel": "9.0",
+    "maxSpeed": "20.0",
+    "sigma": "0.5",
+    "speedFactor": "1.0",
+    "speedDev": "0.1",
+    "tau": "1.0",
+    "carFollowModel": "Krauss",
+    "color": "255,140,0",
+}
+ROUTES = {
+    f"{a}_{b}": f"{a}2C C2{b}"
+    for a, turns in {"S": "WNE", "N": "ESW", "E": "SWN", "W": "NES"}.items()
+    for b in turns
+}
 
 
 def _config(name):
@@ -75,6 +123,23 @@ def test_automated_type_matches_the_tracker_vehicle(name):
 
 
 @pytest.mark.parametrize("name", SCENARIOS)
+def test_vtypes_and_routes_are_unchanged(name):
+    routes = ET.parse(ROOT / name / f"{name}.rou.xml").getroot()
+    types = {v.get("id"): v.attrib for v in routes.iter("vType")}
+    expected = {"automated": AUTOMATED_VTYPE}
+    distributions = {d.get("id"): d.attrib for d in routes.iter("vTypeDistribution")}
+    if name == "four_way_mixed":
+        expected["human"] = HUMAN_VTYPE
+        assert distributions == {
+            "mixed": {"id": "mixed", "vTypes": "automated human", "probabilities": "0.7 0.3"}
+        }
+    else:
+        assert distributions == {}
+    assert types == expected
+    assert {r.get("id"): r.get("edges") for r in routes.iter("route")} == ROUTES
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
 def test_network_has_sixteen_movements(name):
     geometry = read_junction(ROOT / name / f"{name}.net.xml", "C")
     assert len(geometry.movements) == 16 and len(geometry.conflicts) > 0
@@ -87,6 +152,7 @@ def test_network_has_sixteen_movements(name):
 def test_sumo_alone_runs_300_s_without_collisions_or_teleports(tmp_path, name, veh_per_hour):
     sumo = Path(sys.executable).parent / "sumo"
     statistics = tmp_path / "statistics.xml"
+    trips = tmp_path / "tripinfo.xml"
     done = subprocess.run(
         [
             str(sumo),
@@ -98,6 +164,9 @@ def test_sumo_alone_runs_300_s_without_collisions_or_teleports(tmp_path, name, v
             "300",
             "--statistic-output",
             str(statistics),
+            "--tripinfo-output",
+            str(trips),
+            "--tripinfo-output.write-unfinished",
         ],
         capture_output=True,
         text=True,
@@ -110,3 +179,13 @@ def test_sumo_alone_runs_300_s_without_collisions_or_teleports(tmp_path, name, v
     assert int(root.find("safety").get("collisions")) == 0
     inserted = int(root.find("vehicles").get("inserted"))
     assert inserted == pytest.approx(veh_per_hour * 300 / 3600, rel=DEMAND_REL_TOL)
+    # as planned: no insertion delayed, so two insertions on one approach are >= H_MIN apart
+    assert float(root.find("vehicleTripStatistics").get("totalDepartDelay")) == 0.0
+    inserted_at = {}
+    for trip in ET.parse(trips).getroot().iter("tripinfo"):
+        inserted_at.setdefault(trip.get("departLane")[0], []).append(float(trip.get("depart")))
+    assert sum(len(t) for t in inserted_at.values()) == inserted
+    for approach, times in inserted_at.items():
+        times.sort()
+        gaps = [b - a for a, b in itertools.pairwise(times)]
+        assert min(gaps) >= H_MIN - INSERT_TOL, approach
