@@ -89,6 +89,7 @@ class VehicleStep:
     reference: np.ndarray  # r(t_{k+1}) [m]
     error: np.ndarray  # (position, lateral, longitudinal) [m]
     active: int
+    hold: int
     infeasible: int
     invalid: int
     intervention: float
@@ -199,48 +200,57 @@ class Fleet:
         U = np.array([self.vehicles[i].U for i in ids])
         times = t0 + dt * np.arange(n + 1)
         R, Rdot = self._references(ids, times + self.horizon)
+        R, Rdot = np.ascontiguousarray(R), np.ascontiguousarray(Rdot)
         M = neighbours.X.shape[0]
         automated = np.concatenate([np.ones(N, dtype=bool), neighbours.automated])
         controlled = np.arange(N)
+        X_all = np.empty((N + M, 6))
+        U_all = np.empty((N + M, 2))
         Phi_all = np.zeros((N + M, 2))
-        active = np.zeros(N, dtype=np.int64)
-        infeasible = np.zeros(N, dtype=np.int64)
-        invalid = np.zeros(N, dtype=np.int64)
-        intervention = np.zeros(N)
-        slack = np.zeros(N)
-        barrier = np.full(N, math.inf)
-        distance = np.full(N, math.inf)
+        phi = np.empty((N, 2))
+        udot = np.empty((N, 2))
+        status = np.zeros((n, N), dtype=np.int8)
+        intervention = np.zeros((n, N))
+        slack = np.zeros((n, N))
+        barrier = np.full((n, N), math.inf)
+        distance = np.full((n, N), math.inf)
         nr_s = qp_s = 0.0
-        udot = np.zeros((N, 2))
         for j in range(n):
             c0 = time.perf_counter()
-            rates = self.kernel.rates(X, U, R[:, j], Rdot[:, j], dt)
-            phi = self.kernel.limit(U, rates.udot, dt)
+            self.kernel.nominal_into(X, U, R[:, j], Rdot[:, j], dt, phi)
             c1 = time.perf_counter()
-            nr_s += c1 - c0
             if self.safety is not None:
-                X_all = np.concatenate([X, extrapolate(neighbours.X, neighbours.U, j * dt)])
-                U_all = np.concatenate([U, neighbours.U])
+                X_all[:N] = X
+                X_all[N:] = extrapolate(neighbours.X, neighbours.U, j * dt)
+                U_all[:N] = U
+                U_all[N:] = neighbours.U
                 Phi_all[:N] = phi
                 res = self.safety.filter(X_all, U_all, Phi_all, automated, controlled)
-                udot = self.kernel.limit(U, res.udot, dt)
-                st = res.status
-                active += st == FilterStatus.ACTIVE
-                infeasible += st == FilterStatus.INFEASIBLE
-                invalid += st == FilterStatus.INVALID_INPUT
-                intervention = np.maximum(intervention, np.abs(udot - phi).max(axis=1))
-                slack = np.maximum(slack, res.slack)
-                barrier = np.minimum(barrier, res.h1.min(axis=1, initial=math.inf))
-                distance = np.minimum(distance, res.distance.min(axis=1, initial=math.inf))
-                qp_s += time.perf_counter() - c1
+                udot[:] = res.udot
+                status[j] = res.status
+                slack[j] = res.slack
+                barrier[j] = res.h1.min(axis=1, initial=math.inf)
+                distance[j] = res.distance.min(axis=1, initial=math.inf)
             else:
-                udot = phi
+                udot[:] = phi
             c2 = time.perf_counter()
-            X, U = self.kernel.advance(X, U, udot, dt)
-            nr_s += time.perf_counter() - c2
+            self.kernel.limit_advance_into(X, U, udot, dt)
+            intervention[j] = np.abs(udot - phi).max(axis=1)
+            nr_s += (c1 - c0) + (time.perf_counter() - c2)
+            qp_s += c2 - c1
+        active = (status == FilterStatus.ACTIVE).sum(axis=0)
+        hold = (status == FilterStatus.HOLD).sum(axis=0)
+        infeasible = (status == FilterStatus.INFEASIBLE).sum(axis=0)
+        invalid = (status == FilterStatus.INVALID_INPUT).sum(axis=0)
+        intervention = intervention.max(axis=0)
+        slack = slack.max(axis=0)
+        barrier = barrier.min(axis=0)
+        distance = distance.min(axis=0)
         ref_now, vel_now = self._references(ids, np.array([times[-1]]))
         ref_now, vel_now = ref_now[:, 0], vel_now[:, 0]
-        psi_ref = np.array([float(self.vehicles[i].trajectory.heading(times[-1])) for i in ids])
+        psi_ref = np.zeros(N)
+        for q in np.flatnonzero(np.hypot(vel_now[:, 0], vel_now[:, 1]) <= 1e-6):  # at rest only
+            psi_ref[q] = float(self.vehicles[ids[q]].trajectory.heading(times[-1]))
         e_pos, e_lat, e_lon = tracking_error(X, ref_now, vel_now, psi_ref)
         per = 1e6 / (N * n)
         out = []
@@ -257,6 +267,7 @@ class Fleet:
                     ref_now[q],
                     np.array([e_pos[q], e_lat[q], e_lon[q]]),
                     int(active[q]),
+                    int(hold[q]),
                     int(infeasible[q]),
                     int(invalid[q]),
                     float(intervention[q]),

@@ -44,6 +44,7 @@ def state_message(run: str, step: int, t: float, fleet: str, s: VehicleStep) -> 
         error=s.error.tolist(),
         filter=msg.FilterStats(
             active=s.active,
+            hold=s.hold,
             infeasible=s.infeasible,
             invalid=s.invalid,
             intervention=s.intervention,

@@ -27,9 +27,9 @@ N_INPUT = 2
 
 
 def _finite(name: str, values) -> None:
-    for v in values:
-        if not math.isfinite(v):
-            raise ValueError(f"{name} contains {v!r}: expected finite numbers")
+    if not all(map(math.isfinite, values)):
+        bad = next(v for v in values if not math.isfinite(v))
+        raise ValueError(f"{name} contains {bad!r}: expected finite numbers")
 
 
 def _length(name: str, values, n: int) -> None:
@@ -137,6 +137,7 @@ class FilterStats(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
     """Safety-filter activity of one vehicle over the substeps of one SUMO step."""
 
     active: int = 0  # substeps with the QP output different from the nominal
+    hold: int = 0  # substeps held at standstill by the standstill rule (cbf HOLD)
     infeasible: int = 0  # substeps that took the documented fallback
     invalid: int = 0  # substeps with non-finite data
     intervention: float = 0.0  # max |udot - udot_nominal| (jerk [m/s^3] weighted as in the QP)

@@ -49,6 +49,7 @@ VEHICLE_SCHEMA = pa.schema(
         ("err_lat", pa.float64()),  # m
         ("err_lon", pa.float64()),  # m
         ("cbf_active", pa.int16()),  # substeps with an active row
+        ("cbf_hold", pa.int16()),  # substeps held at standstill (cbf HOLD status)
         ("cbf_infeasible", pa.int16()),
         ("cbf_invalid", pa.int16()),
         ("cbf_intervention", pa.float64()),  # max |udot - phi|

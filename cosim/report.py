@@ -149,6 +149,7 @@ def filter_from_record(vehicles, substeps: int) -> dict:
     has = rev >= 0  # rows with a published step
     active = ctrl["cbf_active"].to_numpy()[has]
     infeasible = ctrl["cbf_infeasible"].to_numpy()[has]
+    hold = ctrl["cbf_hold"].to_numpy()[has]
     invalid = ctrl["cbf_invalid"].to_numpy()[has]
     inter = ctrl["cbf_intervention"].to_numpy()[has]
     slack = ctrl["cbf_slack"].to_numpy()[has]
@@ -157,6 +158,8 @@ def filter_from_record(vehicles, substeps: int) -> dict:
         "vehicle_substeps": n_sub,
         "active_fraction": float(active.sum() / n_sub) if n_sub else 0.0,
         "steps_with_active_row_fraction": float((active > 0).mean()) if active.size else 0.0,
+        "hold": int(hold.sum()),
+        "hold_fraction": float(hold.sum() / n_sub) if n_sub else 0.0,
         "infeasible": int(infeasible.sum()),
         "invalid_input": int(invalid.sum()),
         "intervention": _percentiles(inter[active > 0]) if (active > 0).any() else None,

@@ -371,6 +371,7 @@ class SimNode:
                     prev.error[1],
                     prev.error[2],
                     f.active,
+                    f.hold,
                     f.infeasible,
                     f.invalid,
                     f.intervention,
@@ -381,25 +382,7 @@ class SimNode:
                     prev.qp_us,
                 )
             else:
-                vals = (
-                    nan,
-                    nan,
-                    -1,
-                    nan,
-                    nan,
-                    nan,
-                    nan,
-                    nan,
-                    0,
-                    0,
-                    0,
-                    nan,
-                    nan,
-                    nan,
-                    nan,
-                    nan,
-                    nan,
-                )
+                vals = (nan, nan, -1, *(nan,) * 5, 0, 0, 0, 0, *(nan,) * 6)
             for name, value in zip(
                 (
                     "jerk",
@@ -411,6 +394,7 @@ class SimNode:
                     "err_lat",
                     "err_lon",
                     "cbf_active",
+                    "cbf_hold",
                     "cbf_infeasible",
                     "cbf_invalid",
                     "cbf_intervention",

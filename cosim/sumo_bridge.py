@@ -19,7 +19,10 @@ get SUMO's default modes back and continue under SUMO's driver model.
 
 from __future__ import annotations
 
+import contextlib
 import logging
+import os
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -54,6 +57,7 @@ _SSM_TYPE_PARAMS = {
     "device.ssm.write-positions": "false",
     "device.ssm.write-lane-positions": "false",
     "device.ssm.exclude-conflict-types": "",
+    "device.ssm.mdrac.prt": "1.0",
 }
 OUTPUT_FILES = {
     "tripinfo": "tripinfo.xml",
@@ -62,6 +66,24 @@ OUTPUT_FILES = {
     "ssm": "ssm.xml",
     "log": "sumo.log",
 }
+
+
+@contextlib.contextmanager
+def _quiet_stdout():
+    """SUMO prints its banner and statistics on file descriptor 1; they go to the log."""
+    sys.stdout.flush()
+    try:
+        saved = os.dup(1)
+    except OSError:  # no real stdout (embedded interpreter)
+        yield
+        return
+    try:
+        with open(os.devnull, "wb") as null:
+            os.dup2(null.fileno(), 1)
+            yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
 
 
 @dataclass(frozen=True)
@@ -175,7 +197,8 @@ class SumoBridge:
             raise SumoError("SUMO is already running in this process")
         self.out_dir.mkdir(parents=True, exist_ok=True)
         try:
-            libsumo.start(self.command())
+            with _quiet_stdout():
+                libsumo.start(self.command())
         except Exception as exc:
             raise SumoError(f"SUMO did not start with {self.sumocfg}: {exc}") from None
         self._open = True
@@ -290,6 +313,7 @@ class SumoBridge:
         """Close SUMO (flushes its outputs); safe to call twice."""
         if self._open:
             try:
-                libsumo.close()
+                with _quiet_stdout():
+                    libsumo.close()
             finally:
                 self._open = False

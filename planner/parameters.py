@@ -58,6 +58,10 @@ class PlannerParams:
     commit_margin : float
         Extra distance [m] on top of the braking distance inside which a plan is
         committed (no longer rescheduled).
+    replan_deviation : float
+        Distance [m] between a vehicle's observed arc length and its plan's beyond
+        which the plan is void (the safety filter held the vehicle back) and the
+        vehicle is re-planned from its current state, committed or not.
     max_delay : float
         Longest delay [s] the slot search considers beyond the earliest arrival.
     smoothing_length : float
@@ -86,6 +90,7 @@ class PlannerParams:
     human_v_max: float = 16.0
     human_v_floor: float = 3.0
     commit_margin: float = 5.0
+    replan_deviation: float = 2.0
     max_delay: float = 120.0
     smoothing_length: float = 2.0
     sample_spacing: float = 0.5

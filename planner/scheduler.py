@@ -235,9 +235,17 @@ class CrossingPlanner:
                 )
         existing = sorted(self._plans.values(), key=lambda p: p.order)
         open_plans = []
+        deviated = set()
         for plan in existing:
-            if self._committed(plan, smooth[plan.vehicle_id], states[plan.vehicle_id].v):
-                reservations.append(self._slot(plan, smooth[plan.vehicle_id]))
+            vid = plan.vehicle_id
+            lag = float(plan.trajectory.arc_length(t)) - smooth[vid]
+            if abs(lag) > self.params.replan_deviation:
+                # the vehicle is off its plan (held by the safety filter, or ahead of it):
+                # its slot is void; re-plan it from where it is, in its FCFS place
+                deviated.add(vid)
+                open_plans.append(plan)
+            elif self._committed(plan, smooth[vid], states[vid].v):
+                reservations.append(self._slot(plan, smooth[vid]))
             else:
                 open_plans.append(plan)
         changed: list[Plan] = []
@@ -248,7 +256,7 @@ class CrossingPlanner:
                 route, self.params, plan.crossing_speed, smooth[vid], reservations
             )
             current = plan
-            if not is_allowed(plan.arrival_time, lower, intervals):
+            if vid in deviated or not is_allowed(plan.arrival_time, lower, intervals):
                 current = self._schedule(
                     t, states[vid], smooth[vid], plan.order, plan.revision + 1, reservations
                 )
@@ -354,7 +362,7 @@ class CrossingPlanner:
             )
         earliest = t + earliest_arrival(distance, state.v, v_cross, self.bounds)
         if not math.isfinite(earliest):
-            logger.warning(
+            logger.info(
                 "%s cannot slow to %.2f m/s before the junction; crossing faster",
                 state.vehicle_id,
                 v_cross,
@@ -380,11 +388,14 @@ class CrossingPlanner:
             if best is None:
                 best = (t_a, result)
             floor = t_a + RETRY_STEP
-        if best is None or best[1].status == ProfileStatus.INFEASIBLE:
-            logger.warning(
+        if best is None:
+            # every allowed slot lies beyond max_delay: take the first allowed one anyway
+            t_a = earliest_allowed(floor, intervals)
+            best = (t_a, plan_profile(t, s, state.v, t_a, start, v_cross, self.bounds, stop_limit))
+        if best[1].status == ProfileStatus.INFEASIBLE:
+            logger.info(
                 "%s: no feasible slot within max_delay; using best effort", state.vehicle_id
             )
-        assert best is not None  # the loop runs at least once: MAX_RETRIES >= 1
         t_a, result = best
         return self._assemble(
             t, state, route, order, revision, t_a, earliest, v_cross, result.profile, result.status

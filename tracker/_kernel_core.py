@@ -417,6 +417,53 @@ def limit(U, Udot, LIM, dt, out):
 
 
 @njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def nominal(X, U, R, Rdot, P, TP, LIM, law, n, frozen, newton_iters, dt, udot):
+    """Rates then saturation, for the filtered loop (no G/J/sigma outputs)."""
+    scratch = np.empty(SCRATCH)
+    zz = np.empty(2)
+    G = np.empty(2)
+    Jout = np.empty((2, 2))
+    for i in range(X.shape[0]):
+        ra, rd, _ = rate_one(
+            X[i],
+            U[i, 0],
+            U[i, 1],
+            R[i, 0],
+            R[i, 1],
+            Rdot[i, 0],
+            Rdot[i, 1],
+            P,
+            TP,
+            LIM,
+            law,
+            n,
+            frozen,
+            newton_iters,
+            dt,
+            scratch,
+            G,
+            Jout,
+            zz,
+        )
+        udot[i, 0], udot[i, 1] = limit_one(U[i, 0], U[i, 1], ra, rd, LIM, dt)
+
+
+@njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def limit_advance(X, U, Udot, P, LIM, dt):
+    """Saturate Udot in place, then advance X and U in place by dt."""
+    scratch = np.empty(SCRATCH)
+    xout = np.empty(6)
+    for i in range(X.shape[0]):
+        ra, rd = limit_one(U[i, 0], U[i, 1], Udot[i, 0], Udot[i, 1], LIM, dt)
+        Udot[i, 0] = ra
+        Udot[i, 1] = rd
+        advance_one(X[i], U[i, 0], U[i, 1], ra, rd, P, dt, scratch, xout)
+        X[i, :] = xout
+        U[i, 0] = U[i, 0] + dt * ra
+        U[i, 1] = U[i, 1] + dt * rd
+
+
+@njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def advance(X, U, Udot, P, dt, Xout, Uout):
     scratch = np.empty(SCRATCH)
     for i in range(X.shape[0]):

@@ -178,6 +178,43 @@ class FleetKernel:
         core.advance(X, U, Udot, self._Pplant, float(dt), Xout, Uout)
         return Xout, Uout
 
+    def nominal_into(
+        self,
+        X: np.ndarray,
+        U: np.ndarray,
+        R: np.ndarray,
+        Rdot: np.ndarray,
+        dt: float,
+        out: np.ndarray,
+    ) -> None:
+        """Saturated nominal rates into ``out`` (N, 2): :meth:`rates` then :meth:`limit`.
+
+        For an inner loop: no checks, every array must be C-contiguous float64 of
+        the documented shapes (the caller validated them once).
+        """
+        core.nominal(
+            X,
+            U,
+            R,
+            Rdot,
+            self._Ppred,
+            self._TP,
+            self._LIM,
+            self._law,
+            self._n,
+            self._frozen,
+            self._newton,
+            float(dt),
+            out,
+        )
+
+    def limit_advance_into(self, X: np.ndarray, U: np.ndarray, Udot: np.ndarray, dt: float) -> None:
+        """In place: saturate ``Udot`` (the applied rate), then advance ``X`` and ``U`` by ``dt``.
+
+        Unchecked, as :meth:`nominal_into`.
+        """
+        core.limit_advance(X, U, Udot, self._Pplant, self._LIM, float(dt))
+
     def step(
         self, X: np.ndarray, U: np.ndarray, R: np.ndarray, Rdot: np.ndarray, dt: float
     ) -> StepResult:

@@ -295,3 +295,21 @@ def test_kernel_rejects_arrays_of_different_lengths() -> None:
     )
     assert out.returncode == 0, out.stderr
     assert out.stdout.split() == ["rates", "raised", "limit", "raised"]
+
+
+@pytest.mark.parametrize("law", LAWS, ids=enum_id)
+def test_fused_inner_loop_calls_equal_rates_limit_advance(law: Law) -> None:
+    """nominal_into = limit(rates); limit_advance_into = limit then advance (in place)."""
+    X, U, R, Rdot = fleet(seed=11)
+    k = FleetKernel(PLANT, PRED, TrackerParams(law=law, horizon=0.3), LIM)
+    nominal = np.empty_like(U)
+    k.nominal_into(X, U, R, Rdot, DT_S, nominal)
+    expected = k.limit(U, k.rates(X, U, R, Rdot, DT_S).udot, DT_S)
+    assert np.max(np.abs(nominal - expected)) <= BATCH_TOL
+    raw = nominal * 3.0  # beyond the rate bounds, so the fused limit must act
+    X_ref, U_ref = k.advance(X, U, k.limit(U, raw, DT_S), DT_S)
+    Xi, Ui, applied = X.copy(), U.copy(), raw.copy()
+    k.limit_advance_into(Xi, Ui, applied, DT_S)
+    assert np.max(np.abs(applied - k.limit(U, raw, DT_S))) <= BATCH_TOL
+    assert close(Xi, X_ref) <= BATCH_TOL
+    assert close(Ui, U_ref) <= BATCH_TOL
