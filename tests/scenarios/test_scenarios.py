@@ -33,6 +33,7 @@ TABLES = {
 }
 DEMAND_REL_TOL = 0.15  # inserted vehicles vs nominal demand over 300 s
 H_MIN = 1.5  # s, minimum time between two insertions on one approach (both lanes)
+MEDIAN_SUFFIX = "_2"  # lane id suffix of the median strips (see test_network.py)
 INSERT_TOL = 1e-6  # s, float parsing of the tripinfo depart attribute
 AUTOMATED_VTYPE = {
     "id": "automated",
@@ -153,6 +154,7 @@ def test_sumo_alone_runs_300_s_without_collisions_or_teleports(tmp_path, name, v
     sumo = Path(sys.executable).parent / "sumo"
     statistics = tmp_path / "statistics.xml"
     trips = tmp_path / "tripinfo.xml"
+    positions = tmp_path / "fcd.xml"
     done = subprocess.run(
         [
             str(sumo),
@@ -167,6 +169,8 @@ def test_sumo_alone_runs_300_s_without_collisions_or_teleports(tmp_path, name, v
             "--tripinfo-output",
             str(trips),
             "--tripinfo-output.write-unfinished",
+            "--fcd-output",
+            str(positions),
         ],
         capture_output=True,
         text=True,
@@ -189,3 +193,6 @@ def test_sumo_alone_runs_300_s_without_collisions_or_teleports(tmp_path, name, v
         times.sort()
         gaps = [b - a for a, b in itertools.pairwise(times)]
         assert min(gaps) >= H_MIN - INSERT_TOL, approach
+    # no vehicle is ever on a median lane (index 2, disallow="all"), at any step
+    lanes = {v.get("lane") for v in ET.parse(positions).getroot().iter("vehicle")}
+    assert lanes and not {lane for lane in lanes if lane.endswith(MEDIAN_SUFFIX)}
