@@ -2,8 +2,11 @@
 
 SUMO runs headless with the options that keep evidence (DESIGN.md):
 
-* ``--collision.check-junctions true --collision.action warn``: physical
-  collisions on junctions are detected and recorded, nothing is removed;
+* ``--collision.check-junctions true --collision.action warn
+  --collision.mingap-factor 0``: physical collisions (overlapping bodies, also on
+  junctions) are detected and recorded, nothing is removed; a gap below the
+  vType's minGap is not a collision (the 5 m centre spacing leaves 0.2 m
+  between bumpers of 4.8 m cars, and our own check measures spacing);
 * ``--time-to-teleport -1``: no teleports (a stuck vehicle stays stuck, visibly);
 * the SSM device on the automated vehicle types only (TTC, DRAC, PET);
 * ``tripinfo``, ``collision``, ``statistic`` and ``ssm`` outputs and SUMO's log
@@ -152,6 +155,7 @@ class SumoBridge:
         self._types: dict[str, str] = {}
         self._routes: dict[str, tuple[str, ...]] = {}
         self._dims: dict[str, tuple[float, float]] = {}
+        self._moved = False
 
     def command(self) -> list[str]:
         """The SUMO command line of this run."""
@@ -168,6 +172,8 @@ class SumoBridge:
             "true",
             "--collision.action",
             "warn",
+            "--collision.mingap-factor",
+            "0",
             "--time-to-teleport",
             "-1",
             "--tripinfo-output",
@@ -221,6 +227,7 @@ class SumoBridge:
             libsumo.simulationStep()
         except Exception as exc:
             raise SumoError(f"SUMO step at t = {self.time:.2f} s failed: {exc}") from None
+        self._moved = False
         departed = list(libsumo.simulation.getDepartedIDList())
         for vid in departed:
             libsumo.vehicle.subscribe(vid, _SUBSCRIBED)
@@ -281,6 +288,7 @@ class SumoBridge:
     ) -> list[str]:
         """Place controlled vehicles (SUMO frame) for the next step; returns ids SUMO refused."""
         refused = []
+        self._moved = bool(vehicle_ids)
         for i, vid in enumerate(vehicle_ids):
             try:
                 libsumo.vehicle.setSpeed(vid, max(0.0, float(speed[i])))
@@ -313,6 +321,11 @@ class SumoBridge:
         """Close SUMO (flushes its outputs); safe to call twice."""
         if self._open:
             try:
+                if self._moved:
+                    # libsumo keeps pending moveToXY requests across close() and applies
+                    # them to freed vehicles in the next simulation of this process
+                    # (a segfault): apply them with one last step first
+                    libsumo.simulationStep()
                 with _quiet_stdout():
                     libsumo.close()
             finally:

@@ -1,0 +1,78 @@
+"""The Zenoh wrapper with real sessions on loopback."""
+
+from __future__ import annotations
+
+import socket
+import time
+
+import pytest
+
+from cosim.bus import Bus, BusConfig
+from cosim.errors import BusError
+from cosim.keys import Keys
+
+WAIT_S = 5.0  # hard bound on every wait below (wall time)
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wait_for(inbox, n: int) -> list:
+    got, end = [], time.monotonic() + WAIT_S
+    while len(got) < n and time.monotonic() < end:
+        item = inbox.get(timeout=0.1)
+        if item is not None:
+            got.append(item)
+    return got
+
+
+def test_in_process_publish_subscribe_keeps_order() -> None:
+    keys = Keys("bus-order")
+    with Bus() as bus:
+        inbox = bus.subscribe(keys.all_states)
+        for i in range(50):
+            bus.put(keys.state(f"v{i % 3}"), bytes([i]))
+        got = wait_for(inbox, 50)
+    assert [p[0] for _, p in got] == list(range(50))
+    assert keys.vehicle_of(got[0][0]) == "v0"
+
+
+def test_two_sessions_over_loopback_and_liveliness() -> None:
+    port = free_port()
+    keys = Keys("bus-two")
+    listen = BusConfig(listen=(f"tcp/127.0.0.1:{port}",))
+    connect = BusConfig(listen=(), connect=(f"tcp/127.0.0.1:{port}",))
+    with Bus(listen) as a, Bus(connect) as b:
+        alive = a.watch_liveliness(keys.all_alive)
+        inbox = a.subscribe(keys.world)
+        token = b.token(keys.alive("fleet-9"))
+        events = wait_for(alive, 1)
+        assert events and keys.node_of(events[0][0]) == "fleet-9" and events[0][1] is True
+        end = time.monotonic() + WAIT_S
+        got = []
+        while not got and time.monotonic() < end:  # first puts may precede route setup
+            b.put(keys.world, b"hello")
+            got = wait_for_once(inbox)
+        assert got == [(keys.world, b"hello")]
+        token.undeclare()
+        gone = wait_for(alive, 1)
+        assert gone and gone[0][1] is False
+
+
+def wait_for_once(inbox) -> list:
+    item = inbox.get(timeout=0.2)
+    return [] if item is None else [item]
+
+
+def test_bad_configuration_is_a_clear_error(tmp_path) -> None:
+    with pytest.raises(BusError, match="mode"):
+        BusConfig(mode="router")
+    with pytest.raises(BusError, match="no such Zenoh configuration file"):
+        BusConfig(config_file=tmp_path / "missing.json5").to_zenoh()
+    bad = tmp_path / "bad.json5"
+    bad.write_text("{ this is not json5")
+    with pytest.raises(BusError, match="not a valid Zenoh configuration"):
+        BusConfig(config_file=bad).to_zenoh()

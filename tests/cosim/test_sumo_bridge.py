@@ -1,0 +1,132 @@
+"""The SUMO bridge with real SUMO: options that keep evidence, write-back, and a
+SUMO-driven follower reacting to an automated (co-simulation driven) leader."""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cosim import frames
+from cosim.scenario import SCENARIO_ROOT
+from cosim.sumo_bridge import OUTPUT_FILES, SumoBridge
+
+NET = SCENARIO_ROOT / "four_way" / "four_way.net.xml"
+DT_S = 0.1
+CRUISE_MPS = 13.89
+LEADER_DECEL = 4.0  # m/s^2, the automated leader's braking
+LEAD_START_M = 80.0  # m along S2C_1, front bumper
+FOLLOW_START_M = 30.0
+BRAKE_AT_S = 3.0  # s after the start the leader brakes
+LANE_X_M = 2.8  # x of S2C_1 (northbound inner lane)
+LANE_Y0_M = -250.0  # y where S2C_1 starts
+FOLLOWER_BRAKES_MPS2 = -1.0  # the follower must decelerate at least this hard
+FREE_FOLLOWER_ACCEL_MPS2 = -0.5  # ... and not at all while the leader cruises
+POSITION_TOL_M = 0.05  # SUMO reports the placed pose back within this
+ROUTES = """<routes>
+    <vType id="automated" vClass="passenger" length="4.8" width="1.8" minGap="2.5"
+           accel="3.0" decel="6.0" emergencyDecel="9.0" maxSpeed="20.0" sigma="0.0"/>
+    <vType id="human" vClass="passenger" length="4.8" width="1.8" minGap="2.5"
+           accel="2.6" decel="4.5" emergencyDecel="9.0" maxSpeed="20.0" sigma="0.0"
+           tau="1.0" lcSpeedGain="0" lcKeepRight="0" lcStrategic="-1"/>
+    <route id="S_N" edges="S2C C2N"/>
+    <vehicle id="lead" type="automated" route="S_N" depart="0" departLane="1"
+             departPos="{lead}" departSpeed="{v}"/>
+    <vehicle id="follow" type="human" route="S_N" depart="0" departLane="1"
+             departPos="{follow}" departSpeed="{v}"/>
+</routes>
+"""
+
+
+def _scenario(tmp_path: Path) -> Path:
+    (tmp_path / "r.rou.xml").write_text(
+        ROUTES.format(lead=LEAD_START_M, follow=FOLLOW_START_M, v=CRUISE_MPS)
+    )
+    cfg = tmp_path / "r.sumocfg"
+    cfg.write_text(
+        f"""<configuration><input><net-file value="{NET}"/>
+        <route-files value="{tmp_path / "r.rou.xml"}"/></input></configuration>"""
+    )
+    return cfg
+
+
+def _drive(tmp_path: Path, brake: bool, steps: int = 120):
+    """Leader placed by the bridge every step; returns per-step views and the leader's speeds."""
+    out = tmp_path / ("brake" if brake else "cruise")
+    bridge = SumoBridge(_scenario(tmp_path), out, DT_S, 1, ("automated",))
+    bridge.start()
+    views, lead_speed = [], []
+    s_front, v = LEAD_START_M, CRUISE_MPS
+    try:
+        first = bridge.step()
+        assert set(first.departed) == {"lead", "follow"}
+        bridge.take_control("lead")
+        for k in range(steps):
+            t = (k + 1) * DT_S
+            if brake and t >= BRAKE_AT_S:
+                v = max(0.0, v - LEADER_DECEL * DT_S)
+            s_front += v * DT_S
+            x, y, psi = LANE_X_M, LANE_Y0_M + s_front - 2.4, math.pi / 2
+            xf, yf, ang = frames.reference_pose_to_sumo(x, y, psi, 2.4)
+            bridge.move(["lead"], np.array([xf]), np.array([yf]), np.array([ang]), np.array([v]))
+            view = bridge.step()
+            views.append(view)
+            lead_speed.append(v)
+    finally:
+        bridge.close()
+    return views, np.array(lead_speed), out
+
+
+@pytest.fixture(scope="module")
+def braking_run(tmp_path_factory):
+    return _drive(tmp_path_factory.mktemp("bridge"), brake=True, steps=200)
+
+
+def test_sumo_places_the_automated_vehicle_where_the_fleet_says(braking_run) -> None:
+    views, lead_speed, _ = braking_run
+    s_front = LEAD_START_M
+    for view, v in zip(views, lead_speed, strict=True):
+        s_front += v * DT_S
+        lead = view.vehicles["lead"]
+        assert abs(lead.y_front - (LANE_Y0_M + s_front)) <= POSITION_TOL_M
+        assert abs(lead.x_front - LANE_X_M) <= POSITION_TOL_M
+        assert abs(lead.speed - v) <= POSITION_TOL_M
+
+
+def test_sumo_driven_follower_brakes_behind_the_braking_automated_leader(
+    braking_run, tmp_path
+) -> None:
+    views, lead_speed, _ = braking_run
+    accel = np.array([v.vehicles["follow"].accel for v in views])
+    t = DT_S * (1 + np.arange(len(views)))
+    gap = np.array([v.vehicles["lead"].y_front - 4.8 - v.vehicles["follow"].y_front for v in views])
+    assert accel[t < BRAKE_AT_S].min() >= FREE_FOLLOWER_ACCEL_MPS2  # no braking before
+    assert accel[t >= BRAKE_AT_S].min() <= FOLLOWER_BRAKES_MPS2
+    assert gap.min() > 0.0  # and it stops behind the leader, not in it
+    assert views[-1].vehicles["follow"].speed < 0.1 and lead_speed[-1] == 0.0
+    # control: with a cruising leader the same follower never brakes
+    cruise_views, _, _ = _drive(tmp_path, brake=False, steps=60)
+    cruise_accel = np.array([v.vehicles["follow"].accel for v in cruise_views])
+    assert cruise_accel.min() >= FREE_FOLLOWER_ACCEL_MPS2
+
+
+def test_sumo_writes_its_evidence_into_the_run_folder(braking_run) -> None:
+    _, _, out = braking_run
+    for name in ("tripinfo", "collision", "statistic", "log"):
+        assert (out / OUTPUT_FILES[name]).is_file(), name
+    stats = ET.parse(out / OUTPUT_FILES["statistic"]).getroot()
+    assert stats.find("teleports").get("total") == "0"
+    assert stats.find("safety").get("collisions") == "0"
+
+
+def test_the_command_keeps_evidence_options(tmp_path) -> None:
+    cmd = SumoBridge(_scenario(tmp_path), tmp_path, DT_S, 7, ("automated",)).command()
+    pairs = dict(zip(cmd[1::2], cmd[2::2], strict=False))
+    assert pairs["--collision.check-junctions"] == "true"
+    assert pairs["--collision.action"] == "warn"
+    assert pairs["--time-to-teleport"] == "-1"
+    assert pairs["--seed"] == "7"
+    assert pairs["--step-length"] == repr(DT_S)
