@@ -16,7 +16,7 @@ setup: $(STAMP)
 
 ## Set everything up and run the main job.
 run: $(STAMP)
-	$(PY) bench/tracker_figures.py
+	$(VENV)/bin/cosim run four_way
 
 ## Set everything up and run the whole test suite (what CI runs).
 test: $(STAMP)
@@ -30,6 +30,8 @@ lint: $(STAMP)
 bench: $(STAMP)
 	$(PY) bench/tracker_figures.py
 	$(PY) bench/tracker_speed.py
+	$(PY) bench/cbf_speed.py
+	$(PY) bench/cosim_rtf.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache

@@ -1,0 +1,162 @@
+"""Real-time factor of the embedded co-simulation, side by side with SUMO alone.
+
+Measured in one run of this script, each simulation in its own process (libsumo
+holds one simulation per process):
+
+* RTF (simulated s per wall s, whole run including start-up) of ``four_way``
+  embedded and of SUMO alone on the same network, routes and seed (every vehicle
+  SUMO-driven), repeated ``--repeat`` times, medians;
+* wall milliseconds per SUMO step against the number of controlled automated
+  vehicles, from the per-step record of the ``four_way`` runs and two
+  ``four_way_dense`` runs (seeds 42, 43), binned around 10, 20, 40 and 80 active
+  vehicles (median of the bin; a bin no step reached says so);
+* the marginal cost per active vehicle (least-squares slope of ms per step
+  against active vehicles) and where the time goes (SUMO, fleet, rest);
+* peak RSS of a long ``four_way`` run (``--long-seconds``, default 3600 s).
+
+    python bench/cosim_rtf.py [--seconds 300] [--repeat 3] [--long-seconds 3600] [--json]
+
+With ``--json`` the last line is one JSON object with ``rtf``, ``rtf_sumo_alone``,
+``ms_per_sumo_step`` (active vehicles as a string -> median ms), ``marginal_ms_per_vehicle``,
+``breakdown_ms`` and ``peak_rss_mib``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from cosim.recorder import read_table  # noqa: E402
+
+BINS = (10, 20, 40, 80)
+BIN_HALF_WIDTH = 0.25  # a step counts for bin n when |active - n| <= 25 % of n
+
+SUMO_ALONE = """
+import sys, time, libsumo
+from cosim.scenario import load_scenario
+sc = load_scenario(sys.argv[1], {"run.duration": float(sys.argv[2])})
+cmd = ["sumo", "-c", str(sc.files.sumocfg), "--step-length", repr(sc.run.dt_sumo),
+       "--seed", str(sc.run.seed), "--no-step-log", "true", "--duration-log.disable", "true",
+       "--collision.check-junctions", "true", "--collision.action", "warn",
+       "--time-to-teleport", "-1", "--no-warnings", "true"] + sys.argv[3:]
+t0 = time.perf_counter()
+libsumo.start(cmd)
+for _ in range(round(sc.run.duration / sc.run.dt_sumo)):
+    libsumo.simulationStep()
+libsumo.close()
+print(time.perf_counter() - t0)
+"""
+
+
+def run_cosim(scenario: str, seconds: float, out: Path, extra=()) -> tuple[float, Path, int]:
+    """Wall seconds of ``cosim run`` (whole process), its folder, its peak RSS [KiB]."""
+    t0 = time.perf_counter()
+    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    subprocess.run(
+        [sys.executable, "-m", "cosim", "run", scenario, "--until", str(seconds), "--out",
+         str(out), "--quiet", *extra],
+        cwd=ROOT, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+    )
+    wall = time.perf_counter() - t0
+    rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    return wall, out, max(rss, before)
+
+
+def run_sumo_alone(scenario: str, seconds: float) -> float:
+    out = subprocess.run(
+        [sys.executable, "-c", SUMO_ALONE, scenario, str(seconds)],
+        cwd=ROOT, check=True, capture_output=True, text=True,
+    )
+    return float(out.stdout.strip().splitlines()[-1])
+
+
+def step_costs(run_dirs: list[Path]):
+    """(active vehicles, wall ms, sumo ms, fleet ms) of every step of the runs."""
+    rows = []
+    for d in run_dirs:
+        s = read_table(d, "steps")
+        rows.append(np.stack([s["controlled"].to_numpy().astype(float), s["wall_ms"].to_numpy(),
+                              s["sumo_ms"].to_numpy(), s["wait_ms"].to_numpy()], 1))
+    return np.concatenate(rows) if rows else np.zeros((0, 4))
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("--seconds", type=float, default=300.0, help="simulated s per RTF run")
+    p.add_argument("--repeat", type=int, default=3)
+    p.add_argument("--long-seconds", type=float, default=3600.0, help="0 skips the RSS run")
+    p.add_argument("--json", action="store_true")
+    args = p.parse_args()
+    tmp = Path(tempfile.mkdtemp(prefix="cosim_rtf_"))
+    rtf, rtf_alone, runs = [], [], []
+    for r in range(args.repeat):
+        wall, out, _ = run_cosim("four_way", args.seconds, tmp / f"four_way-{r}")
+        rtf.append(args.seconds / wall)
+        runs.append(out)
+        rtf_alone.append(args.seconds / run_sumo_alone("four_way", args.seconds))
+    for name, extra in (("four_way_dense", ()), ("four_way_dense", ("--set", "run.seed=43"))):
+        _, out, _ = run_cosim(name, args.seconds, tmp / f"{name}-{len(runs)}", extra)
+        runs.append(out)
+    costs = step_costs(runs)
+    table = {}
+    for n in BINS:
+        sel = np.abs(costs[:, 0] - n) <= BIN_HALF_WIDTH * n
+        table[str(n)] = float(np.median(costs[sel, 1])) if sel.any() else None
+    busy = costs[costs[:, 0] > 0]
+    slope = float(np.polyfit(busy[:, 0], busy[:, 1], 1)[0]) if len(busy) > 10 else None
+    breakdown = {
+        "sumo": float(np.median(costs[:, 2])),
+        "fleet_and_planner": float(np.median(costs[:, 3])),
+        "rest": float(np.median(costs[:, 1] - costs[:, 2] - costs[:, 3])),
+    }
+    rss_mib = None
+    if args.long_seconds > 0:
+        _, _, rss = run_cosim("four_way", args.long_seconds, tmp / "four_way-long")
+        rss_mib = rss / 1024.0
+    result = {
+        "rtf": statistics.median(rtf),
+        "rtf_runs": rtf,
+        "rtf_sumo_alone": statistics.median(rtf_alone),
+        "rtf_sumo_alone_runs": rtf_alone,
+        "ratio_cosim_to_sumo_alone": statistics.median(rtf) / statistics.median(rtf_alone),
+        "ms_per_sumo_step": table,
+        "marginal_ms_per_vehicle": slope,
+        "breakdown_ms": breakdown,
+        "peak_rss_mib": rss_mib,
+        "seconds": args.seconds,
+        "repeat": args.repeat,
+        "cpu_count": os.cpu_count(),
+        "run_folders": str(tmp),
+    }
+    print(f"four_way {args.seconds:g} s, {args.repeat} repeats (medians)")
+    print(f"  RTF embedded co-simulation {result['rtf']:8.1f}   runs {[round(x, 1) for x in rtf]}")
+    print(f"  RTF SUMO alone             {result['rtf_sumo_alone']:8.1f}   runs "
+          f"{[round(x, 1) for x in rtf_alone]}")
+    print("  active automated vehicles | ms per SUMO step (median of the bin)")
+    for n, ms in table.items():
+        print(f"  {n:>25} | {'no steps' if ms is None else f'{ms:.2f}'}")
+    print(f"  marginal cost per active vehicle: "
+          f"{'n/a' if slope is None else f'{slope:.3f} ms per SUMO step'}")
+    print(f"  median step split [ms]: {breakdown}")
+    print(f"  peak RSS of the {args.long_seconds:g} s four_way run: "
+          f"{'skipped' if rss_mib is None else f'{rss_mib:.0f} MiB'}")
+    if args.json:
+        print(json.dumps(result))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
