@@ -301,7 +301,9 @@ def _fleet_kinematics(X, U, Udot, valid, L, v_still, kin):
 
 
 @njit(cache=True)
-def assemble_rows(X, U, Udot, coop, valid, ctrl, prm, G, b, nbr, dist, H1, H2, lo, hi, hold):
+def assemble_rows(
+    X, U, Udot, coop, ident, nbok, valid, ctrl, prm, G, b, nbr, dist, H1, H2, lo, hi, hold
+):
     """Spacing rows and input boxes of every controlled vehicle (one compiled pass).
 
     Parameters
@@ -314,6 +316,10 @@ def assemble_rows(X, U, Udot, coop, valid, ctrl, prm, G, b, nbr, dist, H1, H2, l
         Nominal input rates (ego rows) or assumed rates (neighbours).
     coop : (M,) bool ndarray
         True for automated (cooperative) vehicles.
+    ident : (M,) int ndarray
+        Physical vehicle of each row: rows with equal ``ident`` never pair.
+    nbok : (M,) bool ndarray
+        Rows allowed to act as neighbours.
     valid : (M,) bool ndarray
         False for vehicles with non-finite data (they produce no row).
     ctrl : (N,) int ndarray
@@ -379,7 +385,7 @@ def assemble_rows(X, U, Udot, coop, valid, ctrl, prm, G, b, nbr, dist, H1, H2, l
         still = kin[i, KSTILL] > 0.0
         count = 0
         for j in range(M):
-            if j == i or not valid[j]:
+            if j == i or not valid[j] or not nbok[j] or ident[j] == ident[i]:
                 continue
             dx = kin[i, KX] - kin[j, KX]
             dy = kin[i, KY] - kin[j, KY]
@@ -697,7 +703,26 @@ def fallback(U_i, Phi_i, prm, Gq, bq, udot_q, v_q):
 
 @njit(cache=True)
 def filter_fleet(
-    X, U, Phi, coop, ctrl, prm, sw, warm, udot, V, slack, active, status, nbr, dist, H1, H2, dropped
+    X,
+    U,
+    Phi,
+    coop,
+    ident,
+    nbok,
+    ctrl,
+    prm,
+    sw,
+    warm,
+    udot,
+    V,
+    slack,
+    active,
+    status,
+    nbr,
+    dist,
+    H1,
+    H2,
+    dropped,
 ):
     """Filter the controlled vehicles; every output array is written in place.
 
@@ -707,6 +732,8 @@ def filter_fleet(
         (M, 6) plant states, (M, 2) inputs, (M, 2) nominal / assumed rates.
     coop : (M,) bool ndarray
         Automated (cooperative) vehicles.
+    ident, nbok : ndarray
+        Row identities and neighbour mask (see :func:`assemble_rows`).
     ctrl : (N,) int ndarray
         Vehicles to filter.
     prm, sw : ndarray
@@ -737,7 +764,7 @@ def filter_fleet(
     hi = np.empty((N, 2))
     hold = np.empty(N, dtype=np.bool_)
     dropped[:] = assemble_rows(
-        X, U, Phi, coop, valid, ctrl, prm, G, b, nbr, dist, H1, H2, lo, hi, hold
+        X, U, Phi, coop, ident, nbok, valid, ctrl, prm, G, b, nbr, dist, H1, H2, lo, hi, hold
     )
     g = np.empty((m, 2))
     bb = np.empty(m)

@@ -114,7 +114,9 @@ class SafetyFilter:
         self._warm = np.full((0, 2), -1, dtype=np.int64)
         self._automated = np.ones(0, dtype=np.bool_)
 
-    def filter(self, X, U, Phi, automated=None, controlled=None) -> FleetResult:
+    def filter(
+        self, X, U, Phi, automated=None, controlled=None, identity=None, neighbour=None
+    ) -> FleetResult:
         """Filter the nominal rates of the controlled vehicles.
 
         Parameters
@@ -132,6 +134,14 @@ class SafetyFilter:
             with a non-automated neighbour puts the whole correction on the ego.
         controlled : (N,) int array_like, optional
             Indices of the vehicles to filter; default all automated ones.
+        identity : (M,) int array_like, optional
+            Physical vehicle of each row (default: every row its own). Rows with
+            the same identity never constrain each other, so a caller may pass a
+            vehicle twice: once as the ego (current state) and once as the
+            neighbour others see (e.g. extrapolated from a shared snapshot).
+        neighbour : (M,) bool array_like, optional
+            Rows that may act as neighbours (default all). An ego row that is
+            False here constrains nobody (its neighbour copy does).
 
         Returns
         -------
@@ -153,6 +163,18 @@ class SafetyFilter:
             ctrl = np.flatnonzero(coop)
         else:
             ctrl = np.ascontiguousarray(controlled, dtype=np.int64).reshape(-1)
+        if identity is None:
+            ident = np.arange(M, dtype=np.int64)
+        else:
+            ident = np.ascontiguousarray(identity, dtype=np.int64)
+            if ident.shape != (M,):
+                raise FilterInputError(f"identity has shape {ident.shape}: expected ({M},)")
+        if neighbour is None:
+            nb = np.ones(M, dtype=np.bool_)
+        else:
+            nb = np.ascontiguousarray(neighbour, dtype=np.bool_)
+            if nb.shape != (M,):
+                raise FilterInputError(f"neighbour has shape {nb.shape}: expected ({M},)")
         N, K = ctrl.shape[0], self._K
         if self._warm.shape[0] != N:
             self._warm = np.full((N, 2), -1, dtype=np.int64)
@@ -173,6 +195,8 @@ class SafetyFilter:
                 U,
                 Phi,
                 coop,
+                ident,
+                nb,
                 ctrl,
                 self._prm,
                 self._sw,
@@ -190,7 +214,23 @@ class SafetyFilter:
             )
         else:
             n_invalid = self._reference_call(
-                X, U, Phi, coop, ctrl, udot, V, slack, active, status, nbr, dist, H1, H2, dropped
+                X,
+                U,
+                Phi,
+                coop,
+                ident,
+                nb,
+                ctrl,
+                udot,
+                V,
+                slack,
+                active,
+                status,
+                nbr,
+                dist,
+                H1,
+                H2,
+                dropped,
             )
         if n_invalid < 0:
             raise FilterInputError(f"controlled = {ctrl!r}: indices must lie in [0, {M})")
@@ -221,7 +261,24 @@ class SafetyFilter:
         return mask
 
     def _reference_call(
-        self, X, U, Phi, coop, ctrl, udot, V, slack, active, status, nbr, dist, H1, H2, dropped
+        self,
+        X,
+        U,
+        Phi,
+        coop,
+        ident,
+        nb,
+        ctrl,
+        udot,
+        V,
+        slack,
+        active,
+        status,
+        nbr,
+        dist,
+        H1,
+        H2,
+        dropped,
     ) -> int:
         """Same rows, statuses and fallback as the fast path; QPs solved by cvxpy."""
         M, N, K = X.shape[0], ctrl.shape[0], self._K
@@ -233,7 +290,24 @@ class SafetyFilter:
         lo, hi = np.empty((N, 2)), np.empty((N, 2))
         hold = np.empty(N, dtype=np.bool_)
         dropped[:] = assemble_rows(
-            X, U, Phi, coop, valid, ctrl, self._prm, G, b, nbr, dist, H1, H2, lo, hi, hold
+            X,
+            U,
+            Phi,
+            coop,
+            ident,
+            nb,
+            valid,
+            ctrl,
+            self._prm,
+            G,
+            b,
+            nbr,
+            dist,
+            H1,
+            H2,
+            lo,
+            hi,
+            hold,
         )
         reference = self._reference
         if reference is None:  # only reachable on the reference backend

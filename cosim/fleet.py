@@ -9,10 +9,14 @@ for all vehicles of the fleet at once (DESIGN.md, "One step of the world")::
     udot     = saturate(udot)
     X, U     = integrate plant and input over dt_ctrl (RK4)
 
-Neighbours between SUMO steps are extrapolated from the world snapshot of step
-``k`` (:func:`extrapolate`: constant longitudinal acceleration and yaw rate,
-speed clamped at zero); their assumed rate is zero (constant input). The fleet's
-own vehicles are neighbours with their current integrated state.
+Every vehicle sees every other one, its own fleet's included, as the world
+snapshot of step ``k`` shows it, extrapolated to the substep
+(:func:`extrapolate`: constant longitudinal acceleration and yaw rate, speed
+clamped at zero; assumed input rate zero): the information a vehicle has of the
+others is the 10 Hz snapshot, whichever process hosts them. The ego itself is
+filtered at its current integrated state and never sees its own snapshot copy
+(``SafetyFilter`` identities). So a vehicle's motion does not depend on how the
+vehicles are split over fleets: the embedded run and a distributed one agree.
 
 No bus, no SUMO here: :mod:`cosim.fleet_node` feeds this from messages.
 """
@@ -101,16 +105,17 @@ class VehicleStep:
 
 
 @dataclass(frozen=True)
-class Neighbours:
-    """Vehicles a fleet sees (world snapshot rows other than its own vehicles)."""
+class Snapshot:
+    """Every vehicle of the world snapshot of step k (rows), the fleet's own included."""
 
     X: np.ndarray  # (M, 6)
     U: np.ndarray  # (M, 2)
     automated: np.ndarray  # (M,) bool
+    rows: dict[str, int]  # vehicle id -> row
 
     @classmethod
-    def empty(cls) -> Neighbours:
-        return cls(np.zeros((0, 6)), np.zeros((0, 2)), np.zeros(0, dtype=bool))
+    def empty(cls) -> Snapshot:
+        return cls(np.zeros((0, 6)), np.zeros((0, 2)), np.zeros(0, dtype=bool), {})
 
 
 def tracking_error(X: np.ndarray, ref: np.ndarray, ref_vel: np.ndarray, psi_ref: np.ndarray):
@@ -181,15 +186,15 @@ class Fleet:
             self._batch_ids = ids
         return self._batch.evaluate(times)
 
-    def step(self, t0: float, neighbours: Neighbours) -> list[VehicleStep]:
+    def step(self, t0: float, world: Snapshot) -> list[VehicleStep]:
         """Advance every vehicle from ``t0`` by ``substeps * dt_ctrl``.
 
         Parameters
         ----------
         t0 : float
             Time of the world snapshot [s].
-        neighbours : Neighbours
-            Every other vehicle at ``t0`` (SUMO-driven and other fleets').
+        world : Snapshot
+            Every vehicle at ``t0`` (this fleet's, other fleets', SUMO-driven).
         """
         ids = tuple(sorted(self.vehicles))
         N = len(ids)
@@ -201,9 +206,14 @@ class Fleet:
         times = t0 + dt * np.arange(n + 1)
         R, Rdot = self._references(ids, times + self.horizon)
         R, Rdot = np.ascontiguousarray(R), np.ascontiguousarray(Rdot)
-        M = neighbours.X.shape[0]
-        automated = np.concatenate([np.ones(N, dtype=bool), neighbours.automated])
+        M = world.X.shape[0]
+        automated = np.concatenate([np.ones(N, dtype=bool), world.automated])
         controlled = np.arange(N)
+        # ego rows: identity = their snapshot row, never a neighbour; snapshot rows: neighbours
+        identity = np.concatenate(
+            [[world.rows.get(i, -1 - q) for q, i in enumerate(ids)], np.arange(M)]
+        ).astype(np.int64)
+        neighbour = np.concatenate([np.zeros(N, dtype=bool), np.ones(M, dtype=bool)])
         X_all = np.empty((N + M, 6))
         U_all = np.empty((N + M, 2))
         Phi_all = np.zeros((N + M, 2))
@@ -221,11 +231,13 @@ class Fleet:
             c1 = time.perf_counter()
             if self.safety is not None:
                 X_all[:N] = X
-                X_all[N:] = extrapolate(neighbours.X, neighbours.U, j * dt)
+                X_all[N:] = extrapolate(world.X, world.U, j * dt)
                 U_all[:N] = U
-                U_all[N:] = neighbours.U
+                U_all[N:] = world.U
                 Phi_all[:N] = phi
-                res = self.safety.filter(X_all, U_all, Phi_all, automated, controlled)
+                res = self.safety.filter(
+                    X_all, U_all, Phi_all, automated, controlled, identity, neighbour
+                )
                 udot[:] = res.udot
                 status[j] = res.status
                 slack[j] = res.slack

@@ -18,7 +18,7 @@ import numpy as np
 from cosim import messages as msg
 from cosim.bus import Bus
 from cosim.errors import MessageError
-from cosim.fleet import Fleet, Neighbours, Vehicle, VehicleStep
+from cosim.fleet import Fleet, Snapshot, Vehicle, VehicleStep
 from cosim.keys import Keys
 from cosim.planner_node import trajectory_arrays
 from cosim.stats import RejectCounter
@@ -178,12 +178,9 @@ class FleetNode:
             plan = self._plans.get(vid)
             if plan is not None and plan.revision > vehicle.revision:
                 self.fleet.set_plan(vid, self._trajectory(plan), plan.revision)
-        others = [i for i, vid in enumerate(world.ids) if vid not in self.fleet.vehicles]
-        neighbours = Neighbours(
-            X[others], U[others], np.asarray(world.automated, dtype=bool)[others]
-        )
+        snapshot = Snapshot(X, U, np.asarray(world.automated, dtype=bool), rows)
         t1 = world.t + self.dt_sumo
-        for s in self.fleet.step(world.t, neighbours):
+        for s in self.fleet.step(world.t, snapshot):
             self.bus.put(
                 self.keys.state(s.id),
                 msg.encode(state_message(self.keys.run, world.step, t1, self.name, s)),
