@@ -11,13 +11,14 @@ import logging
 import sys
 from collections.abc import Sequence
 
-from cosim import run_command, track_command
+from cosim import report_command, run_command, track_command
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 
 SUBCOMMANDS = {
     "run": run_command,
     "track": track_command,
+    "report": report_command,
 }
 
 

@@ -1,7 +1,9 @@
 """``report.json`` of a run: safety, tracking, safety filter, timing, traffic, pass/fail.
 
 Figures are computed from the run folder (the Parquet record and SUMO's own
-outputs), so :func:`report_from_folder` rebuilds the same report after the run.
+outputs), so :func:`rebuild_report` rebuilds the same report after the run from the
+folder alone (``cosim report RUN_DIR``). Every key and its unit is listed in
+``docs/reports.md``; the JSON Schema is ``cosim/report.schema.json``.
 
 Spec (pass when all hold): no SUMO collision and no footprint overlap involving
 an automated vehicle, no step with a pair involving an automated vehicle closer
@@ -13,15 +15,23 @@ from __future__ import annotations
 import json
 import math
 import xml.etree.ElementTree as ET
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from cosim.errors import CosimError, ScenarioError
 from cosim.recorder import read_table
 from cosim.safety_check import overlapping, pair_distances
 from cosim.sumo_bridge import OUTPUT_FILES
 
-REPORT_SCHEMA = "report/1"
+REPORT_SCHEMA = "report/2"
+SCHEMA_FILE = Path(__file__).with_name("report.schema.json")
+RUN_FILES = ("config.json", "manifest.json")  # what makes a folder a run folder
+
+
+class NotARunFolder(CosimError, ValueError):  # noqa: N818 (reads as a sentence)
+    """A path given as a run folder is not one (``config.json``, ``manifest.json``, ``record/``)."""
 
 
 def _finite(x: float) -> float | None:
@@ -31,9 +41,10 @@ def _finite(x: float) -> float | None:
 def _stats(values: np.ndarray) -> dict:
     v = values[np.isfinite(values)]
     if v.size == 0:
-        return {"rms": None, "p95": None, "peak": None, "samples": 0}
+        return {"rms": None, "p50": None, "p95": None, "peak": None, "samples": 0}
     return {
         "rms": float(np.sqrt(np.mean(v**2))),
+        "p50": float(np.percentile(np.abs(v), 50)),
         "p95": float(np.percentile(np.abs(v), 95)),
         "peak": float(np.max(np.abs(v))),
         "samples": int(v.size),
@@ -155,6 +166,7 @@ def filter_from_record(vehicles, substeps: int) -> dict:
     slack = ctrl["cbf_slack"].to_numpy()[has]
     n_sub = int(has.sum()) * substeps
     return {
+        "substeps_per_step": int(substeps),
         "vehicle_substeps": n_sub,
         "active_fraction": float(active.sum() / n_sub) if n_sub else 0.0,
         "steps_with_active_row_fraction": float((active > 0).mean()) if active.size else 0.0,
@@ -162,14 +174,22 @@ def filter_from_record(vehicles, substeps: int) -> dict:
         "hold_fraction": float(hold.sum() / n_sub) if n_sub else 0.0,
         "infeasible": int(infeasible.sum()),
         "invalid_input": int(invalid.sum()),
+        "fallbacks": int(infeasible.sum() + invalid.sum()),
+        "steps_with_active_row": int((active > 0).sum()),
         "intervention": _percentiles(inter[active > 0]) if (active > 0).any() else None,
         "intervention_max": _finite(float(np.nanmax(inter))) if inter.size else None,
         "slack_max": _finite(float(np.nanmax(slack))) if slack.size else None,
     }
 
 
-def traffic_from_tripinfo(path: Path, automated_types: tuple[str, ...]) -> dict:
-    """Throughput, travel time and time loss from SUMO's tripinfo (automated vs SUMO-driven)."""
+def traffic_from_tripinfo(
+    path: Path, automated_types: tuple[str, ...], simulated_s: float | None = None
+) -> dict:
+    """Throughput, travel time and time loss from SUMO's tripinfo (automated vs SUMO-driven).
+
+    Throughput [veh/h] is completed trips per simulated hour (``None`` without
+    ``simulated_s``); ``total`` sums both groups.
+    """
     groups: dict[str, list[tuple[float, float]]] = {"automated": [], "sumo_driven": []}
     if path.is_file():
         try:
@@ -181,11 +201,13 @@ def traffic_from_tripinfo(path: Path, automated_types: tuple[str, ...]) -> dict:
             groups[kind].append(
                 (float(trip.get("duration", "nan")), float(trip.get("timeLoss", "nan")))
             )
+    groups["total"] = groups["automated"] + groups["sumo_driven"]
     out = {}
     for kind, rows in groups.items():
         arr = np.array(rows) if rows else np.zeros((0, 2))
         out[kind] = {
             "completed": len(rows),
+            "throughput_veh_per_h": 3600.0 * len(rows) / simulated_s if simulated_s else None,
             "mean_travel_time_s": _finite(float(arr[:, 0].mean())) if rows else None,
             "mean_time_loss_s": _finite(float(arr[:, 1].mean())) if rows else None,
         }
@@ -262,13 +284,59 @@ def sumo_collisions(path: Path) -> list[dict]:
     return out
 
 
+def _json_or_none(path: Path) -> dict | None:
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+    return data if isinstance(data, dict) else None
+
+
+def _handovers(events) -> int:
+    kinds = events["kind"].to_pylist()
+    return sum(1 for k in kinds if k == "handover")
+
+
 def build_report(
-    run_dir: Path, scenario, sim=None, wall_s=None, rejected=None, cbf_enabled: bool = True
+    run_dir: Path,
+    scenario,
+    sim=None,
+    wall_s=None,
+    rejected=None,
+    cbf_enabled: bool = True,
+    *,
+    complete: bool | None = None,
+    deadline_misses: int | None = None,
 ) -> dict:
-    """The report of a finished (or partial) run folder."""
+    """The report of a finished (or partial) run folder.
+
+    Parameters
+    ----------
+    run_dir : Path
+        The run folder (``record/`` and SUMO's outputs are read from it).
+    scenario : Scenario
+        The run's resolved scenario (``d_min``, ``dt_sumo``, substeps, types).
+    sim : SimNode, optional
+        The finished sim node (end of ``cosim run``): deadline misses, and the run is
+        taken as complete.
+    wall_s : float, optional
+        Wall time of the run [s]; default: the sum of the steps' wall times.
+    rejected : dict, optional
+        Rejected-message counters per node.
+    cbf_enabled : bool
+    complete : bool, optional
+        Whether the run ended; default: true with ``sim``, else the manifest's
+        ``complete``. An incomplete run does not pass.
+    deadline_misses : int, optional
+        Used without ``sim`` (a rebuild takes it from the previous report).
+    """
     run_dir = Path(run_dir)
     vehicles = read_table(run_dir, "vehicles")
     steps = read_table(run_dir, "steps")
+    events = read_table(run_dir, "events")
+    manifest = _json_or_none(run_dir / "manifest.json")
+    if complete is None:
+        complete = True if sim is not None else bool(manifest and manifest.get("complete"))
     d_min = scenario.cbf.d_min
     spacing = spacing_from_record(vehicles, d_min)
     automated = set(scenario.automated_types)
@@ -279,11 +347,16 @@ def build_report(
     wall_ms = steps["wall_ms"].to_numpy()
     simulated = float(sim_t[-1] - sim_t[0] + scenario.run.dt_sumo) if sim_t.size else 0.0
     wall = float(wall_s) if wall_s is not None else float(wall_ms.sum() / 1e3)
+    rtf = simulated / wall if wall > 0 else None
     ctrl = vehicles.filter(vehicles["controlled"])
-    traffic = traffic_from_tripinfo(run_dir / OUTPUT_FILES["tripinfo"], tuple(automated))
+    traffic = traffic_from_tripinfo(
+        run_dir / OUTPUT_FILES["tripinfo"], tuple(automated), simulated or None
+    )
     n_auto = len(auto_ids)
     n_human = len(set(vehicles["id"].to_pylist()) - auto_ids)
     reasons = []
+    if not complete:
+        reasons.append("run incomplete (manifest complete = false): partial record")
     if coll_auto:
         reasons.append(f"{len(coll_auto)} SUMO collision(s) involving automated vehicles")
     if spacing["overlaps"]:
@@ -294,15 +367,20 @@ def build_report(
             f"(min {spacing['min_distance_m']:.2f} m)"
         )
     filt = filter_from_record(vehicles, scenario.run.substeps) if cbf_enabled else None
+    misses = sim.deadline_misses if sim is not None else deadline_misses
     report = {
         "schema": REPORT_SCHEMA,
         "run_dir": str(run_dir),
+        "run": manifest.get("run") if manifest else None,
         "scenario": scenario.name,
         "seed": scenario.run.seed,
+        "complete": bool(complete),
         "cbf_enabled": cbf_enabled,
         "simulated_s": simulated,
+        "steps": len(steps),
+        "dt_sumo_s": scenario.run.dt_sumo,
         "wall_s": wall,
-        "rtf": simulated / wall if wall > 0 else None,
+        "rtf": rtf,
         "collisions": {
             "sumo": coll_auto,
             "sumo_all": collisions,
@@ -325,7 +403,9 @@ def build_report(
             "fleet_ms_per_step": _percentiles(steps["wait_ms"].to_numpy()),
             "nr_us_per_vehicle_substep": _percentiles(ctrl["nr_us"].to_numpy()),
             "qp_us_per_vehicle_substep": _percentiles(ctrl["qp_us"].to_numpy()),
-            "deadline_misses": sim.deadline_misses if sim is not None else None,
+            "deadline_misses": misses,
+            "handovers": _handovers(events),
+            "rtf": rtf,
         },
         "traffic": traffic,
         "vehicles": {
@@ -338,6 +418,7 @@ def build_report(
             else 0,
         },
         "rejected_messages": rejected or {},
+        "manifest": manifest,
         "pass": not reasons,
         "reasons": reasons or ["no collision, no footprint overlap, every pair >= d_min"],
     }
@@ -345,6 +426,152 @@ def build_report(
 
 
 def write_report(run_dir: Path, report: dict) -> Path:
+    """Write ``report.json`` into the run folder (atomically); returns its path."""
     path = Path(run_dir) / "report.json"
-    path.write_text(json.dumps(report, indent=2) + "\n")
+    tmp = path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(report, indent=2, default=str) + "\n")
+    tmp.replace(path)
     return path
+
+
+@dataclass(frozen=True)
+class RunFolder:
+    """A run folder checked for its files: path, scenario and manifest."""
+
+    path: Path
+    scenario: object
+    manifest: dict
+
+
+def open_run(run_dir: Path) -> RunFolder:
+    """Check ``run_dir`` is a run folder and load its scenario (``config.json``).
+
+    Raises
+    ------
+    NotARunFolder
+        When a file of a run folder is missing or unreadable (the message names it).
+    ScenarioError
+        When ``config.json`` is not a valid scenario.
+    """
+    from cosim.scenario import load_scenario
+
+    run_dir = Path(run_dir)
+    if not run_dir.is_dir():
+        raise NotARunFolder(f"{run_dir}: no such folder (expected a run folder of `cosim run`)")
+    missing = [n for n in (*RUN_FILES, "record") if not (run_dir / n).exists()]
+    if missing:
+        raise NotARunFolder(
+            f"{run_dir}: not a run folder: missing {', '.join(missing)} "
+            "(expected config.json, manifest.json and record/ written by `cosim run`)"
+        )
+    manifest = _json_or_none(run_dir / "manifest.json")
+    if manifest is None:
+        raise NotARunFolder(f"{run_dir / 'manifest.json'}: unreadable (expected a JSON object)")
+    try:
+        scenario = load_scenario(run_dir / "config.json")
+    except ScenarioError as exc:
+        raise ScenarioError(f"{run_dir}: config.json is not a valid scenario: {exc}") from exc
+    return RunFolder(run_dir, scenario, manifest)
+
+
+def rebuild_report(run_dir: Path) -> dict:
+    """The report of a run folder from the folder alone (what ``cosim report`` writes).
+
+    Figures only known while the run went (rejected messages, deadline misses) are
+    kept from the folder's previous ``report.json`` when there is one; the wall time
+    is the manifest's.
+    """
+    run = open_run(run_dir)
+    previous = _json_or_none(run.path / "report.json") or {}
+    timing = previous.get("timing") if isinstance(previous.get("timing"), dict) else {}
+    return build_report(
+        run.path,
+        run.scenario,
+        wall_s=run.manifest.get("wall_s"),
+        rejected=previous.get("rejected_messages") or None,
+        cbf_enabled=run.scenario.cbf_enabled,
+        complete=bool(run.manifest.get("complete")),
+        deadline_misses=timing.get("deadline_misses"),
+    )
+
+
+# --- headline figures: the header of report.html and the rows of `cosim compare` ---
+# (key, label, path into report.json, unit, format)
+HEADLINE = (
+    ("pass", "spec", ("pass",), "", "pass"),
+    ("complete", "complete", ("complete",), "", "bool"),
+    ("collisions", "collisions", ("collisions", "count"), "", "d"),
+    ("min_distance_m", "min distance", ("min_distance_m",), "m", ".2f"),
+    ("spacing_violations", "steps below d_min", ("spacing_violations",), "", "d"),
+    ("time_below_d_min_s", "time below d_min", ("time_below_d_min_s",), "s", ".1f"),
+    ("pos_rms_m", "position error RMS", ("tracking", "overall", "position", "rms"), "m", ".3f"),
+    ("pos_p95_m", "position error p95", ("tracking", "overall", "position", "p95"), "m", ".3f"),
+    ("lat_rms_m", "lateral error RMS", ("tracking", "overall", "lateral", "rms"), "m", ".3f"),
+    ("cbf_active_fraction", "filter active", ("cbf_active_fraction",), "%", "pct"),
+    ("cbf_infeasible", "filter infeasible", ("cbf_infeasible",), "substeps", "d"),
+    ("min_ttc_s", "min TTC", ("ssm", "overall", "min_ttc_s"), "s", ".2f"),
+    ("max_drac_mps2", "max DRAC", ("ssm", "overall", "max_drac_mps2"), "m/s^2", ".2f"),
+    (
+        "throughput_veh_per_h",
+        "throughput",
+        ("traffic", "total", "throughput_veh_per_h"),
+        "veh/h",
+        ".0f",
+    ),
+    (
+        "auto_travel_time_s",
+        "travel time (automated)",
+        ("traffic", "automated", "mean_travel_time_s"),
+        "s",
+        ".1f",
+    ),
+    (
+        "auto_time_loss_s",
+        "time loss (automated)",
+        ("traffic", "automated", "mean_time_loss_s"),
+        "s",
+        ".1f",
+    ),
+    ("rtf", "real-time factor", ("rtf",), "", ".1f"),
+    ("wall_p99_ms", "wall per step p99", ("timing", "wall_ms_per_step", "p99"), "ms", ".1f"),
+    ("nr_p50_us", "NR p50", ("timing", "nr_us_per_vehicle_substep", "p50"), "us", ".1f"),
+    ("qp_p50_us", "QP p50", ("timing", "qp_us_per_vehicle_substep", "p50"), "us", ".1f"),
+)
+
+
+def lookup(report: dict, path: tuple[str, ...]):
+    """``report[path[0]][path[1]]...``, ``None`` where a level is missing or null."""
+    value = report
+    for part in path:
+        if not isinstance(value, dict) or part not in value:
+            return None
+        value = value[part]
+    return value
+
+
+def format_value(value, fmt: str) -> str:
+    """A headline value as text (``n/a`` for a missing one)."""
+    if value is None:
+        return "n/a"
+    if fmt == "pass":
+        return "PASS" if value else "FAIL"
+    if fmt == "bool":
+        return "yes" if value else "no"
+    if fmt == "pct":
+        return f"{100 * value:.1f}"
+    return format(value, fmt)
+
+
+def headline(report: dict) -> list[dict]:
+    """The headline figures of a report: key, label, path, value, unit, text."""
+    return [
+        {
+            "key": key,
+            "label": label,
+            "path": ".".join(path),
+            "value": lookup(report, path),
+            "unit": unit,
+            "text": format_value(lookup(report, path), fmt),
+        }
+        for key, label, path, unit, fmt in HEADLINE
+    ]

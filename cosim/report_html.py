@@ -1,0 +1,453 @@
+"""``report.html``: one self-contained page of a run (no network, opens from disk).
+
+Plots are drawn with matplotlib (``Figure`` objects, no pyplot state) and inlined
+as base64 PNG images; the styles are inline too, and the page has no script.
+Sections: header (pass/fail, reasons, headline figures of ``report.json``), the
+intersection map (lane shapes from the scenario's network via sumolib) with each
+automated vehicle's driven path against its planner reference, the spacing
+timeline with the ``d_min`` line, tracking-error distributions per vehicle, the
+safety-filter activation raster (vehicle x time), speed profiles, timing
+histograms and the manifest.
+
+Every headline cell carries ``data-key`` and ``data-value`` (the JSON value of
+``report.json`` at that key), so a test, or a reader's tool, can check the page
+against the report.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import io
+import json
+import logging
+from pathlib import Path
+
+import numpy as np
+
+from cosim.recorder import read_table
+from cosim.report import headline
+
+log = logging.getLogger(__name__)
+
+DPI = 100
+ZOOM_M = 45.0  # half-width of the junction close-up [m]
+PATH_COLOURS = "tab20"
+
+
+# --- data --------------------------------------------------------------------------
+def _col(table, name: str) -> np.ndarray:
+    return table[name].to_numpy(zero_copy_only=False)
+
+
+def _per_vehicle(vehicles, automated_only: bool = True) -> dict[str, dict[str, np.ndarray]]:
+    """Columns of each vehicle's rows, in step order."""
+    ids = _col(vehicles, "id")
+    keep = _col(vehicles, "automated").astype(bool) if automated_only else np.ones(ids.size, bool)
+    out: dict[str, dict[str, np.ndarray]] = {}
+    if not keep.any():
+        return out
+    step = _col(vehicles, "step")
+    names = (
+        "t",
+        "x",
+        "y",
+        "vx",
+        "ref_x",
+        "ref_y",
+        "err_pos",
+        "err_lat",
+        "controlled",
+        "cbf_active",
+        "cbf_hold",
+        "step",
+    )
+    cols = {n: _col(vehicles, n) for n in names}
+    for vid in sorted(set(ids[keep].tolist())):
+        m = ids == vid
+        order = np.argsort(step[m], kind="stable")
+        out[vid] = {n: c[m][order] for n, c in cols.items()}
+    return out
+
+
+def _net_lanes(net_file: Path):
+    """Lane shapes and junction polygons of a SUMO network (sumolib)."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(net_file), withInternal=True)
+    lanes, internal = [], []
+    for edge in net.getEdges(withInternal=True):
+        for lane in edge.getLanes():
+            shape = np.asarray(lane.getShape(), float)
+            allowed = lane.allows("passenger") if hasattr(lane, "allows") else True
+            if not allowed:
+                continue
+            (internal if edge.getFunction() == "internal" else lanes).append(
+                (shape, lane.getWidth())
+            )
+    junctions = []
+    for node in net.getNodes():
+        shape = node.getShape()
+        if shape and len(shape) >= 3:
+            junctions.append(np.asarray(shape, float)[:, :2])
+    return lanes, internal, junctions
+
+
+# --- figures -----------------------------------------------------------------------
+def _figure(width: float, height: float):
+    from matplotlib.figure import Figure
+
+    return Figure(figsize=(width, height), dpi=DPI, layout="constrained")
+
+
+def _png(fig) -> str:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=DPI)
+    return base64.b64encode(buf.getvalue()).decode("ascii")
+
+
+def _draw_net(ax, lanes, internal, junctions) -> None:
+    from matplotlib.patches import Polygon
+
+    for poly in junctions:
+        ax.add_patch(Polygon(poly, closed=True, fc="0.85", ec="none", zorder=0))
+    for shape, width in lanes:
+        ax.plot(
+            shape[:, 0], shape[:, 1], color="0.75", lw=width * 1.2, solid_capstyle="butt", zorder=1
+        )
+    for shape, _width in internal:
+        ax.plot(shape[:, 0], shape[:, 1], color="0.65", lw=0.6, ls=":", zorder=1)
+
+
+def map_figure(vehicles, report: dict, net_file: Path, centre=None):
+    """The intersection with each automated vehicle's path against its reference.
+
+    Left: the whole network; right: a close-up of ``ZOOM_M`` metres around the
+    junction (``centre``, default the mean of the junction polygons' centres).
+    """
+    from matplotlib import colormaps
+
+    lanes, internal, junctions = _net_lanes(net_file)
+    per = _per_vehicle(vehicles)
+    fig = _figure(13, 6.5)
+    axes = fig.subplots(1, 2)
+    cmap = colormaps[PATH_COLOURS]
+    if centre is None:
+        inner = [j for j in junctions if np.ptp(j[:, 0]) > 5.0] or junctions
+        biggest = max(inner, key=lambda j: np.ptp(j[:, 0]) * np.ptp(j[:, 1])) if inner else None
+        centre = biggest.mean(axis=0) if biggest is not None else np.zeros(2)
+    where = report.get("min_distance_where")
+    for k, ax in enumerate(axes):
+        _draw_net(ax, lanes, internal, junctions)
+        for i, (vid, c) in enumerate(per.items()):
+            colour = cmap(i % cmap.N)
+            ctrl = c["controlled"].astype(bool)
+            ax.plot(c["ref_x"][ctrl], c["ref_y"][ctrl], color=colour, lw=1.0, ls="--", zorder=2)
+            ax.plot(
+                c["x"][ctrl],
+                c["y"][ctrl],
+                color=colour,
+                lw=1.6,
+                zorder=3,
+                label=vid if k == 1 and i < 20 else None,
+            )
+        if where:
+            ax.plot(where["x"], where["y"], "rx", ms=12, mew=2.5, zorder=5)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        if k == 1:
+            ax.set_xlim(centre[0] - ZOOM_M, centre[0] + ZOOM_M)
+            ax.set_ylim(centre[1] - ZOOM_M, centre[1] + ZOOM_M)
+            ax.set_title("junction close-up (solid: driven, dashed: reference)")
+            if per:
+                ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+        else:
+            ax.set_title(
+                f"{report['scenario']}: {len(per)} automated vehicles"
+                + (" (x: minimum distance)" if where else "")
+            )
+    return fig
+
+
+def spacing_figure(steps, report: dict):
+    fig = _figure(12, 3.2)
+    ax = fig.subplots()
+    t = _col(steps, "t")
+    d = _col(steps, "min_distance")
+    d_min = report["d_min_m"]
+    ax.plot(t, d, lw=1.0, color="tab:blue", label="min distance (pairs with an automated vehicle)")
+    ax.axhline(d_min, color="tab:red", lw=1.2, ls="--", label=f"d_min = {d_min:g} m")
+    finite = np.isfinite(d)
+    if finite.any():
+        ax.fill_between(
+            t, 0, d_min, where=finite & (d < d_min), color="tab:red", alpha=0.2, step="mid"
+        )
+        top = float(np.percentile(d[finite], 99))
+        ax.set_ylim(0, max(3 * d_min, min(top * 1.1, 60.0)))
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("distance [m]")
+    ax.set_title("spacing timeline")
+    ax.legend(fontsize=8, loc="upper right")
+    return fig
+
+
+def tracking_figure(vehicles):
+    per = _per_vehicle(vehicles)
+    ids = [
+        v for v, c in per.items() if np.isfinite(c["err_pos"][c["controlled"].astype(bool)]).any()
+    ]
+    fig = _figure(12, max(3.0, 0.18 * len(ids) + 1.2))
+    axes = fig.subplots(1, 2, sharey=True)
+    for ax, name, title in (
+        (axes[0], "err_pos", "position error |e| [m]"),
+        (axes[1], "err_lat", "lateral error |e_lat| [m]"),
+    ):
+        data = []
+        for vid in ids:
+            c = per[vid]
+            e = np.abs(c[name][c["controlled"].astype(bool)])
+            data.append(e[np.isfinite(e)])
+        if data:
+            import matplotlib
+
+            horizontal = (
+                {"orientation": "horizontal"}
+                if matplotlib.__version_info__ >= (3, 10)
+                else {"vert": False}
+            )
+            ax.boxplot(data, flierprops={"ms": 2}, **horizontal)
+            ax.set_yticks(range(1, len(ids) + 1), ids)
+        ax.set_xlabel(title)
+        ax.tick_params(axis="y", labelsize=6)
+        ax.grid(axis="x", alpha=0.3)
+    axes[0].invert_yaxis()  # first vehicle on top, as in the raster
+    axes[0].set_title("tracking error per automated vehicle (box: quartiles, whiskers 1.5 IQR)")
+    return fig
+
+
+def raster_figure(vehicles, report: dict):
+    """Filter activity per vehicle and step: active-substep fraction, hold in orange."""
+    from matplotlib.colors import LinearSegmentedColormap, ListedColormap
+
+    per = _per_vehicle(vehicles)
+    ids = list(per)
+    steps_all = _col(vehicles, "step")
+    n_steps = int(steps_all.max()) + 1 if steps_all.size else 1
+    substeps = (report.get("cbf") or {}).get("substeps_per_step") or 1
+    active = np.full((len(ids), n_steps), np.nan)
+    hold = np.zeros((len(ids), n_steps))
+    for i, vid in enumerate(ids):
+        c = per[vid]
+        ctrl = c["controlled"].astype(bool)
+        k = c["step"][ctrl].astype(int)
+        active[i, k] = c["cbf_active"][ctrl] / substeps
+        hold[i, k] = c["cbf_hold"][ctrl] > 0
+    fig = _figure(12, max(2.5, 0.16 * len(ids) + 1.2))
+    ax = fig.subplots()
+    dt = report.get("dt_sumo_s") or 0.1
+    extent = (0, n_steps * dt, len(ids) - 0.5, -0.5)
+    if report.get("cbf") is None:
+        ax.text(0.5, 0.5, "safety filter OFF", ha="center", va="center", transform=ax.transAxes)
+    im = ax.imshow(
+        active,
+        aspect="auto",
+        interpolation="nearest",
+        cmap=LinearSegmentedColormap.from_list("active", ["#e4e4e4", "#08306b"]),
+        vmin=0,
+        vmax=1,
+        extent=extent,
+    )
+    masked = np.ma.masked_where(hold == 0, hold)
+    ax.imshow(
+        masked,
+        aspect="auto",
+        interpolation="nearest",
+        cmap=ListedColormap(["tab:orange"]),
+        extent=extent,
+    )
+    fig.colorbar(im, ax=ax, label="fraction of substeps with an active row", shrink=0.8)
+    ax.set_yticks(range(len(ids)), ids, fontsize=6)
+    ax.set_xlabel("t [s]")
+    ax.set_title(
+        "safety-filter activation (grey: controlled, inactive; blue: active rows; "
+        "orange: HOLD; white: not controlled)"
+    )
+    return fig
+
+
+def speed_figure(vehicles):
+    fig = _figure(12, 3.5)
+    ax = fig.subplots()
+    for vid, c in _per_vehicle(vehicles, automated_only=False).items():
+        auto = vid in set(_col(vehicles.filter(vehicles["automated"]), "id").tolist())
+        ax.plot(
+            c["t"],
+            c["vx"],
+            lw=0.8 if auto else 0.6,
+            color=None if auto else "0.6",
+            alpha=0.9 if auto else 0.6,
+        )
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("speed v_x [m/s]")
+    ax.set_title("speed profiles (colour: automated, grey: SUMO-driven)")
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def timing_figure(steps, vehicles):
+    ctrl = vehicles.filter(vehicles["controlled"])
+    fig = _figure(12, 3.2)
+    axes = fig.subplots(1, 3)
+    for ax, values, label in (
+        (axes[0], _col(steps, "wall_ms"), "wall time per SUMO step [ms]"),
+        (axes[1], _col(ctrl, "nr_us"), "NR [us per vehicle-substep]"),
+        (axes[2], _col(ctrl, "qp_us"), "QP [us per vehicle-substep]"),
+    ):
+        finite = values[np.isfinite(values)]
+        v = finite[finite > 0]  # log bins; the p50/p99 lines are of all samples, as in the report
+        if v.size:
+            bins = np.geomspace(v.min(), v.max(), 40) if v.max() > v.min() else 10
+            ax.hist(v, bins=bins, color="tab:purple", alpha=0.8)
+            ax.set_xscale("log")
+            for q, ls in ((50, "-"), (99, "--")):
+                ax.axvline(np.percentile(finite, q), color="k", lw=1, ls=ls, label=f"p{q}")
+            ax.legend(fontsize=7)
+        else:
+            ax.text(0.5, 0.5, "no samples", ha="center", va="center", transform=ax.transAxes)
+        ax.set_xlabel(label)
+    axes[0].set_ylabel("count")
+    return fig
+
+
+# --- page --------------------------------------------------------------------------
+STYLE = """
+body { font-family: system-ui, sans-serif; margin: 1.5em auto; max-width: 1250px; color: #222; }
+h1 { margin-bottom: 0.2em; } h2 { margin-top: 1.6em; border-bottom: 1px solid #ccc; }
+.verdict { display: inline-block; padding: 0.15em 0.6em; border-radius: 4px; color: white; }
+.pass { background: #2a7d2a; } .fail { background: #b22222; }
+table { border-collapse: collapse; font-size: 0.9em; }
+td, th { border: 1px solid #ddd; padding: 0.25em 0.6em; text-align: left; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; }
+.headline { display: grid; grid-template-columns: repeat(auto-fill, minmax(190px, 1fr));
+  gap: 0.5em; margin: 1em 0; }
+.fig { background: #f6f6f6; border: 1px solid #ddd; padding: 0.6em; border-radius: 4px; }
+.fig .label { color: #666; font-size: 0.8em; } .fig .value { font-size: 1.3em; }
+img { max-width: 100%; } .muted { color: #777; font-size: 0.85em; }
+"""
+
+
+def _e(text) -> str:
+    return html.escape(str(text), quote=True)
+
+
+def _headline_html(report: dict) -> str:
+    cells = []
+    for row in headline(report):
+        unit = f" {row['unit']}" if row["unit"] and row["value"] is not None else ""
+        cells.append(
+            f'<div class="fig"><div class="label">{_e(row["label"])}</div>'
+            f'<div class="value" data-key="{_e(row["key"])}" data-path="{_e(row["path"])}" '
+            f'data-value="{_e(json.dumps(row["value"]))}">{_e(row["text"])}{_e(unit)}</div></div>'
+        )
+    return '<div class="headline">' + "".join(cells) + "</div>"
+
+
+def _manifest_html(manifest: dict | None) -> str:
+    if not manifest:
+        return "<p>no manifest</p>"
+    rows = []
+    for key, value in manifest.items():
+        text = json.dumps(value) if isinstance(value, dict | list) else str(value)
+        rows.append(f"<tr><th>{_e(key)}</th><td>{_e(text)}</td></tr>")
+    return "<table>" + "".join(rows) + "</table>"
+
+
+def _img(b64: str, alt: str) -> str:
+    return f'<p><img alt="{_e(alt)}" src="data:image/png;base64,{b64}"></p>'
+
+
+def render_html(run_dir: Path, report: dict, net_file: Path | None = None) -> str:
+    """The page of ``report`` for the run folder ``run_dir`` (a string of HTML)."""
+    run_dir = Path(run_dir)
+    vehicles = read_table(run_dir, "vehicles")
+    steps = read_table(run_dir, "steps")
+    if net_file is None:
+        config = json.loads((run_dir / "config.json").read_text())
+        net_file = Path(config["files"]["net"])
+    sections: list[tuple[str, str, object]] = []
+
+    def add(title: str, note: str, draw) -> None:
+        try:
+            fig = draw()
+        except (OSError, ValueError, KeyError, IndexError) as exc:  # a plot, not the page
+            log.warning("report.html: %s not drawn: %s", title, exc)
+            sections.append((title, f"not drawn: {exc}", None))
+            return
+        sections.append((title, note, _png(fig)))
+
+    add(
+        "Intersection map",
+        "Driven path (solid) and the planner's reference r(t) (dashed) of each automated "
+        "vehicle while controlled; x marks where the minimum distance occurred.",
+        lambda: map_figure(vehicles, report, net_file),
+    )
+    add(
+        "Spacing",
+        "Minimum centre-of-gravity distance over all pairs involving an automated vehicle, "
+        "each SUMO step; red: below d_min.",
+        lambda: spacing_figure(steps, report),
+    )
+    add(
+        "Tracking error",
+        "Per automated vehicle, controlled steps.",
+        lambda: tracking_figure(vehicles),
+    )
+    add("Safety filter", "", lambda: raster_figure(vehicles, report))
+    add("Speed profiles", "", lambda: speed_figure(vehicles))
+    add(
+        "Timing",
+        "Log scale; solid: p50, dashed: p99.",
+        lambda: timing_figure(steps, vehicles),
+    )
+    verdict = "PASS" if report["pass"] else "FAIL"
+    parts = [
+        "<!DOCTYPE html>",
+        '<html lang="en"><head><meta charset="utf-8">',
+        f"<title>{_e(report['scenario'])} {verdict}: cosim report</title>",
+        f"<style>{STYLE}</style></head><body>",
+        f'<h1>{_e(report["scenario"])} <span class="verdict {verdict.lower()}" '
+        f'data-key="pass" data-value="{_e(json.dumps(report["pass"]))}">{verdict}</span></h1>',
+        f'<p class="muted">run {_e(report.get("run"))}, seed {_e(report["seed"])}, '
+        f"{report['simulated_s']:.1f} s simulated, safety filter "
+        f"{'on' if report['cbf_enabled'] else 'OFF'}"
+        f"{'' if report.get('complete', True) else ', <b>partial run (incomplete)</b>'}; "
+        f"folder {_e(report['run_dir'])}; schema {_e(report['schema'])}</p>",
+        "<ul>" + "".join(f"<li>{_e(r)}</li>" for r in report["reasons"]) + "</ul>",
+        _headline_html(report),
+    ]
+    for title, note, b64 in sections:
+        parts.append(f"<h2>{_e(title)}</h2>")
+        if note:
+            parts.append(f'<p class="muted">{_e(note)}</p>')
+        if b64:
+            parts.append(_img(b64, title))
+    parts += ["<h2>Manifest</h2>", _manifest_html(report.get("manifest")), "</body></html>"]
+    return "\n".join(parts) + "\n"
+
+
+def write_html(run_dir: Path, report: dict) -> Path:
+    """Write ``report.html`` into the run folder (atomically); returns its path."""
+    path = Path(run_dir) / "report.html"
+    tmp = path.with_suffix(".html.tmp")
+    tmp.write_text(render_html(run_dir, report), encoding="utf-8")
+    tmp.replace(path)
+    return path
+
+
+def write_map_png(run_dir: Path, report: dict, path: Path) -> Path:
+    """The map figure of a run as a PNG file (for documentation)."""
+    config = json.loads((Path(run_dir) / "config.json").read_text())
+    fig = map_figure(read_table(run_dir, "vehicles"), report, Path(config["files"]["net"]))
+    fig.savefig(path, format="png", dpi=DPI)
+    return Path(path)

@@ -1,0 +1,127 @@
+"""``cosim report``: report.json rebuilt from a run folder alone, against its JSON Schema.
+
+One short real run of ``four_way`` (module fixture) is reported again from its
+folder; copies of it stand in for a partial run and for broken folders.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+
+import jsonschema
+import pytest
+
+from cosim.cli import main
+from cosim.report import HEADLINE, REPORT_SCHEMA, SCHEMA_FILE, headline, lookup
+
+RUN_S = "20"  # simulated seconds of the short run
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+SAME_TOL = 1e-12  # a rebuild reads the same files: figures equal to rounding
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory):
+    out = tmp_path_factory.mktemp("report") / "four_way"
+    code = main(["run", "four_way", "--until", RUN_S, "--out", str(out), "--quiet"])
+    assert code in (EXIT_OK, EXIT_FAILED)
+    return out
+
+
+@pytest.fixture(scope="module")
+def validator():
+    schema = json.loads(SCHEMA_FILE.read_text())
+    jsonschema.Draft202012Validator.check_schema(schema)
+    return jsonschema.Draft202012Validator(schema)
+
+
+def test_report_of_the_run_matches_its_schema(run_dir, validator) -> None:
+    report = json.loads((run_dir / "report.json").read_text())
+    assert report["schema"] == REPORT_SCHEMA
+    errors = [f"{list(e.path)}: {e.message}" for e in validator.iter_errors(report)]
+    assert errors == []
+
+
+def test_schema_rejects_a_broken_report(run_dir, validator) -> None:
+    """The schema can fail: a missing key, a wrong type and an unknown key are caught."""
+    report = json.loads((run_dir / "report.json").read_text())
+    for mutate in (
+        lambda r: r.pop("tracking"),
+        lambda r: r.__setitem__("min_distance_m", "close"),
+        lambda r: r.__setitem__("surprise", 1),
+        lambda r: r["cbf"].__setitem__("active_fraction", 2.0) if r["cbf"] else r.pop("pass"),
+    ):
+        broken = json.loads(json.dumps(report))
+        mutate(broken)
+        assert not validator.is_valid(broken)
+
+
+def test_cosim_report_rebuilds_the_same_figures(run_dir, validator, tmp_path, capsys) -> None:
+    copy = tmp_path / "copy"
+    shutil.copytree(run_dir, copy)
+    before = json.loads((copy / "report.json").read_text())
+    (copy / "report.json").unlink()
+    (copy / "report.html").unlink(missing_ok=True)
+    assert main(["report", str(copy)]) == EXIT_OK
+    out = capsys.readouterr().out
+    assert ("PASS" if before["pass"] else "FAIL") in out
+    after = json.loads((copy / "report.json").read_text())
+    assert validator.is_valid(after)
+    assert (copy / "report.html").is_file()
+    assert after["complete"] is True and after["manifest"]["complete"] is True
+    for key, _label, path, _unit, _fmt in HEADLINE:
+        a, b = lookup(before, path), lookup(after, path)
+        if key in ("rtf",):  # wall time: the run's own clock vs the manifest's (same run)
+            continue
+        if isinstance(a, float) and isinstance(b, float):
+            assert a == pytest.approx(b, abs=SAME_TOL), key
+        else:
+            assert a == b, key
+    assert after["tracking"] == before["tracking"]
+
+
+def test_a_partial_run_is_reported_as_incomplete(run_dir, validator, tmp_path) -> None:
+    partial = tmp_path / "partial"
+    shutil.copytree(run_dir, partial)
+    manifest = json.loads((partial / "manifest.json").read_text())
+    manifest["complete"] = False
+    manifest.pop("finished_utc", None)
+    (partial / "manifest.json").write_text(json.dumps(manifest))
+    (partial / "report.json").unlink()
+    assert main(["report", str(partial), "--quiet"]) == EXIT_OK
+    report = json.loads((partial / "report.json").read_text())
+    assert validator.is_valid(report)
+    assert report["complete"] is False
+    assert report["pass"] is False
+    assert any("incomplete" in r for r in report["reasons"])
+
+
+@pytest.mark.parametrize(
+    ("make", "needle"),
+    [
+        (lambda p: None, "no such folder"),
+        (lambda p: p.mkdir(), "not a run folder"),
+        (lambda p: (p.mkdir(), (p / "config.json").write_text("{}")), "manifest.json"),
+    ],
+)
+def test_not_a_run_folder_exits_2_naming_it(make, needle, tmp_path, capsys) -> None:
+    target = tmp_path / "nothing"
+    make(target)
+    assert main(["report", str(target)]) == EXIT_BAD_INPUT
+    err = capsys.readouterr().err
+    assert str(target) in err and needle in err
+
+
+def test_a_bad_config_exits_2(run_dir, tmp_path, capsys) -> None:
+    bad = tmp_path / "bad"
+    shutil.copytree(run_dir, bad)
+    (bad / "config.json").write_text('{"schema": "scenario/1", "name": 3}')
+    assert main(["report", str(bad)]) == EXIT_BAD_INPUT
+    assert "config.json" in capsys.readouterr().err
+
+
+def test_headline_reads_the_report(run_dir) -> None:
+    report = json.loads((run_dir / "report.json").read_text())
+    rows = {r["key"]: r for r in headline(report)}
+    assert rows["min_distance_m"]["value"] == report["min_distance_m"]
+    assert rows["pass"]["text"] == ("PASS" if report["pass"] else "FAIL")
