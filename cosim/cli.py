@@ -11,7 +11,7 @@ import logging
 import sys
 from collections.abc import Sequence
 
-from cosim import report_command, run_command, track_command
+from cosim import compare_command, report_command, run_command, sweep_command, track_command
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 
@@ -19,6 +19,8 @@ SUBCOMMANDS = {
     "run": run_command,
     "track": track_command,
     "report": report_command,
+    "compare": compare_command,
+    "sweep": sweep_command,
 }
 
 
