@@ -62,6 +62,25 @@ logger = logging.getLogger(__name__)
 RETRY_STEP = 0.5  # s: arrival-time increment when a candidate slot is rejected
 MAX_RETRIES = 80
 SPACING_SAMPLE = 0.2  # s: sampling step of the same-lane spacing check
+GO_FRACTION = 0.5  # share of a_max a slow vehicle is assumed to use to reach its crossing speed
+MIN_CROSSING_SPEED = 1.0  # m/s: floor of the reachable crossing speed
+# crossing speed as a share of the movement's v_cross, tried in turn when no feasible slot is found
+SLOWDOWN_FACTORS = (1.0, 0.75, 0.5, 0.35)
+
+
+def reachable_crossing_speed(v_cross: float, v: float, distance: float, params) -> float:
+    """Crossing speed [m/s] a vehicle at ``v`` [m/s], ``distance`` [m] before the entry, can reach.
+
+    ``min(v_cross, sqrt(v^2 + 2 GO_FRACTION a_max distance))`` (floored at
+    ``MIN_CROSSING_SPEED``): a vehicle that is too slow (stopped in a queue, or held back
+    by the safety filter) close to the junction crosses at the speed it can reach with
+    half the acceleration bound instead of at a speed it cannot reach at all (whose
+    earliest arrival is infinite, see docs/planner.md, "Reachable crossing speed").
+    """
+    if v >= v_cross or distance <= 0.0:
+        return v_cross
+    reach = math.sqrt(v * v + 2.0 * GO_FRACTION * params.a_max * distance)
+    return min(v_cross, max(reach, MIN_CROSSING_SPEED))
 
 
 @dataclass(frozen=True)
@@ -360,6 +379,7 @@ class CrossingPlanner:
             return self._assemble(
                 t, state, route, order, revision, t_a, t_a, v_cross, None, ProfileStatus.OPTIMAL
             )
+        v_cross = reachable_crossing_speed(v_cross, state.v, distance, params)
         earliest = t + earliest_arrival(distance, state.v, v_cross, self.bounds)
         if not math.isfinite(earliest):
             logger.info(
@@ -371,10 +391,63 @@ class CrossingPlanner:
             earliest = t + earliest_arrival(distance, state.v, v_cross, self.bounds)
             if not math.isfinite(earliest):
                 earliest = t + distance / max(state.v, 1.0)
+        stop_limit = self._stop_limit(route, s, reservations, t)
+        first = None
+        found = None
+        for factor in SLOWDOWN_FACTORS:
+            v_try = v_cross if factor == 1.0 else max(factor * v_cross, MIN_CROSSING_SPEED)
+            if factor != 1.0 and v_try >= v_cross - 1e-9:
+                continue
+            earliest_try = (
+                earliest
+                if factor == 1.0
+                else t + earliest_arrival(distance, state.v, v_try, self.bounds)
+            )
+            if not math.isfinite(earliest_try):
+                continue
+            attempt, candidate = self._search(
+                t, state, s, route, v_try, earliest_try, reservations, stop_limit
+            )
+            if first is None:
+                first = (attempt, v_try)
+            if candidate is not None:
+                found = (candidate, v_try)
+                break
+        if found is None:
+            # no feasible slot at any crossing speed: best effort at the top speed
+            assert first is not None
+            (t_a, result), v_try = first
+            logger.info(
+                "%s: no feasible slot within max_delay; using best effort", state.vehicle_id
+            )
+        else:
+            (t_a, result), v_try = found
+        return self._assemble(
+            t, state, route, order, revision, t_a, earliest, v_try, result.profile, result.status
+        )
+
+    def _search(
+        self,
+        t: float,
+        state: VehicleState,
+        s: float,
+        route: MovementRoute,
+        v_cross: float,
+        earliest: float,
+        reservations: list[Slot],
+        stop_limit: float,
+    ):
+        """Earliest allowed arrival with a feasible, well-spaced approach at ``v_cross``.
+
+        Returns ``(first, feasible)``: the first allowed candidate ``(t_a, result)`` (best
+        effort) and the first feasible one, or None when none is found within ``max_delay``
+        and ``MAX_RETRIES``.
+        """
+        params = self.params
+        start = route.entry - params.reference_to_front
         lower, intervals = forbidden_arrivals(route, params, v_cross, s, reservations)
         floor = max(lower, earliest)
-        stop_limit = self._stop_limit(route, s, reservations, t)
-        best = None
+        first = None
         for _ in range(MAX_RETRIES):
             t_a = earliest_allowed(floor, intervals)
             if t_a > earliest + params.max_delay:
@@ -383,23 +456,15 @@ class CrossingPlanner:
             if result.status != ProfileStatus.INFEASIBLE and self._spacing_ok(
                 route, s, result.profile, reservations, t, t_a
             ):
-                best = (t_a, result)
-                break
-            if best is None:
-                best = (t_a, result)
+                return (first or (t_a, result)), (t_a, result)
+            if first is None:
+                first = (t_a, result)
             floor = t_a + RETRY_STEP
-        if best is None:
+        if first is None:
             # every allowed slot lies beyond max_delay: take the first allowed one anyway
             t_a = earliest_allowed(floor, intervals)
-            best = (t_a, plan_profile(t, s, state.v, t_a, start, v_cross, self.bounds, stop_limit))
-        if best[1].status == ProfileStatus.INFEASIBLE:
-            logger.info(
-                "%s: no feasible slot within max_delay; using best effort", state.vehicle_id
-            )
-        t_a, result = best
-        return self._assemble(
-            t, state, route, order, revision, t_a, earliest, v_cross, result.profile, result.status
-        )
+            first = (t_a, plan_profile(t, s, state.v, t_a, start, v_cross, self.bounds, stop_limit))
+        return first, None
 
     def _assemble(
         self,

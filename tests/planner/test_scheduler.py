@@ -122,7 +122,7 @@ def test_automated_vehicle_yields_room_to_observed_human(shared_planner):
         if {c.movement_a, c.movement_b} == {"N2C_0>C2S_0", "S2C_1>C2W_1"}
     )
     mine = next(o for o in plan.occupancies if o.conflict_id == conflict.id)
-    c_in, c_out = human_window.conflicts[conflict.id]
+    _c_in, c_out = human_window.conflicts[conflict.id]
     # latest exit of the human: average speed max(floor, v / 2) over the remaining distance
     late = (c_out + planner.params.reference_to_rear - human_window.to_smooth(200.0)) / 6.0
     assert mine.t_in >= late + planner.params.clearance_time - 1e-6
@@ -137,3 +137,21 @@ def test_release_and_bad_input(shared_planner):
         planner.update(2.0, [VehicleState("b", "nope", 90.0, 13.0)])
     with pytest.raises(ScheduleError, match=r"VehicleState\.v = -1"):
         VehicleState("c", "S2C_1>C2W_1", 90.0, -1.0)
+
+
+def test_stopped_vehicle_near_the_junction_gets_a_feasible_plan(shared_planner):
+    """Regression (four_way, W_E_1.1 at t = 46 s): a vehicle at rest 35 m before the entry
+    cannot reach the 13.89 m/s through speed; it used to get an infinite earliest arrival,
+    a crawl estimate (arrival = t + 35 s) and an INFEASIBLE backward-going cubic, re-planned
+    every few seconds without ever moving."""
+    planner = _planner(shared_planner)
+    movement = "W2C_1>C2E_1"
+    route = planner.routes[movement]
+    start = route.entry - planner.params.reference_to_front
+    update = planner.update(46.0, [VehicleState("a", movement, start - 35.0, 0.0)])
+    (plan,) = update.plans
+    assert plan.status.name != "INFEASIBLE"
+    assert plan.crossing_speed < route.v_cross
+    assert plan.arrival_time < 46.0 + 15.0
+    speeds = plan.trajectory.speed(np.linspace(46.0, plan.arrival_time, 200))
+    assert np.all(speeds >= -1e-6)
