@@ -29,7 +29,7 @@ from cosim.errors import BusError
 
 log = logging.getLogger(__name__)
 
-MODES = ("peer", "client")
+MODES = ("peer", "client")  # what nodes use; cosim router also opens "router"
 DEFAULT_LISTEN = ("tcp/127.0.0.1:0",)
 
 
@@ -57,7 +57,7 @@ class BusConfig:
     extra: dict[str, str] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        if self.mode not in MODES:
+        if self.mode not in (*MODES, "router"):
             raise BusError(f"mode = {self.mode!r}: expected one of {MODES}")
 
     def to_zenoh(self) -> zenoh.Config:
@@ -284,6 +284,22 @@ class Bus:
         sub = self.session.liveliness().declare_subscriber(key, inbox._push, history=True)
         self._declared.append(sub)
         return inbox
+
+    def serve(self, key: str, payload: bytes) -> None:
+        """Answer every query on ``key`` with ``payload`` (a fixed document, e.g. the config)."""
+
+        def reply(query: zenoh.Query) -> None:
+            query.reply(key, payload)
+
+        q = self.session.declare_queryable(key, reply)
+        self._declared.append(q)
+
+    def fetch(self, key: str, timeout: float = 2.0) -> bytes | None:
+        """The first reply to a query on ``key`` within ``timeout`` seconds, or None."""
+        for reply in self.session.get(key, timeout=timeout):
+            if reply.ok is not None:
+                return reply.ok.payload.to_bytes()
+        return None
 
     def alive(self, key: str, timeout: float = 1.0) -> list[str]:
         """Keys of the liveliness tokens alive now under ``key``."""

@@ -11,12 +11,22 @@ import logging
 import sys
 from collections.abc import Sequence
 
-from cosim import compare_command, report_command, run_command, sweep_command, track_command
+from cosim import (
+    compare_command,
+    fleet_command,
+    report_command,
+    router_command,
+    run_command,
+    sweep_command,
+    track_command,
+)
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 
 SUBCOMMANDS = {
     "run": run_command,
+    "fleet": fleet_command,
+    "router": router_command,
     "track": track_command,
     "report": report_command,
     "compare": compare_command,

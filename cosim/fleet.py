@@ -134,6 +134,19 @@ def tracking_error(X: np.ndarray, ref: np.ndarray, ref_vel: np.ndarray, psi_ref:
     return np.hypot(e[:, 0], e[:, 1]), lat, lon
 
 
+def straight_trajectory(speed: float = 10.0, duration: float = 2.0) -> Trajectory:
+    """A straight reference along +x at constant ``speed`` [m/s] (warm-up, tests)."""
+    length = speed * duration
+    return Trajectory.from_arrays(
+        {
+            "path_breaks": np.array([0.0, length]),
+            "path_coefficients": np.array([[[0.0, 0.0]], [[0.0, 0.0]], [[1.0, 0.0]], [[0.0, 0.0]]]),
+            "profile_breaks": np.array([0.0, duration]),
+            "profile_coefficients": np.array([[0.0], [0.0], [speed], [0.0]]),
+        }
+    )
+
+
 class Fleet:
     """Vectorised controller and plant of a set of automated vehicles.
 
@@ -160,6 +173,27 @@ class Fleet:
         self.vehicles: dict[str, Vehicle] = {}
         self._batch: TrajectoryBatch | None = None
         self._batch_ids: tuple[str, ...] = ()
+
+    def warm_up(self, trajectory: Trajectory | None = None) -> None:
+        """Run one step of a throw-away vehicle so every compiled kernel is loaded.
+
+        The first call of a numba function loads it from the on-disk cache (or
+        compiles it): about a second that would otherwise land on the first step
+        with a vehicle and miss a distributed run's deadline.
+        """
+        trajectory = trajectory or straight_trajectory()
+        saved = self.vehicles
+        self.vehicles = {}
+        X = np.zeros(6)
+        X[:2] = trajectory.position(trajectory.start)
+        X[2] = float(trajectory.heading(trajectory.start))
+        X[3] = float(trajectory.speed(trajectory.start))
+        self.add(Vehicle("warm-up", X, np.zeros(2), np.zeros(2), trajectory, 0))
+        try:
+            self.step(trajectory.start, Snapshot.empty())
+        finally:
+            self.vehicles = saved
+            self._batch = None
 
     def __len__(self) -> int:
         return len(self.vehicles)

@@ -77,7 +77,11 @@ class FleetNode:
         self.inbox = bus.subscribe(keys.world)
         bus.subscribe(keys.planner_done, self.inbox)
         bus.subscribe(keys.all_plans, self.inbox)
+        bus.subscribe(keys.end, self.inbox)
+        self.done_pub = bus.publisher(keys.fleet_done(name))
+        fleet.warm_up()  # load every compiled kernel before announcing itself
         self.token = bus.token(keys.alive(name))
+        self.ended: str | None = None  # reason, once the sim ended the run
         self.rejected = RejectCounter(name)
         self._world: msg.World | None = None
         self._done: msg.PlannerDone | None = None
@@ -95,6 +99,12 @@ class FleetNode:
         return answered
 
     def _handle(self, key: str, payload: bytes) -> int:
+        if key == self.keys.end:
+            try:
+                self.ended = msg.decode(msg.RunEnd, payload).reason
+            except MessageError as exc:
+                self.rejected.count(key, msg.reason(exc), exc)
+            return 0
         kind = (
             msg.World
             if key == self.keys.world
@@ -108,7 +118,9 @@ class FleetNode:
         if m.run != self.keys.run:
             self.rejected.count(key, "foreign_run")
             return 0
-        if m.step <= self.last_step:
+        # plans are ordered by revision, not by step: one may arrive after this fleet
+        # answered its step (another publisher), and a later handover needs it
+        if m.step <= self.last_step and not isinstance(m, msg.Plan):
             self.rejected.count(key, "stale")
             return 0
         if isinstance(m, msg.World):
@@ -164,7 +176,11 @@ class FleetNode:
                 self.bus.drop_publisher(self.keys.state(vid))
             self._plans.pop(vid, None)
         for join in world.joined:
-            if join.fleet != self.name or join.id not in rows:
+            if join.fleet != self.name:
+                if self.fleet.remove(join.id) is not None:  # handed to another fleet
+                    log.warning("%s: %s handed over to %s", self.name, join.id, join.fleet)
+                continue
+            if join.id not in rows:
                 continue
             plan = self._plans.get(join.id)
             if plan is None:
@@ -180,11 +196,25 @@ class FleetNode:
                 self.fleet.set_plan(vid, self._trajectory(plan), plan.revision)
         snapshot = Snapshot(X, U, np.asarray(world.automated, dtype=bool), rows)
         t1 = world.t + self.dt_sumo
+        answered = []
         for s in self.fleet.step(world.t, snapshot):
             self.bus.put(
                 self.keys.state(s.id),
                 msg.encode(state_message(self.keys.run, world.step, t1, self.name, s)),
             )
+            answered.append(s.id)
+        self.done_pub.put(
+            msg.encode(
+                msg.FleetDone(
+                    schema=msg.SCHEMA,
+                    run=self.keys.run,
+                    step=world.step,
+                    t=t1,
+                    fleet=self.name,
+                    vehicles=answered,
+                )
+            )
+        )
         self.steps += 1
 
     def _trajectory(self, plan: msg.Plan) -> Trajectory:

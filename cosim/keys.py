@@ -5,6 +5,8 @@
     cosim/<run>/vehicle/<id>/plan     reference trajectory (planner -> owning fleet)
     cosim/<run>/vehicle/<id>/state    full vehicle state after step k (fleet -> sim, dashboards)
     cosim/<run>/assign                which fleet owns which vehicle (sim -> fleets)
+    cosim/<run>/fleet/<name>/done     fleet answered step k (fleet -> sim)
+    cosim/<run>/end                   the run is over (sim -> all)
     cosim/<run>/alive/<node>          liveliness token per node
     cosim/<run>/scenario              the resolved scenario config
 
@@ -62,6 +64,8 @@ class Keys:
         self.all_plans = f"{self.prefix}/vehicle/*/plan"
         self.all_states = f"{self.prefix}/vehicle/*/state"
         self.all_alive = f"{self.prefix}/alive/*"
+        self.all_fleet_done = f"{self.prefix}/fleet/*/done"
+        self.end = f"{self.prefix}/end"
 
     def plan(self, vehicle_id: str) -> str:
         """Key of ``vehicle_id``'s plan."""
@@ -70,6 +74,10 @@ class Keys:
     def state(self, vehicle_id: str) -> str:
         """Key of ``vehicle_id``'s state."""
         return f"{self.prefix}/vehicle/{escape(vehicle_id)}/state"
+
+    def fleet_done(self, fleet: str) -> str:
+        """Key on which fleet ``fleet`` says it answered a step."""
+        return f"{self.prefix}/fleet/{escape(fleet)}/done"
 
     def alive(self, node: str) -> str:
         """Liveliness key of node ``node``."""

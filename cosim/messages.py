@@ -133,6 +133,19 @@ class Assign(Header, kw_only=True):
     owner: dict[str, str]
 
 
+class FleetDone(Header, kw_only=True):
+    """A fleet answered step ``step``: the vehicles whose states it published."""
+
+    fleet: str
+    vehicles: list[str]
+
+
+class RunEnd(Header, kw_only=True):
+    """The sim ends the run (fleets and dashboards may leave)."""
+
+    reason: str
+
+
 class FilterStats(msgspec.Struct, forbid_unknown_fields=True, kw_only=True):
     """Safety-filter activity of one vehicle over the substeps of one SUMO step."""
 

@@ -23,12 +23,14 @@ import subprocess
 import sys
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from importlib import metadata
 from pathlib import Path
 
 from cbf import SafetyFilter
+from cosim import messages as msg
 from cosim.bus import Bus, BusConfig
+from cosim.errors import CosimError
 from cosim.fleet import Fleet
 from cosim.fleet_node import FleetNode
 from cosim.keys import Keys
@@ -55,6 +57,25 @@ PACKAGES = (
     "pyarrow",
 )
 EMBEDDED_FLEET = "fleet-0"
+DEFAULT_DEADLINE_S = 0.5  # wall seconds a distributed fleet has to answer a step
+DEFAULT_EMBEDDED_DEADLINE_S = 30.0  # in-process: only a bug can make it miss
+DEFAULT_FLEET_TIMEOUT_S = 60.0
+CHILD_EXIT_S = 10.0
+
+
+class FleetError(CosimError, RuntimeError):
+    """Fleets did not join the run."""
+
+
+def free_port() -> int:
+    """A free TCP port on loopback."""
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        return int(sock.getsockname()[1])
+
+
+def bridge_time(sim) -> float:
+    return sim.step_index * sim.dt
 
 
 def run_name() -> str:
@@ -132,6 +153,22 @@ def make_fleet(scenario, cbf_enabled: bool) -> Fleet:
     return Fleet(kernel, safety, scenario.run.dt_ctrl, scenario.run.substeps)
 
 
+def fleet_command(name: str, config: BusConfig, fleet: str) -> list[str]:
+    """Command line of a fleet process joining run ``name`` the way the sim's bus is set up.
+
+    Peer mode: the fleet connects to the sim's listening endpoint. Client mode: it
+    connects, as a client too, to the same router(s) as the sim.
+    """
+    cmd = [sys.executable, "-m", "cosim", "fleet", "--run", name, "--name", fleet]
+    if config.mode == "client":
+        cmd += ["-m", "client"]
+        for endpoint in config.connect:
+            cmd += ["-e", endpoint]
+    else:
+        cmd += ["-e", (config.listen or config.connect)[0], "-l", "tcp/127.0.0.1:0"]
+    return [*cmd, "--no-multicast-scouting"]
+
+
 def run_embedded(
     scenario,
     out_dir: Path,
@@ -139,14 +176,30 @@ def run_embedded(
     progress: Callable[[float, float, dict], None] | None = None,
     argv: list[str] | None = None,
     bus_config: BusConfig | None = None,
+    fleets: int | str = 0,
+    deadline: float = DEFAULT_DEADLINE_S,
+    fleet_timeout: float = DEFAULT_FLEET_TIMEOUT_S,
+    announce: Callable[[str], None] | None = None,
 ) -> RunOutcome:
-    """Run ``scenario`` for ``scenario.run.duration`` seconds into ``out_dir``."""
+    """Run ``scenario`` for ``scenario.run.duration`` seconds into ``out_dir``.
+
+    Parameters
+    ----------
+    fleets : int or "external"
+        0: the embedded default (one in-process fleet); N > 0: spawn N
+        ``cosim fleet`` processes; "external": wait for fleets started by hand.
+    deadline : float
+        Wall seconds a fleet has to answer a step (distributed runs).
+    fleet_timeout : float
+        Wall seconds to wait for the fleets to appear at the start.
+    """
     name = name or run_name()
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     cbf_enabled = scenario.cbf_enabled
     write_json(out_dir / "config.json", scenario.resolved())
     man = manifest(scenario, name, argv)
+    man["fleets"] = fleets
     write_json(out_dir / "manifest.json", man)
     geometry = read_junction(
         scenario.files.net,
@@ -166,11 +219,27 @@ def run_embedded(
     wall0 = time.perf_counter()
     duration = scenario.run.duration
     steps = round(duration / scenario.run.dt_sumo)
-    with Bus(bus_config or BusConfig()) as bus:
+    config = bus_config or BusConfig()
+    if fleets != 0 and config.mode == "peer" and config.listen is None:
+        config = replace(config, listen=(f"tcp/127.0.0.1:{free_port()}",))
+    children: list[subprocess.Popen] = []
+    fleet_nodes: list[FleetNode] = []
+    with Bus(config) as bus:
+        bus.serve(keys.scenario, json.dumps(scenario.resolved()).encode())
+        bus.token(keys.alive("sim"))
         planner_node = PlannerNode(bus, keys, CrossingPlanner(geometry, scenario.planner))
-        fleet_node = FleetNode(
-            bus, keys, EMBEDDED_FLEET, make_fleet(scenario, cbf_enabled), scenario.run.dt_sumo
-        )
+        local = [planner_node.pump]
+        if fleets == 0:
+            fleet_nodes.append(
+                FleetNode(
+                    bus,
+                    keys,
+                    EMBEDDED_FLEET,
+                    make_fleet(scenario, cbf_enabled),
+                    scenario.run.dt_sumo,
+                )
+            )
+            local.append(fleet_nodes[0].pump)
         sim = SimNode(
             bus,
             keys,
@@ -178,25 +247,72 @@ def run_embedded(
             geometry,
             scenario,
             recorder,
-            [EMBEDDED_FLEET],
-            local_nodes=[planner_node.pump, fleet_node.pump],
+            local_nodes=local,
+            deadline=deadline if fleets != 0 else DEFAULT_EMBEDDED_DEADLINE_S,
         )
-        bridge.start()
         try:
-            for _ in range(steps):
-                row = sim.step()
-                if progress is not None:
-                    progress(row["t"], duration, row)
+            want = 1 if fleets in (0, "external") else int(fleets)
+            if isinstance(fleets, int) and fleets > 0:
+                log_dir = out_dir / "fleets"
+                log_dir.mkdir(exist_ok=True)
+                for i in range(fleets):
+                    fname = f"fleet-{i + 1}"
+                    with (log_dir / f"{fname}.log").open("wb") as log_file:
+                        children.append(
+                            subprocess.Popen(
+                                fleet_command(name, config, fname),
+                                stdout=log_file,
+                                stderr=subprocess.STDOUT,
+                                cwd=Path(__file__).resolve().parent.parent,
+                            )
+                        )
+            if fleets == "external" and announce is not None:
+                announce(
+                    f"waiting up to {fleet_timeout:g} s for fleets: cosim fleet --run {name} "
+                    f"-e <this sim's endpoint> (listening on {', '.join(config.listen or ())})"
+                )
+            live = sim.wait_for_fleets(want, fleet_timeout)
+            if len(live) < want:
+                raise FleetError(
+                    f"{len(live)} of {want} fleet(s) joined run {name!r} within "
+                    f"{fleet_timeout:g} s; expected {want} "
+                    f"(fleet logs: {out_dir / 'fleets'})"
+                )
+            bridge.start()
+            try:
+                for _ in range(steps):
+                    row = sim.step()
+                    if progress is not None:
+                        progress(row["t"], duration, row)
+            finally:
+                bridge.close()
+                bus.put(
+                    keys.end,
+                    msg.encode(
+                        msg.RunEnd(
+                            schema=msg.SCHEMA,
+                            run=name,
+                            step=sim.step_index,
+                            t=bridge_time(sim),
+                            reason="complete",
+                        )
+                    ),
+                )
+                for step, t, vid, kind, detail in planner_node.events:
+                    recorder.event(step, t, vid, kind, detail)
+                rows = recorder.close()
         finally:
-            bridge.close()
-            for step, t, vid, kind, detail in planner_node.events:
-                recorder.event(step, t, vid, kind, detail)
-            rows = recorder.close()
+            for child in children:
+                try:
+                    child.wait(timeout=CHILD_EXIT_S)
+                except subprocess.TimeoutExpired:
+                    child.kill()
+                    child.wait()
     wall = time.perf_counter() - wall0
     rejected = {
         "sim": sim.rejected.as_dict(),
         "planner": planner_node.rejected.as_dict(),
-        EMBEDDED_FLEET: fleet_node.rejected.as_dict(),
+        **{f.name: f.rejected.as_dict() for f in fleet_nodes},
     }
     report = build_report(
         out_dir, scenario, sim, wall_s=wall, rejected=rejected, cbf_enabled=cbf_enabled

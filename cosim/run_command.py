@@ -12,8 +12,9 @@ import sys
 import time
 from pathlib import Path
 
-from cosim.errors import CosimError, ScenarioError
-from cosim.run import run_embedded, run_name
+from cosim.bus import BusConfig, add_zenoh_arguments
+from cosim.errors import BusError, CosimError, ScenarioError
+from cosim.run import DEFAULT_DEADLINE_S, DEFAULT_FLEET_TIMEOUT_S, run_embedded, run_name
 from cosim.scenario import available_scenarios, load_scenario
 from cosim.summary import summary_text
 
@@ -47,6 +48,26 @@ def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
         help="override a scenario setting, e.g. tracker.alpha=10 (repeatable)",
     )
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument(
+        "--fleets",
+        default="0",
+        metavar="N|external",
+        help="0 (default): one fleet in this process; N: spawn N `cosim fleet` processes; "
+        "external: wait for fleets started by hand (`cosim fleet --run NAME -e ENDPOINT`)",
+    )
+    p.add_argument(
+        "--deadline",
+        type=float,
+        default=DEFAULT_DEADLINE_S,
+        help="wall seconds a distributed fleet has to answer a step",
+    )
+    p.add_argument(
+        "--fleet-timeout",
+        type=float,
+        default=DEFAULT_FLEET_TIMEOUT_S,
+        help="wall seconds to wait for the fleets at the start",
+    )
+    add_zenoh_arguments(p)
 
 
 class Progress:
@@ -93,8 +114,27 @@ def parse_sets(items: list[str]) -> dict[str, str]:
     return out
 
 
+def parse_fleets(text: str) -> int | str:
+    if text == "external":
+        return text
+    try:
+        n = int(text)
+    except ValueError:
+        n = -1
+    if n < 0:
+        raise ScenarioError(f"--fleets {text!r}: expected a whole number >= 0 or 'external'")
+    return n
+
+
 def run(args: argparse.Namespace) -> int:
     try:
+        fleets = parse_fleets(args.fleets)
+        if not args.deadline > 0 or not args.fleet_timeout > 0:
+            raise ScenarioError(
+                f"--deadline {args.deadline} / --fleet-timeout {args.fleet_timeout}: "
+                "expected numbers > 0 (wall seconds)"
+            )
+        bus_config = BusConfig.from_args(args)
         overrides: dict[str, object] = dict(parse_sets(args.set))
         if args.until is not None:
             overrides["run.duration"] = args.until
@@ -103,7 +143,7 @@ def run(args: argparse.Namespace) -> int:
         if args.no_cbf:
             overrides["cbf.enabled"] = False
         scenario = load_scenario(args.scenario, overrides)
-    except ScenarioError as exc:
+    except (ScenarioError, BusError) as exc:
         print(f"cosim run: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
     name = args.run_name or run_name()
@@ -122,7 +162,18 @@ def run(args: argparse.Namespace) -> int:
     )
     progress = Progress(enabled=None if not args.quiet else False)
     try:
-        outcome = run_embedded(scenario, out, name, progress=progress, argv=sys.argv)
+        outcome = run_embedded(
+            scenario,
+            out,
+            name,
+            progress=progress,
+            argv=sys.argv,
+            bus_config=bus_config,
+            fleets=fleets,
+            deadline=args.deadline,
+            fleet_timeout=args.fleet_timeout,
+            announce=lambda text: print(f"cosim run: {text}", file=sys.stderr),
+        )
     except CosimError as exc:
         progress.close()
         print(f"cosim run: {exc}", file=sys.stderr)

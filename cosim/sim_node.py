@@ -31,6 +31,7 @@ from cosim import frames
 from cosim import messages as msg
 from cosim.bus import Bus
 from cosim.errors import MessageError
+from cosim.fleet import extrapolate
 from cosim.keys import Keys
 from cosim.recorder import Recorder
 from cosim.safety_check import overlapping, pair_distances
@@ -83,12 +84,18 @@ class SimNode:
     geometry : JunctionGeometry
     scenario : cosim.scenario.Scenario
     recorder : Recorder
-    fleets : list of str
-        Fleet names to assign joining vehicles to (round robin by load).
     local_nodes : list of callables
         In-process nodes' ``pump`` (embedded run), called while waiting.
     deadline : float
-        Wall seconds to wait for the states of one step.
+        Wall seconds to wait for every live fleet's answer to one step.
+
+    Fleets are found by their liveliness tokens (``alive/fleet-*``). A joining
+    vehicle goes to the live fleet with the fewest vehicles. A fleet whose token
+    disappears or that misses the deadline loses its vehicles: the sim extrapolates
+    their last state over the missed step and hands them, in the next world
+    snapshot, to another live fleet, which resumes them from that state. With no
+    live fleet left they go back to SUMO's driver model. A fleet that answers
+    again (or a new one) takes new vehicles. Every such event is recorded.
     """
 
     def __init__(
@@ -99,14 +106,19 @@ class SimNode:
         geometry: JunctionGeometry,
         scenario,
         recorder: Recorder,
-        fleets: list[str],
         local_nodes: list[Callable[[], int]] = (),  # type: ignore[assignment]
         deadline: float = 5.0,
     ) -> None:
         self.bus, self.keys, self.bridge, self.geometry = bus, keys, bridge, geometry
         self.scenario = scenario
         self.recorder = recorder
-        self.fleets = list(fleets)
+        self.live: list[str] = []  # fleets with a liveliness token, in order of appearance
+        self.unresponsive: set[str] = set()  # live but missed a deadline; no new vehicles
+        self.alive_events = bus.watch_liveliness(keys.all_alive)
+        self.fleet_done = bus.subscribe(keys.all_fleet_done)
+        self.handovers: list[tuple[int, float, str, str, str]] = []  # step, t, vehicle, from, to
+        self.fallbacks = 0
+        self._pending_handover: dict[str, str] = {}  # vehicle -> reason
         self.local_nodes = list(local_nodes)
         self.deadline = deadline
         self.zone = scenario.control_zone
@@ -158,12 +170,54 @@ class SimNode:
             s <= movement.junction_exit + self.zone.release_distance
         )
 
-    def _assign(self) -> str:
-        load = {f: 0 for f in self.fleets}
+    def _usable(self) -> list[str]:
+        return [f for f in self.live if f not in self.unresponsive]
+
+    def _assign(self, exclude: str = "") -> str | None:
+        """The usable fleet with the fewest controlled vehicles (ties: first seen)."""
+        usable = [f for f in self._usable() if f != exclude] or (
+            [exclude] if exclude in self._usable() else []
+        )
+        if not usable:
+            return None
+        load = {f: 0 for f in usable}
         for tr in self.vehicles.values():
             if tr.controlled and tr.fleet in load:
                 load[tr.fleet] += 1
-        return min(self.fleets, key=lambda f: (load[f], self.fleets.index(f)))
+        return min(usable, key=lambda f: (load[f], self.live.index(f)))
+
+    def _fleet_events(self, k: int, t: float) -> None:
+        """Apply liveliness changes: new fleets become usable, lost ones lose vehicles."""
+        for key, alive in self.alive_events.drain():
+            node = self.keys.node_of(key)
+            if node is None or not node.startswith("fleet"):
+                continue
+            if alive and node not in self.live:
+                self.live.append(node)
+                self.unresponsive.discard(node)
+                self.recorder.event(k, t, "", "fleet_up", node)
+            elif not alive and node in self.live:
+                self.live.remove(node)
+                self.unresponsive.discard(node)
+                self.recorder.event(k, t, "", "fleet_down", node)
+                for tr in self.vehicles.values():
+                    if tr.controlled and tr.fleet == node:
+                        self._pending_handover[tr.id] = f"{node} gone"
+
+    def wait_for_fleets(self, count: int, timeout: float) -> list[str]:
+        """Block until ``count`` fleets have liveliness tokens (or ``timeout`` wall seconds)."""
+        end = time.perf_counter() + timeout
+        while len(self.live) < count:
+            remaining = end - time.perf_counter()
+            if remaining <= 0:
+                break
+            self.bus.activity.clear()
+            for pump in self.local_nodes:
+                pump()
+            self._fleet_events(0, 0.0)
+            if len(self.live) < count:
+                self.bus.activity.wait(min(remaining, 0.5))
+        return list(self.live)
 
     # --- the step ----------------------------------------------------------------
     def step(self) -> dict:
@@ -172,6 +226,7 @@ class SimNode:
         view = self.bridge.step()
         w1 = time.perf_counter()
         k, t = self.step_index, view.time
+        self._fleet_events(k, t)
         left: list[str] = []
         for vid in view.arrived:
             tr = self.vehicles.pop(vid, None)
@@ -226,13 +281,30 @@ class SimNode:
                 left.append(vid)
                 self.recorder.event(k, t, vid, "leave", f"released at s = {s:.1f} m")
             elif tr.automated and not tr.controlled and not tr.released and in_zone:
-                tr.controlled = True
-                tr.fleet = self._assign()
-                tr.state = None
-                self.bridge.take_control(vid)
-                joined.append(msg.Join(vid, movement.id, tr.fleet))  # type: ignore[union-attr]
-                self.joined_total += 1
-                self.recorder.event(k, t, vid, "join", f"{movement.id} -> {tr.fleet}")  # type: ignore[union-attr]
+                fleet = self._assign()
+                if fleet is not None:
+                    tr.controlled = True
+                    tr.fleet = fleet
+                    tr.state = None
+                    self.bridge.take_control(vid)
+                    joined.append(msg.Join(vid, movement.id, tr.fleet))  # type: ignore[union-attr]
+                    self.joined_total += 1
+                    self.recorder.event(k, t, vid, "join", f"{movement.id} -> {tr.fleet}")  # type: ignore[union-attr]
+            elif tr.controlled and vid in self._pending_handover:
+                reason = self._pending_handover.pop(vid)
+                old = tr.fleet
+                fleet = self._assign(exclude=old)
+                if fleet is None:
+                    tr.controlled, tr.released = False, True
+                    self.bridge.release_control(vid)
+                    left.append(vid)
+                    self.fallbacks += 1
+                    self.recorder.event(k, t, vid, "fallback_sumo", f"{reason}; no live fleet")
+                else:
+                    tr.fleet = fleet
+                    joined.append(msg.Join(vid, movement.id, fleet))  # type: ignore[union-attr]
+                    self.handovers.append((k, t, vid, old, fleet))
+                    self.recorder.event(k, t, vid, "handover", f"{old} -> {fleet} ({reason})")
             controlled[i] = tr.controlled
             in_scope = in_zone and (tr.controlled or not tr.automated)
             movement_ids.append(movement.id if (movement is not None and in_scope) else "")
@@ -257,7 +329,10 @@ class SimNode:
         expected = {vid for i, vid in enumerate(ids) if controlled[i]}
         w2 = time.perf_counter()
         previous = {vid: self.vehicles[vid].state for vid in expected}
-        states = self._collect(k, expected)
+        states = self._collect(k, t, expected)
+        for vid in expected - states.keys():  # missed: carry the vehicle over the step
+            i = ids.index(vid)
+            states[vid] = self._carried(k, t, vid, X[i], U[i])
         w3 = time.perf_counter()
         self._write_back(states)
         self._record(k, t, ids, X, U, automated, controlled, movement_ids, s_list, previous)
@@ -279,9 +354,12 @@ class SimNode:
         self.step_index += 1
         return row
 
-    def _collect(self, k: int, expected: set[str]) -> dict[str, msg.VehicleState]:
-        """States of step k from the fleets, until all expected are in or the deadline."""
+    def _collect(self, k: int, t: float, expected: set[str]) -> dict[str, msg.VehicleState]:
+        """States of step k: until every owning fleet said done (or the deadline)."""
         got: dict[str, msg.VehicleState] = {}
+        owners = {self.vehicles[v].fleet for v in expected}
+        waiting = {f for f in self.live if f not in self.unresponsive} | owners
+        done: set[str] = set()
         end = time.perf_counter() + self.deadline
         activity = self.bus.activity
         while True:
@@ -289,15 +367,70 @@ class SimNode:
             for pump in self.local_nodes:
                 pump()
             self._drain(k, got, expected)
-            if expected <= got.keys():
+            self._drain_done(k, done)
+            self._fleet_events(k, t)
+            waiting &= set(self.live) | owners
+            if expected <= got.keys() and waiting <= done:
                 return got
             remaining = end - time.perf_counter()
             if remaining <= 0:
-                missing = sorted(expected - got.keys())
-                self.deadline_misses += 1
-                log.warning("step %d: no state from %s before the deadline", k, missing[:5])
-                return got
+                break
             activity.wait(remaining)
+        late = sorted((waiting - done) | {self.vehicles[v].fleet for v in expected - got.keys()})
+        self.deadline_misses += 1
+        for fleet in late:
+            if fleet in self.live:
+                self.unresponsive.add(fleet)
+            self.recorder.event(k, t, "", "deadline_miss", fleet)
+            log.warning("step %d: fleet %s missed the %.3f s deadline", k, fleet, self.deadline)
+        for vid in expected - got.keys():
+            self._pending_handover[vid] = f"{self.vehicles[vid].fleet} missed step {k}"
+        return got
+
+    def _drain_done(self, k: int, done: set[str]) -> None:
+        for key, payload in self.fleet_done.drain():
+            try:
+                m = msg.decode(msg.FleetDone, payload)
+            except MessageError as exc:
+                self.rejected.count(key, msg.reason(exc), exc)
+                continue
+            if m.run != self.keys.run:
+                self.rejected.count(key, "foreign_run")
+            elif m.step != k:
+                self.rejected.count(key, "stale" if m.step < k else "future")
+            else:
+                done.add(m.fleet)
+                if m.fleet in self.unresponsive:  # it answers again: it may take vehicles
+                    self.unresponsive.discard(m.fleet)
+                    self.recorder.event(k, m.t, "", "fleet_back", m.fleet)
+
+    def _carried(self, k: int, t: float, vid: str, X: np.ndarray, U: np.ndarray):
+        """A stand-in state for a vehicle whose fleet did not answer step k.
+
+        Its last state (``X``, ``U`` at ``t``) extrapolated over one step with the
+        input held (constant acceleration and yaw rate), so the vehicle moves on
+        without a jump and the fleet that takes it over resumes from here.
+        """
+        X1 = extrapolate(X[None], U[None], self.dt)[0]
+        prev = self.vehicles[vid].state
+        nan = math.nan
+        return msg.VehicleState(
+            schema=msg.SCHEMA,
+            run=self.keys.run,
+            step=k,
+            t=t + self.dt,
+            id=vid,
+            fleet=self.vehicles[vid].fleet,
+            X=X1.tolist(),
+            U=list(U),
+            udot=[0.0, 0.0],
+            plan_revision=prev.plan_revision if prev is not None else -1,
+            reference=prev.reference if prev is not None else X1[:2].tolist(),
+            error=[nan, nan, nan],
+            filter=msg.FilterStats(),
+            nr_us=nan,
+            qp_us=nan,
+        )
 
     def _drain(self, k, got, expected) -> None:
         for item in self.states.drain():

@@ -69,7 +69,7 @@ def wait_for_once(inbox) -> list:
 
 def test_bad_configuration_is_a_clear_error(tmp_path) -> None:
     with pytest.raises(BusError, match="mode"):
-        BusConfig(mode="router")
+        BusConfig(mode="broker")
     with pytest.raises(BusError, match="no such Zenoh configuration file"):
         BusConfig(config_file=tmp_path / "missing.json5").to_zenoh()
     bad = tmp_path / "bad.json5"

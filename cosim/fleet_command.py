@@ -1,0 +1,98 @@
+"""``cosim fleet --run RUN``: a process that hosts automated vehicles of a running run.
+
+It joins the run's Zenoh network (standard flags), fetches the resolved scenario
+from the sim (queryable ``cosim/<run>/scenario``), announces itself with a
+liveliness token (``alive/<name>``), takes the vehicles the sim assigns to it and
+answers every step until the sim ends the run (``end``) or disappears.
+
+Exit codes: 0 the run ended, 1 the sim vanished or the fleet broke, 2 bad input
+(flags, or no run of that name answered within ``--timeout``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import os
+import socket
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from cosim.bus import Bus, BusConfig, add_zenoh_arguments
+from cosim.errors import CosimError
+from cosim.fleet_node import FleetNode
+from cosim.keys import Keys
+from cosim.run import make_fleet
+from cosim.scenario import load_scenario
+
+log = logging.getLogger(__name__)
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+POLL_S = 0.2
+
+
+def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
+    p = sub.add_parser(name, help="host automated vehicles of a running run", description=__doc__)
+    p.add_argument("--run", required=True, dest="run_name", help="run name (printed by cosim run)")
+    p.add_argument("--name", help="fleet name, unique in the run (default fleet-<host>-<pid>)")
+    p.add_argument(
+        "--timeout", type=float, default=60.0, help="wall seconds to wait for the run's sim"
+    )
+    add_zenoh_arguments(p)
+
+
+def run(args: argparse.Namespace) -> int:
+    name = args.name or f"fleet-{socket.gethostname()}-{os.getpid()}"
+    if not name.startswith("fleet"):
+        print(
+            f"cosim fleet: --name {name!r}: expected a name starting with 'fleet'", file=sys.stderr
+        )
+        return EXIT_BAD_INPUT
+    keys = Keys(args.run_name)
+    try:
+        config = BusConfig.from_args(args)
+        with Bus(config) as bus:
+            payload = None
+            end = time.monotonic() + args.timeout
+            while payload is None and time.monotonic() < end:
+                payload = bus.fetch(keys.scenario, timeout=min(2.0, args.timeout))
+            if payload is None:
+                print(
+                    f"cosim fleet: no run {args.run_name!r} answered within {args.timeout:g} s "
+                    f"(is `cosim run --run {args.run_name}` running, and can this process reach "
+                    f"it: --connect {', '.join(config.connect) or '(none given)'}?)",
+                    file=sys.stderr,
+                )
+                return EXIT_BAD_INPUT
+            with tempfile.TemporaryDirectory() as tmp:
+                path = Path(tmp) / "config.json"
+                path.write_text(json.dumps(json.loads(payload)))
+                scenario = load_scenario(path)
+            node = FleetNode(
+                bus, keys, name, make_fleet(scenario, scenario.cbf_enabled), scenario.run.dt_sumo
+            )
+            sim_alive = bus.watch_liveliness(keys.alive("sim"))
+            seen_sim = False
+            log.info("%s joined run %s", name, args.run_name)
+            while node.ended is None:
+                node.pump(timeout=POLL_S)
+                for _, alive in sim_alive.drain():
+                    if alive:
+                        seen_sim = True
+                    elif seen_sim:
+                        print(
+                            f"cosim fleet {name}: the sim of {args.run_name!r} is gone",
+                            file=sys.stderr,
+                        )
+                        return EXIT_FAILED
+            print(
+                f"cosim fleet {name}: run {args.run_name!r} ended ({node.ended}); "
+                f"{node.steps} steps answered",
+                file=sys.stderr,
+            )
+            return EXIT_OK
+    except CosimError as exc:
+        print(f"cosim fleet {name}: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT if isinstance(exc, ValueError) else EXIT_FAILED

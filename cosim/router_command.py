@@ -1,0 +1,57 @@
+"""``cosim router``: a Zenoh router (a Python session in router mode) for multi-machine runs.
+
+Sim, fleets and dashboards then run in client mode and connect to it::
+
+    cosim router -l tcp/0.0.0.0:7447                     # on the router machine
+    cosim run four_way --fleets external --run r1 -m client -e tcp/ROUTER:7447
+    cosim fleet --run r1 -m client -e tcp/ROUTER:7447    # on each vehicle machine
+
+A ``zenohd`` built from crates.io serves the same purpose. The router runs until
+it gets SIGINT or SIGTERM (or ``--for`` wall seconds have passed).
+"""
+
+from __future__ import annotations
+
+import argparse
+import signal
+import sys
+import threading
+
+from cosim.bus import Bus, BusConfig
+from cosim.errors import BusError
+
+EXIT_OK, EXIT_BAD_INPUT = 0, 2
+
+
+def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
+    p = sub.add_parser(name, help="run a Zenoh router for multi-machine runs", description=__doc__)
+    p.add_argument(
+        "-l",
+        "--listen",
+        action="append",
+        metavar="ENDPOINT",
+        help="endpoint to listen on (default tcp/127.0.0.1:7447)",
+    )
+    p.add_argument(
+        "-e", "--connect", action="append", metavar="ENDPOINT", help="other routers to connect to"
+    )
+    p.add_argument("--for", dest="duration", type=float, help="stop after this many wall seconds")
+
+
+def run(args: argparse.Namespace) -> int:
+    listen = tuple(args.listen or ("tcp/127.0.0.1:7447",))
+    stop = threading.Event()
+    previous = {
+        sig: signal.signal(sig, lambda *_: stop.set()) for sig in (signal.SIGINT, signal.SIGTERM)
+    }
+    try:
+        with Bus(BusConfig(mode="router", listen=listen, connect=tuple(args.connect or ()))) as bus:
+            print(f"cosim router {bus.zid} listening on {', '.join(listen)}", flush=True)
+            stop.wait(args.duration)
+    except BusError as exc:
+        print(f"cosim router: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+    return EXIT_OK
