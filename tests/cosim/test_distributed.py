@@ -167,7 +167,7 @@ def start_and_kill(tmp_path: Path, run_name: str, victims: list[str]) -> tuple[P
                             os.kill(pid, signal.SIGKILL)
                     kill_step = m.step
         assert kill_step >= 0, "fleet-2 never answered with vehicles"
-        _, err = proc.communicate(timeout=RUN_TIMEOUT_S)
+        proc.communicate(timeout=RUN_TIMEOUT_S)
     finally:
         if proc.poll() is None:
             proc.kill()
