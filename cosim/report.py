@@ -292,9 +292,20 @@ def _json_or_none(path: Path) -> dict | None:
     return data if isinstance(data, dict) else None
 
 
-def _handovers(events) -> int:
+FLEET_EVENTS = (
+    "deadline_miss",
+    "fleet_up",
+    "fleet_down",
+    "fleet_back",
+    "handover",
+    "fallback_sumo",
+)
+
+
+def _event_counts(events) -> dict[str, int]:
+    """Counts of the distributed-run events (all zero in an embedded run)."""
     kinds = events["kind"].to_pylist()
-    return sum(1 for k in kinds if k == "handover")
+    return {kind: kinds.count(kind) for kind in FLEET_EVENTS}
 
 
 def build_report(
@@ -367,7 +378,13 @@ def build_report(
             f"(min {spacing['min_distance_m']:.2f} m)"
         )
     filt = filter_from_record(vehicles, scenario.run.substeps) if cbf_enabled else None
-    misses = sim.deadline_misses if sim is not None else deadline_misses
+    fleet_events = _event_counts(events)
+    if sim is not None:
+        misses = sim.deadline_misses
+    elif deadline_misses is not None:
+        misses = deadline_misses
+    else:  # a rebuild without a previous report: the recorded events
+        misses = fleet_events["deadline_miss"]
     report = {
         "schema": REPORT_SCHEMA,
         "run_dir": str(run_dir),
@@ -404,7 +421,8 @@ def build_report(
             "nr_us_per_vehicle_substep": _percentiles(ctrl["nr_us"].to_numpy()),
             "qp_us_per_vehicle_substep": _percentiles(ctrl["qp_us"].to_numpy()),
             "deadline_misses": misses,
-            "handovers": _handovers(events),
+            "handovers": fleet_events["handover"],
+            "fleet_events": fleet_events,
             "rtf": rtf,
         },
         "traffic": traffic,
