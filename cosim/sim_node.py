@@ -41,6 +41,9 @@ from planner import JunctionGeometry, Movement
 from planner.errors import GeometryError
 
 log = logging.getLogger(__name__)
+PLAUSIBLE_SPEED_FACTOR = 2.0  # states faster than this times planner.v_max are rejected
+JUMP_MARGIN_M = 1.0  # a state farther than speed * dt + this from the last one is rejected
+END_MARGIN_M = 15.0  # controlled vehicles are released this far before their exit lane ends
 
 
 @dataclass
@@ -119,6 +122,9 @@ class SimNode:
         self.handovers: list[tuple[int, float, str, str, str]] = []  # step, t, vehicle, from, to
         self.fallbacks = 0
         self._pending_handover: dict[str, str] = {}  # vehicle -> reason
+        self._poses: dict[str, np.ndarray] = {}  # controlled vehicles' states at this step
+        self.plausible_speed = PLAUSIBLE_SPEED_FACTOR * scenario.planner.v_max
+        self.a_bound = max(abs(scenario.limits.a_min), scenario.limits.a_max)
         self.local_nodes = list(local_nodes)
         self.deadline = deadline
         self.zone = scenario.control_zone
@@ -165,10 +171,17 @@ class SimNode:
             return float(np.concatenate(([0.0], np.cumsum(seg_len)))[i] + u[i] * seg_len[i])
 
     def _in_zone(self, movement: Movement, s: float) -> bool:
+        """Inside the control zone: from ``radius`` before the junction entry to
+        ``release_distance`` after its exit, and in any case ``END_MARGIN_M`` before the
+        end of the movement's exit lane (SUMO then drives the vehicle off the network:
+        a vehicle placed by ``moveToXY`` would be pinned at the lane end and never arrive).
+        """
         s_front = s + self.front_offset
-        return (s_front >= movement.junction_entry - self.zone.radius) and (
-            s <= movement.junction_exit + self.zone.release_distance
+        release = min(
+            movement.junction_exit + self.zone.release_distance,
+            movement.length - self.front_offset - END_MARGIN_M,
         )
+        return (s_front >= movement.junction_entry - self.zone.radius) and s <= release
 
     def _usable(self) -> list[str]:
         return [f for f in self.live if f not in self.unresponsive]
@@ -329,6 +342,7 @@ class SimNode:
         expected = {vid for i, vid in enumerate(ids) if controlled[i]}
         w2 = time.perf_counter()
         previous = {vid: self.vehicles[vid].state for vid in expected}
+        self._poses = {vid: X[i] for i, vid in enumerate(ids) if vid in expected}
         states = self._collect(k, t, expected)
         for vid in expected - states.keys():  # missed: carry the vehicle over the step
             i = ids.index(vid)
@@ -458,7 +472,23 @@ class SimNode:
         elif m.fleet != self.vehicles[m.id].fleet:
             self.rejected.count(key, "not_owner")
         else:
-            got[m.id] = m
+            reason = self._implausible(m)
+            if reason:
+                self.rejected.count(key, reason, f"{m.id} at step {k}")
+            else:
+                got[m.id] = m
+
+    def _implausible(self, m: msg.VehicleState) -> str:
+        """Why a well-formed state cannot be physical ("" if it can)."""
+        prev = self._poses.get(m.id)
+        speed = math.hypot(m.X[3], m.X[4])
+        if speed > self.plausible_speed:
+            return "implausible_speed"
+        if prev is not None:
+            reach = (max(speed, math.hypot(prev[3], prev[4])) + self.a_bound * self.dt) * self.dt
+            if math.hypot(m.X[0] - prev[0], m.X[1] - prev[1]) > reach + JUMP_MARGIN_M:
+                return "implausible_jump"
+        return ""
 
     def _write_back(self, states: dict[str, msg.VehicleState]) -> None:
         if not states:
