@@ -217,3 +217,65 @@ def test_with_every_fleet_killed_vehicles_fall_back_to_sumo(tmp_path) -> None:
     assert not still  # nobody is left under (dead) fleet control
     later = {r["id"] for r in v.to_pylist() if r["id"] in fallback and not r["controlled"]}
     assert later == fallback & set(v["id"].to_pylist())
+
+
+def test_external_fleets_that_never_come_time_out_clearly(tmp_path) -> None:
+    proc = subprocess.run(
+        cosim(
+            "run",
+            "four_way",
+            "--quiet",
+            "--until",
+            "5",
+            "--out",
+            str(tmp_path / "ext"),
+            "--fleets",
+            "external",
+            "--fleet-timeout",
+            "2",
+            "--run",
+            f"lonely-{os.getpid()}",
+        ),
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=RUN_TIMEOUT_S,
+        check=False,
+    )
+    assert proc.returncode == 1
+    assert "waiting up to 2 s for fleets: cosim fleet --run lonely-" in proc.stderr
+    assert "0 of 1 fleet(s) joined" in proc.stderr
+
+
+def test_a_fleet_for_a_run_nobody_serves_says_so(tmp_path) -> None:
+    proc = subprocess.run(
+        cosim("fleet", "--run", f"nobody-{os.getpid()}", "--timeout", "2", "-l", "tcp/127.0.0.1:0"),
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=RUN_TIMEOUT_S,
+        check=False,
+    )
+    assert proc.returncode == 2
+    assert "no run 'nobody-" in proc.stderr and "answered within 2 s" in proc.stderr
+
+
+@pytest.mark.parametrize(
+    ("args", "needle"),
+    [
+        (["--fleets", "-2"], "--fleets"),
+        (["--fleets", "many"], "--fleets"),
+        (["--deadline", "0"], "--deadline"),
+        (["-m", "broker"], "invalid choice"),
+    ],
+)
+def test_bad_distribution_flags_exit_2(args, needle, tmp_path) -> None:
+    proc = subprocess.run(
+        cosim("run", "four_way", "--quiet", "--until", "1", "--out", str(tmp_path / "o"), *args),
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=RUN_TIMEOUT_S,
+        check=False,
+    )
+    assert proc.returncode == 2 and needle in proc.stderr
