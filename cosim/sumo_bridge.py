@@ -145,7 +145,7 @@ class SumoBridge:
         ssm: bool = True,
     ) -> None:
         self.sumocfg = Path(sumocfg)
-        self.out_dir = Path(out_dir)
+        self.out_dir = Path(out_dir).resolve()  # SUMO resolves relative outputs against the sumocfg
         self.dt_sumo = float(dt_sumo)
         self.seed = int(seed)
         self.automated_types = tuple(automated_types)

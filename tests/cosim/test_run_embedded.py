@@ -129,3 +129,12 @@ def test_an_existing_run_folder_is_never_overwritten(tmp_path, capsys) -> None:
     assert main(["run", "four_way", "--until", "1", "--out", str(out), "--quiet"]) == 2
     assert "not empty" in capsys.readouterr().err
     assert (out / "keep.txt").read_text() == "precious"
+
+
+def test_a_relative_out_folder_is_relative_to_the_working_directory(tmp_path, monkeypatch) -> None:
+    """SUMO resolves relative output paths against the sumocfg; the run must not."""
+    monkeypatch.chdir(tmp_path)
+    code = main(["run", "four_way", "--until", "5", "--out", "rel/run", "--quiet"])
+    assert code in (EXIT_OK, EXIT_FAILED)
+    for name in ("report.json", "ssm.xml", "tripinfo.xml"):
+        assert (tmp_path / "rel" / "run" / name).is_file(), name
