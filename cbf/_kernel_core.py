@@ -57,8 +57,10 @@ from numba import njit
     F_WSTEER,
     F_OFFSET,
     F_VSTILL,
-) = range(18)
-N_FILTER = 18
+    F_STEERCORR,
+    F_CONETOL,
+) = range(20)
+N_FILTER = 20
 
 # FilterStatus codes (cbf.results.FilterStatus has the same values; a test checks).
 INACTIVE, ACTIVE, INFEASIBLE, INVALID_INPUT, HOLD = 0, 1, 2, 3, 4
@@ -228,6 +230,41 @@ def pair_barrier(dp, dv, da, dj, d_min, A, kappa1, z0, z_floor):
 
 
 @njit(cache=True)
+def cone(dpx, dpy, dvx, dvy, dax, day, djx, djy, d_min):
+    """Collision-cone barrier of one pair (ego minus neighbour), scalar core.
+
+    ``hc = p.v + |v| sqrt(|p|^2 - d^2)`` is >= 0 iff the constant-velocity
+    closest approach of the pair is >= d (or the pair is separating). Returns
+    ``(ok, hc, hcdot, hcddot, cx, cy)`` with ``c = d hcddot / d(relative jerk)``;
+    ``ok`` is False (values unusable) if ``|p| <= d`` or ``|v|`` is ~0.
+    Derivation in docs/safety_filter.md, section 3.
+    """
+    r2 = dpx * dpx + dpy * dpy
+    q = r2 - d_min * d_min
+    w2 = dvx * dvx + dvy * dvy
+    if q <= 1.0e-6 or w2 <= 1.0e-12:
+        return False, 0.0, 0.0, 0.0, 0.0, 0.0
+    s = math.sqrt(q)
+    w = math.sqrt(w2)
+    pv = dpx * dvx + dpy * dvy
+    pa = dpx * dax + dpy * day
+    va = dvx * dax + dvy * day
+    aa = dax * dax + day * day
+    pj = dpx * djx + dpy * djy
+    vj = dvx * djx + dvy * djy
+    hc = pv + w * s
+    # gradients h_p = v + w p / s, h_v = p + s v / w
+    hcdot = w2 + w * pv / s + pa + s * va / w
+    vhv = w * (w2 / s - pv * pv / (s * s * s))  # v^T H_pp v
+    cross = va + pv * (va / w) / s  # v^T H_pv a
+    aha = (s / w) * (aa - va * va / w2)  # a^T H_vv a
+    hpa = va + w * pa / s  # h_p . a
+    hvj = pj + s * vj / w  # h_v . j
+    hcddot = vhv + 2.0 * cross + aha + hpa + hvj
+    return True, hc, hcdot, hcddot, dpx + s * dvx / w, dpy + s * dvy / w
+
+
+@njit(cache=True)
 def input_box(u, phi, prm, lo, hi):
     """Box on the correction v from the input barriers and rate bounds.
 
@@ -251,8 +288,13 @@ def input_box(u, phi, prm, lo, hi):
     dr = prm[F_DRATE]
     lo[0] = min(max(-g * (u[0] - prm[F_AMIN]), -jmax), jmax) - phi[0]
     hi[0] = min(max(g * (prm[F_AMAX] - u[0]), -jmax), jmax) - phi[0]
-    lo[1] = min(max(-g * (u[1] + prm[F_DMAX]), -dr), dr) - phi[1]
-    hi[1] = min(max(g * (prm[F_DMAX] - u[1]), -dr), dr) - phi[1]
+    lo1 = min(max(-g * (u[1] + prm[F_DMAX]), -dr), dr) - phi[1]
+    hi1 = min(max(g * (prm[F_DMAX] - u[1]), -dr), dr) - phi[1]
+    # steering correction |v_delta| <= steer_correction_max, except where the
+    # input barrier itself demands more (the box is never empty)
+    cm = prm[F_STEERCORR]
+    lo[1] = max(lo1, min(-cm, hi1))
+    hi[1] = min(hi1, max(cm, lo1))
 
 
 # ---------------------------------------------------------------------------
@@ -363,6 +405,7 @@ def assemble_rows(
     gam = prm[F_GAMMA_U]
     a_min = prm[F_AMIN]
     jmax = prm[F_JERK]
+    ctol = prm[F_CONETOL]
     iw0 = 1.0 / prm[F_WJERK]
     iw1 = 1.0 / prm[F_WSTEER]
     dropped = np.zeros(N, dtype=np.int64)
@@ -383,6 +426,7 @@ def assemble_rows(
         if not valid[i]:
             continue
         still = kin[i, KSTILL] > 0.0
+        inside_hold = False
         count = 0
         for j in range(M):
             if j == i or not valid[j] or not nbok[j] or ident[j] == ident[i]:
@@ -406,8 +450,34 @@ def assemble_rows(
                 z0,
                 zf,
             )
-            g0 = nx * kin[i, KB00] + ny * kin[i, KB10]
-            g1 = nx * kin[i, KB01] + ny * kin[i, KB11]
+            # passing pair (collision cone, section 3): parallel or antiparallel
+            # headings and a valid cone chain (constant-velocity closest approach
+            # >= d: hc >= 0, and its lift hc' + kappa1 hc >= 0), used only where
+            # the braking-aware row would act -> the cone's row
+            cx = nx
+            cy = ny
+            if ctol > 0.0 and r > d_min and h2dot + k2 * h2 < 0.0:
+                dpsi = math.sin(X[i, 2] - X[j, 2])
+                if abs(dpsi) <= ctol:
+                    okc, hc, hcd, hcdd, ccx, ccy = cone(
+                        dx,
+                        dy,
+                        kin[i, KVX] - kin[j, KVX],
+                        kin[i, KVY] - kin[j, KVY],
+                        kin[i, KAX] - kin[j, KAX],
+                        kin[i, KAY] - kin[j, KAY],
+                        kin[i, KJX] - kin[j, KJX],
+                        kin[i, KJY] - kin[j, KJY],
+                        d_min,
+                    )
+                    if okc and hc > 0.0 and hcd + k1 * hc >= 0.0:
+                        h1 = hc / r
+                        h2 = hcd + k1 * hc
+                        h2dot = hcdd + k1 * hcd
+                        cx = ccx
+                        cy = ccy
+            g0 = cx * kin[i, KB00] + cy * kin[i, KB10]
+            g1 = cx * kin[i, KB01] + cy * kin[i, KB11]
             if not coop[j]:
                 rho = 1.0
             elif share > 0.0:
@@ -415,17 +485,27 @@ def assemble_rows(
             else:
                 # authority split: the pair's joint min-norm correction of this row
                 # (neighbour row = -n^T B_j; both vehicles compute the same split)
-                e0 = nx * kin[j, KB00] + ny * kin[j, KB10]
-                e1 = nx * kin[j, KB01] + ny * kin[j, KB11]
+                e0 = cx * kin[j, KB00] + cy * kin[j, KB10]
+                e1 = cx * kin[j, KB01] + cy * kin[j, KB11]
                 ai = g0 * g0 * iw0 + g1 * g1 * iw1
                 aj = e0 * e0 * iw0 + e1 * e1 * iw1
                 rho = ai / (ai + aj) if ai + aj > 0.0 else 0.5
             rhs = -rho * (h2dot + k2 * h2)
             replaced = False
+            closing = nx * math.cos(X[i, 2]) + ny * math.sin(X[i, 2]) < 0.0
+            if r < d_min and closing:
+                # inside rule (section 6): inside the barrier, a vehicle whose
+                # forward motion closes the gap brakes to rest and holds, whatever
+                # its share of the pair row: adot <= -gamma (a - a_hold) in the box
+                a_hold = 0.0 if X[i, 3] <= 0.0 and U[i, 0] < 0.0 else 0.5 * a_min
+                ub = min(max(-gam * (U[i, 0] - a_hold), -jmax), jmax) - Udot[i, 0]
+                hi[q, 0] = min(hi[q, 0], ub)
+                if still:
+                    inside_hold = True
             if still and rhs > 0.0 and g0 * g0 + g1 * g1 <= NO_AUTHORITY:
                 # standstill rule (see Notes)
                 replaced = True
-                if nx * math.cos(X[i, 2]) + ny * math.sin(X[i, 2]) < 0.0:
+                if closing:
                     # hold row adot <= ub: at rest keep a <= 0 (a_hold = 0); still
                     # rolling (0 < V <= v_still), brake towards a_hold = a_min / 2
                     a_hold = 0.0 if X[i, 3] <= 0.0 else 0.5 * a_min
@@ -456,6 +536,7 @@ def assemble_rows(
             dist[q, slot] = r
             H1[q, slot] = h1
             H2[q, slot] = h2
+        hold[q] = hold[q] or inside_hold
     return dropped
 
 
@@ -677,23 +758,29 @@ def solve_batch(G, b, lo, hi, sw, warm, V, lam, status):
 
 
 @njit(cache=True)
-def fallback(U_i, Phi_i, prm, Gq, bq, udot_q, v_q):
-    """Maximum braking ramp, zero steering rate (clipped into its box).
+def fallback(U_i, Phi_i, prm, Gq, bq, loq, hiq, udot_q, v_q):
+    """Fallback of an infeasible QP: the longitudinal extreme, the tracker's steering.
 
+    Maximum braking (the low end of the jerk box, which includes the inside
+    rule's hold bound) unless every spacing row that the jerk can move wants
+    *more* jerk (``G[k, 0] >= 0``: every such neighbour is behind, forward motion
+    opens every gap) and one of them is violated: then the high end (escape
+    forward). The steering rate is the tracker's nominal one, clipped into its
+    box (lane keeping; the braking argument of h1 does not use the steering).
     Writes the rate and the correction; returns the slack: the largest violation
     [m/s^3] of a spacing row by the returned rate (0 if none).
     """
-    g = prm[F_GAMMA_U]
-    jmax = prm[F_JERK]
-    drate = prm[F_DRATE]
-    a = U_i[0]
-    d = U_i[1]
-    udot_q[0] = min(max(-g * (a - prm[F_AMIN]), -jmax), jmax)
-    lo_d = min(max(-g * (d + prm[F_DMAX]), -drate), drate)
-    hi_d = min(max(g * (prm[F_DMAX] - d), -drate), drate)
-    udot_q[1] = min(max(0.0, lo_d), hi_d)
-    v_q[0] = udot_q[0] - Phi_i[0]
-    v_q[1] = udot_q[1] - Phi_i[1]
+    forward = False
+    for k in range(bq.shape[0]):
+        if Gq[k, 0] < -ZERO_ROW:
+            forward = False
+            break
+        if Gq[k, 0] > ZERO_ROW and bq[k] > 0.0:
+            forward = True
+    v_q[0] = hiq[0] if forward else loq[0]
+    v_q[1] = min(max(0.0, loq[1]), hiq[1])
+    udot_q[0] = Phi_i[0] + v_q[0]
+    udot_q[1] = Phi_i[1] + v_q[1]
     worst = 0.0
     for k in range(bq.shape[0]):
         viol = bq[k] - Gq[k, 0] * v_q[0] - Gq[k, 1] * v_q[1]
@@ -796,7 +883,7 @@ def filter_fleet(
         for k in range(m):
             active[q, k] = False
         if valid[i]:
-            slack[q] = fallback(U[i], Phi[i], prm, G[q], b[q], udot[q], V[q])
+            slack[q] = fallback(U[i], Phi[i], prm, G[q], b[q], lo[q], hi[q], udot[q], V[q])
             status[q] = INFEASIBLE
         else:
             udot[q, 0] = -jmax

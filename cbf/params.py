@@ -17,6 +17,7 @@ from cbf._kernel_core import (
     F_AMAX,
     F_AMIN,
     F_BRAKE,
+    F_CONETOL,
     F_DMAX,
     F_DMIN,
     F_DRATE,
@@ -27,6 +28,7 @@ from cbf._kernel_core import (
     F_OFFSET,
     F_RADIUS,
     F_SHARE,
+    F_STEERCORR,
     F_VSTILL,
     F_WHEELBASE,
     F_WJERK,
@@ -162,6 +164,17 @@ class FilterParams:
         (``a < 0``) is standing, or in the last v_still of its stop. The barrier
         model gives it no acceleration and no authority (it cannot reverse), and
         the standstill rule applies (docs/safety_filter.md, section 6).
+    steer_correction_max : float
+        Largest steering-rate correction |v_delta| [rad/s] the filter may add to
+        the tracker's rate (the input barrier on delta may still demand more).
+        Spacing is kept by braking and accelerating; steering only trims, so the
+        filter cannot steer a vehicle off its lane (docs/safety_filter.md, section 4).
+    cone_heading_tol : float
+        Heading tolerance [rad] (in [0, pi/2]) of the collision-cone barrier: a pair
+        whose headings are parallel or antiparallel within it, and whose
+        constant-velocity closest approach is >= d_min + margin, is constrained by
+        the cone barrier instead of the braking-aware one when that is larger
+        (passing traffic on parallel lanes does not brake). 0 disables the cone.
     """
 
     d_min: float = 5.0
@@ -182,6 +195,8 @@ class FilterParams:
     distance_floor: float = 1.0e-3
     bounds: InputBounds = field(default_factory=InputBounds)
     standstill_speed: float = 0.1
+    steer_correction_max: float = 0.05
+    cone_heading_tol: float = 0.15
 
     def __post_init__(self) -> None:
         _positive(
@@ -203,6 +218,16 @@ class FilterParams:
         if _finite(self, "standstill_speed") < 0.0:
             raise FilterParameterError(
                 f"FilterParams.standstill_speed = {self.standstill_speed!r}: expected a number >= 0"
+            )
+        if _finite(self, "steer_correction_max") < 0.0:
+            raise FilterParameterError(
+                f"FilterParams.steer_correction_max = {self.steer_correction_max!r}: "
+                "expected a number >= 0"
+            )
+        if not 0.0 <= _finite(self, "cone_heading_tol") <= 0.5 * math.pi:
+            raise FilterParameterError(
+                f"FilterParams.cone_heading_tol = {self.cone_heading_tol!r}: expected a "
+                "value in [0, pi/2]"
             )
         if _finite(self, "margin") < 0.0:
             raise FilterParameterError(
@@ -266,6 +291,8 @@ class FilterParams:
         v[F_WSTEER] = self.weight_steer_rate
         v[F_OFFSET] = self.barrier_offset
         v[F_VSTILL] = self.standstill_speed
+        v[F_STEERCORR] = self.steer_correction_max
+        v[F_CONETOL] = math.sin(self.cone_heading_tol)
         return v
 
     def sqrt_weights(self) -> np.ndarray:

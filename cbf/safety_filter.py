@@ -328,18 +328,22 @@ class SafetyFilter:
         slack[:] = 0.0
         bad = ~optimal
         if bad.any():
-            self._fallback(ctrl, U, Phi, ego_ok, bad, G, b, V, udot, slack, lam, status)
+            self._fallback(ctrl, U, Phi, ego_ok, bad, G, b, lo, hi, V, udot, slack, lam, status)
         active[:] = lam > 0.0
         return int(M - np.count_nonzero(valid))
 
-    def _fallback(self, ctrl, U, Phi, ego_ok, bad, G, b, V, udot, slack, lam, status) -> None:
-        """Maximum braking ramp, zero steering rate (the fast path's fallback)."""
+    def _fallback(
+        self, ctrl, U, Phi, ego_ok, bad, G, b, lo, hi, V, udot, slack, lam, status
+    ) -> None:
+        """The fast path's fallback (:func:`cbf._kernel_core.fallback`)."""
         jmax = self.params.bounds.jerk_max
         for q in np.flatnonzero(bad):
             i = ctrl[q]
             lam[q] = 0.0
             if ego_ok[q]:
-                slack[q] = fallback(U[i], Phi[i], self._prm, G[q], b[q], udot[q], V[q])
+                slack[q] = fallback(
+                    U[i], Phi[i], self._prm, G[q], b[q], lo[q], hi[q], udot[q], V[q]
+                )
                 status[q] = FilterStatus.INFEASIBLE
                 log.debug("vehicle %d: QP infeasible, fallback braking, slack %.3g", i, slack[q])
             else:

@@ -138,8 +138,20 @@ class Run:
         return float(self.distances().min())
 
 
-def simulate(case: Case, use_filter: bool, params: FilterParams | None = None) -> Run:
-    """Closed loop of ``case`` with (or without) the safety filter."""
+def simulate(
+    case: Case,
+    use_filter: bool,
+    params: FilterParams | None = None,
+    speed0: np.ndarray | None = None,
+    accel0: np.ndarray | None = None,
+    lead: np.ndarray | None = None,
+) -> Run:
+    """Closed loop of ``case`` with (or without) the safety filter.
+
+    ``speed0`` (N,) [m/s] and ``accel0`` (N,) [m/s^2] override the initial speed
+    (default: the reference speed) and acceleration command (default 0); ``lead``
+    (N,) [m] starts the references that far ahead of the vehicles.
+    """
     plant = BicycleParams()
     limits = InputLimits()
     tp = TrackerParams()
@@ -154,15 +166,21 @@ def simulate(case: Case, use_filter: bool, params: FilterParams | None = None) -
     X = np.zeros((n, 6))
     X[:, :2] = case.start
     X[:, 2] = psi
-    X[:, 3] = speed
+    X[:, 3] = speed if speed0 is None else speed0
     U = np.zeros((n, 2))
+    if accel0 is not None:
+        U[:, 0] = accel0
+    e = np.divide(
+        case.velocity, speed[:, None], out=np.zeros_like(case.velocity), where=speed[:, None] > 0
+    )
+    ref_start = case.start + (0.0 if lead is None else lead[:, None] * e)
     K = round(case.duration / DT_S)
     Xs, Us = [X.copy()], [U.copy()]
     nominal, applied, results = [], [], []
     for k in range(K):
         t = k * DT_S
         tT = t + tp.horizon
-        R, Rdot = reference(case.start[idx], case.velocity[idx], case.travel[idx], tT)
+        R, Rdot = reference(ref_start[idx], case.velocity[idx], case.travel[idx], tT)
         rates = kernel.rates(X[idx], U[idx], R, Rdot, DT_S)
         phi = kernel.limit(U[idx], rates.udot, DT_S)
         Phi = np.zeros((n, 2))

@@ -80,17 +80,19 @@ def test_outside_the_barrier_a_parked_car_is_free():
     np.testing.assert_array_equal(res.udot, Phi)
 
 
-def test_without_the_standstill_band_braking_is_credited_as_reversing():
+def test_without_the_standstill_band_the_inside_rule_still_brakes():
     """standstill_speed = 0: the moving model for a car rolling at 0.05 m/s.
 
-    Its braking (a = -2 m/s^2) counts as separation in the model although the car
-    will stop, not reverse: the row is satisfied, nothing is held. This is the
-    blind spot that let the head-on pair creep below 5 m in a long run; the
-    default band (0.1 m/s) holds it instead.
+    Its braking (a = -2 m/s^2) counts as separation in the moving model although
+    the car will stop, not reverse. This blind spot let the head-on pair creep
+    below 5 m in a long run; it used to be closed only by the band (the test then
+    asserted INACTIVE here). The inside rule now closes it without the band: the
+    pair is inside d_min + margin and forward motion closes the gap, so the car
+    brakes towards a_min / 2 whatever the band says.
     """
     X, U, Phi = parked(speed0=ROLL_MPS)
-    Phi[0, 0] = 0.0  # keeps braking: the moving model calls that safe
+    Phi[0, 0] = 0.0
     res = SafetyFilter(FilterParams(standstill_speed=0.0)).filter(X, U, Phi)
-    assert res.status[0] == FilterStatus.INACTIVE
+    assert res.udot[0, 0] < 0.0
     banded = SafetyFilter().filter(X, U, Phi)
     assert banded.status[0] == FilterStatus.HOLD and banded.udot[0, 0] < 0.0

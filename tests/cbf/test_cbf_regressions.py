@@ -1,0 +1,133 @@
+"""Regressions from the four_way co-simulation, reproduced without SUMO.
+
+Closed loops with the real tracker and plant (``cbf_scenarios.simulate``):
+
+1. standstill creep: a car nearly at rest inside the barrier, next to a stopped
+   automated car on the parallel lane, with its reference far ahead, crept
+   towards it through the barrier (4.96 m -> 3.20 m in the co-simulation);
+2. lateral excursion: two cars on parallel lanes 3.2 m apart that must stagger
+   were steered off their lanes by the filter;
+3. passing traffic: two cars on opposing lanes 5.6 m apart braked hard although
+   they pass at 5.6 m > d_min + margin.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from cbf_scenarios import Case, simulate
+
+from cbf import FilterStatus
+
+D_MIN_M = 5.0
+SPACING_TOL_M = 0.05
+LANE_TOL_M = 0.3  # allowed lateral deviation from the lane while staggering
+CREEP_TOL_M = 1e-3  # allowed decrease of the distance inside the barrier
+RATE_EQ_TOL = 1e-12
+
+
+def creep_case() -> Case:
+    """N_S_0.1 / N_S_1.2 of the four_way run: two southbound lanes at x = -6.0
+    and -2.8 m; the ego rolls at 0.1 m/s, 4.9 m from the stopped car ahead-right;
+    its reference runs 6 m ahead at 3 m/s (the tracker keeps pushing forward)."""
+    return Case(
+        "creep",
+        np.array([[-6.0, 164.8], [-2.8, 161.1]]),
+        np.array([[0.0, -3.0], [0.0, -1e-9]]),
+        np.array([200.0, 0.0]),
+        40.0,
+        np.array([True, True]),
+    )
+
+
+@pytest.fixture(scope="module")
+def creep():
+    case = creep_case()
+    run = simulate(
+        case,
+        True,
+        speed0=np.array([0.1, 0.0]),
+        accel0=np.array([-0.05, 0.1]),
+        lead=np.array([6.0, 1.5]),
+    )
+    return case, run
+
+
+def test_a_car_inside_the_barrier_does_not_creep_towards_its_neighbour(creep):
+    _, run = creep
+    d = run.distances()[:, 0, 1]
+    assert d[0] < D_MIN_M + 0.1  # starts inside the barrier
+    # the distance never falls below its start (minus the stopping roll at 0.1 m/s)
+    assert d.min() >= d[0] - 0.01
+    # and once the car is at rest it holds: no creep at all
+    k = int(np.argmax(run.X[:, 0, 3] <= 0.0))
+    assert d[k:].min() >= d[k] - CREEP_TOL_M
+    # while the pair is inside the barrier the ego never gets going
+    inside = d < D_MIN_M + 0.1
+    assert run.X[inside, 0, 3].max() <= 0.1 + 1e-9
+
+
+def test_the_creep_case_has_no_fallback_on_the_held_car(creep):
+    _, run = creep
+    status = np.array([r.status[0] for r in run.results])
+    assert np.count_nonzero(status == FilterStatus.INFEASIBLE) == 0
+
+
+def parallel_case() -> Case:
+    """Eastbound lanes at y = 0 and y = -3.2 m; the car on the right lane starts
+    12 m behind and its reference is 3 m/s faster: it would pass side by side."""
+    return Case(
+        "parallel",
+        np.array([[0.0, 0.0], [-12.0, -3.2]]),
+        np.array([[10.0, 0.0], [13.0, 0.0]]),
+        np.array([250.0, 320.0]),
+        8.0,  # later the front car, pushed ahead of its reference by its share,
+        # meets the tracker's overshoot behaviour (docs/safety_filter.md, section 9)
+        np.array([True, True]),
+    )
+
+
+@pytest.fixture(scope="module")
+def parallel():
+    case = parallel_case()
+    return case, simulate(case, False), simulate(case, True)
+
+
+def test_parallel_lanes_unfiltered_pass_side_by_side(parallel):
+    _, unfiltered, _ = parallel
+    assert unfiltered.min_distance() < 3.5
+
+
+def test_parallel_lanes_stagger_by_braking_and_stay_on_their_lanes(parallel):
+    case, _, filtered = parallel
+    assert filtered.min_distance() >= D_MIN_M - SPACING_TOL_M
+    lateral = filtered.X[:, :, 1] - case.start[None, :, 1]
+    assert np.abs(lateral).max() <= LANE_TOL_M
+
+
+def opposing_case(lateral: float) -> Case:
+    """Two cars at 13.5 m/s towards each other (closing 27 m/s), lanes ``lateral`` apart."""
+    return Case(
+        "opposing",
+        np.array([[-100.0, -0.5 * lateral], [100.0, 0.5 * lateral]]),
+        np.array([[13.5, 0.0], [-13.5, 0.0]]),
+        np.array([300.0, 300.0]),
+        14.0,
+        np.array([True, True]),
+    )
+
+
+def test_opposing_lanes_pass_without_braking():
+    case = opposing_case(5.6)
+    run = simulate(case, True)
+    assert run.min_distance() >= 5.6 - 0.05
+    np.testing.assert_allclose(run.applied, run.nominal, atol=RATE_EQ_TOL, rtol=0.0)
+    # both pass at speed
+    assert run.X[:, :, 3].min() >= 13.0
+
+
+def test_head_on_on_one_lane_still_stops():
+    case = opposing_case(0.0)
+    run = simulate(case, True)
+    assert run.min_distance() >= D_MIN_M - SPACING_TOL_M
+    assert np.all(run.X[-1, :, 3] <= 0.05)
