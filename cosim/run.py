@@ -224,6 +224,7 @@ def run_embedded(
         config = replace(config, listen=(f"tcp/127.0.0.1:{free_port()}",))
     children: list[subprocess.Popen] = []
     fleet_nodes: list[FleetNode] = []
+    interrupted = False
     with Bus(config) as bus:
         bus.serve(keys.scenario, json.dumps(scenario.resolved()).encode())
         bus.token(keys.alive("sim"))
@@ -284,6 +285,10 @@ def run_embedded(
                     row = sim.step()
                     if progress is not None:
                         progress(row["t"], duration, row)
+            except KeyboardInterrupt:  # Ctrl-C / SIGINT: stop here, keep a readable record
+                interrupted = True
+                log.warning("interrupted at t = %.1f s; the record and report are partial",
+                            sim.step_index * sim.dt)
             finally:
                 bridge.close()
                 bus.put(
@@ -298,6 +303,9 @@ def run_embedded(
                         )
                     ),
                 )
+                for pump in local:  # count what arrived too late for the last step
+                    pump()
+                sim.drain_leftovers()
                 for step, t, vid, kind, detail in planner_node.events:
                     recorder.event(step, t, vid, kind, detail)
                 rows = recorder.close()
@@ -314,15 +322,16 @@ def run_embedded(
         "planner": planner_node.rejected.as_dict(),
         **{f.name: f.rejected.as_dict() for f in fleet_nodes},
     }
+    man.update(complete=not interrupted, interrupted=interrupted)
+    write_json(out_dir / "manifest.json", man)
     report = build_report(
         out_dir, scenario, sim, wall_s=wall, rejected=rejected, cbf_enabled=cbf_enabled
     )
     write_report(out_dir, report)
     man.update(
-        complete=True,
         finished_utc=dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
         wall_s=wall,
         record_rows=rows,
     )
     write_json(out_dir / "manifest.json", man)
-    return RunOutcome(out_dir, report, bool(report["pass"]))
+    return RunOutcome(out_dir, report, bool(report["pass"]) and not interrupted)

@@ -401,6 +401,12 @@ class SimNode:
             self._pending_handover[vid] = f"{self.vehicles[vid].fleet} missed step {k}"
         return got
 
+    def drain_leftovers(self) -> None:
+        """At the end: decode and count whatever still waits in the inboxes (late or junk)."""
+        k = self.step_index
+        self._drain(k, {}, set())
+        self._drain_done(k, set())
+
     def _drain_done(self, k: int, done: set[str]) -> None:
         for key, payload in self.fleet_done.drain():
             try:

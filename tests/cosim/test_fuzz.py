@@ -13,6 +13,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import signal
 import socket
 import subprocess
 import sys
@@ -32,7 +33,7 @@ from cosim.recorder import read_table
 
 ROOT = Path(__file__).resolve().parents[2]
 N_PER_TYPE = 10_000
-RUN_UNTIL_S = "250"  # long enough that the run outlives the fuzzing (about 20 s of it)
+RUN_UNTIL_S = "3600"  # the fuzzed run is stopped with SIGINT once the fuzzing is done
 RUN_TIMEOUT_S = 900
 EQUIVALENCE_TOL_M = 1e-9  # junk must not change a single trajectory
 RUN = f"fuzz-{os.getpid()}"
@@ -147,7 +148,7 @@ def mutations(valid: dict) -> st.SearchStrategy[bytes]:
     )
 
 
-def start(out: Path, *extra: str) -> subprocess.Popen:
+def start(out: Path, until: str, *extra: str) -> subprocess.Popen:
     return subprocess.Popen(
         [
             sys.executable,
@@ -157,7 +158,7 @@ def start(out: Path, *extra: str) -> subprocess.Popen:
             "four_way",
             "--quiet",
             "--until",
-            RUN_UNTIL_S,
+            until,
             "--out",
             str(out),
             *extra,
@@ -172,13 +173,15 @@ def start(out: Path, *extra: str) -> subprocess.Popen:
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     base = tmp_path_factory.mktemp("fuzz")
-    fuzzed = start(base / "fuzzed", "--run", RUN, "-l", f"tcp/127.0.0.1:{PORT}")
+    fuzzed = start(base / "fuzzed", RUN_UNTIL_S, "--run", RUN, "-l", f"tcp/127.0.0.1:{PORT}")
     bus = Bus(BusConfig(listen=(), connect=(f"tcp/127.0.0.1:{PORT}",)))
     end = time.monotonic() + 120
     bus.open()
     alive = bus.watch_liveliness(KEYS.alive("fleet-0"))
     while alive.get(timeout=1.0) is None:  # the run's fleet is up: the run is on the bus
-        assert time.monotonic() < end, "the fuzzed run never came up"
+        if fuzzed.poll() is not None or time.monotonic() > end:
+            fuzzed.kill()
+            pytest.fail(f"the fuzzed run never came up: {fuzzed.communicate()[1][-2000:]}")
     sent: dict[str, int] = {}
     yield bus, sent, base, fuzzed
     bus.close()
@@ -210,11 +213,12 @@ def test_fuzz_one_message_type(runs, kind) -> None:
 
 def test_run_survived_counted_everything_and_is_unchanged(runs) -> None:
     bus, sent, base, fuzzed = runs
-    assert bus.alive(KEYS.alive("sim")), (
-        "the run ended before the fuzzing did: lengthen RUN_UNTIL_S"
-    )
-    assert fuzzed.wait(timeout=RUN_TIMEOUT_S) in (0, 1), fuzzed.stderr.read()[-2000:]
-    clean = start(base / "clean")  # after, not alongside: the two would share 2 cores
+    assert bus.alive(KEYS.alive("sim")), "the fuzzed run ended before the fuzzing did"
+    fuzzed.send_signal(signal.SIGINT)  # a partial run: its report is still written
+    assert fuzzed.wait(timeout=RUN_TIMEOUT_S) == 1, fuzzed.stderr.read()[-2000:]
+    steps = len(read_table(base / "fuzzed", "steps"))
+    assert steps > 0
+    clean = start(base / "clean", f"{steps * 0.1:.1f}")  # same steps, after: no shared cores
     assert clean.wait(timeout=RUN_TIMEOUT_S) in (0, 1)
     report = json.loads((base / "fuzzed" / "report.json").read_text())
     rejected = report["rejected_messages"]
