@@ -75,6 +75,8 @@ STATUS_INFEASIBLE = 1
 
 NEUTRAL_RHS = -1.0  # right-hand side of an unused (neutralised) row: 0 . v >= -1
 NO_AUTHORITY = 1.0e-24  # |G|^2 below this: the ego's rate cannot move the row
+CONE_OPPOSING_TOL = 1.0  # rad: heading gate of the cone for opposing pairs (cos dpsi < 0)
+SIN_OPPOSING = math.sin(CONE_OPPOSING_TOL)
 
 # Columns of the per-vehicle kinematics work array (see _fleet_kinematics).
 KX, KY, KVX, KVY, KAX, KAY, KJX, KJY, KB00, KB10, KB01, KB11, KSTILL = range(13)
@@ -458,7 +460,11 @@ def assemble_rows(
             cy = ny
             if ctol > 0.0 and r > d_min and h2dot + k2 * h2 < 0.0:
                 dpsi = math.sin(X[i, 2] - X[j, 2])
-                if abs(dpsi) <= ctol:
+                # opposing pairs keep the cone up to CONE_OPPOSING_TOL: a car turning
+                # off an opposing lane left the 0.15 rad gate while passing (four_way
+                # t = 232.8 s) and the jump to the braking row made the QP infeasible
+                opposing = math.cos(X[i, 2] - X[j, 2]) < 0.0 and abs(dpsi) <= SIN_OPPOSING
+                if abs(dpsi) <= ctol or (ctol > 0.0 and opposing):
                     okc, hc, hcd, hcdd, ccx, ccy = cone(
                         dx,
                         dy,

@@ -131,3 +131,39 @@ def test_head_on_on_one_lane_still_stops():
     run = simulate(case, True)
     assert run.min_distance() >= D_MIN_M - SPACING_TOL_M
     assert np.all(run.X[-1, :, 3] <= 0.05)
+
+
+# --- turning car next to opposing through traffic (four_way, t = 232.8 s) -------------
+#
+# S_E_0.3 turns right out of S2C_0 at 4.9 m/s while N_S_1.4 comes through on the
+# opposing inner lane at 13.9 m/s, 36 m away: their constant-velocity closest approach
+# is > d_min (they pass). The heading difference had just left the old cone gate
+# (|sin(dpsi)| = 0.1507 > 0.15 rad): the pair switched from the valid cone row
+# (h1 = +0.76) to the braking-aware row (h1 = -3.93 m/s), the QP became infeasible
+# for both and both fallbacks braked hard (the start of the t >= 233 s jam).
+TURN_X = np.array(
+    [
+        [
+            6.5187472082365145,
+            -15.098588518465711,
+            1.4194762127966152,
+            4.925796131837772,
+            -0.35683702242310505,
+            -0.25408169520355517,
+        ],
+        [-2.8, 19.703999977032925, -1.5707963267948966, 13.89000000512225, 0.0, 0.0],
+    ]
+)
+TURN_U = np.array([[-0.11691148456474487, -0.15264076796879986], [-1.4e-08, 0.0]])
+TURN_PHI = np.array([[-0.19163426892023827, -0.11955102889745368], [-2.3e-08, 0.0]])
+NOMINAL_TOL = 1e-9  # the passing pair's output equals its nominal rates
+
+
+def test_a_turning_car_passing_opposing_traffic_keeps_the_cone_row():
+    from cbf import FilterParams, SafetyFilter
+
+    res = SafetyFilter(FilterParams()).filter(TURN_X, TURN_U, TURN_PHI)
+    status = [FilterStatus(s) for s in res.status]
+    assert FilterStatus.INFEASIBLE not in status
+    assert np.all(res.h1[:, 0] > 0.0)
+    np.testing.assert_allclose(res.udot, TURN_PHI, atol=NOMINAL_TOL)
