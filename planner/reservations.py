@@ -50,6 +50,7 @@ class Slot:
     occupancies: dict[str, tuple[float, float]] = field(default_factory=dict)
     profile: SpeedProfile | None = None
     human: bool = False
+    outgoing_edge: str = ""  # edge of ``outgoing``: parallel exit lanes share the exit gap
 
 
 def gap_time(params: PlannerParams, v_lead: float, v_follow: float) -> float:
@@ -120,6 +121,7 @@ def human_slot(
         vehicle_id=vehicle_id,
         incoming=route.movement.incoming.id,
         outgoing=route.movement.outgoing.id,
+        outgoing_edge=route.movement.outgoing.edge_id,
         s=s,
         v_cross=min(route.v_cross, max(v, params.human_v_floor)),
         arrival=window(route.entry - front, route.entry - front),
@@ -152,6 +154,7 @@ def forbidden_arrivals(
     offsets, exit_offset = crossing_offsets(route, params, v_cross)
     clearance = params.clearance_time
     incoming, outgoing = route.movement.incoming.id, route.movement.outgoing.id
+    outgoing_edge = route.movement.outgoing.edge_id
     lower = -math.inf
     intervals: list[tuple[float, float]] = []
     for other in others:
@@ -161,7 +164,11 @@ def forbidden_arrivals(
                 intervals.append((window[0] - clearance - x_k, window[1] + clearance - e_k))
         if other.incoming == incoming and other.s > s:
             lower = max(lower, other.arrival[1] + gap_time(params, other.v_cross, v_cross))
-        if other.outgoing == outgoing:
+        # the exit gap holds between vehicles leaving onto the same edge, parallel lanes
+        # included: lanes 3.2 m apart side by side would be closer than the 5 m spacing
+        if other.outgoing == outgoing or (
+            other.outgoing_edge and other.outgoing_edge == outgoing_edge
+        ):
             after = gap_time(params, other.v_cross, v_cross) + catch_up_time(
                 params, route.v_exit, other.v_cross, v_cross
             )

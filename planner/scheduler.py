@@ -313,6 +313,7 @@ class CrossingPlanner:
             vehicle_id=plan.vehicle_id,
             incoming=route.movement.incoming.id,
             outgoing=route.movement.outgoing.id,
+            outgoing_edge=route.movement.outgoing.edge_id,
             s=s,
             v_cross=plan.crossing_speed,
             arrival=(plan.arrival_time, plan.arrival_time),

@@ -155,3 +155,35 @@ def test_stopped_vehicle_near_the_junction_gets_a_feasible_plan(shared_planner):
     assert plan.arrival_time < 46.0 + 15.0
     speeds = plan.trajectory.speed(np.linspace(46.0, plan.arrival_time, 200))
     assert np.all(speeds >= -1e-6)
+
+
+EXIT_GAP_TOL_S = 1e-6  # slack on the exit-gap comparison
+
+
+def test_parallel_exit_lanes_of_one_edge_keep_the_exit_gap(shared_planner):
+    """Regression (four_way, N_S_1.13 | W_S_0.5 at t = 527 s): a right turn onto C2S_0 and a
+    through vehicle onto the parallel C2S_1 (3.2 m apart) were not kept apart on the exit
+    edge, so the faster one caught up beside the slower one, closer than 5 m."""
+    turn, through = "W2C_0>C2S_0", "N2C_1>C2S_1"
+    speed = 10.0
+
+    def alone(movement: str, distance: float):
+        planner = _planner(shared_planner)
+        route = planner.routes[movement]
+        start = route.entry - planner.params.reference_to_front
+        state = VehicleState(movement, movement, start - distance, speed)
+        return planner.update(0.0, [state]).plans[0], state
+
+    turn_plan, turn_state = alone(turn, 60.0)
+    through_plan, _ = alone(through, 60.0)
+    # start the through vehicle so that, alone, it would leave with the turn
+    distance, lone = 60.0, through_plan
+    for _ in range(8):
+        distance += (turn_plan.exit_time - lone.exit_time) * shared_planner.params.v_max
+        lone, through_state = alone(through, distance)
+    assert abs(lone.exit_time - turn_plan.exit_time) < 0.5  # they would leave together
+    planner = _planner(shared_planner)
+    plans = {p.vehicle_id: p for p in planner.update(0.0, [turn_state, through_state]).plans}
+    first, second = sorted(plans.values(), key=lambda p: p.exit_time)
+    needed = planner.params.headway_time  # at least the time headway between the exits
+    assert second.exit_time - first.exit_time >= needed - EXIT_GAP_TOL_S
