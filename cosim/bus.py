@@ -19,7 +19,6 @@ import json
 import logging
 import queue
 import threading
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -309,8 +308,3 @@ class Bus:
             if reply.ok is not None:
                 out.append(str(reply.ok.key_expr))
         return out
-
-
-def endpoints(values: Sequence[str] | None) -> tuple[str, ...]:
-    """Normalise a flag list to a tuple."""
-    return tuple(values or ())

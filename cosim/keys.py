@@ -1,10 +1,11 @@
 """Key expressions of a run on the bus: built here and nowhere else.
 
-    cosim/<run>/world                 world snapshot of SUMO step k (sim -> all)
+    cosim/<run>/world                 world snapshot of SUMO step k (sim -> all); its
+                                      joins name the fleet that owns each new or
+                                      handed-over vehicle (DESIGN.md's "assign")
     cosim/<run>/planner/done          plans of step k are all published (planner -> fleets)
     cosim/<run>/vehicle/<id>/plan     reference trajectory (planner -> owning fleet)
     cosim/<run>/vehicle/<id>/state    full vehicle state after step k (fleet -> sim, dashboards)
-    cosim/<run>/assign                which fleet owns which vehicle (sim -> fleets)
     cosim/<run>/fleet/<name>/done     fleet answered step k (fleet -> sim)
     cosim/<run>/end                   the run is over (sim -> all)
     cosim/<run>/alive/<node>          liveliness token per node
@@ -59,7 +60,6 @@ class Keys:
         self.prefix = f"{ROOT}/{escape(run)}"
         self.world = f"{self.prefix}/world"
         self.planner_done = f"{self.prefix}/planner/done"
-        self.assign = f"{self.prefix}/assign"
         self.scenario = f"{self.prefix}/scenario"
         self.all_plans = f"{self.prefix}/vehicle/*/plan"
         self.all_states = f"{self.prefix}/vehicle/*/state"

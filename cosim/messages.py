@@ -127,12 +127,6 @@ class PlannerDone(Header, kw_only=True):
     revisions: dict[str, int]
 
 
-class Assign(Header, kw_only=True):
-    """Owner fleet of every automated vehicle under control."""
-
-    owner: dict[str, str]
-
-
 class FleetDone(Header, kw_only=True):
     """A fleet answered step ``step``: the vehicles whose states it published."""
 

@@ -14,7 +14,6 @@ whether the run completed). Read a table with :func:`read_table`.
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import pyarrow as pa
@@ -173,6 +172,3 @@ def read_table(run_dir: Path, name: str) -> pa.Table:
     if not parts:
         return TABLES[name].empty_table()
     return pa.concat_tables([pq.read_table(p) for p in parts])
-
-
-NAN = math.nan

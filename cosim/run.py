@@ -287,8 +287,10 @@ def run_embedded(
                         progress(row["t"], duration, row)
             except KeyboardInterrupt:  # Ctrl-C / SIGINT: stop here, keep a readable record
                 interrupted = True
-                log.warning("interrupted at t = %.1f s; the record and report are partial",
-                            sim.step_index * sim.dt)
+                log.warning(
+                    "interrupted at t = %.1f s; the record and report are partial",
+                    sim.step_index * sim.dt,
+                )
             finally:
                 bridge.close()
                 bus.put(
