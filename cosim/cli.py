@@ -20,6 +20,7 @@ from cosim import (
     sweep_command,
     track_command,
 )
+from dashboards import command as dashboard_command
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 
@@ -31,6 +32,7 @@ SUBCOMMANDS = {
     "report": report_command,
     "compare": compare_command,
     "sweep": sweep_command,
+    "dashboard": dashboard_command,
 }
 
 

@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from cosim.netgeom import read_net_geometry
 from cosim.recorder import read_table
 from cosim.report import headline
 
@@ -70,29 +71,6 @@ def _per_vehicle(vehicles, automated_only: bool = True) -> dict[str, dict[str, n
     return out
 
 
-def _net_lanes(net_file: Path):
-    """Lane shapes and junction polygons of a SUMO network (sumolib)."""
-    import sumolib
-
-    net = sumolib.net.readNet(str(net_file), withInternal=True)
-    lanes, internal = [], []
-    for edge in net.getEdges(withInternal=True):
-        for lane in edge.getLanes():
-            shape = np.asarray(lane.getShape(), float)
-            allowed = lane.allows("passenger") if hasattr(lane, "allows") else True
-            if not allowed:
-                continue
-            (internal if edge.getFunction() == "internal" else lanes).append(
-                (shape, lane.getWidth())
-            )
-    junctions = []
-    for node in net.getNodes():
-        shape = node.getShape()
-        if shape and len(shape) >= 3:
-            junctions.append(np.asarray(shape, float)[:, :2])
-    return lanes, internal, junctions
-
-
 # --- figures -----------------------------------------------------------------------
 def _figure(width: float, height: float):
     from matplotlib.figure import Figure
@@ -127,15 +105,14 @@ def map_figure(vehicles, report: dict, net_file: Path, centre=None):
     """
     from matplotlib import colormaps
 
-    lanes, internal, junctions = _net_lanes(net_file)
+    geom = read_net_geometry(net_file)
+    lanes, internal, junctions = geom.lanes, geom.internal, geom.junctions
     per = _per_vehicle(vehicles)
     fig = _figure(13, 6.5)
     axes = fig.subplots(1, 2)
     cmap = colormaps[PATH_COLOURS]
     if centre is None:
-        inner = [j for j in junctions if np.ptp(j[:, 0]) > 5.0] or junctions
-        biggest = max(inner, key=lambda j: np.ptp(j[:, 0]) * np.ptp(j[:, 1])) if inner else None
-        centre = biggest.mean(axis=0) if biggest is not None else np.zeros(2)
+        centre = geom.centre()
     where = report.get("min_distance_where")
     for k, ax in enumerate(axes):
         _draw_net(ax, lanes, internal, junctions)

@@ -10,11 +10,18 @@ import argparse
 import logging
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 from cosim.bus import BusConfig, add_zenoh_arguments
 from cosim.errors import BusError, CosimError, ScenarioError
-from cosim.run import DEFAULT_DEADLINE_S, DEFAULT_FLEET_TIMEOUT_S, run_embedded, run_name
+from cosim.run import (
+    DEFAULT_DEADLINE_S,
+    DEFAULT_FLEET_TIMEOUT_S,
+    free_port,
+    run_embedded,
+    run_name,
+)
 from cosim.scenario import available_scenarios, load_scenario
 from cosim.summary import summary_text
 
@@ -126,6 +133,21 @@ def parse_fleets(text: str) -> int | str:
     return n
 
 
+def watchable(config: BusConfig, name: str) -> tuple[BusConfig, str]:
+    """``config`` with a known endpoint, and the ``cosim dashboard`` command that joins it.
+
+    A peer run without ``-l`` listens on a free loopback port chosen here (rather
+    than one Zenoh picks and nobody knows), so a dashboard or a fleet can join.
+    """
+    if config.mode == "peer":
+        if config.listen is None:
+            config = replace(config, listen=(f"tcp/127.0.0.1:{free_port()}",))
+        endpoint = (config.listen or ("tcp/127.0.0.1:7447",))[0]
+        return config, f"cosim dashboard --run {name} -e {endpoint}"
+    endpoint = (config.connect or ("tcp/ROUTER:7447",))[0]
+    return config, f"cosim dashboard --run {name} -m client -e {endpoint}"
+
+
 def run(args: argparse.Namespace) -> int:
     try:
         fleets = parse_fleets(args.fleets)
@@ -160,6 +182,8 @@ def run(args: argparse.Namespace) -> int:
         f"{scenario.run.duration:g} s, safety filter {'on' if scenario.cbf_enabled else 'OFF'}",
         file=sys.stderr,
     )
+    bus_config, watch = watchable(bus_config, name)
+    print(f"cosim run: watch it live with `{watch}`", file=sys.stderr)
     progress = Progress(enabled=None if not args.quiet else False)
     try:
         outcome = run_embedded(

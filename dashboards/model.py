@@ -1,0 +1,301 @@
+"""What the dashboard shows, fed by the bus (live) or by a run folder (replay).
+
+:class:`Board` holds the latest picture of a run: every vehicle's pose, the
+automated vehicles' tracking error and filter activity, each one's reference
+path, the gauges and a short history of them. It is plain Python and numpy
+(no bus, no web server), thread-safe, and cheap enough to take every world
+snapshot of a running ``four_way`` (about 50 us per snapshot of 40 vehicles).
+
+Gauges (the same definitions as ``report.json``):
+
+- ``min_distance``: centre-to-centre distance of the closest pair that involves
+  an automated vehicle, in the latest snapshot [m]; ``min_so_far`` over every
+  snapshot the board has seen, with ``below_steps`` the number of those below
+  ``d_min``.
+- ``filter_active``: fraction of the automated vehicles whose safety filter had
+  an active row in their latest step.
+- ``error_max`` / ``error_rms``: peak and RMS position error against the
+  planner's reference over the automated vehicles' latest states [m].
+
+History: one bin per ``bin_s`` of simulated time holding the minimum spacing,
+the peak error and the mean filter activity of the snapshots in it, the last
+``history_bins`` bins (a sparkline on the page).
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from cosim.messages import N_STATE
+
+PATH_SAMPLES_PER_PIECE = 4  # points per cubic piece of a reference path
+DEFAULT_LENGTH_M = 4.8  # drawing size of a vehicle whose size the run does not give
+DEFAULT_WIDTH_M = 1.8
+
+
+def closest_pair(xy: np.ndarray, automated: np.ndarray) -> tuple[float, int, int]:
+    """Smallest centre distance over pairs involving an automated vehicle.
+
+    Returns ``(distance, i, j)``; ``(inf, -1, -1)`` without such a pair.
+    """
+    n = len(xy)
+    if n < 2 or not automated.any():
+        return math.inf, -1, -1
+    d = np.hypot(xy[:, None, 0] - xy[None, :, 0], xy[:, None, 1] - xy[None, :, 1])
+    d[np.tril_indices(n)] = np.inf
+    involved = automated[:, None] | automated[None, :]
+    d[~involved] = np.inf
+    k = int(np.argmin(d))
+    i, j = divmod(k, n)
+    return float(d[i, j]), i, j
+
+
+def sample_path(breaks, coefficients, per_piece: int = PATH_SAMPLES_PER_PIECE) -> list:
+    """Points of a piecewise-cubic path (``(4, n, 2)`` coefficients, highest power first,
+    in the local variable ``s - breaks[i]``: :meth:`planner.Trajectory.to_arrays`)."""
+    b = np.asarray(breaks, float)
+    c = np.asarray(coefficients, float).reshape(4, len(b) - 1, 2)
+    pts = []
+    for i in range(len(b) - 1):
+        ds = np.linspace(0.0, b[i + 1] - b[i], per_piece, endpoint=False)[:, None]
+        pts.append(((c[0, i] * ds + c[1, i]) * ds + c[2, i]) * ds + c[3, i])
+    last = c[:, -1]
+    h = b[-1] - b[-2]
+    pts.append((((last[0] * h + last[1]) * h + last[2]) * h + last[3])[None, :])
+    return np.round(np.concatenate(pts), 2).tolist()
+
+
+@dataclass
+class _Tracked:
+    """Latest state of one automated vehicle from its fleet."""
+
+    step: int = -1
+    error: float = math.nan
+    lateral: float = math.nan
+    active: bool = False
+    hold: bool = False
+    fleet: str = ""
+    reference: tuple[float, float] | None = None
+
+
+@dataclass
+class _Bin:
+    t0: float
+    min_distance: float = math.inf
+    error_max: float = 0.0
+    active_sum: float = 0.0
+    count: int = 0
+
+
+@dataclass
+class Board:
+    """The dashboard's picture of one run.
+
+    Parameters
+    ----------
+    d_min : float
+        Spacing spec [m] (the scenario's ``cbf.d_min``).
+    length, width : float
+        Drawing size of automated vehicles [m]; SUMO-driven ones use the defaults.
+    bin_s, history_bins : float, int
+        History resolution (simulated seconds per bin) and length.
+    """
+
+    d_min: float = 5.0
+    length: float = DEFAULT_LENGTH_M
+    width: float = DEFAULT_WIDTH_M
+    bin_s: float = 0.5
+    history_bins: int = 240
+    run: str = ""
+    mode: str = "live"
+    _lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
+
+    def __post_init__(self) -> None:
+        self.step = -1
+        self.t = math.nan
+        self.vehicles: list[dict] = []
+        self.tracked: dict[str, _Tracked] = {}
+        self.paths: dict[str, dict] = {}
+        self.paths_version = 0
+        self.min_distance = math.inf
+        self.min_pair: tuple[str, str] | None = None
+        self.min_so_far = math.inf
+        self.min_so_far_at: dict | None = None
+        self.below_steps = 0
+        self.snapshots = 0
+        self.history: deque[_Bin] = deque(maxlen=self.history_bins)
+        self.ended: str | None = None
+        self.rejected = 0
+
+    # --- inputs -------------------------------------------------------------------
+    def on_world(
+        self,
+        step: int,
+        t: float,
+        ids: list[str],
+        X: np.ndarray,
+        automated: np.ndarray,
+        controlled: np.ndarray,
+    ) -> None:
+        """A world snapshot: ``X`` (n, N_STATE) centre-of-gravity states."""
+        X = np.asarray(X, float).reshape(-1, N_STATE)
+        automated = np.asarray(automated, bool)
+        controlled = np.asarray(controlled, bool)
+        dist, i, j = closest_pair(X[:, :2], automated)
+        with self._lock:
+            if step <= self.step:  # late or repeated snapshot (replay seeks reset the board)
+                return
+            self.step, self.t = step, t
+            self.vehicles = [
+                {
+                    "id": vid,
+                    "x": round(float(X[k, 0]), 3),
+                    "y": round(float(X[k, 1]), 3),
+                    "psi": round(float(X[k, 2]), 4),
+                    "v": round(float(math.hypot(X[k, 3], X[k, 4])), 3),
+                    "automated": bool(automated[k]),
+                    "controlled": bool(controlled[k]),
+                }
+                for k, vid in enumerate(ids)
+            ]
+            live = set(ids)
+            for gone in [v for v in self.tracked if v not in live]:
+                del self.tracked[gone]
+            if self.mode == "live":  # a replay keeps every path (it can seek back)
+                for gone in [v for v in self.paths if v not in live]:
+                    del self.paths[gone]
+                    self.paths_version += 1
+            self.min_distance = dist
+            self.min_pair = (ids[i], ids[j]) if i >= 0 else None
+            self.snapshots += 1
+            if dist < self.d_min:
+                self.below_steps += 1
+            if dist < self.min_so_far:
+                self.min_so_far = dist
+                self.min_so_far_at = {"t": t, "pair": list(self.min_pair or ())}
+            gauges = self._gauges()
+            if not self.history or t >= self.history[-1].t0 + self.bin_s:
+                self.history.append(_Bin(t0=math.floor(t / self.bin_s) * self.bin_s))
+            b = self.history[-1]
+            b.min_distance = min(b.min_distance, dist)
+            if math.isfinite(gauges["error_max"]):
+                b.error_max = max(b.error_max, gauges["error_max"])
+            b.active_sum += gauges["filter_active"]
+            b.count += 1
+
+    def on_state(
+        self,
+        vid: str,
+        step: int,
+        error: float,
+        lateral: float,
+        active: bool,
+        hold: bool,
+        fleet: str,
+        reference: tuple[float, float] | None,
+    ) -> None:
+        """An automated vehicle's state after ``step`` (from its fleet)."""
+        with self._lock:
+            tr = self.tracked.setdefault(vid, _Tracked())
+            if step < tr.step:
+                return
+            tr.step, tr.error, tr.lateral = step, error, lateral
+            tr.active, tr.hold, tr.fleet, tr.reference = active, hold, fleet, reference
+
+    def on_path(self, vid: str, revision: int, points: list) -> None:
+        """Reference path of ``vid`` (its plan's revision ``revision``)."""
+        with self._lock:
+            old = self.paths.get(vid)
+            if old is not None and old["revision"] >= revision:
+                return
+            self.paths[vid] = {"revision": revision, "points": points}
+            self.paths_version += 1
+
+    def on_end(self, reason: str) -> None:
+        with self._lock:
+            self.ended = reason
+
+    def reset(self) -> None:
+        """Forget everything (a replay seek)."""
+        with self._lock:
+            keep = (self.paths, self.paths_version)
+            self.__post_init__()
+            self.paths, self.paths_version = keep
+
+    # --- outputs ------------------------------------------------------------------
+    def _gauges(self) -> dict:
+        autos = [v["id"] for v in self.vehicles if v["automated"] and v["controlled"]]
+        errs = [self.tracked[v].error for v in autos if v in self.tracked]
+        errs = [e for e in errs if math.isfinite(e)]
+        active = [self.tracked[v].active for v in autos if v in self.tracked]
+        return {
+            "min_distance": _finite_or_none(self.min_distance),
+            "min_pair": list(self.min_pair) if self.min_pair else None,
+            "min_so_far": _finite_or_none(self.min_so_far),
+            "min_so_far_at": self.min_so_far_at,
+            "below_steps": self.below_steps,
+            "d_min": self.d_min,
+            "filter_active": (sum(active) / len(active)) if active else 0.0,
+            "error_max": max(errs) if errs else math.nan,
+            "error_rms": math.sqrt(sum(e * e for e in errs) / len(errs)) if errs else math.nan,
+            "automated": len(autos),
+            "vehicles": len(self.vehicles),
+        }
+
+    def frame(self) -> dict:
+        """The latest picture as plain JSON-able data."""
+        with self._lock:
+            vehicles = []
+            for v in self.vehicles:
+                tr = self.tracked.get(v["id"]) if v["automated"] else None
+                item = dict(v)
+                if tr is not None:
+                    item["error"] = _round_or_none(tr.error, 4)
+                    item["active"] = tr.active
+                    item["hold"] = tr.hold
+                    item["fleet"] = tr.fleet
+                    if tr.reference is not None:
+                        item["ref"] = [round(tr.reference[0], 3), round(tr.reference[1], 3)]
+                vehicles.append(item)
+            gauges = self._gauges()
+            for key in ("error_max", "error_rms"):
+                gauges[key] = _round_or_none(gauges[key], 4)
+            return {
+                "run": self.run,
+                "mode": self.mode,
+                "step": self.step,
+                "t": _round_or_none(self.t, 3),
+                "vehicles": vehicles,
+                "gauges": gauges,
+                "history": [
+                    {
+                        "t": b.t0,
+                        "min_distance": _finite_or_none(b.min_distance),
+                        "error_max": round(b.error_max, 4),
+                        "filter_active": round(b.active_sum / b.count, 4) if b.count else 0.0,
+                    }
+                    for b in self.history
+                ],
+                "paths_version": self.paths_version,
+                "ended": self.ended,
+                "rejected": self.rejected,
+                "length": self.length,
+                "width": self.width,
+            }
+
+    def path_data(self) -> dict:
+        with self._lock:
+            return {"version": self.paths_version, "paths": dict(self.paths)}
+
+
+def _finite_or_none(x: float) -> float | None:
+    return round(float(x), 4) if math.isfinite(x) else None
+
+
+def _round_or_none(x: float, digits: int) -> float | None:
+    return round(float(x), digits) if x is not None and math.isfinite(x) else None

@@ -1,0 +1,292 @@
+// cosim dashboard page: draws the frames that /api/stream pushes (see dashboards/server.py).
+// No library, no network beyond this server. State for tests and curious readers:
+// window.cosimDashboard = {frames, last, meta, errors}.
+"use strict";
+
+const TRAIL_POINTS = 120;      // positions kept per automated vehicle (client side)
+const JUNCTION_HALF_M = 60;    // half-width of the "junction" view [m]
+const COLOURS = {
+  auto: "#1f77b4", active: "#ff7f0e", hold: "#9467bd", human: "#8c8c8c", close: "#d62728",
+  lane: "#c9ccc4", laneEdge: "#b3b6ae", junction: "#d9dbd3", internal: "#a9ada3",
+  path: "rgba(31,119,180,.45)", trail: "rgba(31,119,180,.55)", ref: "#17becf", ink: "#1d232b",
+};
+
+const state = {
+  meta: null, last: null, frames: 0, errors: [], paths: {}, pathsVersion: -1,
+  trails: new Map(), view: null, drag: null,
+};
+window.cosimDashboard = state;
+
+const $ = (id) => document.getElementById(id);
+const canvas = $("map");
+const ctx = canvas.getContext("2d");
+
+// --- view transform (world metres -> CSS pixels) ------------------------------------
+function fitView(kind) {
+  const net = state.meta.net;
+  const [x0, y0, x1, y1] = net.bounds;
+  const w = canvas.clientWidth, h = canvas.clientHeight;
+  let cx, cy, half;
+  if (kind === "network") {
+    cx = (x0 + x1) / 2; cy = (y0 + y1) / 2; half = Math.max(x1 - x0, y1 - y0) / 2 * 1.05;
+  } else {
+    [cx, cy] = net.centre; half = JUNCTION_HALF_M;
+  }
+  state.view = { cx, cy, scale: Math.min(w, h) / (2 * half) };
+  draw();
+}
+function toScreen(x, y) {
+  const v = state.view;
+  return [canvas.clientWidth / 2 + (x - v.cx) * v.scale, canvas.clientHeight / 2 - (y - v.cy) * v.scale];
+}
+function toWorld(px, py) {
+  const v = state.view;
+  return [v.cx + (px - canvas.clientWidth / 2) / v.scale, v.cy - (py - canvas.clientHeight / 2) / v.scale];
+}
+function resize() {
+  const dpr = window.devicePixelRatio || 1;
+  for (const c of document.querySelectorAll("canvas")) {
+    c.width = Math.max(1, Math.round(c.clientWidth * dpr));
+    c.height = Math.max(1, Math.round(c.clientHeight * dpr));
+    c.getContext("2d").setTransform(dpr, 0, 0, dpr, 0, 0);
+  }
+  if (state.meta) draw();
+}
+
+// --- drawing -------------------------------------------------------------------------
+function polyline(points) {
+  ctx.beginPath();
+  points.forEach(([x, y], i) => {
+    const [px, py] = toScreen(x, y);
+    if (i === 0) ctx.moveTo(px, py); else ctx.lineTo(px, py);
+  });
+}
+function drawNetwork() {
+  const net = state.meta.net, s = state.view.scale;
+  ctx.fillStyle = COLOURS.junction;
+  for (const poly of net.junctions) { polyline(poly); ctx.closePath(); ctx.fill(); }
+  ctx.lineCap = "butt";
+  for (const lane of net.lanes) {
+    polyline(lane.shape); ctx.strokeStyle = COLOURS.laneEdge; ctx.lineWidth = lane.width * s; ctx.stroke();
+    polyline(lane.shape); ctx.strokeStyle = COLOURS.lane; ctx.lineWidth = Math.max(1, (lane.width - 0.3) * s); ctx.stroke();
+  }
+  ctx.setLineDash([3, 4]); ctx.strokeStyle = COLOURS.internal; ctx.lineWidth = 1;
+  for (const lane of net.internal) { polyline(lane.shape); ctx.stroke(); }
+  ctx.setLineDash([]);
+}
+function vehicleColour(v, close) {
+  if (!v.automated || !v.controlled) return COLOURS.human;
+  if (v.hold) return COLOURS.hold;
+  if (v.active) return COLOURS.active;
+  return COLOURS.auto;
+}
+function drawVehicle(v, L, W, close) {
+  const [px, py] = toScreen(v.x, v.y), s = state.view.scale;
+  ctx.save();
+  ctx.translate(px, py);
+  ctx.rotate(-v.psi);
+  const l = Math.max(L * s, 4), w = Math.max(W * s, 2);
+  ctx.fillStyle = vehicleColour(v, close);
+  ctx.fillRect(-l / 2, -w / 2, l, w);
+  ctx.fillStyle = "rgba(255,255,255,.8)";          // windscreen: shows the heading
+  ctx.fillRect(l / 2 - l * 0.28, -w / 2 + 1, Math.max(1, l * 0.1), w - 2);
+  if (close) { ctx.strokeStyle = COLOURS.close; ctx.lineWidth = 2.5; ctx.strokeRect(-l / 2 - 2, -w / 2 - 2, l + 4, w + 4); }
+  ctx.restore();
+}
+function draw() {
+  if (!state.meta || !state.view) return;
+  const w = canvas.clientWidth, h = canvas.clientHeight;
+  ctx.clearRect(0, 0, w, h);
+  drawNetwork();
+  const f = state.last;
+  if (!f) return;
+  const present = new Set(f.vehicles.map((v) => v.id));
+  if ($("show-paths").checked) {
+    ctx.setLineDash([6, 4]); ctx.strokeStyle = COLOURS.path; ctx.lineWidth = 1.5;
+    for (const [id, p] of Object.entries(state.paths)) {
+      if (present.has(id) && p.points.length > 1) { polyline(p.points); ctx.stroke(); }
+    }
+    ctx.setLineDash([]);
+  }
+  if ($("show-trails").checked) {
+    ctx.strokeStyle = COLOURS.trail; ctx.lineWidth = 2;
+    for (const [id, trail] of state.trails) {
+      if (present.has(id) && trail.length > 1) { polyline(trail); ctx.stroke(); }
+    }
+  }
+  const g = f.gauges, dmin = g.d_min;
+  const close = new Set();
+  if (g.min_pair && g.min_distance !== null && g.min_distance < dmin) g.min_pair.forEach((id) => close.add(id));
+  for (const v of f.vehicles) {
+    const auto = v.automated;
+    drawVehicle(v, auto ? f.length : 4.8, auto ? f.width : 1.8, close.has(v.id));
+    if (auto && v.ref) {
+      const [rx, ry] = toScreen(v.ref[0], v.ref[1]);
+      ctx.strokeStyle = COLOURS.ref; ctx.lineWidth = 1.5;
+      ctx.beginPath(); ctx.moveTo(rx - 3, ry - 3); ctx.lineTo(rx + 3, ry + 3);
+      ctx.moveTo(rx - 3, ry + 3); ctx.lineTo(rx + 3, ry - 3); ctx.stroke();
+    }
+  }
+  if (g.min_pair && g.min_distance !== null) {       // the closest pair, with its distance
+    const [a, b] = g.min_pair.map((id) => f.vehicles.find((v) => v.id === id));
+    if (a && b) {
+      const [ax, ay] = toScreen(a.x, a.y), [bx, by] = toScreen(b.x, b.y);
+      ctx.strokeStyle = g.min_distance < dmin ? COLOURS.close : COLOURS.ink; ctx.lineWidth = 1;
+      ctx.beginPath(); ctx.moveTo(ax, ay); ctx.lineTo(bx, by); ctx.stroke();
+      ctx.fillStyle = ctx.strokeStyle; ctx.font = "12px system-ui";
+      ctx.fillText(`${g.min_distance.toFixed(2)} m`, (ax + bx) / 2 + 6, (ay + by) / 2 - 6);
+    }
+  }
+}
+
+function spark(id, history, key, opts) {
+  const c = $(id), k = c.getContext("2d"), w = c.clientWidth, h = c.clientHeight;
+  k.clearRect(0, 0, w, h);
+  const vals = history.map((b) => b[key]).filter((x) => x !== null && Number.isFinite(x));
+  if (history.length < 2 || vals.length === 0) return;
+  const lo = opts.lo ?? Math.min(...vals), hi = Math.max(opts.hiMin ?? 0, ...vals, opts.line ?? -Infinity);
+  const y = (x) => h - 4 - (x - lo) / Math.max(hi - lo, 1e-9) * (h - 8);
+  const x = (i) => i / (history.length - 1) * w;
+  if (opts.line !== undefined) {
+    k.strokeStyle = COLOURS.close; k.setLineDash([4, 3]); k.lineWidth = 1;
+    k.beginPath(); k.moveTo(0, y(opts.line)); k.lineTo(w, y(opts.line)); k.stroke(); k.setLineDash([]);
+  }
+  k.strokeStyle = opts.colour; k.lineWidth = 1.5; k.beginPath();
+  let started = false;
+  history.forEach((b, i) => {
+    const v = b[key];
+    if (v === null || !Number.isFinite(v)) { started = false; return; }
+    if (!started) { k.moveTo(x(i), y(v)); started = true; } else k.lineTo(x(i), y(v));
+  });
+  k.stroke();
+}
+
+// --- gauges --------------------------------------------------------------------------
+function setValue(id, value, text) {
+  const el = $(id);
+  el.dataset.value = value === null || value === undefined ? "" : String(value);
+  el.textContent = text;
+}
+function updateGauges(f) {
+  const g = f.gauges, dmin = g.d_min;
+  const md = g.min_distance;
+  setValue("min-distance", md, md === null ? "–" : md.toFixed(2));
+  $("min-distance").parentElement.classList.toggle("bad", md !== null && md < dmin);
+  const full = 4 * dmin;
+  $("spacing-bar").style.width = md === null ? "0" : `${Math.min(100, md / full * 100)}%`;
+  $("spacing-bar").classList.toggle("bad", md !== null && md < dmin);
+  $("spacing-line").style.left = `${dmin / full * 100}%`;
+  $("min-pair").textContent = g.min_pair ? g.min_pair.join(" · ") : "–";
+  setValue("min-so-far", g.min_so_far, g.min_so_far === null ? "–" : g.min_so_far.toFixed(2));
+  setValue("below-steps", g.below_steps, String(g.below_steps));
+  $("dmin").textContent = String(dmin);
+  const fa = g.filter_active;
+  setValue("filter-active", fa, g.automated ? (100 * fa).toFixed(0) : "–");
+  setValue("error-max", g.error_max, g.error_max === null ? "–" : (100 * g.error_max).toFixed(1));
+  setValue("error-rms", g.error_rms, g.error_rms === null ? "–" : (100 * g.error_rms).toFixed(1));
+  setValue("frames", state.frames, String(state.frames));
+  setValue("rejected", f.rejected, String(f.rejected));
+  spark("spark-spacing", f.history, "min_distance", { colour: COLOURS.ink, line: dmin, lo: 0 });
+  spark("spark-filter", f.history, "filter_active", { colour: COLOURS.active, lo: 0, hiMin: 1 });
+  spark("spark-error", f.history, "error_max", { colour: COLOURS.auto, lo: 0, hiMin: 0.05 });
+}
+function updateHeader(f) {
+  $("clock").textContent = f.t === null ? "t = – s" : `t = ${f.t.toFixed(1)} s · step ${f.step}`;
+  $("counts").textContent = `${f.gauges.vehicles} vehicles, ${f.gauges.automated} automated`;
+  const st = $("status");
+  const s = f.ended ? "ended" : (f.mode === "replay" ? "replay" : "live");
+  st.dataset.state = s;
+  st.textContent = f.ended ? `ended: ${f.ended}` : s;
+  if (f.replay) {
+    const r = f.replay, seek = $("seek");
+    seek.min = r.t_start; seek.max = r.t_end;
+    if (!state.seeking && f.t !== null) seek.value = f.t;
+    $("seek-label").textContent = `${(f.t ?? 0).toFixed(1)} / ${r.t_end.toFixed(1)} s`;
+    $("play").textContent = r.playing && !r.at_end ? "pause" : "play";
+  }
+}
+function updateTrails(f) {
+  const present = new Set();
+  for (const v of f.vehicles) {
+    if (!v.automated) continue;
+    present.add(v.id);
+    let t = state.trails.get(v.id);
+    if (!t) { t = []; state.trails.set(v.id, t); }
+    const lastp = t[t.length - 1];
+    if (!lastp || Math.hypot(lastp[0] - v.x, lastp[1] - v.y) > 0.5) t.push([v.x, v.y]);
+    if (t.length > TRAIL_POINTS) t.shift();
+  }
+  for (const id of [...state.trails.keys()]) if (!present.has(id)) state.trails.delete(id);
+}
+async function refreshPaths(version) {
+  if (version === state.pathsVersion) return;
+  state.pathsVersion = version;
+  const r = await fetch("/api/paths");
+  const data = await r.json();
+  state.paths = data.paths;
+  draw();
+}
+function onFrame(f) {
+  if (state.last && f.step < state.last.step) state.trails.clear();   // replay seek back
+  state.last = f;
+  state.frames += 1;
+  updateTrails(f);
+  updateHeader(f);
+  updateGauges(f);
+  refreshPaths(f.paths_version).catch((e) => state.errors.push(String(e)));
+  draw();
+}
+
+// --- controls ------------------------------------------------------------------------
+async function control(body) {
+  const r = await fetch("/api/control", { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
+  if (!r.ok) state.errors.push(`control ${r.status}`);
+}
+function bindControls() {
+  $("view-junction").onclick = () => fitView("junction");
+  $("view-network").onclick = () => fitView("network");
+  $("show-paths").onchange = draw;
+  $("show-trails").onchange = draw;
+  canvas.addEventListener("wheel", (e) => {
+    e.preventDefault();
+    const [wx, wy] = toWorld(e.offsetX, e.offsetY);
+    const k = Math.exp(-e.deltaY * 0.0015);
+    const v = state.view;
+    v.scale *= k;
+    v.cx = wx - (wx - v.cx) / k; v.cy = wy - (wy - v.cy) / k;
+    draw();
+  }, { passive: false });
+  canvas.addEventListener("mousedown", (e) => { state.drag = [e.offsetX, e.offsetY]; canvas.style.cursor = "grabbing"; });
+  window.addEventListener("mouseup", () => { state.drag = null; canvas.style.cursor = "grab"; });
+  canvas.addEventListener("mousemove", (e) => {
+    if (!state.drag) return;
+    const v = state.view;
+    v.cx -= (e.offsetX - state.drag[0]) / v.scale; v.cy += (e.offsetY - state.drag[1]) / v.scale;
+    state.drag = [e.offsetX, e.offsetY];
+    draw();
+  });
+  if (state.meta.mode === "replay") {
+    $("replaybar").hidden = false;
+    $("play").onclick = () => control({ action: $("play").textContent === "pause" ? "pause" : "play" });
+    $("speed").onchange = () => control({ action: "speed", speed: Number($("speed").value) });
+    $("seek").addEventListener("input", () => { state.seeking = true; });
+    $("seek").addEventListener("change", () => { state.seeking = false; control({ action: "seek", t: Number($("seek").value) }); });
+  }
+}
+
+async function main() {
+  const r = await fetch("/api/meta");
+  state.meta = await r.json();
+  $("run").textContent = `run ${state.meta.run}${state.meta.scenario ? " · " + state.meta.scenario : ""}`;
+  document.title = `cosim dashboard: ${state.meta.run}`;
+  resize();
+  fitView("junction");
+  bindControls();
+  window.addEventListener("resize", resize);
+  const es = new EventSource("/api/stream");
+  es.onmessage = (e) => onFrame(JSON.parse(e.data));
+  es.onerror = () => {
+    if (!state.last || !state.last.ended) { $("status").dataset.state = "lost"; $("status").textContent = "reconnecting"; }
+  };
+}
+main().catch((e) => { state.errors.push(String(e)); console.error(e); });
