@@ -1,0 +1,176 @@
+"""The dashboard in a real browser (Debian's Chromium via Playwright) against a real run.
+
+Live: ``cosim run four_way`` in its own process, ``cosim dashboard`` in another,
+joined over Zenoh on loopback; the page must load without console errors, show
+vehicles whose positions change, update its gauges, and show the run's end.
+Replay: the same page on a recorded run, paused and seeked from the page.
+Screenshots go to the test's folder (and to ``$COSIM_SCREENSHOT_DIR`` if set:
+``docs/dashboard.png`` is made that way, see docs/dashboards.md).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from tests.dashboards.conftest import PageLog
+
+pytestmark = pytest.mark.slow
+
+COSIM = [sys.executable, "-m", "cosim"]
+ROOT = Path(__file__).resolve().parents[2]
+LIVE_RUN_S = "300"  # simulated seconds: long enough to watch, short enough for CI
+START_S = 90.0  # wall seconds for a process to come up
+MOVED_M = 1.0  # a vehicle "moves" if it went at least this far between two looks
+LOOK_GAP_S = 1.5  # wall seconds between the two looks
+SCREENSHOT_AT_S = 90.0  # simulated time of the live screenshot (traffic has built up)
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def start_dashboard(args: list[str]) -> tuple[subprocess.Popen, str]:
+    proc = subprocess.Popen(
+        [*COSIM, "dashboard", *args, "--port", "0"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        cwd=ROOT,
+    )
+    end = time.monotonic() + START_S
+    lines = []
+    while time.monotonic() < end:
+        line = proc.stdout.readline()
+        if not line:
+            break
+        lines.append(line)
+        m = re.search(r"(http://127\.0\.0\.1:\d+/)", line)
+        if m:
+            return proc, m.group(1)
+    proc.kill()
+    pytest.fail("cosim dashboard did not print its URL:\n" + "".join(lines))
+
+
+def stop(proc: subprocess.Popen) -> None:
+    if proc.poll() is None:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+
+
+def save(page, tmp_path: Path, name: str) -> Path:
+    path = tmp_path / name
+    page.screenshot(path=str(path))
+    assert path.stat().st_size > 10_000, "the screenshot is (nearly) empty"
+    extra = os.environ.get("COSIM_SCREENSHOT_DIR")
+    if extra:
+        Path(extra).mkdir(parents=True, exist_ok=True)
+        shutil.copy(path, Path(extra) / name)
+    return path
+
+
+def positions(page) -> dict[str, tuple[float, float]]:
+    return page.evaluate(
+        "Object.fromEntries((window.cosimDashboard.last?.vehicles ?? [])"
+        ".map(v => [v.id, [v.x, v.y]]))"
+    )
+
+
+def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
+    port = free_port()
+    name = f"dash-{os.getpid()}"
+    run = subprocess.Popen(
+        [*COSIM, "run", "four_way", "--until", LIVE_RUN_S, "--run", name, "--out",
+         str(tmp_path / "run"), "--quiet", "-l", f"tcp/127.0.0.1:{port}"],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT,
+    )  # fmt: skip
+    dash = None
+    try:
+        dash, url = start_dashboard(["--run", name, "-e", f"tcp/127.0.0.1:{port}"])
+        page = browser.new_page(viewport={"width": 1400, "height": 850})
+        log = PageLog(page)
+        page.goto(url)
+        page.wait_for_function(
+            "window.cosimDashboard.frames >= 3 && window.cosimDashboard.last.vehicles.length > 0",
+            timeout=START_S * 1000,
+        )
+        first, t1 = positions(page), page.evaluate("window.cosimDashboard.last.t")
+        frames1 = page.evaluate("window.cosimDashboard.frames")
+        page.wait_for_timeout(LOOK_GAP_S * 1000)
+        second, t2 = positions(page), page.evaluate("window.cosimDashboard.last.t")
+        both = set(first) & set(second)
+        assert t2 > t1, "simulated time on the page did not advance"
+        moved = [v for v in both if math.dist(first[v], second[v]) >= MOVED_M]
+        assert moved, f"no vehicle moved {MOVED_M} m between two looks ({len(both)} seen twice)"
+        assert page.evaluate("window.cosimDashboard.frames") > frames1
+        # gauges carry the latest frame's figures
+        last = page.evaluate("window.cosimDashboard.last.gauges")
+        shown = page.get_attribute("#below-steps", "data-value")
+        assert shown == str(last["below_steps"])
+        assert page.get_attribute("#filter-active", "data-value") != ""
+        assert page.locator("#clock").inner_text().startswith("t = ")
+        assert re.search(r"\d+ vehicles", page.locator("#counts").inner_text())
+        page.wait_for_function(  # a busier picture for the screenshot
+            f"window.cosimDashboard.last.t >= {SCREENSHOT_AT_S}", timeout=START_S * 1000
+        )
+        save(page, tmp_path, "dashboard.png")
+        # the run's end reaches the page
+        page.wait_for_function(
+            "window.cosimDashboard.last && window.cosimDashboard.last.ended !== null",
+            timeout=300_000,
+        )
+        assert page.locator("#status").inner_text().startswith("ended")
+        assert log.errors == [], log.errors
+        page.close()
+        assert run.wait(timeout=120) in (0, 1), run.stdout.read()
+    finally:
+        if dash is not None:
+            stop(dash)
+        stop(run)
+
+
+def test_replay_plays_pauses_and_seeks_from_the_page(browser, recorded_run, tmp_path):
+    dash, url = start_dashboard(["--replay", str(recorded_run), "--speed", "4"])
+    try:
+        page = browser.new_page(viewport={"width": 1400, "height": 850})
+        log = PageLog(page)
+        page.goto(url)
+        page.wait_for_function(
+            "window.cosimDashboard.frames >= 2 && window.cosimDashboard.last.vehicles.length > 0",
+            timeout=START_S * 1000,
+        )
+        assert page.locator("#replaybar").is_visible()
+        page.click("#play")  # pause
+        page.wait_for_function("window.cosimDashboard.last.replay.playing === false")
+        t_pause = page.evaluate("window.cosimDashboard.last.t")
+        page.wait_for_timeout(800)
+        assert page.evaluate("window.cosimDashboard.last.t") == t_pause, "paused replay moved"
+        target = 10.0
+        page.evaluate(
+            "(t) => { const s = document.getElementById('seek'); s.value = t;"
+            " s.dispatchEvent(new Event('change')); }",
+            target,
+        )
+        page.wait_for_function(
+            f"Math.abs(window.cosimDashboard.last.t - {target}) <= 0.11", timeout=10_000
+        )
+        save(page, tmp_path, "dashboard-replay.png")
+        assert log.errors == [], log.errors
+        page.close()
+    finally:
+        stop(dash)
