@@ -7,7 +7,7 @@ callbacks only append the payload to an inbox; one worker thread decodes and
 validates with the run's own message schema (:mod:`cosim.messages`) and feeds
 the board. A message that does not decode is counted (``Board.rejected``) and
 dropped. If the worker falls behind, world snapshots older than the newest
-``MAX_WORLD_BACKLOG`` are skipped (counted in ``skipped``): the page shows the
+``MAX_WORLD_BACKLOG`` are skipped (counted in ``Board.skipped``): the page shows the
 present, and the sim's publisher never waits on the dashboard's Python.
 """
 
@@ -64,7 +64,6 @@ class LiveSource:
         self.inbox = Inbox()
         for key in (keys.world, keys.all_states, keys.all_plans, keys.end):
             bus.subscribe(key, self.inbox)
-        self.skipped = 0
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._loop, name="dashboard-live", daemon=True)
 
@@ -84,7 +83,7 @@ class LiveSource:
             batch = [first, *self.inbox.drain()]
             worlds = [i for i, (k, _) in enumerate(batch) if k == self.keys.world]
             skip = set(worlds[:-MAX_WORLD_BACKLOG]) if len(worlds) > MAX_WORLD_BACKLOG else set()
-            self.skipped += len(skip)
+            self.board.skipped += len(skip)
             for i, (key, payload) in enumerate(batch):
                 if i not in skip:
                     self.handle(key, payload)

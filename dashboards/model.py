@@ -130,7 +130,9 @@ class Board:
         self.snapshots = 0
         self.history: deque[_Bin] = deque(maxlen=self.history_bins)
         self.ended: str | None = None
-        self.rejected = 0
+        self.rejected = 0  # messages that did not decode (live)
+        self.skipped = 0  # world snapshots skipped because the dashboard fell behind (live)
+        self.received = 0  # world snapshots taken (live and replay)
 
     # --- inputs -------------------------------------------------------------------
     def on_world(
@@ -151,6 +153,7 @@ class Board:
             if step <= self.step:  # late or repeated snapshot (replay seeks reset the board)
                 return
             self.step, self.t = step, t
+            self.received += 1
             self.vehicles = [
                 {
                     "id": vid,
@@ -284,6 +287,8 @@ class Board:
                 "paths_version": self.paths_version,
                 "ended": self.ended,
                 "rejected": self.rejected,
+                "skipped": self.skipped,
+                "received": self.received,
                 "length": self.length,
                 "width": self.width,
             }

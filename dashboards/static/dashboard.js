@@ -151,6 +151,10 @@ function spark(id, history, key, opts) {
     k.strokeStyle = COLOURS.close; k.setLineDash([4, 3]); k.lineWidth = 1;
     k.beginPath(); k.moveTo(0, y(opts.line)); k.lineTo(w, y(opts.line)); k.stroke(); k.setLineDash([]);
   }
+  k.fillStyle = "#66707c"; k.font = "10px system-ui";           // scale: top value, and the line's
+  k.fillText(`${(hi * (opts.scale ?? 1)).toFixed(opts.digits ?? 1)} ${opts.unit ?? ""}`, 2, 10);
+  if (opts.line !== undefined) k.fillText(`${opts.line} ${opts.unit ?? ""}`, w - 30, y(opts.line) - 2);
+  k.fillText(`last ${Math.round((history[history.length - 1].t - history[0].t))} s`, w - 48, h - 2);
   k.strokeStyle = opts.colour; k.lineWidth = 1.5; k.beginPath();
   let started = false;
   history.forEach((b, i) => {
@@ -186,13 +190,15 @@ function updateGauges(f) {
   setValue("error-rms", g.error_rms, g.error_rms === null ? "–" : (100 * g.error_rms).toFixed(1));
   setValue("frames", state.frames, String(state.frames));
   setValue("rejected", f.rejected, String(f.rejected));
-  spark("spark-spacing", f.history, "min_distance", { colour: COLOURS.ink, line: dmin, lo: 0 });
-  spark("spark-filter", f.history, "filter_active", { colour: COLOURS.active, lo: 0, hiMin: 1 });
-  spark("spark-error", f.history, "error_max", { colour: COLOURS.auto, lo: 0, hiMin: 0.05 });
+  setValue("received", f.received, String(f.received));
+  setValue("skipped", f.skipped, String(f.skipped));
+  spark("spark-spacing", f.history, "min_distance", { colour: COLOURS.ink, line: dmin, lo: 0, unit: "m" });
+  spark("spark-filter", f.history, "filter_active", { colour: COLOURS.active, lo: 0, hiMin: 1, scale: 100, digits: 0, unit: "%" });
+  spark("spark-error", f.history, "error_max", { colour: COLOURS.auto, lo: 0, hiMin: 0.05, scale: 100, unit: "cm" });
 }
 function updateHeader(f) {
   $("clock").textContent = f.t === null ? "t = – s" : `t = ${f.t.toFixed(1)} s · step ${f.step}`;
-  $("counts").textContent = `${f.gauges.vehicles} vehicles, ${f.gauges.automated} automated`;
+  $("counts").textContent = `${f.gauges.vehicles} vehicles, ${f.gauges.automated} under control`;
   const st = $("status");
   const s = f.ended ? "ended" : (f.mode === "replay" ? "replay" : "live");
   st.dataset.state = s;
