@@ -31,10 +31,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from cbf import FilterStatus, SafetyFilter
+from cbf.filter_kernel import filter_fleet
 from planner import Trajectory, TrajectoryBatch
 from tracker.fleet_kernel import FleetKernel
 
 log = logging.getLogger(__name__)
+N_STATUS_CODES = max(FilterStatus) + 1  # rows of the per-step status tally
 
 
 def extrapolate(X: np.ndarray, U: np.ndarray, tau: float) -> np.ndarray:
@@ -173,6 +175,12 @@ class Fleet:
         self.vehicles: dict[str, Vehicle] = {}
         self._batch: TrajectoryBatch | None = None
         self._batch_ids: tuple[str, ...] = ()
+        # the compiled filter's constants and warm starts (SafetyFilter's, for its fast path)
+        fp = safety.params if safety is not None else None
+        self._filter_prm = fp.vector() if fp is not None else np.zeros(0)
+        self._filter_sw = fp.sqrt_weights() if fp is not None else np.ones(2)
+        self._filter_rows = fp.max_neighbours if fp is not None else 0
+        self._warm = np.full((0, 2), -1, dtype=np.int64)
 
     def warm_up(self, trajectory: Trajectory | None = None) -> None:
         """Run one step of a throw-away vehicle so every compiled kernel is loaded.
@@ -229,99 +237,158 @@ class Fleet:
             Time of the world snapshot [s].
         world : Snapshot
             Every vehicle at ``t0`` (this fleet's, other fleets', SUMO-driven).
+
+        Per substep three compiled calls and no array work in Python: the tracker
+        up to the filter (:meth:`FleetKernel.begin_substep_into`: nominal rate, the
+        filter's rows with the snapshot extrapolated to the substep), the filter
+        (``cbf.filter_kernel.filter_fleet``, the fast path of
+        :meth:`SafetyFilter.filter` with this fleet's warm starts; another backend
+        goes through :meth:`SafetyFilter.filter`), and the tracker's integration
+        with the tally of the filter's outputs (:meth:`FleetKernel.end_substep_into`).
+        The references of every substep and of ``t0 + dt_sumo`` come from one
+        evaluation, the buffers are allocated once per step. Without a filter all
+        substeps are one compiled call (:meth:`FleetKernel.substeps_into`).
+        ``tests/cosim/test_fleet_speedpath.py`` checks this equals the plain loop
+        of one call per piece bit for bit.
         """
         ids = tuple(sorted(self.vehicles))
         N = len(ids)
         if N == 0:
             return []
         n, dt = self.substeps, self.dt
-        X = np.array([self.vehicles[i].X for i in ids])
-        U = np.array([self.vehicles[i].U for i in ids])
+        vehicles = [self.vehicles[i] for i in ids]
+        X = np.array([v.X for v in vehicles])
+        U = np.array([v.U for v in vehicles])
         times = t0 + dt * np.arange(n + 1)
-        R, Rdot = self._references(ids, times + self.horizon)
+        # one evaluation: column j < n is r(t_j + T) for substep j, column n is r(t_{k+1})
+        when = times + self.horizon
+        when[n] = times[n]
+        R, Rdot = self._references(ids, when)
         R, Rdot = np.ascontiguousarray(R), np.ascontiguousarray(Rdot)
+        summary = np.empty((4, N))
+        summary[0:2] = -math.inf
+        summary[2:4] = math.inf
+        counts = np.zeros((N_STATUS_CODES, N), dtype=np.int64)
+        udot = np.empty((N, 2))
+        c0 = time.perf_counter()
+        if self.safety is None:
+            self.kernel.substeps_into(X, U, R, Rdot, dt, n, udot, summary)
+            summary[1] = 0.0
+            nr_s, qp_s = time.perf_counter() - c0, 0.0
+        else:
+            nr_s, qp_s = self._filtered_substeps(ids, world, X, U, R, Rdot, udot, counts, summary)
+        ref_now, vel_now = R[:, n], Rdot[:, n]
+        reference = ref_now.copy()
+        psi_ref = np.zeros(N)
+        for r in np.flatnonzero(np.hypot(vel_now[:, 0], vel_now[:, 1]) <= 1e-6):  # at rest only
+            psi_ref[r] = float(vehicles[r].trajectory.heading(times[-1]))
+        e_pos, e_lat, e_lon = tracking_error(X, ref_now, vel_now, psi_ref)
+        error = np.stack([e_pos, e_lat, e_lon], axis=1)
+        per = 1e6 / (N * n)
+        nr_us, qp_us = nr_s * per, qp_s * per
+        intervention, slack, barrier, distance = summary.tolist()
+        active = counts[FilterStatus.ACTIVE].tolist()
+        hold = counts[FilterStatus.HOLD].tolist()
+        infeasible = counts[FilterStatus.INFEASIBLE].tolist()
+        invalid = counts[FilterStatus.INVALID_INPUT].tolist()
+        out = []
+        for q, v in enumerate(vehicles):
+            v.X, v.U, v.udot = X[q].copy(), U[q].copy(), udot[q].copy()
+            out.append(
+                VehicleStep(
+                    v.id,
+                    v.X,
+                    v.U,
+                    v.udot,
+                    v.revision,
+                    reference[q],
+                    error[q],
+                    active[q],
+                    hold[q],
+                    infeasible[q],
+                    invalid[q],
+                    intervention[q],
+                    slack[q],
+                    barrier[q],
+                    distance[q],
+                    nr_us,
+                    qp_us,
+                )
+            )
+        return out
+
+    def _filtered_substeps(self, ids, world: Snapshot, X, U, R, Rdot, udot, counts, summary):
+        """The substeps of one SUMO step with the safety filter; (NR s, filter s) of wall time."""
+        safety = self.safety
+        assert safety is not None  # the caller checked
+        N, n, dt = len(ids), self.substeps, self.dt
         M = world.X.shape[0]
         automated = np.concatenate([np.ones(N, dtype=bool), world.automated])
-        controlled = np.arange(N)
+        controlled = np.arange(N, dtype=np.int64)
         # ego rows: identity = their snapshot row, never a neighbour; snapshot rows: neighbours
         identity = np.concatenate(
             [[world.rows.get(i, -1 - q) for q, i in enumerate(ids)], np.arange(M)]
         ).astype(np.int64)
         neighbour = np.concatenate([np.zeros(N, dtype=bool), np.ones(M, dtype=bool)])
+        Xs = np.ascontiguousarray(world.X, dtype=np.float64)
+        Us = np.ascontiguousarray(world.U, dtype=np.float64)
         X_all = np.empty((N + M, 6))
         U_all = np.empty((N + M, 2))
-        Phi_all = np.zeros((N + M, 2))
+        Phi_all = np.empty((N + M, 2))
         phi = np.empty((N, 2))
-        udot = np.empty((N, 2))
-        status = np.zeros((n, N), dtype=np.int8)
-        intervention = np.zeros((n, N))
-        slack = np.zeros((n, N))
-        barrier = np.full((n, N), math.inf)
-        distance = np.full((n, N), math.inf)
+        fast = safety.backend == "fast"
+        if fast:
+            K = self._filter_rows
+            if self._warm.shape[0] != N:  # as SafetyFilter: warm starts kept while N holds
+                self._warm = np.full((N, 2), -1, dtype=np.int64)
+            V = np.empty((N, 2))
+            slack = np.empty(N)
+            active = np.empty((N, K + 4), dtype=np.bool_)
+            status = np.empty(N, dtype=np.int8)
+            nbr = np.empty((N, K), dtype=np.int64)
+            dist = np.empty((N, K))
+            H1 = np.empty((N, K))
+            H2 = np.empty((N, K))
+            dropped = np.empty(N, dtype=np.int64)
+        kernel, warm, prm, sw = self.kernel, self._warm, self._filter_prm, self._filter_sw
         nr_s = qp_s = 0.0
         for j in range(n):
             c0 = time.perf_counter()
-            self.kernel.nominal_into(X, U, R[:, j], Rdot[:, j], dt, phi)
+            kernel.begin_substep_into(X, U, R, Rdot, j, dt, phi, Xs, Us, X_all, U_all, Phi_all)
             c1 = time.perf_counter()
-            if self.safety is not None:
-                X_all[:N] = X
-                X_all[N:] = extrapolate(world.X, world.U, j * dt)
-                U_all[:N] = U
-                U_all[N:] = world.U
-                Phi_all[:N] = phi
-                res = self.safety.filter(
+            if fast:
+                n_invalid = filter_fleet(
+                    X_all,
+                    U_all,
+                    Phi_all,
+                    automated,
+                    identity,
+                    neighbour,
+                    controlled,
+                    prm,
+                    sw,
+                    warm,
+                    udot,
+                    V,
+                    slack,
+                    active,
+                    status,
+                    nbr,
+                    dist,
+                    H1,
+                    H2,
+                    dropped,
+                )
+                if n_invalid:
+                    log.warning("%d of %d vehicles have non-finite data; excluded", n_invalid, M)
+            else:
+                res = safety.filter(
                     X_all, U_all, Phi_all, automated, controlled, identity, neighbour
                 )
                 udot[:] = res.udot
-                status[j] = res.status
-                slack[j] = res.slack
-                barrier[j] = res.h1.min(axis=1, initial=math.inf)
-                distance[j] = res.distance.min(axis=1, initial=math.inf)
-            else:
-                udot[:] = phi
+                status, slack, H1, dist = res.status, res.slack, res.h1, res.distance
             c2 = time.perf_counter()
-            self.kernel.limit_advance_into(X, U, udot, dt)
-            intervention[j] = np.abs(udot - phi).max(axis=1)
+            kernel.end_substep_into(X, U, udot, phi, dt, status, slack, H1, dist, counts, summary)
             nr_s += (c1 - c0) + (time.perf_counter() - c2)
             qp_s += c2 - c1
-        active = (status == FilterStatus.ACTIVE).sum(axis=0)
-        hold = (status == FilterStatus.HOLD).sum(axis=0)
-        infeasible = (status == FilterStatus.INFEASIBLE).sum(axis=0)
-        invalid = (status == FilterStatus.INVALID_INPUT).sum(axis=0)
-        intervention = intervention.max(axis=0)
-        slack = slack.max(axis=0)
-        barrier = barrier.min(axis=0)
-        distance = distance.min(axis=0)
-        ref_now, vel_now = self._references(ids, np.array([times[-1]]))
-        ref_now, vel_now = ref_now[:, 0], vel_now[:, 0]
-        psi_ref = np.zeros(N)
-        for q in np.flatnonzero(np.hypot(vel_now[:, 0], vel_now[:, 1]) <= 1e-6):  # at rest only
-            psi_ref[q] = float(self.vehicles[ids[q]].trajectory.heading(times[-1]))
-        e_pos, e_lat, e_lon = tracking_error(X, ref_now, vel_now, psi_ref)
-        per = 1e6 / (N * n)
-        out = []
-        for q, vid in enumerate(ids):
-            v = self.vehicles[vid]
-            v.X, v.U, v.udot = X[q].copy(), U[q].copy(), udot[q].copy()
-            out.append(
-                VehicleStep(
-                    vid,
-                    v.X,
-                    v.U,
-                    v.udot,
-                    v.revision,
-                    ref_now[q],
-                    np.array([e_pos[q], e_lat[q], e_lon[q]]),
-                    int(active[q]),
-                    int(hold[q]),
-                    int(infeasible[q]),
-                    int(invalid[q]),
-                    float(intervention[q]),
-                    float(slack[q]),
-                    float(barrier[q]),
-                    float(distance[q]),
-                    nr_s * per,
-                    qp_s * per,
-                )
-            )
-        return out
+        return nr_s, qp_s

@@ -627,3 +627,121 @@ def step_parallel(
             np.empty(SCRATCH),
             np.empty(2),
         )
+
+
+# ---- one SUMO step of a filtered fleet (called by tracker.fleet_kernel.FleetKernel) ----
+# The safety filter sits between substep_begin and substep_end; its outputs are
+# tallied here without being interpreted (status codes are counted per code).
+S_INTERVENTION, S_SLACK, S_BARRIER, S_DISTANCE = 0, 1, 2, 3  # rows of the summary array
+
+
+@njit(cache=True, error_model="numpy", fastmath=False)
+def _max_nan(m, v):
+    """max(m, v) that keeps a NaN once seen (as numpy's reductions do)."""
+    return v if (v > m or math.isnan(v)) else m
+
+
+@njit(cache=True, error_model="numpy", fastmath=False)
+def _min_nan(m, v):
+    """min(m, v) that keeps a NaN once seen (as numpy's reductions do)."""
+    return v if (v < m or math.isnan(v)) else m
+
+
+@njit(cache=True, error_model="numpy", fastmath=False)
+def extrapolate_rows(Xs, Us, tau, out, row0):
+    """``out[row0 + m]`` = state ``Xs[m]`` ``tau`` seconds ahead: constant longitudinal
+    acceleration ``Us[m, 0]`` and yaw rate, speed clamped at zero (no fastmath: the
+    operations of ``cosim.fleet.extrapolate``, in its order, so the rows equal it).
+    """
+    for m in range(Xs.shape[0]):
+        r = row0 + m
+        for c in range(6):
+            out[r, c] = Xs[m, c]
+        if tau == 0.0:
+            continue
+        vx0 = Xs[m, 3]
+        vx1 = _max_nan(0.0, vx0 + Us[m, 0] * tau)
+        dist = 0.5 * (vx0 + vx1) * tau
+        psi_mid = Xs[m, 2] + 0.5 * Xs[m, 5] * tau
+        c, s = math.cos(psi_mid), math.sin(psi_mid)
+        out[r, 0] += dist * c - Xs[m, 4] * tau * s
+        out[r, 1] += dist * s + Xs[m, 4] * tau * c
+        out[r, 2] += Xs[m, 5] * tau
+        out[r, 3] = vx1
+
+
+@njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def substep_begin(
+    X, U, R, Rdot, j, P, TP, LIM, law, n, frozen, newton_iters, dt, phi, Xs, Us, Xall, Uall, Phiall
+):
+    """Substep j up to the filter: saturated nominal rates into ``phi`` (N, 2), and
+    the filter's rows: ego rows ``0..N-1`` of ``Xall``, ``Uall``, ``Phiall`` get the
+    current ``X``, ``U``, ``phi``; the other rows get the snapshot ``Xs`` (M, 6)
+    extrapolated to the substep (``j dt`` ahead, :func:`extrapolate_rows`) with its
+    inputs ``Us`` (M, 2). ``R``, ``Rdot`` are (N, >= n_sub, 2): column j is the
+    reference at the substep's ``t + T``.
+    """
+    nominal(X, U, R[:, j], Rdot[:, j], P, TP, LIM, law, n, frozen, newton_iters, dt, phi)
+    N = X.shape[0]
+    for i in range(N):
+        for c in range(6):
+            Xall[i, c] = X[i, c]
+        Uall[i, 0] = U[i, 0]
+        Uall[i, 1] = U[i, 1]
+        Phiall[i, 0] = phi[i, 0]
+        Phiall[i, 1] = phi[i, 1]
+    for m in range(Us.shape[0]):
+        Uall[N + m, 0] = Us[m, 0]
+        Uall[N + m, 1] = Us[m, 1]
+        Phiall[N + m, 0] = 0.0
+        Phiall[N + m, 1] = 0.0
+    extrapolate_rows(Xs, Us, j * dt, Xall, N)
+
+
+@njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def substep_end(X, U, udot, phi, P, LIM, dt, status, slack, H1, dist, counts, summary):
+    """Substep end: saturate the filtered ``udot`` in place, advance ``X``, ``U``; tally.
+
+    ``status`` (N,) int codes, ``slack`` (N,), ``H1`` and ``dist`` (N, K) are the
+    filter's outputs of this substep. Accumulated over the substeps:
+    ``counts[c, i]`` (C, N) int, substeps with status code c (codes outside
+    ``[0, C)`` are not counted), and ``summary`` (4, N): max |udot - phi|, max
+    slack, min of H1, min of dist (a NaN is kept once seen, as numpy's reductions).
+    """
+    limit_advance(X, U, udot, P, LIM, dt)
+    for i in range(X.shape[0]):
+        s = status[i]
+        if 0 <= s < counts.shape[0]:
+            counts[s, i] += 1
+        iv = _max_nan(abs(udot[i, 0] - phi[i, 0]), abs(udot[i, 1] - phi[i, 1]))
+        summary[S_INTERVENTION, i] = _max_nan(summary[S_INTERVENTION, i], iv)
+        summary[S_SLACK, i] = _max_nan(summary[S_SLACK, i], slack[i])
+        h = summary[S_BARRIER, i]
+        d = summary[S_DISTANCE, i]
+        for k in range(H1.shape[1]):
+            h = _min_nan(h, H1[i, k])
+            d = _min_nan(d, dist[i, k])
+        summary[S_BARRIER, i] = h
+        summary[S_DISTANCE, i] = d
+
+
+@njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def substeps_unfiltered(
+    X, U, R, Rdot, Pp, Pplant, TP, LIM, law, n, frozen, newton_iters, dt, n_sub, udot, summary
+):
+    """``n_sub`` substeps without a filter: nominal -> saturate -> advance, in place.
+
+    ``udot`` (N, 2) receives the last applied rate; ``summary[S_INTERVENTION]`` the
+    largest |applied - nominal| over the substeps.
+    """
+    N = X.shape[0]
+    phi = np.empty((N, 2))
+    for j in range(n_sub):
+        nominal(X, U, R[:, j], Rdot[:, j], Pp, TP, LIM, law, n, frozen, newton_iters, dt, phi)
+        for i in range(N):
+            udot[i, 0] = phi[i, 0]
+            udot[i, 1] = phi[i, 1]
+        limit_advance(X, U, udot, Pplant, LIM, dt)
+        for i in range(N):
+            iv = _max_nan(abs(udot[i, 0] - phi[i, 0]), abs(udot[i, 1] - phi[i, 1]))
+            summary[S_INTERVENTION, i] = _max_nan(summary[S_INTERVENTION, i], iv)

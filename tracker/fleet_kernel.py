@@ -215,6 +215,115 @@ class FleetKernel:
         """
         core.limit_advance(X, U, Udot, self._Pplant, self._LIM, float(dt))
 
+    def begin_substep_into(
+        self,
+        X: np.ndarray,
+        U: np.ndarray,
+        R: np.ndarray,
+        Rdot: np.ndarray,
+        j: int,
+        dt: float,
+        phi: np.ndarray,
+        Xs: np.ndarray,
+        Us: np.ndarray,
+        Xall: np.ndarray,
+        Uall: np.ndarray,
+        Phiall: np.ndarray,
+    ) -> None:
+        """Substep ``j`` of a filtered step, up to the filter, in one compiled call.
+
+        Saturated nominal rates (:meth:`nominal_into`) for the reference column
+        ``R[:, j]``, ``Rdot[:, j]`` (arrays (N, S, 2)) into ``phi`` (N, 2); then the
+        filter's input rows: ``Xall[:N]``, ``Uall[:N]``, ``Phiall[:N]`` = ``X``,
+        ``U``, ``phi``; ``Xall[N:]`` = the snapshot ``Xs`` (M, 6) extrapolated
+        ``j dt`` ahead (constant acceleration ``Us[:, 0]`` and yaw rate, speed
+        clamped at zero), ``Uall[N:]`` = ``Us``, ``Phiall[N:]`` = 0 (assumed input
+        rate of the others). Unchecked, as :meth:`nominal_into`.
+        """
+        core.substep_begin(
+            X,
+            U,
+            R,
+            Rdot,
+            j,
+            self._Ppred,
+            self._TP,
+            self._LIM,
+            self._law,
+            self._n,
+            self._frozen,
+            self._newton,
+            dt,
+            phi,
+            Xs,
+            Us,
+            Xall,
+            Uall,
+            Phiall,
+        )
+
+    def end_substep_into(
+        self,
+        X: np.ndarray,
+        U: np.ndarray,
+        udot: np.ndarray,
+        phi: np.ndarray,
+        dt: float,
+        status: np.ndarray,
+        slack: np.ndarray,
+        H1: np.ndarray,
+        dist: np.ndarray,
+        counts: np.ndarray,
+        summary: np.ndarray,
+    ) -> None:
+        """End of a filtered substep in one compiled call: :meth:`limit_advance_into`
+        with the filtered ``udot``, then the tally of the filter's outputs.
+
+        ``status`` (N,) int64 codes, ``slack`` (N,), ``H1`` and ``dist`` (N, K) are
+        accumulated into ``counts`` (C, N) int64 (substeps per status code) and
+        ``summary`` (4, N) (max |udot - phi|, max slack, min H1, min dist; start it
+        at -inf, -inf, inf, inf). Unchecked.
+        """
+        core.substep_end(
+            X, U, udot, phi, self._Pplant, self._LIM, dt, status, slack, H1, dist, counts, summary
+        )
+
+    def substeps_into(
+        self,
+        X: np.ndarray,
+        U: np.ndarray,
+        R: np.ndarray,
+        Rdot: np.ndarray,
+        dt: float,
+        n_sub: int,
+        udot: np.ndarray,
+        summary: np.ndarray,
+    ) -> None:
+        """``n_sub`` unfiltered substeps (nominal -> saturate -> advance) in one call.
+
+        ``X``, ``U`` advance in place; reference column j of ``R``, ``Rdot``
+        (N, >= n_sub, 2) serves substep j; ``udot`` gets the last applied rate and
+        ``summary[0]`` the largest |applied - nominal|. Unchecked.
+        """
+        core.substeps_unfiltered(
+            X,
+            U,
+            R,
+            Rdot,
+            self._Ppred,
+            self._Pplant,
+            self._TP,
+            self._LIM,
+            self._law,
+            self._n,
+            self._frozen,
+            self._newton,
+            dt,
+            n_sub,
+            udot,
+            summary,
+        )
+
     def step(
         self, X: np.ndarray, U: np.ndarray, R: np.ndarray, Rdot: np.ndarray, dt: float
     ) -> StepResult:

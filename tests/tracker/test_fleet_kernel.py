@@ -313,3 +313,126 @@ def test_fused_inner_loop_calls_equal_rates_limit_advance(law: Law) -> None:
     assert np.max(np.abs(applied - k.limit(U, raw, DT_S))) <= BATCH_TOL
     assert close(Xi, X_ref) <= BATCH_TOL
     assert close(Ui, U_ref) <= BATCH_TOL
+
+
+def extrapolated(Xs: np.ndarray, Us: np.ndarray, tau: float) -> np.ndarray:
+    """Constant acceleration and yaw rate, speed clamped at zero (numpy, in the kernel's order)."""
+    out = Xs.copy()
+    if tau == 0.0:
+        return out
+    vx1 = np.maximum(Xs[:, 3] + Us[:, 0] * tau, 0.0)
+    dist = 0.5 * (Xs[:, 3] + vx1) * tau
+    psi_mid = Xs[:, 2] + 0.5 * Xs[:, 5] * tau
+    c, s = np.cos(psi_mid), np.sin(psi_mid)
+    out[:, 0] += dist * c - Xs[:, 4] * tau * s
+    out[:, 1] += dist * s + Xs[:, 4] * tau * c
+    out[:, 2] += Xs[:, 5] * tau
+    out[:, 3] = vx1
+    return out
+
+
+def substep_references(R: np.ndarray, Rdot: np.ndarray, n_sub: int, seed: int):
+    """(N, n_sub, 2) reference columns: the fleet's targets drifting a little per substep."""
+    rng = np.random.default_rng(seed)
+    drift = np.cumsum(rng.normal(0.0, 0.01, (R.shape[0], n_sub, 2)), axis=1)
+    return np.ascontiguousarray(R[:, None] + drift), np.ascontiguousarray(Rdot[:, None] + drift)
+
+
+@pytest.mark.parametrize("law", LAWS, ids=enum_id)
+def test_filtered_substep_calls_equal_nominal_then_limit_advance(law: Law) -> None:
+    """begin_substep_into = nominal_into + the filter's rows (snapshot extrapolated to
+    the substep); end_substep_into = limit_advance_into + the tally: bit for bit."""
+    X, U, R0, Rdot0 = fleet(seed=12)
+    N, n_sub = X.shape[0], 4
+    R, Rdot = substep_references(R0, Rdot0, n_sub, seed=13)
+    Xs, Us, _, _ = fleet(seed=14, n_per_speed=1)
+    Xs[:2, 3] = 0.0  # at rest and braking: the clamp at zero speed
+    Us[:2, 0] = -3.0
+    M = Xs.shape[0]
+    k = FleetKernel(PLANT, PRED, TrackerParams(law=law, horizon=0.3), LIM)
+    rng = np.random.default_rng(15)
+    Xa, Ua = X.copy(), U.copy()  # fused calls
+    Xb, Ub = X.copy(), U.copy()  # one call per piece
+    phi, phi_b = np.empty((N, 2)), np.empty((N, 2))
+    Xall, Uall, Phiall = np.empty((N + M, 6)), np.empty((N + M, 2)), np.full((N + M, 2), np.nan)
+    counts = np.zeros((5, N), dtype=np.int64)
+    summary = np.array([[-np.inf] * N, [-np.inf] * N, [np.inf] * N, [np.inf] * N])
+    statuses, slacks, H1s, dists, interventions = [], [], [], [], []
+    for j in range(n_sub):
+        k.begin_substep_into(Xa, Ua, R, Rdot, j, DT_S, phi, Xs, Us, Xall, Uall, Phiall)
+        k.nominal_into(Xb, Ub, R[:, j].copy(), Rdot[:, j].copy(), DT_S, phi_b)
+        assert np.array_equal(phi, phi_b)
+        assert np.array_equal(Xall[:N], Xb) and np.array_equal(Uall[:N], Ub)
+        assert np.array_equal(Phiall[:N], phi_b) and np.all(Phiall[N:] == 0.0)
+        assert np.array_equal(Xall[N:], extrapolated(Xs, Us, j * DT_S))
+        assert np.array_equal(Uall[N:], Us)
+        # a stand-in filter: some corrections, statuses, slacks and barrier rows
+        udot = phi + rng.normal(0.0, 5.0, (N, 2))
+        status = rng.integers(0, 5, N).astype(np.int8)
+        slack, H1, dist = rng.uniform(0, 1, N), rng.normal(0, 3, (N, 8)), rng.uniform(5, 50, (N, 8))
+        applied = udot.copy()
+        k.end_substep_into(Xa, Ua, udot, phi, DT_S, status, slack, H1, dist, counts, summary)
+        k.limit_advance_into(Xb, Ub, applied, DT_S)
+        assert np.array_equal(udot, applied)
+        assert np.array_equal(Xa, Xb) and np.array_equal(Ua, Ub)
+        statuses.append(status)
+        slacks.append(slack)
+        H1s.append(H1.min(axis=1))
+        dists.append(dist.min(axis=1))
+        interventions.append(np.abs(applied - phi_b).max(axis=1))
+    statuses = np.array(statuses)
+    for code in range(5):
+        assert np.array_equal(counts[code], (statuses == code).sum(axis=0))
+    assert np.array_equal(summary[0], np.max(interventions, axis=0))
+    assert np.array_equal(summary[1], np.max(slacks, axis=0))
+    assert np.array_equal(summary[2], np.min(H1s, axis=0))
+    assert np.array_equal(summary[3], np.min(dists, axis=0))
+
+
+def test_substep_tally_keeps_nan_as_numpy_reductions_do() -> None:
+    X, U, _, _ = fleet(seed=16, n_per_speed=1)
+    N = X.shape[0]
+    k = FleetKernel(PLANT, PRED, TrackerParams(), LIM)
+    counts = np.zeros((5, N), dtype=np.int64)
+    summary = np.array([[-np.inf] * N, [-np.inf] * N, [np.inf] * N, [np.inf] * N])
+    phi = np.zeros((N, 2))
+    H1, dist, slack = np.ones((N, 8)), np.ones((N, 8)), np.zeros(N)
+    H1[0, 3] = dist[1, 0] = slack[2] = np.nan
+    for _ in range(2):  # a NaN seen once stays
+        udot = np.zeros((N, 2))
+        k.end_substep_into(
+            X.copy(),
+            U.copy(),
+            udot,
+            phi,
+            DT_S,
+            np.zeros(N, np.int8),
+            slack,
+            H1,
+            dist,
+            counts,
+            summary,
+        )
+        H1[0, 3] = dist[1, 0] = slack[2] = 1.0
+    assert np.isnan(summary[2, 0]) and np.isnan(summary[3, 1]) and np.isnan(summary[1, 2])
+    assert summary[2, 1] == 1.0 and summary[3, 0] == 1.0 and summary[1, 0] == 0.0
+
+
+@pytest.mark.parametrize("law", LAWS, ids=enum_id)
+def test_unfiltered_substeps_equal_the_loop_of_single_calls(law: Law) -> None:
+    X, U, R0, Rdot0 = fleet(seed=17)
+    N, n_sub = X.shape[0], 5
+    R, Rdot = substep_references(R0, Rdot0, n_sub, seed=18)
+    k = FleetKernel(PLANT, PRED, TrackerParams(law=law, horizon=0.3), LIM)
+    Xa, Ua, udot_a = X.copy(), U.copy(), np.empty((N, 2))
+    summary = np.full((4, N), -np.inf)
+    k.substeps_into(Xa, Ua, R, Rdot, DT_S, n_sub, udot_a, summary)
+    Xb, Ub, phi = X.copy(), U.copy(), np.empty((N, 2))
+    worst = np.full(N, -np.inf)
+    for j in range(n_sub):
+        k.nominal_into(Xb, Ub, R[:, j].copy(), Rdot[:, j].copy(), DT_S, phi)
+        udot = phi.copy()
+        k.limit_advance_into(Xb, Ub, udot, DT_S)
+        worst = np.maximum(worst, np.abs(udot - phi).max(axis=1))
+    assert np.array_equal(Xa, Xb) and np.array_equal(Ua, Ub) and np.array_equal(udot_a, udot)
+    assert np.array_equal(summary[0], worst)
