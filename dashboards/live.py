@@ -57,15 +57,26 @@ def fetch_config(bus: Bus, keys: Keys, wait_s: float) -> dict:
 
 
 class LiveSource:
-    """Subscribes to ``keys``'s world, states, plans and end; feeds ``board``."""
+    """Subscribes to ``keys``'s world, states, plans and end; feeds ``board``.
 
-    def __init__(self, bus: Bus, keys: Keys, board: Board) -> None:
+    World snapshots, plans and the end are queued and all decoded (the gauges
+    see every step). Vehicle states arrive once per vehicle per step but the
+    page needs only each vehicle's latest: the callback keeps the newest payload
+    per key (no decoding in Zenoh's thread), and the worker decodes those at most
+    every ``state_period`` wall seconds.
+    """
+
+    def __init__(self, bus: Bus, keys: Keys, board: Board, state_period: float = 0.05) -> None:
         self.bus, self.keys, self.board = bus, keys, board
+        self.state_period = state_period
         self.inbox = Inbox()
-        for key in (keys.world, keys.all_states, keys.all_plans, keys.end):
+        for key in (keys.world, keys.all_plans, keys.end):
             bus.subscribe(key, self.inbox)
+        self._latest: dict[str, bytes] = {}
+        bus.subscribe(keys.all_states, _LatestInbox(self._latest))
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._loop, name="dashboard-live", daemon=True)
+        self._next_states = 0.0
 
     def start(self) -> LiveSource:
         self._thread.start()
@@ -77,16 +88,26 @@ class LiveSource:
 
     def _loop(self) -> None:
         while not self._stop.is_set():
-            first = self.inbox.get(timeout=0.2)
-            if first is None:
-                continue
-            batch = [first, *self.inbox.drain()]
+            first = self.inbox.get(timeout=self.state_period)
+            batch = ([first] if first is not None else []) + self.inbox.drain()
             worlds = [i for i, (k, _) in enumerate(batch) if k == self.keys.world]
             skip = set(worlds[:-MAX_WORLD_BACKLOG]) if len(worlds) > MAX_WORLD_BACKLOG else set()
             self.board.skipped += len(skip)
             for i, (key, payload) in enumerate(batch):
                 if i not in skip:
                     self.handle(key, payload)
+            now = time.monotonic()
+            if now >= self._next_states and self._latest:
+                self._next_states = now + self.state_period
+                self.take_states()
+
+    def take_states(self) -> None:
+        """Decode the newest state of every vehicle that sent one since the last call."""
+        latest = self._latest
+        for key in list(latest):
+            payload = latest.pop(key, None)
+            if payload is not None:
+                self.handle(key, payload)
 
     def handle(self, key: str, payload: bytes) -> None:
         """Decode one sample and apply it to the board (bad ones are counted)."""
@@ -102,6 +123,7 @@ class LiveSource:
                     np.asarray(w.controlled, bool),
                 )
             elif key == self.keys.end:
+                self.take_states()  # the last states before the end
                 self.board.on_end(msg.decode(msg.RunEnd, payload).reason)
             elif key.endswith("/state"):
                 s = msg.decode(msg.VehicleState, payload)
@@ -124,3 +146,14 @@ class LiveSource:
         except msg.MessageError as exc:
             self.board.rejected += 1
             log.debug("dashboard: rejected %s: %s", key, exc)
+
+
+class _LatestInbox(Inbox):
+    """Keeps only the newest payload per key (a dict write in Zenoh's thread)."""
+
+    def __init__(self, latest: dict[str, bytes]) -> None:
+        super().__init__()
+        self.latest = latest
+
+    def _push(self, sample) -> None:
+        self.latest[str(sample.key_expr)] = sample.payload.to_bytes()

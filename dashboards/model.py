@@ -118,7 +118,10 @@ class Board:
     def __post_init__(self) -> None:
         self.step = -1
         self.t = math.nan
-        self.vehicles: list[dict] = []
+        self._ids: list[str] = []  # the latest snapshot, kept as arrays (dicts built in frame())
+        self._X = np.zeros((0, N_STATE))
+        self._automated = np.zeros(0, bool)
+        self._controlled = np.zeros(0, bool)
         self.tracked: dict[str, _Tracked] = {}
         self.paths: dict[str, dict] = {}
         self.paths_version = 0
@@ -154,18 +157,8 @@ class Board:
                 return
             self.step, self.t = step, t
             self.received += 1
-            self.vehicles = [
-                {
-                    "id": vid,
-                    "x": round(float(X[k, 0]), 3),
-                    "y": round(float(X[k, 1]), 3),
-                    "psi": round(float(X[k, 2]), 4),
-                    "v": round(float(math.hypot(X[k, 3], X[k, 4])), 3),
-                    "automated": bool(automated[k]),
-                    "controlled": bool(controlled[k]),
-                }
-                for k, vid in enumerate(ids)
-            ]
+            self._ids, self._X = list(ids), X
+            self._automated, self._controlled = automated, controlled
             live = set(ids)
             for gone in [v for v in self.tracked if v not in live]:
                 del self.tracked[gone]
@@ -232,7 +225,7 @@ class Board:
 
     # --- outputs ------------------------------------------------------------------
     def _gauges(self) -> dict:
-        autos = [v["id"] for v in self.vehicles if v["automated"] and v["controlled"]]
+        autos = [self._ids[k] for k in np.flatnonzero(self._automated & self._controlled)]
         errs = [self.tracked[v].error for v in autos if v in self.tracked]
         errs = [e for e in errs if math.isfinite(e)]
         active = [self.tracked[v].active for v in autos if v in self.tracked]
@@ -247,14 +240,14 @@ class Board:
             "error_max": max(errs) if errs else math.nan,
             "error_rms": math.sqrt(sum(e * e for e in errs) / len(errs)) if errs else math.nan,
             "automated": len(autos),
-            "vehicles": len(self.vehicles),
+            "vehicles": len(self._ids),
         }
 
     def frame(self) -> dict:
         """The latest picture as plain JSON-able data."""
         with self._lock:
             vehicles = []
-            for v in self.vehicles:
+            for v in self._vehicle_dicts():
                 tr = self.tracked.get(v["id"]) if v["automated"] else None
                 item = dict(v)
                 if tr is not None:
@@ -292,6 +285,21 @@ class Board:
                 "length": self.length,
                 "width": self.width,
             }
+
+    def _vehicle_dicts(self) -> list[dict]:
+        X = self._X
+        return [
+            {
+                "id": vid,
+                "x": round(float(X[k, 0]), 3),
+                "y": round(float(X[k, 1]), 3),
+                "psi": round(float(X[k, 2]), 4),
+                "v": round(float(math.hypot(X[k, 3], X[k, 4])), 3),
+                "automated": bool(self._automated[k]),
+                "controlled": bool(self._controlled[k]),
+            }
+            for k, vid in enumerate(self._ids)
+        ]
 
     def path_data(self) -> dict:
         with self._lock:
