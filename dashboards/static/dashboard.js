@@ -153,8 +153,9 @@ function spark(id, history, key, opts) {
   }
   k.fillStyle = "#66707c"; k.font = "10px system-ui";           // scale: top value, and the line's
   k.fillText(`${(hi * (opts.scale ?? 1)).toFixed(opts.digits ?? 1)} ${opts.unit ?? ""}`, 2, 10);
-  if (opts.line !== undefined) k.fillText(`${opts.line} ${opts.unit ?? ""}`, w - 30, y(opts.line) - 2);
-  k.fillText(`last ${Math.round((history[history.length - 1].t - history[0].t))} s`, w - 48, h - 2);
+  if (opts.line !== undefined) k.fillText(`${opts.line} ${opts.unit ?? ""}`, 2, y(opts.line) - 2);
+  const span = `last ${Math.round(history[history.length - 1].t - history[0].t)} s`;
+  k.fillText(span, w - k.measureText(span).width - 2, 10);
   k.strokeStyle = opts.colour; k.lineWidth = 1.5; k.beginPath();
   let started = false;
   history.forEach((b, i) => {
