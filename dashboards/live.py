@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import json
 import logging
-import threading
 import time
 
 import numpy as np
@@ -24,7 +23,7 @@ from cosim import messages as msg
 from cosim.bus import Bus, Inbox
 from cosim.errors import CosimError
 from cosim.keys import Keys
-from dashboards.model import Board, sample_path
+from dashboards.model import Board, Source, sample_path
 
 log = logging.getLogger(__name__)
 
@@ -56,7 +55,7 @@ def fetch_config(bus: Bus, keys: Keys, wait_s: float) -> dict:
         time.sleep(0.2)
 
 
-class LiveSource:
+class LiveSource(Source):
     """Subscribes to ``keys``'s world, states, plans and end; feeds ``board``.
 
     World snapshots, plans and the end are queued and all decoded (the gauges
@@ -66,6 +65,8 @@ class LiveSource:
     every ``state_period`` wall seconds.
     """
 
+    name = "dashboard-live"
+
     def __init__(self, bus: Bus, keys: Keys, board: Board, state_period: float = 0.05) -> None:
         self.bus, self.keys, self.board = bus, keys, board
         self.state_period = state_period
@@ -74,17 +75,8 @@ class LiveSource:
             bus.subscribe(key, self.inbox)
         self._latest: dict[str, bytes] = {}
         bus.subscribe(keys.all_states, _LatestInbox(self._latest))
-        self._stop = threading.Event()
-        self._thread = threading.Thread(target=self._loop, name="dashboard-live", daemon=True)
         self._next_states = 0.0
-
-    def start(self) -> LiveSource:
-        self._thread.start()
-        return self
-
-    def stop(self) -> None:
-        self._stop.set()
-        self._thread.join(timeout=2.0)
+        self._init_thread()
 
     def _loop(self) -> None:
         while not self._stop.is_set():

@@ -38,6 +38,27 @@ DEFAULT_LENGTH_M = 4.8  # drawing size of a vehicle whose size the run does not 
 DEFAULT_WIDTH_M = 1.8
 
 
+class Source:
+    """A feeder of a board running in its own daemon thread (``_loop`` until stopped)."""
+
+    name = "dashboard-source"
+
+    def _init_thread(self) -> None:
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._loop, name=self.name, daemon=True)
+
+    def _loop(self) -> None:  # pragma: no cover - subclasses
+        raise NotImplementedError
+
+    def start(self):
+        self._thread.start()
+        return self
+
+    def stop(self) -> None:
+        self._stop.set()
+        self._thread.join(timeout=2.0)
+
+
 def closest_pair(xy: np.ndarray, automated: np.ndarray) -> tuple[float, int, int]:
     """Smallest centre distance over pairs involving an automated vehicle.
 

@@ -20,7 +20,7 @@ import numpy as np
 from cosim.errors import CosimError
 from cosim.messages import N_STATE
 from cosim.recorder import read_table
-from dashboards.model import Board
+from dashboards.model import Board, Source
 
 TICK_S = 0.05  # wall seconds between two advances of the player
 PATH_DECIMATE = 5  # keep every 5th reference point of a replayed path
@@ -34,7 +34,7 @@ class NotARunFolderError(CosimError, ValueError):
     """The replay path is not a run folder with a record."""
 
 
-class ReplaySource:
+class ReplaySource(Source):
     """Plays ``run_dir``'s record into ``board``.
 
     Parameters
@@ -44,6 +44,8 @@ class ReplaySource:
     speed : float
         Simulated seconds per wall second (1.0: real time).
     """
+
+    name = "dashboard-replay"
 
     def __init__(self, run_dir: Path, board: Board, speed: float = 1.0) -> None:
         run_dir = Path(run_dir)
@@ -70,8 +72,7 @@ class ReplaySource:
         self.cursor = 0  # index into self.steps of the next step to feed
         self.playing = True
         self._lock = threading.Lock()
-        self._stop = threading.Event()
-        self._thread = threading.Thread(target=self._loop, name="dashboard-replay", daemon=True)
+        self._init_thread()
         self._paths()
 
     @property
@@ -165,12 +166,7 @@ class ReplaySource:
     # --- player -------------------------------------------------------------------
     def start(self) -> ReplaySource:
         self._clock = (time.monotonic(), self.t_start - 1e-9)
-        self._thread.start()
-        return self
-
-    def stop(self) -> None:
-        self._stop.set()
-        self._thread.join(timeout=2.0)
+        return super().start()
 
     def _loop(self) -> None:
         while not self._stop.wait(TICK_S):
