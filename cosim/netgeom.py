@@ -66,7 +66,8 @@ def read_net_geometry(net_file: Path | str) -> NetGeometry:
     if not path.is_file():
         raise ScenarioError(f"{path}: no such SUMO network file (expected a .net.xml)")
     net = sumolib.net.readNet(str(path), withInternal=True)
-    lanes, internal = [], []
+    lanes: list[tuple[np.ndarray, float]] = []
+    internal: list[tuple[np.ndarray, float]] = []
     for edge in net.getEdges(withInternal=True):
         for lane in edge.getLanes():
             if hasattr(lane, "allows") and not lane.allows("passenger"):

@@ -21,9 +21,11 @@ on the bus, not a run folder, missing network file, bad option).
 from __future__ import annotations
 
 import argparse
+import json
 import logging
 import math
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -32,7 +34,7 @@ from cosim.errors import CosimError
 from cosim.keys import Keys
 from cosim.netgeom import read_net_geometry
 from dashboards.live import LiveSource, fetch_config
-from dashboards.model import DEFAULT_LENGTH_M, DEFAULT_WIDTH_M, Board
+from dashboards.model import DEFAULT_LENGTH_M, DEFAULT_WIDTH_M, Board, Source
 from dashboards.replay import ReplaySource
 from dashboards.server import DashboardServer
 
@@ -130,37 +132,39 @@ def _validate(args: argparse.Namespace) -> None:
         raise ValueError(f"--for {args.for_seconds!r}: expected seconds >= 0")
 
 
+def _open(args: argparse.Namespace, bus: Bus | None) -> tuple[Board, Source, DashboardServer]:
+    """The board, its feeder and the web server (nothing started yet)."""
+    source: Source
+    if args.replay is not None:
+        cfg_path = Path(args.replay) / "config.json"
+        config = json.loads(cfg_path.read_text()) if cfg_path.is_file() else {}
+        board = _board(config, Path(args.replay).name, "replay")
+        replay = ReplaySource(args.replay, board, speed=args.speed)
+        meta = _meta(config, board, _net_file(args, config), replay=replay)
+        source = replay
+    else:
+        assert bus is not None
+        keys = Keys(args.run)
+        config = fetch_config(bus, keys, args.wait)
+        board = _board(config, args.run, "live")
+        meta = _meta(config, board, _net_file(args, config))
+        source, replay = LiveSource(bus, keys, board), None
+    server = DashboardServer((args.host, args.port), board, meta, replay=replay, fps=args.fps)
+    return board, source, server
+
+
 def run(args: argparse.Namespace) -> int:
     try:
         _validate(args)
     except ValueError as exc:
         print(f"cosim dashboard: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    bus = source = server = None
+    bus: Bus | None = None
     try:
-        if args.replay is not None:
-            import json
-
-            cfg_path = Path(args.replay) / "config.json"
-            config = json.loads(cfg_path.read_text()) if cfg_path.is_file() else {}
-            board = _board(config, Path(args.replay).name, "replay")
-            source = ReplaySource(args.replay, board, speed=args.speed)
-            meta = _meta(config, board, _net_file(args, config), replay=source)
-        else:
+        if args.replay is None:
             bus = Bus(BusConfig.from_args(args))
             bus.open()
-            keys = Keys(args.run)
-            config = fetch_config(bus, keys, args.wait)
-            board = _board(config, args.run, "live")
-            meta = _meta(config, board, _net_file(args, config))
-            source = LiveSource(bus, keys, board)
-        server = DashboardServer(
-            (args.host, args.port),
-            board,
-            meta,
-            replay=(source if args.replay is not None else None),
-            fps=args.fps,
-        )
+        board, source, server = _open(args, bus)
     except (CosimError, ValueError, OSError) as exc:
         print(f"cosim dashboard: {exc}", file=sys.stderr)
         if bus is not None:
@@ -168,8 +172,6 @@ def run(args: argparse.Namespace) -> int:
         return EXIT_BAD_INPUT
     source.start()
     print(f"dashboard of run {board.run!r} ({board.mode}): {server.url}", flush=True)
-    import threading
-
     serving = threading.Thread(target=server.serve_forever, name="dashboard-http", daemon=True)
     serving.start()
     try:
