@@ -180,11 +180,21 @@ def pair(dpx, dpy, dvx, dvy, dax, day, djx, djy, d_min, A, kappa1, z0, z_floor):
     rdd = na + w / r
     nj = nx * djx + ny * djy
     rddd = nj + (3.0 * va - rd * na - 2.0 * rd * rdd) / r - w * rd / (r * r)
-    s = math.sqrt(2.0 * A * max(r - d_min + z0, z_floor))
+    zz = r - d_min + z0
+    s = math.sqrt(2.0 * A * max(zz, z_floor))
     h1 = rd + s - math.sqrt(2.0 * A * z0)
-    h1dot = rdd + A * rd / s
-    h2 = h1dot + kappa1 * h1
-    h2dot = rddd + A * rdd / s - A * A * rd * rd / (s * s * s) + kappa1 * h1dot
+    if zz > z_floor:
+        h1dot = rdd + A * rd / s
+        h2 = h1dot + kappa1 * h1
+        h2dot = rddd + A * rdd / s - A * A * rd * rd / (s * s * s) + kappa1 * h1dot
+    else:
+        # deeper inside than z0 the square root is held at its floor: sigma is a
+        # constant there and its time derivatives are zero (evaluating A rd / s and
+        # A^2 rd^2 / s^3 at the floor made rows ask for ~1e5 m/s^3, see
+        # docs/safety_filter.md section 6, "Slack")
+        h1dot = rdd
+        h2 = h1dot + kappa1 * h1
+        h2dot = rddd + kappa1 * h1dot
     return r, nx, ny, h1, h2, h2dot
 
 
@@ -770,21 +780,25 @@ def fallback(U_i, Phi_i, prm, Gq, bq, loq, hiq, udot_q, v_q):
     Maximum braking (the low end of the jerk box, which includes the inside
     rule's hold bound) unless every spacing row that the jerk can move wants
     *more* jerk (``G[k, 0] >= 0``: every such neighbour is behind, forward motion
-    opens every gap) and one of them is violated: then the high end (escape
-    forward). The steering rate is the tracker's nominal one, clipped into its
+    opens every gap) and one of them is violated under maximum braking: then the
+    high end (escape forward). The steering rate is the tracker's nominal one, clipped into its
     box (lane keeping; the braking argument of h1 does not use the steering).
     Writes the rate and the correction; returns the slack: the largest violation
     [m/s^3] of a spacing row by the returned rate (0 if none).
     """
+    steer = min(max(0.0, loq[1]), hiq[1])
     forward = False
     for k in range(bq.shape[0]):
         if Gq[k, 0] < -ZERO_ROW:
             forward = False
             break
-        if Gq[k, 0] > ZERO_ROW and bq[k] > 0.0:
+        # violated under maximum braking (not at v = 0: a row that holds at the
+        # nominal rate can still conflict with the box, e.g. a car behind its plan
+        # whose tracker asks for more jerk than gamma (a_max - a) allows)
+        if Gq[k, 0] > ZERO_ROW and bq[k] - Gq[k, 0] * loq[0] - Gq[k, 1] * steer > 0.0:
             forward = True
     v_q[0] = hiq[0] if forward else loq[0]
-    v_q[1] = min(max(0.0, loq[1]), hiq[1])
+    v_q[1] = steer
     udot_q[0] = Phi_i[0] + v_q[0]
     udot_q[1] = Phi_i[1] + v_q[1]
     worst = 0.0

@@ -135,3 +135,20 @@ def test_input_box_is_never_empty_and_respects_rates(a, delta, pa, pd):
         assert lo[0] + pa >= 0.0  # at or below the bound the command may only rise
     if a >= b.a_max:
         assert hi[0] + pa <= 0.0
+
+
+@settings(max_examples=100, deadline=None)
+@given(vehicle, rate, rate, st.floats(1.0, D_MIN_M - OFFSET_M - 0.1), st.floats(-np.pi, np.pi))
+def test_h2_is_h1dot_plus_kappa_h1_deep_inside_where_the_root_is_floored(si, ui, uj, r, phi):
+    """Deeper inside than z0 (r < d - z0) sigma is held at its floor, a constant: h1dot
+    is rddot alone. The old rows added A rdot / s and A^2 rdot^2 / s^3 evaluated at the
+    floor (s = sqrt(2 A 1e-3) = 0.09 m/s), a non-existent derivative worth ~1e5 m/s^3."""
+    si = np.array(si)
+    sj = si.copy()
+    sj[:2] = si[:2] + r * np.array([np.cos(phi), np.sin(phi)])
+    sj[2] = si[2] + 0.3
+    _, _, h1, h2, h2dot = barrier(si, ui, sj, uj)
+    _, _, h1p, h2p, _ = barrier(flow(si, ui, FD_STEP_S), ui, flow(sj, uj, FD_STEP_S), uj)
+    _, _, h1m, h2m, _ = barrier(flow(si, ui, -FD_STEP_S), ui, flow(sj, uj, -FD_STEP_S), uj)
+    assert abs((h1p - h1m) / (2 * FD_STEP_S) - (h2 - KAPPA1 * h1)) <= 1e-4 * (1 + abs(h2))
+    assert abs((h2p - h2m) / (2 * FD_STEP_S) - h2dot) <= 1e-4 * (1 + abs(h2dot))

@@ -167,3 +167,79 @@ def test_a_turning_car_passing_opposing_traffic_keeps_the_cone_row():
     assert FilterStatus.INFEASIBLE not in status
     assert np.all(res.h1[:, 0] > 0.0)
     np.testing.assert_allclose(res.udot, TURN_PHI, atol=NOMINAL_TOL)
+
+
+# four_way (after the planner's parallel-lane rule), t = 410 s: E_W_1.7 stopped on
+# E2C_1 4.81 m ahead-left of the stopped E_N_0.2 on the parallel lane E2C_0, both
+# westbound; E_W_1.7 is 2 m behind its plan, its brake released to a = 1.0 m/s^2 and
+# its tracker asks for +30 m/s^3. The pair row holds at the nominal rate but not
+# within the jerk box (gamma (a_max - a) = 20 m/s^3): INFEASIBLE. The old fallback
+# escaped forward only if the row was violated at v = 0 (b > 0), so it braked the
+# leader, the one car whose forward motion opens the gap (30 s standstill lock
+# at 4.8 m, 301 steps below 5 m).
+LOCK_X = np.array(
+    [
+        [114.2606721916844, 2.799996278510468, 3.141589378304712, 0.0, 0.0, 0.0],
+        [117.84515597739099, 6.000090725026396, 3.1415878258599843, 0.0, 0.0, 0.0],
+    ]
+)
+LOCK_U = np.array([[1.0, 1.4420880285642367e-06], [-1.465833987852089e-16, 7.328935620976935e-05]])
+LOCK_PHI = np.array([[30.0, 0.0], [0.0, 0.0]])
+LOCK_TOP_JERK = 10.0 * (3.0 - 1.0)  # gamma_input (a_max - a) [m/s^3], the box's top
+LOCK_RATE_TOL = 1e-9  # m/s^3, returned rate vs the box top (both backends)
+REFERENCE_RATE_TOL = 1e-6  # m/s^3, cvxpy + Clarabel vs the exact solver (interior-point tolerance)
+
+
+def test_a_leader_inside_the_barrier_escapes_forward_when_its_rate_is_out_of_the_box():
+    from cbf import FilterParams, SafetyFilter
+
+    res = SafetyFilter(FilterParams()).filter(LOCK_X, LOCK_U, LOCK_PHI)
+    assert FilterStatus(res.status[0]) == FilterStatus.INFEASIBLE
+    assert res.udot[0, 0] == pytest.approx(LOCK_TOP_JERK, abs=LOCK_RATE_TOL)
+    ref = SafetyFilter(FilterParams(), backend="reference").filter(LOCK_X, LOCK_U, LOCK_PHI)
+    np.testing.assert_allclose(ref.udot, res.udot, atol=REFERENCE_RATE_TOL)
+
+
+# four_way (before the planner's parallel-lane rule), t = 392.8 s: E_N_0.2 braking at
+# -6 m/s^2 at 4.0 m/s beside the stopped E_W_1.7 on the parallel lane, 4.30 m apart,
+# deeper inside than d - z0 = 4.6 m. report.json showed a fallback slack of 2.5e5.
+DEEP_X = np.array(
+    [
+        [
+            134.15460884926966,
+            6.0004909477440505,
+            3.141885323943467,
+            4.045730875589007,
+            -0.0004887861539507799,
+            -0.0003358580404479553,
+        ],
+        [
+            131.28436797535255,
+            2.7995454746257304,
+            3.1413914611035003,
+            0.008810372685001627,
+            -1.0281784371400984e-06,
+            -6.425605154096376e-07,
+        ],
+    ]
+)
+DEEP_U = np.array(
+    [
+        [-5.999983182773471, -0.00022894549402639145],
+        [-0.0032507539714006946, -0.0008750342228814281],
+    ]
+)
+DEEP_PHI = np.array(
+    [[-0.00018685807254570364, -3.1548310627760584e-05], [-30.0, -0.03480251506489774]]
+)
+# a physical row violation: a few times the 60 m/s^3 jerk box (the old value was 1.6e5)
+SLACK_PHYSICAL_MAX = 1.0e3  # m/s^3
+
+
+def test_fallback_slack_deep_inside_the_barrier_is_on_a_physical_scale():
+    from cbf import FilterParams, SafetyFilter
+
+    res = SafetyFilter(FilterParams()).filter(DEEP_X, DEEP_U, DEEP_PHI)
+    assert FilterStatus(res.status[0]) == FilterStatus.INFEASIBLE
+    assert res.distance[0, 0] < FilterParams().d_min + FilterParams().margin - 0.5
+    assert 0.0 < res.slack[0] < SLACK_PHYSICAL_MAX
