@@ -11,7 +11,9 @@ With a reserved window ``[R_in, R_out]`` of a conflicting vehicle on the same ar
 and clearance ``c``, the arrival times ``t_a`` in the open interval
 ``(R_in - c - x_k, R_out + c - e_k)`` are forbidden. Shared outgoing lanes forbid
 exit-time gaps below the headway plus a catch-up term (see :func:`catch_up_time`);
-a leader on the same incoming lane gives a lower bound on ``t_a``.
+a leader on the same incoming lane gives a lower bound on ``t_a``, and so does a leader on
+a parallel lane of the same approach edge (``MovementRoute.parallel``: it cannot be
+overtaken without passing it closer than the spacing threshold).
 
 SUMO-driven vehicles (ours, conservative): from the observed ``(s, v)`` at time
 ``t``, the earliest entry into an area assumes full acceleration ``human_a_max`` up
@@ -164,6 +166,12 @@ def forbidden_arrivals(
                 intervals.append((window[0] - clearance - x_k, window[1] + clearance - e_k))
         if other.incoming == incoming and other.s > s:
             lower = max(lower, other.arrival[1] + gap_time(params, other.v_cross, v_cross))
+        elif other.s > s and other.incoming in route.parallel:
+            # a leader on the parallel lane of the approach (3.2 m apart on four_way) is
+            # not overtaken: abreast they would be closer than the spacing threshold
+            lower = max(
+                lower, other.arrival[1] + route.parallel[other.incoming] / max(other.v_cross, 0.5)
+            )
         # the exit gap holds between vehicles leaving onto the same edge, parallel lanes
         # included: lanes 3.2 m apart side by side would be closer than the 5 m spacing
         if other.outgoing == outgoing or (

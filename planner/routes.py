@@ -12,11 +12,11 @@ of the smooth path; the exit speed is ``min(v_max, outgoing lane speed limit)``.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from planner.geometry import JunctionGeometry, Movement, polyline_lengths
+from planner.geometry import JunctionGeometry, Movement, point_segment_distances, polyline_lengths
 from planner.parameters import PlannerParams
 from planner.path import SmoothPath, smooth_path
 
@@ -37,6 +37,12 @@ class MovementRoute:
         Crossing and exit speeds [m/s].
     conflicts : dict
         Conflict id -> ``(s_in, s_out)`` [m] on this movement's smooth path.
+    parallel : dict
+        Incoming lane id of every other lane of the same approach edge that is closer
+        than ``vehicle_width + lateral_margin`` to this movement's incoming lane ->
+        the smallest longitudinal offset [m] of two reference points on the two lanes,
+        ``sqrt(threshold^2 - separation^2)``: two vehicles on these lanes closer than
+        that along the lane are closer than the threshold (see :func:`parallel_offsets`).
     """
 
     movement: Movement
@@ -48,6 +54,7 @@ class MovementRoute:
     v_cross: float
     v_exit: float
     conflicts: dict[str, tuple[float, float]]
+    parallel: dict[str, float] = field(default_factory=dict)
 
     def to_smooth(self, s_raw: float) -> float:
         """Smooth-path arc length [m] of raw arc length ``s_raw`` [m] (linear beyond the table)."""
@@ -74,6 +81,34 @@ def _raw_to_smooth(movement: Movement, path: SmoothPath) -> tuple[np.ndarray, np
         distance = np.hypot(*(dense_points[low:high] - point).T)
         smooth[k] = dense[low + int(np.argmin(distance))]
     return raw, np.maximum.accumulate(smooth)
+
+
+def parallel_offsets(
+    movement: Movement, geometry: JunctionGeometry, params: PlannerParams
+) -> dict[str, float]:
+    """Longitudinal offsets [m] to keep from vehicles on the parallel lanes of the approach.
+
+    For every other incoming lane on the edge of ``movement``'s incoming lane, the lateral
+    separation ``w`` is the largest distance of this lane's vertices to the other lane (the
+    lanes of one edge run side by side, 3.2 m apart on four_way). Two vehicles abreast on
+    them are ``w`` apart; they keep ``threshold = vehicle_width + lateral_margin`` (the
+    conflict-area threshold, 5.5 m on the shipped scenarios, above the 5 m spacing spec)
+    only if their reference points are at least ``sqrt(threshold^2 - w^2)`` apart along
+    the lane (4.47 m on four_way). Lanes at least ``threshold`` apart are left out. So a
+    vehicle cannot overtake another on the parallel lane of its approach without passing
+    it closer than the threshold: the scheduler keeps their order (docs/planner.md).
+    """
+    threshold = params.vehicle_width + params.lateral_margin
+    mine = movement.incoming
+    offsets: dict[str, float] = {}
+    for other in geometry.movements:
+        lane = other.incoming
+        if lane.id == mine.id or lane.edge_id != mine.edge_id or lane.id in offsets:
+            continue
+        separation = float(np.max(point_segment_distances(mine.shape, lane.shape)))
+        if separation < threshold:
+            offsets[lane.id] = math.sqrt(threshold**2 - separation**2)
+    return offsets
 
 
 def build_route(
@@ -109,4 +144,5 @@ def build_route(
         v_cross=v_cross,
         v_exit=v_exit,
         conflicts=conflicts,
+        parallel=parallel_offsets(movement, geometry, params),
     )

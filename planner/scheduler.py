@@ -11,7 +11,9 @@ junction first, then id): each gets the earliest junction-entry time ``t_a`` tha
 * follows any leader on its incoming lane by the headway, keeps the headway
   (plus catch-up) to vehicles on its outgoing lane, and
 * yields a feasible approach profile that keeps ``vehicle_length +
-  standstill_gap`` to an automated leader on its lane at every sampled instant.
+  standstill_gap`` to an automated leader on its lane, and the parallel-lane offset
+  (``MovementRoute.parallel``) to an automated leader on a parallel lane of its
+  approach (no overtaking beside it), at every sampled instant.
 
 Then the approach is planned energy-optimally (:func:`planner.speed_profile.plan_profile`),
 the junction is crossed at constant speed and the exit lane regained with a
@@ -53,6 +55,7 @@ from planner.speed_profile import (
     earliest_arrival,
     pieces_to_profile,
     plan_profile,
+    stop_and_go_profiles,
 )
 from planner.trajectory import Trajectory
 from planner.validation import require_finite, require_non_negative, require_text
@@ -192,6 +195,7 @@ class CrossingPlanner:
         }
         self._plans: dict[str, Plan] = {}
         self._next_order = 0
+        self._closing_scale = 1.0 / (2.0 * -self.params.a_min)  # s^2/m
 
     @property
     def plans(self) -> dict[str, Plan]:
@@ -331,33 +335,64 @@ class CrossingPlanner:
         t: float,
         t_a: float,
     ) -> bool:
-        minimum = self.params.vehicle_length + self.params.standstill_gap
-        incoming = route.movement.incoming.id
-        times = np.arange(t, t_a + SPACING_SAMPLE, SPACING_SAMPLE)
-        mine = profile.position(times)
+        times = None
+        mine = None
         for other in reservations:
-            if other.human or other.profile is None or other.incoming != incoming or other.s <= s:
+            if other.human or other.profile is None or other.s <= s:
                 continue
-            if np.any(other.profile.position(times) - mine < minimum - 1e-6):
+            minimum = self._leader_gap(route, other)
+            if minimum is None:
+                continue
+            if times is None:
+                times = np.arange(t, t_a + SPACING_SAMPLE, SPACING_SAMPLE)
+                mine, speed, _ = profile.evaluate(times)
+            theirs, their_speed, _ = other.profile.evaluate(times)
+            # braking-aware gap: a follower closing at dv needs dv^2 / (2 |a_min|) more
+            # to match the leader's speed by planned braking (the safety filter's
+            # barrier allows a closing speed of only ~0.7 m/s at the 5.5 m threshold)
+            closing = np.maximum(speed - their_speed, 0.0)
+            needed = minimum + closing * closing * self._closing_scale
+            if np.any(theirs - mine < needed - 1e-6):
                 return False
         return True
 
+    def _leader_gap(self, route: MovementRoute, other: Slot) -> float | None:
+        """Gap [m] to keep behind ``other`` on the approach, None if it is not a leader.
+
+        ``vehicle_length + standstill_gap`` on the same incoming lane; on a parallel lane
+        of the same edge the offset of ``MovementRoute.parallel`` (not overtaken: abreast,
+        the two would be closer than the spacing threshold).
+        """
+        if other.incoming == route.movement.incoming.id:
+            return self.params.vehicle_length + self.params.standstill_gap
+        return route.parallel.get(other.incoming)
+
     def _stop_limit(
         self, route: MovementRoute, s: float, reservations: list[Slot], t: float
-    ) -> float:
+    ) -> tuple[float, float]:
+        """Stop limits [m] behind the automated leaders (same or parallel lane).
+
+        Returns ``(stop, follow)``: ``stop`` is behind the first planned stop of a leader
+        (the queue position), ``follow`` behind where every leader is now. A leader only
+        moves forward, so a vehicle that stops at ``follow`` and waits never passes it;
+        the scheduler uses it when no other profile keeps behind a slow leader that does
+        not stop (docs/planner.md, "No overtaking beside a leader").
+        """
         limit = math.inf
-        minimum = self.params.vehicle_length + self.params.standstill_gap
+        follow = math.inf
         for other in reservations:
-            if other.human or other.profile is None:
+            if other.human or other.profile is None or other.s <= s:
                 continue
-            if other.incoming != route.movement.incoming.id or other.s <= s:
+            minimum = self._leader_gap(route, other)
+            if minimum is None:
                 continue
+            follow = min(follow, other.s - minimum)
             times = np.linspace(t, max(other.arrival[0], t + 1.0), 200)
             positions, speeds, _ = other.profile.evaluate(times)
             stopped = speeds < 0.5
             if np.any(stopped):
                 limit = min(limit, float(np.min(positions[stopped])) - minimum)
-        return limit
+        return limit, follow
 
     def _schedule(
         self,
@@ -392,7 +427,7 @@ class CrossingPlanner:
             earliest = t + earliest_arrival(distance, state.v, v_cross, self.bounds)
             if not math.isfinite(earliest):
                 earliest = t + distance / max(state.v, 1.0)
-        stop_limit = self._stop_limit(route, s, reservations, t)
+        stop_limit, follow_limit = self._stop_limit(route, s, reservations, t)
         first = None
         found = None
         for factor in SLOWDOWN_FACTORS:
@@ -407,7 +442,7 @@ class CrossingPlanner:
             if not math.isfinite(earliest_try):
                 continue
             attempt, candidate = self._search(
-                t, state, s, route, v_try, earliest_try, reservations, stop_limit
+                t, state, s, route, v_try, earliest_try, reservations, stop_limit, follow_limit
             )
             if first is None:
                 first = (attempt, v_try)
@@ -437,6 +472,7 @@ class CrossingPlanner:
         earliest: float,
         reservations: list[Slot],
         stop_limit: float,
+        follow_limit: float = math.inf,
     ):
         """Earliest allowed arrival with a feasible, well-spaced approach at ``v_cross``.
 
@@ -449,15 +485,25 @@ class CrossingPlanner:
         lower, intervals = forbidden_arrivals(route, params, v_cross, s, reservations)
         floor = max(lower, earliest)
         first = None
+        waits = [x for x in (stop_limit, follow_limit) if math.isfinite(x)]
+        if len(waits) == 2 and waits[1] >= waits[0] - 1e-6:
+            waits = waits[:1]
         for _ in range(MAX_RETRIES):
             t_a = earliest_allowed(floor, intervals)
             if t_a > earliest + params.max_delay:
                 break
             result = plan_profile(t, s, state.v, t_a, start, v_cross, self.bounds, stop_limit)
-            if result.status != ProfileStatus.INFEASIBLE and self._spacing_ok(
-                route, s, result.profile, reservations, t, t_a
-            ):
-                return (first or (t_a, result)), (t_a, result)
+            if result.status != ProfileStatus.INFEASIBLE:
+                if self._spacing_ok(route, s, result.profile, reservations, t, t_a):
+                    return (first or (t_a, result)), (t_a, result)
+                # it runs into a leader: wait behind the leader's stop, or behind where
+                # the leader is now, instead
+                for limit in waits:
+                    for waiting in stop_and_go_profiles(
+                        t, s, state.v, t_a, start, v_cross, self.bounds, limit
+                    ):
+                        if self._spacing_ok(route, s, waiting.profile, reservations, t, t_a):
+                            return (first or (t_a, waiting)), (t_a, waiting)
             if first is None:
                 first = (t_a, result)
             floor = t_a + RETRY_STEP

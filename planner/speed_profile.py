@@ -411,6 +411,34 @@ def plan_profile(
     return ProfileResult(cubic, ProfileStatus.INFEASIBLE, cubic_cost(duration, c2, c3))
 
 
+def stop_and_go_profiles(
+    t0: float,
+    s0: float,
+    v0: float,
+    t1: float,
+    s1: float,
+    v1: float,
+    bounds: Bounds,
+    stop_limit: float,
+):
+    """Stop-and-wait profiles to ``(t1, s1, v1)`` that stop at or before ``stop_limit`` [m].
+
+    Yields a :class:`ProfileResult` (status FALLBACK) per ramp fraction (gentlest first)
+    for which the cruise-brake-wait-go profile exists. The scheduler uses them when the
+    profile of :func:`plan_profile` would run into a leader (the ramp-cruise-ramp
+    fallback is tried before the stop and ignores the stop limit): waiting behind the
+    leader's stop and going as late as possible keeps behind it.
+    """
+    if t1 <= t0 or s1 < s0 or not math.isfinite(stop_limit):
+        return
+    for fraction in RAMP_FRACTIONS[1:]:
+        up, down = fraction * bounds.a_max, -fraction * bounds.a_min
+        pieces = _stop_and_go(s1 - s0, t1 - t0, v0, v1, up, down, bounds.v_max, stop_limit - s0)
+        if pieces is not None:
+            cost = sum(p[0] * p[2] ** 2 for p in pieces)
+            yield ProfileResult(pieces_to_profile(t0, s0, pieces), ProfileStatus.FALLBACK, cost)
+
+
 def earliest_arrival(distance: float, v0: float, v1: float, bounds: Bounds) -> float:
     """Shortest time [s] to cover ``distance`` [m] from ``v0`` arriving at ``v1`` within bounds.
 

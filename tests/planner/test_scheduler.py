@@ -187,3 +187,57 @@ def test_parallel_exit_lanes_of_one_edge_keep_the_exit_gap(shared_planner):
     first, second = sorted(plans.values(), key=lambda p: p.exit_time)
     needed = planner.params.headway_time  # at least the time headway between the exits
     assert second.exit_time - first.exit_time >= needed - EXIT_GAP_TOL_S
+
+
+PARALLEL_GAP_TOL_M = 0.05  # sampled longitudinal offset vs the required parallel-lane offset
+PARALLEL_SAMPLE_S = 0.05  # sampling step of the approach comparison
+SCENARIO_LATERAL_MARGIN_M = 3.7  # four_way's planner.lateral_margin (5.5 m conflict threshold)
+LANE_SEPARATION_M = 3.2  # lanes 0 and 1 of one approach edge, centre to centre
+
+
+@pytest.fixture(scope="module")
+def scenario_planner():
+    """A planner with the shipped scenarios' conflict threshold (width + 3.7 m = 5.5 m)."""
+    from planner.parameters import PlannerParams
+    from sumo_scenarios.network import read_junction
+    from tests.planner.conftest import NET
+
+    geometry = read_junction(NET, "C", vehicle_width=1.8, lateral_margin=SCENARIO_LATERAL_MARGIN_M)
+    return CrossingPlanner(geometry, PlannerParams(lateral_margin=SCENARIO_LATERAL_MARGIN_M))
+
+
+def test_parallel_lane_offset_from_the_lane_geometry(scenario_planner):
+    """Lanes 0 and 1 of an approach are 3.2 m apart: abreast 3.2 m < 5.5 m, so their
+    reference points keep sqrt(5.5^2 - 3.2^2) = 4.47 m along the lane."""
+    route = scenario_planner.routes["E2C_0>C2N_0"]
+    assert set(route.parallel) == {"E2C_1"}
+    expected = np.sqrt(5.5**2 - LANE_SEPARATION_M**2)
+    assert route.parallel["E2C_1"] == pytest.approx(expected, abs=PARALLEL_GAP_TOL_M)
+
+
+def test_no_overtaking_beside_a_slow_leader_on_the_parallel_lane(scenario_planner):
+    """Regression (four_way, E_N_0.2 | E_W_1.7 at t = 392.6-401.4 s, min 3.56 m): a right
+    turner on E2C_0 was planned at 13.89 m/s to arrive 8.7 s before the slow, delayed
+    through vehicle on the parallel lane E2C_1 (3.2 m apart) and so to overtake it
+    beside it; the safety filter then stopped both abreast. The follower on the parallel
+    lane now stays behind by the parallel-lane offset until its own arrival."""
+    planner = _planner(scenario_planner)
+    human = [VehicleState("h", "N2C_0>C2W_0", 200.0, 0.0)]  # holds the leader's exit
+    leader = VehicleState("lead", "E2C_1>C2W_1", 120.0, 8.0)
+    (lead_plan,) = planner.update(0.0, [leader], human).plans
+    t = 1.0
+    leader = VehicleState(
+        "lead",
+        leader.movement_id,
+        float(lead_plan.trajectory.arc_length(t)),
+        float(lead_plan.trajectory.speed(t)),
+    )
+    follower = VehicleState("fol", "E2C_0>C2N_0", 30.0, 13.89)
+    plans = {p.vehicle_id: p for p in planner.update(t, [leader, follower], human).plans}
+    lead_plan = plans.get("lead", lead_plan)
+    fol_plan = plans["fol"]
+    offset = np.sqrt(5.5**2 - LANE_SEPARATION_M**2)  # abreast they would be 3.2 m apart
+    assert fol_plan.arrival_time > lead_plan.arrival_time
+    times = np.arange(t, fol_plan.arrival_time, PARALLEL_SAMPLE_S)
+    gap = lead_plan.trajectory.arc_length(times) - fol_plan.trajectory.arc_length(times)
+    assert gap.min() >= offset - PARALLEL_GAP_TOL_M
