@@ -183,6 +183,11 @@ class Publisher:
         """Publish ``payload``."""
         self._pub.put(payload)
 
+    @property
+    def matched(self) -> bool:
+        """Whether any subscriber (in this process or on the network) matches the key."""
+        return bool(self._pub.matching_status.matching)
+
     def undeclare(self) -> None:
         """Drop the publisher."""
         self._pub.undeclare()

@@ -1,12 +1,14 @@
 """Fleet node: hosts automated vehicles, answers every world step with their states.
 
-Inputs (one inbox, arrival order kept): ``world`` (snapshot k, joins and leaves),
-``vehicle/*/plan`` (references), ``planner/done`` (plans of step k complete).
-The fleet advances its vehicles from ``t_k`` to ``t_k + dt_sumo`` once it has the
-snapshot of step k, the planner's done of step k and every plan revision the
-done message lists for its vehicles, so the result never depends on the order
-messages arrive in. Each vehicle's complete state is then published on
-``vehicle/<id>/state`` with ``step = k``.
+Inputs (one inbox, arrival order kept): ``world`` (snapshot k, joins, leaves and
+the plan revision of every vehicle) and ``vehicle/*/plan`` (references, published
+before the world that lists them). The fleet advances its vehicles from ``t_k`` to
+``t_k + dt_sumo`` once it has the snapshot of step k and every plan revision the
+snapshot lists for its vehicles, so the result never depends on the order messages
+arrive in. The complete states of all its vehicles go to the sim in one message,
+``fleet/<name>/done`` with ``step = k``; then each vehicle's state goes out on its
+own key ``vehicle/<id>/state`` for dashboards (only while someone subscribes: the
+sim does not, so the lockstep carries one message per fleet and step).
 """
 
 from __future__ import annotations
@@ -75,7 +77,6 @@ class FleetNode:
         self.bus, self.keys, self.name, self.fleet = bus, keys, name, fleet
         self.dt_sumo = dt_sumo
         self.inbox = bus.subscribe(keys.world)
-        bus.subscribe(keys.planner_done, self.inbox)
         bus.subscribe(keys.all_plans, self.inbox)
         bus.subscribe(keys.end, self.inbox)
         self.done_pub = bus.publisher(keys.fleet_done(name))
@@ -84,7 +85,6 @@ class FleetNode:
         self.ended: str | None = None  # reason, once the sim ended the run
         self.rejected = RejectCounter(name)
         self._world: msg.World | None = None
-        self._done: msg.PlannerDone | None = None
         self._plans: dict[str, msg.Plan] = {}
         self.last_step = -1
         self.steps = 0
@@ -105,11 +105,7 @@ class FleetNode:
             except MessageError as exc:
                 self.rejected.count(key, msg.reason(exc), exc)
             return 0
-        kind = (
-            msg.World
-            if key == self.keys.world
-            else (msg.PlannerDone if key == self.keys.planner_done else msg.Plan)
-        )
+        kind = msg.World if key == self.keys.world else msg.Plan
         try:
             m = msg.decode(kind, payload)
         except MessageError as exc:
@@ -128,11 +124,6 @@ class FleetNode:
                 self.rejected.count(key, "duplicate")
                 return 0
             self._world = m
-        elif isinstance(m, msg.PlannerDone):
-            if self._done is not None and m.step <= self._done.step:
-                self.rejected.count(key, "duplicate")
-                return 0
-            self._done = m
         else:
             if self.keys.vehicle_of(key) != m.id:
                 self.rejected.count(key, "wrong_vehicle")
@@ -145,12 +136,12 @@ class FleetNode:
         return self._try_step()
 
     def _ready(self) -> bool:
-        w, d = self._world, self._done
-        if w is None or d is None or w.step != d.step:
+        w = self._world
+        if w is None:
             return False
         mine = set(self.fleet.vehicles) | {j.id for j in w.joined if j.fleet == self.name}
         for vid in mine - set(w.left):
-            want = d.revisions.get(vid)
+            want = w.revisions.get(vid)
             have = self._plans.get(vid)
             if want is not None and (have is None or have.revision < want):
                 return False
@@ -161,7 +152,7 @@ class FleetNode:
             return 0
         world = self._world
         assert world is not None  # _ready checked it
-        self._world = self._done = None
+        self._world = None
         self.step(world)
         return 1
 
@@ -196,26 +187,19 @@ class FleetNode:
                 self.fleet.set_plan(vid, self._trajectory(plan), plan.revision)
         snapshot = Snapshot(X, U, np.asarray(world.automated, dtype=bool), rows)
         t1 = world.t + self.dt_sumo
-        answered = []
-        for s in self.fleet.step(world.t, snapshot):
-            self.bus.put(
-                self.keys.state(s.id),
-                msg.encode(state_message(self.keys.run, world.step, t1, self.name, s)),
-            )
-            answered.append(s.id)
-        self.done_pub.put(
-            msg.encode(
-                msg.FleetDone(
-                    schema=msg.SCHEMA,
-                    run=self.keys.run,
-                    step=world.step,
-                    t=t1,
-                    fleet=self.name,
-                    vehicles=answered,
-                )
-            )
+        run, name = self.keys.run, self.name
+        states = [
+            state_message(run, world.step, t1, name, s) for s in self.fleet.step(world.t, snapshot)
+        ]
+        done = msg.FleetDone(
+            schema=msg.SCHEMA, run=run, step=world.step, t=t1, fleet=name, states=states
         )
+        self.done_pub.put(msg.encode(done))
         self.steps += 1
+        for state in states:  # after the sim has its answer; dashboards only
+            pub = self.bus.publisher(self.keys.state(state.id))
+            if pub.matched:
+                pub.put(msg.encode(state))
 
     def _trajectory(self, plan: msg.Plan) -> Trajectory:
         try:

@@ -2,11 +2,14 @@
 
     cosim/<run>/world                 world snapshot of SUMO step k (sim -> all); its
                                       joins name the fleet that owns each new or
-                                      handed-over vehicle (DESIGN.md's "assign")
-    cosim/<run>/planner/done          plans of step k are all published (planner -> fleets)
-    cosim/<run>/vehicle/<id>/plan     reference trajectory (planner -> owning fleet)
-    cosim/<run>/vehicle/<id>/state    full vehicle state after step k (fleet -> sim, dashboards)
-    cosim/<run>/fleet/<name>/done     fleet answered step k (fleet -> sim)
+                                      handed-over vehicle (DESIGN.md's "assign"), its
+                                      revisions the plan each vehicle follows
+    cosim/<run>/vehicle/<id>/plan     reference trajectory (planner -> fleets), published
+                                      before the world that lists its revision
+    cosim/<run>/fleet/<name>/done     fleet answered step k: the states of all its
+                                      vehicles in one message (fleet -> sim)
+    cosim/<run>/vehicle/<id>/state    the same state of one vehicle (fleet -> dashboards;
+                                      published after the done, when anyone subscribes)
     cosim/<run>/end                   the run is over (sim -> all)
     cosim/<run>/alive/<node>          liveliness token per node
     cosim/<run>/scenario              the resolved scenario config
@@ -59,7 +62,6 @@ class Keys:
         self.run = run
         self.prefix = f"{ROOT}/{escape(run)}"
         self.world = f"{self.prefix}/world"
-        self.planner_done = f"{self.prefix}/planner/done"
         self.scenario = f"{self.prefix}/scenario"
         self.all_plans = f"{self.prefix}/vehicle/*/plan"
         self.all_states = f"{self.prefix}/vehicle/*/state"
@@ -78,6 +80,13 @@ class Keys:
     def fleet_done(self, fleet: str) -> str:
         """Key on which fleet ``fleet`` says it answered a step."""
         return f"{self.prefix}/fleet/{escape(fleet)}/done"
+
+    def fleet_of(self, key: str) -> str | None:
+        """The fleet name in a ``.../fleet/<name>/...`` key of this run, else None."""
+        head = f"{self.prefix}/fleet/"
+        if not key.startswith(head):
+            return None
+        return unescape(key[len(head) :].split("/", 1)[0])
 
     def alive(self, node: str) -> str:
         """Liveliness key of node ``node``."""

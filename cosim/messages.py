@@ -71,6 +71,9 @@ class World(Header, kw_only=True):
     derived from SUMO (``vy = 0``, ``delta`` from the yaw rate).
     ``movement`` is the junction movement (empty if none), ``s`` the arc length
     of the reference point along it (NaN allowed only when ``movement`` is empty).
+    ``revisions`` is the current plan revision of every planned vehicle once the
+    planner has handled this snapshot: the sim runs the planner before it publishes
+    the world, so every plan a revision names was published before it.
     """
 
     ids: list[str]
@@ -82,6 +85,7 @@ class World(Header, kw_only=True):
     s: list[float]
     joined: list[Join] = []
     left: list[str] = []
+    revisions: dict[str, int] = {}
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -119,19 +123,6 @@ class Plan(Header, kw_only=True):
         _length("profile_coefficients", self.profile_coefficients, 4 * m)
         for name in ("path_breaks", "path_coefficients", "profile_breaks", "profile_coefficients"):
             _finite(name, getattr(self, name))
-
-
-class PlannerDone(Header, kw_only=True):
-    """All plans of step ``step`` are published; ``revisions`` = current plan of each vehicle."""
-
-    revisions: dict[str, int]
-
-
-class FleetDone(Header, kw_only=True):
-    """A fleet answered step ``step``: the vehicles whose states it published."""
-
-    fleet: str
-    vehicles: list[str]
 
 
 class RunEnd(Header, kw_only=True):
@@ -179,6 +170,17 @@ class VehicleState(Header, kw_only=True):
             _length(name, values, n)
             _finite(name, values)
         _length("error", self.error, 3)
+
+
+class FleetDone(Header, kw_only=True):
+    """A fleet answered step ``step``: the states of all its vehicles after the step.
+
+    One message per fleet and step is what the sim waits for (the same
+    :class:`VehicleState` also goes out on each vehicle's own key for dashboards).
+    """
+
+    fleet: str
+    states: list[VehicleState]
 
 
 M = TypeVar("M", bound=Header)

@@ -1,11 +1,14 @@
 """Planner node: world snapshots in, crossing plans out.
 
-On every world snapshot the node passes the vehicles inside the control zone
-(rows with a movement) to :class:`planner.CrossingPlanner`: automated vehicles
-under control as planned vehicles, SUMO-driven ones as observed obstacles. New
-and changed plans go to ``vehicle/<id>/plan``; then ``planner/done`` for the step
-tells the fleets that every plan of the step is out (they wait for it, so the
-plan a vehicle follows never depends on message timing).
+The sim calls :meth:`PlannerNode.handle` with each world snapshot before it
+publishes it (the planner lives in the sim's process: one bus hop less per step
+than a planner that would wait for the world and answer with a "done"). The node
+passes the vehicles inside the control zone (rows with a movement) to
+:class:`planner.CrossingPlanner`: automated vehicles under control as planned
+vehicles, SUMO-driven ones as observed obstacles. New and changed plans go to
+``vehicle/<id>/plan``; the returned revisions travel in the world snapshot, and a
+fleet steps once it holds every revision the snapshot lists for its vehicles, so
+the plan a vehicle follows never depends on message timing.
 """
 
 from __future__ import annotations
@@ -17,9 +20,7 @@ import numpy as np
 
 from cosim import messages as msg
 from cosim.bus import Bus
-from cosim.errors import MessageError
 from cosim.keys import Keys
-from cosim.stats import RejectCounter
 from planner import CrossingPlanner, Plan, VehicleState
 
 log = logging.getLogger(__name__)
@@ -67,36 +68,12 @@ class PlannerNode:
 
     def __init__(self, bus: Bus, keys: Keys, planner: CrossingPlanner) -> None:
         self.bus, self.keys, self.planner = bus, keys, planner
-        self.inbox = bus.subscribe(keys.world)
-        self.done = bus.publisher(keys.planner_done)
-        self.rejected = RejectCounter("planner")
         self.last_step = -1
         self.plans_published = 0
         self.events: list[tuple[int, float, str, str, str]] = []  # (step, t, vehicle, kind, detail)
 
-    def pump(self, timeout: float | None = 0.0) -> int:
-        """Handle waiting world snapshots; returns how many were handled."""
-        handled = 0
-        item = self.inbox.get(timeout) if timeout else self.inbox.get_nowait()
-        while item is not None:
-            key, payload = item
-            try:
-                world = msg.decode(msg.World, payload)
-            except MessageError as exc:
-                self.rejected.count(key, msg.reason(exc), exc)
-            else:
-                if world.run != self.keys.run:
-                    self.rejected.count(key, "foreign_run")
-                elif world.step <= self.last_step:
-                    self.rejected.count(key, "stale")
-                else:
-                    self.handle(world)
-                    handled += 1
-            item = self.inbox.get_nowait()
-        return handled
-
-    def handle(self, world: msg.World) -> None:
-        """Plan for one snapshot and publish."""
+    def handle(self, world: msg.World) -> dict[str, int]:
+        """Plan for one snapshot, publish the new plans; the plan revision of every vehicle."""
         self.last_step = world.step
         automated, human = [], []
         for i, vid in enumerate(world.ids):
@@ -126,15 +103,4 @@ class PlannerNode:
                     f"arrival {plan.arrival_time:.2f} s delay {plan.delay:.2f} s",
                 )
             )
-        revisions = {vid: p.revision for vid, p in self.planner.plans.items()}
-        self.done.put(
-            msg.encode(
-                msg.PlannerDone(
-                    schema=msg.SCHEMA,
-                    run=self.keys.run,
-                    step=world.step,
-                    t=world.t,
-                    revisions=revisions,
-                )
-            )
-        )
+        return {vid: p.revision for vid, p in self.planner.plans.items()}

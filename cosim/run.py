@@ -1,9 +1,10 @@
 """One co-simulation run, embedded: sim, planner and one fleet in one process.
 
-The three nodes talk over one Zenoh session (peer mode, loopback, no multicast
-scouting) exactly as they would across processes; the sim node pumps the
-in-process nodes while it waits for the step's states, so the run is
-deterministic and the same code serves the distributed run.
+The nodes talk over one Zenoh session (peer mode, loopback, no multicast
+scouting) exactly as they would across processes; the planner is called by the
+sim with each snapshot before it is published (in every run, embedded or not),
+and the sim pumps the in-process fleet while it waits for the step's answer, so
+the run is deterministic and the same code serves the distributed run.
 
 The run folder gets ``config.json`` (the resolved scenario), ``manifest.json``
 (versions, seed, git commit, host, command; ``complete`` false until the end),
@@ -229,7 +230,7 @@ def run_embedded(
         bus.serve(keys.scenario, json.dumps(scenario.resolved()).encode())
         bus.token(keys.alive("sim"))
         planner_node = PlannerNode(bus, keys, CrossingPlanner(geometry, scenario.planner))
-        local = [planner_node.pump]
+        local: list[Callable[[], int]] = []
         if fleets == 0:
             fleet_nodes.append(
                 FleetNode(
@@ -249,6 +250,7 @@ def run_embedded(
             scenario,
             recorder,
             local_nodes=local,
+            planner=planner_node.handle,
             deadline=deadline if fleets != 0 else DEFAULT_EMBEDDED_DEADLINE_S,
         )
         try:
@@ -321,7 +323,6 @@ def run_embedded(
     wall = time.perf_counter() - wall0
     rejected = {
         "sim": sim.rejected.as_dict(),
-        "planner": planner_node.rejected.as_dict(),
         **{f.name: f.rejected.as_dict() for f in fleet_nodes},
     }
     man.update(complete=not interrupted, interrupted=interrupted)

@@ -5,10 +5,12 @@ One SUMO step ``k`` (DESIGN.md):
 1. step SUMO; read every vehicle; automated vehicles entering the control zone
    join (SUMO stops driving them, a fleet takes them from SUMO's state),
    controlled ones that arrived or passed the release distance leave;
-2. publish the world snapshot of step k (controlled vehicles with the state
-   their fleet published, SUMO-driven ones converted from SUMO);
-3. wait until every controlled vehicle's state for step k is in (the deadline
-   is wall time; in the embedded run the in-process nodes are pumped here);
+2. build the world snapshot of step k (controlled vehicles with the state
+   their fleet published, SUMO-driven ones converted from SUMO), let the planner
+   handle it (it publishes the new plans), and publish it with the plan revisions;
+3. wait until every live fleet answered step k with the states of its vehicles
+   (one ``fleet/<name>/done`` each; the deadline is wall time; in the embedded run
+   the in-process fleet is pumped here);
 4. write the controlled vehicles' poses and speeds into SUMO (``moveToXY``,
    ``setSpeed``) for step k+1; record.
 
@@ -89,6 +91,9 @@ class SimNode:
     recorder : Recorder
     local_nodes : list of callables
         In-process nodes' ``pump`` (embedded run), called while waiting.
+    planner : callable, optional
+        ``planner(world) -> {vehicle: plan revision}``, called with each snapshot
+        before it is published (:meth:`cosim.planner_node.PlannerNode.handle`).
     deadline : float
         Wall seconds to wait for every live fleet's answer to one step.
 
@@ -111,6 +116,7 @@ class SimNode:
         recorder: Recorder,
         local_nodes: list[Callable[[], int]] = (),  # type: ignore[assignment]
         deadline: float = 5.0,
+        planner: Callable[[msg.World], dict[str, int]] | None = None,
     ) -> None:
         self.bus, self.keys, self.bridge, self.geometry = bus, keys, bridge, geometry
         self.scenario = scenario
@@ -126,6 +132,7 @@ class SimNode:
         self.plausible_speed = PLAUSIBLE_SPEED_FACTOR * scenario.planner.v_max
         self.a_bound = max(abs(scenario.limits.a_min), scenario.limits.a_max)
         self.local_nodes = list(local_nodes)
+        self.planner = planner
         self.deadline = deadline
         self.zone = scenario.control_zone
         self.front_offset = scenario.planner.reference_to_front
@@ -133,7 +140,6 @@ class SimNode:
         self.automated_types = set(scenario.automated_types)
         self.dt = scenario.run.dt_sumo
         self.world_pub = bus.publisher(keys.world)
-        self.states = bus.subscribe(keys.all_states)
         self.rejected = RejectCounter("sim")
         self.tally = SafetyTally(scenario.cbf.d_min)
         self.vehicles: dict[str, Tracked] = {}
@@ -338,6 +344,8 @@ class SimNode:
             joined=joined,
             left=left,
         )
+        if self.planner is not None:
+            world.revisions = self.planner(world)
         self.world_pub.put(msg.encode(world))
         expected = {vid for i, vid in enumerate(ids) if controlled[i]}
         w2 = time.perf_counter()
@@ -369,7 +377,8 @@ class SimNode:
         return row
 
     def _collect(self, k: int, t: float, expected: set[str]) -> dict[str, msg.VehicleState]:
-        """States of step k: until every owning fleet said done (or the deadline)."""
+        """States of step k: until every live fleet that owns a vehicle or may take one
+        has answered (or the deadline)."""
         got: dict[str, msg.VehicleState] = {}
         owners = {self.vehicles[v].fleet for v in expected}
         waiting = {f for f in self.live if f not in self.unresponsive} | owners
@@ -380,34 +389,40 @@ class SimNode:
             activity.clear()  # before looking, so an arrival during the look is not lost
             for pump in self.local_nodes:
                 pump()
-            self._drain(k, got, expected)
-            self._drain_done(k, done)
+            self._drain_done(k, done, got, expected)
             self._fleet_events(k, t)
-            waiting &= set(self.live) | owners
-            if expected <= got.keys() and waiting <= done:
-                return got
+            waiting &= set(self.live)  # a fleet gone is not waited for: its vehicles move on
+            if waiting <= done:
+                break
             remaining = end - time.perf_counter()
             if remaining <= 0:
+                late = sorted(waiting - done)
+                self.deadline_misses += 1
+                for fleet in late:
+                    if fleet in self.live:
+                        self.unresponsive.add(fleet)
+                    self.recorder.event(k, t, "", "deadline_miss", fleet)
+                    log.warning(
+                        "step %d: fleet %s missed the %.3f s deadline", k, fleet, self.deadline
+                    )
                 break
             activity.wait(remaining)
-        late = sorted((waiting - done) | {self.vehicles[v].fleet for v in expected - got.keys()})
-        self.deadline_misses += 1
-        for fleet in late:
-            if fleet in self.live:
-                self.unresponsive.add(fleet)
-            self.recorder.event(k, t, "", "deadline_miss", fleet)
-            log.warning("step %d: fleet %s missed the %.3f s deadline", k, fleet, self.deadline)
-        for vid in expected - got.keys():
-            self._pending_handover[vid] = f"{self.vehicles[vid].fleet} missed step {k}"
+        for vid in sorted(expected - got.keys()):
+            fleet = self.vehicles[vid].fleet
+            if fleet in done:
+                why = f"no valid state from {fleet} at step {k}"
+            elif fleet in self.live:
+                why = f"{fleet} missed step {k}"
+            else:
+                why = f"{fleet} gone"
+            self._pending_handover.setdefault(vid, why)
         return got
 
     def drain_leftovers(self) -> None:
         """At the end: decode and count whatever still waits in the inboxes (late or junk)."""
-        k = self.step_index
-        self._drain(k, {}, set())
-        self._drain_done(k, set())
+        self._drain_done(self.step_index, set(), {}, set())
 
-    def _drain_done(self, k: int, done: set[str]) -> None:
+    def _drain_done(self, k: int, done: set[str], got, expected) -> None:
         for key, payload in self.fleet_done.drain():
             try:
                 m = msg.decode(msg.FleetDone, payload)
@@ -416,13 +431,19 @@ class SimNode:
                 continue
             if m.run != self.keys.run:
                 self.rejected.count(key, "foreign_run")
+            elif self.keys.fleet_of(key) != m.fleet:
+                self.rejected.count(key, "wrong_fleet")
             elif m.step != k:
                 self.rejected.count(key, "stale" if m.step < k else "future")
+            elif m.fleet in done:
+                self.rejected.count(key, "duplicate")
             else:
                 done.add(m.fleet)
                 if m.fleet in self.unresponsive:  # it answers again: it may take vehicles
                     self.unresponsive.discard(m.fleet)
                     self.recorder.event(k, m.t, "", "fleet_back", m.fleet)
+                for state in m.states:
+                    self._accept(k, key, m.fleet, state, got, expected)
 
     def _carried(self, k: int, t: float, vid: str, X: np.ndarray, U: np.ndarray):
         """A stand-in state for a vehicle whose fleet did not answer step k.
@@ -452,30 +473,17 @@ class SimNode:
             qp_us=nan,
         )
 
-    def _drain(self, k, got, expected) -> None:
-        for item in self.states.drain():
-            self._accept(k, item, got, expected)
-
-    def _accept(self, k, item, got, expected) -> None:
-        key, payload = item
-        try:
-            m = msg.decode(msg.VehicleState, payload)
-        except MessageError as exc:
-            self.rejected.count(key, msg.reason(exc), exc)
-            return
+    def _accept(self, k, key, fleet, m: msg.VehicleState, got, expected) -> None:
+        """Take one state of ``fleet``'s answer to step k, or count why not."""
         if m.run != self.keys.run:
             self.rejected.count(key, "foreign_run")
-        elif self.keys.vehicle_of(key) != m.id:
-            self.rejected.count(key, "wrong_vehicle")
-        elif m.step < k:
-            self.rejected.count(key, "stale")
-        elif m.step > k:
-            self.rejected.count(key, "future")
+        elif m.step != k:
+            self.rejected.count(key, "stale" if m.step < k else "future")
         elif m.id in got:
             self.rejected.count(key, "duplicate")
         elif m.id not in expected:
             self.rejected.count(key, "not_controlled")
-        elif m.fleet != self.vehicles[m.id].fleet:
+        elif m.fleet != fleet or fleet != self.vehicles[m.id].fleet:
             self.rejected.count(key, "not_owner")
         else:
             reason = self._implausible(m)

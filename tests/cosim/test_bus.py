@@ -62,6 +62,21 @@ def test_two_sessions_over_loopback_and_liveliness() -> None:
         assert gone and gone[0][1] is False
 
 
+def test_a_publisher_knows_whether_anyone_listens() -> None:
+    port = free_port()
+    keys = Keys("bus-matched")
+    listen = BusConfig(listen=(f"tcp/127.0.0.1:{port}",))
+    connect = BusConfig(listen=(), connect=(f"tcp/127.0.0.1:{port}",))
+    with Bus(listen) as a, Bus(connect) as b:
+        pub = a.publisher(keys.state("v1"))
+        assert not pub.matched
+        b.subscribe(keys.all_states)  # another process's dashboard, say
+        end = time.monotonic() + WAIT_S
+        while not pub.matched and time.monotonic() < end:
+            time.sleep(0.01)
+        assert pub.matched
+
+
 def wait_for_once(inbox) -> list:
     item = inbox.get(timeout=0.2)
     return [] if item is None else [item]

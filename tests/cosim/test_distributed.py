@@ -161,7 +161,7 @@ def start_and_kill(tmp_path: Path, run_name: str, victims: list[str]) -> tuple[P
                 if item is None:
                     continue
                 m = msg.decode(msg.FleetDone, item[1])
-                if m.step >= KILL_AT_STEP and m.vehicles:
+                if m.step >= KILL_AT_STEP and m.states:
                     for fleet in victims:
                         for pid in fleet_pids(run_name, fleet):
                             os.kill(pid, signal.SIGKILL)

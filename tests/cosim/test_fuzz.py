@@ -1,11 +1,12 @@
-"""Fuzz: 10,000 malformed messages per message type at a running sim, planner and fleet.
+"""Fuzz: 10,000 malformed messages per message type at a running sim and fleet.
 
 A real run (``cosim run four_way`` listening on a loopback port) is fuzzed from
 this process over Zenoh with payloads drawn by hypothesis: random bytes,
-truncated encodings, a field dropped, NaN / wrong-typed / oversized fields, a
-wrong schema, a foreign run. Afterwards: the run completed (no node crashed),
-every fuzz message was counted as rejected under its key, and the automated
-vehicles' trajectories equal those of a clean run with the same seed.
+truncated encodings, a field dropped, NaN / wrong-typed / oversized fields (also
+inside the states a fleet's done carries), a wrong schema, a foreign run.
+Afterwards: the run completed (no node crashed), every fuzz message was counted
+as rejected under its key, and the automated vehicles' trajectories equal those
+of a clean run with the same seed.
 """
 
 from __future__ import annotations
@@ -63,6 +64,7 @@ VALID = {
             "s": [1.0],
             "joined": [],
             "left": [],
+            "revisions": {"a": 1},
         },
     ),
     "plan": (
@@ -79,35 +81,34 @@ VALID = {
             "profile_coefficients": [0.0] * 4,
         },
     ),
-    "planner_done": (KEYS.planner_done, {**HEADER, "revisions": {"fuzz-car": 99}}),
-    "state": (
-        KEYS.state("fuzz-car"),
-        {
-            **HEADER,
-            "id": "fuzz-car",
-            "fleet": "fleet-0",
-            "X": [0.0] * 6,
-            "U": [0.0, 0.0],
-            "udot": [0.0, 0.0],
-            "plan_revision": 0,
-            "reference": [0.0, 0.0],
-            "error": [0.0] * 3,
-            "filter": {},
-            "nr_us": 1.0,
-            "qp_us": 1.0,
-        },
-    ),
     "fleet_done": (
         KEYS.fleet_done("fleet-fuzz"),
-        {**HEADER, "fleet": "fleet-fuzz", "vehicles": []},
+        {
+            **HEADER,
+            "fleet": "fleet-fuzz",
+            "states": [
+                {
+                    **HEADER,
+                    "id": "fuzz-car",
+                    "fleet": "fleet-fuzz",
+                    "X": [0.0] * 6,
+                    "U": [0.0, 0.0],
+                    "udot": [0.0, 0.0],
+                    "plan_revision": 0,
+                    "reference": [0.0, 0.0],
+                    "error": [0.0] * 3,
+                    "filter": {},
+                    "nr_us": 1.0,
+                    "qp_us": 1.0,
+                }
+            ],
+        },
     ),
 }
 # which node counts which key (report.json rejected_messages) and the key class it uses
 COUNTED_BY = {
     "world": ("fleet-0", KEYS.world),
     "plan": ("fleet-0", f"{KEYS.prefix}/vehicle/*/plan"),
-    "planner_done": ("fleet-0", KEYS.planner_done),
-    "state": ("sim", f"{KEYS.prefix}/vehicle/*/state"),
     "fleet_done": ("sim", KEYS.fleet_done("fleet-fuzz")),
 }
 
@@ -132,6 +133,23 @@ def mutations(valid: dict) -> st.SearchStrategy[bytes]:
             return changed(field, [math.nan, *value[1:]])
         return changed(field, {"not": "this"})
 
+    nested = [
+        f
+        for f in fields
+        if isinstance(valid[f], list) and valid[f] and isinstance(valid[f][0], dict)
+    ]
+
+    def poisoned_inside(field_and_inner: tuple[str, str]) -> bytes:
+        """One field of the first struct of a list of structs (a state inside a fleet's done)."""
+        field, inner = field_and_inner
+        first = valid[field][0]
+        value = first[inner]
+        if isinstance(value, list) and value and isinstance(value[0], float):
+            bad = [math.nan, *value[1:]]
+        else:
+            bad = {"not": "this"}
+        return changed(field, [{**first, inner: bad}, *valid[field][1:]])
+
     return st.one_of(
         st.binary(max_size=300),
         st.integers(0, len(encoded) - 1).map(lambda n: encoded[:n]),
@@ -145,6 +163,15 @@ def mutations(valid: dict) -> st.SearchStrategy[bytes]:
         .map(lambda r: changed("run", r)),
         st.integers(-(2**31), -1).map(lambda s: changed("step", s)),
         st.just(HUGE),  # a marker: the payload itself is built when sent (not printed)
+        *(
+            [
+                st.sampled_from([(f, i) for f in nested for i in sorted(valid[f][0])]).map(
+                    poisoned_inside
+                )
+            ]
+            if nested
+            else []
+        ),
     )
 
 
@@ -225,8 +252,6 @@ def test_run_survived_counted_everything_and_is_unchanged(runs) -> None:
     for kind, (node, key_class) in COUNTED_BY.items():
         counted = sum(rejected.get(node, {}).get(key_class, {}).values())
         assert counted == sent[kind], (kind, rejected.get(node))
-    world_by_planner = sum(rejected["planner"].get(KEYS.world, {}).values())
-    assert world_by_planner == sent["world"]
 
     def xy(d):
         v = read_table(d, "vehicles")

@@ -66,6 +66,40 @@ def test_bad_fields_are_rejected_by_name(mutate, field, reason) -> None:
     assert msg.reason(exc.value) == reason
 
 
+def test_fleet_done_carries_states_and_rejects_a_bad_one_by_name() -> None:
+    done = msg.FleetDone(
+        schema=msg.SCHEMA, run="r1", step=3, t=0.4, fleet="fleet-0", states=[state(), state(id="b")]
+    )
+    assert msg.decode(msg.FleetDone, msg.encode(done)) == done
+    d = raw(done)
+    d["states"][1]["X"][2] = math.nan
+    with pytest.raises(MessageError, match="X") as exc:
+        msg.decode(msg.FleetDone, msgspec.msgpack.encode(d))
+    assert msg.reason(exc.value) == "non_finite"
+
+
+def test_world_carries_plan_revisions() -> None:
+    world = msg.World(
+        schema=msg.SCHEMA,
+        run="r",
+        step=0,
+        t=0.1,
+        ids=[],
+        automated=[],
+        controlled=[],
+        X=[],
+        U=[],
+        movement=[],
+        s=[],
+        revisions={"a": 2},
+    )
+    assert msg.decode(msg.World, msg.encode(world)).revisions == {"a": 2}
+    d = raw(world)
+    d["revisions"] = {"a": "two"}
+    with pytest.raises(MessageError, match="revisions"):
+        msg.decode(msg.World, msgspec.msgpack.encode(d))
+
+
 def test_garbage_and_huge_payloads_are_rejected() -> None:
     with pytest.raises(MessageError) as exc:
         msg.decode(msg.World, b"\xc1\xff garbage")
@@ -109,4 +143,6 @@ def test_keys_name_vehicles_and_nodes_back() -> None:
     keys = Keys("run/with*odd")
     assert keys.vehicle_of(keys.state("car/7")) == "car/7"
     assert keys.node_of(keys.alive("fleet-1")) == "fleet-1"
+    assert keys.fleet_of(keys.fleet_done("fleet/x")) == "fleet/x"
+    assert keys.fleet_of(keys.world) is None
     assert keys.vehicle_of("cosim/other/vehicle/x/state") is None
