@@ -14,11 +14,26 @@ holds one simulation per process):
   against active vehicles) and where the time goes (SUMO, fleet, rest);
 * peak RSS of a long ``four_way`` run (``--long-seconds``, default 3600 s).
 
-    python bench/cosim_rtf.py [--seconds 300] [--repeat 3] [--long-seconds 3600] [--json]
+Two RTFs: ``rtf`` over the whole ``cosim run`` process (imports, SUMO start,
+kernel loading and the report included, as a user waits for it) and
+``rtf_stepping`` over the stepping loop only (simulated seconds / the sum of the
+record's per-step wall times), which is what the per-step work sets.
 
-With ``--json`` the last line is one JSON object with ``rtf``, ``rtf_sumo_alone``,
-``ms_per_sumo_step`` (active vehicles as a string -> median ms), ``marginal_ms_per_vehicle``,
-``breakdown_ms`` and ``peak_rss_mib``.
+``--baseline DIR`` runs a second source tree (a checkout of another commit, with
+the same ``.venv``) side by side: every repeat runs the baseline and then this
+tree, so both see the same machine load; the figures of both and their ratios
+are reported (the machine is shared: compare within one run of this script).
+The marginal cost per vehicle is reported both as the least-squares slope over
+all steps (jammed steps re-plan, so it mixes planner work in) and as the
+difference of the 10- and 20-vehicle bins divided by 10.
+
+    python bench/cosim_rtf.py [--seconds 300] [--repeat 3] [--long-seconds 3600]
+                              [--baseline DIR] [--no-dense] [--json]
+
+With ``--json`` the last line is one JSON object with ``rtf``, ``rtf_stepping``,
+``rtf_sumo_alone``, ``ms_per_sumo_step`` (active vehicles as a string -> median ms),
+``marginal_ms_per_vehicle``, ``marginal_ms_per_vehicle_10_20``, ``breakdown_ms``,
+``peak_rss_mib`` and, with ``--baseline``, ``baseline`` (the same keys for that tree).
 """
 
 from __future__ import annotations
@@ -61,14 +76,33 @@ print(time.perf_counter() - t0)
 """
 
 
-def run_cosim(scenario: str, seconds: float, out: Path, extra=()) -> tuple[float, Path, int]:
-    """Wall seconds of ``cosim run`` (whole process), its folder, its peak RSS [KiB]."""
+def run_cosim(
+    scenario: str, seconds: float, out: Path, extra=(), root: Path = ROOT
+) -> tuple[float, Path, int]:
+    """Wall seconds of ``cosim run`` (whole process) from source tree ``root``, its
+    folder, its peak RSS [KiB]."""
     t0 = time.perf_counter()
     before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    env = dict(os.environ, PYTHONPATH=str(root))
     subprocess.run(
-        [sys.executable, "-m", "cosim", "run", scenario, "--until", str(seconds), "--out",
-         str(out), "--quiet", *extra],
-        cwd=ROOT, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+        [
+            sys.executable,
+            "-m",
+            "cosim",
+            "run",
+            scenario,
+            "--until",
+            str(seconds),
+            "--out",
+            str(out),
+            "--quiet",
+            *extra,
+        ],
+        cwd=root,
+        env=env,
+        check=False,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
     )
     wall = time.perf_counter() - t0
     rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
@@ -78,7 +112,10 @@ def run_cosim(scenario: str, seconds: float, out: Path, extra=()) -> tuple[float
 def run_sumo_alone(scenario: str, seconds: float) -> float:
     out = subprocess.run(
         [sys.executable, "-c", SUMO_ALONE, scenario, str(seconds)],
-        cwd=ROOT, check=True, capture_output=True, text=True,
+        cwd=ROOT,
+        check=True,
+        capture_output=True,
+        text=True,
     )
     return float(out.stdout.strip().splitlines()[-1])
 
@@ -88,28 +125,27 @@ def step_costs(run_dirs: list[Path]):
     rows = []
     for d in run_dirs:
         s = read_table(d, "steps")
-        rows.append(np.stack([s["controlled"].to_numpy().astype(float), s["wall_ms"].to_numpy(),
-                              s["sumo_ms"].to_numpy(), s["wait_ms"].to_numpy()], 1))
+        rows.append(
+            np.stack(
+                [
+                    s["controlled"].to_numpy().astype(float),
+                    s["wall_ms"].to_numpy(),
+                    s["sumo_ms"].to_numpy(),
+                    s["wait_ms"].to_numpy(),
+                ],
+                1,
+            )
+        )
     return np.concatenate(rows) if rows else np.zeros((0, 4))
 
 
-def main() -> int:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("--seconds", type=float, default=300.0, help="simulated s per RTF run")
-    p.add_argument("--repeat", type=int, default=3)
-    p.add_argument("--long-seconds", type=float, default=3600.0, help="0 skips the RSS run")
-    p.add_argument("--json", action="store_true")
-    args = p.parse_args()
-    tmp = Path(tempfile.mkdtemp(prefix="cosim_rtf_"))
-    rtf, rtf_alone, runs = [], [], []
-    for r in range(args.repeat):
-        wall, out, _ = run_cosim("four_way", args.seconds, tmp / f"four_way-{r}")
-        rtf.append(args.seconds / wall)
-        runs.append(out)
-        rtf_alone.append(args.seconds / run_sumo_alone("four_way", args.seconds))
-    for name, extra in (("four_way_dense", ()), ("four_way_dense", ("--set", "run.seed=43"))):
-        _, out, _ = run_cosim(name, args.seconds, tmp / f"{name}-{len(runs)}", extra)
-        runs.append(out)
+def stepping_rtf(run_dir: Path, seconds: float) -> float:
+    """Simulated seconds per wall second of the stepping loop (sum of per-step wall times)."""
+    return seconds / (float(np.sum(read_table(run_dir, "steps")["wall_ms"].to_numpy())) / 1e3)
+
+
+def figures(runs: list[Path]) -> dict:
+    """ms per step per bin, marginal costs and the step split of a tree's runs."""
     costs = step_costs(runs)
     table = {}
     for n in BINS:
@@ -117,42 +153,125 @@ def main() -> int:
         table[str(n)] = float(np.median(costs[sel, 1])) if sel.any() else None
     busy = costs[costs[:, 0] > 0]
     slope = float(np.polyfit(busy[:, 0], busy[:, 1], 1)[0]) if len(busy) > 10 else None
-    breakdown = {
-        "sumo": float(np.median(costs[:, 2])),
-        "fleet_and_planner": float(np.median(costs[:, 3])),
-        "rest": float(np.median(costs[:, 1] - costs[:, 2] - costs[:, 3])),
+    low, high = table["10"], table["20"]
+    return {
+        "ms_per_sumo_step": table,
+        "marginal_ms_per_vehicle": slope,
+        "marginal_ms_per_vehicle_10_20": None if low is None or high is None else (high - low) / 10,
+        "breakdown_ms": {
+            "sumo": float(np.median(costs[:, 2])),
+            "fleet_and_planner": float(np.median(costs[:, 3])),
+            "rest": float(np.median(costs[:, 1] - costs[:, 2] - costs[:, 3])),
+        },
     }
+
+
+def report(label: str, r: dict, seconds: float) -> None:
+    print(f"{label}: four_way {seconds:g} s (medians of the repeats)")
+    print(
+        f"  RTF whole process          {r['rtf']:8.1f}   runs "
+        f"{[round(x, 1) for x in r['rtf_runs']]}"
+    )
+    print(
+        f"  RTF stepping loop          {r['rtf_stepping']:8.1f}   runs "
+        f"{[round(x, 1) for x in r['rtf_stepping_runs']]}"
+    )
+    print("  active automated vehicles | ms per SUMO step (median of the bin)")
+    for n, ms in r["ms_per_sumo_step"].items():
+        print(f"  {n:>25} | {'no steps' if ms is None else f'{ms:.2f}'}")
+    slope, diff = r["marginal_ms_per_vehicle"], r["marginal_ms_per_vehicle_10_20"]
+    print(
+        f"  marginal cost per active vehicle: slope over all steps "
+        f"{'n/a' if slope is None else f'{slope:.3f}'} ms, 10 -> 20 bins "
+        f"{'n/a' if diff is None else f'{diff:.3f}'} ms per SUMO step"
+    )
+    print(
+        "  median step split [ms]: "
+        + ", ".join(f"{k} {v:.2f}" for k, v in r["breakdown_ms"].items())
+    )
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("--seconds", type=float, default=300.0, help="simulated s per RTF run")
+    p.add_argument("--repeat", type=int, default=3)
+    p.add_argument("--long-seconds", type=float, default=3600.0, help="0 skips the RSS run")
+    p.add_argument(
+        "--baseline",
+        type=Path,
+        default=None,
+        help="another source tree to run side by side (e.g. a git archive of a commit)",
+    )
+    p.add_argument(
+        "--no-dense",
+        action="store_true",
+        help="skip the two four_way_dense runs (the 40 / 80 vehicle bins)",
+    )
+    p.add_argument("--json", action="store_true")
+    args = p.parse_args()
+    tmp = Path(tempfile.mkdtemp(prefix="cosim_rtf_"))
+    trees = {"this tree": ROOT}
+    if args.baseline is not None:
+        trees = {"baseline": args.baseline.resolve(), "this tree": ROOT}
+    rtf = {k: [] for k in trees}
+    stepping = {k: [] for k in trees}
+    runs = {k: [] for k in trees}
+    rtf_alone = []
+    for r in range(args.repeat):
+        for t, (label, root) in enumerate(trees.items()):
+            wall, out, _ = run_cosim("four_way", args.seconds, tmp / f"four_way-{t}-{r}", root=root)
+            rtf[label].append(args.seconds / wall)
+            stepping[label].append(stepping_rtf(out, args.seconds))
+            runs[label].append(out)
+        rtf_alone.append(args.seconds / run_sumo_alone("four_way", args.seconds))
+    if not args.no_dense:
+        for name, extra in (("four_way_dense", ()), ("four_way_dense", ("--set", "run.seed=43"))):
+            for t, (label, root) in enumerate(trees.items()):
+                _, out, _ = run_cosim(
+                    name, args.seconds, tmp / f"{name}-{t}-{len(runs[label])}", extra, root=root
+                )
+                runs[label].append(out)
+    results = {}
+    for label in trees:
+        results[label] = {
+            "rtf": statistics.median(rtf[label]),
+            "rtf_runs": rtf[label],
+            "rtf_stepping": statistics.median(stepping[label]),
+            "rtf_stepping_runs": stepping[label],
+            **figures(runs[label]),
+        }
     rss_mib = None
     if args.long_seconds > 0:
         _, _, rss = run_cosim("four_way", args.long_seconds, tmp / "four_way-long")
         rss_mib = rss / 1024.0
     result = {
-        "rtf": statistics.median(rtf),
-        "rtf_runs": rtf,
+        **results["this tree"],
         "rtf_sumo_alone": statistics.median(rtf_alone),
         "rtf_sumo_alone_runs": rtf_alone,
-        "ratio_cosim_to_sumo_alone": statistics.median(rtf) / statistics.median(rtf_alone),
-        "ms_per_sumo_step": table,
-        "marginal_ms_per_vehicle": slope,
-        "breakdown_ms": breakdown,
+        "ratio_cosim_to_sumo_alone": results["this tree"]["rtf"] / statistics.median(rtf_alone),
         "peak_rss_mib": rss_mib,
         "seconds": args.seconds,
         "repeat": args.repeat,
         "cpu_count": os.cpu_count(),
         "run_folders": str(tmp),
     }
-    print(f"four_way {args.seconds:g} s, {args.repeat} repeats (medians)")
-    print(f"  RTF embedded co-simulation {result['rtf']:8.1f}   runs {[round(x, 1) for x in rtf]}")
-    print(f"  RTF SUMO alone             {result['rtf_sumo_alone']:8.1f}   runs "
-          f"{[round(x, 1) for x in rtf_alone]}")
-    print("  active automated vehicles | ms per SUMO step (median of the bin)")
-    for n, ms in table.items():
-        print(f"  {n:>25} | {'no steps' if ms is None else f'{ms:.2f}'}")
-    print(f"  marginal cost per active vehicle: "
-          f"{'n/a' if slope is None else f'{slope:.3f} ms per SUMO step'}")
-    print(f"  median step split [ms]: {breakdown}")
-    print(f"  peak RSS of the {args.long_seconds:g} s four_way run: "
-          f"{'skipped' if rss_mib is None else f'{rss_mib:.0f} MiB'}")
+    if args.baseline is not None:
+        result["baseline"] = {**results["baseline"], "tree": str(args.baseline)}
+    for label, r in results.items():
+        report(label, r, args.seconds)
+    print(
+        f"RTF SUMO alone {result['rtf_sumo_alone']:.1f}   runs {[round(x, 1) for x in rtf_alone]}"
+    )
+    if args.baseline is not None:
+        b, n = results["baseline"], results["this tree"]
+        print(
+            f"this tree / baseline: RTF whole process {n['rtf'] / b['rtf']:.2f}, "
+            f"stepping loop {n['rtf_stepping'] / b['rtf_stepping']:.2f}"
+        )
+    print(
+        f"peak RSS of the {args.long_seconds:g} s four_way run: "
+        f"{'skipped' if rss_mib is None else f'{rss_mib:.0f} MiB'}"
+    )
     if args.json:
         print(json.dumps(result))
     return 0

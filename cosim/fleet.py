@@ -27,6 +27,7 @@ import logging
 import math
 import time
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -83,9 +84,12 @@ class Vehicle:
     revision: int
 
 
-@dataclass(frozen=True)
-class VehicleStep:
-    """What one vehicle did over one SUMO step (everything the state message carries)."""
+class VehicleStep(NamedTuple):
+    """What one vehicle did over one SUMO step (everything the state message carries).
+
+    Immutable; a named tuple because a fleet makes one per vehicle and step (a frozen
+    dataclass costs several times more to build).
+    """
 
     id: str
     X: np.ndarray
@@ -292,25 +296,42 @@ class Fleet:
         infeasible = counts[FilterStatus.INFEASIBLE].tolist()
         invalid = counts[FilterStatus.INVALID_INPUT].tolist()
         out = []
-        for q, v in enumerate(vehicles):
-            v.X, v.U, v.udot = X[q].copy(), U[q].copy(), udot[q].copy()
+        # rows of this step's fresh arrays (nothing writes to them after this point)
+        for v, x, u, ud, ref, err, n_act, n_hold, n_inf, n_inv, iv, sl, h1, d in zip(
+            vehicles,
+            X,
+            U,
+            udot,
+            reference,
+            error,
+            active,
+            hold,
+            infeasible,
+            invalid,
+            intervention,
+            slack,
+            barrier,
+            distance,
+            strict=True,
+        ):
+            v.X, v.U, v.udot = x, u, ud
             out.append(
                 VehicleStep(
                     v.id,
-                    v.X,
-                    v.U,
-                    v.udot,
+                    x,
+                    u,
+                    ud,
                     v.revision,
-                    reference[q],
-                    error[q],
-                    active[q],
-                    hold[q],
-                    infeasible[q],
-                    invalid[q],
-                    intervention[q],
-                    slack[q],
-                    barrier[q],
-                    distance[q],
+                    ref,
+                    err,
+                    n_act,
+                    n_hold,
+                    n_inf,
+                    n_inv,
+                    iv,
+                    sl,
+                    h1,
+                    d,
                     nr_us,
                     qp_us,
                 )
