@@ -28,6 +28,7 @@ import os
 import sys
 from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import libsumo
 import numpy as np
@@ -89,9 +90,11 @@ def _quiet_stdout():
         os.close(saved)
 
 
-@dataclass(frozen=True)
-class SumoVehicle:
-    """One vehicle as SUMO reports it after a step (SUMO frame)."""
+class SumoVehicle(NamedTuple):
+    """One vehicle as SUMO reports it after a step (SUMO frame).
+
+    Immutable; a named tuple because the bridge makes one per vehicle and step.
+    """
 
     id: str
     type_id: str
@@ -289,18 +292,19 @@ class SumoBridge:
         """Place controlled vehicles (SUMO frame) for the next step; returns ids SUMO refused."""
         refused = []
         self._moved = bool(vehicle_ids)
-        for i, vid in enumerate(vehicle_ids):
+        set_speed, move_to = libsumo.vehicle.setSpeed, libsumo.vehicle.moveToXY
+        poses = zip(
+            vehicle_ids,
+            np.asarray(x_front, dtype=float).tolist(),
+            np.asarray(y_front, dtype=float).tolist(),
+            np.asarray(angle_deg, dtype=float).tolist(),
+            np.asarray(speed, dtype=float).tolist(),
+            strict=True,
+        )
+        for vid, x, y, angle, v in poses:
             try:
-                libsumo.vehicle.setSpeed(vid, max(0.0, float(speed[i])))
-                libsumo.vehicle.moveToXY(
-                    vid,
-                    "",
-                    -1,
-                    float(x_front[i]),
-                    float(y_front[i]),
-                    float(angle_deg[i]),
-                    KEEP_ROUTE,
-                )
+                set_speed(vid, max(0.0, v))
+                move_to(vid, "", -1, x, y, angle, KEEP_ROUTE)
             except libsumo.TraCIException as exc:
                 log.warning("SUMO refused to move %s: %s", vid, exc)
                 refused.append(vid)
