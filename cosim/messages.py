@@ -27,8 +27,10 @@ N_INPUT = 2
 
 
 def _finite(name: str, values) -> None:
-    if not all(map(math.isfinite, values)):
-        bad = next(v for v in values if not math.isfinite(v))
+    if math.isfinite(sum(values)):  # fast path: any NaN or infinity makes the sum non-finite
+        return
+    bad = next((v for v in values if not math.isfinite(v)), None)
+    if bad is not None:  # else finite values whose sum overflowed
         raise ValueError(f"{name} contains {bad!r}: expected finite numbers")
 
 

@@ -146,3 +146,8 @@ def test_keys_name_vehicles_and_nodes_back() -> None:
     assert keys.fleet_of(keys.fleet_done("fleet/x")) == "fleet/x"
     assert keys.fleet_of(keys.world) is None
     assert keys.vehicle_of("cosim/other/vehicle/x/state") is None
+
+
+def test_huge_but_finite_values_are_accepted() -> None:
+    s = state(X=[1e308, 1e308, 0.5, 10.0, 0.1, 0.01])  # their sum overflows, each is finite
+    assert msg.decode(msg.VehicleState, msg.encode(s)) == s
