@@ -67,6 +67,11 @@ MAX_RETRIES = 80
 SPACING_SAMPLE = 0.2  # s: sampling step of the same-lane spacing check
 GO_FRACTION = 0.5  # share of a_max a slow vehicle is assumed to use to reach its crossing speed
 MIN_CROSSING_SPEED = 1.0  # m/s: floor of the reachable crossing speed
+# s: look-ahead of the stop limits behind a slow leader on the same or the parallel lane
+FOLLOW_LOOKAHEAD = (16.0, 8.0, 4.0, 2.0, 0.0)
+INSERTION_GRACE = (
+    1.0  # s: after this, a plan keeps room for an insertion beside it (see _spacing_ok)
+)
 # crossing speed as a share of the movement's v_cross, tried in turn when no feasible slot is found
 SLOWDOWN_FACTORS = (1.0, 0.75, 0.5, 0.35)
 
@@ -337,6 +342,17 @@ class CrossingPlanner:
     ) -> bool:
         times = None
         mine = None
+        if route.parallel and t_a > t + INSERTION_GRACE:
+            # room for an insertion beside: SUMO inserts at the start of the parallel lane
+            # at up to v_max whatever is on this lane; that vehicle must be able to stop
+            # behind us at |a_min| (a stop closer than ~39 m to the edge start is not)
+            times = np.arange(t, t_a + SPACING_SAMPLE, SPACING_SAMPLE)
+            mine, speed, _ = profile.evaluate(times)
+            late = times >= t + INSERTION_GRACE
+            room = mine - self.params.reference_to_rear - max(route.parallel.values())
+            closing = np.maximum(self.params.v_max - speed, 0.0)
+            if np.any(late & (room < closing * closing * self._closing_scale - 1e-6)):
+                return False
         for other in reservations:
             if other.human or other.profile is None or other.s <= s:
                 continue
@@ -369,30 +385,31 @@ class CrossingPlanner:
 
     def _stop_limit(
         self, route: MovementRoute, s: float, reservations: list[Slot], t: float
-    ) -> tuple[float, float]:
+    ) -> tuple[float, list[float]]:
         """Stop limits [m] behind the automated leaders (same or parallel lane).
 
         Returns ``(stop, follow)``: ``stop`` is behind the first planned stop of a leader
-        (the queue position), ``follow`` behind where every leader is now. A leader only
-        moves forward, so a vehicle that stops at ``follow`` and waits never passes it;
-        the scheduler uses it when no other profile keeps behind a slow leader that does
-        not stop (docs/planner.md, "No overtaking beside a leader").
+        (the queue position); ``follow`` lists stop limits behind where the leaders will be
+        ``FOLLOW_LOOKAHEAD`` seconds from now, farthest first. The scheduler tries them when
+        no other profile keeps behind a slow leader that does not stop (docs/planner.md,
+        "No overtaking beside a leader"); the spacing check decides.
         """
         limit = math.inf
-        follow = math.inf
+        ahead = np.array([t + tau for tau in FOLLOW_LOOKAHEAD])
+        follow = np.full(ahead.size, math.inf)
         for other in reservations:
             if other.human or other.profile is None or other.s <= s:
                 continue
             minimum = self._leader_gap(route, other)
             if minimum is None:
                 continue
-            follow = min(follow, other.s - minimum)
+            follow = np.minimum(follow, other.profile.position(ahead) - minimum)
             times = np.linspace(t, max(other.arrival[0], t + 1.0), 200)
             positions, speeds, _ = other.profile.evaluate(times)
             stopped = speeds < 0.5
             if np.any(stopped):
                 limit = min(limit, float(np.min(positions[stopped])) - minimum)
-        return limit, follow
+        return limit, sorted({float(x) for x in follow if math.isfinite(x)}, reverse=True)
 
     def _schedule(
         self,
@@ -472,7 +489,7 @@ class CrossingPlanner:
         earliest: float,
         reservations: list[Slot],
         stop_limit: float,
-        follow_limit: float = math.inf,
+        follow_limit: Sequence[float] = (),
     ):
         """Earliest allowed arrival with a feasible, well-spaced approach at ``v_cross``.
 
@@ -485,9 +502,7 @@ class CrossingPlanner:
         lower, intervals = forbidden_arrivals(route, params, v_cross, s, reservations)
         floor = max(lower, earliest)
         first = None
-        waits = [x for x in (stop_limit, follow_limit) if math.isfinite(x)]
-        if len(waits) == 2 and waits[1] >= waits[0] - 1e-6:
-            waits = waits[:1]
+        waits = [x for x in (stop_limit, *follow_limit) if math.isfinite(x)]
         for _ in range(MAX_RETRIES):
             t_a = earliest_allowed(floor, intervals)
             if t_a > earliest + params.max_delay:

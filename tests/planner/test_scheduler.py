@@ -241,3 +241,31 @@ def test_no_overtaking_beside_a_slow_leader_on_the_parallel_lane(scenario_planne
     times = np.arange(t, fol_plan.arrival_time, PARALLEL_SAMPLE_S)
     gap = lead_plan.trajectory.arc_length(times) - fol_plan.trajectory.arc_length(times)
     assert gap.min() >= offset - PARALLEL_GAP_TOL_M
+
+
+INSERTION_REACH_M = 2.4 + np.sqrt(5.5**2 - LANE_SEPARATION_M**2) + 13.89**2 / (2 * 3.0)
+
+
+def test_no_stop_where_a_vehicle_inserted_beside_cannot_stop_behind(scenario_planner):
+    """Regression (four_way_dense, planner alone with perfect tracking: W_S_0.1 stopped at
+    s = 37.3 m on W2C_0, then W_E_1.9, 1.10, 1.11 inserted on W2C_1 at 13.89 m/s and
+    passed beside it): SUMO inserts at the start of the parallel lane at v_max whatever
+    stands on this lane, and that vehicle needs 4.47 + 13.89^2 / (2 * 3) m to stop behind.
+    A plan may not stop closer than that (about 39 m) to the edge start."""
+    from planner.speed_profile import pieces_to_profile
+
+    planner = _planner(scenario_planner)
+    route = planner.routes["W2C_0>C2S_0"]
+    params = planner.params
+
+    def stop_at(distance):  # from 13.89 m/s at s = 2.4, brake at 3 m/s^2 to rest at distance
+        brake = 13.89 / 3.0
+        cruise = (distance - 2.4 - 13.89 * brake / 2) / 13.89
+        return pieces_to_profile(
+            0.0, 2.4, [(cruise, 13.89, 0.0), (brake, 13.89, -3.0), (20.0, 0.0, 0.0)]
+        )
+
+    short, long_ = INSERTION_REACH_M - 3.0, INSERTION_REACH_M + 3.0
+    assert not planner._spacing_ok(route, 2.4, stop_at(short), [], 0.0, 25.0)
+    assert planner._spacing_ok(route, 2.4, stop_at(long_), [], 0.0, 25.0)
+    assert params.reference_to_rear == pytest.approx(2.4)
