@@ -14,10 +14,12 @@ holds one simulation per process):
   against active vehicles) and where the time goes (SUMO, fleet, rest);
 * peak RSS of a long ``four_way`` run (``--long-seconds``, default 3600 s).
 
-Two RTFs: ``rtf`` over the whole ``cosim run`` process (imports, SUMO start,
-kernel loading and the report included, as a user waits for it) and
-``rtf_stepping`` over the stepping loop only (simulated seconds / the sum of the
-record's per-step wall times), which is what the per-step work sets.
+Three RTFs: ``rtf`` over the whole ``cosim run`` process (imports, SUMO start,
+kernel loading and the report included, as a user waits for it), ``rtf_cpu``
+the same over the process's CPU seconds (user + system; far less sensitive to
+other jobs on a shared machine than wall time) and ``rtf_stepping`` over the
+stepping loop only (simulated seconds / the sum of the record's per-step wall
+times), which is what the per-step work sets.
 
 ``--baseline DIR`` runs a second source tree (a checkout of another commit, with
 the same ``.venv``) side by side: every repeat runs the baseline and then this
@@ -31,7 +33,7 @@ difference of the 10- and 20-vehicle bins divided by 10.
                               [--baseline DIR] [--no-dense] [--json]
 
 With ``--json`` the last line is one JSON object with ``rtf``, ``rtf_stepping``,
-``rtf_sumo_alone``, ``ms_per_sumo_step`` (active vehicles as a string -> median ms),
+``rtf_cpu``, ``rtf_sumo_alone``, ``ms_per_sumo_step`` (active vehicles as a string -> median ms),
 ``marginal_ms_per_vehicle``, ``marginal_ms_per_vehicle_10_20``, ``breakdown_ms``,
 ``peak_rss_mib`` and, with ``--baseline``, ``baseline`` (the same keys for that tree).
 """
@@ -41,7 +43,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import resource
 import statistics
 import subprocess
 import sys
@@ -78,13 +79,12 @@ print(time.perf_counter() - t0)
 
 def run_cosim(
     scenario: str, seconds: float, out: Path, extra=(), root: Path = ROOT
-) -> tuple[float, Path, int]:
-    """Wall seconds of ``cosim run`` (whole process) from source tree ``root``, its
-    folder, its peak RSS [KiB]."""
+) -> tuple[float, Path, int, float]:
+    """``cosim run`` from source tree ``root``: wall seconds (whole process), its
+    folder, its peak RSS [KiB] and its CPU seconds (user + system, all threads)."""
     t0 = time.perf_counter()
-    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     env = dict(os.environ, PYTHONPATH=str(root))
-    subprocess.run(
+    proc = subprocess.Popen(
         [
             sys.executable,
             "-m",
@@ -100,13 +100,13 @@ def run_cosim(
         ],
         cwd=root,
         env=env,
-        check=False,
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
     )
+    _, _, usage = os.wait4(proc.pid, 0)  # this child's own rusage
+    proc.returncode = 0  # reaped here; keep Popen from waiting again
     wall = time.perf_counter() - t0
-    rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    return wall, out, max(rss, before)
+    return wall, out, usage.ru_maxrss, usage.ru_utime + usage.ru_stime
 
 
 def run_sumo_alone(scenario: str, seconds: float) -> float:
@@ -173,6 +173,10 @@ def report(label: str, r: dict, seconds: float) -> None:
         f"{[round(x, 1) for x in r['rtf_runs']]}"
     )
     print(
+        f"  RTF on CPU time            {r['rtf_cpu']:8.1f}   runs "
+        f"{[round(x, 1) for x in r['rtf_cpu_runs']]}"
+    )
+    print(
         f"  RTF stepping loop          {r['rtf_stepping']:8.1f}   runs "
         f"{[round(x, 1) for x in r['rtf_stepping_runs']]}"
     )
@@ -214,20 +218,24 @@ def main() -> int:
     if args.baseline is not None:
         trees = {"baseline": args.baseline.resolve(), "this tree": ROOT}
     rtf = {k: [] for k in trees}
+    rtf_cpu = {k: [] for k in trees}
     stepping = {k: [] for k in trees}
     runs = {k: [] for k in trees}
     rtf_alone = []
     for r in range(args.repeat):
         for t, (label, root) in enumerate(trees.items()):
-            wall, out, _ = run_cosim("four_way", args.seconds, tmp / f"four_way-{t}-{r}", root=root)
+            wall, out, _, cpu = run_cosim(
+                "four_way", args.seconds, tmp / f"four_way-{t}-{r}", root=root
+            )
             rtf[label].append(args.seconds / wall)
+            rtf_cpu[label].append(args.seconds / cpu)
             stepping[label].append(stepping_rtf(out, args.seconds))
             runs[label].append(out)
         rtf_alone.append(args.seconds / run_sumo_alone("four_way", args.seconds))
     if not args.no_dense:
         for name, extra in (("four_way_dense", ()), ("four_way_dense", ("--set", "run.seed=43"))):
             for t, (label, root) in enumerate(trees.items()):
-                _, out, _ = run_cosim(
+                _, out, _, _ = run_cosim(
                     name, args.seconds, tmp / f"{name}-{t}-{len(runs[label])}", extra, root=root
                 )
                 runs[label].append(out)
@@ -236,13 +244,15 @@ def main() -> int:
         results[label] = {
             "rtf": statistics.median(rtf[label]),
             "rtf_runs": rtf[label],
+            "rtf_cpu": statistics.median(rtf_cpu[label]),
+            "rtf_cpu_runs": rtf_cpu[label],
             "rtf_stepping": statistics.median(stepping[label]),
             "rtf_stepping_runs": stepping[label],
             **figures(runs[label]),
         }
     rss_mib = None
     if args.long_seconds > 0:
-        _, _, rss = run_cosim("four_way", args.long_seconds, tmp / "four_way-long")
+        _, _, rss, _ = run_cosim("four_way", args.long_seconds, tmp / "four_way-long")
         rss_mib = rss / 1024.0
     result = {
         **results["this tree"],
@@ -266,6 +276,7 @@ def main() -> int:
         b, n = results["baseline"], results["this tree"]
         print(
             f"this tree / baseline: RTF whole process {n['rtf'] / b['rtf']:.2f}, "
+            f"on CPU time {n['rtf_cpu'] / b['rtf_cpu']:.2f}, "
             f"stepping loop {n['rtf_stepping'] / b['rtf_stepping']:.2f}"
         )
     print(
