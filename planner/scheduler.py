@@ -182,6 +182,43 @@ class PlannerUpdate:
     released: tuple[str, ...]
 
 
+class _Leaders:
+    """Automated leaders of one vehicle on its approach, evaluated once per schedule call.
+
+    The spacing check of every candidate arrival (up to ``MAX_RETRIES`` per crossing speed,
+    and the stop-and-wait alternatives) samples the same grid ``t + k SPACING_SAMPLE``; the
+    leaders' profiles are evaluated on it once and sliced (the check was the scheduler's
+    hot spot in jams).
+    """
+
+    def __init__(self, planner, route, s, reservations, t) -> None:
+        self.t = t
+        self.minimum: list[float] = []
+        self.profiles: list[SpeedProfile] = []
+        for other in reservations:
+            if other.human or other.profile is None or other.s <= s:
+                continue
+            minimum = planner._leader_gap(route, other)
+            if minimum is not None:
+                self.minimum.append(minimum)
+                self.profiles.append(other.profile)
+        self.size = 0
+        self.grid = np.empty(0)
+        self.positions: list[np.ndarray] = []
+        self.speeds: list[np.ndarray] = []
+
+    def ensure(self, n: int) -> None:
+        """Extend the grid (and the leaders' samples) to at least ``n`` points."""
+        if n <= self.size:
+            return
+        size = max(n, 2 * self.size, 64)
+        self.grid = self.t + SPACING_SAMPLE * np.arange(size)
+        evaluated = [profile.evaluate(self.grid) for profile in self.profiles]
+        self.positions = [e[0] for e in evaluated]
+        self.speeds = [e[1] for e in evaluated]
+        self.size = size
+
+
 class CrossingPlanner:
     """FCFS crossing scheduler for one junction (see the module docstring).
 
@@ -339,30 +376,29 @@ class CrossingPlanner:
         reservations: list[Slot],
         t: float,
         t_a: float,
+        leaders: _Leaders | None = None,
     ) -> bool:
-        times = None
-        mine = None
+        if leaders is None:
+            leaders = _Leaders(self, route, s, reservations, t)
+        if not leaders.profiles and not (route.parallel and t_a > t + INSERTION_GRACE):
+            return True
+        n = math.ceil((t_a - t) / SPACING_SAMPLE - 1e-9) + 1
+        leaders.ensure(n)
+        times = leaders.grid[:n]
+        mine, speed, _ = profile.evaluate(times)
         if route.parallel and t_a > t + INSERTION_GRACE:
             # room for an insertion beside: SUMO inserts at the start of the parallel lane
             # at up to v_max whatever is on this lane; that vehicle must be able to stop
             # behind us at |a_min| (a stop closer than ~39 m to the edge start is not)
-            times = np.arange(t, t_a + SPACING_SAMPLE, SPACING_SAMPLE)
-            mine, speed, _ = profile.evaluate(times)
             late = times >= t + INSERTION_GRACE
             room = mine - self.params.reference_to_rear - max(route.parallel.values())
             closing = np.maximum(self.params.v_max - speed, 0.0)
             if np.any(late & (room < closing * closing * self._closing_scale - 1e-6)):
                 return False
-        for other in reservations:
-            if other.human or other.profile is None or other.s <= s:
-                continue
-            minimum = self._leader_gap(route, other)
-            if minimum is None:
-                continue
-            if times is None:
-                times = np.arange(t, t_a + SPACING_SAMPLE, SPACING_SAMPLE)
-                mine, speed, _ = profile.evaluate(times)
-            theirs, their_speed, _ = other.profile.evaluate(times)
+        for minimum, theirs_all, their_speed_all in zip(
+            leaders.minimum, leaders.positions, leaders.speeds, strict=True
+        ):
+            theirs, their_speed = theirs_all[:n], their_speed_all[:n]
             # braking-aware gap: a follower closing at dv needs dv^2 / (2 |a_min|) more
             # to match the leader's speed by planned braking (the safety filter's
             # barrier allows a closing speed of only ~0.7 m/s at the 5.5 m threshold)
@@ -503,13 +539,14 @@ class CrossingPlanner:
         floor = max(lower, earliest)
         first = None
         waits = [x for x in (stop_limit, *follow_limit) if math.isfinite(x)]
+        leaders = _Leaders(self, route, s, reservations, t)
         for _ in range(MAX_RETRIES):
             t_a = earliest_allowed(floor, intervals)
             if t_a > earliest + params.max_delay:
                 break
             result = plan_profile(t, s, state.v, t_a, start, v_cross, self.bounds, stop_limit)
             if result.status != ProfileStatus.INFEASIBLE:
-                if self._spacing_ok(route, s, result.profile, reservations, t, t_a):
+                if self._spacing_ok(route, s, result.profile, reservations, t, t_a, leaders):
                     return (first or (t_a, result)), (t_a, result)
                 # it runs into a leader: wait behind the leader's stop, or behind where
                 # the leader is now, instead
@@ -517,7 +554,9 @@ class CrossingPlanner:
                     for waiting in stop_and_go_profiles(
                         t, s, state.v, t_a, start, v_cross, self.bounds, limit
                     ):
-                        if self._spacing_ok(route, s, waiting.profile, reservations, t, t_a):
+                        if self._spacing_ok(
+                            route, s, waiting.profile, reservations, t, t_a, leaders
+                        ):
                             return (first or (t_a, waiting)), (t_a, waiting)
             if first is None:
                 first = (t_a, result)

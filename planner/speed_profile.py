@@ -122,12 +122,15 @@ class SpeedProfile:
     def evaluate(self, t: np.ndarray | float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Position [m], speed [m/s] and acceleration [m/s^2] at times ``t`` [s]."""
         times = np.asarray(t, dtype=np.float64)
-        inside = np.clip(times, self.breaks[0], self.breaks[-1])
-        index = np.clip(
-            np.searchsorted(self.breaks, inside, side="right") - 1, 0, self.breaks.size - 2
+        breaks = self.breaks
+        # np.minimum / np.maximum instead of np.clip: same values, far less overhead on the
+        # short arrays of the scheduler's spacing checks (its hot path in jams)
+        inside = np.minimum(np.maximum(times, breaks[0]), breaks[-1])
+        index = np.minimum(
+            np.maximum(np.searchsorted(breaks, inside, side="right") - 1, 0), breaks.size - 2
         )
-        h = inside - self.breaks[index]
-        c3, c2, c1, c0 = (self.coefficients[k, index] for k in range(4))
+        h = inside - breaks[index]
+        c3, c2, c1, c0 = self.coefficients[:, index]
         s = ((c3 * h + c2) * h + c1) * h + c0
         v = (3.0 * c3 * h + 2.0 * c2) * h + c1
         a = 6.0 * c3 * h + 2.0 * c2
@@ -278,13 +281,22 @@ def _trapezoid(
             (t3, vm, a3),
         ]
 
-    values = [total_time(vm) for vm in grid]
-    for k in range(len(grid) - 1):
-        left, right = values[k], values[k + 1]
-        if left is None or right is None:
-            continue
-        if (left[0] - duration) * (right[0] - duration) > 0.0:
-            continue
+    # the 400 grid speeds at once (same arithmetic as total_time, vectorised: this
+    # scan was the scheduler's largest cost in jams); bisection on the brackets below
+    def ramp_arrays(v_from, v_to):
+        rising = v_to >= v_from
+        span = np.where(rising, (v_to - v_from) / up, (v_from - v_to) / down)
+        return span, 0.5 * (v_from + v_to) * span
+
+    t1s, d1s = ramp_arrays(v0, grid)
+    t3s, d3s = ramp_arrays(grid, v1)
+    cruises = distance - d1s - d3s
+    valid = cruises >= -1e-9
+    totals = t1s + t3s + np.maximum(cruises, 0.0) / grid
+    sign = totals - duration
+    brackets = np.flatnonzero(valid[:-1] & valid[1:] & (sign[:-1] * sign[1:] <= 0.0))
+    for k in brackets:
+        left = (float(totals[k]),)
         low, high = grid[k], grid[k + 1]
         for _ in range(60):
             middle = 0.5 * (low + high)
