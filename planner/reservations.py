@@ -25,7 +25,7 @@ recomputed at every observation.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from planner.parameters import PlannerParams
 from planner.routes import MovementRoute
@@ -130,6 +130,23 @@ def human_slot(
         exit_time=window(route.exit + back, route.exit + back),
         occupancies=occupancies,
         human=True,
+    )
+
+
+def padded(slot: Slot, pad: float) -> Slot:
+    """``slot`` with every latest time (occupancy ends, latest arrival and exit) ``pad`` [s] later.
+
+    The scheduler plans against padded SUMO-driven windows and re-checks against the plain
+    ones: a human window moves with the observation (a stopped vehicle's latest exit moves
+    0.1 s per 0.1 s step), so a plan made against the plain window is violated at the next
+    step and was re-planned at every step (four_way_mixed: W_E_0.0 from revision 15 to 142
+    in 13 s); with the pad it holds for ``pad`` seconds of such drift.
+    """
+    return replace(
+        slot,
+        arrival=(slot.arrival[0], slot.arrival[1] + pad),
+        exit_time=(slot.exit_time[0], slot.exit_time[1] + pad),
+        occupancies={cid: (a, b + pad) for cid, (a, b) in slot.occupancies.items()},
     )
 
 

@@ -46,6 +46,7 @@ from planner.reservations import (
     forbidden_arrivals,
     human_slot,
     is_allowed,
+    padded,
 )
 from planner.routes import MovementRoute, build_route
 from planner.speed_profile import (
@@ -69,9 +70,9 @@ GO_FRACTION = 0.5  # share of a_max a slow vehicle is assumed to use to reach it
 MIN_CROSSING_SPEED = 1.0  # m/s: floor of the reachable crossing speed
 # s: look-ahead of the stop limits behind a slow leader on the same or the parallel lane
 FOLLOW_LOOKAHEAD = (16.0, 8.0, 4.0, 2.0, 0.0)
-INSERTION_GRACE = (
-    1.0  # s: after this, a plan keeps room for an insertion beside it (see _spacing_ok)
-)
+# s: after this, a plan keeps room for an insertion beside it (see _spacing_ok)
+INSERTION_GRACE = 1.0
+HUMAN_REPLAN_PAD = 1.0  # s: SUMO-driven windows are this much longer when (re-)planning
 # crossing speed as a share of the movement's v_cross, tried in turn when no feasible slot is found
 SLOWDOWN_FACTORS = (1.0, 0.75, 0.5, 0.35)
 
@@ -281,14 +282,18 @@ class CrossingPlanner:
         released = tuple(sorted(vid for vid in self._plans if vid not in states))
         for vid in released:
             del self._plans[vid]
+        # reservations: what new and re-planned vehicles are scheduled against (SUMO-driven
+        # windows padded by HUMAN_REPLAN_PAD); checks: what open plans are re-checked against
         reservations: list[Slot] = []
+        checks: list[Slot] = []
         for state in human:
             route = self.route(state.movement_id)
             slot = human_slot(
                 state.vehicle_id, route, self.params, t, route.to_smooth(state.s), state.v
             )
             if slot is not None:
-                reservations.append(slot)
+                checks.append(slot)
+                reservations.append(padded(slot, HUMAN_REPLAN_PAD))
         for vid, state in states.items():
             if (
                 state.movement_id != (self._plans[vid].movement_id if vid in self._plans else None)
@@ -311,6 +316,7 @@ class CrossingPlanner:
                 open_plans.append(plan)
             elif self._committed(plan, smooth[vid], states[vid].v):
                 reservations.append(self._slot(plan, smooth[vid]))
+                checks.append(reservations[-1])
             else:
                 open_plans.append(plan)
         changed: list[Plan] = []
@@ -318,7 +324,7 @@ class CrossingPlanner:
             vid = plan.vehicle_id
             route = self.routes[plan.movement_id]
             lower, intervals = forbidden_arrivals(
-                route, self.params, plan.crossing_speed, smooth[vid], reservations
+                route, self.params, plan.crossing_speed, smooth[vid], checks
             )
             current = plan
             if vid in deviated or not is_allowed(plan.arrival_time, lower, intervals):
@@ -328,6 +334,7 @@ class CrossingPlanner:
                 self._plans[vid] = current
                 changed.append(current)
             reservations.append(self._slot(current, smooth[vid]))
+            checks.append(reservations[-1])
         newcomers = [state for vid, state in states.items() if vid not in self._plans]
         newcomers.sort(
             key=lambda st: (

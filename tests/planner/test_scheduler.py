@@ -269,3 +269,33 @@ def test_no_stop_where_a_vehicle_inserted_beside_cannot_stop_behind(scenario_pla
     assert not planner._spacing_ok(route, 2.4, stop_at(short), [], 0.0, 25.0)
     assert planner._spacing_ok(route, 2.4, stop_at(long_), [], 0.0, 25.0)
     assert params.reference_to_rear == pytest.approx(2.4)
+
+
+REPLAN_STEP_S = 0.1  # planner step of the co-simulation
+REPLAN_WINDOW_S = 0.9  # observation window of the thrash regression
+MAX_REPLANS_IN_WINDOW = 1
+
+
+def test_a_stopped_human_does_not_force_a_replan_at_every_step(shared_planner):
+    """Regression (four_way_mixed, W_E_0.0 at t = 44-57 s: revision 15 -> 142): the latest
+    exit of a stopped SUMO-driven vehicle moves 0.1 s per 0.1 s step, so a plan made against
+    the window of step k was not allowed at step k + 1 and was re-planned at every step.
+    Plans are now made against windows padded by HUMAN_REPLAN_PAD and re-checked against
+    the plain ones."""
+    planner = _planner(shared_planner)
+    human = [VehicleState("h", "N2C_0>C2S_0", 200.0, 0.0)]
+    state = VehicleState("a", "S2C_1>C2W_1", 150.0, 12.0)
+    (plan,) = planner.update(0.0, [state], human).plans
+    replans = 0
+    for t in np.arange(REPLAN_STEP_S, REPLAN_WINDOW_S + 1e-9, REPLAN_STEP_S):
+        state = VehicleState(
+            "a",
+            state.movement_id,
+            float(plan.trajectory.arc_length(t)),
+            max(float(plan.trajectory.speed(t)), 0.0),
+        )
+        update = planner.update(float(t), [state], human)
+        if update.plans:
+            replans += 1
+            plan = update.plans[0]
+    assert replans <= MAX_REPLANS_IN_WINDOW
