@@ -632,6 +632,9 @@ def step_parallel(
 # ---- one SUMO step of a filtered fleet (called by tracker.fleet_kernel.FleetKernel) ----
 # The safety filter sits between substep_begin and substep_end; its outputs are
 # tallied here without being interpreted (status codes are counted per code).
+# fastmath=False is explicit on purpose: a jitted callee that does not set the
+# option inherits the caller's (FASTMATH here), and the cache then keeps that
+# variant; extrapolate_rows must do numpy's arithmetic exactly (no contraction).
 S_INTERVENTION, S_SLACK, S_BARRIER, S_DISTANCE = 0, 1, 2, 3  # rows of the summary array
 
 
