@@ -354,7 +354,7 @@ class SimNode:
         # previous answers: done while the fleets compute (a distributed run overlaps them)
         previous = {vid: self.vehicles[vid].state for vid in expected}
         self._poses = {vid: X[i] for i, vid in enumerate(ids) if vid in expected}
-        self._record(k, t, ids, X, U, automated, controlled, movement_ids, s_list, previous)
+        rows = self._record(k, t, ids, X, U, automated, controlled, movement_ids, s_list, previous)
         d_min, pair, n_overlap = self._safety(k, t, ids, X, automated)
         w2 = time.perf_counter()
         states = self._collect(k, t, expected)
@@ -363,6 +363,7 @@ class SimNode:
             states[vid] = self._carried(k, t, vid, X[i], U[i])
         w3 = time.perf_counter()
         self._write_back(states)
+        self.recorder.vehicles(rows)  # with the step row: an interrupted step leaves neither
         w4 = time.perf_counter()
         row = {
             "step": k,
@@ -520,7 +521,8 @@ class SimNode:
             self.vehicles[vid].state = states[vid]
 
     def _record(self, k, t, ids, X, U, automated, controlled, movement_ids, s_list, previous):
-        """Rows of step k: the state at t and what its fleet reported with it (step k-1)."""
+        """Rows of step k (columns): the state at t and what its fleet reported with it
+        (step k-1)."""
         cols: dict[str, list] = {name: [] for name in self.recorder.tables["vehicles"].columns}
         nan = math.nan
         for i, vid in enumerate(ids):
@@ -589,7 +591,7 @@ class SimNode:
                 strict=True,
             ):
                 cols[name].append(value)
-        self.recorder.vehicles(cols)
+        return cols
 
     def _safety(self, k, t, ids, X, automated) -> tuple[float, str, int]:
         if len(ids) < 2:
