@@ -12,9 +12,9 @@ One SUMO step ``k`` (DESIGN.md):
    (one ``fleet/<name>/done`` each; the deadline is wall time; in the embedded run
    the in-process fleet is pumped here);
 4. write the controlled vehicles' poses and speeds into SUMO (``moveToXY``,
-   ``setSpeed``) for step k+1. The record and the spacing check of step k need
-   only the snapshot and the previous answers, so they run between 2 and 3, while
-   the fleets compute.
+   ``setSpeed``) for step k+1; record step k and check its spacing. (Doing the
+   last two while the fleets compute was measured: on 2 cores with 2 fleets the
+   sim is then starved by the fleets and answers their done later, a net loss.)
 
 SUMO-driven vehicles get a kinematic state: ``vx`` = SUMO speed, ``vy = 0``,
 yaw rate from the heading change over the last step, acceleration from SUMO,
@@ -350,12 +350,8 @@ class SimNode:
             world.revisions = self.planner(world)
         self.world_pub.put(msg.encode(world))
         expected = {vid for i, vid in enumerate(ids) if controlled[i]}
-        # the record and the spacing check of step k need only the snapshot and the
-        # previous answers: done while the fleets compute (a distributed run overlaps them)
         previous = {vid: self.vehicles[vid].state for vid in expected}
         self._poses = {vid: X[i] for i, vid in enumerate(ids) if vid in expected}
-        rows = self._record(k, t, ids, X, U, automated, controlled, movement_ids, s_list, previous)
-        d_min, pair, n_overlap = self._safety(k, t, ids, X, automated)
         w2 = time.perf_counter()
         states = self._collect(k, t, expected)
         for vid in expected - states.keys():  # missed: carry the vehicle over the step
@@ -363,6 +359,8 @@ class SimNode:
             states[vid] = self._carried(k, t, vid, X[i], U[i])
         w3 = time.perf_counter()
         self._write_back(states)
+        rows = self._record(k, t, ids, X, U, automated, controlled, movement_ids, s_list, previous)
+        d_min, pair, n_overlap = self._safety(k, t, ids, X, automated)
         self.recorder.vehicles(rows)  # with the step row: an interrupted step leaves neither
         w4 = time.perf_counter()
         row = {
