@@ -32,7 +32,7 @@ ROOT = Path(__file__).resolve().parents[2]
 LIVE_RUN_S = "300"  # simulated seconds: long enough to watch, short enough for CI
 START_S = 90.0  # wall seconds for a process to come up
 MOVED_M = 1.0  # a vehicle "moves" if it went at least this far between two looks
-LOOK_GAP_S = 1.5  # wall seconds between the two looks
+LOOK_GAP_SIM_S = 1.0  # simulated seconds at least between the two looks (13.9 m at 50 km/h)
 SCREENSHOT_AT_S = 90.0  # simulated time of the live screenshot (traffic has built up)
 
 
@@ -111,7 +111,9 @@ def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
         )
         first, t1 = positions(page), page.evaluate("window.cosimDashboard.last.t")
         frames1 = page.evaluate("window.cosimDashboard.frames")
-        page.wait_for_timeout(LOOK_GAP_S * 1000)
+        page.wait_for_function(  # a gap in simulated time: the run's speed does not matter
+            f"window.cosimDashboard.last.t >= {t1} + {LOOK_GAP_SIM_S}", timeout=START_S * 1000
+        )
         second, t2 = positions(page), page.evaluate("window.cosimDashboard.last.t")
         both = set(first) & set(second)
         assert t2 > t1, "simulated time on the page did not advance"
