@@ -4,7 +4,8 @@ Built once with a fixed row count; every solve only writes ``Parameter`` values,
 so cvxpy reuses its canonicalisation (``problem.is_dpp()`` holds). Unused spacing
 rows are neutralised as ``0 . v >= -1``. This path is the specification the fast
 path (:mod:`cbf.planar_qp`) is tested against; it is too slow for the loop
-(about a millisecond per solve).
+(about a millisecond per solve). cvxpy is imported when the first ReferenceQP is
+built (1-2 s of start-up every process that never uses it would pay).
 """
 
 from __future__ import annotations
@@ -12,7 +13,6 @@ from __future__ import annotations
 import logging
 import warnings
 
-import cvxpy as cp
 import numpy as np
 
 from cbf.errors import FilterInputError
@@ -38,6 +38,9 @@ class ReferenceQP:
     """
 
     def __init__(self, n_rows: int, sqrt_weights, solver_options: dict | None = None) -> None:
+        import cvxpy as cp
+
+        self._cp = cp
         self.n_rows = int(n_rows)
         # Scaled variable z = W^(1/2) v: the objective is |z|^2 (P = 2 I for
         # Clarabel, well conditioned whatever the weights); the rows are scaled to
@@ -108,6 +111,7 @@ class ReferenceQP:
         self.hi.value = zhi
         # tight tolerances first; if Clarabel stops at its iteration limit, retry
         # (see self.retries) so a feasible problem is not reported infeasible
+        cp = self._cp
         attempts: tuple[dict[str, object], ...] = (self.options, *self.retries)
         for attempt, options in enumerate(attempts):
             try:

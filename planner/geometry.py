@@ -18,6 +18,7 @@ import itertools
 import logging
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -93,9 +94,9 @@ class Lane:
                 f"Lane.shape of {self.id!r}: expected a polyline of positive length"
             )
 
-    @property
+    @cached_property
     def geometric_length(self) -> float:
-        """Length of :attr:`shape` [m]."""
+        """Length of :attr:`shape` [m] (computed once: the sim asks every step)."""
         return float(polyline_lengths(self.shape)[-1])
 
 
