@@ -50,9 +50,24 @@ FLEETS = (0, 1, 2, 4)
 def one_run(tree: Path, fleets: int, seconds: float, out: Path) -> dict:
     """Per-step wall and wait ms and the stepping loop's simulated/wall ratio of one run."""
     subprocess.run(
-        [sys.executable, "-m", "cosim", "run", "four_way", "--quiet", "--until", str(seconds),
-         "--out", str(out), "--fleets", str(fleets)],
-        cwd=tree, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+        [
+            sys.executable,
+            "-m",
+            "cosim",
+            "run",
+            "four_way",
+            "--quiet",
+            "--until",
+            str(seconds),
+            "--out",
+            str(out),
+            "--fleets",
+            str(fleets),
+        ],
+        cwd=tree,
+        check=False,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
     )
     steps = read_table(out, "steps")
     wall_ms = steps["wall_ms"].to_numpy()
@@ -72,8 +87,10 @@ def summary(fleets, overhead, rtf, wait, own) -> dict:
         },
         "median_wait_ms": {str(n): statistics.median(wait[n]) for n in fleets},
         "median_own_ms": {str(n): statistics.median(own[n]) for n in fleets},
-        "rounds": {"overhead_ms_per_step": {str(n): overhead[n] for n in fleets},
-                   "rtf": {str(n): rtf[n] for n in fleets}},
+        "rounds": {
+            "overhead_ms_per_step": {str(n): overhead[n] for n in fleets},
+            "rtf": {str(n): rtf[n] for n in fleets},
+        },
     }
 
 
@@ -81,18 +98,24 @@ def main() -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("--seconds", type=float, default=120.0)
     p.add_argument("--repeat", type=int, default=3)
-    p.add_argument("--fleets", default=",".join(map(str, FLEETS)),
-                   help="comma-separated fleet counts; 0 (embedded) is always run")
-    p.add_argument("--tree", action="append", type=Path,
-                   help="source tree to run (repeatable; default: this checkout)")
+    p.add_argument(
+        "--fleets",
+        default=",".join(map(str, FLEETS)),
+        help="comma-separated fleet counts; 0 (embedded) is always run",
+    )
+    p.add_argument(
+        "--tree",
+        action="append",
+        type=Path,
+        help="source tree to run (repeatable; default: this checkout)",
+    )
     p.add_argument("--json", action="store_true")
     args = p.parse_args()
     fleets = tuple(sorted({0, *(int(n) for n in args.fleets.split(","))}))
     trees = [t.resolve() for t in (args.tree or [ROOT])]
     tmp = Path(tempfile.mkdtemp(prefix="lockstep_"))
     data = {
-        t: {k: {n: [] for n in fleets} for k in ("overhead", "rtf", "wait", "own")}
-        for t in trees
+        t: {k: {n: [] for n in fleets} for k in ("overhead", "rtf", "wait", "own")} for t in trees
     }
     for r in range(args.repeat):
         for ti, tree in enumerate(trees):
@@ -109,23 +132,30 @@ def main() -> int:
                 m = min(len(base), len(wall_ms))
                 d["overhead"][n].append(float(np.median(wall_ms[:m] - base[:m])))
     results = {
-        str(t): summary(fleets, data[t]["overhead"], data[t]["rtf"], data[t]["wait"],
-                        data[t]["own"])
+        str(t): summary(
+            fleets, data[t]["overhead"], data[t]["rtf"], data[t]["wait"], data[t]["own"]
+        )
         for t in trees
     }
-    print(f"four_way {args.seconds:g} s, {args.repeat} interleaved rounds (medians); "
-          f"{os.cpu_count()} cores shared by the sim and every fleet process")
+    print(
+        f"four_way {args.seconds:g} s, {args.repeat} interleaved rounds (medians); "
+        f"{os.cpu_count()} cores shared by the sim and every fleet process"
+    )
     for tree in trees:
         res = results[str(tree)]
         if len(trees) > 1:
             print(f"tree {tree}")
-        print("  fleets | overhead ms / SUMO step | RTF (stepping loop) | RTF / embedded "
-              "| wait ms | own ms")
+        print(
+            "  fleets | overhead ms / SUMO step | RTF (stepping loop) | RTF / embedded "
+            "| wait ms | own ms"
+        )
         for n in fleets:
             k = str(n)
-            print(f"  {n:6d} | {res['overhead_ms_per_step'][k]:23.3f} | {res['rtf'][k]:19.1f} | "
-                  f"{res['rtf_ratio_to_embedded'][k]:14.2f} | {res['median_wait_ms'][k]:7.2f} | "
-                  f"{res['median_own_ms'][k]:6.2f}")
+            print(
+                f"  {n:6d} | {res['overhead_ms_per_step'][k]:23.3f} | {res['rtf'][k]:19.1f} | "
+                f"{res['rtf_ratio_to_embedded'][k]:14.2f} | {res['median_wait_ms'][k]:7.2f} | "
+                f"{res['median_own_ms'][k]:6.2f}"
+            )
     common = {"seconds": args.seconds, "cpu_count": os.cpu_count(), "run_folders": str(tmp)}
     if args.json:
         if len(trees) == 1:
