@@ -45,6 +45,12 @@ from planner import JunctionGeometry, Movement
 from planner.errors import GeometryError
 
 log = logging.getLogger(__name__)
+_REPORT_COLUMNS = (  # vehicle-table columns taken from the fleet's report of step k-1
+    "jerk", "steer_rate", "plan_revision", "ref_x", "ref_y", "err_pos", "err_lat", "err_lon",
+    "cbf_active", "cbf_hold", "cbf_infeasible", "cbf_invalid", "cbf_intervention",
+    "cbf_slack", "cbf_barrier", "cbf_distance", "nr_us", "qp_us",
+)  # fmt: skip
+_NO_REPORT = (math.nan, math.nan, -1, *(math.nan,) * 5, 0, 0, 0, 0, *(math.nan,) * 6)
 PLAUSIBLE_SPEED_FACTOR = 2.0  # states faster than this times planner.v_max are rejected
 JUMP_MARGIN_M = 1.0  # a state farther than speed * dt + this from the last one is rejected
 END_MARGIN_M = 15.0  # controlled vehicles are released this far before their exit lane ends
@@ -521,74 +527,45 @@ class SimNode:
     def _record(self, k, t, ids, X, U, automated, controlled, movement_ids, s_list, previous):
         """Rows of step k (columns): the state at t and what its fleet reported with it
         (step k-1)."""
-        cols: dict[str, list] = {name: [] for name in self.recorder.tables["vehicles"].columns}
-        nan = math.nan
-        for i, vid in enumerate(ids):
-            tr = self.vehicles[vid]
+        n = len(ids)
+        X, U = np.asarray(X, float), np.asarray(U, float)
+        tracked = [self.vehicles[vid] for vid in ids]
+        cols: dict[str, list] = {
+            "step": [k] * n,
+            "t": [t] * n,
+            "id": list(ids),
+            "automated": [bool(a) for a in automated],
+            "controlled": [bool(c) for c in controlled],
+            "fleet": [tr.fleet if c else "" for tr, c in zip(tracked, controlled, strict=True)],
+            "movement": list(movement_ids),
+            "s": list(s_list),
+            "a": U[:, 0].tolist(),
+            "delta": U[:, 1].tolist(),
+            "length": [tr.length for tr in tracked],
+            "width": [tr.width for tr in tracked],
+        }
+        for j, name in enumerate(("x", "y", "psi", "vx", "vy", "omega")):
+            cols[name] = X[:, j].tolist()
+        rows = []
+        for vid in ids:
             prev = previous.get(vid)
-            cols["step"].append(k)
-            cols["t"].append(t)
-            cols["id"].append(vid)
-            cols["automated"].append(bool(automated[i]))
-            cols["controlled"].append(bool(controlled[i]))
-            cols["fleet"].append(tr.fleet if controlled[i] else "")
-            cols["movement"].append(movement_ids[i])
-            cols["s"].append(s_list[i])
-            for j, name in enumerate(("x", "y", "psi", "vx", "vy", "omega")):
-                cols[name].append(float(X[i, j]))
-            cols["a"].append(float(U[i, 0]))
-            cols["delta"].append(float(U[i, 1]))
-            cols["length"].append(tr.length)
-            cols["width"].append(tr.width)
             if prev is not None and prev.step == k - 1:
                 f = prev.filter
-                vals = (
-                    prev.udot[0],
-                    prev.udot[1],
-                    prev.plan_revision,
-                    prev.reference[0],
-                    prev.reference[1],
-                    prev.error[0],
-                    prev.error[1],
-                    prev.error[2],
-                    f.active,
-                    f.hold,
-                    f.infeasible,
-                    f.invalid,
-                    f.intervention,
-                    f.slack,
-                    f.barrier,
-                    f.distance,
-                    prev.nr_us,
-                    prev.qp_us,
-                )
+                rows.append(
+                    (
+                        prev.udot[0], prev.udot[1], prev.plan_revision,
+                        prev.reference[0], prev.reference[1],
+                        prev.error[0], prev.error[1], prev.error[2],
+                        f.active, f.hold, f.infeasible, f.invalid,
+                        f.intervention, f.slack, f.barrier, f.distance,
+                        prev.nr_us, prev.qp_us,
+                    )
+                )  # fmt: skip
             else:
-                vals = (nan, nan, -1, *(nan,) * 5, 0, 0, 0, 0, *(nan,) * 6)
-            for name, value in zip(
-                (
-                    "jerk",
-                    "steer_rate",
-                    "plan_revision",
-                    "ref_x",
-                    "ref_y",
-                    "err_pos",
-                    "err_lat",
-                    "err_lon",
-                    "cbf_active",
-                    "cbf_hold",
-                    "cbf_infeasible",
-                    "cbf_invalid",
-                    "cbf_intervention",
-                    "cbf_slack",
-                    "cbf_barrier",
-                    "cbf_distance",
-                    "nr_us",
-                    "qp_us",
-                ),
-                vals,
-                strict=True,
-            ):
-                cols[name].append(value)
+                rows.append(_NO_REPORT)
+        columns = zip(*rows, strict=True) if rows else ([] for _ in _REPORT_COLUMNS)
+        for name, column in zip(_REPORT_COLUMNS, columns, strict=True):
+            cols[name] = list(column)
         return cols
 
     def _safety(self, k, t, ids, X, automated) -> tuple[float, str, int]:
