@@ -35,9 +35,13 @@ from tracker.params import (
     T_ALPHA,
     T_ASCALE,
     T_DSCALE,
+    T_HOLD_ACCEL,
+    T_HOLD_SPEED,
+    T_HOLD_TAU,
     T_HORIZON,
     T_LAMBDA,
     T_SIGMA,
+    T_STEER_TAU,
     T_STEP,
 )
 
@@ -285,6 +289,34 @@ def damped_solve_one(Jm, e0, e1, TP):
 
 
 @njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def _smoothstep(s):
+    """C1 smoothstep: 0 for s <= 0, 1 for s >= 1, s^2 (3 - 2 s) in between."""
+    if s <= 0.0:
+        return 0.0
+    if s >= 1.0:
+        return 1.0
+    return s * s * (3.0 - 2.0 * s)
+
+
+@njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def standstill_one(vx, a, delta, ra, rd, P, TP):
+    """Standstill anti-windup of the NR rate (see tracker.laws.standstill_rate).
+
+    Steering: ``w rd + (1 - w) (-delta / tau_s)``, ``w = S(vx / v_blend_low)``.
+    Acceleration: ``ra + h max(0, (a_hold - a) / tau_a - ra)``,
+    ``h = 1 - S(vx / v_hold)``.
+    """
+    v = max(vx, 0.0)
+    w = _smoothstep(v / P[P_VLO])
+    rd = w * rd - (1.0 - w) * delta / TP[T_STEER_TAU]
+    h = 1.0 - _smoothstep(v / TP[T_HOLD_SPEED])
+    lift = (TP[T_HOLD_ACCEL] - a) / TP[T_HOLD_TAU] - ra
+    if h > 0.0 and lift > 0.0:
+        ra = ra + h * lift
+    return ra, rd
+
+
+@njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def rate_one(
     x,
     a,
@@ -306,7 +338,56 @@ def rate_one(
     dgdu,
     zz,
 ):
-    """Unsaturated NR rate for one vehicle; returns (udot_a, udot_delta, sigma_min)."""
+    """Unsaturated NR rate for one vehicle, standstill anti-windup included;
+    returns (udot_a, udot_delta, sigma_min)."""
+    ra, rd, sig = _law_rate_one(
+        x,
+        a,
+        delta,
+        r0,
+        r1,
+        rd0,
+        rd1,
+        P,
+        TP,
+        LIM,
+        law,
+        n,
+        frozen,
+        newton_iters,
+        dt,
+        scratch,
+        g,
+        dgdu,
+        zz,
+    )
+    ra, rd = standstill_one(x[3], a, delta, ra, rd, P, TP)
+    return ra, rd, sig
+
+
+@njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def _law_rate_one(
+    x,
+    a,
+    delta,
+    r0,
+    r1,
+    rd0,
+    rd1,
+    P,
+    TP,
+    LIM,
+    law,
+    n,
+    frozen,
+    newton_iters,
+    dt,
+    scratch,
+    g,
+    dgdu,
+    zz,
+):
+    """The NR law's own rate (tracker.laws.nominal_rate before standstill_rate)."""
     predict_one(x, a, delta, P, TP, n, frozen, law == LAW_COMPENSATED, scratch, g, dgdu, zz)
     if law == LAW_BASIC:
         s0, s1, sig = damped_solve_one(dgdu, r0 - g[0], r1 - g[1], TP)

@@ -24,8 +24,28 @@ N_PLANT = 9
 L_AMIN, L_AMAX, L_DMAX, L_DRATE, L_JERK = range(5)
 N_LIMITS = 5
 # Slots of TrackerParams.vector()
-T_ALPHA, T_HORIZON, T_STEP, T_SIGMA, T_LAMBDA, T_ASCALE, T_DSCALE = range(7)
-N_TRACKER = 7
+(
+    T_ALPHA,
+    T_HORIZON,
+    T_STEP,
+    T_SIGMA,
+    T_LAMBDA,
+    T_ASCALE,
+    T_DSCALE,
+    T_STEER_TAU,
+    T_HOLD_ACCEL,
+    T_HOLD_TAU,
+    T_HOLD_SPEED,
+) = range(11)
+N_TRACKER = 11
+
+# Standstill anti-windup of the rate law (docs/tracker.md, "Standstill"). Fixed design
+# constants, not TrackerParams fields (a field would be a required key of every
+# scenario file); they travel in TrackerParams.vector() so the kernel reads them there.
+STEER_HOLD_TAU_S = 0.5  # s, time constant of the steering regulator delta -> 0 at rest
+HOLD_ACCEL_MPS2 = -0.5  # m/s^2, acceleration input held at standstill (any a <= 0 holds)
+HOLD_TAU_S = 0.5  # s, time constant with which a wound brake relaxes to HOLD_ACCEL_MPS2
+HOLD_SPEED_MPS = 0.2  # m/s, below this speed the brake hold blends in
 
 
 def _positive(obj: object, *names: str) -> None:
@@ -252,6 +272,10 @@ class TrackerParams:
                 self.damping_lambda,
                 self.a_scale,
                 self.delta_scale,
+                STEER_HOLD_TAU_S,
+                HOLD_ACCEL_MPS2,
+                HOLD_TAU_S,
+                HOLD_SPEED_MPS,
             ],
             dtype=np.float64,
         )

@@ -16,7 +16,14 @@ from tracker.bicycle import IVX
 from tracker.damped_inverse import damped_solve
 from tracker.fleet_kernel import FleetKernel
 from tracker.kinematic import KinematicParams
-from tracker.params import BicycleParams, InputLimits, Law, TrackerParams
+from tracker.params import (
+    HOLD_ACCEL_MPS2,
+    STEER_HOLD_TAU_S,
+    BicycleParams,
+    InputLimits,
+    Law,
+    TrackerParams,
+)
 from tracker.reference import Reference
 
 P = BicycleParams()
@@ -280,6 +287,8 @@ STOP_TOL_M = 0.05  # distance of the rest position from the stop point
 STOP_SPEED_TOL_MPS = 1.0e-3  # speed at the end of a stop
 REST_STEER_RATE_TOL = 1.0e-9  # rad/s, steering rate while held at rest
 STOP_GO_TRACK_TOL_M = 0.05  # position error peak over a stop-and-go cycle
+REST_DELTA_TOL_RAD = 1.0e-3  # steering angle after 15 s at rest
+HOLD_ACCEL_TOL_MPS2 = 0.05  # acceleration input after 2 s at rest, against the hold value
 CONTROL_DT_S = 0.01
 CRUISE_REACHED_MPS = 7.0  # the references below cruise at 8 m/s after departing
 
@@ -339,8 +348,12 @@ def test_standstill_stop_at_a_point() -> None:
     assert res.X[-1, IVX] < STOP_SPEED_TOL_MPS
     at_rest = res.t >= decel_s + 1.0
     assert np.all(res.X[at_rest, IVX] < STOP_SPEED_TOL_MPS)
-    steer_rate = np.abs(np.diff(res.U[at_rest, 1])) / CONTROL_DT_S
-    assert np.max(steer_rate) < REST_STEER_RATE_TOL  # the damped inverse holds the wheel
+    # at rest the wheel is not held against the limit: it relaxes to straight ahead
+    # (tracker.laws.standstill_rate), never faster than delta / STEER_HOLD_TAU_S
+    delta = res.U[at_rest, 1]
+    steer_rate = np.abs(np.diff(delta)) / CONTROL_DT_S
+    assert np.all(steer_rate <= np.abs(delta[:-1]) / STEER_HOLD_TAU_S * (1 + LIMIT_EPS))
+    assert abs(delta[-1]) < REST_DELTA_TOL_RAD
 
 
 def test_standstill_stop_and_go() -> None:
@@ -365,7 +378,8 @@ def test_at_rest_with_a_reference_behind_it_stays_put() -> None:
         x, u = res.X, res.U
         assert x[0, IVX] == 0.0
     np.testing.assert_array_equal(x[0, :3], [0.0, 0.0, psi])
-    assert u[0, 0] == pytest.approx(LIM.a_min)  # brakes, does not reverse
+    # brakes, does not reverse, and does not wind the brake to a_min
+    assert u[0, 0] == pytest.approx(HOLD_ACCEL_MPS2, abs=HOLD_ACCEL_TOL_MPS2)
 
 
 @pytest.mark.parametrize("law", [Law.BASIC, Law.COMPENSATED], ids=["basic", "compensated"])
