@@ -10,6 +10,15 @@ Callbacks only hand samples to the node loop: a subscriber's callback appends
 ``(key, payload bytes)`` to an :class:`Inbox` (a thread-safe FIFO) that the node
 drains when it is ready. Control traffic is reliable with blocking congestion
 control (Zenoh's default drops under load).
+
+``Bus(inline=True)`` (the embedded run: sim and fleet share one session) runs the
+subscribers' callbacks in the thread that delivers the sample instead of
+zenoh-python's callback thread: a put to a subscriber of the same session then
+returns with the sample already in its inbox (no thread hand-over, no wake-up, no
+GIL contention between the putting thread and the callback thread); samples from
+other processes are handed over in Zenoh's network thread. Liveliness and matching
+callbacks (rare) always use the callback thread. Distributed nodes keep the default
+(a separate callback thread measured faster for round trips between processes).
 """
 
 from __future__ import annotations
@@ -169,7 +178,11 @@ class LivelinessInbox(Inbox):
 
 
 class Publisher:
-    """A declared publisher (reliable, blocking congestion control)."""
+    """A declared publisher (reliable, blocking congestion control).
+
+    Whether anyone subscribes is kept up to date by a matching listener (one
+    notification per change), so :attr:`matched` is a plain read in the loop.
+    """
 
     def __init__(self, session: zenoh.Session, key: str) -> None:
         self.key = key
@@ -178,6 +191,15 @@ class Publisher:
             congestion_control=zenoh.CongestionControl.BLOCK,
             reliability=zenoh.Reliability.RELIABLE,
         )
+        self._matched = False
+        self._listener = self._pub.declare_matching_listener(
+            zenoh.handlers.Callback(self._on_matching)
+        )
+        # read after the listener exists: a change from here on is notified
+        self._matched = bool(self._pub.matching_status.matching)
+
+    def _on_matching(self, status: zenoh.MatchingStatus) -> None:
+        self._matched = bool(status.matching)
 
     def put(self, payload: bytes) -> None:
         """Publish ``payload``."""
@@ -186,10 +208,11 @@ class Publisher:
     @property
     def matched(self) -> bool:
         """Whether any subscriber (in this process or on the network) matches the key."""
-        return bool(self._pub.matching_status.matching)
+        return self._matched
 
     def undeclare(self) -> None:
         """Drop the publisher."""
+        self._listener.undeclare()
         self._pub.undeclare()
 
 
@@ -199,10 +222,14 @@ class Bus:
     Parameters
     ----------
     config : BusConfig
+    inline : bool
+        Run subscriber callbacks in the delivering thread (see the
+        module docstring): for a session whose nodes talk to each other in-process.
     """
 
-    def __init__(self, config: BusConfig | None = None) -> None:
+    def __init__(self, config: BusConfig | None = None, inline: bool = False) -> None:
         self.config = config or BusConfig()
+        self.inline = inline
         self._session: zenoh.Session | None = None
         self._declared: list = []
         self._publishers: dict[str, Publisher] = {}
@@ -272,9 +299,12 @@ class Bus:
     def subscribe(self, key: str, inbox: Inbox | None = None) -> Inbox:
         """Subscribe to ``key`` (may contain wildcards); samples go to ``inbox``."""
         inbox = inbox or Inbox(self.activity)
-        sub = self.session.declare_subscriber(key, inbox._push)
+        sub = self.session.declare_subscriber(key, self._handler(inbox._push))
         self._declared.append(sub)
         return inbox
+
+    def _handler(self, callback):
+        return zenoh.handlers.Callback(callback, indirect=not self.inline)
 
     def token(self, key: str):
         """Declare a liveliness token on ``key`` (gone when the session closes or dies)."""

@@ -226,7 +226,9 @@ def run_embedded(
     children: list[subprocess.Popen] = []
     fleet_nodes: list[FleetNode] = []
     interrupted = False
-    with Bus(config) as bus:
+    # embedded: sim and fleet share the session; a put hands the sample to the
+    # other node's inbox before it returns (cosim/bus.py)
+    with Bus(config, inline=fleets == 0) as bus:
         bus.serve(keys.scenario, json.dumps(scenario.resolved()).encode())
         bus.token(keys.alive("sim"))
         planner_node = PlannerNode(bus, keys, CrossingPlanner(geometry, scenario.planner))
