@@ -75,6 +75,56 @@ INSERTION_GRACE = 1.0
 HUMAN_REPLAN_PAD = 1.0  # s: SUMO-driven windows are this much longer when (re-)planning
 # crossing speed as a share of the movement's v_cross, tried in turn when no feasible slot is found
 SLOWDOWN_FACTORS = (1.0, 0.75, 0.5, 0.35)
+# The safety filter's braking-aware barrier (cbf defaults: d_min + margin, braking_decel,
+# barrier_offset; docs/safety_filter.md section 3). A pair of planned crossings on
+# conflicting movements must keep h1 = rdot + sqrt(2 A (r - d + z0)) - sqrt(2 A z0) >= 0,
+# or pass on parallel/antiparallel headings with a constant-velocity miss >= d (the cone);
+# otherwise the filter brakes both for a schedule the conflict areas allow (four_way
+# t = 1931-1940 s, docs/planner.md "Plans inside the safety filter's set").
+BARRIER_DISTANCE = 5.1  # m
+BARRIER_DECEL = 4.0  # m/s^2
+BARRIER_OFFSET = 0.5  # m
+BARRIER_SAMPLE = 0.1  # s: sampling step of the barrier check
+BARRIER_LEAD = 6.0  # s: the check starts this long before the first shared conflict area
+CONE_TOL = 0.15  # rad: same-direction heading gate of the filter's cone row
+CONE_OPPOSING_TOL = 1.0  # rad: opposing pairs' gate (cbf._kernel_core.CONE_OPPOSING_TOL)
+
+
+def barrier_violations(p_a, v_a, p_b, v_b) -> np.ndarray:
+    """Samples where the filter's barriers reject a pair of planned motions (bool array).
+
+    ``p_*``, ``v_*``: (n, 2) positions [m] and velocities [m/s] on a common time grid. A
+    sample is accepted if the braking-aware barrier h1 >= 0, or if the headings are within
+    the filter's cone gate and the constant-velocity closest approach is >= d.
+    """
+    dp = p_a - p_b
+    dv = v_a - v_b
+    r = np.maximum(np.hypot(dp[:, 0], dp[:, 1]), 1e-9)
+    rdot = (dp * dv).sum(axis=1) / r
+    z = np.maximum(r - BARRIER_DISTANCE + BARRIER_OFFSET, 1e-3)
+    h1 = rdot + np.sqrt(2.0 * BARRIER_DECEL * z) - math.sqrt(2.0 * BARRIER_DECEL * BARRIER_OFFSET)
+    bad = h1 < 0.0
+    if not np.any(bad):
+        return bad
+    speed_a = np.hypot(v_a[:, 0], v_a[:, 1])
+    speed_b = np.hypot(v_b[:, 0], v_b[:, 1])
+    moving = (speed_a > 1e-6) & (speed_b > 1e-6)
+    cos_d = np.where(moving, (v_a * v_b).sum(axis=1) / np.maximum(speed_a * speed_b, 1e-12), 1.0)
+    sin_d = np.abs(
+        np.where(
+            moving,
+            (v_a[:, 0] * v_b[:, 1] - v_a[:, 1] * v_b[:, 0]) / np.maximum(speed_a * speed_b, 1e-12),
+            0.0,
+        )
+    )
+    gate = moving & (
+        (sin_d <= math.sin(CONE_TOL)) | ((cos_d < 0.0) & (sin_d <= math.sin(CONE_OPPOSING_TOL)))
+    )
+    q = r * r - BARRIER_DISTANCE**2
+    w = np.hypot(dv[:, 0], dv[:, 1])
+    hc = (dp * dv).sum(axis=1) + w * np.sqrt(np.maximum(q, 0.0))
+    cone_ok = gate & (q > 1e-6) & (hc > 0.0)
+    return bad & ~cone_ok
 
 
 def reachable_crossing_speed(v_cross: float, v: float, distance: float, params) -> float:
@@ -218,6 +268,30 @@ class _Leaders:
         self.positions = [e[0] for e in evaluated]
         self.speeds = [e[1] for e in evaluated]
         self.size = size
+
+
+class _Crossers:
+    """Automated vehicles on conflicting movements of one vehicle, for the barrier check.
+
+    Each entry: the other's trajectory and the time window [s] of its occupancy of the
+    conflict areas it shares with the candidate's movement.
+    """
+
+    def __init__(self, planner, route, reservations) -> None:
+        self.others: list[tuple[Trajectory, tuple[str, ...], float, float]] = []
+        incoming = route.movement.incoming.id
+        for other in reservations:
+            if other.human or other.profile is None:
+                continue
+            if other.incoming == incoming or other.incoming in route.parallel:
+                continue  # leaders on the approach: the spacing check covers them
+            shared = tuple(cid for cid in other.occupancies if cid in route.conflicts)
+            plan = planner._plans.get(other.vehicle_id)
+            if not shared or plan is None:
+                continue
+            t_in = min(other.occupancies[cid][0] for cid in shared)
+            t_out = max(other.occupancies[cid][1] for cid in shared)
+            self.others.append((plan.trajectory, shared, t_in, t_out))
 
 
 class CrossingPlanner:
@@ -547,13 +621,16 @@ class CrossingPlanner:
         first = None
         waits = [x for x in (stop_limit, *follow_limit) if math.isfinite(x)]
         leaders = _Leaders(self, route, s, reservations, t)
+        crossers = _Crossers(self, route, reservations)
         for _ in range(MAX_RETRIES):
             t_a = earliest_allowed(floor, intervals)
             if t_a > earliest + params.max_delay:
                 break
             result = plan_profile(t, s, state.v, t_a, start, v_cross, self.bounds, stop_limit)
             if result.status != ProfileStatus.INFEASIBLE:
-                if self._spacing_ok(route, s, result.profile, reservations, t, t_a, leaders):
+                if self._spacing_ok(
+                    route, s, result.profile, reservations, t, t_a, leaders
+                ) and self._barrier_ok(t, route, t_a, v_cross, result.profile, crossers):
                     return (first or (t_a, result)), (t_a, result)
                 # it runs into a leader: wait behind the leader's stop, or behind where
                 # the leader is now, instead
@@ -563,7 +640,7 @@ class CrossingPlanner:
                     ):
                         if self._spacing_ok(
                             route, s, waiting.profile, reservations, t, t_a, leaders
-                        ):
+                        ) and self._barrier_ok(t, route, t_a, v_cross, waiting.profile, crossers):
                             return (first or (t_a, waiting)), (t_a, waiting)
             if first is None:
                 first = (t_a, result)
@@ -573,6 +650,64 @@ class CrossingPlanner:
             t_a = earliest_allowed(floor, intervals)
             first = (t_a, plan_profile(t, s, state.v, t_a, start, v_cross, self.bounds, stop_limit))
         return first, None
+
+    def _crossing_tail(self, route: MovementRoute, t_a: float, v_cross: float):
+        """Crossing, exit ramp and tail pieces after the junction entry at ``t_a``."""
+        params = self.params
+        _, exit_offset = crossing_offsets(route, params, v_cross)
+        ramp_time = abs(route.v_exit - v_cross) / params.exit_accel
+        ramp_accel = math.copysign(params.exit_accel, route.v_exit - v_cross)
+        return [
+            (exit_offset, v_cross, 0.0),
+            (ramp_time, v_cross, ramp_accel),
+            (params.tail_time, route.v_exit, 0.0),
+        ]
+
+    def _barrier_ok(
+        self,
+        t: float,
+        route: MovementRoute,
+        t_a: float,
+        v_cross: float,
+        approach: SpeedProfile,
+        crossers: _Crossers,
+    ) -> bool:
+        """Whether the candidate and every conflicting automated plan stay in the filter's set.
+
+        The conflict areas only keep the footprints ``clearance_time`` apart; the safety
+        filter's braking-aware barrier asks more of two vehicles converging on a crossing
+        point (at 13.89 m/s each, perpendicular, about 2.7 s instead of 1.9 s), so a schedule
+        the areas allow made the filter brake both, the vehicle missed its slot where it
+        could no longer stop and met the other inside the junction (four_way t = 1931-1940 s,
+        a permanent lock at 4.92 m). Sampled every ``BARRIER_SAMPLE`` from ``BARRIER_LEAD``
+        before the first shared area to the end of the last one.
+        """
+        if not crossers.others:
+            return True
+        start = route.entry - self.params.reference_to_front
+        offsets, _ = crossing_offsets(route, self.params, v_cross)
+        profile = approach.then(
+            pieces_to_profile(t_a, start, self._crossing_tail(route, t_a, v_cross))
+        )
+        mine = Trajectory(route.path, profile)
+        for theirs, shared, t_in, t_out in crossers.others:
+            c_in = min(t_a + offsets[cid][0] for cid in shared)
+            c_out = max(t_a + offsets[cid][1] for cid in shared)
+            lo = max(t, min(c_in, t_in) - BARRIER_LEAD)
+            hi = max(c_out, t_out)
+            if hi <= lo:
+                continue
+            times = lo + BARRIER_SAMPLE * np.arange(math.ceil((hi - lo) / BARRIER_SAMPLE) + 1)
+            if np.any(
+                barrier_violations(
+                    mine.position(times),
+                    mine.velocity(times),
+                    theirs.position(times),
+                    theirs.velocity(times),
+                )
+            ):
+                return False
+        return True
 
     def _assemble(
         self,
@@ -590,13 +725,7 @@ class CrossingPlanner:
         params = self.params
         start = route.entry - params.reference_to_front
         offsets, exit_offset = crossing_offsets(route, params, v_cross)
-        ramp_time = abs(route.v_exit - v_cross) / params.exit_accel
-        ramp_accel = math.copysign(params.exit_accel, route.v_exit - v_cross)
-        tail = [
-            (exit_offset, v_cross, 0.0),
-            (ramp_time, v_cross, ramp_accel),
-            (params.tail_time, route.v_exit, 0.0),
-        ]
+        tail = self._crossing_tail(route, t_a, v_cross)
         if approach is None:
             s_now = route.to_smooth(state.s)
             tail[0] = (exit_offset - (t - t_a), v_cross, 0.0)

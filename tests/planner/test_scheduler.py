@@ -299,3 +299,65 @@ def test_a_stopped_human_does_not_force_a_replan_at_every_step(shared_planner):
             replans += 1
             plan = update.plans[0]
     assert replans <= MAX_REPLANS_IN_WINDOW
+
+
+# the safety filter's braking-aware barrier with the shipped [cbf] values: d_min + margin,
+# braking_decel, barrier_offset (docs/safety_filter.md section 3)
+FILTER_D_M = 5.1
+FILTER_DECEL = 4.0
+FILTER_Z0_M = 0.5
+BARRIER_SAMPLE_S = 0.1  # sampling step of the planned-pair barrier check
+BARRIER_TOL = 1e-6  # m/s, h1 below -this counts as outside the filter's set
+
+
+def _h1(traj_a, traj_b, times):
+    dp = traj_a.position(times) - traj_b.position(times)
+    dv = traj_a.velocity(times) - traj_b.velocity(times)
+    r = np.hypot(dp[:, 0], dp[:, 1])
+    rdot = (dp * dv).sum(axis=1) / r
+    z = np.maximum(r - FILTER_D_M + FILTER_Z0_M, 1e-3)
+    return rdot + np.sqrt(2 * FILTER_DECEL * z) - np.sqrt(2 * FILTER_DECEL * FILTER_Z0_M)
+
+
+def test_crossing_plans_stay_inside_the_filters_braking_barrier(scenario_planner):
+    """Regression (four_way seed 42, t = 1912-1940 s): E_W_1.44, S_N_0.38, W_E_0.43 and the
+    left-turner N_E_1.34 entered at 13.89 m/s within 4.4 s and were scheduled 0.9-1.1 s apart
+    at the entry (conflict areas + 0.6 s clearance). The filter's braking-aware barrier on the
+    perpendicular pairs (h1 down to -4 m/s) braked S_N_0.38 to 4.5 m/s at the entry line; it
+    crossed unscheduled and locked with N_E_1.34 inside the junction at 4.92 m (1598 steps
+    below 5 m, the jam that followed). With perfect tracking, no pair of crossing plans may
+    leave the filter's braking barrier h1 >= 0 (or, heading parallel/antiparallel, pass at a
+    constant-velocity miss >= d: the filter's cone)."""
+    planner = _planner(scenario_planner)
+    arrivals = [  # (t, id, movement) as inserted by SUMO at the edge start, 13.89 m/s
+        (1912.3, "E_W_1.44", "E2C_1>C2W_1"),
+        (1915.0, "S_N_0.38", "S2C_0>C2N_0"),
+        (1915.4, "W_E_0.43", "W2C_0>C2E_0"),
+        (1916.7, "N_E_1.34", "N2C_1>C2E_1"),
+    ]
+    start_s = 2.5  # reference point 2.4 m behind the front at insertion (recorded s)
+    plans = {}
+    t = arrivals[0][0]
+    while t < 1950.0:
+        states = [
+            VehicleState(
+                vid,
+                p.movement_id,
+                float(p.trajectory.arc_length(t)),
+                max(0.0, float(p.trajectory.speed(t))),
+            )
+            for vid, p in plans.items()
+        ]
+        states += [
+            VehicleState(vid, mid, start_s, 13.89)
+            for t0, vid, mid in arrivals
+            if abs(t0 - t) < 1e-6
+        ]
+        for plan in planner.update(t, states).plans:
+            plans[plan.vehicle_id] = plan
+        t = round(t + 0.1, 1)
+    assert len(plans) == 4
+    times = np.arange(1912.3, 1950.0, BARRIER_SAMPLE_S)
+    for a, b in (("E_W_1.44", "S_N_0.38"), ("S_N_0.38", "W_E_0.43"), ("E_W_1.44", "N_E_1.34")):
+        h1 = _h1(plans[a].trajectory, plans[b].trajectory, times)
+        assert h1.min() >= -BARRIER_TOL, (a, b, float(h1.min()))
