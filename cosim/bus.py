@@ -178,11 +178,7 @@ class LivelinessInbox(Inbox):
 
 
 class Publisher:
-    """A declared publisher (reliable, blocking congestion control).
-
-    Whether anyone subscribes is kept up to date by a matching listener (one
-    notification per change), so :attr:`matched` is a plain read in the loop.
-    """
+    """A declared publisher (reliable, blocking congestion control)."""
 
     def __init__(self, session: zenoh.Session, key: str) -> None:
         self.key = key
@@ -191,15 +187,6 @@ class Publisher:
             congestion_control=zenoh.CongestionControl.BLOCK,
             reliability=zenoh.Reliability.RELIABLE,
         )
-        self._matched = False
-        self._listener = self._pub.declare_matching_listener(
-            zenoh.handlers.Callback(self._on_matching)
-        )
-        # read after the listener exists: a change from here on is notified
-        self._matched = bool(self._pub.matching_status.matching)
-
-    def _on_matching(self, status: zenoh.MatchingStatus) -> None:
-        self._matched = bool(status.matching)
 
     def put(self, payload: bytes) -> None:
         """Publish ``payload``."""
@@ -208,10 +195,35 @@ class Publisher:
     @property
     def matched(self) -> bool:
         """Whether any subscriber (in this process or on the network) matches the key."""
-        return self._matched
+        return bool(self._pub.matching_status.matching)
 
     def undeclare(self) -> None:
         """Drop the publisher."""
+        self._pub.undeclare()
+
+
+class Interest:
+    """Whether any subscriber matches a key expression (wildcards allowed), e.g. whether
+    anyone listens to some vehicle's state.
+
+    Kept up to date by a matching listener (one notification per change), so
+    :attr:`any` is a plain read in a loop, where polling every publisher's matching
+    status each step would not be. Nothing is ever published on the key.
+    """
+
+    def __init__(self, session: zenoh.Session, key: str) -> None:
+        self.key = key
+        self._pub = session.declare_publisher(key)
+        self.any = False
+        self._listener = self._pub.declare_matching_listener(self._on_matching)
+        # read after the listener exists: a change from here on is notified
+        self.any = bool(self._pub.matching_status.matching)
+
+    def _on_matching(self, status: zenoh.MatchingStatus) -> None:
+        self.any = bool(status.matching)
+
+    def undeclare(self) -> None:
+        """Drop the listener."""
         self._listener.undeclare()
         self._pub.undeclare()
 
@@ -302,6 +314,12 @@ class Bus:
         sub = self.session.declare_subscriber(key, self._handler(inbox._push))
         self._declared.append(sub)
         return inbox
+
+    def interest(self, key: str) -> Interest:
+        """Whether anyone subscribes to something matching ``key`` (see :class:`Interest`)."""
+        interest = Interest(self.session, key)
+        self._declared.append(interest)
+        return interest
 
     def _handler(self, callback):
         return zenoh.handlers.Callback(callback, indirect=not self.inline)

@@ -80,6 +80,7 @@ class FleetNode:
         bus.subscribe(keys.all_plans, self.inbox)
         bus.subscribe(keys.end, self.inbox)
         self.done_pub = bus.publisher(keys.fleet_done(name))
+        self.state_listeners = bus.interest(keys.all_states)  # anyone on vehicle/*/state?
         fleet.warm_up()  # load every compiled kernel before announcing itself
         self.token = bus.token(keys.alive(name))
         self.ended: str | None = None  # reason, once the sim ended the run
@@ -196,7 +197,9 @@ class FleetNode:
         )
         self.done_pub.put(msg.encode(done))
         self.steps += 1
-        for state in states:  # after the sim has its answer; dashboards only
+        if not self.state_listeners.any:  # dashboards only; the sim does not listen
+            return
+        for state in states:  # after the sim has its answer
             pub = self.bus.publisher(self.keys.state(state.id))
             if pub.matched:
                 pub.put(msg.encode(state))

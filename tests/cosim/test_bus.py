@@ -91,3 +91,27 @@ def test_bad_configuration_is_a_clear_error(tmp_path) -> None:
     bad.write_text("{ this is not json5")
     with pytest.raises(BusError, match="not a valid Zenoh configuration"):
         BusConfig(config_file=bad).to_zenoh()
+
+
+def test_interest_follows_subscribers_of_a_wildcard_key() -> None:
+    port = free_port()
+    keys = Keys("bus-interest")
+    listen = BusConfig(listen=(f"tcp/127.0.0.1:{port}",))
+    connect = BusConfig(listen=(), connect=(f"tcp/127.0.0.1:{port}",))
+    with Bus(listen) as a, Bus(connect) as b:
+        interest = a.interest(keys.all_states)
+        assert not interest.any
+        b.subscribe(keys.state("v1"))  # a dashboard watching one vehicle, say
+        end = time.monotonic() + WAIT_S
+        while not interest.any and time.monotonic() < end:
+            time.sleep(0.01)
+        assert interest.any
+
+
+def test_an_inline_bus_delivers_in_process_samples_before_put_returns() -> None:
+    keys = Keys("bus-inline")
+    with Bus(inline=True) as bus:
+        inbox = bus.subscribe(keys.world)
+        for i in range(50):
+            bus.put(keys.world, bytes([i]))
+            assert inbox.get_nowait() == (keys.world, bytes([i]))
