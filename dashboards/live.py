@@ -59,9 +59,12 @@ class LiveSource(Source):
     """Subscribes to ``keys``'s world, states, plans and end; feeds ``board``.
 
     World snapshots, plans and the end are queued and all decoded (the gauges
-    see every step). Vehicle states arrive once per vehicle per step but the
-    page needs only each vehicle's latest: the callback keeps the newest payload
-    per key (no decoding in Zenoh's thread), and the worker decodes those at most
+    see every step). The vehicles' states are read from the fleets' answers
+    (``fleet/<name>/done``, one message per fleet and step that the fleets send
+    anyway), not from ``vehicle/<id>/state``: a fleet publishes those only while
+    someone subscribes, and they would cost the run one put per vehicle and step.
+    The page needs only the latest: the callback keeps the newest payload per
+    fleet (no decoding in Zenoh's thread), and the worker decodes those at most
     every ``state_period`` wall seconds.
     """
 
@@ -74,7 +77,7 @@ class LiveSource(Source):
         for key in (keys.world, keys.all_plans, keys.end):
             bus.subscribe(key, self.inbox)
         self._latest: dict[str, bytes] = {}
-        bus.subscribe(keys.all_states, _LatestInbox(self._latest))
+        bus.subscribe(keys.all_fleet_done, _LatestInbox(self._latest))
         self._next_states = 0.0
         self._init_thread()
 
@@ -101,6 +104,19 @@ class LiveSource(Source):
             if payload is not None:
                 self.handle(key, payload)
 
+    def apply_state(self, s: msg.VehicleState) -> None:
+        err = s.error if len(s.error) == 3 else [float("nan")] * 3
+        self.board.on_state(
+            s.id,
+            s.step,
+            err[0],
+            err[1],
+            s.filter.active > 0,
+            s.filter.hold > 0,
+            s.fleet,
+            (s.reference[0], s.reference[1]) if len(s.reference) >= 2 else None,
+        )
+
     def handle(self, key: str, payload: bytes) -> None:
         """Decode one sample and apply it to the board (bad ones are counted)."""
         try:
@@ -117,19 +133,11 @@ class LiveSource(Source):
             elif key == self.keys.end:
                 self.take_states()  # the last states before the end
                 self.board.on_end(msg.decode(msg.RunEnd, payload).reason)
+            elif key.endswith("/done"):
+                for st in msg.decode(msg.FleetDone, payload).states:
+                    self.apply_state(st)
             elif key.endswith("/state"):
-                s = msg.decode(msg.VehicleState, payload)
-                err = s.error if len(s.error) == 3 else [float("nan")] * 3
-                self.board.on_state(
-                    s.id,
-                    s.step,
-                    err[0],
-                    err[1],
-                    s.filter.active > 0,
-                    s.filter.hold > 0,
-                    s.fleet,
-                    (s.reference[0], s.reference[1]) if len(s.reference) >= 2 else None,
-                )
+                self.apply_state(msg.decode(msg.VehicleState, payload))
             elif key.endswith("/plan"):
                 p = msg.decode(msg.Plan, payload)
                 self.board.on_path(

@@ -107,10 +107,14 @@ def test_world_states_plans_and_end_reach_the_board_and_garbage_is_counted(buses
         while board.step < 0 and time.monotonic() < end:
             sim.put(keys.world, msg.encode(world(keys.run, 0, [0.0, 30.0])))
             time.sleep(0.05)
-        sim.put(keys.state("v0"), msg.encode(state(keys.run, 0, "v0", 0.02, active=0)))
-        sim.put(keys.state("v1"), msg.encode(state(keys.run, 0, "v1", 0.06, active=4)))
+        done = msg.FleetDone(
+            **header(keys.run, 0),
+            fleet="fleet-1",
+            states=[state(keys.run, 0, "v0", 0.02, active=0), state(keys.run, 0, "v1", 0.06, 4)],
+        )
+        sim.put(keys.fleet_done("fleet-1"), msg.encode(done))
         sim.put(keys.plan("v1"), msg.encode(plan(keys.run, "v1", 1)))
-        sim.put(keys.state("v7"), b"\x00not msgpack")  # garbage (the newest on its key)
+        sim.put(keys.fleet_done("fleet-9"), b"\x00not msgpack")  # garbage (the newest on its key)
         sim.put(other.world, msg.encode(world(other.run, 9, [0.0, 1.0])))  # another run
         sim.put(keys.world, msg.encode(world(keys.run, 1, [0.0, 4.0])))  # below d_min
         sim.put(keys.end, msg.encode(msg.RunEnd(**header(keys.run, 1), reason="complete")))
