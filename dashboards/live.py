@@ -106,9 +106,9 @@ class LiveSource(Source):
 
     def apply_state(self, s: msg.VehicleState) -> None:
         err = s.error if len(s.error) == 3 else [float("nan")] * 3
-        self.board.on_state(
+        self.board.on_state(  # the state after step k is the pose of snapshot k + 1
             s.id,
-            s.step,
+            s.step + 1,
             err[0],
             err[1],
             s.filter.active > 0,

@@ -36,6 +36,8 @@ from cosim.messages import N_STATE
 PATH_SAMPLES_PER_PIECE = 4  # points per cubic piece of a reference path
 DEFAULT_LENGTH_M = 4.8  # drawing size of a vehicle whose size the run does not give
 DEFAULT_WIDTH_M = 1.8
+REF_STEP_SLACK = 1  # steps between a vehicle's state and the drawn snapshot for its reference
+RECENT_SNAPSHOTS = 256  # snapshots kept to draw the one the latest states belong to
 
 
 class Source:
@@ -143,6 +145,7 @@ class Board:
         self._X = np.zeros((0, N_STATE))
         self._automated = np.zeros(0, bool)
         self._controlled = np.zeros(0, bool)
+        self._recent: dict[int, tuple] = {}  # the last snapshots by step (insertion order)
         self.tracked: dict[str, _Tracked] = {}
         self.paths: dict[str, dict] = {}
         self.paths_version = 0
@@ -180,6 +183,9 @@ class Board:
             self.received += 1
             self._ids, self._X = list(ids), X
             self._automated, self._controlled = automated, controlled
+            self._recent[step] = (self._ids, X, automated, controlled)
+            while len(self._recent) > RECENT_SNAPSHOTS:
+                del self._recent[next(iter(self._recent))]
             live = set(ids)
             for gone in [v for v in self.tracked if v not in live]:
                 del self.tracked[gone]
@@ -268,7 +274,8 @@ class Board:
         """The latest picture as plain JSON-able data."""
         with self._lock:
             vehicles = []
-            for v in self._vehicle_dicts():
+            drawn, *snapshot = self._drawn()
+            for v in self._vehicle_dicts(*snapshot):
                 tr = self.tracked.get(v["id"]) if v["automated"] else None
                 item = dict(v)
                 if tr is not None:
@@ -276,7 +283,9 @@ class Board:
                     item["active"] = tr.active
                     item["hold"] = tr.hold
                     item["fleet"] = tr.fleet
-                    if tr.reference is not None:
+                    # the reference point is drawn only with a state of (about) the drawn
+                    # snapshot's step: states are taken at a lower rate than snapshots
+                    if tr.reference is not None and abs(tr.step - drawn) <= REF_STEP_SLACK:
                         item["ref"] = [round(tr.reference[0], 3), round(tr.reference[1], 3)]
                 vehicles.append(item)
             gauges = self._gauges()
@@ -286,6 +295,7 @@ class Board:
                 "run": self.run,
                 "mode": self.mode,
                 "step": self.step,
+                "drawn_step": drawn,
                 "t": _round_or_none(self.t, 3),
                 "vehicles": vehicles,
                 "gauges": gauges,
@@ -307,8 +317,16 @@ class Board:
                 "width": self.width,
             }
 
-    def _vehicle_dicts(self) -> list[dict]:
-        X = self._X
+    def _drawn(self) -> tuple[int, list[str], np.ndarray, np.ndarray, np.ndarray]:
+        """The snapshot to draw: the one of the newest vehicle states (states are taken at
+        a lower rate than snapshots), so poses, references and errors belong together."""
+        steps = [tr.step for tr in self.tracked.values()]
+        newest = max(steps) if steps else self.step
+        if newest != self.step and newest in self._recent:
+            return (newest, *self._recent[newest])
+        return self.step, self._ids, self._X, self._automated, self._controlled
+
+    def _vehicle_dicts(self, ids, X, automated, controlled) -> list[dict]:
         return [
             {
                 "id": vid,
@@ -316,10 +334,10 @@ class Board:
                 "y": round(float(X[k, 1]), 3),
                 "psi": round(float(X[k, 2]), 4),
                 "v": round(float(math.hypot(X[k, 3], X[k, 4])), 3),
-                "automated": bool(self._automated[k]),
-                "controlled": bool(self._controlled[k]),
+                "automated": bool(automated[k]),
+                "controlled": bool(controlled[k]),
             }
-            for k, vid in enumerate(self._ids)
+            for k, vid in enumerate(ids)
         ]
 
     def path_data(self) -> dict:
