@@ -127,3 +127,17 @@ def test_sampled_path_lies_on_the_planners_path():
     expected = path.point(s)
     assert pts.shape == expected.shape
     assert np.max(np.abs(pts - expected)) <= ROUNDING_M + PATH_TOL_M
+
+
+def test_the_drawn_snapshot_is_the_one_the_newest_states_belong_to():
+    board = Board()
+    for step in range(6):  # v0 drives along x at 1 m per step
+        world(board, step, [[float(step), 0.0], [50.0, 0.0]])
+    board.on_state("v0", 3, 0.01, 0.0, False, False, "f", reference=(3.0, 0.0))
+    f = board.frame()
+    v0 = next(v for v in f["vehicles"] if v["id"] == "v0")
+    assert f["step"] == 5 and f["drawn_step"] == 3  # gauges: latest; picture: the states' step
+    assert v0["x"] == pytest.approx(3.0) and v0["ref"] == [3.0, 0.0]
+    board.on_state("v0", 5, 0.01, 0.0, False, False, "f", reference=(5.0, 0.0))
+    v0 = next(v for v in board.frame()["vehicles"] if v["id"] == "v0")
+    assert v0["x"] == pytest.approx(5.0)
