@@ -15,10 +15,12 @@ control (Zenoh's default drops under load).
 subscribers' callbacks in the thread that delivers the sample instead of
 zenoh-python's callback thread: a put to a subscriber of the same session then
 returns with the sample already in its inbox (no thread hand-over, no wake-up, no
-GIL contention between the putting thread and the callback thread); samples from
-other processes are handed over in Zenoh's network thread. Liveliness and matching
-callbacks (rare) always use the callback thread. Distributed nodes keep the default
-(a separate callback thread measured faster for round trips between processes).
+GIL contention between the putting thread and the callback thread). Samples from
+other processes (a dashboard, junk on the bus) still go through the callback
+thread: each key has a session-local inline subscriber and a remote one.
+Liveliness and matching callbacks (rare) always use the callback thread.
+Distributed nodes keep the default (a separate callback thread measured faster for
+round trips between processes).
 """
 
 from __future__ import annotations
@@ -311,8 +313,19 @@ class Bus:
     def subscribe(self, key: str, inbox: Inbox | None = None) -> Inbox:
         """Subscribe to ``key`` (may contain wildcards); samples go to ``inbox``."""
         inbox = inbox or Inbox(self.activity)
-        sub = self.session.declare_subscriber(key, self._handler(inbox._push))
-        self._declared.append(sub)
+        if self.inline:  # this session's samples inline, other processes' through the thread
+            for origin, indirect in (
+                (zenoh.Locality.SESSION_LOCAL, False),
+                (zenoh.Locality.REMOTE, True),
+            ):
+                sub = self.session.declare_subscriber(
+                    key,
+                    zenoh.handlers.Callback(inbox._push, indirect=indirect),
+                    allowed_origin=origin,
+                )
+                self._declared.append(sub)
+        else:
+            self._declared.append(self.session.declare_subscriber(key, inbox._push))
         return inbox
 
     def interest(self, key: str) -> Interest:
@@ -320,9 +333,6 @@ class Bus:
         interest = Interest(self.session, key)
         self._declared.append(interest)
         return interest
-
-    def _handler(self, callback):
-        return zenoh.handlers.Callback(callback, indirect=not self.inline)
 
     def token(self, key: str):
         """Declare a liveliness token on ``key`` (gone when the session closes or dies)."""

@@ -109,9 +109,17 @@ def test_interest_follows_subscribers_of_a_wildcard_key() -> None:
 
 
 def test_an_inline_bus_delivers_in_process_samples_before_put_returns() -> None:
+    port = free_port()
     keys = Keys("bus-inline")
-    with Bus(inline=True) as bus:
+    listen = BusConfig(listen=(f"tcp/127.0.0.1:{port}",))
+    connect = BusConfig(listen=(), connect=(f"tcp/127.0.0.1:{port}",))
+    with Bus(listen, inline=True) as bus, Bus(connect) as other:
         inbox = bus.subscribe(keys.world)
         for i in range(50):
             bus.put(keys.world, bytes([i]))
             assert inbox.get_nowait() == (keys.world, bytes([i]))
+        got, end = [], time.monotonic() + WAIT_S  # other processes' samples arrive too
+        while not got and time.monotonic() < end:  # first puts may precede route setup
+            other.put(keys.world, b"remote")
+            got = wait_for_once(inbox)
+        assert got == [(keys.world, b"remote")]
