@@ -19,9 +19,11 @@ import logging
 import os
 import platform
 import secrets
+import signal
 import socket
 import subprocess
 import sys
+import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
@@ -170,6 +172,32 @@ def fleet_command(name: str, config: BusConfig, fleet: str) -> list[str]:
     return [*cmd, "--no-multicast-scouting"]
 
 
+class _StopOnSigint:
+    """SIGINT sets a flag the stepping loop checks once per step.
+
+    A KeyboardInterrupt raised inside a Zenoh callback that runs inline (in a
+    ``put``, embedded bus) is caught by zenoh-python and lost; a flag is not.
+    Outside the main thread (tests calling :func:`run_embedded` from a thread)
+    the default handling stays.
+    """
+
+    def __init__(self) -> None:
+        self.requested = False
+        self._previous = None
+
+    def _handler(self, signum, frame) -> None:
+        self.requested = True
+
+    def __enter__(self) -> _StopOnSigint:
+        if threading.current_thread() is threading.main_thread():
+            self._previous = signal.signal(signal.SIGINT, self._handler)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._previous is not None:
+            signal.signal(signal.SIGINT, self._previous)
+
+
 def run_embedded(
     scenario,
     out_dir: Path,
@@ -284,11 +312,15 @@ def run_embedded(
                     f"(fleet logs: {out_dir / 'fleets'})"
                 )
             bridge.start()
+            stop = _StopOnSigint()
             try:
-                for _ in range(steps):
-                    row = sim.step()
-                    if progress is not None:
-                        progress(row["t"], duration, row)
+                with stop:
+                    for _ in range(steps):
+                        if stop.requested:
+                            raise KeyboardInterrupt
+                        row = sim.step()
+                        if progress is not None:
+                            progress(row["t"], duration, row)
             except KeyboardInterrupt:  # Ctrl-C / SIGINT: stop here, keep a readable record
                 interrupted = True
                 log.warning(
