@@ -37,6 +37,7 @@ PATH_SAMPLES_PER_PIECE = 4  # points per cubic piece of a reference path
 DEFAULT_LENGTH_M = 4.8  # drawing size of a vehicle whose size the run does not give
 DEFAULT_WIDTH_M = 1.8
 REF_STEP_SLACK = 1  # steps between a vehicle's state and the drawn snapshot for its reference
+_NO_SNAPSHOT = ([], np.zeros((0, N_STATE)), np.zeros(0, bool), np.zeros(0, bool))
 RECENT_SNAPSHOTS = 256  # snapshots kept to draw the one the latest states belong to
 
 
@@ -141,11 +142,9 @@ class Board:
     def __post_init__(self) -> None:
         self.step = -1
         self.t = math.nan
-        self._ids: list[str] = []  # the latest snapshot, kept as arrays (dicts built in frame())
-        self._X = np.zeros((0, N_STATE))
-        self._automated = np.zeros(0, bool)
-        self._controlled = np.zeros(0, bool)
-        self._recent: dict[int, tuple] = {}  # the last snapshots by step (insertion order)
+        # the last snapshots by step, insertion order, each (ids, X, automated, controlled)
+        # kept as arrays (dicts are built in frame()); the newest is self._recent[self.step]
+        self._recent: dict[int, tuple] = {}
         self.tracked: dict[str, _Tracked] = {}
         self.paths: dict[str, dict] = {}
         self.paths_version = 0
@@ -181,9 +180,7 @@ class Board:
                 return
             self.step, self.t = step, t
             self.received += 1
-            self._ids, self._X = list(ids), X
-            self._automated, self._controlled = automated, controlled
-            self._recent[step] = (self._ids, X, automated, controlled)
+            self._recent[step] = (list(ids), X, automated, controlled)
             while len(self._recent) > RECENT_SNAPSHOTS:
                 del self._recent[next(iter(self._recent))]
             live = set(ids)
@@ -252,7 +249,8 @@ class Board:
 
     # --- outputs ------------------------------------------------------------------
     def _gauges(self) -> dict:
-        autos = [self._ids[k] for k in np.flatnonzero(self._automated & self._controlled)]
+        ids, _, automated, controlled = self._latest()
+        autos = [ids[k] for k in np.flatnonzero(automated & controlled)]
         errs = [self.tracked[v].error for v in autos if v in self.tracked]
         errs = [e for e in errs if math.isfinite(e)]
         active = [self.tracked[v].active for v in autos if v in self.tracked]
@@ -267,7 +265,7 @@ class Board:
             "error_max": max(errs) if errs else math.nan,
             "error_rms": math.sqrt(sum(e * e for e in errs) / len(errs)) if errs else math.nan,
             "automated": len(autos),
-            "vehicles": len(self._ids),
+            "vehicles": len(ids),
         }
 
     def frame(self) -> dict:
@@ -324,7 +322,10 @@ class Board:
         newest = max(steps) if steps else self.step
         if newest != self.step and newest in self._recent:
             return (newest, *self._recent[newest])
-        return self.step, self._ids, self._X, self._automated, self._controlled
+        return (self.step, *self._latest())
+
+    def _latest(self) -> tuple:
+        return self._recent.get(self.step, _NO_SNAPSHOT)
 
     def _vehicle_dicts(self, ids, X, automated, controlled) -> list[dict]:
         return [
