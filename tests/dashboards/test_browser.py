@@ -109,8 +109,8 @@ def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
             "window.cosimDashboard.frames >= 3 && window.cosimDashboard.last.vehicles.length > 0",
             timeout=START_S * 1000,
         )
-        first, t1 = positions(page), page.evaluate("window.cosimDashboard.last.t")
-        frames1 = page.evaluate("window.cosimDashboard.frames")
+        first = positions(page)  # read with its frame's t and count in one go (no race)
+        t1, frames1 = page.evaluate("[window.cosimDashboard.last.t, window.cosimDashboard.frames]")
         page.wait_for_function(  # a gap in simulated time: the run's speed does not matter
             f"window.cosimDashboard.last.t >= {t1} + {LOOK_GAP_SIM_S}", timeout=START_S * 1000
         )
