@@ -12,15 +12,16 @@ its own process on a fixed loopback endpoint:
 
 Per run: RTF of the stepping loop (simulated / wall seconds, from the per-step
 record) and median wall ms per SUMO step; for the watched runs also how many
-world snapshots the dashboard took and skipped (it skips when it falls behind;
-it never holds the run back), and the page frames received.
+snapshots the dashboard drew (one per watch, at most 20 per wall second), how
+many steps' spacing it counted (every step of the run should be), and the page
+frames received.
 
     python bench/dashboard_load.py [--seconds 300] [--repeat 3] [--browser] [--json]
 
 With ``--json`` the last line is one JSON object: ``rtf_alone``, ``rtf_watched``
 (medians), ``ratio`` (watched / alone, median of the per-round ratios),
 ``ms_per_step_alone``, ``ms_per_step_watched``, ``snapshots_taken``,
-``snapshots_skipped`` and ``page_frames`` (medians).
+``steps_counted`` and ``page_frames`` (medians).
 """
 
 from __future__ import annotations
@@ -127,7 +128,7 @@ def one_run(seconds: float, watched: bool, browser, folder: Path) -> dict:
         else:
             result["page_frames"] = client.frames
         result["snapshots_taken"] = frame["received"]
-        result["snapshots_skipped"] = frame["skipped"]
+        result["steps_counted"] = frame["steps_counted"]
         dash.terminate()
         dash.wait(timeout=30)
     result["rtf"], result["ms_per_step"] = loop_figures(out)
@@ -174,7 +175,7 @@ def main() -> None:
         "ms_per_step_alone": med(r["ms_per_step"] for r in rows["alone"]),
         "ms_per_step_watched": med(r["ms_per_step"] for r in rows["watched"]),
         "snapshots_taken": med(r["snapshots_taken"] for r in rows["watched"]),
-        "snapshots_skipped": med(r["snapshots_skipped"] for r in rows["watched"]),
+        "steps_counted": med(r["steps_counted"] for r in rows["watched"]),
         "page_frames": med(r["page_frames"] for r in rows["watched"]),
     }  # fmt: skip
     print(
@@ -183,8 +184,8 @@ def main() -> None:
         f"ratio {out['ratio']:.3f}\n"
         f"  ms per SUMO step (median) alone {out['ms_per_step_alone']:.2f}, "
         f"watched {out['ms_per_step_watched']:.2f}\n"
-        f"  dashboard took {out['snapshots_taken']:.0f} snapshots of "
-        f"{args.seconds / 0.1:.0f} steps, skipped {out['snapshots_skipped']:.0f}; "
+        f"  dashboard drew {out['snapshots_taken']:.0f} snapshots and counted the spacing "
+        f"of {out['steps_counted']:.0f} of {args.seconds / 0.1:.0f} steps; "
         f"page frames {out['page_frames']:.0f}"
     )
     if args.json:

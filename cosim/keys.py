@@ -10,6 +10,9 @@
                                       vehicles in one message (fleet -> sim)
     cosim/<run>/vehicle/<id>/state    the same state of one vehicle (fleet -> dashboards;
                                       published after the done, when anyone subscribes)
+    cosim/<run>/watch                 what a dashboard shows, at most 20 per wall second
+                                      and only while subscribed (sim -> dashboards;
+                                      :mod:`cosim.watch`)
     cosim/<run>/end                   the run is over (sim -> all)
     cosim/<run>/alive/<node>          liveliness token per node
     cosim/<run>/scenario              the resolved scenario config
@@ -67,6 +70,7 @@ class Keys:
         self.all_states = f"{self.prefix}/vehicle/*/state"
         self.all_alive = f"{self.prefix}/alive/*"
         self.all_fleet_done = f"{self.prefix}/fleet/*/done"
+        self.watch = f"{self.prefix}/watch"
         self.end = f"{self.prefix}/end"
 
     def plan(self, vehicle_id: str) -> str:

@@ -185,6 +185,33 @@ class FleetDone(Header, kw_only=True):
     states: list[VehicleState]
 
 
+class Watch(Header, kw_only=True):
+    """What a dashboard needs (:mod:`cosim.watch`), sent by the sim a few times a second.
+
+    ``world`` is the encoded :class:`World` of step ``step``; ``done`` the encoded
+    :class:`FleetDone` answers that arrived since the previous watch (of step
+    ``step - 1``: the poses of this snapshot). ``trace_min[i]`` is the minimum spacing
+    over pairs involving an automated vehicle at step ``trace_step + i`` (time
+    ``trace_t[i]``; infinity without such a pair), every step since the previous
+    watch; ``trace_low_t`` and ``trace_low_pair`` (``"a|b"``) say where the lowest was.
+    """
+
+    world: bytes
+    done: list[bytes] = []
+    trace_step: int = 0
+    trace_t: list[float] = []
+    trace_min: list[float] = []
+    trace_low_t: float = math.nan
+    trace_low_pair: str = ""
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        _length("trace_min", self.trace_min, len(self.trace_t))
+        _finite("trace_t", self.trace_t)
+        if any(d < 0 or math.isnan(d) for d in self.trace_min):
+            raise ValueError("trace_min contains a negative or NaN distance: expected >= 0")
+
+
 M = TypeVar("M", bound=Header)
 _ENCODER = msgspec.msgpack.Encoder()
 _DECODERS: dict[type, msgspec.msgpack.Decoder] = {}

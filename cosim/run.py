@@ -329,6 +329,7 @@ def run_embedded(
                 )
             finally:
                 bridge.close()
+                sim.watch.flush()  # the last steps' spacing, before the end
                 bus.put(
                     keys.end,
                     msg.encode(

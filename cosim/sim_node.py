@@ -41,6 +41,7 @@ from cosim.recorder import Recorder
 from cosim.safety_check import overlapping, pair_distances
 from cosim.stats import RejectCounter
 from cosim.sumo_bridge import SumoBridge, SumoVehicle
+from cosim.watch import WatchFeed
 from planner import JunctionGeometry, Movement
 from planner.errors import GeometryError
 
@@ -148,6 +149,7 @@ class SimNode:
         self.automated_types = set(scenario.automated_types)
         self.dt = scenario.run.dt_sumo
         self.world_pub = bus.publisher(keys.world)
+        self.watch = WatchFeed(bus, keys)  # the dashboards' low-rate key
         self.rejected = RejectCounter("sim")
         self.tally = SafetyTally(scenario.cbf.d_min)
         self.vehicles: dict[str, Tracked] = {}
@@ -354,7 +356,9 @@ class SimNode:
         )
         if self.planner is not None:
             world.revisions = self.planner(world)
-        self.world_pub.put(msg.encode(world))
+        payload = msg.encode(world)
+        self.world_pub.put(payload)
+        self.watch.world(k, t, payload)
         expected = {vid for i, vid in enumerate(ids) if controlled[i]}
         previous = {vid: self.vehicles[vid].state for vid in expected}
         self._poses = {vid: X[i] for i, vid in enumerate(ids) if vid in expected}
@@ -367,6 +371,7 @@ class SimNode:
         self._write_back(states)
         rows = self._record(k, t, ids, X, U, automated, controlled, movement_ids, s_list, previous)
         d_min, pair, n_overlap = self._safety(k, t, ids, X, automated)
+        self.watch.spacing(k, t, d_min, pair)
         self.recorder.vehicles(rows)  # with the step row: an interrupted step leaves neither
         w4 = time.perf_counter()
         row = {
@@ -448,6 +453,7 @@ class SimNode:
                 self.rejected.count(key, "duplicate")
             else:
                 done.add(m.fleet)
+                self.watch.done(m.fleet, payload)
                 if m.fleet in self.unresponsive:  # it answers again: it may take vehicles
                     self.unresponsive.discard(m.fleet)
                     self.recorder.event(k, m.t, "", "fleet_back", m.fleet)

@@ -2,13 +2,12 @@
 
 The dashboard is a passive listener: it declares no liveliness token (the sim
 would not mistake it for a fleet anyway: fleets are ``alive/fleet-*``) and
-publishes nothing, so joining or leaving never changes the run. Zenoh
-callbacks only append the payload to an inbox; one worker thread decodes and
-validates with the run's own message schema (:mod:`cosim.messages`) and feeds
-the board. A message that does not decode is counted (``Board.rejected``) and
-dropped. If the worker falls behind, world snapshots older than the newest
-``MAX_WORLD_BACKLOG`` are skipped (counted in ``Board.skipped``): the page shows the
-present, and the sim's publisher never waits on the dashboard's Python.
+publishes nothing, so joining or leaving never changes the run's results. It
+subscribes to the run's ``watch`` key (:mod:`cosim.watch`: a few messages per
+wall second, not two per SUMO step), the plans and the end. Zenoh callbacks
+only append the payload to an inbox; one worker thread decodes and validates
+with the run's own message schema (:mod:`cosim.messages`) and feeds the board.
+A message that does not decode is counted (``Board.rejected``) and dropped.
 """
 
 from __future__ import annotations
@@ -26,9 +25,6 @@ from cosim.keys import Keys
 from dashboards.model import Board, Source, sample_path
 
 log = logging.getLogger(__name__)
-
-MAX_WORLD_BACKLOG = 20
-
 
 class RunNotFoundError(CosimError, RuntimeError):
     """No sim answered for the run on the bus."""
@@ -56,52 +52,32 @@ def fetch_config(bus: Bus, keys: Keys, wait_s: float) -> dict:
 
 
 class LiveSource(Source):
-    """Subscribes to ``keys``'s world, states, plans and end; feeds ``board``.
+    """Subscribes to ``keys``'s watch, plans and end; feeds ``board``.
 
-    World snapshots, plans and the end are queued and all decoded (the gauges
-    see every step). The vehicles' states are read from the fleets' answers
-    (``fleet/<name>/done``, one message per fleet and step that the fleets send
-    anyway), not from ``vehicle/<id>/state``: a fleet publishes those only while
-    someone subscribes, and they would cost the run one put per vehicle and step.
-    The page needs only the latest: the callback keeps the newest payload per
-    fleet (no decoding in Zenoh's thread), and the worker decodes those at most
-    every ``state_period`` wall seconds.
+    The run's per-step keys (``world``, ``fleet/*/done``) are not subscribed to:
+    a subscriber in another process costs the run two messages per SUMO step. The
+    sim sends instead, while someone listens, a :class:`~cosim.messages.Watch` at
+    most 20 times per wall second (:mod:`cosim.watch`): the latest snapshot, the
+    fleets' answers that go with it, and every step's minimum spacing since the
+    previous watch, so the spacing gauges count every step. Plans (one per
+    re-plan) and the end are few. All are queued and decoded in one worker thread.
     """
 
     name = "dashboard-live"
 
-    def __init__(self, bus: Bus, keys: Keys, board: Board, state_period: float = 0.05) -> None:
+    def __init__(self, bus: Bus, keys: Keys, board: Board, period: float = 0.05) -> None:
         self.bus, self.keys, self.board = bus, keys, board
-        self.state_period = state_period
+        self.period = period
         self.inbox = Inbox()
-        for key in (keys.world, keys.all_plans, keys.end):
+        for key in (keys.watch, keys.all_plans, keys.end):
             bus.subscribe(key, self.inbox)
-        self._latest: dict[str, bytes] = {}
-        bus.subscribe(keys.all_fleet_done, _LatestInbox(self._latest))
-        self._next_states = 0.0
         self._init_thread()
 
     def _loop(self) -> None:
         while not self._stop.is_set():
-            first = self.inbox.get(timeout=self.state_period)
+            first = self.inbox.get(timeout=self.period)
             batch = ([first] if first is not None else []) + self.inbox.drain()
-            worlds = [i for i, (k, _) in enumerate(batch) if k == self.keys.world]
-            skip = set(worlds[:-MAX_WORLD_BACKLOG]) if len(worlds) > MAX_WORLD_BACKLOG else set()
-            self.board.skipped += len(skip)
-            for i, (key, payload) in enumerate(batch):
-                if i not in skip:
-                    self.handle(key, payload)
-            now = time.monotonic()
-            if now >= self._next_states and self._latest:
-                self._next_states = now + self.state_period
-                self.take_states()
-
-    def take_states(self) -> None:
-        """Decode the newest state of every vehicle that sent one since the last call."""
-        latest = self._latest
-        for key in list(latest):
-            payload = latest.pop(key, None)
-            if payload is not None:
+            for key, payload in batch:
                 self.handle(key, payload)
 
     def apply_state(self, s: msg.VehicleState) -> None:
@@ -120,24 +96,10 @@ class LiveSource(Source):
     def handle(self, key: str, payload: bytes) -> None:
         """Decode one sample and apply it to the board (bad ones are counted)."""
         try:
-            if key == self.keys.world:
-                w = msg.decode(msg.World, payload)
-                self.board.on_world(
-                    w.step,
-                    w.t,
-                    w.ids,
-                    np.asarray(w.X, float),
-                    np.asarray(w.automated, bool),
-                    np.asarray(w.controlled, bool),
-                )
+            if key == self.keys.watch:
+                self.apply_watch(msg.decode(msg.Watch, payload))
             elif key == self.keys.end:
-                self.take_states()  # the last states before the end
                 self.board.on_end(msg.decode(msg.RunEnd, payload).reason)
-            elif key.endswith("/done"):
-                for st in msg.decode(msg.FleetDone, payload).states:
-                    self.apply_state(st)
-            elif key.endswith("/state"):
-                self.apply_state(msg.decode(msg.VehicleState, payload))
             elif key.endswith("/plan"):
                 p = msg.decode(msg.Plan, payload)
                 self.board.on_path(
@@ -147,13 +109,28 @@ class LiveSource(Source):
             self.board.rejected += 1
             log.debug("dashboard: rejected %s: %s", key, exc)
 
+    def apply_watch(self, watch: msg.Watch) -> None:
+        """The snapshot, then the states that go with it, then the steps' spacing.
 
-class _LatestInbox(Inbox):
-    """Keeps only the newest payload per key (a dict write in Zenoh's thread)."""
-
-    def __init__(self, latest: dict[str, bytes]) -> None:
-        super().__init__()
-        self.latest = latest
-
-    def _push(self, sample) -> None:
-        self.latest[str(sample.key_expr)] = sample.payload.to_bytes()
+        Raises MessageError (nothing applied) if the watch or anything in it does not
+        decode or belongs to another run."""
+        w = msg.decode(msg.World, watch.world)
+        dones = [msg.decode(msg.FleetDone, d) for d in watch.done]
+        for m in (w, *dones):
+            if m.run != watch.run or watch.run != self.keys.run:
+                raise msg.MessageError(f"Watch: carries run {m.run!r}: expected {self.keys.run!r}")
+        self.board.on_world(
+            w.step,
+            w.t,
+            w.ids,
+            np.asarray(w.X, float),
+            np.asarray(w.automated, bool),
+            np.asarray(w.controlled, bool),
+            count=False,
+        )
+        for done in dones:
+            for st in done.states:
+                self.apply_state(st)
+        self.board.on_spacing(
+            watch.trace_t, watch.trace_min, watch.trace_low_t, watch.trace_low_pair
+        )

@@ -10,8 +10,9 @@ Gauges (the same definitions as ``report.json``):
 
 - ``min_distance``: centre-to-centre distance of the closest pair that involves
   an automated vehicle, in the latest snapshot [m]; ``min_so_far`` over every
-  snapshot the board has seen, with ``below_steps`` the number of those below
-  ``d_min``.
+  step the board has been told of, with ``below_steps`` the number of those below
+  ``d_min`` (live: every step since the dashboard joined, from the sim's own
+  figures in each watch; replay: every snapshot played).
 - ``filter_active``: fraction of the automated vehicles whose safety filter had
   an active row in their latest step.
 - ``error_max`` / ``error_rms``: peak and RMS position error against the
@@ -153,12 +154,11 @@ class Board:
         self.min_so_far = math.inf
         self.min_so_far_at: dict | None = None
         self.below_steps = 0
-        self.snapshots = 0
+        self.snapshots = 0  # steps counted in the spacing gauges
         self.history: deque[_Bin] = deque(maxlen=self.history_bins)
         self.ended: str | None = None
         self.rejected = 0  # messages that did not decode (live)
-        self.skipped = 0  # world snapshots skipped because the dashboard fell behind (live)
-        self.received = 0  # world snapshots taken (live and replay)
+        self.received = 0  # world snapshots taken (live: one per watch; replay: each played)
 
     # --- inputs -------------------------------------------------------------------
     def on_world(
@@ -169,8 +169,14 @@ class Board:
         X: np.ndarray,
         automated: np.ndarray,
         controlled: np.ndarray,
+        count: bool = True,
     ) -> None:
-        """A world snapshot: ``X`` (n, N_STATE) centre-of-gravity states."""
+        """A world snapshot: ``X`` (n, N_STATE) centre-of-gravity states.
+
+        With ``count`` its closest pair also goes into the spacing gauges and history
+        (every snapshot is seen: a replay, a test). A live board is told every step's
+        spacing by :meth:`on_spacing` instead and draws the snapshots it gets.
+        """
         X = np.asarray(X, float).reshape(-1, N_STATE)
         automated = np.asarray(automated, bool)
         controlled = np.asarray(controlled, bool)
@@ -192,20 +198,34 @@ class Board:
                     self.paths_version += 1
             self.min_distance = dist
             self.min_pair = (ids[i], ids[j]) if i >= 0 else None
-            self.snapshots += 1
-            if dist < self.d_min:
-                self.below_steps += 1
-            if dist < self.min_so_far:
-                self.min_so_far = dist
-                self.min_so_far_at = {"t": t, "pair": list(self.min_pair or ())}
-            gauges = self._gauges()
+            if count:
+                self._count([t], [dist], t, list(self.min_pair or ()))
+
+    def on_spacing(self, times, minima, low_t: float, low_pair: str) -> None:
+        """Steps at ``times`` had minimum spacing ``minima`` (the sim's figures); the
+        lowest of them at ``low_t`` between the vehicles of ``low_pair`` (``"a|b"``)."""
+        with self._lock:
+            self._count(times, minima, low_t, low_pair.split("|") if low_pair else [])
+
+    def _count(self, times, minima, low_t: float, low_pair: list[str]) -> None:
+        if not minima:
+            return
+        gauges = self._gauges()  # error and filter activity: the latest states
+        error_max, active = gauges["error_max"], gauges["filter_active"]
+        self.snapshots += len(minima)
+        self.below_steps += sum(1 for d in minima if d < self.d_min)
+        low = min(minima)
+        if low < self.min_so_far:
+            self.min_so_far = low
+            self.min_so_far_at = {"t": low_t, "pair": low_pair}
+        for t, dist in zip(times, minima, strict=True):
             if not self.history or t >= self.history[-1].t0 + self.bin_s:
                 self.history.append(_Bin(t0=math.floor(t / self.bin_s) * self.bin_s))
             b = self.history[-1]
             b.min_distance = min(b.min_distance, dist)
-            if math.isfinite(gauges["error_max"]):
-                b.error_max = max(b.error_max, gauges["error_max"])
-            b.active_sum += gauges["filter_active"]
+            if math.isfinite(error_max):
+                b.error_max = max(b.error_max, error_max)
+            b.active_sum += active
             b.count += 1
 
     def on_state(
@@ -309,8 +329,8 @@ class Board:
                 "paths_version": self.paths_version,
                 "ended": self.ended,
                 "rejected": self.rejected,
-                "skipped": self.skipped,
                 "received": self.received,
+                "steps_counted": self.snapshots,
                 "length": self.length,
                 "width": self.width,
             }

@@ -192,7 +192,7 @@ function updateGauges(f) {
   setValue("frames", state.frames, String(state.frames));
   setValue("rejected", f.rejected, String(f.rejected));
   setValue("received", f.received, String(f.received));
-  setValue("skipped", f.skipped, String(f.skipped));
+  setValue("steps-counted", f.steps_counted, String(f.steps_counted));
   spark("spark-spacing", f.history, "min_distance", { colour: COLOURS.ink, line: dmin, lo: 0, unit: "m" });
   spark("spark-filter", f.history, "filter_active", { colour: COLOURS.active, lo: 0, hiMin: 1, scale: 100, digits: 0, unit: "%" });
   spark("spark-error", f.history, "error_max", { colour: COLOURS.auto, lo: 0, hiMin: 0.05, scale: 100, unit: "cm" });

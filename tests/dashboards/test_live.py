@@ -12,6 +12,7 @@ import pytest
 from cosim import messages as msg
 from cosim.bus import Bus, BusConfig
 from cosim.keys import Keys
+from cosim.watch import WatchFeed
 from dashboards.live import LiveSource, RunNotFoundError, fetch_config
 from dashboards.model import Board
 
@@ -96,39 +97,86 @@ def buses():
         yield dash, sim
 
 
-def test_world_states_plans_and_end_reach_the_board_and_garbage_is_counted(buses):
+def done_of(run: str, step: int, errors: list[float], active: list[int]) -> bytes:
+    states = [
+        state(run, step, f"v{i}", e, a) for i, (e, a) in enumerate(zip(errors, active, strict=True))
+    ]
+    return msg.encode(msg.FleetDone(**header(run, step), fleet="fleet-1", states=states))
+
+
+def sim_step(feed: WatchFeed, run: str, k: int, xs: list[float], done: bytes | None) -> None:
+    """What the sim does with the feed in step k: world out, fleet answer in, spacing."""
+    feed.world(k, round(k * 0.1, 3), msg.encode(world(run, k, xs)))
+    if done is not None:
+        feed.done("fleet-1", done)
+    feed.spacing(k, round(k * 0.1, 3), abs(xs[1] - xs[0]), "v0|v1")
+
+
+def test_nobody_subscribed_nothing_is_published_or_kept(buses):
+    _, sim = buses
+    keys = Keys("live-0")
+    feed = WatchFeed(sim, keys, period=0.0)
+    for k in range(20):
+        sim_step(feed, keys.run, k, [0.0, 30.0], done_of(keys.run, k, [0.0, 0.0], [0, 0]))
+    feed.flush()
+    assert feed.published == 0 and not feed._trace_t and not feed._done
+
+
+def test_every_steps_spacing_reaches_the_board_through_a_few_watches(buses):
+    """A long watch period: few snapshots drawn, yet every step below d_min counted."""
     dash, sim = buses
     keys, other = Keys("live-1"), Keys("someone-else")
-    board = Board(run=keys.run)
+    board = Board(run=keys.run, d_min=5.0)
     source = LiveSource(dash, keys, board).start()
+    feed = WatchFeed(sim, keys, period=3600.0)  # one watch when due, then only the flush
     try:
-        # routes take a moment: publish the first snapshot until it arrives
-        end = time.monotonic() + WAIT_S
-        while board.step < 0 and time.monotonic() < end:
-            sim.put(keys.world, msg.encode(world(keys.run, 0, [0.0, 30.0])))
-            time.sleep(0.05)
-        done = msg.FleetDone(
-            **header(keys.run, 0),
-            fleet="fleet-1",
-            states=[state(keys.run, 0, "v0", 0.02, active=0), state(keys.run, 0, "v1", 0.06, 4)],
-        )
-        sim.put(keys.fleet_done("fleet-1"), msg.encode(done))
+        wait_until(lambda: feed.interest.any, "the sim to see the dashboard's subscriber")
+        gaps = [30.0 - k for k in range(30)]  # 30 .. 1 m: the last 25 steps are below 5 m
+        gaps[12] = 4.0  # and one early dip
+        for k, gap in enumerate(gaps):
+            sim_step(feed, keys.run, k, [0.0, gap], done_of(keys.run, k, [0.02, 0.06], [0, 4]))
         sim.put(keys.plan("v1"), msg.encode(plan(keys.run, "v1", 1)))
-        sim.put(keys.fleet_done("fleet-9"), b"\x00not msgpack")  # garbage (the newest on its key)
-        sim.put(other.world, msg.encode(world(other.run, 9, [0.0, 1.0])))  # another run
-        sim.put(keys.world, msg.encode(world(keys.run, 1, [0.0, 4.0])))  # below d_min
-        sim.put(keys.end, msg.encode(msg.RunEnd(**header(keys.run, 1), reason="complete")))
+        sim.put(keys.watch, b"\x00not msgpack")  # garbage
+        bad = msg.Watch(**header(keys.run, 40), world=msg.encode(world(other.run, 40, [0.0, 0.5])))
+        sim.put(keys.watch, msg.encode(bad))  # a world of another run inside: rejected whole
+        sim.put(other.watch, msg.encode(bad))  # another run's key: not even received
+        feed.flush()
+        sim.put(keys.end, msg.encode(msg.RunEnd(**header(keys.run, 29), reason="complete")))
         wait_until(lambda: board.ended is not None, "the end of the run")
     finally:
         source.stop()
     f = board.frame()
     g = f["gauges"]
-    assert f["step"] == 1 and f["ended"] == "complete"
-    assert g["min_distance"] == pytest.approx(4.0) and g["below_steps"] == 1
+    assert feed.published == 2 and f["received"] == 2
+    assert f["step"] == 29 and f["ended"] == "complete"
+    assert f["steps_counted"] == len(gaps)
+    assert g["below_steps"] == sum(1 for d in gaps if d < 5.0)
+    assert g["min_so_far"] == pytest.approx(1.0) and g["min_so_far_at"]["pair"] == ["v0", "v1"]
+    assert g["min_distance"] == pytest.approx(1.0)
     assert g["error_max"] == pytest.approx(0.06) and g["filter_active"] == pytest.approx(0.5)
-    assert f["rejected"] == 1
+    assert f["rejected"] == 2
+    hist = f["history"]  # 0.5 s bins of the steps, not of the two snapshots
+    assert len(hist) == 6 and hist[2]["min_distance"] == pytest.approx(4.0)
     pts = np.asarray(board.path_data()["paths"]["v1"]["points"])
     assert np.allclose(pts[:, 0], np.linspace(0.0, 10.0, len(pts))) and np.allclose(pts[:, 1], 0)
+
+
+def test_the_drawn_snapshot_carries_the_states_of_its_step(buses):
+    """Each watch holds snapshot k and the fleet's answer of step k-1 (poses of k)."""
+    dash, sim = buses
+    keys = Keys("live-3")
+    board = Board(run=keys.run)
+    source = LiveSource(dash, keys, board).start()
+    feed = WatchFeed(sim, keys, period=0.0)
+    try:
+        wait_until(lambda: feed.interest.any, "the sim to see the dashboard's subscriber")
+        for k in range(5):
+            sim_step(feed, keys.run, k, [0.0, 30.0], done_of(keys.run, k, [0.01, 0.01], [0, 0]))
+        wait_until(lambda: board.frame()["step"] == 4, "the fifth watch")
+    finally:
+        source.stop()
+    f = board.frame()
+    assert f["drawn_step"] == 4 and all("ref" in v for v in f["vehicles"])
 
 
 def test_fetch_config_reads_the_sims_scenario_and_names_a_missing_run(buses):
