@@ -19,7 +19,7 @@ window.cosimDashboard = state;
 
 const $ = (id) => document.getElementById(id);
 const canvas = $("map");
-const ctx = canvas.getContext("2d");
+let ctx = canvas.getContext("2d");  // drawNetwork points it at its offscreen canvas for a moment
 
 // --- view transform (world metres -> CSS pixels) ------------------------------------
 function fitView(kind) {
@@ -61,7 +61,28 @@ function polyline(points) {
     if (i === 0) ctx.moveTo(px, py); else ctx.lineTo(px, py);
   });
 }
+// the network is drawn once per view (pan, zoom, resize) into an offscreen canvas and
+// copied each frame: it is most of the page's drawing, and the browser may share the
+// run's machine
 function drawNetwork() {
+  const dpr = window.devicePixelRatio || 1, v = state.view;
+  const key = [v.cx, v.cy, v.scale, canvas.width, canvas.height, dpr].join(",");
+  if (!state.netCache || state.netCache.key !== key) {
+    const off = document.createElement("canvas");
+    off.width = canvas.width; off.height = canvas.height;
+    const octx = off.getContext("2d");
+    octx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const main = ctx;
+    ctx = octx;
+    try { drawNetworkPaths(); } finally { ctx = main; }
+    state.netCache = { key, canvas: off };
+  }
+  ctx.save();
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.drawImage(state.netCache.canvas, 0, 0);
+  ctx.restore();
+}
+function drawNetworkPaths() {
   const net = state.meta.net, s = state.view.scale;
   ctx.fillStyle = COLOURS.junction;
   for (const poly of net.junctions) { polyline(poly); ctx.closePath(); ctx.fill(); }

@@ -21,8 +21,10 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
+from cosim.recorder import read_table
 from tests.dashboards.conftest import PageLog
 
 pytestmark = pytest.mark.slow
@@ -34,6 +36,8 @@ START_S = 90.0  # wall seconds for a process to come up
 MOVED_M = 1.0  # a vehicle "moves" if it went at least this far between two looks
 LOOK_GAP_SIM_S = 1.0  # simulated seconds at least between the two looks (13.9 m at 50 km/h)
 SCREENSHOT_AT_S = 90.0  # simulated time of the live screenshot (traffic has built up)
+MIN_COUNTED_SHARE = 0.5  # of the run's steps the dashboard must have counted (it joins late)
+GAUGE_ROUNDING_M = 1e-4  # the frame rounds distances to 4 decimals
 
 
 def free_port() -> int:
@@ -138,8 +142,20 @@ def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
         )
         assert page.locator("#status").inner_text().startswith("ended")
         assert log.errors == [], log.errors
+        final = page.evaluate("window.cosimDashboard.last")
         page.close()
         assert run.wait(timeout=120) in (0, 1), run.stdout.read()
+        # the spacing gauges counted every step since the dashboard joined: the same
+        # figures as the run's own record over those last steps
+        steps = read_table(tmp_path / "run", "steps")
+        order = np.argsort(steps.column("step").to_numpy())
+        minima = steps.column("min_distance").to_numpy()[order]
+        counted = final["steps_counted"]
+        assert counted >= MIN_COUNTED_SHARE * len(minima), (counted, len(minima))
+        tail = minima[-counted:]
+        g = final["gauges"]
+        assert g["below_steps"] == int((tail < g["d_min"]).sum())
+        assert g["min_so_far"] == pytest.approx(float(tail.min()), abs=GAUGE_ROUNDING_M)
     finally:
         if dash is not None:
             stop(dash)
