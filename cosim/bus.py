@@ -35,6 +35,7 @@ from pathlib import Path
 
 import zenoh
 
+from cosim import steptrace
 from cosim.errors import BusError
 
 log = logging.getLogger(__name__)
@@ -142,7 +143,10 @@ class Inbox:
         self.activity = activity
 
     def _push(self, sample: zenoh.Sample) -> None:
-        self._queue.put((str(sample.key_expr), sample.payload.to_bytes()))
+        key = str(sample.key_expr)
+        if steptrace.enabled:
+            steptrace.mark("cb", -1, "/".join(key.rsplit("/", 2)[-2:]))
+        self._queue.put((key, sample.payload.to_bytes()))
         if self.activity is not None:
             self.activity.set()
 

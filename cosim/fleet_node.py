@@ -18,6 +18,7 @@ import logging
 import numpy as np
 
 from cosim import messages as msg
+from cosim import steptrace
 from cosim.bus import Bus
 from cosim.errors import MessageError
 from cosim.fleet import Fleet, Snapshot, Vehicle, VehicleStep
@@ -160,6 +161,7 @@ class FleetNode:
     def step(self, world: msg.World) -> None:
         """Apply joins, leaves and plans of ``world``, advance, publish states."""
         self.last_step = world.step
+        steptrace.mark("f_start", world.step)
         rows = {vid: i for i, vid in enumerate(world.ids)}
         X = np.asarray(world.X).reshape(-1, 6)
         U = np.asarray(world.U).reshape(-1, 2)
@@ -195,7 +197,9 @@ class FleetNode:
         done = msg.FleetDone(
             schema=msg.SCHEMA, run=run, step=world.step, t=t1, fleet=name, states=states
         )
+        steptrace.mark("f_enc", world.step)
         self.done_pub.put(msg.encode(done))
+        steptrace.mark("f_put", world.step)
         self.steps += 1
         if not self.state_listeners.any:  # dashboards only; the sim does not listen
             return

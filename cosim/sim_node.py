@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from cosim import frames
+from cosim import frames, steptrace
 from cosim import messages as msg
 from cosim.bus import Bus
 from cosim.errors import MessageError
@@ -252,6 +252,7 @@ class SimNode:
     def step(self) -> dict:
         """One SUMO step; returns the step's figures."""
         w0 = time.perf_counter()
+        steptrace.mark("s_start", self.step_index)
         view = self.bridge.step()
         w1 = time.perf_counter()
         k, t = self.step_index, view.time
@@ -357,7 +358,9 @@ class SimNode:
         if self.planner is not None:
             world.revisions = self.planner(world)
         payload = msg.encode(world)
+        steptrace.mark("s_put0", k)
         self.world_pub.put(payload)
+        steptrace.mark("s_put1", k)
         self.watch.world(k, t, payload)
         expected = {vid for i, vid in enumerate(ids) if controlled[i]}
         previous = {vid: self.vehicles[vid].state for vid in expected}
@@ -368,6 +371,7 @@ class SimNode:
             i = ids.index(vid)
             states[vid] = self._carried(k, t, vid, X[i], U[i])
         w3 = time.perf_counter()
+        steptrace.mark("s_got", k)
         self._write_back(states)
         rows = self._record(k, t, ids, X, U, automated, controlled, movement_ids, s_list, previous)
         d_min, pair, n_overlap = self._safety(k, t, ids, X, automated)
@@ -387,6 +391,7 @@ class SimNode:
             "overlaps": n_overlap,
         }
         self.recorder.step(row)
+        steptrace.mark("s_end", k)
         self.step_index += 1
         return row
 

@@ -26,6 +26,7 @@ from dashboards.model import Board, Source, sample_path
 
 log = logging.getLogger(__name__)
 
+
 class RunNotFoundError(CosimError, RuntimeError):
     """No sim answered for the run on the bus."""
 

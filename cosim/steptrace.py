@@ -1,0 +1,46 @@
+"""Opt-in timestamps of the messages of each step, for finding where a step's time goes.
+
+Set ``COSIM_TRACE=DIR`` in the environment of ``cosim run`` (spawned fleets inherit
+it) and every process writes ``DIR/<pid>.txt`` at exit: one line per event,
+``<CLOCK_MONOTONIC ns> <kind> <step> <key tail>``. ``CLOCK_MONOTONIC`` is one clock
+for all processes of a machine, so hops between processes can be measured.
+``python bench/step_trace.py DIR`` turns the files into a per-step breakdown.
+
+Kinds: ``s_start`` / ``s_put0`` / ``s_put1`` / ``s_got`` / ``s_end`` (sim: step start,
+before and after the world put, all answers in, step end), ``f_start`` / ``f_enc`` /
+``f_put`` (fleet: step start, states computed, done published), ``cb`` (a subscriber
+callback received a sample; its key's last two chunks).
+
+Without the variable :func:`mark` is a function that does nothing.
+"""
+
+from __future__ import annotations
+
+import atexit
+import os
+import time
+
+_DIR = os.environ.get("COSIM_TRACE")
+_EVENTS: list[tuple[int, str, int, str]] = []
+
+
+def _mark(kind: str, step: int = -1, key: str = "") -> None:
+    _EVENTS.append((time.monotonic_ns(), kind, step, key))
+
+
+def _noop(kind: str, step: int = -1, key: str = "") -> None:
+    pass
+
+
+def _dump() -> None:
+    if _EVENTS and _DIR:
+        os.makedirs(_DIR, exist_ok=True)
+        with open(os.path.join(_DIR, f"{os.getpid()}.txt"), "w") as f:
+            for ns, kind, step, key in _EVENTS:
+                f.write(f"{ns} {kind} {step} {key}\n")
+
+
+enabled = bool(_DIR)
+mark = _mark if enabled else _noop
+if enabled:
+    atexit.register(_dump)
