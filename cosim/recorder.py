@@ -165,10 +165,14 @@ class Recorder:
         return {name: t.rows for name, t in self.tables.items()}
 
 
-def read_table(run_dir: Path, name: str) -> pa.Table:
-    """All parts of table ``name`` of a run folder, in order (empty table if none)."""
+def read_table(run_dir: Path, name: str, columns: list[str] | None = None) -> pa.Table:
+    """All parts of table ``name`` of a run folder, in order (empty table if none).
+
+    ``columns``: only these (a long run's vehicle table is about a million rows of
+    45 columns; reading what a computation needs keeps the memory down)."""
     folder = Path(run_dir) / "record" / name
     parts = sorted(folder.glob("part-*.parquet"))
     if not parts:
-        return TABLES[name].empty_table()
-    return pa.concat_tables([pq.read_table(p) for p in parts])
+        empty = TABLES[name].empty_table()
+        return empty.select(columns) if columns is not None else empty
+    return pa.concat_tables([pq.read_table(p, columns=columns) for p in parts])

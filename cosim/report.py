@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import pyarrow.compute as pc
 
 from cosim.errors import CosimError, ScenarioError
 from cosim.recorder import read_table
@@ -60,6 +61,42 @@ def _percentiles(values: np.ndarray) -> dict:
         "p99": float(np.percentile(v, 99)),
         "mean": float(np.mean(v)),
     }
+
+
+SPACING_COLUMNS = ("step", "t", "id", "x", "y", "psi", "length", "width", "automated")
+TRACKING_COLUMNS = ("id", "controlled", "err_pos", "err_lat", "err_lon")
+FILTER_COLUMNS = (
+    "cbf_active", "cbf_infeasible", "cbf_hold", "cbf_invalid", "cbf_intervention", "cbf_slack",
+)  # fmt: skip
+REPORT_COLUMNS = sorted(
+    {*SPACING_COLUMNS, *TRACKING_COLUMNS, "plan_revision", *FILTER_COLUMNS, "nr_us", "qp_us"}
+)  # the vehicle-table columns build_report reads
+
+
+def _controlled(vehicles, columns):
+    """Rows of controlled vehicles, only ``columns`` (no copy of the other columns)."""
+    return vehicles.select(list(columns)).filter(vehicles["controlled"])
+
+
+def vehicle_groups(ids) -> list[tuple[str, np.ndarray]]:
+    """Rows of each vehicle in an Arrow column of ids: ``[(id, row indices)]``, ids sorted.
+
+    One sort (Arrow's dictionary codes), not a comparison of every row with every id:
+    a 3600 s record holds about a million rows of a thousand vehicles.
+    """
+    if len(ids) == 0:
+        return []
+    enc = (
+        ids.combine_chunks().dictionary_encode()
+        if hasattr(ids, "combine_chunks")
+        else ids.dictionary_encode()
+    )
+    codes = enc.indices.to_numpy(zero_copy_only=False)
+    names = enc.dictionary.to_pylist()
+    order = np.argsort(codes, kind="stable")  # rows of one vehicle keep their order
+    cuts = np.flatnonzero(np.diff(codes[order])) + 1
+    parts = np.split(order, cuts)
+    return sorted(((names[codes[p[0]]], p) for p in parts), key=lambda item: item[0])
 
 
 def spacing_from_record(vehicles, d_min: float) -> dict:
@@ -130,14 +167,12 @@ def spacing_from_record(vehicles, d_min: float) -> dict:
 
 def tracking_from_record(vehicles) -> dict:
     """Per-vehicle and overall tracking error of controlled automated vehicles."""
-    ctrl = vehicles.filter(vehicles["controlled"])
-    ids = ctrl["id"].to_numpy(zero_copy_only=False)
+    ctrl = _controlled(vehicles, TRACKING_COLUMNS)
     pos = ctrl["err_pos"].to_numpy()
     lat = ctrl["err_lat"].to_numpy()
     lon = ctrl["err_lon"].to_numpy()
     per = {}
-    for vid in sorted(set(ids.tolist())):
-        m = ids == vid
+    for vid, m in vehicle_groups(ctrl["id"]):
         per[vid] = {
             "position": _stats(pos[m]),
             "lateral": _stats(lat[m]),
@@ -155,7 +190,7 @@ def tracking_from_record(vehicles) -> dict:
 
 def filter_from_record(vehicles, substeps: int) -> dict:
     """Safety-filter activity of the controlled vehicles."""
-    ctrl = vehicles.filter(vehicles["controlled"])
+    ctrl = _controlled(vehicles, ("plan_revision", *FILTER_COLUMNS))
     rev = ctrl["plan_revision"].to_numpy()
     has = rev >= 0  # rows with a published step
     active = ctrl["cbf_active"].to_numpy()[has]
@@ -342,7 +377,7 @@ def build_report(
         Used without ``sim`` (a rebuild takes it from the previous report).
     """
     run_dir = Path(run_dir)
-    vehicles = read_table(run_dir, "vehicles")
+    vehicles = read_table(run_dir, "vehicles", REPORT_COLUMNS)
     steps = read_table(run_dir, "steps")
     events = read_table(run_dir, "events")
     manifest = _json_or_none(run_dir / "manifest.json")
@@ -352,19 +387,21 @@ def build_report(
     spacing = spacing_from_record(vehicles, d_min)
     automated = set(scenario.automated_types)
     collisions = sumo_collisions(run_dir / OUTPUT_FILES["collision"])
-    auto_ids = set(vehicles.filter(vehicles["automated"])["id"].to_pylist())
+    auto_ids = set(
+        pc.unique(vehicles.select(["id"]).filter(vehicles["automated"])["id"]).to_pylist()
+    )
     coll_auto = [c for c in collisions if c["collider"] in auto_ids or c["victim"] in auto_ids]
     sim_t = steps["t"].to_numpy()
     wall_ms = steps["wall_ms"].to_numpy()
     simulated = float(sim_t[-1] - sim_t[0] + scenario.run.dt_sumo) if sim_t.size else 0.0
     wall = float(wall_s) if wall_s is not None else float(wall_ms.sum() / 1e3)
     rtf = simulated / wall if wall > 0 else None
-    ctrl = vehicles.filter(vehicles["controlled"])
+    ctrl = _controlled(vehicles, ("nr_us", "qp_us"))
     traffic = traffic_from_tripinfo(
         run_dir / OUTPUT_FILES["tripinfo"], tuple(automated), simulated or None
     )
     n_auto = len(auto_ids)
-    n_human = len(set(vehicles["id"].to_pylist()) - auto_ids)
+    n_human = len(set(pc.unique(vehicles["id"]).to_pylist()) - auto_ids)
     reasons = []
     if not complete:
         reasons.append("run incomplete (manifest complete = false): partial record")

@@ -21,6 +21,7 @@ import html
 import io
 import json
 import logging
+import math
 from pathlib import Path
 
 import numpy as np
@@ -34,6 +35,11 @@ log = logging.getLogger(__name__)
 DPI = 100
 ZOOM_M = 45.0  # half-width of the junction close-up [m]
 PATH_COLOURS = "tab20"
+MAX_LINE_POINTS = 300_000  # points per line figure; longer records are drawn every n-th step
+MAX_BOXES = 40  # tracking boxes; with more vehicles, the ones with the largest peak error
+LABELLED_ROWS = 60  # raster rows labelled with the vehicle id up to this many vehicles
+RASTER_HEIGHT_IN = 9.0  # raster height with more vehicles (one image row each)
+MAX_RASTER_COLUMNS = 1500  # raster time columns; longer runs take the max of several steps
 
 
 # --- data --------------------------------------------------------------------------
@@ -42,33 +48,48 @@ def _col(table, name: str) -> np.ndarray:
 
 
 def _per_vehicle(vehicles, automated_only: bool = True) -> dict[str, dict[str, np.ndarray]]:
-    """Columns of each vehicle's rows, in step order."""
-    ids = _col(vehicles, "id")
-    keep = _col(vehicles, "automated").astype(bool) if automated_only else np.ones(ids.size, bool)
+    """Columns of each vehicle's rows, in step order; vehicles in order of appearance.
+
+    One sort of the whole table (vehicle codes from Arrow's dictionary encoding, then
+    step), so a 3600 s record of a thousand vehicles takes a second, not a comparison
+    of every row with every vehicle id.
+    """
+    if vehicles.num_rows == 0:
+        return {}
+    enc = vehicles["id"].combine_chunks().dictionary_encode()
+    codes = enc.indices.to_numpy(zero_copy_only=False).astype(np.int64)
+    names = enc.dictionary.to_pylist()
+    keep = _col(vehicles, "automated").astype(bool) if automated_only else None
+    rows = np.flatnonzero(keep) if keep is not None else np.arange(codes.size)
+    if rows.size == 0:
+        return {}
+    step = _col(vehicles, "step")[rows]
+    order = rows[np.lexsort((step, codes[rows]))]
+    sorted_codes = codes[order]
+    cuts = np.flatnonzero(np.diff(sorted_codes)) + 1
+    starts = np.concatenate(([0], cuts))
+    ends = np.concatenate((cuts, [order.size]))
+    cols = {n: _col(vehicles, n)[order] for n in _PER_VEHICLE_COLUMNS}
+    first = cols["step"][starts]
     out: dict[str, dict[str, np.ndarray]] = {}
-    if not keep.any():
-        return out
-    step = _col(vehicles, "step")
-    names = (
-        "t",
-        "x",
-        "y",
-        "vx",
-        "ref_x",
-        "ref_y",
-        "err_pos",
-        "err_lat",
-        "controlled",
-        "cbf_active",
-        "cbf_hold",
-        "step",
-    )
-    cols = {n: _col(vehicles, n) for n in names}
-    for vid in sorted(set(ids[keep].tolist())):
-        m = ids == vid
-        order = np.argsort(step[m], kind="stable")
-        out[vid] = {n: c[m][order] for n, c in cols.items()}
+    for k in np.argsort(first, kind="stable"):  # order of appearance (then code)
+        a, b = starts[k], ends[k]
+        out[names[sorted_codes[a]]] = {n: c[a:b] for n, c in cols.items()}
     return out
+
+
+_PER_VEHICLE_COLUMNS = (
+    "t", "x", "y", "vx", "ref_x", "ref_y", "err_pos", "err_lat", "controlled",
+    "cbf_active", "cbf_hold", "step",
+)  # fmt: skip
+
+
+HTML_COLUMNS = sorted({*_PER_VEHICLE_COLUMNS, "id", "automated", "nr_us", "qp_us"})
+
+
+def _stride(rows: int, budget: int) -> int:
+    """Every how many-th point to draw so that ``rows`` points fit in ``budget``."""
+    return max(1, math.ceil(rows / budget))
 
 
 # --- figures -----------------------------------------------------------------------
@@ -108,6 +129,7 @@ def map_figure(vehicles, report: dict, net_file: Path, centre=None):
     geom = read_net_geometry(net_file)
     lanes, internal, junctions = geom.lanes, geom.internal, geom.junctions
     per = _per_vehicle(vehicles)
+    every = _stride(sum(c["t"].size for c in per.values()), MAX_LINE_POINTS)
     fig = _figure(13, 6.5)
     axes = fig.subplots(1, 2)
     cmap = colormaps[PATH_COLOURS]
@@ -119,10 +141,11 @@ def map_figure(vehicles, report: dict, net_file: Path, centre=None):
         for i, (vid, c) in enumerate(per.items()):
             colour = cmap(i % cmap.N)
             ctrl = c["controlled"].astype(bool)
-            ax.plot(c["ref_x"][ctrl], c["ref_y"][ctrl], color=colour, lw=1.0, ls="--", zorder=2)
+            ref_x, ref_y, x, y = (c[n][ctrl][::every] for n in ("ref_x", "ref_y", "x", "y"))
+            ax.plot(ref_x, ref_y, color=colour, lw=1.0, ls="--", zorder=2)
             ax.plot(
-                c["x"][ctrl],
-                c["y"][ctrl],
+                x,
+                y,
                 color=colour,
                 lw=1.6,
                 zorder=3,
@@ -171,20 +194,24 @@ def spacing_figure(steps, report: dict):
 
 def tracking_figure(vehicles):
     per = _per_vehicle(vehicles)
-    ids = [
-        v for v, c in per.items() if np.isfinite(c["err_pos"][c["controlled"].astype(bool)]).any()
-    ]
-    fig = _figure(12, max(3.0, 0.18 * len(ids) + 1.2))
+    errs = {}
+    for vid, c in per.items():
+        ctrl = c["controlled"].astype(bool)
+        e = np.abs(c["err_pos"][ctrl])
+        if np.isfinite(e).any():
+            errs[vid] = (e[np.isfinite(e)], np.abs(c["err_lat"][ctrl]))
+    ids = list(errs)
+    shown = ids
+    if len(ids) > MAX_BOXES:  # the worst ones, in order of appearance
+        worst = set(sorted(ids, key=lambda v: -float(errs[v][0].max()))[:MAX_BOXES])
+        shown = [v for v in ids if v in worst]
+    fig = _figure(12, max(3.0, 0.18 * len(shown) + 1.2))
     axes = fig.subplots(1, 2, sharey=True)
-    for ax, name, title in (
-        (axes[0], "err_pos", "position error |e| [m]"),
-        (axes[1], "err_lat", "lateral error |e_lat| [m]"),
+    for ax, k, title in (
+        (axes[0], 0, "position error |e| [m]"),
+        (axes[1], 1, "lateral error |e_lat| [m]"),
     ):
-        data = []
-        for vid in ids:
-            c = per[vid]
-            e = np.abs(c[name][c["controlled"].astype(bool)])
-            data.append(e[np.isfinite(e)])
+        data = [errs[v][k][np.isfinite(errs[v][k])] for v in shown]
         if data:
             import matplotlib
 
@@ -194,12 +221,17 @@ def tracking_figure(vehicles):
                 else {"vert": False}
             )
             ax.boxplot(data, flierprops={"ms": 2}, **horizontal)
-            ax.set_yticks(range(1, len(ids) + 1), ids)
+            ax.set_yticks(range(1, len(shown) + 1), shown)
         ax.set_xlabel(title)
         ax.tick_params(axis="y", labelsize=6)
         ax.grid(axis="x", alpha=0.3)
     axes[0].invert_yaxis()  # first vehicle on top, as in the raster
-    axes[0].set_title("tracking error per automated vehicle (box: quartiles, whiskers 1.5 IQR)")
+    which = (
+        f"the {len(shown)} of {len(ids)} automated vehicles with the largest peak error"
+        if len(shown) < len(ids)
+        else "per automated vehicle"
+    )
+    axes[0].set_title(f"tracking error, {which} (box: quartiles, whiskers 1.5 IQR)")
     return fig
 
 
@@ -212,18 +244,22 @@ def raster_figure(vehicles, report: dict):
     steps_all = _col(vehicles, "step")
     n_steps = int(steps_all.max()) + 1 if steps_all.size else 1
     substeps = (report.get("cbf") or {}).get("substeps_per_step") or 1
-    active = np.full((len(ids), n_steps), np.nan)
-    hold = np.zeros((len(ids), n_steps))
+    per_column = _stride(n_steps, MAX_RASTER_COLUMNS)  # steps per image column (max of them)
+    n_cols = math.ceil(n_steps / per_column)
+    active = np.full((len(ids), n_cols), np.nan, dtype=np.float32)
+    hold = np.zeros((len(ids), n_cols), dtype=bool)
     for i, vid in enumerate(ids):
         c = per[vid]
         ctrl = c["controlled"].astype(bool)
-        k = c["step"][ctrl].astype(int)
-        active[i, k] = c["cbf_active"][ctrl] / substeps
-        hold[i, k] = c["cbf_hold"][ctrl] > 0
-    fig = _figure(12, max(2.5, 0.16 * len(ids) + 1.2))
+        col = c["step"][ctrl].astype(int) // per_column
+        np.fmax.at(active[i], col, (c["cbf_active"][ctrl] / substeps).astype(np.float32))
+        hold[i, col[c["cbf_hold"][ctrl] > 0]] = True
+    labelled = len(ids) <= LABELLED_ROWS
+    height = max(2.5, 0.16 * len(ids) + 1.2) if labelled else RASTER_HEIGHT_IN
+    fig = _figure(12, height)
     ax = fig.subplots()
     dt = report.get("dt_sumo_s") or 0.1
-    extent = (0, n_steps * dt, len(ids) - 0.5, -0.5)
+    extent = (0, n_cols * per_column * dt, len(ids) - 0.5, -0.5)
     if report.get("cbf") is None:
         ax.text(0.5, 0.5, "safety filter OFF", ha="center", va="center", transform=ax.transAxes)
     im = ax.imshow(
@@ -235,7 +271,7 @@ def raster_figure(vehicles, report: dict):
         vmax=1,
         extent=extent,
     )
-    masked = np.ma.masked_where(hold == 0, hold)
+    masked = np.ma.masked_where(~hold, hold.astype(np.float32))
     ax.imshow(
         masked,
         aspect="auto",
@@ -244,8 +280,13 @@ def raster_figure(vehicles, report: dict):
         extent=extent,
     )
     fig.colorbar(im, ax=ax, label="fraction of substeps with an active row", shrink=0.8)
-    ax.set_yticks(range(len(ids)), ids, fontsize=6)
-    ax.set_xlabel("t [s]")
+    if labelled:
+        ax.set_yticks(range(len(ids)), ids, fontsize=6)
+    else:
+        ax.set_ylabel(f"{len(ids)} automated vehicles, in order of entry")
+    ax.set_xlabel(
+        "t [s]" + (f" ({per_column} steps per column, their maximum)" if per_column > 1 else "")
+    )
     ax.set_title(
         "safety-filter activation (grey: controlled, inactive; blue: active rows; "
         "orange: HOLD; white: not controlled)"
@@ -256,11 +297,14 @@ def raster_figure(vehicles, report: dict):
 def speed_figure(vehicles):
     fig = _figure(12, 3.5)
     ax = fig.subplots()
-    for vid, c in _per_vehicle(vehicles, automated_only=False).items():
-        auto = vid in set(_col(vehicles.filter(vehicles["automated"]), "id").tolist())
+    per = _per_vehicle(vehicles, automated_only=False)
+    automated = set(_per_vehicle(vehicles))
+    every = _stride(vehicles.num_rows, MAX_LINE_POINTS)
+    for vid, c in per.items():
+        auto = vid in automated
         ax.plot(
-            c["t"],
-            c["vx"],
+            c["t"][::every],
+            c["vx"][::every],
             lw=0.8 if auto else 0.6,
             color=None if auto else "0.6",
             alpha=0.9 if auto else 0.6,
@@ -273,7 +317,7 @@ def speed_figure(vehicles):
 
 
 def timing_figure(steps, vehicles):
-    ctrl = vehicles.filter(vehicles["controlled"])
+    ctrl = vehicles.select(["nr_us", "qp_us"]).filter(vehicles["controlled"])
     fig = _figure(12, 3.2)
     axes = fig.subplots(1, 3)
     for ax, values, label in (
@@ -347,7 +391,7 @@ def _img(b64: str, alt: str) -> str:
 def render_html(run_dir: Path, report: dict, net_file: Path | None = None) -> str:
     """The page of ``report`` for the run folder ``run_dir`` (a string of HTML)."""
     run_dir = Path(run_dir)
-    vehicles = read_table(run_dir, "vehicles")
+    vehicles = read_table(run_dir, "vehicles", HTML_COLUMNS)
     steps = read_table(run_dir, "steps")
     if net_file is None:
         config = json.loads((run_dir / "config.json").read_text())
@@ -425,6 +469,7 @@ def write_html(run_dir: Path, report: dict) -> Path:
 def write_map_png(run_dir: Path, report: dict, path: Path) -> Path:
     """The map figure of a run as a PNG file (for documentation)."""
     config = json.loads((Path(run_dir) / "config.json").read_text())
-    fig = map_figure(read_table(run_dir, "vehicles"), report, Path(config["files"]["net"]))
+    vehicles = read_table(run_dir, "vehicles", HTML_COLUMNS)
+    fig = map_figure(vehicles, report, Path(config["files"]["net"]))
     fig.savefig(path, format="png", dpi=DPI)
     return Path(path)
