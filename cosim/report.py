@@ -82,7 +82,7 @@ def vehicle_groups(ids) -> list[tuple[str, np.ndarray]]:
     """Rows of each vehicle in an Arrow column of ids: ``[(id, row indices)]``, ids sorted.
 
     One sort (Arrow's dictionary codes), not a comparison of every row with every id:
-    a 3600 s record holds about a million rows of a thousand vehicles.
+    a 3600 s record holds half a million rows of a thousand vehicles.
     """
     if len(ids) == 0:
         return []
