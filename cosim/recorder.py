@@ -168,7 +168,7 @@ class Recorder:
 def read_table(run_dir: Path, name: str, columns: list[str] | None = None) -> pa.Table:
     """All parts of table ``name`` of a run folder, in order (empty table if none).
 
-    ``columns``: only these (a long run's vehicle table is about a million rows of
+    ``columns``: only these (a long run's vehicle table is half a million rows of
     45 columns; reading what a computation needs keeps the memory down)."""
     folder = Path(run_dir) / "record" / name
     parts = sorted(folder.glob("part-*.parquet"))

@@ -28,7 +28,7 @@ import numpy as np
 
 from cosim.netgeom import read_net_geometry
 from cosim.recorder import read_table
-from cosim.report import headline
+from cosim.report import headline, vehicle_groups
 
 log = logging.getLogger(__name__)
 
@@ -48,34 +48,16 @@ def _col(table, name: str) -> np.ndarray:
 
 
 def _per_vehicle(vehicles, automated_only: bool = True) -> dict[str, dict[str, np.ndarray]]:
-    """Columns of each vehicle's rows, in step order; vehicles in order of appearance.
-
-    One sort of the whole table (vehicle codes from Arrow's dictionary encoding, then
-    step), so a 3600 s record of a thousand vehicles takes a second, not a comparison
-    of every row with every vehicle id.
-    """
+    """Columns of each vehicle's rows, in record (step) order; vehicles in order of entry."""
     if vehicles.num_rows == 0:
         return {}
-    enc = vehicles["id"].combine_chunks().dictionary_encode()
-    codes = enc.indices.to_numpy(zero_copy_only=False).astype(np.int64)
-    names = enc.dictionary.to_pylist()
-    keep = _col(vehicles, "automated").astype(bool) if automated_only else None
-    rows = np.flatnonzero(keep) if keep is not None else np.arange(codes.size)
-    if rows.size == 0:
-        return {}
-    step = _col(vehicles, "step")[rows]
-    order = rows[np.lexsort((step, codes[rows]))]
-    sorted_codes = codes[order]
-    cuts = np.flatnonzero(np.diff(sorted_codes)) + 1
-    starts = np.concatenate(([0], cuts))
-    ends = np.concatenate((cuts, [order.size]))
-    cols = {n: _col(vehicles, n)[order] for n in _PER_VEHICLE_COLUMNS}
-    first = cols["step"][starts]
-    out: dict[str, dict[str, np.ndarray]] = {}
-    for k in np.argsort(first, kind="stable"):  # order of appearance (then code)
-        a, b = starts[k], ends[k]
-        out[names[sorted_codes[a]]] = {n: c[a:b] for n, c in cols.items()}
-    return out
+    table = vehicles.select([*_PER_VEHICLE_COLUMNS, "id"])
+    if automated_only:
+        table = table.filter(vehicles["automated"])
+    cols = {n: _col(table, n) for n in _PER_VEHICLE_COLUMNS}
+    groups = vehicle_groups(table["id"])  # rows of each vehicle, in record order
+    groups.sort(key=lambda g: cols["step"][g[1][0]])
+    return {vid: {n: c[rows] for n, c in cols.items()} for vid, rows in groups}
 
 
 _PER_VEHICLE_COLUMNS = (
