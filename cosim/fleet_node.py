@@ -7,8 +7,9 @@ before the world that lists them). The fleet advances its vehicles from ``t_k`` 
 snapshot lists for its vehicles, so the result never depends on the order messages
 arrive in. The complete states of all its vehicles go to the sim in one message,
 ``fleet/<name>/done`` with ``step = k``; then each vehicle's state goes out on its
-own key ``vehicle/<id>/state`` for dashboards (only while someone subscribes: the
-sim does not, so the lockstep carries one message per fleet and step).
+own key ``vehicle/<id>/state`` for other listeners (only while someone subscribes:
+the sim does not, and the dashboard reads the sim's ``watch``; so the lockstep
+carries one message per fleet and step).
 """
 
 from __future__ import annotations
@@ -201,7 +202,7 @@ class FleetNode:
         self.done_pub.put(msg.encode(done))
         steptrace.mark("f_put", world.step)
         self.steps += 1
-        if not self.state_listeners.any:  # dashboards only; the sim does not listen
+        if not self.state_listeners.any:  # other listeners only; the sim does not listen
             return
         for state in states:  # after the sim has its answer
             pub = self.bus.publisher(self.keys.state(state.id))

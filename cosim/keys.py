@@ -8,8 +8,9 @@
                                       before the world that lists its revision
     cosim/<run>/fleet/<name>/done     fleet answered step k: the states of all its
                                       vehicles in one message (fleet -> sim)
-    cosim/<run>/vehicle/<id>/state    the same state of one vehicle (fleet -> dashboards;
-                                      published after the done, when anyone subscribes)
+    cosim/<run>/vehicle/<id>/state    the same state of one vehicle (fleet -> any other
+                                      listener, e.g. a logger of one vehicle; published
+                                      after the done, only while someone subscribes)
     cosim/<run>/watch                 what a dashboard shows, at most 20 per wall second
                                       and only while subscribed (sim -> dashboards;
                                       :mod:`cosim.watch`)
