@@ -90,12 +90,17 @@ CONE_TOL = 0.15  # rad: same-direction heading gate of the filter's cone row
 CONE_OPPOSING_TOL = 1.0  # rad: opposing pairs' gate (cbf._kernel_core.CONE_OPPOSING_TOL)
 
 
-def barrier_violations(p_a, v_a, p_b, v_b) -> np.ndarray:
+def barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b) -> np.ndarray:
     """Samples where the filter's barriers reject a pair of planned motions (bool array).
 
-    ``p_*``, ``v_*``: (n, 2) positions [m] and velocities [m/s] on a common time grid. A
-    sample is accepted if the braking-aware barrier h1 >= 0, or if the headings are within
-    the filter's cone gate and the constant-velocity closest approach is >= d.
+    ``p_*``, ``v_*``: (n, 2) positions [m] and velocities [m/s] on a common time grid;
+    ``e_*``: (n, 2) unit heading vectors (path tangents). A sample is accepted if the
+    braking-aware barrier h1 >= 0, or if the headings are within the filter's cone gate
+    and the constant-velocity closest approach is >= d. The gate is on the headings, as
+    in the filter (``cbf._kernel_core``: ``X[:, 2]``), not on the velocity directions: a
+    vehicle waiting at rest has a heading, and traffic passing it on another lane at a
+    miss >= d is inside the filter's set (docs/planner.md, "Waiting beside passing
+    traffic").
     """
     dp = p_a - p_b
     dv = v_a - v_b
@@ -106,25 +111,22 @@ def barrier_violations(p_a, v_a, p_b, v_b) -> np.ndarray:
     bad = h1 < 0.0
     if not np.any(bad):
         return bad
-    speed_a = np.hypot(v_a[:, 0], v_a[:, 1])
-    speed_b = np.hypot(v_b[:, 0], v_b[:, 1])
-    moving = (speed_a > 1e-6) & (speed_b > 1e-6)
-    cos_d = np.where(moving, (v_a * v_b).sum(axis=1) / np.maximum(speed_a * speed_b, 1e-12), 1.0)
-    sin_d = np.abs(
-        np.where(
-            moving,
-            (v_a[:, 0] * v_b[:, 1] - v_a[:, 1] * v_b[:, 0]) / np.maximum(speed_a * speed_b, 1e-12),
-            0.0,
-        )
-    )
-    gate = moving & (
-        (sin_d <= math.sin(CONE_TOL)) | ((cos_d < 0.0) & (sin_d <= math.sin(CONE_OPPOSING_TOL)))
-    )
+    cos_d = (e_a * e_b).sum(axis=1)
+    sin_d = np.abs(e_a[:, 0] * e_b[:, 1] - e_a[:, 1] * e_b[:, 0])
+    gate = (sin_d <= math.sin(CONE_TOL)) | ((cos_d < 0.0) & (sin_d <= math.sin(CONE_OPPOSING_TOL)))
     q = r * r - BARRIER_DISTANCE**2
     w = np.hypot(dv[:, 0], dv[:, 1])
     hc = (dp * dv).sum(axis=1) + w * np.sqrt(np.maximum(q, 0.0))
-    cone_ok = gate & (q > 1e-6) & (hc > 0.0)
+    cone_ok = gate & (q > 1e-6) & (w > 1e-6) & (hc > 0.0)
     return bad & ~cone_ok
+
+
+def _motion(trajectory: Trajectory, times: np.ndarray):
+    """Positions [m], velocities [m/s] and unit headings of ``trajectory`` at ``times``."""
+    s, v, _ = trajectory.profile.evaluate(times)
+    tangent = trajectory.path.tangent(s)
+    heading = tangent / np.maximum(np.hypot(tangent[:, :1], tangent[:, 1:]), 1e-12)
+    return trajectory.path.point(s), heading * np.asarray(v)[:, None], heading
 
 
 def reachable_crossing_speed(v_cross: float, v: float, distance: float, params) -> float:
@@ -698,14 +700,7 @@ class CrossingPlanner:
             if hi <= lo:
                 continue
             times = lo + BARRIER_SAMPLE * np.arange(math.ceil((hi - lo) / BARRIER_SAMPLE) + 1)
-            if np.any(
-                barrier_violations(
-                    mine.position(times),
-                    mine.velocity(times),
-                    theirs.position(times),
-                    theirs.velocity(times),
-                )
-            ):
+            if np.any(barrier_violations(*_motion(mine, times), *_motion(theirs, times))):
                 return False
         return True
 

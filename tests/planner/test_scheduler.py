@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from planner.errors import ScheduleError
-from planner.scheduler import CrossingPlanner, VehicleState
+from planner.scheduler import BARRIER_DISTANCE, CrossingPlanner, VehicleState, barrier_violations
 
 CLEARANCE_TOL_S = 1e-6  # slack on the clearance-time comparison
 OCCUPANCY_SAMPLE_S = 0.05  # sampling step when checking trajectories against areas
@@ -361,3 +361,67 @@ def test_crossing_plans_stay_inside_the_filters_braking_barrier(scenario_planner
     for a, b in (("E_W_1.44", "S_N_0.38"), ("S_N_0.38", "W_E_0.43"), ("E_W_1.44", "N_E_1.34")):
         h1 = _h1(plans[a].trajectory, plans[b].trajectory, times)
         assert h1.min() >= -BARRIER_TOL, (a, b, float(h1.min()))
+
+
+SAME_LANE_GAP_TOL_M = 0.05  # sampled same-lane gap vs vehicle_length + standstill_gap
+SPACING_SAMPLE_S = 0.05  # sampling step of the approach comparison
+PASS_SPEED = 13.89  # m/s, the scenario's v_max (insertion speed)
+EXIT_LANE_OFFSET_M = 5.6  # W2C_1 (y = -2.8 m) to the opposite exit lane C2W_1 (y = +2.8 m)
+
+
+def _heading(psi: float, n: int) -> np.ndarray:
+    return np.tile([np.cos(psi), np.sin(psi)], (n, 1))
+
+
+def test_barrier_check_gates_the_cone_on_headings_like_the_filter():
+    """The filter picks its collision-cone row from the vehicles' headings (psi), so a
+    vehicle at rest is 'passed' by traffic on another lane at a constant-velocity miss >= d
+    and its braking row does not act. The planner's check used the velocity directions: a
+    vehicle planned to wait at rest never had the cone, and every pass beside it failed."""
+    x = np.linspace(40.0, -40.0, 81)  # the other drives west past the waiting one at x = 0
+    n = x.size
+    still = (np.zeros((n, 2)), np.zeros((n, 2)), _heading(0.0, n))  # at rest, heading east
+
+    def passing(offset):
+        p = np.column_stack([x, np.full(n, offset)])
+        return p, np.tile([-PASS_SPEED, 0.0], (n, 1)), _heading(np.pi, n)
+
+    assert not np.any(barrier_violations(*still, *passing(EXIT_LANE_OFFSET_M)))
+    # a pass closer than d, or a perpendicular approach, is still outside the filter's set
+    assert np.any(barrier_violations(*still, *passing(0.8 * BARRIER_DISTANCE)))
+    p = np.column_stack([np.zeros(n), x])
+    crossing = (p, np.tile([0.0, -PASS_SPEED], (n, 1)), _heading(-np.pi / 2, n))
+    assert np.any(barrier_violations(*still, *crossing))
+
+
+def test_a_follower_waits_behind_a_stopped_leader_while_traffic_leaves_beside_it(
+    scenario_planner,
+):
+    """Regression (four_way seed 42, W_E_1.47 into W_N_1.46 on W2C_1, SUMO collision at
+    t = 2738.3 s): the leader waited at rest on W2C_1 when W_E_1.47 was inserted 43 m behind
+    it at 13.5 m/s. Every candidate that stopped behind the leader failed the barrier check
+    against S_W_1.40, which had crossed and left on C2W_1, 5.6 m beside W2C_1 (antiparallel,
+    a miss >= d: inside the filter's set), because the check denied the cone to a vehicle at
+    rest; the best effort (the energy-optimal cubic, which ignores the spacing) was flown and
+    planned the follower 3.3 m behind the leader. The follower now keeps
+    vehicle_length + standstill_gap behind the leader on every sample of its approach."""
+    planner = _planner(scenario_planner)
+    human = [VehicleState("h", "N2C_0>C2S_0", 100.0, 0.0)]  # SUMO-driven, holds the W approach
+    passer = VehicleState("pass", "S2C_1>C2W_1", 140.0, PASS_SPEED)  # crosses first, leaves west
+    leader = VehicleState("lead", "W2C_1>C2N_1", 60.0, 0.0)
+    plans = {p.vehicle_id: p for p in planner.update(0.0, [passer, leader], human).plans}
+    t = 2.0
+    states = [
+        VehicleState(
+            vid, p.movement_id, float(p.trajectory.arc_length(t)), float(p.trajectory.speed(t))
+        )
+        for vid, p in plans.items()
+    ]
+    states.append(VehicleState("fol", "W2C_1>C2E_1", 2.5, PASS_SPEED))  # inserted behind
+    plans.update({p.vehicle_id: p for p in planner.update(t, states, human).plans})
+    lead_plan, fol_plan = plans["lead"], plans["fol"]
+    assert fol_plan.arrival_time > lead_plan.arrival_time
+    times = np.arange(t, fol_plan.arrival_time, SPACING_SAMPLE_S)
+    gap = lead_plan.trajectory.arc_length(times) - fol_plan.trajectory.arc_length(times)
+    needed = planner.params.vehicle_length + planner.params.standstill_gap
+    assert gap.min() >= needed - SAME_LANE_GAP_TOL_M
