@@ -273,13 +273,17 @@ class _Leaders:
 
 
 class _Crossers:
-    """Automated vehicles on conflicting movements of one vehicle, for the barrier check.
+    """Automated vehicles the safety filter will react to, for the barrier check.
 
-    Each entry: the other's trajectory and the time window [s] of its occupancy of the
-    conflict areas it shares with the candidate's movement.
+    Every automated vehicle with a plan except leaders on the same or a parallel incoming
+    lane (the spacing check covers them). Each entry: the other's trajectory, the conflict
+    areas it shares with the candidate's movement and the time window [s] of its occupancy
+    of them; with no shared area (a right turn past the corner of an opposing approach: the
+    filter's braking barrier still acts on it), its junction window, and only while it is
+    not yet out of the junction.
     """
 
-    def __init__(self, planner, route, reservations) -> None:
+    def __init__(self, planner, route, reservations, t) -> None:
         self.others: list[tuple[Trajectory, tuple[str, ...], float, float]] = []
         incoming = route.movement.incoming.id
         for other in reservations:
@@ -289,10 +293,17 @@ class _Crossers:
                 continue  # leaders on the approach: the spacing check covers them
             shared = tuple(cid for cid in other.occupancies if cid in route.conflicts)
             plan = planner._plans.get(other.vehicle_id)
-            if not shared or plan is None:
+            if plan is None:
                 continue
-            t_in = min(other.occupancies[cid][0] for cid in shared)
-            t_out = max(other.occupancies[cid][1] for cid in shared)
+            if shared:
+                t_in = min(other.occupancies[cid][0] for cid in shared)
+                t_out = max(other.occupancies[cid][1] for cid in shared)
+            elif other.exit_time[1] > t:
+                # no conflict area (a right turn past the corner of an opposing approach):
+                # the filter still reacts to it while it is in the junction
+                t_in, t_out = other.arrival[0], other.exit_time[1]
+            else:
+                continue  # out of the junction, driving away on its exit lane
             self.others.append((plan.trajectory, shared, t_in, t_out))
 
 
@@ -623,7 +634,7 @@ class CrossingPlanner:
         first = None
         waits = [x for x in (stop_limit, *follow_limit) if math.isfinite(x)]
         leaders = _Leaders(self, route, s, reservations, t)
-        crossers = _Crossers(self, route, reservations)
+        crossers = _Crossers(self, route, reservations, t)
         for _ in range(MAX_RETRIES):
             t_a = earliest_allowed(floor, intervals)
             if t_a > earliest + params.max_delay:
@@ -674,7 +685,7 @@ class CrossingPlanner:
         approach: SpeedProfile,
         crossers: _Crossers,
     ) -> bool:
-        """Whether the candidate and every conflicting automated plan stay in the filter's set.
+        """Whether the candidate and the plans of ``crossers`` stay in the filter's set.
 
         The conflict areas only keep the footprints ``clearance_time`` apart; the safety
         filter's braking-aware barrier asks more of two vehicles converging on a crossing
@@ -682,19 +693,23 @@ class CrossingPlanner:
         the areas allow made the filter brake both, the vehicle missed its slot where it
         could no longer stop and met the other inside the junction (four_way t = 1931-1940 s,
         a permanent lock at 4.92 m). Sampled every ``BARRIER_SAMPLE`` from ``BARRIER_LEAD``
-        before the first shared area to the end of the last one.
+        before the first shared area to the end of the last one (the junction windows when
+        no area is shared, see :class:`_Crossers`).
         """
         if not crossers.others:
             return True
         start = route.entry - self.params.reference_to_front
-        offsets, _ = crossing_offsets(route, self.params, v_cross)
+        offsets, exit_offset = crossing_offsets(route, self.params, v_cross)
         profile = approach.then(
             pieces_to_profile(t_a, start, self._crossing_tail(route, t_a, v_cross))
         )
         mine = Trajectory(route.path, profile)
         for theirs, shared, t_in, t_out in crossers.others:
-            c_in = min(t_a + offsets[cid][0] for cid in shared)
-            c_out = max(t_a + offsets[cid][1] for cid in shared)
+            if shared:
+                c_in = min(t_a + offsets[cid][0] for cid in shared)
+                c_out = max(t_a + offsets[cid][1] for cid in shared)
+            else:
+                c_in, c_out = t_a, t_a + exit_offset
             lo = max(t, min(c_in, t_in) - BARRIER_LEAD)
             hi = max(c_out, t_out)
             if hi <= lo:

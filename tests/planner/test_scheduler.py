@@ -425,3 +425,55 @@ def test_a_follower_waits_behind_a_stopped_leader_while_traffic_leaves_beside_it
     gap = lead_plan.trajectory.arc_length(times) - fol_plan.trajectory.arc_length(times)
     needed = planner.params.vehicle_length + planner.params.standstill_gap
     assert gap.min() >= needed - SAME_LANE_GAP_TOL_M
+
+
+CONE_GATE_RAD = 0.15  # the filter's same-direction cone gate (cone_heading_tol)
+CONE_OPPOSING_GATE_RAD = 1.0  # its opposing-pair gate (cbf._kernel_core.CONE_OPPOSING_TOL)
+
+
+def _outside_filter_set(traj_a, traj_b, times):
+    """Samples where the filter would act on the pair: h1 < 0 and not a cone pass (headings
+    within the gate and a constant-velocity closest approach >= d)."""
+    h1 = _h1(traj_a, traj_b, times)
+    dp = traj_a.position(times) - traj_b.position(times)
+    dv = traj_a.velocity(times) - traj_b.velocity(times)
+    w2 = np.maximum((dv * dv).sum(axis=1), 1e-12)
+    ahead = np.maximum(-(dp * dv).sum(axis=1) / w2, 0.0)  # time of closest approach
+    miss = np.hypot(*(dp + dv * ahead[:, None]).T)
+    dpsi = traj_a.heading(times) - traj_b.heading(times)
+    sin_d, cos_d = np.abs(np.sin(dpsi)), np.cos(dpsi)
+    gate = (sin_d <= np.sin(CONE_GATE_RAD)) | (
+        (cos_d < 0.0) & (sin_d <= np.sin(CONE_OPPOSING_GATE_RAD))
+    )
+    return (h1 < -BARRIER_TOL) & ~(gate & (miss >= FILTER_D_M))
+
+
+def test_a_right_turn_past_an_opposing_approach_is_in_the_barrier_check(scenario_planner):
+    """Regression (four_way seed 42, t = 3296-3307 s, and the jam after it): W_S_0.45 (right
+    turn W2C_0 -> C2S_0) and S_N_1.61 (through on S2C_1), inserted 3 s apart, share no
+    conflict area (they pass 8.8 m apart), so the barrier check skipped the pair. The
+    filter's braking barrier does not: while the right-turner swept round the corner
+    towards the opposing approach, h1 fell to -5.8 m/s on the plans. The filter braked
+    S_N_1.61 10 m before its entry; it stopped 0.11 m past the line, was re-planned to crawl
+    through at 1 m/s ('already crossing'), and S_E_0.39, committed beside it on S2C_0,
+    stopped 4.76 m from it: both stood there for the rest of the run (2935 steps below 5 m).
+    The check now covers every automated vehicle in the junction, shared area or not."""
+    planner = _planner(scenario_planner)
+    turn = VehicleState("W_S_0.45", "W2C_0>C2S_0", 2.5, PASS_SPEED)
+    plans = {p.vehicle_id: p for p in planner.update(0.0, [turn]).plans}
+    t = 3.0  # recorded insertions: 3274.7 s and 3277.7 s
+    plan = plans[turn.vehicle_id]
+    states = [
+        VehicleState(
+            turn.vehicle_id,
+            turn.movement_id,
+            float(plan.trajectory.arc_length(t)),
+            float(plan.trajectory.speed(t)),
+        ),
+        VehicleState("S_N_1.61", "S2C_1>C2N_1", 2.5, PASS_SPEED),
+    ]
+    plans.update({p.vehicle_id: p for p in planner.update(t, states).plans})
+    through = plans["S_N_1.61"]
+    times = np.arange(t, through.exit_time + planner.params.tail_time, BARRIER_SAMPLE_S)
+    outside = _outside_filter_set(plans[turn.vehicle_id].trajectory, through.trajectory, times)
+    assert not np.any(outside), times[outside]
