@@ -111,6 +111,7 @@ def spacing_from_record(vehicles, d_min: float) -> dict:
     bounds = np.flatnonzero(np.diff(step)) + 1
     best = (math.inf, None)
     violation_steps = 0
+    by_kind = {"automated_pairs": 0, "with_sumo_driven": 0}
     below_s = 0.0
     overlaps = []
     starts = np.concatenate(([0], bounds))
@@ -136,9 +137,14 @@ def spacing_from_record(vehicles, d_min: float) -> dict:
                     float(xy[ii[p], 1]),
                 ),
             )
-        if (d < d_min).any():
+        close = d < d_min
+        if close.any():
             violation_steps += 1
             below_s += dt
+            auto = cols["automated"][a:b].astype(bool)
+            both = auto[ii[close]] & auto[jj[close]]
+            by_kind["automated_pairs"] += int(both.any())
+            by_kind["with_sumo_driven"] += int((~both).any())
         L, W = cols["length"][a:b], cols["width"][a:b]
         hd = 0.5 * np.hypot(L, W)
         near = d < hd[ii] + hd[jj]
@@ -160,6 +166,7 @@ def spacing_from_record(vehicles, d_min: float) -> dict:
         "min_distance_m": _finite(best[0]),
         "min_distance_where": where,
         "spacing_violations": violation_steps,
+        "spacing_violations_by_pair": by_kind,
         "time_below_d_min_s": below_s,
         "overlaps": overlaps,
     }
@@ -445,6 +452,7 @@ def build_report(
         "min_distance_m": spacing["min_distance_m"],
         "min_distance_where": spacing["min_distance_where"],
         "spacing_violations": spacing["spacing_violations"],
+        "spacing_violations_by_pair": spacing["spacing_violations_by_pair"],
         "time_below_d_min_s": spacing["time_below_d_min_s"],
         "tracking": tracking_from_record(vehicles),
         "cbf": filt,

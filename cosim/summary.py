@@ -32,7 +32,8 @@ def summary_text(report: dict) -> str:
         f"safety: collisions {report['collisions']['count']}, "
         f"min distance {_m(report['min_distance_m'])}"
         + (f" ({' / '.join(where['vehicles'])} at t = {where['t']:.1f} s)" if where else "")
-        + f", steps below {report['d_min_m']:g} m: {report['spacing_violations']}",
+        + f", steps below {report['d_min_m']:g} m: {report['spacing_violations']}"
+        + _by_pair(report, v),
         f"tracking (position / lateral): RMS {_cm(tr['position']['rms'])} / "
         f"{_cm(tr['lateral']['rms'])}, p95 {_cm(tr['position']['p95'])} / "
         f"{_cm(tr['lateral']['p95'])}, peak {_cm(tr['position']['peak'])} / "
@@ -57,3 +58,14 @@ def summary_text(report: dict) -> str:
         f"{_m(timing['qp_us_per_vehicle_substep']['p50'], 'us', 1)} per vehicle-substep"
     )
     return "\n".join(lines)
+
+
+def _by_pair(report: dict, vehicles: dict) -> str:
+    """Which pairs the steps below d_min had, when SUMO-driven vehicles took part."""
+    by = report.get("spacing_violations_by_pair")
+    if not by or not vehicles.get("sumo_driven") or not report["spacing_violations"]:
+        return ""
+    return (
+        f" (two automated: {by['automated_pairs']}, "
+        f"with a SUMO-driven vehicle: {by['with_sumo_driven']})"
+    )

@@ -125,3 +125,33 @@ def test_headline_reads_the_report(run_dir) -> None:
     rows = {r["key"]: r for r in headline(report)}
     assert rows["min_distance_m"]["value"] == report["min_distance_m"]
     assert rows["pass"]["text"] == ("PASS" if report["pass"] else "FAIL")
+
+
+def test_steps_below_d_min_are_split_by_the_kind_of_pair() -> None:
+    """Two automated vehicles 4 m apart at step 0; an automated and a SUMO-driven one
+    3 m apart at step 1; both at step 2; nobody close at step 3."""
+    import pyarrow as pa
+
+    from cosim.report import spacing_from_record
+
+    rows = []  # (step, id, automated, x)
+    layout = {0: [4.0, 50.0], 1: [40.0, 3.0], 2: [4.0, 3.0], 3: [40.0, 50.0]}
+    for step, (x_auto, x_human) in layout.items():
+        rows += [(step, "a0", True, 0.0), (step, "a1", True, x_auto), (step, "h", False, -x_human)]
+    n = len(rows)
+    table = pa.table(
+        {
+            "step": [r[0] for r in rows],
+            "t": [0.1 * r[0] for r in rows],
+            "id": [r[1] for r in rows],
+            "automated": [r[2] for r in rows],
+            "x": [r[3] for r in rows],
+            "y": [0.0] * n,
+            "psi": [0.0] * n,
+            "length": [4.8] * n,
+            "width": [1.8] * n,
+        }
+    )
+    spacing = spacing_from_record(table, d_min=5.0)
+    assert spacing["spacing_violations"] == 3
+    assert spacing["spacing_violations_by_pair"] == {"automated_pairs": 2, "with_sumo_driven": 2}
