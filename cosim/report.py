@@ -99,6 +99,19 @@ def vehicle_groups(ids) -> list[tuple[str, np.ndarray]]:
     return sorted(((names[codes[p[0]]], p) for p in parts), key=lambda item: item[0])
 
 
+MAX_EPISODES = 100  # spacing episodes listed in report.json (the longest; all are counted)
+
+
+def _episodes(found: list[dict]) -> dict:
+    """The spacing episodes for report.json: count and the longest ``MAX_EPISODES``."""
+    for e in found:
+        e["duration_steps"] = e.pop("steps")
+        e.pop("last_step")
+    longest = sorted(found, key=lambda e: (-e["duration_steps"], e["start_step"]))
+    listed = sorted(longest[:MAX_EPISODES], key=lambda e: e["start_step"])
+    return {"count": len(found), "listed": listed}
+
+
 def spacing_from_record(vehicles, d_min: float) -> dict:
     """Minimum distance, violation steps and overlaps recomputed from the vehicle table."""
     step = vehicles["step"].to_numpy()
@@ -114,6 +127,8 @@ def spacing_from_record(vehicles, d_min: float) -> dict:
     by_kind = {"automated_pairs": 0, "with_sumo_driven": 0}
     below_s = 0.0
     overlaps = []
+    episodes: dict[tuple[str, str], dict] = {}  # the latest episode of each pair
+    episode_list: list[dict] = []
     starts = np.concatenate(([0], bounds))
     ends = np.concatenate((bounds, [step.size]))
     dt = float(np.median(np.diff(np.unique(cols["t"])))) if step.size > 1 else 0.0
@@ -145,6 +160,27 @@ def spacing_from_record(vehicles, d_min: float) -> dict:
             both = auto[ii[close]] & auto[jj[close]]
             by_kind["automated_pairs"] += int(both.any())
             by_kind["with_sumo_driven"] += int((~both).any())
+            for q, two_automated in zip(np.flatnonzero(close), both, strict=True):
+                pair = tuple(sorted((str(cols["id"][a + ii[q]]), str(cols["id"][a + jj[q]]))))
+                k = int(step[a])
+                e = episodes.get(pair)
+                if e is None or e["last_step"] != k - 1:  # a new episode of this pair
+                    e = {
+                        "vehicles": list(pair),
+                        "two_automated": bool(two_automated),
+                        "start_step": k,
+                        "start_t": float(cols["t"][a]),
+                        "last_step": k,
+                        "steps": 0,
+                        "min_distance_m": math.inf,
+                        "min_t": float(cols["t"][a]),
+                    }
+                    episodes[pair] = e
+                    episode_list.append(e)
+                e["last_step"] = k
+                e["steps"] += 1
+                if d[q] < e["min_distance_m"]:
+                    e["min_distance_m"], e["min_t"] = float(d[q]), float(cols["t"][a])
         L, W = cols["length"][a:b], cols["width"][a:b]
         hd = 0.5 * np.hypot(L, W)
         near = d < hd[ii] + hd[jj]
@@ -167,6 +203,7 @@ def spacing_from_record(vehicles, d_min: float) -> dict:
         "min_distance_where": where,
         "spacing_violations": violation_steps,
         "spacing_violations_by_pair": by_kind,
+        "spacing_episodes": _episodes(episode_list),
         "time_below_d_min_s": below_s,
         "overlaps": overlaps,
     }
@@ -453,6 +490,7 @@ def build_report(
         "min_distance_where": spacing["min_distance_where"],
         "spacing_violations": spacing["spacing_violations"],
         "spacing_violations_by_pair": spacing["spacing_violations_by_pair"],
+        "spacing_episodes": spacing["spacing_episodes"],
         "time_below_d_min_s": spacing["time_below_d_min_s"],
         "tracking": tracking_from_record(vehicles),
         "cbf": filt,

@@ -366,6 +366,32 @@ def _manifest_html(manifest: dict | None) -> str:
     return "<table>" + "".join(rows) + "</table>"
 
 
+EPISODES_SHOWN = 20  # spacing episodes in the page's table (report.json lists up to 100)
+
+
+def _episodes_html(report: dict) -> str:
+    eps = report.get("spacing_episodes") or {"count": 0, "listed": []}
+    if not eps["count"]:
+        return "<p>No pair involving an automated vehicle was closer than d_min.</p>"
+    rows = sorted(eps["listed"], key=lambda e: -e["duration_steps"])[:EPISODES_SHOWN]
+    dt = report.get("dt_sumo_s") or 0.1
+    head = (
+        "<tr><th>start t [s]</th><th>pair</th><th>kind</th><th>duration [s]</th>"
+        "<th>min distance [m]</th><th>at t [s]</th></tr>"
+    )
+    body = "".join(
+        f"<tr><td class='num'>{e['start_t']:.1f}</td><td>{_e(' / '.join(e['vehicles']))}</td>"
+        f"<td>{'two automated' if e['two_automated'] else 'with a SUMO-driven vehicle'}</td>"
+        f"<td class='num'>{e['duration_steps'] * dt:.1f}</td>"
+        f"<td class='num'>{e['min_distance_m']:.2f}</td><td class='num'>{e['min_t']:.1f}</td></tr>"
+        for e in rows
+    )
+    return (
+        f"<p>{eps['count']} episode(s) (consecutive steps of one pair below d_min); "
+        f"the {len(rows)} longest:</p><table id='episodes'>{head}{body}</table>"
+    )
+
+
 def _img(b64: str, alt: str) -> str:
     return f'<p><img alt="{_e(alt)}" src="data:image/png;base64,{b64}"></p>'
 
@@ -430,6 +456,8 @@ def render_html(run_dir: Path, report: dict, net_file: Path | None = None) -> st
         _headline_html(report),
     ]
     for title, note, b64 in sections:
+        if title == "Tracking error":  # after the spacing plot: who was close, when
+            parts += ["<h2>Spacing episodes</h2>", _episodes_html(report)]
         parts.append(f"<h2>{_e(title)}</h2>")
         if note:
             parts.append(f'<p class="muted">{_e(note)}</p>')

@@ -155,3 +155,16 @@ def test_steps_below_d_min_are_split_by_the_kind_of_pair() -> None:
     spacing = spacing_from_record(table, d_min=5.0)
     assert spacing["spacing_violations"] == 3
     assert spacing["spacing_violations_by_pair"] == {"automated_pairs": 2, "with_sumo_driven": 2}
+    # episodes: a0/a1 at step 0, a0/h at steps 1-2, a0/a1 again at step 2 (a new one)
+    eps = spacing["spacing_episodes"]
+    assert eps["count"] == 3
+    got = [
+        (e["vehicles"], e["start_step"], e["duration_steps"], e["two_automated"])
+        for e in eps["listed"]
+    ]
+    assert got == [
+        (["a0", "a1"], 0, 1, True),
+        (["a0", "h"], 1, 2, False),
+        (["a0", "a1"], 2, 1, True),
+    ]
+    assert eps["listed"][1]["min_distance_m"] == pytest.approx(3.0, abs=1e-9)
