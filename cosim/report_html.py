@@ -213,7 +213,7 @@ def tracking_figure(vehicles):
         if len(shown) < len(ids)
         else "per automated vehicle"
     )
-    axes[0].set_title(f"tracking error, {which} (box: quartiles, whiskers 1.5 IQR)")
+    fig.suptitle(f"tracking error, {which} (box: quartiles, whiskers 1.5 IQR)", fontsize=10)
     return fig
 
 
