@@ -449,6 +449,14 @@ def build_report(
     reasons = []
     if not complete:
         reasons.append("run incomplete (manifest complete = false): partial record")
+    expected_rows = (manifest or {}).get("record_rows") or {}
+    for table, got in (("vehicles", vehicles.num_rows), ("steps", steps.num_rows)):
+        want = expected_rows.get(table)
+        if want is not None and want != got:
+            reasons.append(
+                f"record/{table} has {got} rows, the manifest recorded {want}: "
+                f"the record is damaged or incomplete"
+            )
     if coll_auto:
         reasons.append(f"{len(coll_auto)} SUMO collision(s) involving automated vehicles")
     if spacing["overlaps"]:

@@ -360,16 +360,18 @@ def run_embedded(
         "sim": sim.rejected.as_dict(),
         **{f.name: f.rejected.as_dict() for f in fleet_nodes},
     }
-    man.update(complete=not interrupted, interrupted=interrupted)
+    man.update(complete=not interrupted, interrupted=interrupted, record_rows=rows)
     write_json(out_dir / "manifest.json", man)
     report = build_report(
-        out_dir, scenario, sim, wall_s=wall, rejected=rejected, cbf_enabled=cbf_enabled
+        out_dir,
+        scenario,
+        sim,
+        wall_s=wall,
+        rejected=rejected,
+        cbf_enabled=cbf_enabled,
+        complete=not interrupted,  # an interrupted run's partial record does not pass
     )
     write_report(out_dir, report)
-    man.update(
-        finished_utc=dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
-        wall_s=wall,
-        record_rows=rows,
-    )
+    man.update(finished_utc=dt.datetime.now(dt.UTC).isoformat(timespec="seconds"), wall_s=wall)
     write_json(out_dir / "manifest.json", man)
     return RunOutcome(out_dir, report, bool(report["pass"]) and not interrupted)

@@ -248,6 +248,7 @@ def test_run_survived_counted_everything_and_is_unchanged(runs) -> None:
     clean = start(base / "clean", f"{steps * 0.1:.1f}")  # same steps, after: no shared cores
     assert clean.wait(timeout=RUN_TIMEOUT_S) in (0, 1)
     report = json.loads((base / "fuzzed" / "report.json").read_text())
+    assert report["complete"] is False and report["pass"] is False  # interrupted: partial
     rejected = report["rejected_messages"]
     for kind, (node, key_class) in COUNTED_BY.items():
         counted = sum(rejected.get(node, {}).get(key_class, {}).values())

@@ -96,6 +96,17 @@ def test_a_partial_run_is_reported_as_incomplete(run_dir, validator, tmp_path) -
     assert any("incomplete" in r for r in report["reasons"])
 
 
+def test_a_damaged_record_does_not_pass(run_dir, validator, tmp_path) -> None:
+    damaged = tmp_path / "damaged"
+    shutil.copytree(run_dir, damaged)
+    shutil.rmtree(damaged / "record" / "vehicles")
+    assert main(["report", str(damaged), "--quiet", "--no-html"]) == EXIT_OK
+    report = json.loads((damaged / "report.json").read_text())
+    assert validator.is_valid(report)
+    assert report["pass"] is False
+    assert any("record/vehicles has 0 rows" in r for r in report["reasons"]), report["reasons"]
+
+
 @pytest.mark.parametrize(
     ("make", "needle"),
     [
