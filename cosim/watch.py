@@ -44,7 +44,7 @@ class WatchFeed:
         self.published = 0
         self._reset()
         self._next = 0.0
-        self._world: tuple[int, float, bytes] | None = None
+        self._world: tuple[int, float, bytes, list[bytes]] | None = None
 
     def _reset(self) -> None:
         self._done: dict[str, bytes] = {}
@@ -75,19 +75,21 @@ class WatchFeed:
             if self._trace_t or self._done:
                 self._reset()
             return
-        self._world = (k, t, payload)
+        self._world = (k, t, payload, list(self._done.values()))  # the answers of step k-1
         now = time.monotonic()
         if now >= self._next:
             self._next = now + self.period
             self._publish()
 
     def flush(self) -> None:
-        """Send what is pending (the run's end: its last steps' spacing)."""
+        """Send what is pending (the run's end: its last steps' spacing), with the last
+        snapshot and the answers that go with it (not the last step's: they are the
+        poses after it, of a snapshot that was never taken)."""
         if self.interest.any and self._world is not None:
             self._publish()
 
     def _publish(self) -> None:
-        k, t, payload = self._world  # type: ignore[misc]
+        k, t, payload, done = self._world  # type: ignore[misc]
         low, low_t, low_pair = self._low
         watch = msg.Watch(
             schema=msg.SCHEMA,
@@ -95,7 +97,7 @@ class WatchFeed:
             step=k,
             t=t,
             world=payload,
-            done=list(self._done.values()),
+            done=done,
             trace_step=max(self._trace_step, 0),
             trace_t=self._trace_t,
             trace_min=self._trace_min,

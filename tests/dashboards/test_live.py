@@ -149,6 +149,9 @@ def test_every_steps_spacing_reaches_the_board_through_a_few_watches(buses):
     g = f["gauges"]
     assert feed.published == 2 and f["received"] == 2
     assert f["step"] == 29 and f["ended"] == "complete"
+    # the last watch carries the states of its snapshot (step 28's answers), not the
+    # answers of the last step (poses after it, of a snapshot never taken)
+    assert {tr.step for tr in board.tracked.values()} == {29}
     assert f["steps_counted"] == len(gaps)
     assert g["below_steps"] == sum(1 for d in gaps if d < 5.0)
     assert g["min_so_far"] == pytest.approx(1.0) and g["min_so_far_at"]["pair"] == ["v0", "v1"]
