@@ -8,7 +8,7 @@ Live, next to a run that listens on a known endpoint::
 Through a router (``cosim router``), add ``-m client -e tcp/ROUTER:7447`` to both.
 Replay of a run folder (play, pause, seek, speed on the page)::
 
-    cosim dashboard --replay runs/demo --speed 5
+    cosim dashboard --replay runs/four_way-demo --speed 5
 
 The page shows the intersection (lane shapes from the run's network) with every
 vehicle, the automated ones with their reference paths and trails, and gauges of
@@ -21,6 +21,7 @@ on the bus, not a run folder, missing network file, bad option).
 from __future__ import annotations
 
 import argparse
+import errno
 import json
 import logging
 import math
@@ -69,7 +70,10 @@ def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
     )
     p.add_argument("--fps", type=float, default=10.0, help="page updates per second (default 10)")
     p.add_argument(
-        "--speed", type=float, default=1.0, help="replay: simulated seconds per wall second"
+        "--speed",
+        type=float,
+        default=None,
+        help="replay only: simulated seconds per wall second (default 1)",
     )
     p.add_argument(
         "--for",
@@ -124,6 +128,10 @@ def _meta(config: dict, board: Board, net: Path, replay=None) -> dict:
 def _validate(args: argparse.Namespace) -> None:
     if not 0 <= args.port <= 65535:
         raise ValueError(f"--port {args.port}: expected 0 to 65535")
+    if args.speed is not None and args.replay is None:
+        raise ValueError("--speed is for --replay: a live dashboard follows the run's own pace")
+    if args.speed is None:
+        args.speed = 1.0
     for name in ("wait", "fps", "speed"):
         value = getattr(args, name)
         if not (math.isfinite(value) and value > 0):
@@ -138,7 +146,9 @@ def _open(args: argparse.Namespace, bus: Bus | None) -> tuple[Board, Source, Das
     if args.replay is not None:
         cfg_path = Path(args.replay) / "config.json"
         config = json.loads(cfg_path.read_text()) if cfg_path.is_file() else {}
-        board = _board(config, Path(args.replay).name, "replay")
+        man_path = Path(args.replay) / "manifest.json"
+        manifest = json.loads(man_path.read_text()) if man_path.is_file() else {}
+        board = _board(config, str(manifest.get("run") or Path(args.replay).name), "replay")
         replay = ReplaySource(args.replay, board, speed=args.speed)
         meta = _meta(config, board, _net_file(args, config), replay=replay)
         source = replay
@@ -166,6 +176,8 @@ def run(args: argparse.Namespace) -> int:
             bus.open()
         board, source, server = _open(args, bus)
     except (CosimError, ValueError, OSError) as exc:
+        if isinstance(exc, OSError) and exc.errno == errno.EADDRINUSE:
+            exc = OSError(f"{args.host}:{args.port} is in use: pick another --port (0: any free)")
         print(f"cosim dashboard: {exc}", file=sys.stderr)
         if bus is not None:
             bus.close()

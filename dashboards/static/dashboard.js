@@ -295,6 +295,9 @@ function bindControls() {
   });
   if (state.meta.mode === "replay") {
     $("replaybar").hidden = false;
+    const speed = String(state.meta.replay?.speed ?? 1), select = $("speed");
+    if (![...select.options].some((o) => o.value === speed)) select.add(new Option(speed, speed));
+    select.value = speed;   // the page shows the speed the replay was started with
     $("play").onclick = () => control({ action: $("play").textContent === "pause" ? "pause" : "play" });
     $("speed").onchange = () => control({ action: "speed", speed: Number($("speed").value) });
     $("seek").addEventListener("input", () => { state.seeking = true; });

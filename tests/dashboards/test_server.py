@@ -136,8 +136,36 @@ def test_unknown_page_is_404_and_live_mode_refuses_control():
         (["--run", "nobody-runs-this", "--wait", "0.5"], "no run 'nobody-runs-this'"),
         (["--replay", ".", "--port", "70000"], "--port 70000"),
         (["--replay", ".", "--speed", "0"], "--speed 0"),
+        (["--run", "r", "--speed", "5"], "--speed is for --replay"),
     ],
 )
 def test_cli_bad_input_exits_2_naming_it(argv, needle, capsys):
     assert main(["dashboard", *argv]) == 2
     assert needle in capsys.readouterr().err
+
+
+def test_cli_port_in_use_is_named(recorded_run, capsys):
+    import socket
+
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        port = taken.getsockname()[1]
+        argv = ["dashboard", "--replay", str(recorded_run), "--port", str(port), "--for", "1"]
+        assert main(argv) == 2
+    assert f"127.0.0.1:{port} is in use" in capsys.readouterr().err
+
+
+def test_replay_is_labelled_with_the_runs_name(recorded_run):
+    from cosim.cli import build_parser
+    from dashboards.command import _open, _validate
+
+    manifest = json.loads((recorded_run / "manifest.json").read_text())
+    args = build_parser().parse_args(["dashboard", "--replay", str(recorded_run), "--port", "0"])
+    _validate(args)
+    board, _, server = _open(args, None)
+    try:
+        assert board.run == manifest["run"] != recorded_run.name
+        assert json.loads(server.meta_bytes)["run"] == manifest["run"]
+    finally:
+        server.server_close()
