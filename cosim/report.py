@@ -64,7 +64,7 @@ def _percentiles(values: np.ndarray) -> dict:
 
 
 SPACING_COLUMNS = ("step", "t", "id", "x", "y", "psi", "length", "width", "automated")
-TRACKING_COLUMNS = ("id", "controlled", "err_pos", "err_lat", "err_lon")
+TRACKING_COLUMNS = ("id", "controlled", "err_pos", "err_lat", "err_lon", "cbf_active", "cbf_hold")
 FILTER_COLUMNS = (
     "cbf_active", "cbf_infeasible", "cbf_hold", "cbf_invalid", "cbf_intervention", "cbf_slack",
 )  # fmt: skip
@@ -225,11 +225,30 @@ def tracking_from_record(vehicles) -> dict:
     rms_values = np.array(
         [v["position"]["rms"] for v in per.values() if v["position"]["rms"] is not None]
     )
-    return {
-        "overall": {"position": _stats(pos), "lateral": _stats(lat), "longitudinal": _stats(lon)},
+
+    def errors(m) -> dict:
+        return {
+            "position": _stats(pos[m]),
+            "lateral": _stats(lat[m]),
+            "longitudinal": _stats(lon[m]),
+        }
+
+    out = {
+        "overall": errors(slice(None)),
         "per_vehicle_rms_distribution_m": _percentiles(rms_values) if rms_values.size else None,
         "per_vehicle": per,
     }
+    if "cbf_active" in ctrl.column_names:  # tracker's own error vs the filter's deviation
+        acting = (ctrl["cbf_active"].to_numpy() > 0) | (ctrl["cbf_hold"].to_numpy() > 0)
+        out["filter_inactive"] = errors(~acting)
+        never = np.zeros(len(acting), bool)
+        n_never = 0
+        for _, m in vehicle_groups(ctrl["id"]):
+            if not acting[m].any():
+                never[m] = True
+                n_never += 1
+        out["never_filtered"] = {"vehicles": n_never, "errors": errors(never)}
+    return out
 
 
 def filter_from_record(vehicles, substeps: int) -> dict:
@@ -328,7 +347,8 @@ def ssm_from_file(path: Path) -> dict:
                         rec[key] = fn(rec[key], value)
     overall = {
         "min_ttc_s": min((r["min_ttc_s"] for r in per.values()), default=math.inf),
-        "max_drac_mps2": max((r["max_drac_mps2"] for r in per.values()), default=0.0),
+        # no conflict: no DRAC (None, like TTC and PET), not a DRAC of 0
+        "max_drac_mps2": max((r["max_drac_mps2"] for r in per.values()), default=math.inf),
         "min_pet_s": min((r["min_pet_s"] for r in per.values()), default=math.inf),
         "conflicts": sum(r["conflicts"] for r in per.values()),
     }
@@ -336,6 +356,8 @@ def ssm_from_file(path: Path) -> dict:
         k: {kk: _finite(vv) if isinstance(vv, float) else vv for kk, vv in r.items()}
         for k, r in per.items()
     }
+    if not per:
+        overall["max_drac_mps2"] = None
     return {
         "overall": {k: _finite(v) if isinstance(v, float) else v for k, v in overall.items()},
         "per_vehicle": clean,

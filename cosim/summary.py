@@ -39,10 +39,18 @@ def summary_text(report: dict) -> str:
         f"{_cm(tr['lateral']['p95'])}, peak {_cm(tr['position']['peak'])} / "
         f"{_cm(tr['lateral']['peak'])}",
     ]
+    nf = report["tracking"].get("never_filtered")
+    if nf and nf["vehicles"]:
+        e = nf["errors"]
+        lines.append(
+            f"tracking of the {nf['vehicles']} vehicles the filter never touched: RMS "
+            f"{_cm(e['position']['rms'])} / {_cm(e['lateral']['rms'])}, peak "
+            f"{_cm(e['position']['peak'])} / {_cm(e['lateral']['peak'])}"
+        )
     if cbf:
         lines.append(
             f"safety filter: active in {100 * cbf['active_fraction']:.1f} % of vehicle-substeps, "
-            f"infeasible {cbf['infeasible']}, max slack {_m(cbf['slack_max'], '', 3)}"
+            f"infeasible {cbf['infeasible']}, max slack {_m(cbf['slack_max'], 'm/s^3', 3)}"
         )
     else:
         lines.append("safety filter: OFF")

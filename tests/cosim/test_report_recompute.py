@@ -78,6 +78,24 @@ def test_tracking_rms_of_the_most_controlled_vehicle(run) -> None:
         assert got["peak"] == pytest.approx(peak, abs=RMS_TOL_M)
 
 
+def test_tracking_without_the_filter_acting(run) -> None:
+    """The tracker's own error: steps without filter activity, vehicles it never touched."""
+    _, report, _, rows = run
+    ctrl = [r for r in rows if r["controlled"]]
+    acted = {r["id"] for r in ctrl if r["cbf_active"] > 0 or r["cbf_hold"] > 0}
+    for key, keep in (
+        ("filter_inactive", lambda r: r["cbf_active"] == 0 and r["cbf_hold"] == 0),
+        ("never_filtered", lambda r: r["id"] not in acted),
+    ):
+        errors = [r["err_pos"] for r in ctrl if keep(r) and math.isfinite(r["err_pos"])]
+        got = report["tracking"][key]
+        got = got["errors"] if key == "never_filtered" else got
+        assert got["position"]["samples"] == len(errors) > 0
+        rms = math.sqrt(sum(e * e for e in errors) / len(errors))
+        assert got["position"]["rms"] == pytest.approx(rms, abs=RMS_TOL_M)
+    assert report["tracking"]["never_filtered"]["vehicles"] == len({r["id"] for r in ctrl} - acted)
+
+
 def test_filter_active_fraction(run) -> None:
     _, report, config, rows = run
     substeps = round(config["run"]["dt_sumo"] / config["run"]["dt_ctrl"])
