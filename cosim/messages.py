@@ -194,6 +194,9 @@ class Watch(Header, kw_only=True):
     over pairs involving an automated vehicle at step ``trace_step + i`` (time
     ``trace_t[i]``; infinity without such a pair), every step since the previous
     watch; ``trace_low_t`` and ``trace_low_pair`` (``"a|b"``) say where the lowest was.
+    ``trail_ids[j]`` / ``trail_xy[j]``: the automated vehicles' centres every
+    ``cosim.watch.TRAIL_EVERY_STEPS`` steps since the previous watch (the page's trails:
+    at the watch rate alone a vehicle moved ~25 m between two points at RTF 50).
     """
 
     world: bytes
@@ -203,9 +206,15 @@ class Watch(Header, kw_only=True):
     trace_min: list[float] = []
     trace_low_t: float = math.nan
     trace_low_pair: str = ""
+    trail_ids: list[list[str]] = []  # automated vehicles of every trail sample since the last
+    trail_xy: list[list[float]] = []  # their (x, y) centres, flattened per sample [m]
 
     def __post_init__(self) -> None:
         super().__post_init__()
+        _length("trail_xy", self.trail_xy, len(self.trail_ids))
+        for i, (ids, xy) in enumerate(zip(self.trail_ids, self.trail_xy, strict=True)):
+            _length(f"trail_xy[{i}]", xy, 2 * len(ids))
+            _finite(f"trail_xy[{i}]", xy)
         _length("trace_min", self.trace_min, len(self.trace_t))
         _finite("trace_t", self.trace_t)
         if any(d < 0 or math.isnan(d) for d in self.trace_min):

@@ -361,6 +361,7 @@ class SimNode:
         steptrace.mark("s_put0", k)
         self.world_pub.put(payload)
         steptrace.mark("s_put1", k)
+        self.watch.trail(k, ids, X, automated)
         self.watch.world(k, t, payload)
         expected = {vid for i, vid in enumerate(ids) if controlled[i]}
         previous = {vid: self.vehicles[vid].state for vid in expected}

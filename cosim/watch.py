@@ -11,7 +11,8 @@ publishes one :class:`~cosim.messages.Watch` on ``cosim/<run>/watch`` at most
   states are the poses of snapshot k, so poses, references and errors belong
   together);
 - the minimum spacing of every step since the previous watch (steps below
-  ``d_min`` and the lowest spacing are counted exactly, not sampled).
+  ``d_min`` and the lowest spacing are counted exactly, not sampled);
+- the automated vehicles' centres every ``TRAIL_EVERY_STEPS`` steps (the page's trails).
 
 With nobody subscribed every call is one attribute read.
 """
@@ -26,6 +27,7 @@ from cosim.bus import Bus
 from cosim.keys import Keys
 
 WATCH_PERIOD_S = 0.05  # wall seconds between two watches (20 per second)
+TRAIL_EVERY_STEPS = 5  # a trail sample of the automated vehicles every this many steps
 
 
 class WatchFeed:
@@ -52,6 +54,8 @@ class WatchFeed:
         self._trace_t: list[float] = []
         self._trace_min: list[float] = []
         self._low = (math.inf, math.nan, "")  # lowest spacing since the last watch, t, pair
+        self._trail_ids: list[list[str]] = []
+        self._trail_xy: list[list[float]] = []
 
     def done(self, fleet: str, payload: bytes) -> None:
         """A fleet's valid answer (its newest one is sent with the next watch)."""
@@ -69,10 +73,18 @@ class WatchFeed:
         if distance < self._low[0]:
             self._low = (distance, t, pair)
 
+    def trail(self, k: int, ids: list[str], X, automated) -> None:
+        """Every ``TRAIL_EVERY_STEPS`` steps: the automated vehicles' centres (``X[:, :2]``)."""
+        if not self.interest.any or k % TRAIL_EVERY_STEPS:
+            return
+        rows = [i for i, a in enumerate(automated) if a]
+        self._trail_ids.append([ids[i] for i in rows])
+        self._trail_xy.append(X[rows, :2].ravel().tolist())
+
     def world(self, k: int, t: float, payload: bytes) -> None:
         """Step k's snapshot was published: send a watch if one is due."""
         if not self.interest.any:
-            if self._trace_t or self._done:
+            if self._trace_t or self._done or self._trail_ids:
                 self._reset()
             return
         self._world = (k, t, payload, list(self._done.values()))  # the answers of step k-1
@@ -103,6 +115,8 @@ class WatchFeed:
             trace_min=self._trace_min,
             trace_low_t=low_t if math.isfinite(low) else t,
             trace_low_pair=low_pair,
+            trail_ids=self._trail_ids,
+            trail_xy=self._trail_xy,
         )
         self.bus.put(self.keys.watch, msg.encode(watch))
         self.published += 1

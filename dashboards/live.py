@@ -132,6 +132,7 @@ class LiveSource(Source):
         for done in dones:
             for st in done.states:
                 self.apply_state(st)
+        self.board.on_trail(watch.trail_ids, watch.trail_xy)
         self.board.on_spacing(
             watch.trace_t, watch.trace_min, watch.trace_low_t, watch.trace_low_pair
         )

@@ -25,6 +25,7 @@ the peak error and the mean filter activity of the snapshots in it, the last
 
 from __future__ import annotations
 
+import itertools
 import math
 import threading
 from collections import deque
@@ -40,6 +41,7 @@ DEFAULT_WIDTH_M = 1.8
 REF_STEP_SLACK = 1  # steps between a vehicle's state and the drawn snapshot for its reference
 _NO_SNAPSHOT = ([], np.zeros((0, N_STATE)), np.zeros(0, bool), np.zeros(0, bool))
 RECENT_SNAPSHOTS = 256  # snapshots kept to draw the one the latest states belong to
+TRAIL_BUFFER = 20_000  # trail points kept for pages that join (live; about 50 per vehicle)
 
 
 class Source:
@@ -159,6 +161,8 @@ class Board:
         self.ended: str | None = None
         self.rejected = 0  # messages that did not decode (live)
         self.received = 0  # world snapshots taken (live: one per watch; replay: each played)
+        self.trail_seq = 0  # number of trail points ever added (live)
+        self._trail: deque[tuple[int, str, float, float]] = deque(maxlen=TRAIL_BUFFER)
 
     # --- inputs -------------------------------------------------------------------
     def on_world(
@@ -228,6 +232,14 @@ class Board:
             b.active_sum += active
             b.count += 1
 
+    def on_trail(self, ids_per_sample: list[list[str]], xy_per_sample: list[list[float]]) -> None:
+        """Trail samples (live): the automated vehicles' centres at some steps."""
+        with self._lock:
+            for ids, xy in zip(ids_per_sample, xy_per_sample, strict=True):
+                for n, vid in enumerate(ids):
+                    self._trail.append((self.trail_seq, vid, xy[2 * n], xy[2 * n + 1]))
+                    self.trail_seq += 1
+
     def on_state(
         self,
         vid: str,
@@ -288,8 +300,12 @@ class Board:
             "vehicles": len(ids),
         }
 
-    def frame(self) -> dict:
-        """The latest picture as plain JSON-able data."""
+    def frame(self, trail_since: int | None = None) -> dict:
+        """The latest picture as plain JSON-able data.
+
+        With ``trail_since`` (live; a page's event stream keeps its own) the frame also has
+        ``trail``: the trail points added after point number ``trail_since`` (-1: all kept),
+        ``[id, x, y]`` each, and ``trail_seq`` to ask from next time."""
         with self._lock:
             vehicles = []
             drawn, *snapshot = self._drawn()
@@ -331,9 +347,19 @@ class Board:
                 "rejected": self.rejected,
                 "received": self.received,
                 "steps_counted": self.snapshots,
+                **(self._trail_since(trail_since) if trail_since is not None else {}),
                 "length": self.length,
                 "width": self.width,
             }
+
+    def _trail_since(self, since: int) -> dict:
+        first = self._trail[0][0] if self._trail else self.trail_seq
+        skip = max(0, since + 1 - first)
+        points = [
+            [vid, round(x, 2), round(y, 2)]
+            for _, vid, x, y in itertools.islice(self._trail, skip, None)
+        ]
+        return {"trail": points, "trail_seq": self.trail_seq - 1}
 
     def _drawn(self) -> tuple[int, list[str], np.ndarray, np.ndarray, np.ndarray]:
         """The snapshot to draw: the one of the newest vehicle states (states are taken at

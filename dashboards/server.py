@@ -136,8 +136,8 @@ class _Handler(BaseHTTPRequestHandler):
             return
         self._send(HTTPStatus.OK, _json_bytes(status))
 
-    def _frame(self) -> dict:
-        frame = self.server.board.frame()
+    def _frame(self, trail_since: int | None = None) -> dict:
+        frame = self.server.board.frame(trail_since)
         if self.server.replay is not None:
             frame["replay"] = self.server.replay.status()
         return frame
@@ -151,11 +151,16 @@ class _Handler(BaseHTTPRequestHandler):
         self.close_connection = True
         period = 1.0 / self.server.fps
         last = None
+        # live: trail points since the last frame of this page (none yet: all kept);
+        # a replay's page draws trails from the frames' poses
+        trail_since = -1 if self.server.replay is None else None
         try:
             while not self.server.stopping.wait(period):
-                frame = self._frame()
+                frame = self._frame(trail_since)
+                if trail_since is not None:
+                    trail_since = frame["trail_seq"]
                 sig = (frame["step"], frame["ended"], frame["paths_version"], frame.get("replay"))
-                if sig == last:
+                if sig == last and not frame.get("trail"):
                     self.wfile.write(b": idle\n\n")  # keeps the connection checked
                 else:
                     last = sig

@@ -233,16 +233,21 @@ function updateHeader(f) {
     $("play").textContent = r.playing && !r.at_end ? "pause" : "play";
   }
 }
+function addTrailPoint(id, x, y) {
+  let t = state.trails.get(id);
+  if (!t) { t = []; state.trails.set(id, t); }
+  const lastp = t[t.length - 1];
+  if (!lastp || Math.hypot(lastp[0] - x, lastp[1] - y) > 0.5) t.push([x, y]);
+  if (t.length > TRAIL_POINTS) t.shift();
+}
 function updateTrails(f) {
+  // live: the sim's trail samples (every 0.5 s simulated); replay: the frames' poses
   const present = new Set();
+  if (f.trail) for (const [id, x, y] of f.trail) addTrailPoint(id, x, y);
   for (const v of f.vehicles) {
     if (!v.automated) continue;
     present.add(v.id);
-    let t = state.trails.get(v.id);
-    if (!t) { t = []; state.trails.set(v.id, t); }
-    const lastp = t[t.length - 1];
-    if (!lastp || Math.hypot(lastp[0] - v.x, lastp[1] - v.y) > 0.5) t.push([v.x, v.y]);
-    if (t.length > TRAIL_POINTS) t.shift();
+    if (!f.trail) addTrailPoint(v.id, v.x, v.y);
   }
   for (const id of [...state.trails.keys()]) if (!present.has(id)) state.trails.delete(id);
 }

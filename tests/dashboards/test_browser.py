@@ -36,6 +36,7 @@ START_S = 90.0  # wall seconds for a process to come up
 MOVED_M = 1.0  # a vehicle "moves" if it went at least this far between two looks
 LOOK_GAP_SIM_S = 1.0  # simulated seconds at least between the two looks (13.9 m at 50 km/h)
 SCREENSHOT_AT_S = 90.0  # simulated time of the live screenshot (traffic has built up)
+TRAIL_GAP_MAX_M = 10.0  # trail points: every 0.5 s simulated, at most 16 m/s * 0.5 s apart
 MIN_COUNTED_SHARE = 0.5  # of the run's steps the dashboard must have counted (it joins late)
 GAUGE_ROUNDING_M = 1e-4  # the frame rounds distances to 4 decimals
 
@@ -135,6 +136,13 @@ def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
             f"window.cosimDashboard.last.t >= {SCREENSHOT_AT_S}", timeout=START_S * 1000
         )
         save(page, tmp_path, "dashboard.png")
+        # trails are the sim's samples, not chords between snapshots seconds apart
+        gaps = page.evaluate(
+            "[...window.cosimDashboard.trails.values()].filter(t => t.length > 1).map(t =>"
+            " Math.max(...t.slice(1).map((p, i) => Math.hypot(p[0] - t[i][0], p[1] - t[i][1]))))"
+        )
+        assert gaps, "no trail on the page"
+        assert max(gaps) <= TRAIL_GAP_MAX_M, gaps
         # the run's end reaches the page
         page.wait_for_function(
             "window.cosimDashboard.last && window.cosimDashboard.last.ended !== null",

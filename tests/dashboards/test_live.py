@@ -12,7 +12,7 @@ import pytest
 from cosim import messages as msg
 from cosim.bus import Bus, BusConfig
 from cosim.keys import Keys
-from cosim.watch import WatchFeed
+from cosim.watch import TRAIL_EVERY_STEPS, WatchFeed
 from dashboards.live import LiveSource, RunNotFoundError, fetch_config
 from dashboards.model import Board
 
@@ -189,3 +189,35 @@ def test_fetch_config_reads_the_sims_scenario_and_names_a_missing_run(buses):
     assert fetch_config(dash, keys, wait_s=WAIT_S)["name"] == "four_way"
     with pytest.raises(RunNotFoundError, match=r"no run 'nobody' answered.*--run nobody"):
         fetch_config(dash, Keys("nobody"), wait_s=0.5)
+
+
+def test_trail_samples_reach_the_page_between_watches(buses):
+    """Trail samples every TRAIL_EVERY_STEPS steps travel in the watches; a page's stream
+    asks for the points after the last one it got."""
+    dash, sim = buses
+    keys = Keys("live-4")
+    board = Board(run=keys.run)
+    source = LiveSource(dash, keys, board).start()
+    feed = WatchFeed(sim, keys, period=3600.0)  # the first watch, then only the flush
+    steps = 2 * TRAIL_EVERY_STEPS + 1  # samples at steps 0, E and 2E
+    try:
+        wait_until(lambda: feed.interest.any, "the sim to see the dashboard's subscriber")
+        for k in range(steps):
+            xs = [float(k), 30.0 + k]
+            X = np.zeros((2, 6))
+            X[:, 0] = xs
+            feed.trail(k, ["v0", "v1"], X, [True, True])
+            sim_step(feed, keys.run, k, xs, None)
+        feed.flush()
+        wait_until(lambda: board.trail_seq == 6, "six trail points")
+    finally:
+        source.stop()
+    points = board.frame(trail_since=-1)["trail"]
+    sample_steps = [0, TRAIL_EVERY_STEPS, 2 * TRAIL_EVERY_STEPS]
+    assert points == [
+        [v, float(k) + (30.0 if v == "v1" else 0.0), 0.0]
+        for k in sample_steps
+        for v in ("v0", "v1")
+    ]
+    later = board.frame(trail_since=3)
+    assert later["trail"] == points[4:] and later["trail_seq"] == 5
