@@ -587,6 +587,11 @@ def open_run(run_dir: Path) -> RunFolder:
     from cosim.scenario import load_scenario
 
     run_dir = Path(run_dir)
+    if run_dir.is_file():
+        raise NotARunFolder(
+            f"{run_dir}: a file, not a folder (expected the run folder of `cosim run`, "
+            f"e.g. {run_dir.parent})"
+        )
     if not run_dir.is_dir():
         raise NotARunFolder(f"{run_dir}: no such folder (expected a run folder of `cosim run`)")
     missing = [n for n in (*RUN_FILES, "record") if not (run_dir / n).exists()]

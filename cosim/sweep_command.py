@@ -186,6 +186,7 @@ def run(args: argparse.Namespace) -> int:
             base["run.seed"] = args.seed
         if args.no_cbf:
             base["cbf.enabled"] = False
+        load_scenario(args.scenario, base)  # the scenario itself first: its error is its own
         scenarios = []
         for settings in combos:  # every combination loads, or nothing runs
             try:

@@ -111,6 +111,7 @@ def test_a_damaged_record_does_not_pass(run_dir, validator, tmp_path) -> None:
     ("make", "needle"),
     [
         (lambda p: None, "no such folder"),
+        (lambda p: p.write_text("{}"), "a file, not a folder"),
         (lambda p: p.mkdir(), "not a run folder"),
         (lambda p: (p.mkdir(), (p / "config.json").write_text("{}")), "manifest.json"),
     ],

@@ -68,6 +68,13 @@ def test_bad_set_exits_2_before_anything_runs(sets, needle, tmp_path, capsys) ->
     assert not out.exists()
 
 
+def test_an_unknown_scenario_is_named_as_such(tmp_path, capsys) -> None:
+    argv = ["sweep", "nosuchscenario", "--set", "tracker.alpha=10,20", "--out", str(tmp_path / "o")]
+    assert main(argv) == EXIT_BAD_INPUT
+    err = capsys.readouterr().err
+    assert err.startswith("cosim sweep: scenario 'nosuchscenario'"), err  # not "--set ..."
+
+
 def test_a_non_empty_out_exits_2(tmp_path, capsys) -> None:
     (tmp_path / "keep.txt").write_text("x")
     assert main(["sweep", "four_way", "--set", "tracker.alpha=10", "--out", str(tmp_path)]) == 2
