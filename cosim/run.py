@@ -41,7 +41,7 @@ from cosim.planner_node import PlannerNode
 from cosim.recorder import Recorder
 from cosim.report import build_report, write_report
 from cosim.sim_node import SimNode
-from cosim.sumo_bridge import SumoBridge
+from cosim.sumo_bridge import DepartureGuard, SumoBridge
 from planner import CrossingPlanner
 from sumo_scenarios.network import read_junction
 from tracker.fleet_kernel import FleetKernel
@@ -244,6 +244,13 @@ def run_embedded(
         scenario.run.dt_sumo,
         scenario.run.seed,
         scenario.automated_types,
+        departures=DepartureGuard(
+            scenario.files.routes,
+            out_dir,
+            brake=-scenario.planner.a_min,
+            gap=scenario.planner.standstill_gap,
+            d_min=scenario.cbf.d_min,
+        ),
     )
     wall0 = time.perf_counter()
     duration = scenario.run.duration

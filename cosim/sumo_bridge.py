@@ -10,7 +10,10 @@ SUMO runs headless with the options that keep evidence (DESIGN.md):
 * ``--time-to-teleport -1``: no teleports (a stuck vehicle stays stuck, visibly);
 * the SSM device on the automated vehicle types only (TTC, DRAC, PET);
 * ``tripinfo``, ``collision``, ``statistic`` and ``ssm`` outputs and SUMO's log
-  in the run folder.
+  in the run folder;
+* with a :class:`DepartureGuard` (``cosim run`` always has one) the sim, not SUMO,
+  inserts the route file's vehicles, each once its entry is safe for the automated
+  stack (SUMO gets the file's vTypes and routes only).
 
 Positions here are SUMO's own (front bumper, degrees clockwise from north);
 :mod:`cosim.frames` converts them. A vehicle under co-simulation control gets
@@ -24,9 +27,11 @@ from __future__ import annotations
 
 import contextlib
 import logging
+import math
 import os
 import sys
-from dataclasses import dataclass
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
 
@@ -135,6 +140,9 @@ class SumoBridge:
         vType ids under co-simulation control (equipped with the SSM device).
     extra_args : tuple of str
         More SUMO options (appended last).
+    departures : cosim.departures.DepartureGuard, optional
+        The sim inserts the route file's vehicles itself, each once its entry is safe
+        (SUMO gets the routes without vehicles); without it SUMO inserts them.
     """
 
     def __init__(
@@ -146,6 +154,7 @@ class SumoBridge:
         automated_types: tuple[str, ...],
         extra_args: tuple[str, ...] = (),
         ssm: bool = True,
+        departures=None,
     ) -> None:
         self.sumocfg = Path(sumocfg)
         self.out_dir = Path(out_dir).resolve()  # SUMO resolves relative outputs against the sumocfg
@@ -154,6 +163,7 @@ class SumoBridge:
         self.automated_types = tuple(automated_types)
         self.extra_args = tuple(extra_args)
         self.ssm = ssm
+        self.departures = departures  # a cosim.departures.DepartureGuard, or SUMO inserts
         self._open = False
         self._types: dict[str, str] = {}
         self._routes: dict[str, tuple[str, ...]] = {}
@@ -198,6 +208,8 @@ class SumoBridge:
             "--no-warnings",
             "false",
         ]
+        if self.departures is not None:  # vTypes and routes only: the sim adds the vehicles
+            cmd += ["--route-files", str(self.departures.without_vehicles)]
         return cmd + list(self.extra_args)
 
     def start(self) -> None:
@@ -227,6 +239,8 @@ class SumoBridge:
     def step(self) -> StepView:
         """Advance SUMO by one step and read every vehicle."""
         try:
+            if self.departures is not None:
+                self.departures.release(self.time + self.dt_sumo)
             libsumo.simulationStep()
         except Exception as exc:
             raise SumoError(f"SUMO step at t = {self.time:.2f} s failed: {exc}") from None
@@ -334,3 +348,175 @@ class SumoBridge:
                     libsumo.close()
             finally:
                 self._open = False
+
+
+# --- departures held until their entry is safe ------------------------------------
+MARGIN_M = 1.0  # added to every required distance
+LANE_SPACING_M = 3.2  # centre distance of two adjacent lanes of the scenarios (lane width)
+
+
+@dataclass
+class Departure:
+    id: str
+    depart: float
+    attrs: dict[str, str]
+    lane: str = ""  # lane id of the entry (first edge + departLane)
+
+
+@dataclass
+class DepartureGuard:
+    """Holds and releases the vehicles of ``routes``.
+    Departures held until their entry is safe for the automated stack.
+
+    SUMO inserts a vehicle when its own car-following model says the lane ahead is free
+    (with the vType's ``decel``, against the leader on the same lane only). At a network
+    boundary with a queue that has grown back to it, that put vehicles 3.2 m beside a
+    stopped vehicle on the parallel lane, or at 13.89 m/s right behind a queue the
+    planner (which brakes at ``planner.a_min``) cannot stop for: in ``four_way_dense``
+    87 % of the pair-steps below 5 m started within 1.1 s of such an insertion.
+
+    So the sim inserts the scenario's vehicles itself: SUMO is started with the route
+    file's vTypes and routes but without its ``<vehicle>`` elements (a copy in the run
+    folder), and :meth:`DepartureGuard.release`, called before every SUMO step, adds each
+    vehicle that is due (``libsumo.vehicle.add`` with its own type, route, lane, position
+    and speed) once its entry is clear:
+
+    * on its lane, the nearest vehicle ahead is far enough for a vehicle inserted at the
+      lane's speed limit to stop behind it braking at ``brake`` [m/s^2] with ``gap`` [m]
+      left (its own speed counted);
+    * on a parallel lane (same edge, same direction, passenger traffic allowed) the same
+      with the longitudinal offset ``abreast`` [m] in place of the gap: the offset below
+      which two vehicles side by side are closer than ``d_min`` (the planner's rule for
+      parallel lanes, docs/planner.md).
+
+    A held vehicle waits outside the network, as it would upstream; vehicles of one lane
+    keep their order (a held one holds the ones behind it on that lane). Every hold is
+    counted (:attr:`DepartureGuard.held_s`) for the report; SUMO's ``tripinfo``
+    ``depart`` is the time the sim added the vehicle.
+
+
+    Parameters
+    ----------
+    routes : Path
+        The scenario's route file.
+    out_dir : Path
+        Run folder: the copy without vehicles is written there.
+    brake : float
+        Deceleration a newly inserted vehicle can count on [m/s^2] (``-planner.a_min``).
+    gap : float
+        Bumper gap left behind a stopped leader [m] (``planner.standstill_gap``).
+    d_min : float
+        Spacing spec [m]; with ``margin`` it gives the parallel-lane offset.
+    """
+
+    routes: Path
+    out_dir: Path
+    brake: float = 3.0
+    gap: float = 2.5
+    d_min: float = 5.0
+    margin: float = 0.5
+    pending: list[Departure] = field(default_factory=list)
+    held_s: dict[str, float] = field(default_factory=dict)  # vehicle -> seconds held
+
+    def __post_init__(self) -> None:
+        tree = ET.parse(self.routes)
+        root = tree.getroot()
+        self._route_edges = {
+            r.get("id"): r.get("edges", "").split() for r in root.iter("route") if r.get("id")
+        }
+        for el in [e for e in root if e.tag in ("vehicle", "trip", "flow")]:
+            if el.tag != "vehicle" or el.get("route") not in self._route_edges:
+                raise ValueError(
+                    f"{self.routes}: <{el.tag} id={el.get('id')!r}>: expected <vehicle> "
+                    f"elements with a route id (the sim inserts them itself)"
+                )
+            root.remove(el)
+            self.pending.append(
+                Departure(el.get("id", ""), float(el.get("depart", "0")), dict(el.attrib))
+            )
+        self.pending.sort(key=lambda d: d.depart)  # stable: the file's order among equals
+        self.without_vehicles = Path(self.out_dir) / "routes-without-vehicles.rou.xml"
+        self.out_dir.mkdir(parents=True, exist_ok=True)
+        tree.write(self.without_vehicles, encoding="utf-8", xml_declaration=True)
+        self._parallel: dict[str, list[str]] = {}
+        self._waiting_since: dict[str, float] = {}
+
+    @property
+    def abreast(self) -> float:
+        """Longitudinal offset [m] below which two vehicles on lanes 3.2 m apart are too close."""
+        return math.sqrt(max((self.d_min + self.margin) ** 2 - LANE_SPACING_M**2, 0.0))
+
+    def _entry(self, d: Departure) -> str:
+        if not d.lane:
+            first = self._route_edges[d.attrs["route"]][0]
+            d.lane = f"{first}_{int(d.attrs.get('departLane', '0'))}"
+        return d.lane
+
+    def _parallel_lanes(self, lane: str) -> list[str]:
+        """The other lanes of ``lane``'s edge that passenger cars may use (not the median)."""
+        if lane not in self._parallel:
+            edge = libsumo.lane.getEdgeID(lane)
+            others = (f"{edge}_{i}" for i in range(libsumo.edge.getLaneNumber(edge)))
+            self._parallel[lane] = [
+                o for o in others if o != lane and "passenger" not in libsumo.lane.getDisallowed(o)
+            ]
+        return self._parallel[lane]
+
+    def _clear(self, lane: str, length: float) -> bool:
+        v_in = libsumo.lane.getMaxSpeed(lane)
+        for other, offset in (
+            (lane, None),
+            *((p, self.abreast) for p in self._parallel_lanes(lane)),
+        ):
+            for vid in libsumo.lane.getLastStepVehicleIDs(other):
+                front = libsumo.vehicle.getLanePosition(vid)
+                v = libsumo.vehicle.getSpeed(vid)
+                brake = max(0.0, v_in**2 - v**2) / (2.0 * self.brake)
+                if offset is None:  # same lane: its back against the new vehicle's front
+                    have = front - libsumo.vehicle.getLength(vid) - length
+                    need = self.gap + brake + MARGIN_M
+                else:  # parallel lane: centre against centre, along the lanes
+                    have = (front - 0.5 * libsumo.vehicle.getLength(vid)) - 0.5 * length
+                    need = offset + brake + MARGIN_M
+                if have < need:
+                    return False
+        return True
+
+    def release(self, t_next: float) -> list[str]:
+        """Add the vehicles due by ``t_next`` whose entry is clear; returns their ids."""
+        added, blocked = [], set()
+        keep = []
+        for d in self.pending:
+            if d.depart > t_next + 1e-9:
+                keep.append(d)
+                continue
+            lane = self._entry(d)
+            length = float(d.attrs.get("length", 0.0)) or self._type_length(d)
+            if lane in blocked or not self._clear(lane, length):
+                blocked.add(lane)
+                self._waiting_since.setdefault(d.id, d.depart)
+                keep.append(d)
+                continue
+            a = d.attrs
+            libsumo.vehicle.add(
+                d.id,
+                a["route"],
+                typeID=a.get("type", "DEFAULT_VEHTYPE"),
+                depart="now",
+                departLane=a.get("departLane", "first"),
+                departPos=a.get("departPos", "base"),
+                departSpeed=a.get("departSpeed", "0"),
+            )
+            since = self._waiting_since.pop(d.id, None)
+            if since is not None:
+                self.held_s[d.id] = t_next - since
+            added.append(d.id)
+        self.pending = keep
+        return added
+
+    def _type_length(self, d: Departure) -> float:
+        type_id = d.attrs.get("type", "DEFAULT_VEHTYPE")
+        try:
+            return float(libsumo.vehicletype.getLength(type_id))
+        except libsumo.TraCIException:  # a distribution: the longest member is not known here
+            return 5.0
