@@ -39,7 +39,13 @@ def test_a_traced_run_orders_every_steps_events_across_processes(tmp_path: Path)
     assert min(cols["fleet 1: compute"]) > 0
     for part in ("fleet 1: world hop", "fleet 1: compute", "sim: wait for the answers"):
         assert all(p < s for p, s in zip(cols[part], cols["step"], strict=True)), part
-    wait_floor = [
+    # the sim's put starts both the world hop and its own wait: from the start of the put
+    # to the answers, at least the hop and the compute passed
+    since_put = [
+        w + p
+        for w, p in zip(cols["sim: wait for the answers"], cols["sim: world put"], strict=True)
+    ]
+    floor = [
         h + c for h, c in zip(cols["fleet 1: world hop"], cols["fleet 1: compute"], strict=True)
     ]
-    assert all(w > f for w, f in zip(cols["sim: wait for the answers"], wait_floor, strict=True))
+    assert all(w >= f for w, f in zip(since_put, floor, strict=True))
