@@ -99,6 +99,7 @@ def vehicle_groups(ids) -> list[tuple[str, np.ndarray]]:
     return sorted(((names[codes[p[0]]], p) for p in parts), key=lambda item: item[0])
 
 
+DEPARTURES_FILE = "departures.json"  # written by cosim run: held and never-inserted departures
 MAX_EPISODES = 100  # spacing episodes listed in report.json (the longest; all are counted)
 
 
@@ -466,6 +467,15 @@ def build_report(
     traffic = traffic_from_tripinfo(
         run_dir / OUTPUT_FILES["tripinfo"], tuple(automated), simulated or None
     )
+    entry = _json_or_none(run_dir / DEPARTURES_FILE)
+    if entry is not None:
+        held = [float(v) for v in entry.get("held_s", {}).values()]
+        traffic["entry"] = {
+            "held": len(held),
+            "held_mean_s": float(np.mean(held)) if held else None,
+            "held_max_s": float(np.max(held)) if held else None,
+            "not_inserted": len(entry.get("not_inserted", [])),
+        }
     n_auto = len(auto_ids)
     n_human = len(set(pc.unique(vehicles["id"]).to_pylist()) - auto_ids)
     reasons = []

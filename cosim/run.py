@@ -367,6 +367,14 @@ def run_embedded(
         "sim": sim.rejected.as_dict(),
         **{f.name: f.rejected.as_dict() for f in fleet_nodes},
     }
+    guard = bridge.departures
+    write_json(
+        out_dir / "departures.json",
+        {
+            "held_s": guard.held_s,  # vehicle -> seconds it waited beyond its depart time
+            "not_inserted": [d.id for d in guard.pending if d.depart <= bridge_time(sim)],
+        },
+    )
     man.update(complete=not interrupted, interrupted=interrupted, record_rows=rows)
     write_json(out_dir / "manifest.json", man)
     report = build_report(

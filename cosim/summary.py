@@ -39,6 +39,13 @@ def summary_text(report: dict) -> str:
         f"{_cm(tr['lateral']['p95'])}, peak {_cm(tr['position']['peak'])} / "
         f"{_cm(tr['lateral']['peak'])}",
     ]
+    entry = report.get("traffic", {}).get("entry")
+    if entry and (entry["held"] or entry["not_inserted"]):
+        lines.append(
+            f"entry: {entry['held']} departures held until their entry was safe (mean "
+            f"{_m(entry['held_mean_s'], 's', 1)}, max {_m(entry['held_max_s'], 's', 1)}), "
+            f"{entry['not_inserted']} due and not yet inserted at the end"
+        )
     nf = report["tracking"].get("never_filtered")
     if nf and nf["vehicles"]:
         e = nf["errors"]

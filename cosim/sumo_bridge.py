@@ -439,6 +439,7 @@ class DepartureGuard:
         self.out_dir.mkdir(parents=True, exist_ok=True)
         tree.write(self.without_vehicles, encoding="utf-8", xml_declaration=True)
         self._parallel: dict[str, list[str]] = {}
+        self._released: dict[str, str] = {}  # vehicle -> entry edge, once added
         self._waiting_since: dict[str, float] = {}
 
     @property
@@ -485,14 +486,20 @@ class DepartureGuard:
     def release(self, t_next: float) -> list[str]:
         """Add the vehicles due by ``t_next`` whose entry is clear; returns their ids."""
         added, blocked = [], set()
+        # an edge with a vehicle added but not yet in the network (this call, or SUMO's
+        # own insertion still waiting) takes nobody else at its start: the lane's vehicle
+        # list does not show that vehicle yet
+        pending = libsumo.simulation.getPendingVehicles()
+        busy_edges = {self._released[v] for v in pending if v in self._released}
         keep = []
         for d in self.pending:
             if d.depart > t_next + 1e-9:
                 keep.append(d)
                 continue
             lane = self._entry(d)
+            edge = lane.rsplit("_", 1)[0]
             length = float(d.attrs.get("length", 0.0)) or self._type_length(d)
-            if lane in blocked or not self._clear(lane, length):
+            if lane in blocked or edge in busy_edges or not self._clear(lane, length):
                 blocked.add(lane)
                 self._waiting_since.setdefault(d.id, d.depart)
                 keep.append(d)
@@ -507,6 +514,8 @@ class DepartureGuard:
                 departPos=a.get("departPos", "base"),
                 departSpeed=a.get("departSpeed", "0"),
             )
+            self._released[d.id] = edge
+            busy_edges.add(edge)
             since = self._waiting_since.pop(d.id, None)
             if since is not None:
                 self.held_s[d.id] = t_next - since

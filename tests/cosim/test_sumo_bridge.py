@@ -130,3 +130,60 @@ def test_the_command_keeps_evidence_options(tmp_path) -> None:
     assert pairs["--time-to-teleport"] == "-1"
     assert pairs["--seed"] == "7"
     assert pairs["--step-length"] == repr(DT_S)
+
+
+ABREAST_ROUTES = """<routes>
+    <vType id="automated" vClass="passenger" length="4.8" width="1.8" minGap="2.5"
+           accel="3.0" decel="6.0" emergencyDecel="9.0" maxSpeed="20.0" sigma="0.0"/>
+    <route id="S_N" edges="S2C C2N"/>
+    <vehicle id="a" type="automated" route="S_N" depart="1.0" departLane="1"
+             departPos="base" departSpeed="max"/>
+    <vehicle id="b" type="automated" route="S_N" depart="1.0" departLane="0"
+             departPos="base" departSpeed="max"/>
+</routes>
+"""
+GUARD_STEPS = 40  # 4 s: both are in
+
+
+def _insert_two_abreast(tmp_path: Path, guarded: bool):
+    """Two vehicles due at the same time on the two lanes of one edge; SUMO drives them.
+    Returns each one's first step in the network and their centre distance then."""
+    from cosim.sumo_bridge import DepartureGuard
+
+    folder = tmp_path / ("guarded" if guarded else "sumo")
+    folder.mkdir()
+    (folder / "r.rou.xml").write_text(ABREAST_ROUTES)
+    cfg = folder / "r.sumocfg"
+    cfg.write_text(
+        f"""<configuration><input><net-file value="{NET}"/>
+        <route-files value="{folder / "r.rou.xml"}"/></input></configuration>"""
+    )
+    guard = DepartureGuard(folder / "r.rou.xml", folder / "out") if guarded else None
+    bridge = SumoBridge(cfg, folder / "out", DT_S, 1, ("automated",), departures=guard)
+    bridge.start()
+    first: dict[str, int] = {}
+    distance_when_both = math.nan
+    try:
+        for k in range(GUARD_STEPS):
+            view = bridge.step()
+            for vid in view.vehicles:
+                first.setdefault(vid, k)
+            if len(view.vehicles) == 2 and math.isnan(distance_when_both):
+                a, b = view.vehicles["a"], view.vehicles["b"]
+                distance_when_both = math.hypot(a.x_front - b.x_front, a.y_front - b.y_front)
+    finally:
+        bridge.close()
+    return first, distance_when_both, guard
+
+
+def test_sumo_alone_inserts_two_vehicles_abreast(tmp_path) -> None:
+    first, distance, _ = _insert_two_abreast(tmp_path, guarded=False)
+    assert first["a"] == first["b"]  # the same step, side by side on lanes 3.2 m apart
+    assert distance == pytest.approx(3.2, abs=POSITION_TOL_M)
+
+
+def test_the_guard_holds_a_departure_beside_a_vehicle_until_it_is_clear(tmp_path) -> None:
+    first, distance, guard = _insert_two_abreast(tmp_path, guarded=True)
+    assert set(first) == {"a", "b"} and first["b"] > first["a"]
+    assert distance >= 5.0  # the d_min of the guard's defaults
+    assert guard.held_s["b"] > 0 and "a" not in guard.held_s
