@@ -70,6 +70,13 @@ class PlannerParams:
         Resampling step and curved-part knot spacing [m] of the path.
     tail_time : float
         Duration [s] of the final constant-speed piece after the exit ramp.
+    insertion_room : bool
+        Keep room in every plan for a vehicle inserted at ``v_max`` at the start of the
+        parallel lane (no stop closer than about 39 m to the edge start). Needed only
+        when SUMO inserts vehicles on its own; ``cosim run`` holds every departure until
+        its entry is safe (docs/cosim.md, "Departures"), so the scenarios set it false:
+        with it on, a vehicle behind a queue near the boundary found no plan and drove
+        up beside the queue (four_way_dense t = 239.5 s).
     """
 
     policy: str = "fcfs"
@@ -95,6 +102,7 @@ class PlannerParams:
     smoothing_length: float = 2.0
     sample_spacing: float = 0.5
     tail_time: float = 5.0
+    insertion_room: bool = False
 
     def __post_init__(self) -> None:
         if self.policy not in POLICIES:
@@ -110,7 +118,7 @@ class PlannerParams:
             "commit_margin",
         }
         for field in fields(self):
-            if field.name == "policy":
+            if field.name in ("policy", "insertion_room"):
                 continue
             value = getattr(self, field.name)
             if field.name in negative:

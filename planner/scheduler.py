@@ -474,20 +474,21 @@ class CrossingPlanner:
     ) -> bool:
         if leaders is None:
             leaders = _Leaders(self, route, s, reservations, t)
-        if not leaders.profiles and not (route.parallel and t_a > t + INSERTION_GRACE):
+        room = self.params.insertion_room and bool(route.parallel) and t_a > t + INSERTION_GRACE
+        if not leaders.profiles and not room:
             return True
         n = math.ceil((t_a - t) / SPACING_SAMPLE - 1e-9) + 1
         leaders.ensure(n)
         times = leaders.grid[:n]
         mine, speed, _ = profile.evaluate(times)
-        if route.parallel and t_a > t + INSERTION_GRACE:
+        if room:
             # room for an insertion beside: SUMO inserts at the start of the parallel lane
             # at up to v_max whatever is on this lane; that vehicle must be able to stop
             # behind us at |a_min| (a stop closer than ~39 m to the edge start is not)
             late = times >= t + INSERTION_GRACE
-            room = mine - self.params.reference_to_rear - max(route.parallel.values())
+            free = mine - self.params.reference_to_rear - max(route.parallel.values())
             closing = np.maximum(self.params.v_max - speed, 0.0)
-            if np.any(late & (room < closing * closing * self._closing_scale - 1e-6)):
+            if np.any(late & (free < closing * closing * self._closing_scale - 1e-6)):
                 return False
         for minimum, theirs_all, their_speed_all in zip(
             leaders.minimum, leaders.positions, leaders.speeds, strict=True

@@ -252,9 +252,12 @@ def test_no_stop_where_a_vehicle_inserted_beside_cannot_stop_behind(scenario_pla
     passed beside it): SUMO inserts at the start of the parallel lane at v_max whatever
     stands on this lane, and that vehicle needs 4.47 + 13.89^2 / (2 * 3) m to stop behind.
     A plan may not stop closer than that (about 39 m) to the edge start."""
+    from dataclasses import replace
+
     from planner.speed_profile import pieces_to_profile
 
     planner = _planner(scenario_planner)
+    planner.params = replace(planner.params, insertion_room=True)  # the rule under test
     route = planner.routes["W2C_0>C2S_0"]
     params = planner.params
 
@@ -269,6 +272,9 @@ def test_no_stop_where_a_vehicle_inserted_beside_cannot_stop_behind(scenario_pla
     assert not planner._spacing_ok(route, 2.4, stop_at(short), [], 0.0, 25.0)
     assert planner._spacing_ok(route, 2.4, stop_at(long_), [], 0.0, 25.0)
     assert params.reference_to_rear == pytest.approx(2.4)
+    # off (the scenarios: cosim holds unsafe departures), the short stop is allowed
+    planner.params = replace(planner.params, insertion_room=False)
+    assert planner._spacing_ok(route, 2.4, stop_at(short), [], 0.0, 25.0)
 
 
 REPLAN_STEP_S = 0.1  # planner step of the co-simulation
