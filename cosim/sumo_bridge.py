@@ -415,7 +415,7 @@ class DepartureGuard:
     gap: float = 2.5
     d_min: float = 5.0
     margin: float = 0.5
-    pending: list[Departure] = field(default_factory=list)
+    order: list[Departure] = field(default_factory=list)  # every departure, by depart time
     held_s: dict[str, float] = field(default_factory=dict)  # vehicle -> seconds held
 
     def __post_init__(self) -> None:
@@ -431,10 +431,12 @@ class DepartureGuard:
                     f"elements with a route id (the sim inserts them itself)"
                 )
             root.remove(el)
-            self.pending.append(
+            self.order.append(
                 Departure(el.get("id", ""), float(el.get("depart", "0")), dict(el.attrib))
             )
-        self.pending.sort(key=lambda d: d.depart)  # stable: the file's order among equals
+        self.order.sort(key=lambda d: d.depart)  # stable: the file's order among equals
+        self._next = 0  # order[_next:] are not due yet
+        self._due: list[Departure] = []  # due and not added yet (held), in order
         self.without_vehicles = Path(self.out_dir) / "routes-without-vehicles.rou.xml"
         self.out_dir.mkdir(parents=True, exist_ok=True)
         tree.write(self.without_vehicles, encoding="utf-8", xml_declaration=True)
@@ -483,26 +485,33 @@ class DepartureGuard:
                     return False
         return True
 
+    @property
+    def pending(self) -> list[Departure]:
+        """Departures not added yet: the held ones, then those not due."""
+        return self._due + self.order[self._next :]
+
     def release(self, t_next: float) -> list[str]:
         """Add the vehicles due by ``t_next`` whose entry is clear; returns their ids."""
+        while self._next < len(self.order) and self.order[self._next].depart <= t_next + 1e-9:
+            self._due.append(self.order[self._next])
+            self._next += 1
+        if not self._due:  # most steps: nothing due, no call into SUMO
+            return []
         added, blocked = [], set()
         # an edge with a vehicle added but not yet in the network (this call, or SUMO's
         # own insertion still waiting) takes nobody else at its start: the lane's vehicle
         # list does not show that vehicle yet
-        pending = libsumo.simulation.getPendingVehicles()
-        busy_edges = {self._released[v] for v in pending if v in self._released}
-        keep = []
-        for d in self.pending:
-            if d.depart > t_next + 1e-9:
-                keep.append(d)
-                continue
+        waiting = libsumo.simulation.getPendingVehicles()
+        busy_edges = {self._released[v] for v in waiting if v in self._released}
+        held = []
+        for d in self._due:
             lane = self._entry(d)
             edge = lane.rsplit("_", 1)[0]
             length = float(d.attrs.get("length", 0.0)) or self._type_length(d)
             if lane in blocked or edge in busy_edges or not self._clear(lane, length):
                 blocked.add(lane)
                 self._waiting_since.setdefault(d.id, d.depart)
-                keep.append(d)
+                held.append(d)
                 continue
             a = d.attrs
             libsumo.vehicle.add(
@@ -520,7 +529,7 @@ class DepartureGuard:
             if since is not None:
                 self.held_s[d.id] = t_next - since
             added.append(d.id)
-        self.pending = keep
+        self._due = held
         return added
 
     def _type_length(self, d: Departure) -> float:
