@@ -352,7 +352,6 @@ class SumoBridge:
 
 # --- departures held until their entry is safe ------------------------------------
 MARGIN_M = 1.0  # added to every required distance
-LANE_SPACING_M = 3.2  # centre distance of two adjacent lanes of the scenarios (lane width)
 
 
 @dataclass
@@ -440,14 +439,15 @@ class DepartureGuard:
         self.without_vehicles = Path(self.out_dir) / "routes-without-vehicles.rou.xml"
         self.out_dir.mkdir(parents=True, exist_ok=True)
         tree.write(self.without_vehicles, encoding="utf-8", xml_declaration=True)
-        self._parallel: dict[str, list[str]] = {}
+        self._parallel: dict[str, list[tuple[str, float]]] = {}
+        self._lengths: dict[str, float] = {}  # vType id -> length
         self._released: dict[str, str] = {}  # vehicle -> entry edge, once added
         self._waiting_since: dict[str, float] = {}
 
-    @property
-    def abreast(self) -> float:
-        """Longitudinal offset [m] below which two vehicles on lanes 3.2 m apart are too close."""
-        return math.sqrt(max((self.d_min + self.margin) ** 2 - LANE_SPACING_M**2, 0.0))
+    def abreast(self, lateral: float) -> float:
+        """Longitudinal offset [m] below which two vehicles ``lateral`` metres apart across
+        the lanes are closer than ``d_min + margin`` (4.47 m for the scenarios' 3.2 m)."""
+        return math.sqrt(max((self.d_min + self.margin) ** 2 - lateral**2, 0.0))
 
     def _entry(self, d: Departure) -> str:
         if not d.lane:
@@ -455,22 +455,30 @@ class DepartureGuard:
             d.lane = f"{first}_{int(d.attrs.get('departLane', '0'))}"
         return d.lane
 
-    def _parallel_lanes(self, lane: str) -> list[str]:
-        """The other lanes of ``lane``'s edge that passenger cars may use (not the median)."""
+    def _parallel_lanes(self, lane: str) -> list[tuple[str, float]]:
+        """The other lanes of ``lane``'s edge that passenger cars may use (not a median),
+        each with its ``abreast`` offset from the lanes' centre distance (their widths)."""
         if lane not in self._parallel:
-            edge = libsumo.lane.getEdgeID(lane)
-            others = (f"{edge}_{i}" for i in range(libsumo.edge.getLaneNumber(edge)))
-            self._parallel[lane] = [
-                o for o in others if o != lane and "passenger" not in libsumo.lane.getDisallowed(o)
+            edge, index = lane.rsplit("_", 1)
+            widths = [
+                libsumo.lane.getWidth(f"{edge}_{i}")
+                for i in range(libsumo.edge.getLaneNumber(edge))
             ]
+            i = int(index)
+            out = []
+            for j, w in enumerate(widths):
+                other = f"{edge}_{j}"
+                if j == i or "passenger" in libsumo.lane.getDisallowed(other):
+                    continue
+                lo, hi = sorted((i, j))
+                lateral = 0.5 * (widths[i] + w) + sum(widths[lo + 1 : hi])
+                out.append((other, self.abreast(lateral)))
+            self._parallel[lane] = out
         return self._parallel[lane]
 
     def _clear(self, lane: str, length: float) -> bool:
         v_in = libsumo.lane.getMaxSpeed(lane)
-        for other, offset in (
-            (lane, None),
-            *((p, self.abreast) for p in self._parallel_lanes(lane)),
-        ):
+        for other, offset in ((lane, None), *self._parallel_lanes(lane)):
             for vid in libsumo.lane.getLastStepVehicleIDs(other):
                 front = libsumo.vehicle.getLanePosition(vid)
                 v = libsumo.vehicle.getSpeed(vid)
@@ -534,7 +542,9 @@ class DepartureGuard:
 
     def _type_length(self, d: Departure) -> float:
         type_id = d.attrs.get("type", "DEFAULT_VEHTYPE")
-        try:
-            return float(libsumo.vehicletype.getLength(type_id))
-        except libsumo.TraCIException:  # a distribution: the longest member is not known here
-            return 5.0
+        if type_id not in self._lengths:
+            try:
+                self._lengths[type_id] = float(libsumo.vehicletype.getLength(type_id))
+            except libsumo.TraCIException:  # a distribution: its members are not known here
+                self._lengths[type_id] = 5.0
+        return self._lengths[type_id]
