@@ -38,6 +38,51 @@ from tracker.fleet_kernel import FleetKernel
 
 log = logging.getLogger(__name__)
 N_STATUS_CODES = max(FilterStatus) + 1  # rows of the per-step status tally
+# m: the tracker's reference is never more than this far behind the vehicle's predicted
+# position along the direction of travel (see hold_reference_ahead)
+AHEAD_CAP = 0.5
+
+
+def hold_reference_ahead(
+    X: np.ndarray, R: np.ndarray, Rdot: np.ndarray, horizon: float, psi_rest: np.ndarray
+) -> None:
+    """Move the tracker's references forward (in place) where the vehicle is far ahead of them.
+
+    The NR law aims the predicted position ``g`` (about ``x + v T``) at ``r(t + T)``. A
+    vehicle the safety filter pushes ahead of its plan (escape forward from a vehicle
+    closing from behind) has its reference *behind* it; aiming at a point behind steers
+    the vehicle round, and with the along-track error of 1.5 m or more the steering
+    swung to its limit until the vehicle left its lane (four_way_mixed 600 s,
+    N_E_1.0 at t = 336-340 s, a collision; ``tests/cosim/test_fleet_ahead.py``). Here
+    the along-track excess beyond :data:`AHEAD_CAP` is removed from the references of
+    every substep (``R[:, :-1]``; ``R[:, -1]``, the step's reported reference, is
+    kept): the tracker then brakes as for an error of ``AHEAD_CAP`` and steers on the
+    lateral error only, and the plan's own error is what the report and the planner's
+    re-plan threshold see.
+
+    Parameters
+    ----------
+    X : (N, 6) ndarray
+        Plant states.
+    R, Rdot : (N, n + 1, 2) ndarray
+        Reference positions and velocities (substeps, then the step's end).
+    horizon : float
+        The tracker's horizon T [s].
+    psi_rest : (N,) ndarray
+        Path heading [rad] for references at rest (their direction of travel).
+    """
+    speed = np.hypot(Rdot[:, 0, 0], Rdot[:, 0, 1])
+    moving = speed > 1e-6
+    tx = np.where(moving, Rdot[:, 0, 0] / np.where(moving, speed, 1.0), np.cos(psi_rest))
+    ty = np.where(moving, Rdot[:, 0, 1] / np.where(moving, speed, 1.0), np.sin(psi_rest))
+    c, s = np.cos(X[:, 2]), np.sin(X[:, 2])
+    gx = X[:, 0] + (X[:, 3] * c - X[:, 4] * s) * horizon
+    gy = X[:, 1] + (X[:, 3] * s + X[:, 4] * c) * horizon
+    ahead = (gx - R[:, 0, 0]) * tx + (gy - R[:, 0, 1]) * ty
+    excess = np.maximum(ahead - AHEAD_CAP, 0.0)
+    for i in np.flatnonzero(excess):
+        R[i, :-1, 0] += excess[i] * tx[i]
+        R[i, :-1, 1] += excess[i] * ty[i]
 
 
 def extrapolate(X: np.ndarray, U: np.ndarray, tau: float) -> np.ndarray:
@@ -269,6 +314,10 @@ class Fleet:
         when[n] = times[n]
         R, Rdot = self._references(ids, when)
         R, Rdot = np.ascontiguousarray(R), np.ascontiguousarray(Rdot)
+        psi_rest = np.zeros(N)
+        for r in np.flatnonzero(np.hypot(Rdot[:, 0, 0], Rdot[:, 0, 1]) <= 1e-6):
+            psi_rest[r] = float(vehicles[r].trajectory.heading(when[0]))
+        hold_reference_ahead(X, R, Rdot, self.horizon, psi_rest)
         summary = np.empty((4, N))
         summary[0:2] = -math.inf
         summary[2:4] = math.inf

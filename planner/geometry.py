@@ -272,12 +272,17 @@ class JunctionGeometry:
         Conflict areas between pairs of movements (see :mod:`planner.conflicts`).
     center : tuple of float
         Junction position (x, y) [m].
+    yields : frozenset of (str, str)
+        Right of way of the network: ``(a, b)`` when movement ``a`` must yield to movement
+        ``b`` (SUMO's junction ``request`` responses). SUMO-driven vehicles follow it; the
+        planner uses it to know which of them wait for an automated vehicle.
     """
 
     junction_id: str
     movements: tuple[Movement, ...]
     conflicts: tuple[ConflictArea, ...]
     center: tuple[float, float] = (0.0, 0.0)
+    yields: frozenset[tuple[str, str]] = frozenset()
     _by_id: dict[str, Movement] = field(init=False, repr=False, compare=False)
     _by_movement: dict[str, tuple[ConflictArea, ...]] = field(init=False, repr=False, compare=False)
 
@@ -301,6 +306,14 @@ class JunctionGeometry:
                         f"{key!r}"
                     )
                 grouped[key].append(conflict)
+        yields = frozenset((str(a), str(b)) for a, b in self.yields)
+        for pair in sorted(yields):
+            unknown = [key for key in pair if key not in by_id]
+            if unknown:
+                raise GeometryError(
+                    f"JunctionGeometry.yields: {pair!r} names unknown movement {unknown[0]!r}"
+                )
+        object.__setattr__(self, "yields", yields)
         object.__setattr__(self, "movements", movements)
         object.__setattr__(self, "conflicts", conflicts)
         object.__setattr__(self, "center", (float(self.center[0]), float(self.center[1])))
@@ -308,6 +321,11 @@ class JunctionGeometry:
         object.__setattr__(
             self, "_by_movement", {key: tuple(value) for key, value in grouped.items()}
         )
+
+    def yields_to(self, movement_id: str) -> frozenset[str]:
+        """Movements that ``movement_id`` must yield to by the network's right of way."""
+        self.movement(movement_id)
+        return frozenset(b for a, b in self.yields if a == movement_id)
 
     def movement(self, movement_id: str) -> Movement:
         """The movement with id ``movement_id``; :class:`GeometryError` if unknown."""

@@ -32,6 +32,8 @@ from planner.routes import MovementRoute
 from planner.speed_profile import SpeedProfile
 
 HUMAN_SPEED_FRACTION = 0.5  # latest-exit average speed as a fraction of the observed speed
+ENTRY = "entry"  # key of the junction entry in Slot.stoppable
+HUMAN_WAITING_SPEED = 0.5  # m/s: a SUMO-driven vehicle this slow inside the junction is waiting
 
 
 @dataclass(frozen=True)
@@ -53,6 +55,10 @@ class Slot:
     profile: SpeedProfile | None = None
     human: bool = False
     outgoing_edge: str = ""  # edge of ``outgoing``: parallel exit lanes share the exit gap
+    # SUMO-driven only: movements it must yield to (the network's right of way) and the
+    # conflict areas (and, in "entry", the junction entry) it can still stop before
+    yields_to: frozenset[str] = frozenset()
+    stoppable: frozenset[str] = frozenset()
 
 
 def gap_time(params: PlannerParams, v_lead: float, v_follow: float) -> float:
@@ -99,26 +105,56 @@ def _earliest_time(distance: float, v: float, a: float, v_top: float) -> float:
 
 
 def human_slot(
-    vehicle_id: str, route: MovementRoute, params: PlannerParams, t: float, s: float, v: float
+    vehicle_id: str,
+    route: MovementRoute,
+    params: PlannerParams,
+    t: float,
+    s: float,
+    v: float,
+    released: tuple[float, float] | None = None,
+    yields_to: frozenset[str] = frozenset(),
 ) -> Slot | None:
     """Conservative slot of a SUMO-driven vehicle at smooth arc length ``s`` [m], speed ``v``.
 
-    None once its rear has left the junction exit.
+    ``released``: ``(earliest, latest)`` time [s] at which its front can reach the
+    junction entry because of the vehicle ahead of it on its lane (see
+    :func:`queue_release`); None when nothing is ahead. ``yields_to``: the movements it
+    must yield to (kept on the slot with the areas it can still stop before at
+    ``|human_a_min|``, see :func:`forbidden_arrivals`). None once its rear has left the
+    junction exit.
     """
     front, back = params.reference_to_front, params.reference_to_rear
     if s - back > route.exit:
         return None
     slow = max(params.human_v_floor, HUMAN_SPEED_FRACTION * v)
+    at_entry = route.entry - front
 
     def window(start: float, end: float) -> tuple[float, float]:
         early = t + _earliest_time(start - s, v, params.human_a_max, params.human_v_max)
         late = t + max(end - s, 0.0) / slow
+        if released is not None and s < at_entry:
+            # queued: it reaches the entry no earlier than its leader lets it, then goes
+            # on at most at human_v_max (earliest) and on average at ``slow`` (latest)
+            early = max(early, released[0] + max(start - at_entry, 0.0) / params.human_v_max)
+            late = max(late, released[1] + max(end - at_entry, 0.0) / slow)
         return early, max(late, early)
 
     occupancies = {}
     for cid, (c_in, c_out) in route.conflicts.items():
         if s - back <= c_out:
             occupancies[cid] = window(c_in - front, c_out + back)
+    stoppable = frozenset()
+    if yields_to:
+        # SUMO's vehicles wait for their foes at the stop line, and a left turner also at
+        # its internal stop inside the junction: one that can still stop before the entry
+        # waits before every area; one standing inside waits before the areas ahead of it
+        to_entry = at_entry - s
+        if to_entry >= v * v / (2.0 * -params.human_a_min):
+            stoppable = frozenset((*route.conflicts, ENTRY))
+        elif to_entry < 0.0 and v < HUMAN_WAITING_SPEED:
+            stoppable = frozenset(
+                cid for cid, (c_in, _) in route.conflicts.items() if c_in >= s + front
+            )
     return Slot(
         vehicle_id=vehicle_id,
         incoming=route.movement.incoming.id,
@@ -130,6 +166,28 @@ def human_slot(
         exit_time=window(route.exit + back, route.exit + back),
         occupancies=occupancies,
         human=True,
+        yields_to=yields_to,
+        stoppable=stoppable,
+    )
+
+
+def queue_release(
+    params: PlannerParams, arrival: tuple[float, float], v_fast: float, v_slow: float
+) -> tuple[float, float]:
+    """``(earliest, latest)`` time [s] at which a follower on the leader's lane can reach the entry.
+
+    ``arrival``: the leader's ``(earliest, latest)`` arrival (front at the junction
+    entry) [s]; the follower's front gets there once the leader's rear has passed, at
+    the leader's speed ``v_fast`` (earliest) or ``v_slow`` (latest) [m/s]. Without it a
+    SUMO-driven vehicle queued behind a planned automated one got windows from "full
+    acceleration from now" that the queue made impossible and that moved on with time:
+    the automated vehicles of other approaches waited for them while their leaders waited
+    for those automated vehicles (four_way_mixed 600 s, gridlock from t = 350 s).
+    """
+    length = params.vehicle_length
+    return (
+        arrival[0] + length / max(v_fast, 0.5),
+        arrival[1] + length / max(v_slow, 0.5),
     )
 
 
@@ -177,9 +235,20 @@ def forbidden_arrivals(
     lower = -math.inf
     intervals: list[tuple[float, float]] = []
     for other in others:
+        if other.human and other.incoming == incoming and other.s < s:
+            # a SUMO-driven vehicle behind the candidate on its lane follows it (SUMO's car
+            # following) and cannot reach the junction first; its windows, which assume
+            # "full acceleration from now", would make the candidate wait for the vehicle
+            # queued behind it: a circular wait (four_way_mixed, W_E_1.2 and W_N_1.2)
+            continue
+        # a SUMO-driven vehicle that must yield to the candidate's movement and can still
+        # stop does not enter an area before the candidate (SUMO's junction model assumes
+        # the candidate's full acceleration); its windows there would make both wait for
+        # each other (four_way_mixed: E_W_0.10 at the stop line and the automated N_S_0.6)
+        waits = other.stoppable if route.movement.id in other.yields_to else frozenset()
         for cid, (e_k, x_k) in offsets.items():
             window = other.occupancies.get(cid)
-            if window is not None:
+            if window is not None and cid not in waits:
                 intervals.append((window[0] - clearance - x_k, window[1] + clearance - e_k))
         if other.incoming == incoming and other.s > s:
             lower = max(lower, other.arrival[1] + gap_time(params, other.v_cross, v_cross))
@@ -191,8 +260,9 @@ def forbidden_arrivals(
             )
         # the exit gap holds between vehicles leaving onto the same edge, parallel lanes
         # included: lanes 3.2 m apart side by side would be closer than the 5 m spacing
-        if other.outgoing == outgoing or (
-            other.outgoing_edge and other.outgoing_edge == outgoing_edge
+        if ENTRY not in waits and (
+            other.outgoing == outgoing
+            or (other.outgoing_edge and other.outgoing_edge == outgoing_edge)
         ):
             after = gap_time(params, other.v_cross, v_cross) + catch_up_time(
                 params, route.v_exit, other.v_cross, v_cross

@@ -40,6 +40,7 @@ from planner.errors import ScheduleError
 from planner.geometry import JunctionGeometry
 from planner.parameters import PlannerParams
 from planner.reservations import (
+    HUMAN_SPEED_FRACTION,
     Slot,
     crossing_offsets,
     earliest_allowed,
@@ -47,6 +48,7 @@ from planner.reservations import (
     human_slot,
     is_allowed,
     padded,
+    queue_release,
 )
 from planner.routes import MovementRoute, build_route
 from planner.speed_profile import (
@@ -323,6 +325,7 @@ class CrossingPlanner:
         self.routes: dict[str, MovementRoute] = {
             m.id: build_route(m, geometry, self.params) for m in geometry.movements
         }
+        self._yields_to = {m.id: geometry.yields_to(m.id) for m in geometry.movements}
         self._plans: dict[str, Plan] = {}
         self._next_order = 0
         self._closing_scale = 1.0 / (2.0 * -self.params.a_min)  # s^2/m
@@ -373,14 +376,9 @@ class CrossingPlanner:
         # windows padded by HUMAN_REPLAN_PAD); checks: what open plans are re-checked against
         reservations: list[Slot] = []
         checks: list[Slot] = []
-        for state in human:
-            route = self.route(state.movement_id)
-            slot = human_slot(
-                state.vehicle_id, route, self.params, t, route.to_smooth(state.s), state.v
-            )
-            if slot is not None:
-                checks.append(slot)
-                reservations.append(padded(slot, HUMAN_REPLAN_PAD))
+        for slot in self._human_slots(t, human, smooth):
+            checks.append(slot)
+            reservations.append(padded(slot, HUMAN_REPLAN_PAD))
         for vid, state in states.items():
             if (
                 state.movement_id != (self._plans[vid].movement_id if vid in self._plans else None)
@@ -440,6 +438,54 @@ class CrossingPlanner:
         return PlannerUpdate(t=t, plans=tuple(changed), released=released)
 
     # -- internals ---------------------------------------------------------------------
+
+    def _human_slots(
+        self, t: float, human: Sequence[VehicleState], smooth: dict[str, float]
+    ) -> list[Slot]:
+        """Windows of the SUMO-driven vehicles, each after the vehicle ahead on its lane.
+
+        Walks every incoming lane from the front: a planned automated vehicle releases
+        its follower at its planned arrival (:func:`queue_release`), a SUMO-driven one at
+        its own window's arrival. An automated vehicle not planned yet releases nothing
+        (the follower keeps the windows of "full acceleration from now").
+        """
+        params = self.params
+        lanes: dict[str, list[tuple[float, int, object]]] = {}
+        for vid, plan in self._plans.items():
+            route = self.routes[plan.movement_id]
+            lanes.setdefault(route.movement.incoming.id, []).append((smooth[vid], 0, plan))
+        for state in human:
+            route = self.route(state.movement_id)
+            lanes.setdefault(route.movement.incoming.id, []).append(
+                (route.to_smooth(state.s), 1, state)
+            )
+        slots = []
+        for queue in lanes.values():
+            queue.sort(key=lambda item: -item[0])
+            ahead = None
+            for s, is_human, item in queue:
+                if not is_human:
+                    arrival = (item.arrival_time, item.arrival_time)
+                    ahead = queue_release(params, arrival, item.crossing_speed, item.crossing_speed)
+                    continue
+                route = self.routes[item.movement_id]
+                slot = human_slot(
+                    item.vehicle_id,
+                    route,
+                    params,
+                    t,
+                    s,
+                    item.v,
+                    released=ahead,
+                    yields_to=self._yields_to[item.movement_id],
+                )
+                if slot is None:
+                    ahead = None
+                    continue
+                slots.append(slot)
+                slow = max(params.human_v_floor, HUMAN_SPEED_FRACTION * item.v)
+                ahead = queue_release(params, slot.arrival, params.human_v_max, slow)
+        return slots
 
     def _committed(self, plan: Plan, s: float, v: float) -> bool:
         route = self.routes[plan.movement_id]

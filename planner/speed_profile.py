@@ -323,7 +323,10 @@ def _fastest_go(distance: float, v1: float, up: float, down: float, v_max: float
         vm = 0.5 * (low + high)
         t1, d1, _ = _ramp(0.0, vm, up, down)
         t3, d3, _ = _ramp(vm, v1, up, down)
-        if d1 + d3 <= distance:
+        # with tolerance: _stop_and_go asks for exactly the ramp to v1's distance, which
+        # rounding put 1e-14 m short at every vm (None, and plan_profile INFEASIBLE for
+        # T = 64 s, D = 100 m, v0 = 13 m/s, v1 = 8.09 m/s; hypothesis found it)
+        if d1 + d3 <= distance + 1e-9:
             low = vm
         else:
             high = vm

@@ -87,6 +87,7 @@ def read_junction(
         raise NetworkError(f"{path}: no junction {junction_id!r}")
     node = net.getNode(junction_id)
     movements: list[Movement] = []
+    connections = {}
     for edge in node.getIncoming():
         if edge.getFunction() == "internal":
             continue
@@ -105,9 +106,17 @@ def read_junction(
                 lanes += [_lane(net.getLane(x)) for x in chain]
                 lanes.append(_lane(to_lane))
                 movements.append(Movement(id=f"{lanes[0].id}>{lanes[-1].id}", lanes=tuple(lanes)))
+                connections[movements[-1].id] = conn
     if not movements:
         raise NetworkError(f"{path}: junction {junction_id!r} has no connections")
     conflicts = find_conflict_areas(movements, vehicle_width, lateral_margin)
+    # right of way: node.forbids(b, a) is bit b of link a's request "response"
+    yields = frozenset(
+        (a, b)
+        for a, conn_a in connections.items()
+        for b, conn_b in connections.items()
+        if a != b and node.forbids(conn_b, conn_a)
+    )
     x, y = node.getCoord()[:2]
     logger.info(
         "%s: junction %s with %d movements and %d conflict areas",
@@ -117,5 +126,9 @@ def read_junction(
         len(conflicts),
     )
     return JunctionGeometry(
-        junction_id=junction_id, movements=tuple(movements), conflicts=conflicts, center=(x, y)
+        junction_id=junction_id,
+        movements=tuple(movements),
+        conflicts=conflicts,
+        center=(x, y),
+        yields=yields,
     )

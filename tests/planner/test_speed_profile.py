@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import quad
 
@@ -74,6 +74,7 @@ def test_cubic_beats_admissible_perturbations(T, D, v0, v1, k, eps):
     v0=st.floats(0.0, 13.89),
     v1=st.floats(2.0, 10.0),
 )
+@example(T=64.0, D=100.0, v0=13.0, v1=8.088264172008412)  # stop-and-go at exactly the ramp
 def test_profile_meets_slot_within_bounds(T, D, v0, v1):
     """The scheduler's regime: >= 100 m to go (zone radius 150 m), crossing <= 10 m/s.
 

@@ -1,0 +1,137 @@
+"""SUMO-driven vehicles in the schedule: queues, right of way, no circular waits.
+
+Each case is a situation from the four_way_mixed 600 s run in which an automated
+vehicle waited for a SUMO-driven one that was itself waiting for it (docs/planner.md,
+"SUMO-driven vehicles").
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+
+import pytest
+
+from planner.scheduler import CrossingPlanner, VehicleState
+from tests.planner.conftest import NET
+
+NO_WAIT_S = 1.0  # s: an automated vehicle nobody blocks arrives within this of its earliest
+TIME_TOL_S = 1e-6
+
+
+def _planner(shared_planner) -> CrossingPlanner:
+    planner = CrossingPlanner.__new__(CrossingPlanner)
+    planner.__dict__.update(shared_planner.__dict__)
+    planner._plans = {}
+    planner._next_order = 0
+    return planner
+
+
+def _response_bits(net) -> dict[int, str]:
+    root = ET.parse(net).getroot()
+    junction = next(j for j in root.iter("junction") if j.get("id") == "C")
+    return {int(r.get("index")): r.get("response") for r in junction.iter("request")}
+
+
+def test_right_of_way_is_the_networks_request_response(geometry):
+    """yields holds (a, b) exactly when bit b of link a's ``response`` is set.
+
+    Link indices as SUMO numbers them: the junction's incoming lanes in ``incLanes``
+    order, each lane's connections in file order.
+    """
+    root = ET.parse(NET).getroot()
+    junction = next(j for j in root.iter("junction") if j.get("id") == "C")
+    by_lane: dict[str, list[str]] = {}
+    for conn in root.iter("connection"):
+        if conn.get("via") and not conn.get("from").startswith(":"):
+            lane = f"{conn.get('from')}_{conn.get('fromLane')}"
+            by_lane.setdefault(lane, []).append(f"{lane}>{conn.get('to')}_{conn.get('toLane')}")
+    order = [m for lane in junction.get("incLanes").split() for m in by_lane.get(lane, [])]
+    index = {movement: i for i, movement in enumerate(order)}
+    assert set(index) == {m.id for m in geometry.movements}
+    response = _response_bits(NET)
+    expected = {
+        (a, b)
+        for a, ia in index.items()
+        for b, ib in index.items()
+        if response[ia][-(ib + 1)] == "1"
+    }
+    assert geometry.yields == expected
+    # the N-S road is the major one: E-W through traffic yields to it, not the reverse
+    assert ("E2C_0>C2W_0", "N2C_0>C2S_0") in geometry.yields
+    assert ("N2C_0>C2S_0", "E2C_0>C2W_0") not in geometry.yields
+    assert geometry.yields_to("N2C_0>C2S_0") == frozenset()
+
+
+def test_a_human_queued_behind_does_not_hold_its_leader(shared_planner):
+    """W_E_1.2 (automated, stopped first in line) and W_N_1.2 (SUMO-driven, behind it)."""
+    planner = _planner(shared_planner)
+    leader = VehicleState("a", "W2C_1>C2E_1", 222.0, 0.0)
+    follower = VehicleState("h", "W2C_1>C2N_1", 214.0, 0.0)
+    (plan,) = planner.update(0.0, [leader], [follower]).plans
+    assert plan.delay <= NO_WAIT_S
+
+
+def test_a_queued_human_is_expected_after_its_automated_leader(shared_planner):
+    planner = _planner(shared_planner)
+    leader = VehicleState("a", "W2C_1>C2E_1", 150.0, 0.0)
+    follower = VehicleState("h", "W2C_1>C2N_1", 140.0, 0.0)
+    (plan,) = planner.update(0.0, [leader], [follower]).plans
+    smooth = {"a": planner.route(leader.movement_id).to_smooth(leader.s)}
+    (slot,) = planner._human_slots(0.0, [follower], smooth)
+    release = plan.arrival_time + planner.params.vehicle_length / plan.crossing_speed
+    assert slot.arrival[0] >= release - TIME_TOL_S
+    assert min(window[0] for window in slot.occupancies.values()) >= release - TIME_TOL_S
+    # without the leader the same human could be there at full acceleration from now
+    (alone,) = _planner(shared_planner)._human_slots(0.0, [follower], {})
+    assert alone.arrival[0] < release - 0.5
+
+
+def test_a_yielding_human_at_the_stop_line_does_not_hold_the_major_road(shared_planner):
+    """E_W_0.10 (SUMO-driven, minor road, at its stop line) and N_S_0.6 (automated)."""
+    planner = _planner(shared_planner)
+    human = VehicleState("h", "E2C_0>C2W_0", 227.9, 0.0)
+    (plan,) = planner.update(0.0, [VehicleState("a", "N2C_0>C2S_0", 150.0, 10.0)], [human]).plans
+    assert plan.delay <= NO_WAIT_S
+
+
+def test_the_minor_road_still_waits_for_a_human_on_the_major_road(shared_planner):
+    """The same pair with the roles swapped: the automated vehicle keeps the human's window."""
+    planner = _planner(shared_planner)
+    human = VehicleState("h", "N2C_0>C2S_0", 227.9, 0.0)
+    mover = VehicleState("a", "E2C_0>C2W_0", 150.0, 10.0)
+    (plan,) = planner.update(0.0, [mover], [human]).plans
+    (slot,) = planner._human_slots(
+        0.0, [human], {"a": planner.route(mover.movement_id).to_smooth(mover.s)}
+    )
+    shared = [o for o in plan.occupancies if o.conflict_id in slot.occupancies]
+    assert shared, "the two movements share a conflict area"
+    for occupancy in shared:
+        late = slot.occupancies[occupancy.conflict_id][1]
+        assert occupancy.t_in >= late + planner.params.clearance_time - TIME_TOL_S
+
+
+@pytest.mark.parametrize("speed", [8.0, 13.0])
+def test_a_yielding_human_that_cannot_stop_keeps_its_window(shared_planner, speed):
+    """Close to the line at a speed it can no longer stop from at |human_a_min|: it enters
+    and crosses (SUMO's vehicles wait at the stop line, not inside before an area)."""
+    planner = _planner(shared_planner)
+    human = VehicleState("h", "E2C_0>C2W_0", 224.0, speed)
+    (slot,) = planner._human_slots(0.0, [human], {})
+    assert "N2C_0>C2S_0" in slot.yields_to
+    assert not slot.stoppable
+    (plan,) = planner.update(0.0, [VehicleState("a", "N2C_0>C2S_0", 200.0, 10.0)], [human]).plans
+    for occupancy in plan.occupancies:
+        window = slot.occupancies.get(occupancy.conflict_id)
+        if window is not None:
+            assert occupancy.t_in >= window[1] + planner.params.clearance_time - TIME_TOL_S
+
+
+def test_a_human_standing_inside_the_junction_waits_for_its_foes(shared_planner):
+    """A left turner of the major road waits inside for the opposing flow (internal stop)."""
+    planner = _planner(shared_planner)
+    route = planner.route("N2C_1>C2E_1")
+    inside = route.entry + 3.0 - planner.params.reference_to_front
+    (slot,) = planner._human_slots(0.0, [VehicleState("h", "N2C_1>C2E_1", inside, 0.0)], {})
+    assert "S2C_0>C2N_0" in slot.yields_to
+    ahead = {cid for cid, (c_in, _) in route.conflicts.items() if c_in >= route.entry + 3.0}
+    assert ahead and slot.stoppable == frozenset(ahead)
