@@ -778,24 +778,32 @@ def fallback(U_i, Phi_i, prm, Gq, bq, loq, hiq, udot_q, v_q):
     """Fallback of an infeasible QP: the longitudinal extreme, the tracker's steering.
 
     Maximum braking (the low end of the jerk box, which includes the inside
-    rule's hold bound) unless every spacing row that the jerk can move wants
-    *more* jerk (``G[k, 0] >= 0``: every such neighbour is behind, forward motion
-    opens every gap) and one of them is violated under maximum braking: then the
-    high end (escape forward). The steering rate is the tracker's nominal one, clipped into its
-    box (lane keeping; the braking argument of h1 does not use the steering).
-    Writes the rate and the correction; returns the slack: the largest violation
-    [m/s^3] of a spacing row by the returned rate (0 if none).
+    rule's hold bound) unless every spacing row that the jerk can move and that
+    is violated at one end of the box wants *more* jerk (``G[k, 0] >= 0``: every
+    such neighbour is behind, forward motion opens every gap) and one of them is
+    violated under maximum braking: then the high end (escape forward). A row
+    that holds at both ends does not take part (a stopped car 61 m ahead made a
+    leader with an automated follower closing 5 m behind brake at full jerk, and
+    the follower ran into it: four_way_mixed seed 3, t = 315.5 s). The steering
+    rate is the tracker's nominal one, clipped into its box (lane keeping; the
+    braking argument of h1 does not use the steering). Writes the rate and the
+    correction; returns the slack: the largest violation [m/s^3] of a spacing row
+    by the returned rate (0 if none).
     """
     steer = min(max(0.0, loq[1]), hiq[1])
     forward = False
     for k in range(bq.shape[0]):
-        if Gq[k, 0] < -ZERO_ROW:
-            forward = False
-            break
+        base = bq[k] - Gq[k, 1] * steer
         # violated under maximum braking (not at v = 0: a row that holds at the
         # nominal rate can still conflict with the box, e.g. a car behind its plan
         # whose tracker asks for more jerk than gamma (a_max - a) allows)
-        if Gq[k, 0] > ZERO_ROW and bq[k] - Gq[k, 0] * loq[0] - Gq[k, 1] * steer > 0.0:
+        braking_violates = base - Gq[k, 0] * loq[0] > 0.0
+        if not braking_violates and base - Gq[k, 0] * hiq[0] <= 0.0:
+            continue  # holds at both ends of the box: no say in the direction
+        if Gq[k, 0] < -ZERO_ROW:
+            forward = False
+            break
+        if Gq[k, 0] > ZERO_ROW and braking_violates:
             forward = True
     v_q[0] = hiq[0] if forward else loq[0]
     v_q[1] = steer

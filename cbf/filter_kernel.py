@@ -12,10 +12,10 @@ Statuses (``cbf.results.FilterStatus``):
   least one violated row it cannot influence (hold row ``adot <= -gamma a`` if
   driving off would close the gap, neutral otherwise); the QP was solved and
   the output satisfies every row. Not an emergency: the vehicle keeps standing.
-* INFEASIBLE: fallback. The acceleration command ramps down as fast as the input
-  barrier allows (``max(-jerk_max, -gamma (a - a_min))``: maximum braking) and the
-  steering rate is zero (clipped into its box); ``slack`` is the largest row
-  violation.
+* INFEASIBLE: fallback. Maximum braking (``max(-jerk_max, -gamma (a - a_min))``)
+  unless every row violated at an end of the jerk box has its neighbour behind and
+  one is violated by the braking (then escape forward); the steering rate is the
+  tracker's, clipped into its box; ``slack`` is the largest row violation.
 * INVALID_INPUT: non-finite ego data; jerk ``-jerk_max``, steering rate zero.
 
 All outputs are finite always. The compiled code lives in

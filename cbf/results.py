@@ -18,7 +18,7 @@ class FilterStatus(enum.IntEnum):
 
     INACTIVE = 0  # nominal rate was safe: output equals the nominal exactly
     ACTIVE = 1  # QP solved, output differs from the nominal
-    INFEASIBLE = 2  # rows infeasible: documented fallback (max braking, zero steering rate)
+    INFEASIBLE = 2  # rows infeasible: fallback (braking or escape forward; tracker steering)
     INVALID_INPUT = 3  # non-finite ego state, input or nominal: fallback, no NaN out
     HOLD = 4  # at rest on its brakes, standstill rule applied: holds, QP solved (not an emergency)
 

@@ -32,8 +32,6 @@ from planner.routes import MovementRoute
 from planner.speed_profile import SpeedProfile
 
 HUMAN_SPEED_FRACTION = 0.5  # latest-exit average speed as a fraction of the observed speed
-ENTRY = "entry"  # key of the junction entry in Slot.stoppable
-HUMAN_WAITING_SPEED = 0.5  # m/s: a SUMO-driven vehicle this slow inside the junction is waiting
 
 
 @dataclass(frozen=True)
@@ -55,10 +53,6 @@ class Slot:
     profile: SpeedProfile | None = None
     human: bool = False
     outgoing_edge: str = ""  # edge of ``outgoing``: parallel exit lanes share the exit gap
-    # SUMO-driven only: movements it must yield to (the network's right of way) and the
-    # conflict areas (and, in "entry", the junction entry) it can still stop before
-    yields_to: frozenset[str] = frozenset()
-    stoppable: frozenset[str] = frozenset()
 
 
 def gap_time(params: PlannerParams, v_lead: float, v_follow: float) -> float:
@@ -112,15 +106,12 @@ def human_slot(
     s: float,
     v: float,
     released: tuple[float, float] | None = None,
-    yields_to: frozenset[str] = frozenset(),
 ) -> Slot | None:
     """Conservative slot of a SUMO-driven vehicle at smooth arc length ``s`` [m], speed ``v``.
 
     ``released``: ``(earliest, latest)`` time [s] at which its front can reach the
     junction entry because of the vehicle ahead of it on its lane (see
-    :func:`queue_release`); None when nothing is ahead. ``yields_to``: the movements it
-    must yield to (kept on the slot with the areas it can still stop before at
-    ``|human_a_min|``, see :func:`forbidden_arrivals`). None once its rear has left the
+    :func:`queue_release`); None when nothing is ahead. None once its rear has left the
     junction exit.
     """
     front, back = params.reference_to_front, params.reference_to_rear
@@ -143,18 +134,6 @@ def human_slot(
     for cid, (c_in, c_out) in route.conflicts.items():
         if s - back <= c_out:
             occupancies[cid] = window(c_in - front, c_out + back)
-    stoppable = frozenset()
-    if yields_to:
-        # SUMO's vehicles wait for their foes at the stop line, and a left turner also at
-        # its internal stop inside the junction: one that can still stop before the entry
-        # waits before every area; one standing inside waits before the areas ahead of it
-        to_entry = at_entry - s
-        if to_entry >= v * v / (2.0 * -params.human_a_min):
-            stoppable = frozenset((*route.conflicts, ENTRY))
-        elif to_entry < 0.0 and v < HUMAN_WAITING_SPEED:
-            stoppable = frozenset(
-                cid for cid, (c_in, _) in route.conflicts.items() if c_in >= s + front
-            )
     return Slot(
         vehicle_id=vehicle_id,
         incoming=route.movement.incoming.id,
@@ -166,8 +145,6 @@ def human_slot(
         exit_time=window(route.exit + back, route.exit + back),
         occupancies=occupancies,
         human=True,
-        yields_to=yields_to,
-        stoppable=stoppable,
     )
 
 
@@ -241,14 +218,9 @@ def forbidden_arrivals(
             # "full acceleration from now", would make the candidate wait for the vehicle
             # queued behind it: a circular wait (four_way_mixed, W_E_1.2 and W_N_1.2)
             continue
-        # a SUMO-driven vehicle that must yield to the candidate's movement and can still
-        # stop does not enter an area before the candidate (SUMO's junction model assumes
-        # the candidate's full acceleration); its windows there would make both wait for
-        # each other (four_way_mixed: E_W_0.10 at the stop line and the automated N_S_0.6)
-        waits = other.stoppable if route.movement.id in other.yields_to else frozenset()
         for cid, (e_k, x_k) in offsets.items():
             window = other.occupancies.get(cid)
-            if window is not None and cid not in waits:
+            if window is not None:
                 intervals.append((window[0] - clearance - x_k, window[1] + clearance - e_k))
         if other.incoming == incoming and other.s > s:
             lower = max(lower, other.arrival[1] + gap_time(params, other.v_cross, v_cross))
@@ -260,9 +232,8 @@ def forbidden_arrivals(
             )
         # the exit gap holds between vehicles leaving onto the same edge, parallel lanes
         # included: lanes 3.2 m apart side by side would be closer than the 5 m spacing
-        if ENTRY not in waits and (
-            other.outgoing == outgoing
-            or (other.outgoing_edge and other.outgoing_edge == outgoing_edge)
+        if other.outgoing == outgoing or (
+            other.outgoing_edge and other.outgoing_edge == outgoing_edge
         ):
             after = gap_time(params, other.v_cross, v_cross) + catch_up_time(
                 params, route.v_exit, other.v_cross, v_cross

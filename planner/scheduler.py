@@ -325,7 +325,6 @@ class CrossingPlanner:
         self.routes: dict[str, MovementRoute] = {
             m.id: build_route(m, geometry, self.params) for m in geometry.movements
         }
-        self._yields_to = {m.id: geometry.yields_to(m.id) for m in geometry.movements}
         self._plans: dict[str, Plan] = {}
         self._next_order = 0
         self._closing_scale = 1.0 / (2.0 * -self.params.a_min)  # s^2/m
@@ -469,16 +468,7 @@ class CrossingPlanner:
                     ahead = queue_release(params, arrival, item.crossing_speed, item.crossing_speed)
                     continue
                 route = self.routes[item.movement_id]
-                slot = human_slot(
-                    item.vehicle_id,
-                    route,
-                    params,
-                    t,
-                    s,
-                    item.v,
-                    released=ahead,
-                    yields_to=self._yields_to[item.movement_id],
-                )
+                slot = human_slot(item.vehicle_id, route, params, t, s, item.v, released=ahead)
                 if slot is None:
                     ahead = None
                     continue

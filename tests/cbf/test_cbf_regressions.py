@@ -13,6 +13,8 @@ Closed loops with the real tracker and plant (``cbf_scenarios.simulate``):
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 from cbf_scenarios import Case, simulate
@@ -243,3 +245,32 @@ def test_fallback_slack_deep_inside_the_barrier_is_on_a_physical_scale():
     assert FilterStatus(res.status[0]) == FilterStatus.INFEASIBLE
     assert res.distance[0, 0] < FilterParams().d_min + FilterParams().margin - 0.5
     assert 0.0 < res.slack[0] < SLACK_PHYSICAL_MAX
+
+
+# four_way_mixed seed 3, t = 315.5 s: the automated N_E_1.0 on N2C_1 at 3.51 m/s with the
+# automated N_S_1.8 5.12 m behind closing at 0.53 m/s, and the automated N_S_1.7 stopped
+# 61.6 m ahead on the same lane. The leader's QP is infeasible (its follower's row needs
+# more jerk than gamma (a_max - a) allows). The old fallback braked at full jerk because
+# one row (the car far ahead) wanted less jerk, though that row held at either end of
+# the box; the follower ran into the braking leader (footprint overlap, 153 steps).
+AHEAD_PSI = -0.5 * math.pi
+CHAIN_X = np.array(
+    [
+        [-1.6, 250.0 - 69.86, AHEAD_PSI, 3.51, 0.0, 0.0],
+        [-1.6, 250.0 - 64.74, AHEAD_PSI, 4.04, 0.0, 0.0],
+        [-1.6, 250.0 - 131.5, AHEAD_PSI, 0.0, 0.0, 0.0],
+    ]
+)
+CHAIN_U = np.array([[1.11, 0.0], [1.50, 0.0], [0.0, 0.0]])
+CHAIN_TOP_JERK = 10.0 * (3.0 - 1.11)  # gamma_input (a_max - a) [m/s^3]
+
+
+@pytest.mark.parametrize("backend", ["fast", "reference"])
+def test_a_harmless_car_far_ahead_does_not_turn_the_escape_into_braking(backend):
+    from cbf import FilterParams, SafetyFilter
+
+    res = SafetyFilter(FilterParams(), backend=backend).filter(
+        CHAIN_X, CHAIN_U, np.zeros((3, 2)), controlled=np.array([0])
+    )
+    assert FilterStatus(res.status[0]) == FilterStatus.INFEASIBLE
+    assert res.udot[0, 0] == pytest.approx(CHAIN_TOP_JERK, abs=LOCK_RATE_TOL)

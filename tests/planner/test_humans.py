@@ -1,4 +1,4 @@
-"""SUMO-driven vehicles in the schedule: queues, right of way, no circular waits.
+"""SUMO-driven vehicles in the schedule: queues, the network's right of way, circular waits.
 
 Each case is a situation from the four_way_mixed 600 s run in which an automated
 vehicle waited for a SUMO-driven one that was itself waiting for it (docs/planner.md,
@@ -8,8 +8,6 @@ vehicle waited for a SUMO-driven one that was itself waiting for it (docs/planne
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
-
-import pytest
 
 from planner.scheduler import CrossingPlanner, VehicleState
 from tests.planner.conftest import NET
@@ -86,16 +84,13 @@ def test_a_queued_human_is_expected_after_its_automated_leader(shared_planner):
     assert alone.arrival[0] < release - 0.5
 
 
-def test_a_yielding_human_at_the_stop_line_does_not_hold_the_major_road(shared_planner):
-    """E_W_0.10 (SUMO-driven, minor road, at its stop line) and N_S_0.6 (automated)."""
-    planner = _planner(shared_planner)
-    human = VehicleState("h", "E2C_0>C2W_0", 227.9, 0.0)
-    (plan,) = planner.update(0.0, [VehicleState("a", "N2C_0>C2S_0", 150.0, 10.0)], [human]).plans
-    assert plan.delay <= NO_WAIT_S
+def test_a_human_waiting_at_its_stop_line_keeps_its_window(shared_planner):
+    """Whatever the right of way, a stopped human's window holds the crossing movement.
 
-
-def test_the_minor_road_still_waits_for_a_human_on_the_major_road(shared_planner):
-    """The same pair with the roles swapped: the automated vehicle keeps the human's window."""
+    Not relaxed for a human that must yield (tried: four_way_mixed seeds 42, 1, 2 gave 5,
+    1335 and 0 collision steps, the last a gridlock, against 0, 0, 0 without;
+    docs/planner.md).
+    """
     planner = _planner(shared_planner)
     human = VehicleState("h", "N2C_0>C2S_0", 227.9, 0.0)
     mover = VehicleState("a", "E2C_0>C2W_0", 150.0, 10.0)
@@ -108,30 +103,3 @@ def test_the_minor_road_still_waits_for_a_human_on_the_major_road(shared_planner
     for occupancy in shared:
         late = slot.occupancies[occupancy.conflict_id][1]
         assert occupancy.t_in >= late + planner.params.clearance_time - TIME_TOL_S
-
-
-@pytest.mark.parametrize("speed", [8.0, 13.0])
-def test_a_yielding_human_that_cannot_stop_keeps_its_window(shared_planner, speed):
-    """Close to the line at a speed it can no longer stop from at |human_a_min|: it enters
-    and crosses (SUMO's vehicles wait at the stop line, not inside before an area)."""
-    planner = _planner(shared_planner)
-    human = VehicleState("h", "E2C_0>C2W_0", 224.0, speed)
-    (slot,) = planner._human_slots(0.0, [human], {})
-    assert "N2C_0>C2S_0" in slot.yields_to
-    assert not slot.stoppable
-    (plan,) = planner.update(0.0, [VehicleState("a", "N2C_0>C2S_0", 200.0, 10.0)], [human]).plans
-    for occupancy in plan.occupancies:
-        window = slot.occupancies.get(occupancy.conflict_id)
-        if window is not None:
-            assert occupancy.t_in >= window[1] + planner.params.clearance_time - TIME_TOL_S
-
-
-def test_a_human_standing_inside_the_junction_waits_for_its_foes(shared_planner):
-    """A left turner of the major road waits inside for the opposing flow (internal stop)."""
-    planner = _planner(shared_planner)
-    route = planner.route("N2C_1>C2E_1")
-    inside = route.entry + 3.0 - planner.params.reference_to_front
-    (slot,) = planner._human_slots(0.0, [VehicleState("h", "N2C_1>C2E_1", inside, 0.0)], {})
-    assert "S2C_0>C2N_0" in slot.yields_to
-    ahead = {cid for cid, (c_in, _) in route.conflicts.items() if c_in >= route.entry + 3.0}
-    assert ahead and slot.stoppable == frozenset(ahead)
