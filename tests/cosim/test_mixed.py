@@ -1,0 +1,41 @@
+"""four_way_mixed (30 % SUMO-driven): no circular wait between automated and SUMO-driven
+vehicles, no collision, no two automated vehicles closer than 5 m.
+
+Before the planner's rules for SUMO-driven vehicles (docs/planner.md, "SUMO-driven
+vehicles: no circular waits") this run gridlocked from t = 150 s: at 220 s 17 of 51
+automated vehicles were through, 34 under control at once. Steps below 5 m with a
+SUMO-driven car beside an automated one on lanes 3.2 m apart remain (docs/scenarios.md),
+so the run fails the spec (exit 1) on those alone.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+RUN_S = "300"  # simulated seconds; the old gridlock set in at 150 s
+THROUGH_SHARE_MIN = 0.6  # automated vehicles through / inserted (0.71 measured, 0.33 gridlocked)
+CONTROLLED_MAX = 25  # most automated vehicles under control at once (19 measured)
+pytestmark = pytest.mark.slow
+
+
+def test_mixed_traffic_flows_without_collisions(tmp_path) -> None:
+    out = tmp_path / "mixed"
+    proc = subprocess.run(
+        [sys.executable, "-m", "cosim", "run", "four_way_mixed", "--until", RUN_S,
+         "--out", str(out), "--quiet"],
+        cwd=ROOT, capture_output=True, text=True, timeout=900, check=False,
+    )  # fmt: skip
+    report = json.loads((out / "report.json").read_text())
+    assert report["complete"], proc.stderr[-2000:]
+    assert report["collisions"]["count"] == 0
+    assert report["spacing_violations_by_pair"]["automated_pairs"] == 0
+    assert proc.returncode == (0 if report["spacing_violations"] == 0 else 1)
+    vehicles = report["vehicles"]
+    assert vehicles["automated_completed"] >= THROUGH_SHARE_MIN * vehicles["automated"]
+    assert vehicles["max_controlled_at_once"] <= CONTROLLED_MAX
