@@ -69,7 +69,7 @@ INACTIVE, ACTIVE, INFEASIBLE, INVALID_INPUT, HOLD = 0, 1, 2, 3, 4
 FEAS_TOL = 1.0e-10  # primal feasibility tolerance [units of z]
 LAM_TOL = 1.0e-12  # multiplier sign tolerance
 PARALLEL_TOL = 1.0e-14  # sin^2 of the angle below which two rows are parallel
-ZERO_ROW = 1.0e-12  # a row with |g| below this is a constant: 0 >= b (neutral if b <= this)
+ZERO_ROW = 1.0e-12  # a row with |g| below this is a constant: 0 >= b (neutral if b <= FEAS_TOL)
 STATUS_OPTIMAL = 0
 STATUS_INFEASIBLE = 1
 
@@ -645,7 +645,10 @@ def solve_scaled(g, b, warm, z, lam, gn, bn, used):
             used[k] = True
         else:
             used[k] = False
-            if b[k] > ZERO_ROW:
+            # a constant row is violated by b: the feasibility tolerance of the other
+            # rows applies (with ZERO_ROW a row re-based on the solution, b - g v =
+            # 5e-11, turned a feasible problem infeasible; test_filtering_is_idempotent)
+            if b[k] > FEAS_TOL:
                 z[0] = 0.0
                 z[1] = 0.0
                 return STATUS_INFEASIBLE

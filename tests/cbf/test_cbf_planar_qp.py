@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from cbf import PlanarQP, ReferenceQP
@@ -97,6 +97,9 @@ def test_output_equals_nominal_when_nominal_is_safe(rows_, box_):
 
 @settings(max_examples=300, deadline=None)
 @given(rows, box)
+# a row of norm 1e-12 in z units: constant in the first solve, violated by 5e-11 once
+# re-based on the solution (hypothesis found it on a fresh clone)
+@example(rows_=[(0.0, 1e-10, 0.0), (0.0, -2.0, 1.0)], box_=(0.0, 0.0, -0.5, 0.0))
 def test_filtering_is_idempotent(rows_, box_):
     """Re-filtering the safe output (rows re-based on it) changes nothing."""
     G, b, lo, hi = build(rows_, box_)
