@@ -322,11 +322,6 @@ class JunctionGeometry:
             self, "_by_movement", {key: tuple(value) for key, value in grouped.items()}
         )
 
-    def yields_to(self, movement_id: str) -> frozenset[str]:
-        """Movements that ``movement_id`` must yield to by the network's right of way."""
-        self.movement(movement_id)
-        return frozenset(b for a, b in self.yields if a == movement_id)
-
     def movement(self, movement_id: str) -> Movement:
         """The movement with id ``movement_id``; :class:`GeometryError` if unknown."""
         try:

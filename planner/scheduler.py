@@ -449,25 +449,25 @@ class CrossingPlanner:
         (the follower keeps the windows of "full acceleration from now").
         """
         params = self.params
-        lanes: dict[str, list[tuple[float, int, object]]] = {}
+        # per incoming lane: (smooth s, the plan or None, the state or None, route)
+        lanes: dict[str, list[tuple]] = {}
         for vid, plan in self._plans.items():
             route = self.routes[plan.movement_id]
-            lanes.setdefault(route.movement.incoming.id, []).append((smooth[vid], 0, plan))
+            lane = lanes.setdefault(route.movement.incoming.id, [])
+            lane.append((smooth[vid], plan, None, route))
         for state in human:
             route = self.route(state.movement_id)
-            lanes.setdefault(route.movement.incoming.id, []).append(
-                (route.to_smooth(state.s), 1, state)
-            )
+            lane = lanes.setdefault(route.movement.incoming.id, [])
+            lane.append((route.to_smooth(state.s), None, state, route))
         slots = []
         for queue in lanes.values():
             queue.sort(key=lambda item: -item[0])
             ahead = None
-            for s, is_human, item in queue:
-                if not is_human:
-                    arrival = (item.arrival_time, item.arrival_time)
-                    ahead = queue_release(params, arrival, item.crossing_speed, item.crossing_speed)
+            for s, plan, item, route in queue:
+                if plan is not None:
+                    arrival = (plan.arrival_time, plan.arrival_time)
+                    ahead = queue_release(params, arrival, plan.crossing_speed, plan.crossing_speed)
                     continue
-                route = self.routes[item.movement_id]
                 slot = human_slot(item.vehicle_id, route, params, t, s, item.v, released=ahead)
                 if slot is None:
                     ahead = None

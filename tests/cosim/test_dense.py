@@ -4,25 +4,18 @@ outside the network instead of being inserted where the automated stack cannot k
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
+from tests.cosim.scenario_run import run_scenario
+
 RUN_S = "300"  # simulated seconds: queues reach the network boundary from about 150 s
 pytestmark = pytest.mark.slow
 
 
 def test_dense_demand_waits_outside_instead_of_violating_the_spacing(tmp_path) -> None:
     out = tmp_path / "dense"
-    proc = subprocess.run(
-        [sys.executable, "-m", "cosim", "run", "four_way_dense", "--until", RUN_S,
-         "--out", str(out), "--quiet"],
-        cwd=ROOT, capture_output=True, text=True, timeout=900, check=False,
-    )  # fmt: skip
-    report = json.loads((out / "report.json").read_text())
+    proc, report = run_scenario(out, "four_way_dense", RUN_S)
     assert proc.returncode == 0, report["reasons"]
     assert report["collisions"]["count"] == 0
     assert report["spacing_violations"] == 0 and report["min_distance_m"] >= 5.0

@@ -10,14 +10,10 @@ so the run fails the spec (exit 1) on those alone.
 
 from __future__ import annotations
 
-import json
-import subprocess
-import sys
-from pathlib import Path
-
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
+from tests.cosim.scenario_run import run_scenario
+
 RUN_S = "300"  # simulated seconds; the old gridlock set in at 150 s
 THROUGH_SHARE_MIN = 0.6  # automated vehicles through / inserted (0.71 measured, 0.33 gridlocked)
 CONTROLLED_MAX = 25  # most automated vehicles under control at once (19 measured)
@@ -26,12 +22,7 @@ pytestmark = pytest.mark.slow
 
 def test_mixed_traffic_flows_without_collisions(tmp_path) -> None:
     out = tmp_path / "mixed"
-    proc = subprocess.run(
-        [sys.executable, "-m", "cosim", "run", "four_way_mixed", "--until", RUN_S,
-         "--out", str(out), "--quiet"],
-        cwd=ROOT, capture_output=True, text=True, timeout=900, check=False,
-    )  # fmt: skip
-    report = json.loads((out / "report.json").read_text())
+    proc, report = run_scenario(out, "four_way_mixed", RUN_S)
     assert report["complete"], proc.stderr[-2000:]
     assert report["collisions"]["count"] == 0
     assert report["spacing_violations_by_pair"]["automated_pairs"] == 0

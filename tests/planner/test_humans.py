@@ -57,7 +57,7 @@ def test_right_of_way_is_the_networks_request_response(geometry):
     # the N-S road is the major one: E-W through traffic yields to it, not the reverse
     assert ("E2C_0>C2W_0", "N2C_0>C2S_0") in geometry.yields
     assert ("N2C_0>C2S_0", "E2C_0>C2W_0") not in geometry.yields
-    assert geometry.yields_to("N2C_0>C2S_0") == frozenset()
+    assert not any(a == "N2C_0>C2S_0" for a, _ in geometry.yields)
 
 
 def test_a_human_queued_behind_does_not_hold_its_leader(shared_planner):
