@@ -163,10 +163,20 @@ class Snapshot:
     U: np.ndarray  # (M, 2)
     automated: np.ndarray  # (M,) bool
     rows: dict[str, int]  # vehicle id -> row
+    # (M,) bool, vehicles whose filter took the fallback in the last step (World.fallback):
+    # the filter treats them as not cooperating (docs/safety_filter.md section 5)
+    fallback: np.ndarray | None = None
 
     @classmethod
     def empty(cls) -> Snapshot:
         return cls(np.zeros((0, 6)), np.zeros((0, 2)), np.zeros(0, dtype=bool), {})
+
+    @property
+    def cooperative(self) -> np.ndarray:
+        """(M,) bool: automated and not in the fallback (they take their share of a pair row)."""
+        if self.fallback is None:
+            return self.automated
+        return self.automated & ~self.fallback
 
 
 def tracking_error(X: np.ndarray, ref: np.ndarray, ref_vel: np.ndarray, psi_ref: np.ndarray):
@@ -393,7 +403,7 @@ class Fleet:
         assert safety is not None  # the caller checked
         N, n, dt = len(ids), self.substeps, self.dt
         M = world.X.shape[0]
-        automated = np.concatenate([np.ones(N, dtype=bool), world.automated])
+        automated = np.concatenate([np.ones(N, dtype=bool), world.cooperative])
         controlled = np.arange(N, dtype=np.int64)
         # ego rows: identity = their snapshot row, never a neighbour; snapshot rows: neighbours
         identity = np.concatenate(

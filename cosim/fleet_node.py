@@ -189,7 +189,8 @@ class FleetNode:
             plan = self._plans.get(vid)
             if plan is not None and plan.revision > vehicle.revision:
                 self.fleet.set_plan(vid, self._trajectory(plan), plan.revision)
-        snapshot = Snapshot(X, U, np.asarray(world.automated, dtype=bool), rows)
+        fallback = np.asarray(world.fallback, dtype=bool) if world.fallback else None
+        snapshot = Snapshot(X, U, np.asarray(world.automated, dtype=bool), rows, fallback)
         t1 = world.t + self.dt_sumo
         run, name = self.keys.run, self.name
         states = [

@@ -76,6 +76,9 @@ class World(Header, kw_only=True):
     ``revisions`` is the current plan revision of every planned vehicle once the
     planner has handled this snapshot: the sim runs the planner before it publishes
     the world, so every plan a revision names was published before it.
+    ``fallback`` (empty, or one flag per vehicle) marks the automated vehicles whose
+    safety filter took its fallback (INFEASIBLE) in step ``step - 1``: fleets do not
+    count on them for a share of a pair's correction (docs/safety_filter.md section 5).
     """
 
     ids: list[str]
@@ -88,12 +91,15 @@ class World(Header, kw_only=True):
     joined: list[Join] = []
     left: list[str] = []
     revisions: dict[str, int] = {}
+    fallback: list[bool] = []
 
     def __post_init__(self) -> None:
         super().__post_init__()
         n = len(self.ids)
         for name, n_per in (("automated", 1), ("controlled", 1), ("movement", 1), ("s", 1)):
             _length(name, getattr(self, name), n * n_per)
+        if self.fallback:
+            _length("fallback", self.fallback, n)
         _length("X", self.X, N_STATE * n)
         _length("U", self.U, N_INPUT * n)
         _finite("X", self.X)

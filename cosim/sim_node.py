@@ -281,6 +281,7 @@ class SimNode:
         s_list: list[float] = []
         automated = np.zeros(M, dtype=bool)
         controlled = np.zeros(M, dtype=bool)
+        fallback = [False] * M
         joined: list[msg.Join] = []
         for i, vid in enumerate(ids):
             sv, tr = view.vehicles[vid], self.vehicles[vid]
@@ -288,6 +289,7 @@ class SimNode:
             if tr.controlled and tr.state is not None:
                 X[i] = tr.state.X
                 U[i] = tr.state.U
+                fallback[i] = tr.state.filter.infeasible > 0
             else:
                 x, y, psi = frames.sumo_pose_to_reference(
                     sv.x_front, sv.y_front, sv.angle_deg, 0.5 * tr.length
@@ -354,6 +356,7 @@ class SimNode:
             s=s_list,
             joined=joined,
             left=left,
+            fallback=fallback if any(fallback) else [],
         )
         if self.planner is not None:
             world.revisions = self.planner(world)
