@@ -42,6 +42,12 @@ from planner.validation import require_finite, require_non_negative, require_pos
 BOUND_TOL = 1e-6  # numerical slack on bound checks [m/s], [m/s^2]
 RAMP_FRACTIONS = (0.25, 0.5, 1.0)
 CRAWL_SPEED = 1.0  # m/s: below this cruise speed the stop-and-wait profile is preferred
+# m/s: a start speed at or below this counts as at rest. A stopped plant reports speeds
+# like 1e-21 m/s; the stop-and-go then "cruised" to its stop at that speed (a wait of
+# 1e20 s), no profile was found, and the unconstrained best-effort cubic drove the
+# reference backwards (four_way_mixed seed 3: E_W_0.8 at rest 136 m before the junction
+# from t = 220.7 s, 185 steps, and 17 more vehicles in that run; docs/planner.md)
+REST_SPEED = 1e-6
 
 
 class ProfileStatus(enum.IntEnum):
@@ -355,7 +361,7 @@ def _stop_and_go(
     t_brake, d_brake, _ = _ramp(v0, 0.0, up, down)
     _, d_go_min, _ = _ramp(0.0, v1, up, down)
     stop_at = min(distance - d_go_min, stop_limit)
-    if stop_at < d_brake - 1e-9 or v0 <= 0.0:
+    if stop_at < d_brake - 1e-9 or v0 <= REST_SPEED:
         stop_at = d_brake  # brake now (or, already stopped, wait here)
     pre = stop_at - d_brake
     go = _fastest_go(distance - stop_at, v1, up, down, v_max)

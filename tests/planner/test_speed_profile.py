@@ -109,6 +109,22 @@ def test_optimal_when_within_bounds_and_fallback_when_waiting():
     assert wait.profile.speed(np.linspace(0, 60, 601)).min() == pytest.approx(0.0, abs=1e-9)
 
 
+@pytest.mark.parametrize("v0", [0.0, 9.48947424970463e-22, 5.9e-18, 1e-9])
+def test_at_rest_with_a_stop_limit_just_ahead_waits_and_goes(v0):
+    # four_way_mixed seed 3, E_W_0.8 at t = 220.7 s: stopped (the plant's speed 9.5e-22 m/s)
+    # 136.4 m before its start point, its queue limit 0.056 m ahead, slot 95.6 s later
+    t0, s0, t1, s1, v1, limit = 220.7, 91.56885529398988, 316.2717696223971, 228.0, 13.89, 91.6247
+    result = plan_profile(t0, s0, v0, t1, s1, v1, BOUNDS, stop_limit=limit)
+    assert result.status == ProfileStatus.FALLBACK
+    s, v, _ = result.profile.evaluate(np.linspace(t0, t1, 4001))
+    assert v.min() >= -BOUND_TOL
+    assert np.all(np.diff(s) >= -POSITION_TOL_M)  # never drives backwards
+    stopped = s[v < 1e-9]
+    assert stopped.size and stopped.max() <= limit + POSITION_TOL_M  # waits behind its limit
+    assert s[-1] == pytest.approx(s1, abs=1e-4)
+    assert v[-1] == pytest.approx(v1, abs=1e-4)
+
+
 def test_stop_limit_moves_the_stop_back():
     free = plan_profile(0.0, 0.0, 13.0, 60.0, 130.0, 10.0, BOUNDS)
     limited = plan_profile(0.0, 0.0, 13.0, 60.0, 130.0, 10.0, BOUNDS, stop_limit=60.0)
