@@ -15,10 +15,13 @@
            accel="3.0" decel="6.0" emergencyDecel="9.0" maxSpeed="20.0" sigma="0.0"
            speedFactor="1.0" speedDev="0.0" tau="1.0" carFollowModel="Krauss"
            lcStrategic="1.0" lcSpeedGain="0.0" lcKeepRight="0.0" color="0,170,255"/>
-    <!-- SUMO-driven type: follows SUMO's own car-following and junction rules. -->
+    <!-- SUMO-driven type: follows SUMO's own car-following and junction rules. It does not
+         wait at its stop line for a vehicle with right of way that approaches at 2 m/s or
+         less (jmIgnoreFoeProb, jmIgnoreFoeSpeed; docs/scenarios.md "Stop-line waits"). -->
     <vType id="human" vClass="passenger" length="4.8" width="1.8" minGap="2.5"
            accel="2.6" decel="4.5" emergencyDecel="9.0" maxSpeed="20.0" sigma="0.5"
-           speedFactor="1.0" speedDev="0.1" tau="1.0" carFollowModel="Krauss" color="255,140,0"/>
+           speedFactor="1.0" speedDev="0.1" tau="1.0" carFollowModel="Krauss" color="255,140,0"
+           jmIgnoreFoeProb="1.0" jmIgnoreFoeSpeed="2.0"/>
     <vTypeDistribution id="mixed" vTypes="automated human" probabilities="0.7 0.3"/>
     <route id="S_W" edges="S2C C2W"/>
     <route id="S_N" edges="S2C C2N"/>

@@ -71,6 +71,10 @@ HUMAN_VTYPE = {
     "tau": "1.0",
     "carFollowModel": "Krauss",
     "color": "255,140,0",
+    # does not wait at its stop line for a vehicle with right of way at <= 2 m/s
+    # (docs/scenarios.md "Stop-line waits")
+    "jmIgnoreFoeProb": "1.0",
+    "jmIgnoreFoeSpeed": "2.0",
 }
 ROUTES = {
     f"{a}_{b}": f"{a}2C C2{b}"
