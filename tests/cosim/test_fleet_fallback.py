@@ -22,8 +22,7 @@ import pytest
 
 from cbf import FilterParams, SafetyFilter
 from cosim import messages as msg
-from cosim.fleet import Fleet, Snapshot, Vehicle, extrapolate
-from planner import Trajectory
+from cosim.fleet import Fleet, Snapshot, Vehicle, extrapolate, straight_trajectory
 from tracker.fleet_kernel import FleetKernel
 from tracker.params import BicycleParams, InputLimits, TrackerParams
 
@@ -43,23 +42,13 @@ OVERSHOOT_TOL_M = 0.05
 FIRST_STEP_JERK_GAIN = 1.0
 
 
-def straight(speed: float, duration: float = 20.0) -> Trajectory:
-    return Trajectory.from_arrays(
-        {
-            "path_breaks": np.array([0.0, speed * duration]),
-            "path_coefficients": np.array([[[0.0, 0.0]], [[0.0, 0.0]], [[1.0, 0.0]], [[0.0, 0.0]]]),
-            "profile_breaks": np.array([0.0, duration]),
-            "profile_coefficients": np.array([[0.0], [0.0], [speed], [0.0]]),
-        }
-    )
-
-
 def make_fleet() -> Fleet:
     plant = BicycleParams()
     kernel = FleetKernel(plant, plant, TrackerParams(horizon=0.3, alpha=20.0), InputLimits())
     fleet = Fleet(kernel, SafetyFilter(FilterParams()), DT_CTRL_S, SUBSTEPS)
     X0 = np.array([0.0, 0.0, 0.0, SPEED_MPS, 0.0, 0.0])
-    fleet.add(Vehicle("follower", X0, np.zeros(2), np.zeros(2), straight(SPEED_MPS), 0))
+    plan = straight_trajectory(SPEED_MPS, duration=20.0)
+    fleet.add(Vehicle("follower", X0, np.zeros(2), np.zeros(2), plan, 0))
     return fleet
 
 
