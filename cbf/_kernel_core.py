@@ -355,6 +355,48 @@ def _fleet_kinematics(X, U, Udot, valid, L, v_still, kin):
 
 
 @njit(cache=True)
+def pair_row(kin, X, i, j, d_min, A, k1, k2, z0, zf, ctol, typ):
+    """Barrier terms of the row of ego ``i`` against neighbour ``j`` (rows of ``kin``).
+
+    Returns ``(r, nx, ny, h1, h2, h2dot, cx, cy, kind)``: distance, unit normal,
+    barriers, the direction ``c`` whose ``c^T B_i`` is the row's gradient, and
+    ``kind`` = 1 for the braking-aware chain, 2 for the collision cone (section 3).
+    ``typ`` = 0 picks the kind as the filter does (the cone for a passing pair where
+    the braking row would act); ``typ`` = 1 or 2 asks for that kind, and ``kind`` = 0
+    says the cone was asked for but is not valid for this pair.
+    """
+    dx = kin[i, KX] - kin[j, KX]
+    dy = kin[i, KY] - kin[j, KY]
+    dvx = kin[i, KVX] - kin[j, KVX]
+    dvy = kin[i, KVY] - kin[j, KVY]
+    dax = kin[i, KAX] - kin[j, KAX]
+    day = kin[i, KAY] - kin[j, KAY]
+    djx = kin[i, KJX] - kin[j, KJX]
+    djy = kin[i, KJY] - kin[j, KJY]
+    r, nx, ny, h1, h2, h2dot = pair(dx, dy, dvx, dvy, dax, day, djx, djy, d_min, A, k1, z0, zf)
+    if typ == 1:
+        return r, nx, ny, h1, h2, h2dot, nx, ny, 1
+    # passing pair (collision cone, section 3): parallel or antiparallel headings
+    # and a valid cone chain (constant-velocity closest approach >= d: hc >= 0, and
+    # its lift hc' + kappa1 hc >= 0), used only where the braking-aware row would act
+    want = typ == 2
+    if not want and ctol > 0.0 and r > d_min and h2dot + k2 * h2 < 0.0:
+        dpsi = math.sin(X[i, 2] - X[j, 2])
+        # opposing pairs keep the cone up to CONE_OPPOSING_TOL: a car turning off an
+        # opposing lane left the 0.15 rad gate while passing (four_way t = 232.8 s)
+        # and the jump to the braking row made the QP infeasible
+        opposing = math.cos(X[i, 2] - X[j, 2]) < 0.0 and abs(dpsi) <= SIN_OPPOSING
+        want = abs(dpsi) <= ctol or opposing
+    if want:
+        okc, hc, hcd, hcdd, ccx, ccy = cone(dx, dy, dvx, dvy, dax, day, djx, djy, d_min)
+        if okc and hc > 0.0 and hcd + k1 * hc >= 0.0:
+            return r, nx, ny, hc / r, hcd + k1 * hc, hcdd + k1 * hcd, ccx, ccy, 2
+        if typ == 2:
+            return r, nx, ny, h1, h2, h2dot, nx, ny, 0
+    return r, nx, ny, h1, h2, h2dot, nx, ny, 1
+
+
+@njit(cache=True)
 def assemble_rows(
     X, U, Udot, coop, ident, nbok, valid, ctrl, prm, G, b, nbr, dist, H1, H2, lo, hi, hold
 ):
@@ -438,6 +480,14 @@ def assemble_rows(
         if not valid[i]:
             continue
         still = kin[i, KSTILL] > 0.0
+        # the row the other vehicles see as this ego: itself, or its neighbour copy
+        # (same identity); -1 if nobody sees it
+        seen = i if nbok[i] else -1
+        if seen < 0:
+            for c in range(M):
+                if c != i and ident[c] == ident[i] and nbok[c] and valid[c]:
+                    seen = c
+                    break
         inside_hold = False
         count = 0
         for j in range(M):
@@ -447,54 +497,14 @@ def assemble_rows(
             dy = kin[i, KY] - kin[j, KY]
             if dx * dx + dy * dy > R * R:
                 continue
-            r, nx, ny, h1, h2, h2dot = pair(
-                dx,
-                dy,
-                kin[i, KVX] - kin[j, KVX],
-                kin[i, KVY] - kin[j, KVY],
-                kin[i, KAX] - kin[j, KAX],
-                kin[i, KAY] - kin[j, KAY],
-                kin[i, KJX] - kin[j, KJX],
-                kin[i, KJY] - kin[j, KJY],
-                d_min,
-                A,
-                k1,
-                z0,
-                zf,
+            r, nx, ny, h1, h2, h2dot, cx, cy, typ = pair_row(
+                kin, X, i, j, d_min, A, k1, k2, z0, zf, ctol, 0
             )
-            # passing pair (collision cone, section 3): parallel or antiparallel
-            # headings and a valid cone chain (constant-velocity closest approach
-            # >= d: hc >= 0, and its lift hc' + kappa1 hc >= 0), used only where
-            # the braking-aware row would act -> the cone's row
-            cx = nx
-            cy = ny
-            if ctol > 0.0 and r > d_min and h2dot + k2 * h2 < 0.0:
-                dpsi = math.sin(X[i, 2] - X[j, 2])
-                # opposing pairs keep the cone up to CONE_OPPOSING_TOL: a car turning
-                # off an opposing lane left the 0.15 rad gate while passing (four_way
-                # t = 232.8 s) and the jump to the braking row made the QP infeasible
-                opposing = math.cos(X[i, 2] - X[j, 2]) < 0.0 and abs(dpsi) <= SIN_OPPOSING
-                if abs(dpsi) <= ctol or (ctol > 0.0 and opposing):
-                    okc, hc, hcd, hcdd, ccx, ccy = cone(
-                        dx,
-                        dy,
-                        kin[i, KVX] - kin[j, KVX],
-                        kin[i, KVY] - kin[j, KVY],
-                        kin[i, KAX] - kin[j, KAX],
-                        kin[i, KAY] - kin[j, KAY],
-                        kin[i, KJX] - kin[j, KJX],
-                        kin[i, KJY] - kin[j, KJY],
-                        d_min,
-                    )
-                    if okc and hc > 0.0 and hcd + k1 * hc >= 0.0:
-                        h1 = hc / r
-                        h2 = hcd + k1 * hc
-                        h2dot = hcdd + k1 * hcd
-                        cx = ccx
-                        cy = ccy
             g0 = cx * kin[i, KB00] + cy * kin[i, KB10]
             g1 = cx * kin[i, KB01] + cy * kin[i, KB11]
-            if not coop[j]:
+            if not coop[j] or seen < 0:
+                # a SUMO-driven (or fallback) neighbour, or an ego the neighbour
+                # cannot see: the ego takes the whole correction
                 rho = 1.0
             elif share > 0.0:
                 rho = share
@@ -507,6 +517,16 @@ def assemble_rows(
                 aj = e0 * e0 * iw0 + e1 * e1 * iw1
                 rho = ai / (ai + aj) if ai + aj > 0.0 else 0.5
             rhs = -rho * (h2dot + k2 * h2)
+            if rho < 1.0 and seen != i:
+                # the neighbour sees the ego as its copy `seen` (extrapolated
+                # snapshot, assumed rate), not as it is: the ego owns all of its
+                # deviation from that copy and its share of the row as both see it,
+                # H(ego) >= (1 - rho) H(copy) (section 5, "What the neighbour sees")
+                _, _, _, _, h2s, h2ds, _, _, ok_s = pair_row(
+                    kin, X, seen, j, d_min, A, k1, k2, z0, zf, ctol, typ
+                )
+                if ok_s > 0:
+                    rhs = -(h2dot + k2 * h2) + (1.0 - rho) * (h2ds + k2 * h2s)
             replaced = False
             closing = nx * math.cos(X[i, 2]) + ny * math.sin(X[i, 2]) < 0.0
             if r < d_min and closing:
