@@ -63,7 +63,7 @@ def _percentiles(values: np.ndarray) -> dict:
     }
 
 
-SPACING_COLUMNS = ("step", "t", "id", "x", "y", "psi", "length", "width", "automated")
+SPACING_COLUMNS = ("step", "t", "id", "x", "y", "psi", "vx", "length", "width", "automated")
 TRACKING_COLUMNS = ("id", "controlled", "err_pos", "err_lat", "err_lon", "cbf_active", "cbf_hold")
 FILTER_COLUMNS = (
     "cbf_active", "cbf_infeasible", "cbf_hold", "cbf_invalid", "cbf_intervention", "cbf_slack",
@@ -103,14 +103,49 @@ DEPARTURES_FILE = "departures.json"  # written by cosim run: held and never-inse
 MAX_EPISODES = 100  # spacing episodes listed in report.json (the longest; all are counted)
 
 
+# Onset of a spacing episode with a SUMO-driven vehicle S, seen from the automated
+# vehicle A at the episode's first step (docs/reports.md, "Spacing episodes"). It
+# describes the geometry; it assigns no fault.
+PARALLEL_HEADING_DEG = 30.0  # |heading difference| up to this: the two drive side by side
+SAME_LANE_OFFSET_M = 2.0  # |lateral offset| below this: one behind the other in a lane
+ONSETS = (
+    "drew_level_from_behind",  # parallel lanes, S behind A and faster along A's heading
+    "automated_drew_level",  # parallel lanes, A behind S and faster
+    "side_by_side",  # parallel lanes, neither closing from behind (e.g. both queued)
+    "same_lane_sumo_driven_behind",
+    "same_lane_automated_behind",
+    "crossing",  # headings more than PARALLEL_HEADING_DEG apart
+)
+
+
+def onset(dx: float, dy: float, psi_a: float, v_a: float, psi_s: float, v_s: float) -> str:
+    """How an episode of automated A and SUMO-driven S began; (dx, dy) = S minus A [m]."""
+    dpsi = math.remainder(psi_s - psi_a, math.tau)
+    if abs(dpsi) > math.radians(PARALLEL_HEADING_DEG):
+        return "crossing"
+    c, s = math.cos(psi_a), math.sin(psi_a)
+    lon, lat = c * dx + s * dy, -s * dx + c * dy
+    if abs(lat) < SAME_LANE_OFFSET_M:
+        return "same_lane_sumo_driven_behind" if lon < 0.0 else "same_lane_automated_behind"
+    closing = v_s * math.cos(dpsi) - v_a  # S's speed along A's heading minus A's
+    if lon < 0.0 and closing > 0.0:
+        return "drew_level_from_behind"
+    if lon > 0.0 and closing < 0.0:
+        return "automated_drew_level"
+    return "side_by_side"
+
+
 def _episodes(found: list[dict]) -> dict:
     """The spacing episodes for report.json: count and the longest ``MAX_EPISODES``."""
+    by_onset = dict.fromkeys(ONSETS, 0)
     for e in found:
         e["duration_steps"] = e.pop("steps")
         e.pop("last_step")
+        if e["onset"] is not None:
+            by_onset[e["onset"]] += e["duration_steps"]
     longest = sorted(found, key=lambda e: (-e["duration_steps"], e["start_step"]))
     listed = sorted(longest[:MAX_EPISODES], key=lambda e: e["start_step"])
-    return {"count": len(found), "listed": listed}
+    return {"count": len(found), "listed": listed, "sumo_driven_steps_by_onset": by_onset}
 
 
 def spacing_from_record(vehicles, d_min: float) -> dict:
@@ -120,7 +155,7 @@ def spacing_from_record(vehicles, d_min: float) -> dict:
     step = step[order]
     cols = {
         n: vehicles[n].to_numpy(zero_copy_only=False)[order]
-        for n in ("x", "y", "psi", "length", "width", "automated", "id", "t")
+        for n in ("x", "y", "psi", "vx", "length", "width", "automated", "id", "t")
     }
     bounds = np.flatnonzero(np.diff(step)) + 1
     best = (math.inf, None)
@@ -166,9 +201,23 @@ def spacing_from_record(vehicles, d_min: float) -> dict:
                 k = int(step[a])
                 e = episodes.get(pair)
                 if e is None or e["last_step"] != k - 1:  # a new episode of this pair
+                    kind = None
+                    if not two_automated:
+                        qa, qs = a + ii[q], a + jj[q]
+                        if not cols["automated"][qa]:
+                            qa, qs = qs, qa
+                        kind = onset(
+                            float(cols["x"][qs] - cols["x"][qa]),
+                            float(cols["y"][qs] - cols["y"][qa]),
+                            float(cols["psi"][qa]),
+                            float(cols["vx"][qa]),
+                            float(cols["psi"][qs]),
+                            float(cols["vx"][qs]),
+                        )
                     e = {
                         "vehicles": list(pair),
                         "two_automated": bool(two_automated),
+                        "onset": kind,
                         "start_step": k,
                         "start_t": float(cols["t"][a]),
                         "last_step": k,

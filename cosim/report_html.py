@@ -369,6 +369,13 @@ def _manifest_html(manifest: dict | None) -> str:
 EPISODES_SHOWN = 20  # spacing episodes in the page's table (report.json lists up to 100)
 
 
+def _kind(e: dict) -> str:
+    if e["two_automated"]:
+        return "two automated"
+    how = e.get("onset")  # reports written before the onset field have none
+    return "with a SUMO-driven vehicle" + (f" ({_e(how.replace('_', ' '))})" if how else "")
+
+
 def _episodes_html(report: dict) -> str:
     eps = report.get("spacing_episodes") or {"count": 0, "listed": []}
     if not eps["count"]:
@@ -381,7 +388,7 @@ def _episodes_html(report: dict) -> str:
     )
     body = "".join(
         f"<tr><td class='num'>{e['start_t']:.1f}</td><td>{_e(' / '.join(e['vehicles']))}</td>"
-        f"<td>{'two automated' if e['two_automated'] else 'with a SUMO-driven vehicle'}</td>"
+        f"<td>{_kind(e)}</td>"
         f"<td class='num'>{e['duration_steps'] * dt:.1f}</td>"
         f"<td class='num'>{e['min_distance_m']:.2f}</td><td class='num'>{e['min_t']:.1f}</td></tr>"
         for e in rows

@@ -39,6 +39,9 @@ def summary_text(report: dict) -> str:
         f"{_cm(tr['lateral']['p95'])}, peak {_cm(tr['position']['peak'])} / "
         f"{_cm(tr['lateral']['peak'])}",
     ]
+    onsets = _onsets(report)
+    if onsets:
+        lines.insert(len(lines) - 1, onsets)  # under the safety line
     entry = report.get("traffic", {}).get("entry")
     if entry and (entry["held"] or entry["not_inserted"]):
         lines.append(
@@ -73,6 +76,15 @@ def summary_text(report: dict) -> str:
         f"{_m(timing['qp_us_per_vehicle_substep']['p50'], 'us', 1)} per vehicle-substep"
     )
     return "\n".join(lines)
+
+
+def _onsets(report: dict) -> str:
+    """How the episodes with a SUMO-driven vehicle began (pair-steps), largest first."""
+    by = (report.get("spacing_episodes") or {}).get("sumo_driven_steps_by_onset") or {}
+    parts = [
+        f"{k.replace('_', ' ')} {n}" for k, n in sorted(by.items(), key=lambda kv: -kv[1]) if n
+    ]
+    return "   with SUMO-driven vehicles, pair-steps by onset: " + ", ".join(parts) if parts else ""
 
 
 def _by_pair(report: dict, vehicles: dict) -> str:

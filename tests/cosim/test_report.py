@@ -7,6 +7,7 @@ folder; copies of it stand in for a partial run and for broken folders.
 from __future__ import annotations
 
 import json
+import math
 import shutil
 
 import jsonschema
@@ -160,6 +161,7 @@ def test_steps_below_d_min_are_split_by_the_kind_of_pair() -> None:
             "x": [r[3] for r in rows],
             "y": [0.0] * n,
             "psi": [0.0] * n,
+            "vx": [0.0] * n,
             "length": [4.8] * n,
             "width": [1.8] * n,
         }
@@ -180,3 +182,63 @@ def test_steps_below_d_min_are_split_by_the_kind_of_pair() -> None:
         (["a0", "a1"], 2, 1, True),
     ]
     assert eps["listed"][1]["min_distance_m"] == pytest.approx(3.0, abs=1e-9)
+
+
+ONSET_CASES = [
+    # (S minus A: dx, dy), A heading and speed, S heading and speed, expected onset
+    ((-3.5, 3.2), 0.0, 2.0, 0.0, 9.0, "drew_level_from_behind"),
+    ((3.5, -3.2), 0.0, 9.0, 0.0, 2.0, "automated_drew_level"),
+    ((0.5, 3.2), 0.0, 0.0, 0.05, 0.0, "side_by_side"),
+    ((-4.5, 0.3), 0.0, 3.0, 0.0, 5.0, "same_lane_sumo_driven_behind"),
+    ((4.5, -0.3), 0.0, 5.0, 0.0, 3.0, "same_lane_automated_behind"),
+    ((3.0, 3.0), 0.0, 5.0, 1.57, 5.0, "crossing"),
+    # the same drawing level, rotated: A heads north, S comes up from the south on its right
+    ((3.2, -3.5), 1.5708, 2.0, 1.5708, 9.0, "drew_level_from_behind"),
+]
+
+
+@pytest.mark.parametrize(("dxy", "psi_a", "v_a", "psi_s", "v_s", "want"), ONSET_CASES)
+def test_onset_of_an_episode_with_a_sumo_driven_vehicle(dxy, psi_a, v_a, psi_s, v_s, want) -> None:
+    from cosim.report import onset
+
+    assert onset(dxy[0], dxy[1], psi_a, v_a, psi_s, v_s) == want
+
+
+def test_steps_by_onset_count_every_episode_with_a_sumo_driven_vehicle() -> None:
+    """A SUMO-driven car overtakes a slow automated one on the parallel lane (3.2 m
+    apart) in steps 0-9; later an automated car closes on a SUMO-driven one in its lane."""
+    import pyarrow as pa
+
+    from cosim.report import spacing_from_record
+
+    rows = []  # (step, id, automated, x, y, vx)
+    for k in range(10):
+        rows += [
+            (k, "a", True, 2.0 * 0.1 * k, 0.0, 2.0),
+            (k, "h", False, -4.0 + 1.0 * k, 3.2, 12.0),
+        ]
+    for k in range(20, 23):
+        rows += [(k, "a", True, 100.0, 0.0, 6.0), (k, "h", False, 104.5, 0.0, 3.0)]
+    table = pa.table(
+        {
+            "step": [r[0] for r in rows],
+            "t": [0.1 * r[0] for r in rows],
+            "id": [r[1] for r in rows],
+            "automated": [r[2] for r in rows],
+            "x": [r[3] for r in rows],
+            "y": [r[4] for r in rows],
+            "psi": [0.0] * len(rows),
+            "vx": [r[5] for r in rows],
+            "length": [4.8] * len(rows),
+            "width": [1.8] * len(rows),
+        }
+    )
+    eps = spacing_from_record(table, d_min=5.0)["spacing_episodes"]
+    assert [e["onset"] for e in eps["listed"]] == [
+        "drew_level_from_behind",
+        "same_lane_automated_behind",
+    ]
+    below = [k for k in range(10) if math.hypot(-4.0 + 0.8 * k, 3.2) < 5.0]
+    assert eps["sumo_driven_steps_by_onset"]["drew_level_from_behind"] == len(below)
+    assert eps["sumo_driven_steps_by_onset"]["same_lane_automated_behind"] == 3
+    assert sum(eps["sumo_driven_steps_by_onset"].values()) == len(below) + 3
