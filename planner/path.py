@@ -24,9 +24,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.interpolate import CubicSpline
-from scipy.ndimage import gaussian_filter1d
 
+from planner._spline import cubic_spline, evaluate_spline, gaussian_filter_nearest
 from planner.errors import TrajectoryError
 from planner.geometry import polyline_lengths
 from planner.validation import require_points, require_positive
@@ -173,15 +172,15 @@ def smooth_path(
     before = xy[0] - start_dir * step * np.arange(pad, 0, -1)[:, None]
     after = xy[-1] + end_dir * step * np.arange(1, pad + 1)[:, None]
     padded = np.concatenate((before, xy, after))
-    smoothed = gaussian_filter1d(padded, sigma, axis=0, mode="nearest")[pad:-pad]
+    smoothed = gaussian_filter_nearest(padded, sigma)[pad:-pad]
     chord = polyline_lengths(smoothed)
-    spline = CubicSpline(chord, smoothed, bc_type="natural")
+    chord_breaks, chord_coefficients = cubic_spline(chord, smoothed)  # natural ends
     fine = np.linspace(0.0, chord[-1], 4 * count)
-    speed = np.hypot(*spline(fine, 1).T)
+    speed = np.hypot(*evaluate_spline(chord_breaks, chord_coefficients, fine, 1).T)
     arc = np.concatenate(([0.0], np.cumsum(0.5 * (speed[1:] + speed[:-1]) * np.diff(fine))))
     arc_at_samples = np.interp(chord, fine, arc)
-    d1 = spline(chord, 1)
-    d2 = spline(chord, 2)
+    d1 = evaluate_spline(chord_breaks, chord_coefficients, chord, 1)
+    d2 = evaluate_spline(chord_breaks, chord_coefficients, chord, 2)
     kappa = np.abs(d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]) / np.hypot(*d1.T) ** 3
     curved = kappa > curvature_threshold
     dense = np.zeros(count, dtype=bool)
@@ -198,9 +197,7 @@ def smooth_path(
     knots = np.array(chosen)
     start_tangent = d1[0] / np.hypot(*d1[0])
     end_tangent = d1[-1] / np.hypot(*d1[-1])
-    refit = CubicSpline(
-        arc_at_samples[knots],
-        smoothed[knots],
-        bc_type=((1, start_tangent), (1, end_tangent)),
+    breaks, coefficients = cubic_spline(
+        arc_at_samples[knots], smoothed[knots], start_slope=start_tangent, end_slope=end_tangent
     )
-    return SmoothPath(breaks=refit.x, coefficients=refit.c)
+    return SmoothPath(breaks=breaks, coefficients=coefficients)

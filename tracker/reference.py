@@ -19,7 +19,6 @@ from pathlib import Path
 
 import numpy as np
 import numpy.typing as npt
-from scipy.interpolate import CubicSpline
 
 from tracker.errors import ReferenceDataError
 
@@ -163,6 +162,9 @@ class Reference:
             )
         self.samples = samples
         self.extrapolate = extrapolate
+        # Imported here: scipy.interpolate costs ~0.5 s, and only `cosim track` builds a Reference.
+        from scipy.interpolate import CubicSpline
+
         self._sx = CubicSpline(samples.t, samples.x)
         self._sy = CubicSpline(samples.t, samples.y)
         self.t_start = float(samples.t[0])
