@@ -309,7 +309,10 @@ class SimNode:
                 in_zone = self._in_zone(movement, s)
             if tr.controlled and (not in_zone) and s > movement.junction_entry:  # type: ignore[union-attr]
                 tr.controlled, tr.released = False, True
-                self.bridge.release_control(vid)
+                # SUMO drives the last metres (END_MARGIN_M) at the speed the vehicle
+                # had; resuming its own model, it sped up at up to 3 m/s^2 beside cars on
+                # the parallel lane (four_way_mixed seed 42, t = 298.4 s)
+                self.bridge.release_control(vid, hold_speed=max(float(sv.speed), 0.0))
                 left.append(vid)
                 self.recorder.event(k, t, vid, "leave", f"released at s = {s:.1f} m")
             elif tr.automated and not tr.controlled and not tr.released and in_zone:

@@ -289,9 +289,15 @@ class SumoBridge:
         libsumo.vehicle.setSpeedMode(vehicle_id, 0)
         libsumo.vehicle.setLaneChangeMode(vehicle_id, 0)
 
-    def release_control(self, vehicle_id: str) -> None:
-        """Hand ``vehicle_id`` back to SUMO's driver model."""
-        libsumo.vehicle.setSpeed(vehicle_id, -1.0)
+    def release_control(self, vehicle_id: str, hold_speed: float | None = None) -> None:
+        """Hand ``vehicle_id`` back to SUMO's driver model.
+
+        With ``hold_speed`` [m/s] SUMO keeps that speed (still braking where its safety
+        checks ask for it, speed mode default) instead of resuming its own acceleration;
+        the sim uses it at the end of the control zone, the last metres before the exit
+        lane ends, so a vehicle leaving the network goes on as its controller left it.
+        """
+        libsumo.vehicle.setSpeed(vehicle_id, -1.0 if hold_speed is None else hold_speed)
         libsumo.vehicle.setSpeedMode(vehicle_id, SPEED_MODE_DEFAULT)
         libsumo.vehicle.setLaneChangeMode(vehicle_id, LANE_CHANGE_MODE_DEFAULT)
 

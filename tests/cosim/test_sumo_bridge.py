@@ -187,3 +187,42 @@ def test_the_guard_holds_a_departure_beside_a_vehicle_until_it_is_clear(tmp_path
     assert set(first) == {"a", "b"} and first["b"] > first["a"]
     assert distance >= 5.0  # the d_min of the guard's defaults
     assert guard.held_s["b"] > 0 and "a" not in guard.held_s
+
+
+RELEASE_SPEED_MPS = 8.0  # the automated leader's speed when the sim hands it back
+HOLD_TOL_MPS = 0.05  # SUMO keeps the held speed within this
+RESUMED_GAIN_MPS = 1.0  # resuming SUMO's own model, it speeds up by more than this in 2 s
+
+
+def _release(tmp_path: Path, hold: bool) -> np.ndarray:
+    """Place the leader at RELEASE_SPEED_MPS for 1 s, release it, return its speeds for 2 s."""
+    bridge = SumoBridge(_scenario(tmp_path), tmp_path / f"release_{hold}", DT_S, 1, ("automated",))
+    bridge.start()
+    s_front, speeds = LEAD_START_M, []
+    try:
+        bridge.step()
+        bridge.take_control("lead")
+        for _ in range(10):
+            s_front += RELEASE_SPEED_MPS * DT_S
+            xf, yf, ang = frames.reference_pose_to_sumo(
+                LANE_X_M, LANE_Y0_M + s_front - 2.4, math.pi / 2, 2.4
+            )
+            bridge.move(
+                ["lead"], np.array([xf]), np.array([yf]), np.array([ang]),
+                np.array([RELEASE_SPEED_MPS]),
+            )  # fmt: skip
+            bridge.step()
+        bridge.release_control("lead", hold_speed=RELEASE_SPEED_MPS if hold else None)
+        for _ in range(20):
+            speeds.append(bridge.step().vehicles["lead"].speed)
+    finally:
+        bridge.close()
+    return np.array(speeds)
+
+
+def test_a_vehicle_released_with_a_held_speed_keeps_it(tmp_path) -> None:
+    held = _release(tmp_path, hold=True)
+    assert np.abs(held - RELEASE_SPEED_MPS).max() <= HOLD_TOL_MPS
+    # control: handed back without it, SUMO's model accelerates towards the limit
+    resumed = _release(tmp_path, hold=False)
+    assert resumed[-1] >= RELEASE_SPEED_MPS + RESUMED_GAIN_MPS
