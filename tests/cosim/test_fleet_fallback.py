@@ -4,9 +4,10 @@ The pair row between two automated vehicles is split by authority (docs/safety_f
 section 5): each takes its share and counts on the other for the rest. A vehicle squeezed
 between a follower and its own leader goes INFEASIBLE and its fallback brakes at full
 jerk, so it does not take its share; in four_way_mixed (seeds 1 and 3) the follower
-behind it then stopped 4.90-4.96 m away. The sim marks such vehicles in
-``World.fallback`` (their last step took the fallback) and fleets treat them as not
-cooperating: the follower takes the whole correction, as behind a SUMO-driven car.
+behind it then stopped 4.90-4.96 m away (before the seen-copy rule of section 5). The
+sim marks such vehicles in ``World.fallback`` (their last step took the fallback) and
+fleets treat them as not cooperating: the follower takes the whole correction, as behind
+a SUMO-driven car.
 
 The scene: an automated leader the fleet knows only through the snapshot (another
 fleet's vehicle) brakes at 4 m/s^2 from 10 m/s, 9 m ahead of the fleet's follower,
@@ -40,6 +41,8 @@ OVERSHOOT_TOL_M = 0.05
 # how much harder (more negative jerk) the follower must brake in the first step its
 # filter acts when it takes the whole correction rather than its authority share [m/s^3]
 FIRST_STEP_JERK_GAIN = 1.0
+# how much closer the follower ends behind the unflagged leader than behind the flagged one [m]
+FLAG_GAIN_M = 0.02
 
 
 def make_fleet() -> Fleet:
@@ -89,9 +92,12 @@ def test_a_follower_behind_a_leader_in_the_fallback_takes_the_whole_correction()
     assert alone[first].active
     # the leader flagged: the follower brakes harder from the first step its filter acts
     assert alone[first].udot[0] <= shared[first].udot[0] - FIRST_STEP_JERK_GAIN
-    # and keeps d_min + margin alone; counting on a leader that never helps it does not
+    # and keeps d_min + margin alone; counting on a leader that never helps ends closer.
+    # Since each vehicle owns all of its deviation from the copy others see
+    # (docs/safety_filter.md section 5), what is left of the leader's share here is small:
+    # 5.31 against 5.36 m (before that rule: 4.94 m)
     assert alone_gaps.min() >= D_MIN_M + FilterParams().margin - OVERSHOOT_TOL_M
-    assert shared_gaps.min() < D_MIN_M
+    assert shared_gaps.min() <= alone_gaps.min() - FLAG_GAIN_M
 
 
 def test_snapshot_cooperative_is_automated_without_the_fallback() -> None:
