@@ -140,10 +140,31 @@ def test_headline_reads_the_report(run_dir) -> None:
     assert rows["pass"]["text"] == ("PASS" if report["pass"] else "FAIL")
 
 
+def vehicle_table(rows):
+    """Vehicle table for spacing_from_record: rows (step, id, automated, x, y, vx), heading east."""
+    import pyarrow as pa
+
+    cols = list(zip(*rows, strict=True))
+    n = len(rows)
+    return pa.table(
+        {
+            "step": list(cols[0]),
+            "t": [0.1 * k for k in cols[0]],
+            "id": list(cols[1]),
+            "automated": list(cols[2]),
+            "x": list(cols[3]),
+            "y": list(cols[4]),
+            "psi": [0.0] * n,
+            "vx": list(cols[5]),
+            "length": [4.8] * n,
+            "width": [1.8] * n,
+        }
+    )
+
+
 def test_steps_below_d_min_are_split_by_the_kind_of_pair() -> None:
     """Two automated vehicles 4 m apart at step 0; an automated and a SUMO-driven one
     3 m apart at step 1; both at step 2; nobody close at step 3."""
-    import pyarrow as pa
 
     from cosim.report import spacing_from_record
 
@@ -151,21 +172,7 @@ def test_steps_below_d_min_are_split_by_the_kind_of_pair() -> None:
     layout = {0: [4.0, 50.0], 1: [40.0, 3.0], 2: [4.0, 3.0], 3: [40.0, 50.0]}
     for step, (x_auto, x_human) in layout.items():
         rows += [(step, "a0", True, 0.0), (step, "a1", True, x_auto), (step, "h", False, -x_human)]
-    n = len(rows)
-    table = pa.table(
-        {
-            "step": [r[0] for r in rows],
-            "t": [0.1 * r[0] for r in rows],
-            "id": [r[1] for r in rows],
-            "automated": [r[2] for r in rows],
-            "x": [r[3] for r in rows],
-            "y": [0.0] * n,
-            "psi": [0.0] * n,
-            "vx": [0.0] * n,
-            "length": [4.8] * n,
-            "width": [1.8] * n,
-        }
-    )
+    table = vehicle_table([(*r, 0.0, 0.0) for r in rows])
     spacing = spacing_from_record(table, d_min=5.0)
     assert spacing["spacing_violations"] == 3
     assert spacing["spacing_violations_by_pair"] == {"automated_pairs": 2, "with_sumo_driven": 2}
@@ -207,7 +214,6 @@ def test_onset_of_an_episode_with_a_sumo_driven_vehicle(dxy, psi_a, v_a, psi_s, 
 def test_steps_by_onset_count_every_episode_with_a_sumo_driven_vehicle() -> None:
     """A SUMO-driven car overtakes a slow automated one on the parallel lane (3.2 m
     apart) in steps 0-9; later an automated car closes on a SUMO-driven one in its lane."""
-    import pyarrow as pa
 
     from cosim.report import spacing_from_record
 
@@ -219,20 +225,7 @@ def test_steps_by_onset_count_every_episode_with_a_sumo_driven_vehicle() -> None
         ]
     for k in range(20, 23):
         rows += [(k, "a", True, 100.0, 0.0, 6.0), (k, "h", False, 104.5, 0.0, 3.0)]
-    table = pa.table(
-        {
-            "step": [r[0] for r in rows],
-            "t": [0.1 * r[0] for r in rows],
-            "id": [r[1] for r in rows],
-            "automated": [r[2] for r in rows],
-            "x": [r[3] for r in rows],
-            "y": [r[4] for r in rows],
-            "psi": [0.0] * len(rows),
-            "vx": [r[5] for r in rows],
-            "length": [4.8] * len(rows),
-            "width": [1.8] * len(rows),
-        }
-    )
+    table = vehicle_table(rows)
     eps = spacing_from_record(table, d_min=5.0)["spacing_episodes"]
     assert [e["onset"] for e in eps["listed"]] == [
         "drew_level_from_behind",
