@@ -1,6 +1,6 @@
 """Intersection crossing planner: lane geometry, FCFS scheduling, trajectories.
 
-A pure library (numpy and scipy only).
+A pure library (numpy only).
 """
 
 from planner.errors import (
