@@ -34,14 +34,12 @@ def summary_text(report: dict) -> str:
         + (f" ({' / '.join(where['vehicles'])} at t = {where['t']:.1f} s)" if where else "")
         + f", steps below {report['d_min_m']:g} m: {report['spacing_violations']}"
         + _by_pair(report, v),
+        *filter(None, [_onsets(report)]),  # under the safety line, when there is one
         f"tracking (position / lateral): RMS {_cm(tr['position']['rms'])} / "
         f"{_cm(tr['lateral']['rms'])}, p95 {_cm(tr['position']['p95'])} / "
         f"{_cm(tr['lateral']['p95'])}, peak {_cm(tr['position']['peak'])} / "
         f"{_cm(tr['lateral']['peak'])}",
     ]
-    onsets = _onsets(report)
-    if onsets:
-        lines.insert(len(lines) - 1, onsets)  # under the safety line
     entry = report.get("traffic", {}).get("entry")
     if entry and (entry["held"] or entry["not_inserted"]):
         lines.append(
