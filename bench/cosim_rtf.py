@@ -55,14 +55,14 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from cosim.recorder import read_table  # noqa: E402
+from cosim.report.recorder import read_table  # noqa: E402
 
 BINS = (10, 20, 40, 80)
 BIN_HALF_WIDTH = 0.25  # a step counts for bin n when |active - n| <= 25 % of n
 
 SUMO_ALONE = """
 import sys, time, libsumo
-from cosim.scenario import load_scenario
+from cosim.scenario.loader import load_scenario
 sc = load_scenario(sys.argv[1], {"run.duration": float(sys.argv[2])})
 cmd = ["sumo", "-c", str(sc.files.sumocfg), "--step-length", repr(sc.run.dt_sumo),
        "--seed", str(sc.run.seed), "--no-step-log", "true", "--duration-log.disable", "true",

@@ -44,7 +44,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from cosim.recorder import read_table  # noqa: E402
+from cosim.report.recorder import read_table  # noqa: E402
 
 COSIM = [sys.executable, "-m", "cosim"]
 

@@ -3,7 +3,7 @@
     COSIM_TRACE=/tmp/tr .venv/bin/cosim run four_way --until 60 --fleets 2 --quiet
     python bench/step_trace.py /tmp/tr [--from 200] [--to 600] [--json]
 
-(:mod:`cosim.steptrace`: every process of the run writes its events; the clock is
+(:mod:`cosim.bus.steptrace`: every process of the run writes its events; the clock is
 the machine's ``CLOCK_MONOTONIC``, shared by the processes.) Per step in the range,
 in microseconds, median / mean / p90: the sim's work before the world put (SUMO step,
 snapshot, planner, encode), the put, each fleet's world hop (sim's put to the fleet's

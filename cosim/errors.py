@@ -8,7 +8,15 @@ fails for any other :class:`CosimError` exits with code 1.
 
 from __future__ import annotations
 
-__all__ = ["BusError", "CosimError", "MessageError", "ScenarioError", "SumoError"]
+__all__ = [
+    "BusError",
+    "CosimError",
+    "FleetError",
+    "MessageError",
+    "NotARunFolder",
+    "ScenarioError",
+    "SumoError",
+]
 
 
 class CosimError(Exception):
@@ -33,3 +41,11 @@ class MessageError(CosimError, ValueError):
 
 class SumoError(CosimError, RuntimeError):
     """SUMO (libsumo) could not be started or failed during a run."""
+
+
+class FleetError(CosimError, RuntimeError):
+    """Fleets did not join the run (fewer live fleets than asked for in time)."""
+
+
+class NotARunFolder(CosimError, ValueError):  # noqa: N818 (reads as a sentence)
+    """A path given as a run folder is not one (``config.json``, ``manifest.json``, ``record/``)."""

@@ -3,10 +3,10 @@
 The dashboard is a passive listener: it declares no liveliness token (the sim
 would not mistake it for a fleet anyway: fleets are ``alive/fleet-*``) and
 publishes nothing, so joining or leaving never changes the run's results. It
-subscribes to the run's ``watch`` key (:mod:`cosim.watch`: a few messages per
+subscribes to the run's ``watch`` key (:mod:`cosim.runtime.watch`: a few messages per
 wall second, not two per SUMO step), the plans and the end. Zenoh callbacks
 only append the payload to an inbox; one worker thread decodes and validates
-with the run's own message schema (:mod:`cosim.messages`) and feeds the board.
+with the run's own message schema (:mod:`cosim.bus.messages`) and feeds the board.
 A message that does not decode is counted (``Board.rejected``) and dropped.
 """
 
@@ -18,10 +18,10 @@ import time
 
 import numpy as np
 
-from cosim import messages as msg
-from cosim.bus import Bus, Inbox
+from cosim.bus import messages as msg
+from cosim.bus.keys import Keys
+from cosim.bus.session import Bus, Inbox
 from cosim.errors import CosimError
-from cosim.keys import Keys
 from dashboards.model import Board, Source, sample_path
 
 log = logging.getLogger(__name__)
@@ -57,8 +57,8 @@ class LiveSource(Source):
 
     The run's per-step keys (``world``, ``fleet/*/done``) are not subscribed to:
     a subscriber in another process costs the run two messages per SUMO step. The
-    sim sends instead, while someone listens, a :class:`~cosim.messages.Watch` at
-    most 20 times per wall second (:mod:`cosim.watch`): the latest snapshot, the
+    sim sends instead, while someone listens, a :class:`~cosim.bus.messages.Watch` at
+    most 20 times per wall second (:mod:`cosim.runtime.watch`): the latest snapshot, the
     fleets' answers that go with it, and every step's minimum spacing since the
     previous watch, so the spacing gauges count every step. Plans (one per
     re-plan) and the end are few. All are queued and decoded in one worker thread.

@@ -33,7 +33,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from cosim.messages import N_STATE
+from cosim.bus.messages import N_STATE
 
 PATH_SAMPLES_PER_PIECE = 4  # points per cubic piece of a reference path
 DEFAULT_LENGTH_M = 4.8  # drawing size of a vehicle whose size the run does not give

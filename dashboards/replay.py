@@ -17,9 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
+from cosim.bus.messages import N_STATE
 from cosim.errors import CosimError
-from cosim.messages import N_STATE
-from cosim.recorder import read_table
+from cosim.report.recorder import read_table
 from dashboards.model import Board, Source
 
 TICK_S = 0.05  # wall seconds between two advances of the player

@@ -7,9 +7,9 @@ import time
 
 import pytest
 
-from cosim.bus import Bus, BusConfig
+from cosim.bus.keys import Keys
+from cosim.bus.session import Bus, BusConfig
 from cosim.errors import BusError
-from cosim.keys import Keys
 
 WAIT_S = 5.0  # hard bound on every wait below (wall time)
 

@@ -7,9 +7,9 @@ from html.parser import HTMLParser
 
 import pytest
 
-from cosim.cli import main
-from cosim.compare_command import compare_table
-from cosim.report import HEADLINE, lookup
+from cosim.cli.compare import compare_table
+from cosim.cli.main import main
+from cosim.report.headline import HEADLINE, lookup
 
 RUN_S = "10"
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2

@@ -19,10 +19,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cosim import messages as msg
-from cosim.bus import Bus, BusConfig
-from cosim.keys import Keys
-from cosim.recorder import read_table
+from cosim.bus import messages as msg
+from cosim.bus.keys import Keys
+from cosim.bus.session import Bus, BusConfig
+from cosim.report.recorder import read_table
 
 ROOT = Path(__file__).resolve().parents[2]
 RUN_S = 20  # simulated seconds of the equivalence runs

@@ -1,4 +1,4 @@
-"""The tracker's reference is never far behind the vehicle (``cosim.fleet.hold_reference_ahead``).
+"""The tracker's reference is never far behind the vehicle (``hold_reference_ahead``).
 
 A vehicle the safety filter pushes ahead of its plan had its NR reference behind it;
 aiming at a point behind steered it round until it left its lane (four_way_mixed
@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from cbf import FilterParams, SafetyFilter
-from cosim.fleet import AHEAD_CAP, Fleet, Snapshot, Vehicle, hold_reference_ahead
+from cosim.control.fleet import AHEAD_CAP, Fleet, Snapshot, Vehicle, hold_reference_ahead
 from tests.cosim.test_fleet_speedpath import DT_CTRL_S, DT_SUMO_S, SUBSTEPS, line, snapshot
 from tracker.fleet_kernel import FleetKernel
 from tracker.params import BicycleParams, InputLimits, TrackerParams

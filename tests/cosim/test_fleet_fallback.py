@@ -22,8 +22,8 @@ import numpy as np
 import pytest
 
 from cbf import FilterParams, SafetyFilter
-from cosim import messages as msg
-from cosim.fleet import Fleet, Snapshot, Vehicle, extrapolate, straight_trajectory
+from cosim.bus import messages as msg
+from cosim.control.fleet import Fleet, Snapshot, Vehicle, extrapolate, straight_trajectory
 from tracker.fleet_kernel import FleetKernel
 from tracker.params import BicycleParams, InputLimits, TrackerParams
 

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from cbf import FilterParams, FilterStatus, SafetyFilter
-from cosim.fleet import Fleet, Snapshot, Vehicle, extrapolate, tracking_error
+from cosim.control.fleet import Fleet, Snapshot, Vehicle, extrapolate, tracking_error
 from planner import Trajectory
 from tracker.fleet_kernel import FleetKernel
 from tracker.params import BicycleParams, InputLimits, TrackerParams

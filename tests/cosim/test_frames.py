@@ -1,4 +1,4 @@
-"""cosim.frames: SUMO front bumper / degrees from north <-> reference point / psi."""
+"""cosim.sumo.frames: SUMO front bumper / degrees from north <-> reference point / psi."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cosim.frames import (
+from cosim.sumo.frames import (
     front_to_reference,
     heading_to_sumo_angle,
     reference_pose_to_sumo,

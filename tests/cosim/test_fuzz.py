@@ -27,10 +27,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from cosim import messages as msg
-from cosim.bus import Bus, BusConfig
-from cosim.keys import Keys
-from cosim.recorder import read_table
+from cosim.bus import messages as msg
+from cosim.bus.keys import Keys
+from cosim.bus.session import Bus, BusConfig
+from cosim.report.recorder import read_table
 
 ROOT = Path(__file__).resolve().parents[2]
 N_PER_TYPE = 10_000

@@ -9,9 +9,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from cosim import messages as msg
+from cosim.bus import messages as msg
+from cosim.bus.keys import Keys, escape, unescape
 from cosim.errors import MessageError
-from cosim.keys import Keys, escape, unescape
 
 
 def state(**changes) -> msg.VehicleState:

@@ -13,8 +13,9 @@ import shutil
 import jsonschema
 import pytest
 
-from cosim.cli import main
-from cosim.report import HEADLINE, REPORT_SCHEMA, SCHEMA_FILE, headline, lookup
+from cosim.cli.main import main
+from cosim.report.builder import REPORT_SCHEMA, SCHEMA_FILE
+from cosim.report.headline import HEADLINE, headline, lookup
 
 RUN_S = "20"  # simulated seconds of the short run
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
@@ -166,7 +167,7 @@ def test_steps_below_d_min_are_split_by_the_kind_of_pair() -> None:
     """Two automated vehicles 4 m apart at step 0; an automated and a SUMO-driven one
     3 m apart at step 1; both at step 2; nobody close at step 3."""
 
-    from cosim.report import spacing_from_record
+    from cosim.report.spacing import spacing_from_record
 
     rows = []  # (step, id, automated, x)
     layout = {0: [4.0, 50.0], 1: [40.0, 3.0], 2: [4.0, 3.0], 3: [40.0, 50.0]}
@@ -206,7 +207,7 @@ ONSET_CASES = [
 
 @pytest.mark.parametrize(("dxy", "psi_a", "v_a", "psi_s", "v_s", "want"), ONSET_CASES)
 def test_onset_of_an_episode_with_a_sumo_driven_vehicle(dxy, psi_a, v_a, psi_s, v_s, want) -> None:
-    from cosim.report import onset
+    from cosim.report.spacing import onset
 
     assert onset(dxy[0], dxy[1], psi_a, v_a, psi_s, v_s) == want
 
@@ -215,7 +216,7 @@ def test_steps_by_onset_count_every_episode_with_a_sumo_driven_vehicle() -> None
     """A SUMO-driven car overtakes a slow automated one on the parallel lane (3.2 m
     apart) in steps 0-9; later an automated car closes on a SUMO-driven one in its lane."""
 
-    from cosim.report import spacing_from_record
+    from cosim.report.spacing import spacing_from_record
 
     rows = []  # (step, id, automated, x, y, vx)
     for k in range(10):

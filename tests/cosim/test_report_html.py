@@ -8,8 +8,8 @@ from html.parser import HTMLParser
 
 import pytest
 
-from cosim.cli import main
-from cosim.report import HEADLINE, lookup
+from cosim.cli.main import main
+from cosim.report.headline import HEADLINE, lookup
 
 RUN_S = "20"
 EXIT_OK, EXIT_FAILED = 0, 1

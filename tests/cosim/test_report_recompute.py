@@ -13,8 +13,8 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from cosim.cli import main
-from cosim.recorder import read_table
+from cosim.cli.main import main
+from cosim.report.recorder import read_table
 
 RUN_S = "40"
 EXIT_OK, EXIT_FAILED = 0, 1

@@ -12,9 +12,9 @@ import math
 import numpy as np
 import pytest
 
-from cosim.cli import main
-from cosim.recorder import read_table
-from cosim.scenario import load_scenario
+from cosim.cli.main import main
+from cosim.report.recorder import read_table
+from cosim.scenario.loader import load_scenario
 
 RUN_S = "30"  # simulated seconds of the short runs
 D_MIN_M = 5.0

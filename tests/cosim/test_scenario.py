@@ -1,4 +1,4 @@
-"""cosim.scenario: the shipped scenarios load, resolved() round-trips, every error names
+"""cosim.scenario.loader: the shipped scenarios load, resolved() round-trips, every error names
 file, key and value."""
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import pytest
 
 from cbf.params import InputBounds
 from cosim.errors import CosimError, ScenarioError
-from cosim.scenario import SCENARIO_ROOT, Scenario, available_scenarios, load_scenario
+from cosim.scenario.loader import SCENARIO_ROOT, Scenario, available_scenarios, load_scenario
 from tracker.params import Law, Sensitivity
 
 SHIPPED = ("four_way", "four_way_dense", "four_way_mixed")

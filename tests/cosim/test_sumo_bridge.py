@@ -10,9 +10,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cosim import frames
-from cosim.scenario import SCENARIO_ROOT
-from cosim.sumo_bridge import OUTPUT_FILES, SumoBridge
+from cosim.report.run_folder import OUTPUT_FILES
+from cosim.scenario.loader import SCENARIO_ROOT
+from cosim.sumo import frames
+from cosim.sumo.bridge import SumoBridge
 
 NET = SCENARIO_ROOT / "four_way" / "four_way.net.xml"
 DT_S = 0.1
@@ -56,7 +57,9 @@ def _scenario(tmp_path: Path) -> Path:
 def _drive(tmp_path: Path, brake: bool, steps: int = 120):
     """Leader placed by the bridge every step; returns per-step views and the leader's speeds."""
     out = tmp_path / ("brake" if brake else "cruise")
-    bridge = SumoBridge(_scenario(tmp_path), out, DT_S, 1, ("automated",))
+    bridge = SumoBridge(
+        _scenario(tmp_path), out, DT_S, 1, ("automated",), output_files=OUTPUT_FILES
+    )
     bridge.start()
     views, lead_speed = [], []
     s_front, v = LEAD_START_M, CRUISE_MPS
@@ -123,7 +126,9 @@ def test_sumo_writes_its_evidence_into_the_run_folder(braking_run) -> None:
 
 
 def test_the_command_keeps_evidence_options(tmp_path) -> None:
-    cmd = SumoBridge(_scenario(tmp_path), tmp_path, DT_S, 7, ("automated",)).command()
+    cmd = SumoBridge(
+        _scenario(tmp_path), tmp_path, DT_S, 7, ("automated",), output_files=OUTPUT_FILES
+    ).command()
     pairs = dict(zip(cmd[1::2], cmd[2::2], strict=False))
     assert pairs["--collision.check-junctions"] == "true"
     assert pairs["--collision.action"] == "warn"
@@ -148,7 +153,7 @@ GUARD_STEPS = 40  # 4 s: both are in
 def _insert_two_abreast(tmp_path: Path, guarded: bool):
     """Two vehicles due at the same time on the two lanes of one edge; SUMO drives them.
     Returns each one's first step in the network and their centre distance then."""
-    from cosim.sumo_bridge import DepartureGuard
+    from cosim.sumo.departures import DepartureGuard
 
     folder = tmp_path / ("guarded" if guarded else "sumo")
     folder.mkdir()
@@ -159,7 +164,9 @@ def _insert_two_abreast(tmp_path: Path, guarded: bool):
         <route-files value="{folder / "r.rou.xml"}"/></input></configuration>"""
     )
     guard = DepartureGuard(folder / "r.rou.xml", folder / "out") if guarded else None
-    bridge = SumoBridge(cfg, folder / "out", DT_S, 1, ("automated",), departures=guard)
+    bridge = SumoBridge(
+        cfg, folder / "out", DT_S, 1, ("automated",), output_files=OUTPUT_FILES, departures=guard
+    )
     bridge.start()
     first: dict[str, int] = {}
     distance_when_both = math.nan
@@ -196,7 +203,14 @@ RESUMED_GAIN_MPS = 1.0  # resuming SUMO's own model, it speeds up by more than t
 
 def _release(tmp_path: Path, hold: bool) -> np.ndarray:
     """Place the leader at RELEASE_SPEED_MPS for 1 s, release it, return its speeds for 2 s."""
-    bridge = SumoBridge(_scenario(tmp_path), tmp_path / f"release_{hold}", DT_S, 1, ("automated",))
+    bridge = SumoBridge(
+        _scenario(tmp_path),
+        tmp_path / f"release_{hold}",
+        DT_S,
+        1,
+        ("automated",),
+        output_files=OUTPUT_FILES,
+    )
     bridge.start()
     s_front, speeds = LEAD_START_M, []
     try:

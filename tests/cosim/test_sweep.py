@@ -7,8 +7,8 @@ import sys
 
 import pytest
 
-from cosim.cli import main
-from cosim.sweep_command import Job, combinations, parse_grid, run_job
+from cosim.cli.main import main
+from cosim.cli.sweep import Job, combinations, parse_grid, run_job
 
 RUN_S = "10"
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2

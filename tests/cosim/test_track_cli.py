@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cosim.cli import main
+from cosim.cli.main import main
 
 LATERAL_TOL_M = 0.02  # a gentle curve at 10 m/s is tracked to within 2 cm
 KEYS = (

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from cosim.cli import main
+from cosim.cli.main import main
 
 RECORDED_S = "30"  # simulated seconds of the recorded run (vehicles enter from t ~ 4 s)
 

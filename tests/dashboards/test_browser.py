@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cosim.recorder import read_table
+from cosim.report.recorder import read_table
 from tests.dashboards.conftest import PageLog
 
 pytestmark = pytest.mark.slow

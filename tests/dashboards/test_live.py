@@ -9,10 +9,10 @@ import time
 import numpy as np
 import pytest
 
-from cosim import messages as msg
-from cosim.bus import Bus, BusConfig
-from cosim.keys import Keys
-from cosim.watch import TRAIL_EVERY_STEPS, WatchFeed
+from cosim.bus import messages as msg
+from cosim.bus.keys import Keys
+from cosim.bus.session import Bus, BusConfig
+from cosim.runtime.watch import TRAIL_EVERY_STEPS, WatchFeed
 from dashboards.live import LiveSource, RunNotFoundError, fetch_config
 from dashboards.model import Board
 

@@ -10,8 +10,8 @@ import urllib.request
 import numpy as np
 import pytest
 
-from cosim.cli import main
-from cosim.recorder import read_table
+from cosim.cli.main import main
+from cosim.report.recorder import read_table
 from dashboards.model import Board
 from dashboards.replay import NotARunFolderError, ReplaySource
 from dashboards.server import DashboardServer
@@ -157,8 +157,8 @@ def test_cli_port_in_use_is_named(recorded_run, capsys):
 
 
 def test_replay_is_labelled_with_the_runs_name(recorded_run):
-    from cosim.cli import build_parser
-    from dashboards.command import _open, _validate
+    from cosim.cli.dashboard import _open, _validate
+    from cosim.cli.main import build_parser
 
     manifest = json.loads((recorded_run / "manifest.json").read_text())
     args = build_parser().parse_args(["dashboard", "--replay", str(recorded_run), "--port", "0"])

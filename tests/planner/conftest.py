@@ -6,10 +6,10 @@ from pathlib import Path
 
 import pytest
 
+from cosim.sumo.junction import read_junction
 from planner.geometry import JunctionGeometry
 from planner.parameters import PlannerParams
 from planner.scheduler import CrossingPlanner
-from sumo_scenarios.network import read_junction
 
 NET = Path(__file__).resolve().parents[2] / "sumo_scenarios" / "four_way" / "four_way.net.xml"
 

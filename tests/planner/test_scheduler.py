@@ -198,8 +198,8 @@ LANE_SEPARATION_M = 3.2  # lanes 0 and 1 of one approach edge, centre to centre
 @pytest.fixture(scope="module")
 def scenario_planner():
     """A planner with the shipped scenarios' conflict threshold (width + 3.7 m = 5.5 m)."""
+    from cosim.sumo.junction import read_junction
     from planner.parameters import PlannerParams
-    from sumo_scenarios.network import read_junction
     from tests.planner.conftest import NET
 
     geometry = read_junction(NET, "C", vehicle_width=1.8, lateral_margin=SCENARIO_LATERAL_MARGIN_M)

@@ -15,11 +15,11 @@ import pytest
 from scipy.interpolate import CubicSpline
 from scipy.ndimage import gaussian_filter1d
 
+from cosim.sumo.junction import read_junction
 from planner._spline import cubic_spline, evaluate_spline, gaussian_filter_nearest
 from planner.geometry import polyline_lengths
 from planner.parameters import PlannerParams
 from planner.path import smooth_path
-from sumo_scenarios.network import read_junction
 
 SCIPY_TOL = 1e-12  # relative to the scale of the compared quantity (rounding: ~1e-15)
 SCENARIOS = Path(__file__).resolve().parents[2] / "sumo_scenarios"

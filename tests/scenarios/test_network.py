@@ -16,8 +16,8 @@ from pathlib import Path
 import pytest
 import sumolib
 
+from cosim.sumo.junction import read_junction
 from sumo_scenarios.build import build_folder
-from sumo_scenarios.network import read_junction
 
 ROOT = Path(__file__).resolve().parents[2] / "sumo_scenarios"
 SCENARIOS = ["four_way", "four_way_mixed", "four_way_dense"]

@@ -14,8 +14,8 @@ from pathlib import Path
 
 import pytest
 
+from cosim.sumo.junction import read_junction
 from planner.parameters import PlannerParams
-from sumo_scenarios.network import read_junction
 
 ROOT = Path(__file__).resolve().parents[2] / "sumo_scenarios"
 SCENARIOS = ["four_way", "four_way_mixed", "four_way_dense"]

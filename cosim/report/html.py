@@ -26,9 +26,10 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.netgeom import read_net_geometry
-from cosim.recorder import read_table
-from cosim.report import headline, vehicle_groups
+from cosim.report.headline import headline
+from cosim.report.metrics import vehicle_groups
+from cosim.report.netgeom import read_net_geometry
+from cosim.report.recorder import read_table
 
 log = logging.getLogger(__name__)
 

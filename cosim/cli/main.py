@@ -11,16 +11,14 @@ import logging
 import sys
 from collections.abc import Sequence
 
-from cosim import (
-    compare_command,
-    fleet_command,
-    report_command,
-    router_command,
-    run_command,
-    sweep_command,
-    track_command,
-)
-from dashboards import command as dashboard_command
+from cosim.cli import compare as compare_command
+from cosim.cli import dashboard as dashboard_command
+from cosim.cli import fleet as fleet_command
+from cosim.cli import report as report_command
+from cosim.cli import router as router_command
+from cosim.cli import run as run_command
+from cosim.cli import sweep as sweep_command
+from cosim.cli import track as track_command
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 

@@ -17,7 +17,7 @@ import signal
 import sys
 import threading
 
-from cosim.bus import Bus, BusConfig
+from cosim.bus.session import Bus, BusConfig
 from cosim.errors import BusError
 
 EXIT_OK, EXIT_BAD_INPUT = 0, 2

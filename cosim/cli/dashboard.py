@@ -30,10 +30,10 @@ import threading
 import time
 from pathlib import Path
 
-from cosim.bus import Bus, BusConfig, add_zenoh_arguments
+from cosim.bus.keys import Keys
+from cosim.bus.session import Bus, BusConfig, add_zenoh_arguments
 from cosim.errors import CosimError
-from cosim.keys import Keys
-from cosim.netgeom import read_net_geometry
+from cosim.report.netgeom import read_net_geometry
 from dashboards.live import LiveSource, fetch_config
 from dashboards.model import DEFAULT_LENGTH_M, DEFAULT_WIDTH_M, Board, Source
 from dashboards.replay import ReplaySource

@@ -35,7 +35,7 @@ from pathlib import Path
 
 import zenoh
 
-from cosim import steptrace
+from cosim.bus import steptrace
 from cosim.errors import BusError
 
 log = logging.getLogger(__name__)

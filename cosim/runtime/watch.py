@@ -3,7 +3,7 @@
 A process that subscribes to the run's per-step keys (``world``, ``fleet/*/done``)
 costs the run: Zenoh then serialises and sends two messages per SUMO step to it
 (measured: 0.4 ms of a 1.85 ms step, ``bench/dashboard_load.py``). The sim therefore
-publishes one :class:`~cosim.messages.Watch` on ``cosim/<run>/watch`` at most
+publishes one :class:`~cosim.bus.messages.Watch` on ``cosim/<run>/watch`` at most
 ``1 / period`` times per wall second, and only while someone subscribes to it:
 
 - the world snapshot of step k, as published (its bytes, no re-encoding);
@@ -22,9 +22,9 @@ from __future__ import annotations
 import math
 import time
 
-from cosim import messages as msg
-from cosim.bus import Bus
-from cosim.keys import Keys
+from cosim.bus import messages as msg
+from cosim.bus.keys import Keys
+from cosim.bus.session import Bus
 
 WATCH_PERIOD_S = 0.05  # wall seconds between two watches (20 per second)
 TRAIL_EVERY_STEPS = 5  # a trail sample of the automated vehicles every this many steps

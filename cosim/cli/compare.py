@@ -17,8 +17,10 @@ import json
 import sys
 from pathlib import Path
 
-from cosim.errors import CosimError, ScenarioError
-from cosim.report import NotARunFolder, headline, open_run, rebuild_report
+from cosim.errors import CosimError, NotARunFolder, ScenarioError
+from cosim.report.builder import rebuild_report
+from cosim.report.headline import headline
+from cosim.report.run_folder import open_run
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 IGNORED_SETTINGS = ("description",)  # differ without changing the run

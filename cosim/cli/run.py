@@ -13,17 +13,17 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
-from cosim.bus import BusConfig, add_zenoh_arguments
+from cosim.bus.session import BusConfig, add_zenoh_arguments
 from cosim.errors import BusError, CosimError, ScenarioError
-from cosim.run import (
+from cosim.report.summary import summary_text
+from cosim.runtime.launcher import (
     DEFAULT_DEADLINE_S,
     DEFAULT_FLEET_TIMEOUT_S,
     free_port,
     run_embedded,
     run_name,
 )
-from cosim.scenario import available_scenarios, load_scenario
-from cosim.summary import summary_text
+from cosim.scenario.loader import available_scenarios, load_scenario
 
 log = logging.getLogger(__name__)
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2

@@ -18,7 +18,7 @@ filtered at its current integrated state and never sees its own snapshot copy
 (``SafetyFilter`` identities). So a vehicle's motion does not depend on how the
 vehicles are split over fleets: the embedded run and a distributed one agree.
 
-No bus, no SUMO here: :mod:`cosim.fleet_node` feeds this from messages.
+No bus, no SUMO here: :mod:`cosim.runtime.fleet_node` feeds this from messages.
 """
 
 from __future__ import annotations

@@ -21,12 +21,12 @@ import tempfile
 import time
 from pathlib import Path
 
-from cosim.bus import Bus, BusConfig, add_zenoh_arguments
+from cosim.bus.keys import Keys
+from cosim.bus.session import Bus, BusConfig, add_zenoh_arguments
 from cosim.errors import CosimError
-from cosim.fleet_node import FleetNode
-from cosim.keys import Keys
-from cosim.run import make_fleet
-from cosim.scenario import load_scenario
+from cosim.runtime.fleet_node import FleetNode
+from cosim.runtime.launcher import make_fleet
+from cosim.scenario.loader import load_scenario
 
 log = logging.getLogger(__name__)
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2

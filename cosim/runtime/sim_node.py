@@ -31,17 +31,18 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from cosim import frames, steptrace
-from cosim import messages as msg
-from cosim.bus import Bus
+from cosim.bus import messages as msg
+from cosim.bus import steptrace
+from cosim.bus.keys import Keys
+from cosim.bus.rejects import RejectCounter
+from cosim.bus.session import Bus
+from cosim.control.fleet import extrapolate
 from cosim.errors import MessageError
-from cosim.fleet import extrapolate
-from cosim.keys import Keys
-from cosim.recorder import Recorder
-from cosim.safety_check import overlapping, pair_distances
-from cosim.stats import RejectCounter
-from cosim.sumo_bridge import SumoBridge, SumoVehicle
-from cosim.watch import WatchFeed
+from cosim.report.recorder import Recorder
+from cosim.runtime.watch import WatchFeed
+from cosim.safety.footprint import overlapping, pair_distances
+from cosim.sumo import frames
+from cosim.sumo.bridge import SumoBridge, SumoVehicle
 from planner import JunctionGeometry, Movement
 from planner.errors import GeometryError
 
@@ -96,13 +97,13 @@ class SimNode:
     keys : Keys
     bridge : SumoBridge
     geometry : JunctionGeometry
-    scenario : cosim.scenario.Scenario
+    scenario : cosim.scenario.loader.Scenario
     recorder : Recorder
     local_nodes : list of callables
         In-process nodes' ``pump`` (embedded run), called while waiting.
     planner : callable, optional
         ``planner(world) -> {vehicle: plan revision}``, called with each snapshot
-        before it is published (:meth:`cosim.planner_node.PlannerNode.handle`).
+        before it is published (:meth:`cosim.runtime.planner_node.PlannerNode.handle`).
     deadline : float
         Wall seconds to wait for every live fleet's answer to one step.
 

@@ -27,10 +27,10 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from cosim.compare_command import compare_table, write_outputs
-from cosim.compare_command import compare_text as table_text
+from cosim.cli.compare import compare_table, write_outputs
+from cosim.cli.compare import compare_text as table_text
 from cosim.errors import ScenarioError
-from cosim.scenario import available_scenarios, load_scenario
+from cosim.scenario.loader import available_scenarios, load_scenario
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 DEFAULT_OUT = Path("runs")

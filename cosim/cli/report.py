@@ -15,9 +15,10 @@ import logging
 import sys
 from pathlib import Path
 
-from cosim.errors import CosimError, ScenarioError
-from cosim.report import NotARunFolder, rebuild_report, write_report
-from cosim.summary import summary_text
+from cosim.errors import CosimError, NotARunFolder, ScenarioError
+from cosim.report.builder import rebuild_report
+from cosim.report.run_folder import write_report
+from cosim.report.summary import summary_text
 
 log = logging.getLogger(__name__)
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
@@ -40,7 +41,7 @@ def build(run_dir: Path, html: bool = True) -> tuple[dict, list[Path]]:
     report = rebuild_report(run_dir)
     paths = [write_report(run_dir, report)]
     if html:
-        from cosim.report_html import write_html
+        from cosim.report.html import write_html
 
         paths.append(write_html(run_dir, report))
     return report, paths

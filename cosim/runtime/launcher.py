@@ -16,9 +16,6 @@ from __future__ import annotations
 import datetime as dt
 import json
 import logging
-import os
-import platform
-import secrets
 import signal
 import socket
 import subprocess
@@ -27,47 +24,33 @@ import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
-from importlib import metadata
 from pathlib import Path
 
 from cbf import SafetyFilter
-from cosim import messages as msg
-from cosim.bus import Bus, BusConfig
-from cosim.errors import CosimError
-from cosim.fleet import Fleet
-from cosim.fleet_node import FleetNode
-from cosim.keys import Keys
-from cosim.planner_node import PlannerNode
-from cosim.recorder import Recorder
-from cosim.report import build_report, write_report
-from cosim.sim_node import SimNode
-from cosim.sumo_bridge import DepartureGuard, SumoBridge
+from cosim.bus import messages as msg
+from cosim.bus.keys import Keys
+from cosim.bus.session import Bus, BusConfig
+from cosim.control.fleet import Fleet
+from cosim.errors import FleetError
+from cosim.report.builder import build_report
+from cosim.report.recorder import Recorder
+from cosim.report.run_folder import OUTPUT_FILES, manifest, run_name, write_json, write_report
+from cosim.runtime.fleet_node import FleetNode
+from cosim.runtime.planner_node import PlannerNode
+from cosim.runtime.sim_node import SimNode
+from cosim.sumo.bridge import SumoBridge
+from cosim.sumo.departures import DepartureGuard
+from cosim.sumo.junction import read_junction
 from planner import CrossingPlanner
-from sumo_scenarios.network import read_junction
 from tracker.fleet_kernel import FleetKernel
 
 log = logging.getLogger(__name__)
 
-PACKAGES = (
-    "eclipse-sumo",
-    "libsumo",
-    "eclipse-zenoh",
-    "numpy",
-    "numba",
-    "cvxpy",
-    "clarabel",
-    "msgspec",
-    "pyarrow",
-)
 EMBEDDED_FLEET = "fleet-0"
 DEFAULT_DEADLINE_S = 0.5  # wall seconds a distributed fleet has to answer a step
 DEFAULT_EMBEDDED_DEADLINE_S = 30.0  # in-process: only a bug can make it miss
 DEFAULT_FLEET_TIMEOUT_S = 60.0
 CHILD_EXIT_S = 10.0
-
-
-class FleetError(CosimError, RuntimeError):
-    """Fleets did not join the run."""
 
 
 def free_port() -> int:
@@ -79,65 +62,6 @@ def free_port() -> int:
 
 def bridge_time(sim) -> float:
     return sim.step_index * sim.dt
-
-
-def run_name() -> str:
-    """A fresh run name: UTC time plus 4 random hex digits."""
-    return dt.datetime.now(dt.UTC).strftime("%Y%m%dT%H%M%S") + "-" + secrets.token_hex(2)
-
-
-def git_commit() -> str:
-    """The source tree's commit (with ``-dirty``), or ``unknown``."""
-    root = Path(__file__).resolve().parent.parent
-    try:
-        head = subprocess.run(
-            ["git", "-C", str(root), "rev-parse", "HEAD"],
-            capture_output=True,
-            text=True,
-            timeout=10,
-            check=True,
-        ).stdout.strip()
-        dirty = subprocess.run(
-            ["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
-            capture_output=True,
-            text=True,
-            timeout=10,
-            check=True,
-        ).stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-    return head + ("-dirty" if dirty else "")
-
-
-def manifest(scenario, name: str, argv: list[str] | None) -> dict:
-    versions = {}
-    for pkg in PACKAGES:
-        try:
-            versions[pkg] = metadata.version(pkg)
-        except metadata.PackageNotFoundError:
-            versions[pkg] = None
-    return {
-        "schema": "manifest/1",
-        "run": name,
-        "scenario": scenario.name,
-        "scenario_source": str(scenario.source),
-        "seed": scenario.run.seed,
-        "git_commit": git_commit(),
-        "host": socket.gethostname(),
-        "platform": platform.platform(),
-        "python": sys.version.split()[0],
-        "cpu_count": os.cpu_count(),
-        "versions": versions,
-        "command": argv,
-        "started_utc": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
-        "complete": False,
-    }
-
-
-def write_json(path: Path, data: dict) -> None:
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(json.dumps(data, indent=2, default=str) + "\n")
-    tmp.replace(path)
 
 
 @dataclass(frozen=True)
@@ -244,6 +168,7 @@ def run_embedded(
         scenario.run.dt_sumo,
         scenario.run.seed,
         scenario.automated_types,
+        output_files=OUTPUT_FILES,
         departures=DepartureGuard(
             scenario.files.routes,
             out_dir,
@@ -266,7 +191,9 @@ def run_embedded(
     with Bus(config, inline=fleets == 0) as bus:
         bus.serve(keys.scenario, json.dumps(scenario.resolved()).encode())
         bus.token(keys.alive("sim"))
-        planner_node = PlannerNode(bus, keys, CrossingPlanner(geometry, scenario.planner))
+        planner_node = PlannerNode(
+            bus, keys, CrossingPlanner(geometry, scenario.planner), on_event=recorder.event
+        )
         local: list[Callable[[], int]] = []
         if fleets == 0:
             fleet_nodes.append(
@@ -303,7 +230,7 @@ def run_embedded(
                                 fleet_command(name, config, fname),
                                 stdout=log_file,
                                 stderr=subprocess.STDOUT,
-                                cwd=Path(__file__).resolve().parent.parent,
+                                cwd=Path(__file__).resolve().parents[2],
                             )
                         )
             if fleets == "external" and announce is not None:
@@ -352,8 +279,6 @@ def run_embedded(
                 for pump in local:  # count what arrived too late for the last step
                     pump()
                 sim.drain_leftovers()
-                for step, t, vid, kind, detail in planner_node.events:
-                    recorder.event(step, t, vid, kind, detail)
                 rows = recorder.close()
         finally:
             for child in children:
@@ -380,11 +305,11 @@ def run_embedded(
     report = build_report(
         out_dir,
         scenario,
-        sim,
         wall_s=wall,
         rejected=rejected,
         cbf_enabled=cbf_enabled,
         complete=not interrupted,  # an interrupted run's partial record does not pass
+        deadline_misses=sim.deadline_misses,
     )
     write_report(out_dir, report)
     man.update(finished_utc=dt.datetime.now(dt.UTC).isoformat(timespec="seconds"), wall_s=wall)

@@ -18,14 +18,14 @@ import logging
 
 import numpy as np
 
-from cosim import messages as msg
-from cosim import steptrace
-from cosim.bus import Bus
+from cosim.bus import messages as msg
+from cosim.bus import steptrace
+from cosim.bus.codecs import trajectory_arrays
+from cosim.bus.keys import Keys
+from cosim.bus.rejects import RejectCounter
+from cosim.bus.session import Bus
+from cosim.control.fleet import Fleet, Snapshot, Vehicle, VehicleStep
 from cosim.errors import MessageError
-from cosim.fleet import Fleet, Snapshot, Vehicle, VehicleStep
-from cosim.keys import Keys
-from cosim.planner_node import trajectory_arrays
-from cosim.stats import RejectCounter
 from planner import Trajectory, TrajectoryError
 
 log = logging.getLogger(__name__)

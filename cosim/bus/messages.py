@@ -192,7 +192,7 @@ class FleetDone(Header, kw_only=True):
 
 
 class Watch(Header, kw_only=True):
-    """What a dashboard needs (:mod:`cosim.watch`), sent by the sim a few times a second.
+    """What a dashboard needs (:mod:`cosim.runtime.watch`), sent by the sim a few times a second.
 
     ``world`` is the encoded :class:`World` of step ``step``; ``done`` the encoded
     :class:`FleetDone` answers that arrived since the previous watch (of step
@@ -201,7 +201,7 @@ class Watch(Header, kw_only=True):
     ``trace_t[i]``; infinity without such a pair), every step since the previous
     watch; ``trace_low_t`` and ``trace_low_pair`` (``"a|b"``) say where the lowest was.
     ``trail_ids[j]`` / ``trail_xy[j]``: the automated vehicles' centres every
-    ``cosim.watch.TRAIL_EVERY_STEPS`` steps since the previous watch (the page's trails:
+    ``cosim.runtime.watch.TRAIL_EVERY_STEPS`` steps since the previous watch (the page's trails:
     at the watch rate alone a vehicle moved ~25 m between two points at RTF 50).
     """
 

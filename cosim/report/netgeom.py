@@ -1,11 +1,12 @@
 """Drawing geometry of a SUMO network: lane centre lines and junction polygons.
 
-A leaf module (sumolib only) shared by the HTML report's map and the live
+A leaf module (standard library only) shared by the HTML report's map and the live
 dashboard, so both draw the same picture of the network.
 """
 
 from __future__ import annotations
 
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -58,27 +59,52 @@ class NetGeometry:
         }
 
 
-def read_net_geometry(net_file: Path | str) -> NetGeometry:
-    """Read the drawing geometry of ``net_file`` (a SUMO ``.net.xml``)."""
-    import sumolib
+def _points(shape: str) -> np.ndarray:
+    """``"x,y[,z] x,y[,z] ..."`` as an (n, 2) array [m]."""
+    return np.array([[float(c) for c in p.split(",")[:2]] for p in shape.split()], float)
 
+
+def _allows_passenger(allow: str | None, disallow: str | None) -> bool:
+    """SUMO's permission rule for one lane (sumolib's ``get_allowed``) for ``passenger``."""
+    if disallow is not None:
+        return disallow != "all" and "passenger" not in disallow.split()
+    return allow is None or bool({"passenger", "all"} & set(allow.split()))
+
+
+def read_net_geometry(net_file: Path | str) -> NetGeometry:
+    """Read the drawing geometry of ``net_file`` (a SUMO ``.net.xml``).
+
+    Parsed with the standard library (the same lanes, widths and polygons sumolib's
+    ``readNet(withInternal=True)`` gives), so reports and dashboards need no SUMO.
+    """
     path = Path(net_file)
     if not path.is_file():
         raise ScenarioError(f"{path}: no such SUMO network file (expected a .net.xml)")
-    net = sumolib.net.readNet(str(path), withInternal=True)
     lanes: list[tuple[np.ndarray, float]] = []
     internal: list[tuple[np.ndarray, float]] = []
-    for edge in net.getEdges(withInternal=True):
-        for lane in edge.getLanes():
-            if hasattr(lane, "allows") and not lane.allows("passenger"):
+    junctions: list[np.ndarray] = []
+    function: str | None = None  # of the edge being read; None outside a drawn edge
+    try:
+        for event, el in ET.iterparse(path, events=("start", "end")):
+            if event == "end":
+                if el.tag == "edge":
+                    function = None
+                    el.clear()
                 continue
-            shape = np.asarray(lane.getShape(), float)[:, :2]
-            (internal if edge.getFunction() == "internal" else lanes).append(
-                (shape, float(lane.getWidth()))
-            )
-    junctions = []
-    for node in net.getNodes():
-        shape = node.getShape()
-        if shape and len(shape) >= 3:
-            junctions.append(np.asarray(shape, float)[:, :2])
+            if el.tag == "edge":
+                f = el.get("function", "")
+                function = f if f in ("", "internal", "crossing", "walkingarea") else None
+            elif el.tag == "lane" and function is not None:
+                if not _allows_passenger(el.get("allow"), el.get("disallow")):
+                    continue
+                shape = _points(el.get("shape", ""))
+                if shape.size:
+                    target = internal if function == "internal" else lanes
+                    target.append((shape, float(el.get("width", 3.2))))
+            elif el.tag == "junction" and not el.get("id", ":").startswith(":"):
+                shape = el.get("shape", "")
+                if len(shape.split()) >= 3:
+                    junctions.append(_points(shape))
+    except (ET.ParseError, ValueError) as exc:
+        raise ScenarioError(f"{path}: not a readable SUMO network ({exc})") from exc
     return NetGeometry(lanes, internal, junctions)

@@ -13,7 +13,7 @@
                                       after the done, only while someone subscribes)
     cosim/<run>/watch                 what a dashboard shows, at most 20 per wall second
                                       and only while subscribed (sim -> dashboards;
-                                      :mod:`cosim.watch`)
+                                      :mod:`cosim.runtime.watch`)
     cosim/<run>/end                   the run is over (sim -> all)
     cosim/<run>/alive/<node>          liveliness token per node
     cosim/<run>/scenario              the resolved scenario config

@@ -15,45 +15,15 @@ from __future__ import annotations
 
 import logging
 import math
+from collections.abc import Callable
 
-import numpy as np
-
-from cosim import messages as msg
-from cosim.bus import Bus
-from cosim.keys import Keys
-from planner import CrossingPlanner, Plan, VehicleState
+from cosim.bus import messages as msg
+from cosim.bus.codecs import plan_message
+from cosim.bus.keys import Keys
+from cosim.bus.session import Bus
+from planner import CrossingPlanner, VehicleState
 
 log = logging.getLogger(__name__)
-
-
-def plan_message(run: str, step: int, t: float, plan: Plan) -> msg.Plan:
-    """The bus message of ``plan``."""
-    arrays = plan.trajectory.to_arrays()
-    return msg.Plan(
-        schema=msg.SCHEMA,
-        run=run,
-        step=step,
-        t=t,
-        id=plan.vehicle_id,
-        revision=plan.revision,
-        status=plan.status.name.lower(),
-        arrival_time=plan.arrival_time,
-        path_breaks=arrays["path_breaks"].tolist(),
-        path_coefficients=arrays["path_coefficients"].ravel().tolist(),
-        profile_breaks=arrays["profile_breaks"].tolist(),
-        profile_coefficients=arrays["profile_coefficients"].ravel().tolist(),
-    )
-
-
-def trajectory_arrays(m: msg.Plan) -> dict[str, np.ndarray]:
-    """Arrays for :meth:`planner.Trajectory.from_arrays` from a plan message."""
-    n = len(m.path_breaks) - 1
-    return {
-        "path_breaks": np.asarray(m.path_breaks),
-        "path_coefficients": np.asarray(m.path_coefficients).reshape(4, n, 2),
-        "profile_breaks": np.asarray(m.profile_breaks),
-        "profile_coefficients": np.asarray(m.profile_coefficients).reshape(4, -1),
-    }
 
 
 class PlannerNode:
@@ -64,13 +34,23 @@ class PlannerNode:
     bus : Bus
     keys : Keys
     planner : CrossingPlanner
+    on_event : callable, optional
+        ``on_event(step, t, vehicle, kind, detail)`` for every plan published (the
+        recorder's :meth:`~cosim.report.recorder.Recorder.event`, so a killed run keeps
+        them).
     """
 
-    def __init__(self, bus: Bus, keys: Keys, planner: CrossingPlanner) -> None:
+    def __init__(
+        self,
+        bus: Bus,
+        keys: Keys,
+        planner: CrossingPlanner,
+        on_event: Callable[[int, float, str, str, str], None] | None = None,
+    ) -> None:
         self.bus, self.keys, self.planner = bus, keys, planner
+        self.on_event = on_event
         self.last_step = -1
         self.plans_published = 0
-        self.events: list[tuple[int, float, str, str, str]] = []  # (step, t, vehicle, kind, detail)
 
     def handle(self, world: msg.World) -> dict[str, int]:
         """Plan for one snapshot, publish the new plans; the plan revision of every vehicle."""
@@ -93,8 +73,8 @@ class PlannerNode:
                 msg.encode(plan_message(self.keys.run, world.step, world.t, plan)),
             )
             self.plans_published += 1
-            self.events.append(
-                (
+            if self.on_event is not None:
+                self.on_event(
                     world.step,
                     world.t,
                     plan.vehicle_id,
@@ -102,5 +82,4 @@ class PlannerNode:
                     f"revision {plan.revision} {plan.status.name.lower()} "
                     f"arrival {plan.arrival_time:.2f} s delay {plan.delay:.2f} s",
                 )
-            )
         return {vid: p.revision for vid, p in self.planner.plans.items()}

@@ -1,0 +1,4 @@
+"""The Zenoh bus: session, key expressions, typed messages, reject counting, step trace.
+
+The only room that imports zenoh.
+"""

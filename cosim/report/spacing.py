@@ -1,0 +1,170 @@
+"""Spacing of a run from the vehicle table: minimum distance, steps below d_min,
+episodes with their onset, footprint overlaps (docs/reports.md, "Spacing episodes")."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from cosim.report.metrics import finite
+from cosim.safety.footprint import overlapping, pair_distances
+
+MAX_EPISODES = 100  # spacing episodes listed in report.json (the longest; all are counted)
+
+# Onset of a spacing episode with a SUMO-driven vehicle S, seen from the automated
+# vehicle A at the episode's first step (docs/reports.md, "Spacing episodes"). It
+# describes the geometry; it assigns no fault.
+PARALLEL_HEADING_DEG = 30.0  # |heading difference| up to this: the two drive side by side
+
+SAME_LANE_OFFSET_M = 2.0  # |lateral offset| below this: one behind the other in a lane
+
+ONSETS = (
+    "drew_level_from_behind",  # parallel lanes, S behind A and faster along A's heading
+    "automated_drew_level",  # parallel lanes, A behind S and faster
+    "side_by_side",  # parallel lanes, neither closing from behind (e.g. both queued)
+    "same_lane_sumo_driven_behind",
+    "same_lane_automated_behind",
+    "crossing",  # headings more than PARALLEL_HEADING_DEG apart
+)
+
+
+def onset(dx: float, dy: float, psi_a: float, v_a: float, psi_s: float, v_s: float) -> str:
+    """How an episode of automated A and SUMO-driven S began; (dx, dy) = S minus A [m]."""
+    dpsi = math.remainder(psi_s - psi_a, math.tau)
+    if abs(dpsi) > math.radians(PARALLEL_HEADING_DEG):
+        return "crossing"
+    c, s = math.cos(psi_a), math.sin(psi_a)
+    lon, lat = c * dx + s * dy, -s * dx + c * dy
+    if abs(lat) < SAME_LANE_OFFSET_M:
+        return "same_lane_sumo_driven_behind" if lon < 0.0 else "same_lane_automated_behind"
+    closing = v_s * math.cos(dpsi) - v_a  # S's speed along A's heading minus A's
+    if lon < 0.0 and closing > 0.0:
+        return "drew_level_from_behind"
+    if lon > 0.0 and closing < 0.0:
+        return "automated_drew_level"
+    return "side_by_side"
+
+
+def _episodes(found: list[dict]) -> dict:
+    """The spacing episodes for report.json: count and the longest ``MAX_EPISODES``."""
+    by_onset = dict.fromkeys(ONSETS, 0)
+    for e in found:
+        e["duration_steps"] = e.pop("steps")
+        e.pop("last_step")
+        if e["onset"] is not None:
+            by_onset[e["onset"]] += e["duration_steps"]
+    longest = sorted(found, key=lambda e: (-e["duration_steps"], e["start_step"]))
+    listed = sorted(longest[:MAX_EPISODES], key=lambda e: e["start_step"])
+    return {"count": len(found), "listed": listed, "sumo_driven_steps_by_onset": by_onset}
+
+
+def spacing_from_record(vehicles, d_min: float) -> dict:
+    """Minimum distance, violation steps and overlaps recomputed from the vehicle table."""
+    step = vehicles["step"].to_numpy()
+    order = np.argsort(step, kind="stable")
+    step = step[order]
+    cols = {
+        n: vehicles[n].to_numpy(zero_copy_only=False)[order]
+        for n in ("x", "y", "psi", "vx", "length", "width", "automated", "id", "t")
+    }
+    bounds = np.flatnonzero(np.diff(step)) + 1
+    best = (math.inf, None)
+    violation_steps = 0
+    by_kind = {"automated_pairs": 0, "with_sumo_driven": 0}
+    below_s = 0.0
+    overlaps = []
+    episodes: dict[tuple[str, str], dict] = {}  # the latest episode of each pair
+    episode_list: list[dict] = []
+    starts = np.concatenate(([0], bounds))
+    ends = np.concatenate((bounds, [step.size]))
+    dt = float(np.median(np.diff(np.unique(cols["t"])))) if step.size > 1 else 0.0
+    for a, b in zip(starts, ends, strict=True):
+        if b - a < 2:
+            continue
+        xy = np.stack([cols["x"][a:b], cols["y"][a:b]], -1)
+        ii, jj, d = pair_distances(xy, cols["automated"][a:b].astype(bool))
+        if d.size == 0:
+            continue
+        p = int(np.argmin(d))
+        if d[p] < best[0]:
+            best = (
+                float(d[p]),
+                (
+                    int(step[a]),
+                    float(cols["t"][a]),
+                    str(cols["id"][a + ii[p]]),
+                    str(cols["id"][a + jj[p]]),
+                    float(xy[ii[p], 0]),
+                    float(xy[ii[p], 1]),
+                ),
+            )
+        close = d < d_min
+        if close.any():
+            violation_steps += 1
+            below_s += dt
+            auto = cols["automated"][a:b].astype(bool)
+            both = auto[ii[close]] & auto[jj[close]]
+            by_kind["automated_pairs"] += int(both.any())
+            by_kind["with_sumo_driven"] += int((~both).any())
+            for q, two_automated in zip(np.flatnonzero(close), both, strict=True):
+                pair = tuple(sorted((str(cols["id"][a + ii[q]]), str(cols["id"][a + jj[q]]))))
+                k = int(step[a])
+                e = episodes.get(pair)
+                if e is None or e["last_step"] != k - 1:  # a new episode of this pair
+                    kind = None
+                    if not two_automated:
+                        qa, qs = a + ii[q], a + jj[q]
+                        if not cols["automated"][qa]:
+                            qa, qs = qs, qa
+                        kind = onset(
+                            float(cols["x"][qs] - cols["x"][qa]),
+                            float(cols["y"][qs] - cols["y"][qa]),
+                            float(cols["psi"][qa]),
+                            float(cols["vx"][qa]),
+                            float(cols["psi"][qs]),
+                            float(cols["vx"][qs]),
+                        )
+                    e = {
+                        "vehicles": list(pair),
+                        "two_automated": bool(two_automated),
+                        "onset": kind,
+                        "start_step": k,
+                        "start_t": float(cols["t"][a]),
+                        "last_step": k,
+                        "steps": 0,
+                        "min_distance_m": math.inf,
+                        "min_t": float(cols["t"][a]),
+                    }
+                    episodes[pair] = e
+                    episode_list.append(e)
+                e["last_step"] = k
+                e["steps"] += 1
+                if d[q] < e["min_distance_m"]:
+                    e["min_distance_m"], e["min_t"] = float(d[q]), float(cols["t"][a])
+        L, W = cols["length"][a:b], cols["width"][a:b]
+        hd = 0.5 * np.hypot(L, W)
+        near = d < hd[ii] + hd[jj]
+        if near.any():
+            hit = overlapping(xy, cols["psi"][a:b], L, W, ii[near], jj[near])
+            for i, j in zip(ii[near][hit], jj[near][hit], strict=True):
+                overlaps.append(
+                    {
+                        "step": int(step[a]),
+                        "t": float(cols["t"][a]),
+                        "vehicles": [str(cols["id"][a + i]), str(cols["id"][a + j])],
+                    }
+                )
+    where = None
+    if best[1] is not None:
+        k, t, va, vb, x, y = best[1]
+        where = {"step": k, "t": t, "vehicles": [va, vb], "x": x, "y": y}
+    return {
+        "min_distance_m": finite(best[0]),
+        "min_distance_where": where,
+        "spacing_violations": violation_steps,
+        "spacing_violations_by_pair": by_kind,
+        "spacing_episodes": _episodes(episode_list),
+        "time_below_d_min_s": below_s,
+        "overlaps": overlaps,
+    }

@@ -1,0 +1,1 @@
+"""The safety rule's geometry: centre distances and footprint overlap of vehicle pairs."""

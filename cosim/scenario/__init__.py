@@ -1,0 +1,1 @@
+"""``scenario.toml``: loading, validation and the resolved configuration of a run."""
