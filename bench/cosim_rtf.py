@@ -21,8 +21,8 @@ other jobs on a shared machine than wall time) and ``rtf_stepping`` over the
 stepping loop only (simulated seconds / the sum of the record's per-step wall
 times), which is what the per-step work sets.
 
-``--baseline DIR`` runs a second source tree (a checkout of another commit, with
-the same ``.venv``) side by side: every repeat runs the baseline and then this
+``--baseline DIR|COMMIT`` runs a second source tree (a folder, or a commit of this
+repository exported by :mod:`bench.source_tree`, with the same ``.venv``) side by side: every repeat runs the baseline and then this
 tree, so both see the same machine load; the figures of both and their ratios
 are reported (the machine is shared: compare within one run of this script).
 The marginal cost per vehicle is reported both as the least-squares slope over
@@ -55,9 +55,11 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from bench.source_tree import baseline_tree  # noqa: E402
 from cosim.report.recorder import read_table  # noqa: E402
 
 BINS = (10, 20, 40, 80)
+WARMUP_S = 2.0  # simulated seconds of the untimed first run of each tree
 BIN_HALF_WIDTH = 0.25  # a step counts for bin n when |active - n| <= 25 % of n
 
 SUMO_ALONE = """
@@ -202,9 +204,8 @@ def main() -> int:
     p.add_argument("--long-seconds", type=float, default=3600.0, help="0 skips the RSS run")
     p.add_argument(
         "--baseline",
-        type=Path,
         default=None,
-        help="another source tree to run side by side (e.g. a git archive of a commit)",
+        help="another source tree to run side by side: a folder, or a commit of this repository",
     )
     p.add_argument(
         "--no-dense",
@@ -216,12 +217,14 @@ def main() -> int:
     tmp = Path(tempfile.mkdtemp(prefix="cosim_rtf_"))
     trees = {"this tree": ROOT}
     if args.baseline is not None:
-        trees = {"baseline": args.baseline.resolve(), "this tree": ROOT}
+        trees = {"baseline": baseline_tree(args.baseline), "this tree": ROOT}
     rtf = {k: [] for k in trees}
     rtf_cpu = {k: [] for k in trees}
     stepping = {k: [] for k in trees}
     runs = {k: [] for k in trees}
     rtf_alone = []
+    for t, root in enumerate(trees.values()):  # untimed: numba's cache of a fresh tree
+        run_cosim("four_way", WARMUP_S, tmp / f"warmup-{t}", root=root)
     for r in range(args.repeat):
         for t, (label, root) in enumerate(trees.items()):
             wall, out, _, cpu = run_cosim(
