@@ -22,15 +22,16 @@ stepping loop only (simulated seconds / the sum of the record's per-step wall
 times), which is what the per-step work sets.
 
 ``--baseline DIR|COMMIT`` runs a second source tree (a folder, or a commit of this
-repository exported by :mod:`bench.source_tree`, with the same ``.venv``) side by side: every repeat runs the baseline and then this
-tree, so both see the same machine load; the figures of both and their ratios
-are reported (the machine is shared: compare within one run of this script).
+repository exported by ``bench/source_tree.py``, with the same ``.venv``) side by
+side: every repeat runs the baseline and then this tree, so both see the same
+machine load; the figures of both and their ratios are reported (the machine is
+shared: compare within one run of this script).
 The marginal cost per vehicle is reported both as the least-squares slope over
 all steps (jammed steps re-plan, so it mixes planner work in) and as the
 difference of the 10- and 20-vehicle bins divided by 10.
 
     python bench/cosim_rtf.py [--seconds 300] [--repeat 3] [--long-seconds 3600]
-                              [--baseline DIR] [--no-dense] [--json]
+                              [--baseline DIR|COMMIT] [--no-dense] [--json]
 
 With ``--json`` the last line is one JSON object with ``rtf``, ``rtf_stepping``,
 ``rtf_cpu``, ``rtf_sumo_alone``, ``ms_per_sumo_step`` (active vehicles as a string -> median ms),

@@ -20,8 +20,8 @@ from cosim.runtime.launcher import (
     DEFAULT_DEADLINE_S,
     DEFAULT_FLEET_TIMEOUT_S,
     free_port,
-    run_embedded,
     run_name,
+    run_scenario,
 )
 from cosim.scenario.loader import available_scenarios, load_scenario
 
@@ -186,7 +186,7 @@ def run(args: argparse.Namespace) -> int:
     print(f"cosim run: watch it live with `{watch}`", file=sys.stderr)
     progress = Progress(enabled=None if not args.quiet else False)
     try:
-        outcome = run_embedded(
+        outcome = run_scenario(
             scenario,
             out,
             name,

@@ -1,14 +1,13 @@
-"""One co-simulation run, embedded: sim, planner and one fleet in one process.
+"""The launcher: one co-simulation run from a scenario to its report (:func:`run_scenario`).
 
-The nodes talk over one Zenoh session (peer mode, loopback, no multicast
-scouting) exactly as they would across processes; the planner is called by the
-sim with each snapshot before it is published (in every run, embedded or not),
-and the sim pumps the in-process fleet while it waits for the step's answer, so
-the run is deterministic and the same code serves the distributed run.
+Embedded (the default): sim, planner and one fleet in one process, talking over one
+Zenoh session (peer mode, loopback, no multicast scouting) exactly as they would
+across processes; the sim pumps the in-process fleet while it waits for the step's
+answer, so the run is deterministic and follows the distributed run's code path.
+Distributed: the same sim and planner, with fleets spawned as ``cosim fleet``
+processes (``fleets=N``) or started by hand (``fleets="external"``).
 
-The run folder gets ``config.json`` (the resolved scenario), ``manifest.json``
-(versions, seed, git commit, host, command; ``complete`` false until the end),
-``record/`` (Parquet, streamed), SUMO's outputs and ``report.json``.
+The run folder's layout is :mod:`cosim.report.run_folder`'s.
 """
 
 from __future__ import annotations
@@ -34,10 +33,18 @@ from cosim.control.fleet import Fleet
 from cosim.errors import FleetError
 from cosim.report.builder import build_report
 from cosim.report.recorder import Recorder
-from cosim.report.run_folder import OUTPUT_FILES, manifest, run_name, write_json, write_report
+from cosim.report.run_folder import (
+    DEPARTURES_FILE,
+    OUTPUT_FILES,
+    manifest,
+    run_name,
+    write_json,
+    write_report,
+)
 from cosim.runtime.fleet_node import FleetNode
 from cosim.runtime.planner_node import PlannerNode
 from cosim.runtime.sim_node import SimNode
+from cosim.scenario.loader import Scenario
 from cosim.sumo.bridge import SumoBridge
 from cosim.sumo.departures import DepartureGuard
 from cosim.sumo.junction import read_junction
@@ -60,10 +67,6 @@ def free_port() -> int:
         return int(sock.getsockname()[1])
 
 
-def bridge_time(sim) -> float:
-    return sim.step_index * sim.dt
-
-
 @dataclass(frozen=True)
 class RunOutcome:
     """Where a run went and whether it met the safety spec."""
@@ -73,14 +76,14 @@ class RunOutcome:
     passed: bool
 
 
-def make_fleet(scenario, cbf_enabled: bool) -> Fleet:
+def make_fleet(scenario: Scenario, cbf_enabled: bool) -> Fleet:
     """The fleet computation of a scenario."""
     kernel = FleetKernel(scenario.plant, scenario.predictor, scenario.tracker, scenario.limits)
     safety = SafetyFilter(scenario.cbf) if cbf_enabled else None
     return Fleet(kernel, safety, scenario.run.dt_ctrl, scenario.run.substeps)
 
 
-def fleet_command(name: str, config: BusConfig, fleet: str) -> list[str]:
+def fleet_process_command(name: str, config: BusConfig, fleet: str) -> list[str]:
     """Command line of a fleet process joining run ``name`` the way the sim's bus is set up.
 
     Peer mode: the fleet connects to the sim's listening endpoint. Client mode: it
@@ -101,7 +104,7 @@ class _StopOnSigint:
 
     A KeyboardInterrupt raised inside a Zenoh callback that runs inline (in a
     ``put``, embedded bus) is caught by zenoh-python and lost; a flag is not.
-    Outside the main thread (tests calling :func:`run_embedded` from a thread)
+    Outside the main thread (tests calling :func:`run_scenario` from a thread)
     the default handling stays.
     """
 
@@ -122,8 +125,111 @@ class _StopOnSigint:
             signal.signal(signal.SIGINT, self._previous)
 
 
-def run_embedded(
-    scenario,
+def make_bridge(scenario: Scenario, out_dir: Path) -> SumoBridge:
+    """The SUMO bridge of a run, its outputs in ``out_dir`` and its departures guarded."""
+    return SumoBridge(
+        scenario.files.sumocfg,
+        out_dir,
+        scenario.run.dt_sumo,
+        scenario.run.seed,
+        scenario.automated_types,
+        output_files=OUTPUT_FILES,
+        departures=DepartureGuard(
+            scenario.files.routes,
+            out_dir,
+            brake=-scenario.planner.a_min,
+            gap=scenario.planner.standstill_gap,
+            d_min=scenario.cbf.d_min,
+        ),
+    )
+
+
+class FleetProcesses:
+    """``count`` ``cosim fleet`` processes joining run ``name``, each logging to
+    ``<run folder>/fleets/<fleet>.log``; on exit they get ``CHILD_EXIT_S`` to end."""
+
+    def __init__(self, name: str, config: BusConfig, count: int, log_dir: Path) -> None:
+        self.name, self.config, self.count, self.log_dir = name, config, count, log_dir
+        self.children: list[subprocess.Popen] = []
+
+    def __enter__(self) -> FleetProcesses:
+        if self.count > 0:
+            self.log_dir.mkdir(exist_ok=True)
+        for i in range(self.count):
+            fleet = f"fleet-{i + 1}"
+            with (self.log_dir / f"{fleet}.log").open("wb") as log_file:
+                self.children.append(
+                    subprocess.Popen(
+                        fleet_process_command(self.name, self.config, fleet),
+                        stdout=log_file,
+                        stderr=subprocess.STDOUT,
+                        cwd=Path(__file__).resolve().parents[2],
+                    )
+                )
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for child in self.children:
+            try:
+                child.wait(timeout=CHILD_EXIT_S)
+            except subprocess.TimeoutExpired:
+                child.kill()
+                child.wait()
+
+
+def step_until(
+    sim: SimNode,
+    steps: int,
+    duration: float,
+    progress: Callable[[float, float, dict], None] | None,
+) -> bool:
+    """Step the sim ``steps`` times; True if SIGINT broke the loop off first."""
+    stop = _StopOnSigint()
+    try:
+        with stop:
+            for _ in range(steps):
+                if stop.requested:
+                    raise KeyboardInterrupt
+                row = sim.step()
+                if progress is not None:
+                    progress(row["t"], duration, row)
+    except KeyboardInterrupt:  # Ctrl-C / SIGINT: stop here, keep a readable record
+        log.warning(
+            "interrupted at t = %.1f s; the record and report are partial", sim.step_index * sim.dt
+        )
+        return True
+    return False
+
+
+def end_run(bus: Bus, keys: Keys, sim: SimNode, local: list[Callable[[], int]]) -> None:
+    """Tell every node the run is over, then count what arrived too late for the last step."""
+    sim.watch.flush()  # the last steps' spacing, before the end
+    end = msg.RunEnd(
+        schema=msg.SCHEMA,
+        run=keys.run,
+        step=sim.step_index,
+        t=sim.step_index * sim.dt,
+        reason="complete",
+    )
+    bus.put(keys.end, msg.encode(end))
+    for pump in local:
+        pump()
+    sim.drain_leftovers()
+
+
+def write_departures(out_dir: Path, guard: DepartureGuard, t_end: float) -> None:
+    """``departures.json``: how long each held vehicle waited, and who never got in."""
+    write_json(
+        out_dir / DEPARTURES_FILE,
+        {
+            "held_s": guard.held_s,  # vehicle -> seconds it waited beyond its depart time
+            "not_inserted": [d.id for d in guard.pending if d.depart <= t_end],
+        },
+    )
+
+
+def run_scenario(
+    scenario: Scenario,
     out_dir: Path,
     name: str | None = None,
     progress: Callable[[float, float, dict], None] | None = None,
@@ -149,10 +255,8 @@ def run_embedded(
     name = name or run_name()
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    cbf_enabled = scenario.cbf_enabled
     write_json(out_dir / "config.json", scenario.resolved())
-    man = manifest(scenario, name, argv)
-    man["fleets"] = fleets
+    man = {**manifest(scenario, name, argv), "fleets": fleets}
     write_json(out_dir / "manifest.json", man)
     geometry = read_junction(
         scenario.files.net,
@@ -162,50 +266,25 @@ def run_embedded(
     )
     keys = Keys(name)
     recorder = Recorder(out_dir)
-    bridge = SumoBridge(
-        scenario.files.sumocfg,
-        out_dir,
-        scenario.run.dt_sumo,
-        scenario.run.seed,
-        scenario.automated_types,
-        output_files=OUTPUT_FILES,
-        departures=DepartureGuard(
-            scenario.files.routes,
-            out_dir,
-            brake=-scenario.planner.a_min,
-            gap=scenario.planner.standstill_gap,
-            d_min=scenario.cbf.d_min,
-        ),
-    )
+    bridge = make_bridge(scenario, out_dir)
     wall0 = time.perf_counter()
-    duration = scenario.run.duration
-    steps = round(duration / scenario.run.dt_sumo)
     config = bus_config or BusConfig()
     if fleets != 0 and config.mode == "peer" and config.listen is None:
         config = replace(config, listen=(f"tcp/127.0.0.1:{free_port()}",))
-    children: list[subprocess.Popen] = []
+    spawned = fleets if isinstance(fleets, int) else 0
     fleet_nodes: list[FleetNode] = []
-    interrupted = False
     # embedded: sim and fleet share the session; a put hands the sample to the
-    # other node's inbox before it returns (cosim/bus.py)
+    # other node's inbox before it returns (cosim/bus/session.py)
     with Bus(config, inline=fleets == 0) as bus:
         bus.serve(keys.scenario, json.dumps(scenario.resolved()).encode())
         bus.token(keys.alive("sim"))
         planner_node = PlannerNode(
             bus, keys, CrossingPlanner(geometry, scenario.planner), on_event=recorder.event
         )
-        local: list[Callable[[], int]] = []
         if fleets == 0:
-            fleet_nodes.append(
-                FleetNode(
-                    bus,
-                    keys,
-                    EMBEDDED_FLEET,
-                    make_fleet(scenario, cbf_enabled),
-                    scenario.run.dt_sumo,
-                )
-            )
-            local.append(fleet_nodes[0].pump)
+            fleet = make_fleet(scenario, scenario.cbf_enabled)
+            fleet_nodes.append(FleetNode(bus, keys, EMBEDDED_FLEET, fleet, scenario.run.dt_sumo))
+        local = [node.pump for node in fleet_nodes]
         sim = SimNode(
             bus,
             keys,
@@ -217,22 +296,8 @@ def run_embedded(
             planner=planner_node.handle,
             deadline=deadline if fleets != 0 else DEFAULT_EMBEDDED_DEADLINE_S,
         )
-        try:
-            want = 1 if fleets in (0, "external") else int(fleets)
-            if isinstance(fleets, int) and fleets > 0:
-                log_dir = out_dir / "fleets"
-                log_dir.mkdir(exist_ok=True)
-                for i in range(fleets):
-                    fname = f"fleet-{i + 1}"
-                    with (log_dir / f"{fname}.log").open("wb") as log_file:
-                        children.append(
-                            subprocess.Popen(
-                                fleet_command(name, config, fname),
-                                stdout=log_file,
-                                stderr=subprocess.STDOUT,
-                                cwd=Path(__file__).resolve().parents[2],
-                            )
-                        )
+        with FleetProcesses(name, config, spawned, out_dir / "fleets"):
+            want = max(spawned, 1)
             if fleets == "external" and announce is not None:
                 announce(
                     f"waiting up to {fleet_timeout:g} s for fleets: cosim fleet --run {name} "
@@ -242,64 +307,22 @@ def run_embedded(
             if len(live) < want:
                 raise FleetError(
                     f"{len(live)} of {want} fleet(s) joined run {name!r} within "
-                    f"{fleet_timeout:g} s; expected {want} "
-                    f"(fleet logs: {out_dir / 'fleets'})"
+                    f"{fleet_timeout:g} s; expected {want} (fleet logs: {out_dir / 'fleets'})"
                 )
             bridge.start()
-            stop = _StopOnSigint()
             try:
-                with stop:
-                    for _ in range(steps):
-                        if stop.requested:
-                            raise KeyboardInterrupt
-                        row = sim.step()
-                        if progress is not None:
-                            progress(row["t"], duration, row)
-            except KeyboardInterrupt:  # Ctrl-C / SIGINT: stop here, keep a readable record
-                interrupted = True
-                log.warning(
-                    "interrupted at t = %.1f s; the record and report are partial",
-                    sim.step_index * sim.dt,
-                )
+                steps = round(scenario.run.duration / scenario.run.dt_sumo)
+                interrupted = step_until(sim, steps, scenario.run.duration, progress)
             finally:
                 bridge.close()
-                sim.watch.flush()  # the last steps' spacing, before the end
-                bus.put(
-                    keys.end,
-                    msg.encode(
-                        msg.RunEnd(
-                            schema=msg.SCHEMA,
-                            run=name,
-                            step=sim.step_index,
-                            t=bridge_time(sim),
-                            reason="complete",
-                        )
-                    ),
-                )
-                for pump in local:  # count what arrived too late for the last step
-                    pump()
-                sim.drain_leftovers()
+                end_run(bus, keys, sim, local)
                 rows = recorder.close()
-        finally:
-            for child in children:
-                try:
-                    child.wait(timeout=CHILD_EXIT_S)
-                except subprocess.TimeoutExpired:
-                    child.kill()
-                    child.wait()
     wall = time.perf_counter() - wall0
     rejected = {
         "sim": sim.rejected.as_dict(),
         **{f.name: f.rejected.as_dict() for f in fleet_nodes},
     }
-    guard = bridge.departures
-    write_json(
-        out_dir / "departures.json",
-        {
-            "held_s": guard.held_s,  # vehicle -> seconds it waited beyond its depart time
-            "not_inserted": [d.id for d in guard.pending if d.depart <= bridge_time(sim)],
-        },
-    )
+    write_departures(out_dir, bridge.departures, sim.step_index * sim.dt)
     man.update(complete=not interrupted, interrupted=interrupted, record_rows=rows)
     write_json(out_dir / "manifest.json", man)
     report = build_report(
@@ -307,7 +330,7 @@ def run_embedded(
         scenario,
         wall_s=wall,
         rejected=rejected,
-        cbf_enabled=cbf_enabled,
+        cbf_enabled=scenario.cbf_enabled,
         complete=not interrupted,  # an interrupted run's partial record does not pass
         deadline_misses=sim.deadline_misses,
     )
