@@ -3,7 +3,9 @@
 All are frozen dataclasses validated at construction; a bad value raises
 :class:`~cbf.errors.FilterParameterError` naming the field, the value and what was
 expected. ``cbf`` never imports ``tracker``: :meth:`InputBounds.from_limits` reads
-the five attributes of any object that has them (the tracker's ``InputLimits``).
+the five attributes of any object that has them (the tracker's ``InputLimits``). The
+two classes accept the same values (``tests/cosim/test_envelope.py`` checks it); a
+scenario's ``[limits]`` table builds both, and either's rejection names ``limits.*``.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from cbf._kernel_core import CONE_OPPOSING_TOL as _CONE_OPPOSING_TOL
 from cbf._kernel_core import (
     F_AMAX,
     F_AMIN,
@@ -83,6 +86,11 @@ class InputBounds:
 
     def __post_init__(self) -> None:
         _positive(self, "a_max", "delta_max", "delta_rate_max", "jerk_max")
+        if self.delta_max >= 0.5 * math.pi:
+            raise FilterParameterError(
+                f"InputBounds.delta_max = {self.delta_max!r}: expected a steering bound "
+                f"< pi/2 = {0.5 * math.pi:.6g} rad (the curvature tan(delta) / L changes sign)"
+            )
         if _finite(self, "a_min") >= 0.0:
             raise FilterParameterError(
                 f"InputBounds.a_min = {self.a_min!r}: expected a number < 0 "
@@ -263,6 +271,11 @@ class FilterParams:
                 f"FilterParams.sensing_radius = {self.sensing_radius!r}: expected >= "
                 f"d_min + design_closing_speed^2 / (2 braking_decel) = {needed:.1f} m"
             )
+
+    @property
+    def cone_opposing_tol(self) -> float:
+        """Heading gate [rad] of the cone for opposing pairs (a constant of the kernel)."""
+        return _CONE_OPPOSING_TOL
 
     @property
     def n_rows(self) -> int:

@@ -3,17 +3,62 @@
 Field names equal the TOML keys, so ``PlannerParams(**table)`` loads the table;
 unknown keys fail in the constructor (a ``TypeError`` naming the key) and bad
 values raise :class:`~planner.errors.ParameterError` naming field, value and
-expectation.
+expectation. The one field that is not a key, ``barrier``, is the safety filter's
+set the plans are checked against (:class:`FilterBarrier`); the co-simulation
+builds it from the ``[cbf]`` table (``cosim.safety.envelope``).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+import math
+from dataclasses import dataclass, field, fields
 
 from planner.errors import ParameterError
 from planner.validation import require_finite, require_non_negative, require_positive
 
 POLICIES = ("fcfs",)
+
+
+@dataclass(frozen=True)
+class FilterBarrier:
+    """The safety filter's set, as the scheduler checks pairs of plans against it.
+
+    The braking-aware barrier ``h1 = rdot + sqrt(2 A (r - d + z0)) - sqrt(2 A z0) >= 0``
+    and the collision-cone gate of the filter (docs/safety_filter.md, section 3). The
+    defaults are those of ``cbf.FilterParams``; a run gets the scenario's values.
+
+    Parameters
+    ----------
+    distance : float
+        d [m]: the filter's barrier distance ``d_min + margin``.
+    braking_decel : float
+        A [m/s^2]: the closing deceleration the barrier budgets for.
+    offset : float
+        z0 [m] of the braking-aware term.
+    distance_floor : float
+        Smallest ``r - d + z0`` [m] inside the square root.
+    cone_heading_tol : float
+        Heading gate [rad] in [0, pi/2] of the cone for parallel and antiparallel pairs.
+    cone_opposing_tol : float
+        Heading gate [rad] in [0, pi/2] of the cone for opposing pairs (``cos dpsi < 0``).
+    """
+
+    distance: float = 5.1
+    braking_decel: float = 4.0
+    offset: float = 0.5
+    distance_floor: float = 1.0e-3
+    cone_heading_tol: float = 0.15
+    cone_opposing_tol: float = 1.0
+
+    def __post_init__(self) -> None:
+        for name in ("distance", "braking_decel", "offset", "distance_floor"):
+            require_positive(self, name, getattr(self, name), ParameterError)
+        for name in ("cone_heading_tol", "cone_opposing_tol"):
+            value = getattr(self, name)
+            if not 0.0 <= require_finite(self, name, value, ParameterError) <= 0.5 * math.pi:
+                raise ParameterError(
+                    f"FilterBarrier.{name} = {value!r}: expected a value in [0, pi/2] rad"
+                )
 
 
 @dataclass(frozen=True)
@@ -77,6 +122,8 @@ class PlannerParams:
         its entry is safe (docs/cosim.md, "Departures"), so the scenarios set it false:
         with it on, a vehicle behind a queue near the boundary found no plan and drove
         up beside the queue (four_way_dense t = 239.5 s).
+    barrier : FilterBarrier
+        The safety filter's set the crossing plans are checked against (not a TOML key).
     """
 
     policy: str = "fcfs"
@@ -103,6 +150,7 @@ class PlannerParams:
     sample_spacing: float = 0.5
     tail_time: float = 5.0
     insertion_room: bool = False
+    barrier: FilterBarrier = field(default_factory=FilterBarrier)
 
     def __post_init__(self) -> None:
         if self.policy not in POLICIES:
@@ -117,19 +165,23 @@ class PlannerParams:
             "lateral_margin",
             "commit_margin",
         }
-        for field in fields(self):
-            if field.name in ("policy", "insertion_room"):
+        for item in fields(self):
+            if item.name in ("policy", "insertion_room", "barrier"):
                 continue
-            value = getattr(self, field.name)
-            if field.name in negative:
-                if require_finite(self, field.name, value, ParameterError) >= 0.0:
+            value = getattr(self, item.name)
+            if item.name in negative:
+                if require_finite(self, item.name, value, ParameterError) >= 0.0:
                     raise ParameterError(
-                        f"PlannerParams.{field.name} = {value!r}: expected a number < 0"
+                        f"PlannerParams.{item.name} = {value!r}: expected a number < 0"
                     )
-            elif field.name in non_negative:
-                require_non_negative(self, field.name, value, ParameterError)
+            elif item.name in non_negative:
+                require_non_negative(self, item.name, value, ParameterError)
             else:
-                require_positive(self, field.name, value, ParameterError)
+                require_positive(self, item.name, value, ParameterError)
+        if not isinstance(self.barrier, FilterBarrier):
+            raise ParameterError(
+                f"PlannerParams.barrier = {self.barrier!r}: expected a FilterBarrier"
+            )
         if self.reference_to_front > self.vehicle_length:
             raise ParameterError(
                 f"PlannerParams.reference_to_front = {self.reference_to_front!r}: expected a value "

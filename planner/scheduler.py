@@ -38,7 +38,7 @@ import numpy as np
 
 from planner.errors import ScheduleError
 from planner.geometry import JunctionGeometry
-from planner.parameters import PlannerParams
+from planner.parameters import FilterBarrier, PlannerParams
 from planner.reservations import (
     HUMAN_SPEED_FRACTION,
     Slot,
@@ -77,46 +77,45 @@ INSERTION_GRACE = 1.0
 HUMAN_REPLAN_PAD = 1.0  # s: SUMO-driven windows are this much longer when (re-)planning
 # crossing speed as a share of the movement's v_cross, tried in turn when no feasible slot is found
 SLOWDOWN_FACTORS = (1.0, 0.75, 0.5, 0.35)
-# The safety filter's braking-aware barrier (cbf defaults: d_min + margin, braking_decel,
-# barrier_offset; docs/safety_filter.md section 3). A pair of planned crossings on
-# conflicting movements must keep h1 = rdot + sqrt(2 A (r - d + z0)) - sqrt(2 A z0) >= 0,
-# or pass on parallel/antiparallel headings with a constant-velocity miss >= d (the cone);
-# otherwise the filter brakes both for a schedule the conflict areas allow (four_way
-# t = 1931-1940 s, docs/planner.md "Plans inside the safety filter's set").
-BARRIER_DISTANCE = 5.1  # m
-BARRIER_DECEL = 4.0  # m/s^2
-BARRIER_OFFSET = 0.5  # m
+# Crossing plans are checked against the safety filter's braking-aware barrier and cone
+# (PlannerParams.barrier, built from the scenario's [cbf] table): otherwise the filter
+# brakes both vehicles of a schedule the conflict areas allow (four_way t = 1931-1940 s,
+# docs/planner.md "Plans inside the safety filter's set").
 BARRIER_SAMPLE = 0.1  # s: sampling step of the barrier check
 BARRIER_LEAD = 6.0  # s: the check starts this long before the first shared conflict area
-CONE_TOL = 0.15  # rad: same-direction heading gate of the filter's cone row
-CONE_OPPOSING_TOL = 1.0  # rad: opposing pairs' gate (cbf._kernel_core.CONE_OPPOSING_TOL)
+_DEFAULT_BARRIER = FilterBarrier()
+BARRIER_DISTANCE = _DEFAULT_BARRIER.distance  # m: the default barrier's d (callers, tests)
 
 
-def barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b) -> np.ndarray:
+def barrier_violations(
+    p_a, v_a, e_a, p_b, v_b, e_b, barrier: FilterBarrier = _DEFAULT_BARRIER
+) -> np.ndarray:
     """Samples where the filter's barriers reject a pair of planned motions (bool array).
 
     ``p_*``, ``v_*``: (n, 2) positions [m] and velocities [m/s] on a common time grid;
-    ``e_*``: (n, 2) unit heading vectors (path tangents). A sample is accepted if the
-    braking-aware barrier h1 >= 0, or if the headings are within the filter's cone gate
-    and the constant-velocity closest approach is >= d. The gate is on the headings, as
-    in the filter (``cbf._kernel_core``: ``X[:, 2]``), not on the velocity directions: a
-    vehicle waiting at rest has a heading, and traffic passing it on another lane at a
-    miss >= d is inside the filter's set (docs/planner.md, "Waiting beside passing
-    traffic").
+    ``e_*``: (n, 2) unit heading vectors (path tangents); ``barrier``: the filter's set.
+    A sample is accepted if the braking-aware barrier h1 >= 0, or if the headings are
+    within the filter's cone gate and the constant-velocity closest approach is >= d. The
+    gate is on the headings, as in the filter (``cbf._kernel_core``: ``X[:, 2]``), not on
+    the velocity directions: a vehicle waiting at rest has a heading, and traffic passing
+    it on another lane at a miss >= d is inside the filter's set (docs/planner.md,
+    "Waiting beside passing traffic").
     """
+    d, A, z0 = barrier.distance, barrier.braking_decel, barrier.offset
     dp = p_a - p_b
     dv = v_a - v_b
     r = np.maximum(np.hypot(dp[:, 0], dp[:, 1]), 1e-9)
     rdot = (dp * dv).sum(axis=1) / r
-    z = np.maximum(r - BARRIER_DISTANCE + BARRIER_OFFSET, 1e-3)
-    h1 = rdot + np.sqrt(2.0 * BARRIER_DECEL * z) - math.sqrt(2.0 * BARRIER_DECEL * BARRIER_OFFSET)
+    z = np.maximum(r - d + z0, barrier.distance_floor)
+    h1 = rdot + np.sqrt(2.0 * A * z) - math.sqrt(2.0 * A * z0)
     bad = h1 < 0.0
     if not np.any(bad):
         return bad
     cos_d = (e_a * e_b).sum(axis=1)
     sin_d = np.abs(e_a[:, 0] * e_b[:, 1] - e_a[:, 1] * e_b[:, 0])
-    gate = (sin_d <= math.sin(CONE_TOL)) | ((cos_d < 0.0) & (sin_d <= math.sin(CONE_OPPOSING_TOL)))
-    q = r * r - BARRIER_DISTANCE**2
+    opposing = (cos_d < 0.0) & (sin_d <= math.sin(barrier.cone_opposing_tol))
+    gate = (sin_d <= math.sin(barrier.cone_heading_tol)) | opposing
+    q = r * r - d**2
     w = np.hypot(dv[:, 0], dv[:, 1])
     hc = (dp * dv).sum(axis=1) + w * np.sqrt(np.maximum(q, 0.0))
     cone_ok = gate & (q > 1e-6) & (w > 1e-6) & (hc > 0.0)
@@ -752,7 +751,8 @@ class CrossingPlanner:
             if hi <= lo:
                 continue
             times = lo + BARRIER_SAMPLE * np.arange(math.ceil((hi - lo) / BARRIER_SAMPLE) + 1)
-            if np.any(barrier_violations(*_motion(mine, times), *_motion(theirs, times))):
+            pair = (*_motion(mine, times), *_motion(theirs, times))
+            if np.any(barrier_violations(*pair, self.params.barrier)):
                 return False
         return True
 

@@ -169,13 +169,7 @@ def run_embedded(
         scenario.run.seed,
         scenario.automated_types,
         output_files=OUTPUT_FILES,
-        departures=DepartureGuard(
-            scenario.files.routes,
-            out_dir,
-            brake=-scenario.planner.a_min,
-            gap=scenario.planner.standstill_gap,
-            d_min=scenario.cbf.d_min,
-        ),
+        departures=DepartureGuard.from_envelope(scenario.files.routes, out_dir, scenario.envelope),
     )
     wall0 = time.perf_counter()
     duration = scenario.run.duration

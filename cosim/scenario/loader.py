@@ -12,7 +12,8 @@ Validation happens here, once, before a run starts. Every problem raises
 the offending value and what was expected: a missing folder or file, a TOML syntax
 error (with its line), a missing or unknown key (also in overrides), a wrong type,
 a value the parameter classes of :mod:`tracker`, :mod:`cbf` or :mod:`planner`
-reject, ``dt_sumo / dt_ctrl`` not an integer, a wrong schema tag, and a scenario
+reject, ``dt_sumo / dt_ctrl`` not an integer, a wrong schema tag, tables that disagree
+on the safety envelope (:mod:`cosim.safety.envelope`), and a scenario
 inconsistent with its SUMO files (the sumocfg's ``step-length``, ``net-file`` and
 ``route-files`` when it sets them, the control-zone junction in the network, the
 automated vTypes in the routes).
@@ -34,12 +35,13 @@ import tomllib
 import typing
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from pathlib import Path
 
 import sumo_scenarios
 from cbf.params import FilterParams, InputBounds
 from cosim.errors import ScenarioError
+from cosim.safety.envelope import SafetyEnvelope
 from planner.parameters import PlannerParams
 from tracker.params import BicycleParams, InputLimits, TrackerParams
 
@@ -167,7 +169,11 @@ class ControlZone:
 
 @dataclass(frozen=True)
 class Scenario:
-    """Everything a run needs, validated (see the module docstring)."""
+    """Everything a run needs, validated (see the module docstring).
+
+    ``envelope`` is what the planner, the filter, the report and the departure guard
+    share; ``planner.barrier`` and the envelope's fields of ``cbf`` are built from it.
+    """
 
     name: str
     description: str
@@ -183,6 +189,7 @@ class Scenario:
     plant: BicycleParams
     predictor: BicycleParams
     limits: InputLimits
+    envelope: SafetyEnvelope
 
     def resolved(self) -> dict[str, object]:
         """Every setting as a plain JSON-serialisable nested dict.
@@ -242,7 +249,7 @@ _SCHEMA: dict[str, dict[str, str]] = {
     "run": _kinds(RunSettings),
     "vehicles": {"automated_types": STRS},
     "control_zone": _kinds(ControlZone),
-    "planner": _kinds(PlannerParams),
+    "planner": _kinds(PlannerParams, skip={"barrier"}),  # built from the envelope
     "tracker": _kinds(TrackerParams),
     "cbf": {"enabled": BOOL, **_kinds(FilterParams, skip={"bounds"})},
     "plant": _kinds(BicycleParams),
@@ -477,9 +484,15 @@ def _build(source: Path, doc: Mapping[str, typing.Any], touched: set[str]) -> Sc
     _check_junction(source, files.net, zone.junction)
     automated = tuple(doc["vehicles"]["automated_types"])
     _check_vtypes(source, files, sumocfg, automated)
+    # [limits] is the one source of the input bounds of the tracker and of the filter;
+    # either class's rejection names the limits.* key
     limits = _construct(source, "limits", touched, InputLimits, doc["limits"])
+    bounds = _construct(source, "limits", touched, InputBounds, _plain(limits, doc["limits"]))
+    planner = _construct(source, "planner", touched, PlannerParams, doc["planner"])
+    tracker = _construct(source, "tracker", touched, TrackerParams, doc["tracker"])
     cbf_table = {k: v for k, v in doc["cbf"].items() if k != "enabled"}
-    cbf_table["bounds"] = InputBounds.from_limits(limits)
+    cbf = _construct(source, "cbf", touched, FilterParams, {**cbf_table, "bounds": bounds})
+    envelope = SafetyEnvelope.from_params(cbf, planner)
     scenario = Scenario(
         name=doc["name"],
         description=doc["description"],
@@ -488,13 +501,14 @@ def _build(source: Path, doc: Mapping[str, typing.Any], touched: set[str]) -> Sc
         run=run,
         automated_types=automated,
         control_zone=zone,
-        planner=_construct(source, "planner", touched, PlannerParams, doc["planner"]),
-        tracker=_construct(source, "tracker", touched, TrackerParams, doc["tracker"]),
+        planner=replace(planner, barrier=envelope.planner_barrier()),
+        tracker=tracker,
         cbf_enabled=doc["cbf"]["enabled"],
-        cbf=_construct(source, "cbf", touched, FilterParams, cbf_table),
+        cbf=cbf,
         plant=_construct(source, "plant", touched, BicycleParams, doc["plant"]),
         predictor=_construct(source, "predictor", touched, BicycleParams, doc["predictor"]),
         limits=limits,
+        envelope=envelope,
     )
     _check_across_tables(scenario, touched)
     return scenario
@@ -522,6 +536,12 @@ def _check_across_tables(s: Scenario, touched: set[str]) -> None:
             f"{s.source}: {where('planner.a_max')} = {s.planner.a_max!r}: expected "
             f"<= limits.a_max = {s.limits.a_max!r} m/s^2 (plans within the plant's input limits)"
         )
+    problems = s.envelope.inconsistencies()
+    if problems:
+        first = problems[0]
+        overridden = [k for k in first.keys if k in touched]
+        note = f" (overridden: {', '.join(overridden)})" if overridden else ""
+        raise ScenarioError(f"{s.source}: safety envelope: {first.message}{note}")
 
 
 def _files(source: Path, table: Mapping[str, str], touched: set[str]) -> ScenarioFiles:

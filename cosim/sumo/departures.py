@@ -14,6 +14,7 @@ from pathlib import Path
 import libsumo
 
 from cosim.errors import ScenarioError
+from cosim.safety.envelope import SafetyEnvelope
 
 MARGIN_M = 1.0  # added to every required distance
 
@@ -49,7 +50,7 @@ class DepartureGuard:
       left (its own speed counted);
     * on a parallel lane (same edge, same direction, passenger traffic allowed) the same
       with the longitudinal offset ``abreast`` [m] in place of the gap: the offset below
-      which two vehicles side by side are closer than ``d_min`` (the planner's rule for
+      which two vehicles side by side are closer than ``spacing`` (the planner's rule for
       parallel lanes, docs/planner.md).
 
     A held vehicle waits outside the network, as it would upstream; vehicles of one lane
@@ -68,16 +69,19 @@ class DepartureGuard:
         Deceleration a newly inserted vehicle can count on [m/s^2] (``-planner.a_min``).
     gap : float
         Bumper gap left behind a stopped leader [m] (``planner.standstill_gap``).
-    d_min : float
-        Spacing spec [m]; with ``margin`` it gives the parallel-lane offset.
+    spacing : float
+        Centre distance [m] two vehicles abreast on parallel lanes must keep: the
+        planner's conflict-area threshold ``planner.vehicle_width +
+        planner.lateral_margin``, the rule its parallel-lane offsets use.
+
+    :meth:`from_envelope` takes the three from the scenario's safety envelope.
     """
 
     routes: Path
     out_dir: Path
     brake: float = 3.0
     gap: float = 2.5
-    d_min: float = 5.0
-    margin: float = 0.5
+    spacing: float = 5.5
     order: list[Departure] = field(default_factory=list)  # every departure, by depart time
     held_s: dict[str, float] = field(default_factory=dict)  # vehicle -> seconds held
 
@@ -108,10 +112,21 @@ class DepartureGuard:
         self._released: dict[str, str] = {}  # vehicle -> entry edge, once added
         self._waiting_since: dict[str, float] = {}
 
+    @classmethod
+    def from_envelope(cls, routes: Path, out_dir: Path, envelope: SafetyEnvelope) -> DepartureGuard:
+        """The guard of a scenario: brake, gap and spacing from its safety envelope."""
+        return cls(
+            routes,
+            out_dir,
+            brake=envelope.stop_decel,
+            gap=envelope.standstill_gap,
+            spacing=envelope.conflict_distance,
+        )
+
     def abreast(self, lateral: float) -> float:
         """Longitudinal offset [m] below which two vehicles ``lateral`` metres apart across
-        the lanes are closer than ``d_min + margin`` (4.47 m for the scenarios' 3.2 m)."""
-        return math.sqrt(max((self.d_min + self.margin) ** 2 - lateral**2, 0.0))
+        the lanes are closer than ``spacing`` (4.47 m for the scenarios' 3.2 m)."""
+        return math.sqrt(max(self.spacing**2 - lateral**2, 0.0))
 
     def _entry(self, d: Departure) -> str:
         if not d.lane:
