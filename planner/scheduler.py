@@ -751,8 +751,9 @@ class CrossingPlanner:
             if hi <= lo:
                 continue
             times = lo + BARRIER_SAMPLE * np.arange(math.ceil((hi - lo) / BARRIER_SAMPLE) + 1)
-            pair = (*_motion(mine, times), *_motion(theirs, times))
-            if np.any(barrier_violations(*pair, self.params.barrier)):
+            p_a, v_a, e_a = _motion(mine, times)
+            p_b, v_b, e_b = _motion(theirs, times)
+            if np.any(barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, self.params.barrier)):
                 return False
         return True
 
