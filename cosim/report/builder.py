@@ -86,7 +86,7 @@ def build_report(
     manifest = read_json(run_dir / "manifest.json")
     if complete is None:
         complete = bool(manifest and manifest.get("complete"))
-    d_min = scenario.cbf.d_min
+    d_min = scenario.envelope.d_min
     spacing = spacing_from_record(vehicles, d_min)
     automated = set(scenario.automated_types)
     collisions = sumo_collisions(run_dir / OUTPUT_FILES["collision"])
