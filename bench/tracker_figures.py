@@ -7,13 +7,18 @@ Usage::
 
 Every row uses the same tracker tuning (the package default unless overridden);
 the geometry of each case is defined in ``bench/tracker_cases.py`` and printed
-below the table. Ratio = ours / published (goal: <= 0.5).
+below the table. Ratio = ours / published (goal: <= GOAL_RATIO = 0.5).
+
+Exit status: 0 when every row with a published figure meets the goal (ratio <= 0.5),
+1 when one does not (or its figure is not finite); the rows that miss it are printed
+with their ratio.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from dataclasses import asdict, replace
 from pathlib import Path
@@ -27,6 +32,7 @@ from tracker.kinematic import KinematicParams
 from tracker.params import BicycleParams, InputLimits, TrackerParams
 
 SETTLE_S = 3.0  # "after about 3 s" (2004.10226)
+GOAL_RATIO = 0.5  # ours / published: the goal of the issue (at or below half the figure)
 
 
 def rows(tp: TrackerParams) -> list[dict]:
@@ -135,8 +141,15 @@ def main(argv: list[str] | None = None) -> int:
             f"{r['case']:58s} {pub:>10s} {r['ours']:>10.4f} {ratio:>7s}  "
             f"[{r['source']}] {r.get('note', '')}"
         )
-    worst = max(r["ratio"] for r in table if r["ratio"] is not None)
-    print(f"worst ratio ours/published: {worst:.2f} (goal <= 0.5)")
+    rated = [r for r in table if r["ratio"] is not None]
+    worst = max((r["ratio"] for r in rated), key=lambda x: x if math.isfinite(x) else math.inf)
+    missed = [r for r in rated if not (math.isfinite(r["ratio"]) and r["ratio"] <= GOAL_RATIO)]
+    print(f"worst ratio ours/published: {worst:.2f} (goal <= {GOAL_RATIO:g})")
+    for r in missed:
+        print(
+            f"GOAL NOT MET: {r['case']}: ours {r['ours']:.4f} / published {r['published']:.3f}"
+            f" = ratio {r['ratio']:.2f} > {GOAL_RATIO:g}"
+        )
     print("geometry:", " ".join(cases.__doc__.split()))
     if args.json:
         print(
@@ -149,10 +162,12 @@ def main(argv: list[str] | None = None) -> int:
                     },
                     "rows": table,
                     "worst_ratio": worst,
+                    "goal_ratio": GOAL_RATIO,
+                    "goal_met": not missed,
                 }
             )
         )
-    return 0 if worst <= 1.0 else 1
+    return 0 if not missed else 1
 
 
 if __name__ == "__main__":
