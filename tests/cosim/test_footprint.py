@@ -6,9 +6,10 @@ the centre of gravity, along the heading), so two footprints that touch (share a
 or a point) overlap; a gap of a hair (1e-6 m) separates them.
 
 The property test compares ``overlapping`` with an independent implementation written
-here: the intersection polygon of the two rectangles by Sutherland-Hodgman clipping
-(its area) and the distance between the two boundaries (segment to segment). No code
-is shared with ``cosim/safety/footprint.py`` (corners are built here from the pose).
+in ``footprint_testlib.py``: the intersection polygon of the two rectangles by
+Sutherland-Hodgman clipping (its area) and the distance between the two boundaries
+(vertex to segment). No code is shared with ``cosim/safety/footprint.py`` (corners are
+built there from the pose by hand).
 
 Broken variants, each tried once on ``cosim/safety/footprint.py`` and reverted:
 
@@ -28,6 +29,7 @@ import math
 
 import numpy as np
 import pytest
+from footprint_testlib import boundary_gap, clip, polygon_area, rectangle
 from hypothesis import assume, event, given, settings
 from hypothesis import strategies as st
 
@@ -173,67 +175,7 @@ def test_no_pairs_no_overlaps() -> None:
     assert overlapping(xy, np.zeros(1), one, one, empty, empty).shape == (0,)
 
 
-# --- independent implementation --------------------------------------------------------
-def _rectangle(x: float, y: float, psi: float, length: float, width: float) -> list:
-    """Corners, counter-clockwise, built from the pose by hand."""
-    c, s = math.cos(psi), math.sin(psi)
-    out = []
-    for lx, ly in ((1, 1), (-1, 1), (-1, -1), (1, -1)):
-        px, py = lx * length / 2, ly * width / 2
-        out.append((x + c * px - s * py, y + s * px + c * py))
-    return out
-
-
-def _clip(subject: list, clip: list) -> list:
-    """Sutherland-Hodgman: ``subject`` clipped by the convex CCW polygon ``clip``."""
-    out = subject
-    for k in range(len(clip)):
-        (ax, ay), (bx, by) = clip[k], clip[(k + 1) % len(clip)]
-
-        def side(p, ax=ax, ay=ay, bx=bx, by=by):
-            return (bx - ax) * (p[1] - ay) - (by - ay) * (p[0] - ax)
-
-        src, out = out, []
-        for m in range(len(src)):
-            p, q = src[m], src[(m + 1) % len(src)]
-            sp, sq = side(p), side(q)
-            if sp >= 0:
-                out.append(p)
-            if (sp >= 0) != (sq >= 0):
-                t = sp / (sp - sq)
-                out.append((p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])))
-        if not out:
-            return []
-    return out
-
-
-def _area(poly: list) -> float:
-    return 0.5 * abs(
-        sum(
-            poly[k][0] * poly[(k + 1) % len(poly)][1] - poly[(k + 1) % len(poly)][0] * poly[k][1]
-            for k in range(len(poly))
-        )
-    )
-
-
-def _point_segment(p, a, b) -> float:
-    ax, ay = b[0] - a[0], b[1] - a[1]
-    t = ((p[0] - a[0]) * ax + (p[1] - a[1]) * ay) / (ax * ax + ay * ay)
-    t = min(1.0, max(0.0, t))
-    return math.hypot(p[0] - a[0] - t * ax, p[1] - a[1] - t * ay)
-
-
-def _boundary_gap(pa: list, pb: list) -> float:
-    """Distance between the boundaries when they do not cross (vertex to edge suffices
-    for two convex polygons that do not intersect)."""
-    best = math.inf
-    for p, q in ((pa, pb), (pb, pa)):
-        for v in p:
-            for k in range(len(q)):
-                best = min(best, _point_segment(v, q[k], q[(k + 1) % len(q)]))
-    return best
-
-
+# --- independent implementation (footprint_testlib) -------------------------------
 poses = st.tuples(
     st.floats(-7.0, 7.0),  # x [m]
     st.floats(-4.0, 4.0),  # y [m]
@@ -248,9 +190,10 @@ poses = st.tuples(
 def test_overlapping_agrees_with_polygon_clipping(a, b) -> None:
     """Over random poses and sizes: overlapping iff the clipped intersection has positive
     area; grazing poses (gap and area below the graze tolerances) are not judged."""
-    ra, rb = _rectangle(0.0, 0.0, a[2], a[3], a[4]), _rectangle(*b)
-    area = _area(_clip(ra, rb)) if _clip(ra, rb) else 0.0
-    gap = 0.0 if area > 0.0 else _boundary_gap(ra, rb)
+    ra, rb = rectangle(0.0, 0.0, a[2], a[3], a[4]), rectangle(*b)
+    inter = clip(ra, rb)
+    area = polygon_area(inter) if inter else 0.0
+    gap = 0.0 if area > 0.0 else boundary_gap(ra, rb)
     assume(area > GRAZE_AREA_M2 or gap > GRAZE_GAP_M)
     expected = area > GRAZE_AREA_M2
     event("overlap" if expected else "apart")
