@@ -1,8 +1,19 @@
 """report.json against figures recomputed here from the Parquet record with plain loops.
 
-Independent of ``cosim/report.py``: rows as Python dicts, pairs by double loops,
-sums by hand. The run is long enough (40 s of ``four_way``) for vehicles to meet
-at the junction, so the filter and the tracking errors have something to show.
+Independent of ``cosim/report/``: rows as Python dicts, pairs by double loops,
+sums by hand, footprint overlaps by polygon clipping (``footprint_testlib.py``).
+
+Two runs: 40 s of ``four_way`` (vehicles meet at the junction, but the filter is
+never active, nothing is held and no substep is infeasible, so those recomputations
+compare zero with zero) and, marked slow, 90 s of ``four_way_dense`` (measured
+2026-12-20, seed 42: filter active in 0.85 % of vehicle-substeps, 171 held and 61
+infeasible substeps; about 3 min wall on 2 shared cores), where the test asserts that
+there is activity before comparing it. Figures a real run never shows (pairs below
+5 m, footprint overlaps) are checked on a hand-built record in
+``test_report_handbuilt.py``.
+
+Broken variant tried: ``cosim/report/metrics.py`` summing ``cbf_hold`` twice
+(``int(hold.sum()) * 2``) passes the 40 s four_way run (0 = 0) and fails the dense run.
 """
 
 from __future__ import annotations
@@ -12,11 +23,16 @@ import math
 import xml.etree.ElementTree as ET
 
 import pytest
+from footprint_testlib import footprints_overlap
 
 from cosim.cli.main import main
 from cosim.report.recorder import read_table
 
-RUN_S = "40"
+# (scenario, simulated seconds, whether the filter must have been active)
+RUNS = [
+    pytest.param(("four_way", "40", False), id="four_way_40s"),
+    pytest.param(("four_way_dense", "90", True), id="four_way_dense_90s", marks=pytest.mark.slow),
+]
 EXIT_OK, EXIT_FAILED = 0, 1
 DIST_TOL_M = 1e-9
 RMS_TOL_M = 1e-9
@@ -24,19 +40,20 @@ FRACTION_TOL = 1e-12
 TIME_TOL_S = 1e-9
 
 
-@pytest.fixture(scope="module")
-def run(tmp_path_factory):
-    out = tmp_path_factory.mktemp("recompute") / "four_way"
-    code = main(["run", "four_way", "--until", RUN_S, "--out", str(out), "--quiet"])
+@pytest.fixture(scope="module", params=RUNS)
+def run(request, tmp_path_factory):
+    scenario, run_s, active_expected = request.param
+    out = tmp_path_factory.mktemp("recompute") / scenario
+    code = main(["run", scenario, "--until", run_s, "--out", str(out), "--quiet"])
     assert code in (EXIT_OK, EXIT_FAILED)
     assert main(["report", str(out), "--quiet", "--no-html"]) == EXIT_OK
     report = json.loads((out / "report.json").read_text())
     config = json.loads((out / "config.json").read_text())
-    return out, report, config, read_table(out, "vehicles").to_pylist()
+    return out, report, config, read_table(out, "vehicles").to_pylist(), active_expected
 
 
 def test_min_distance_and_violation_steps(run) -> None:
-    _, report, config, rows = run
+    _, report, config, rows, _ = run
     d_min = config["cbf"]["d_min"]
     by_step: dict[int, list[dict]] = {}
     for row in rows:
@@ -57,7 +74,7 @@ def test_min_distance_and_violation_steps(run) -> None:
 
 
 def test_tracking_rms_of_the_most_controlled_vehicle(run) -> None:
-    _, report, _, rows = run
+    _, report, _, rows, _ = run
     counts: dict[str, int] = {}
     for row in rows:
         if row["controlled"]:
@@ -80,7 +97,7 @@ def test_tracking_rms_of_the_most_controlled_vehicle(run) -> None:
 
 def test_tracking_without_the_filter_acting(run) -> None:
     """The tracker's own error: steps without filter activity, vehicles it never touched."""
-    _, report, _, rows = run
+    _, report, _, rows, _ = run
     ctrl = [r for r in rows if r["controlled"]]
     acted = {r["id"] for r in ctrl if r["cbf_active"] > 0 or r["cbf_hold"] > 0}
     for key, keep in (
@@ -97,7 +114,7 @@ def test_tracking_without_the_filter_acting(run) -> None:
 
 
 def test_filter_active_fraction(run) -> None:
-    _, report, config, rows = run
+    _, report, config, rows, active_expected = run
     substeps = round(config["run"]["dt_sumo"] / config["run"]["dt_ctrl"])
     active = tracked = hold = infeasible = 0
     for row in rows:
@@ -107,6 +124,8 @@ def test_filter_active_fraction(run) -> None:
             hold += row["cbf_hold"]
             infeasible += row["cbf_infeasible"]
     assert tracked > 0
+    if active_expected:  # something to count: a wrong count cannot agree by accident
+        assert active > 0 and hold > 0 and infeasible > 0, (active, hold, infeasible)
     assert report["cbf_active_fraction"] == pytest.approx(
         active / (tracked * substeps), abs=FRACTION_TOL
     )
@@ -116,7 +135,7 @@ def test_filter_active_fraction(run) -> None:
 
 
 def test_sumo_collisions_with_automated_vehicles(run) -> None:
-    out, report, _, rows = run
+    out, report, _, rows, _ = run
     automated = {row["id"] for row in rows if row["automated"]}
     root = ET.parse(out / "collisions.xml").getroot()
     ours = [
@@ -125,5 +144,35 @@ def test_sumo_collisions_with_automated_vehicles(run) -> None:
         if c.get("collider") in automated or c.get("victim") in automated
     ]
     assert len(report["collisions"]["sumo"]) == len(ours)
-    overlaps = sum(1 for _ in report["collisions"]["footprint"])
-    assert report["collisions"]["count"] == len(ours) + overlaps
+    overlaps = _footprint_overlaps(rows)
+    got = sorted(
+        (o["step"], tuple(sorted(o["vehicles"]))) for o in report["collisions"]["footprint"]
+    )
+    assert got == overlaps
+    assert report["collisions"]["count"] == len(ours) + len(overlaps)
+
+
+def _footprint_overlaps(rows) -> list[tuple[int, tuple[str, str]]]:
+    """(step, pair) of every footprint overlap with an automated vehicle, by clipping.
+
+    Only pairs closer than the sum of the half-diagonals are clipped (farther apart the
+    rectangles cannot meet)."""
+    by_step: dict[int, list[dict]] = {}
+    for row in rows:
+        by_step.setdefault(row["step"], []).append(row)
+    found = []
+    for step, step_rows in by_step.items():
+        for i, a in enumerate(step_rows):
+            for b in step_rows[i + 1 :]:
+                if not (a["automated"] or b["automated"]):
+                    continue
+                reach = 0.5 * (
+                    math.hypot(a["length"], a["width"]) + math.hypot(b["length"], b["width"])
+                )
+                if math.hypot(a["x"] - b["x"], a["y"] - b["y"]) >= reach:
+                    continue
+                pose_a = (a["x"], a["y"], a["psi"], a["length"], a["width"])
+                pose_b = (b["x"], b["y"], b["psi"], b["length"], b["width"])
+                if footprints_overlap(pose_a, pose_b):
+                    found.append((step, tuple(sorted((a["id"], b["id"])))))
+    return sorted(found)
