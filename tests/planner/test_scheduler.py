@@ -50,6 +50,9 @@ arrivals = st.lists(
 @settings(max_examples=25, deadline=None)
 @given(arrivals=arrivals)
 def test_random_arrivals_never_overlap_and_keep_headway(shared_planner, arrivals):
+    """The planner's declared occupancy windows and arrival headways are consistent with
+    each other. Relative to the planner's own windows: a planner whose windows are all
+    too short passes it; the world-distance property is test_planned_spacing.py."""
     planner = _planner(shared_planner)
     movements = sorted(planner.routes)
     events = sorted(arrivals, key=lambda e: e[1])
