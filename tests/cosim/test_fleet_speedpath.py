@@ -6,7 +6,8 @@ plain loop below is the specification it replaced (``nominal_into`` -> snapshot
 ``extrapolate`` -> ``SafetyFilter.filter`` -> ``limit_advance_into``, numpy
 reductions of the filter's outputs): the two agree bit for bit on a scene where the
 filter acts. Splitting the vehicles over several fleets (each sees the others only
-through the snapshot) changes a trajectory by roundoff at most.
+through the snapshot) changes no trajectory by a single bit, with vehicles joining
+while others are filtered.
 """
 
 from __future__ import annotations
@@ -26,20 +27,30 @@ DT_CTRL_S = 0.01
 SUBSTEPS = 10
 DT_SUMO_S = DT_CTRL_S * SUBSTEPS
 STEPS = 45  # 4.5 s: the four vehicles meet at the centre at about 3 s
-PARTITION_TOL_M = 1e-6  # as the distributed equivalence test (warm starts differ by batch)
+# plans start off the grid of round numbers: a batch offset search that rounds shows
+PLAN_START_S = -1.0 / 3.0
+LATE_STEP = 12  # a5 joins at this step, while the filter acts on the others
 BACKEND_TOL = 1e-6  # cvxpy + Clarabel reference vs the exact fast QP [SI units]
 APPROACH_M = 30.0
 SPEED_MPS = 10.0
 
 
-def line(x0: float, y0: float, psi: float, speed: float, duration: float = 20.0) -> Trajectory:
-    """Straight reference from (x0, y0) along heading psi at constant speed, from t = 0."""
+def line(
+    x0: float, y0: float, psi: float, speed: float, duration: float = 20.0, start: float = 0.0
+) -> Trajectory:
+    """Straight reference along heading psi at constant speed, at (x0, y0) at t = 0.
+
+    The profile starts at ``start`` [s] (<= 0), ``-start * speed`` metres behind.
+    """
     c, s = math.cos(psi), math.sin(psi)
+    back = -start * speed
     return Trajectory.from_arrays(
         {
-            "path_breaks": np.array([0.0, speed * duration]),
-            "path_coefficients": np.array([[[0.0, 0.0]], [[0.0, 0.0]], [[c, s]], [[x0, y0]]]),
-            "profile_breaks": np.array([0.0, duration]),
+            "path_breaks": np.array([0.0, speed * duration + back]),
+            "path_coefficients": np.array(
+                [[[0.0, 0.0]], [[0.0, 0.0]], [[c, s]], [[x0 - back * c, y0 - back * s]]]
+            ),
+            "profile_breaks": np.array([start, start + duration]),
             "profile_coefficients": np.array([[0.0], [0.0], [speed], [0.0]]),
         }
     )
@@ -50,7 +61,9 @@ def scene():
     plans = {}
     for k, psi in enumerate((0.0, 0.5 * math.pi, math.pi, 1.5 * math.pi)):
         x0, y0 = -APPROACH_M * math.cos(psi), -APPROACH_M * math.sin(psi)
-        plans[f"a{k}"] = line(x0, y0, psi, SPEED_MPS + 0.3 * k)
+        plans[f"a{k}"] = line(x0, y0, psi, SPEED_MPS + 0.3 * k, start=PLAN_START_S)
+    # joins later behind a0, on its lane: the fleets' vehicle sets change mid-scene
+    plans["a5"] = line(-APPROACH_M - 8.0, 0.0, 0.0, SPEED_MPS + 1.0, start=PLAN_START_S)
     human = {  # id -> (X, U): state and held input
         "h0": (np.array([-20.0, 3.5, 0.0, 9.0, 0.0, 0.0]), np.array([0.5, 0.0])),
         "h1": (np.array([3.5, 25.0, -0.5 * math.pi, 8.0, 0.0, 0.01]), np.array([-1.0, 0.0])),
@@ -64,11 +77,11 @@ def make_fleet(backend: str = "fast") -> Fleet:
     return Fleet(kernel, SafetyFilter(FilterParams(), backend=backend), DT_CTRL_S, SUBSTEPS)
 
 
-def start_state(trajectory: Trajectory) -> np.ndarray:
+def start_state(trajectory: Trajectory, t: float = 0.0) -> np.ndarray:
     X = np.zeros(6)
-    X[:2] = trajectory.position(0.0)
-    X[2] = float(trajectory.heading(0.0))
-    X[3] = float(trajectory.speed(0.0))
+    X[:2] = trajectory.position(t)
+    X[2] = float(trajectory.heading(t))
+    X[3] = float(trajectory.speed(t))
     return X
 
 
@@ -158,25 +171,33 @@ def snapshot(states: dict[str, tuple[np.ndarray, np.ndarray]], automated: set[st
     )
 
 
-def drive(fleets: list[Fleet], plans: dict, human: dict, steps: int = STEPS):
-    """Run the scene; vehicle ``a<k>`` lives in ``fleets[k % len(fleets)]``.
+def drive(fleets: list[Fleet], plans: dict, human: dict, steps: int = STEPS, late=("a5",)):
+    """Run the scene; vehicle ``a<k>`` lives in ``fleets[k % len(fleets)]``; the ``late``
+    ones join at LATE_STEP from their plan's position then (SUMO drives them before).
 
     Returns the per-step {id: VehicleStep} of every fleet merged.
     """
-    for k, (vid, trajectory) in enumerate(sorted(plans.items())):
-        X0 = start_state(trajectory)
-        fleets[k % len(fleets)].add(Vehicle(vid, X0, np.zeros(2), np.zeros(2), trajectory, 0))
+    home = {vid: fleets[k % len(fleets)] for k, vid in enumerate(sorted(plans))}
+    for vid, trajectory in plans.items():
+        if vid not in late:
+            X0 = start_state(trajectory)
+            home[vid].add(Vehicle(vid, X0, np.zeros(2), np.zeros(2), trajectory, 0))
     states = {vid: (start_state(tr), np.zeros(2)) for vid, tr in plans.items()} | dict(human)
     history = []
     for k in range(steps):
         t = k * DT_SUMO_S
+        if k == LATE_STEP:
+            for vid in late:
+                X0 = start_state(plans[vid], t)
+                home[vid].add(Vehicle(vid, X0, np.zeros(2), np.zeros(2), plans[vid], 0))
+                states[vid] = (X0, np.zeros(2))
         world = snapshot(states, set(plans))
         out = {s.id: s for f in fleets for s in f.step(t, world)}
         history.append(out)
         states = {vid: (s.X, s.U) for vid, s in out.items()} | {
             vid: (extrapolate(X[None], U[None], DT_SUMO_S)[0], U)
             for vid, (X, U) in states.items()
-            if vid in human
+            if vid not in out
         }
     return history
 
@@ -212,16 +233,26 @@ def test_compiled_substeps_equal_the_plain_loop_bit_for_bit() -> None:
 
 @pytest.mark.parametrize("n_fleets", [2, 4])
 def test_a_vehicle_moves_the_same_whichever_fleet_hosts_it(n_fleets: int) -> None:
+    """Bit for bit. Fails with a reference evaluation that depends on the vehicle's row in
+    the fleet's TrajectoryBatch (the offset search's rounding: 4e-7 m in four_way_dense)
+    or with warm starts kept per row instead of per vehicle (a5's join re-dealt them)."""
     plans, human = scene()
     one = drive([make_fleet()], plans, human)
     split = drive([make_fleet() for _ in range(n_fleets)], plans, human)
-    worst = 0.0
-    for a, b in zip(one, split, strict=True):
+    active_after_join = 0
+    for k, (a, b) in enumerate(zip(one, split, strict=True)):
         assert a.keys() == b.keys()
         for vid in a:
-            worst = max(worst, float(np.abs(a[vid].X[:2] - b[vid].X[:2]).max()))
+            for field in ("X", "U", "udot", "reference"):
+                assert np.array_equal(getattr(a[vid], field), getattr(b[vid], field)), (
+                    k,
+                    vid,
+                    field,
+                    getattr(a[vid], field) - getattr(b[vid], field),
+                )
             assert (a[vid].active, a[vid].infeasible) == (b[vid].active, b[vid].infeasible)
-    assert worst <= PARTITION_TOL_M
+            active_after_join += a[vid].active if k >= LATE_STEP else 0
+    assert "a5" in one[-1] and active_after_join > 0  # the join happened while filtering
 
 
 def test_reference_backend_takes_the_same_path() -> None:
