@@ -239,7 +239,10 @@ class Fleet:
         self._filter_prm = fp.vector() if fp is not None else np.zeros(0)
         self._filter_sw = fp.sqrt_weights() if fp is not None else np.ones(2)
         self._filter_rows = fp.max_neighbours if fp is not None else 0
+        # warm starts of the filter's QPs, one row per vehicle of _warm_ids (the last
+        # step's sorted ids); a vehicle keeps its own across joins and leaves of others
         self._warm = np.full((0, 2), -1, dtype=np.int64)
+        self._warm_ids: tuple[str, ...] = ()
 
     def warm_up(self, trajectory: Trajectory | None = None) -> None:
         """Run one step of a throw-away vehicle so every compiled kernel is loaded.
@@ -397,6 +400,22 @@ class Fleet:
             )
         return out
 
+    def _warm_starts(self, ids: tuple[str, ...]) -> np.ndarray:
+        """Warm starts for the vehicles ``ids``: each its own from the last step, or none.
+
+        Keyed by vehicle, not by row: a warm start decides which active set the exact QP
+        tries first, and a different (still optimal) set can change the last bits of the
+        result. A row's warm start belonging to whichever vehicle had the row before
+        made a vehicle's motion depend on which others shared its fleet.
+        """
+        saved = dict(zip(self._warm_ids, self._warm, strict=True))
+        warm = np.full((len(ids), 2), -1, dtype=np.int64)
+        for q, vid in enumerate(ids):
+            if vid in saved:
+                warm[q] = saved[vid]
+        self._warm_ids = ids
+        return warm
+
     def _filtered_substeps(self, ids, world: Snapshot, X, U, R, Rdot, udot, counts, summary):
         """The substeps of one SUMO step with the safety filter; (NR s, filter s) of wall time."""
         safety = self.safety
@@ -419,8 +438,8 @@ class Fleet:
         fast = safety.backend == "fast"
         if fast:
             K = self._filter_rows
-            if self._warm.shape[0] != N:  # as SafetyFilter: warm starts kept while N holds
-                self._warm = np.full((N, 2), -1, dtype=np.int64)
+            if self._warm_ids != ids:
+                self._warm = self._warm_starts(ids)
             V = np.empty((N, 2))
             slack = np.empty(N)
             active = np.empty((N, K + 4), dtype=np.bool_)
