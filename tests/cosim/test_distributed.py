@@ -8,6 +8,7 @@ a step), never on sleeps, and every wait has a hard timeout.
 from __future__ import annotations
 
 import json
+import math
 import os
 import signal
 import socket
@@ -25,14 +26,27 @@ from cosim.bus.session import Bus, BusConfig
 from cosim.report.recorder import read_table
 
 ROOT = Path(__file__).resolve().parents[2]
-RUN_S = 20  # simulated seconds of the equivalence runs
-EQUIVALENCE_TOL_M = 1e-6  # max position difference between embedded and distributed
-RUN_TIMEOUT_S = 300  # hard bound on one run process
+EQUIVALENCE_SCENARIO = "four_way_dense"  # queues and crossings: the filter acts across fleets
+RUN_S = 60  # simulated seconds of the equivalence runs
+# Bit-identical: a vehicle's step is a function of its own state, its plan and the
+# snapshot only, and float64 crosses the bus exactly (MessagePack), so the split over
+# fleets cannot change a bit (docs/cosim.md, "Equivalence").
+EQUIVALENCE_TOL = 0.0
+# every state and input column of every vehicle (SUMO-driven ones react to the others)
+STATE_COLUMNS = ("x", "y", "psi", "vx", "vy", "omega", "a", "delta", "jerk", "steer_rate")
+# wall seconds a fleet has to answer a step: a missed deadline is a fault (the vehicles
+# are carried over and handed over), not what the equivalence runs test; 2 shared cores
+EQUIVALENCE_DEADLINE_S = 30.0
+SENSING_RADIUS_M = 120.0  # cbf.sensing_radius of the scenarios: farther gives no row
+MIN_CROSS_FLEET_ROWS = 10  # active vehicle-steps whose nearest vehicle is another fleet's
+RUN_TIMEOUT_S = 600  # hard bound on one run process
 WAIT_S = 120.0  # hard bound on waiting for a step on the bus
 KILL_AT_STEP = 150  # the fleet is killed after it answered this step with vehicles
 DT_S = 0.1
-JUMP_TOL_M = 0.5  # a handed-over vehicle moves at most v dt + this in one step
-V_MAX_MPS = 20.0
+# m: a handed-over vehicle moves at most max(speed before, speed after) * dt + this in
+# one step (the speed's change within the step adds at most a_max dt^2 / 8 = 0.4 cm;
+# resuming from a stale state instead of the carried-over one jumps v dt, about 1.4 m)
+JUMP_MARGIN_M = 0.05
 pytestmark = pytest.mark.slow
 
 
@@ -47,8 +61,20 @@ def cosim(*args: str) -> list[str]:
 
 
 def run(out: Path, *args: str) -> tuple[int, dict]:
+    """One equivalence run of EQUIVALENCE_SCENARIO for RUN_S; (exit code, report)."""
     proc = subprocess.run(
-        cosim("run", "four_way", "--quiet", "--out", str(out), *args),
+        cosim(
+            "run",
+            EQUIVALENCE_SCENARIO,
+            "--quiet",
+            "--until",
+            str(RUN_S),
+            "--out",
+            str(out),
+            "--deadline",
+            str(EQUIVALENCE_DEADLINE_S),
+            *args,
+        ),
         cwd=ROOT,
         capture_output=True,
         text=True,
@@ -59,37 +85,83 @@ def run(out: Path, *args: str) -> tuple[int, dict]:
     return proc.returncode, json.loads((out / "report.json").read_text())
 
 
-def positions(run_dir: Path) -> dict[tuple[int, str], np.ndarray]:
-    v = read_table(run_dir, "vehicles")
-    v = v.filter(v["automated"])
-    xy = np.stack([v["x"].to_numpy(), v["y"].to_numpy()], 1)
-    return dict(zip(zip(v["step"].to_pylist(), v["id"].to_pylist(), strict=True), xy, strict=True))
+def states(run_dir: Path) -> tuple[list[tuple[int, str]], np.ndarray]:
+    """Keys (step, id) sorted, and the STATE_COLUMNS of every recorded vehicle row."""
+    v = read_table(run_dir, "vehicles").sort_by([("step", "ascending"), ("id", "ascending")])
+    keys = list(zip(v["step"].to_pylist(), v["id"].to_pylist(), strict=True))
+    return keys, np.stack([v[c].to_numpy() for c in STATE_COLUMNS], 1)
 
 
-def max_difference(a: dict, b: dict) -> float:
-    assert a.keys() == b.keys()
-    return max(float(np.hypot(*(a[k] - b[k]))) for k in a)
+def assert_same_trajectories(a: Path, b: Path) -> None:
+    keys_a, sa = states(a)
+    keys_b, sb = states(b)
+    assert keys_a == keys_b
+    diff = np.abs(sa - sb)
+    if diff.max() > EQUIVALENCE_TOL:
+        row, col = np.unravel_index(int(np.argmax(diff > EQUIVALENCE_TOL)), diff.shape)
+        dxy = float(np.hypot(sa[:, 0] - sb[:, 0], sa[:, 1] - sb[:, 1]).max())
+        raise AssertionError(
+            f"{a.name} vs {b.name}: {int((diff > EQUIVALENCE_TOL).any(axis=1).sum())} of "
+            f"{len(keys_a)} vehicle-steps differ; first at step, id = {keys_a[row]} in "
+            f"{STATE_COLUMNS[col]} by {diff[row, col]:.3e}; max position difference {dxy:.3e} m"
+        )
+
+
+def cross_fleet_active_rows(run_dir: Path) -> int:
+    """Vehicle-steps where the filter acted and the nearest other vehicle (the one at
+    the row's distance, in range of the filter) was hosted by another fleet."""
+    v = read_table(run_dir, "vehicles").to_pylist()
+    by_step: dict[int, list[dict]] = {}
+    for r in v:
+        by_step.setdefault(r["step"], []).append(r)
+    count = 0
+    for rows in by_step.values():
+        for r in rows:
+            if not (r["controlled"] and r["cbf_active"] > 0):
+                continue
+            d, other = min(
+                ((math.hypot(o["x"] - r["x"], o["y"] - r["y"]), o) for o in rows if o is not r),
+                key=lambda pair: pair[0],
+            )
+            if d <= SENSING_RADIUS_M and other["controlled"] and other["fleet"] != r["fleet"]:
+                count += 1
+    return count
 
 
 @pytest.fixture(scope="module")
-def embedded(tmp_path_factory) -> Path:
+def embedded(tmp_path_factory) -> tuple[Path, int]:
+    """The embedded run's folder and exit code."""
     out = tmp_path_factory.mktemp("dist") / "embedded"
-    code, report = run(out, "--until", str(RUN_S))
-    assert code == 0 and report["vehicles"]["automated"] > 0
-    return out
+    code, report = run(out)
+    assert report["vehicles"]["automated"] > 0 and report["cbf_active_fraction"] > 0
+    return out, code
 
 
 @pytest.mark.parametrize("fleets", ["1", "3"])
-def test_distributed_runs_give_the_embedded_trajectories(embedded, fleets, tmp_path) -> None:
+def test_distributed_runs_give_the_embedded_trajectories_bit_for_bit(
+    embedded, fleets, tmp_path
+) -> None:
+    """four_way_dense, 60 s: every state of every vehicle equal to the last bit.
+
+    With 3 fleets the filter acts on vehicles whose nearest neighbour is another
+    fleet's (counted from the record), so the split matters. Broken variants it
+    catches (each tried once, 2026-12-20): a fleet whose filter ignores the other
+    fleets' vehicles ("3 fleets: 20071 of 22345 vehicle-steps differ; first at step
+    ... max position difference ... m"), the fleet's reference evaluation depending on
+    the vehicle's row in its TrajectoryBatch (before f794f87: max 3.8e-7 m).
+    """
     out = tmp_path / f"fleets{fleets}"
-    code, report = run(out, "--until", str(RUN_S), "--fleets", fleets)
-    assert code == 0
-    assert max_difference(positions(embedded), positions(out)) <= EQUIVALENCE_TOL_M
-    assert report["timing"]["deadline_misses"] == 0
+    code, report = run(out, "--fleets", fleets)
+    assert report["timing"]["deadline_misses"] == 0 and report["timing"]["handovers"] == 0
     assert len({f for f in read_table(out, "vehicles")["fleet"].to_pylist() if f}) == int(fleets)
+    if int(fleets) > 1:
+        assert cross_fleet_active_rows(out) >= MIN_CROSS_FLEET_ROWS
+    assert_same_trajectories(embedded[0], out)
+    assert code == embedded[1]
 
 
-def test_router_deployment_gives_the_embedded_trajectories(embedded, tmp_path) -> None:
+def test_router_deployment_gives_the_embedded_trajectories_bit_for_bit(embedded, tmp_path) -> None:
+    """Two fleets and the sim as Zenoh clients of a router (several machines)."""
     port = free_port()
     router = subprocess.Popen(
         cosim("router", "-l", f"tcp/127.0.0.1:{port}", "--for", str(RUN_TIMEOUT_S)),
@@ -100,19 +172,11 @@ def test_router_deployment_gives_the_embedded_trajectories(embedded, tmp_path) -
     try:
         assert "listening" in router.stdout.readline()  # it is up before anyone connects
         out = tmp_path / "router"
-        code, _ = run(
-            out,
-            "--until",
-            str(RUN_S),
-            "--fleets",
-            "2",
-            "-m",
-            "client",
-            "-e",
-            f"tcp/127.0.0.1:{port}",
-        )
-        assert code == 0
-        assert max_difference(positions(embedded), positions(out)) <= EQUIVALENCE_TOL_M
+        code, report = run(out, "--fleets", "2", "-m", "client", "-e", f"tcp/127.0.0.1:{port}")
+        assert report["timing"]["deadline_misses"] == 0
+        assert cross_fleet_active_rows(out) >= MIN_CROSS_FLEET_ROWS
+        assert_same_trajectories(embedded[0], out)
+        assert code == embedded[1]
     finally:
         router.send_signal(signal.SIGTERM)
         router.wait(timeout=30)
@@ -196,8 +260,10 @@ def test_a_killed_fleet_loses_its_vehicles_to_live_ones_without_a_jump(tmp_path)
     for vid in moved:
         rows = sorted((r for r in v if r["id"] == vid), key=lambda r: r["step"])
         xy = np.array([(r["x"], r["y"]) for r in rows])
-        steps = np.hypot(*np.diff(xy, axis=0).T)
-        assert steps.max() <= V_MAX_MPS * DT_S + JUMP_TOL_M, vid
+        speed = np.array([math.hypot(r["vx"], r["vy"]) for r in rows])
+        moved_by = np.hypot(*np.diff(xy, axis=0).T)
+        bound = np.maximum(speed[:-1], speed[1:]) * DT_S + JUMP_MARGIN_M
+        assert (moved_by <= bound).all(), (vid, float((moved_by - bound).max()))
     owners_after = {r["fleet"] for r in v if r["id"] in moved and r["step"] > first + 1}
     assert "fleet-2" not in owners_after
 
