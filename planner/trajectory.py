@@ -159,28 +159,29 @@ class TrajectoryBatch:
         first = np.array([b[0] for b in breaks])
         last = np.array([b[-1] for b in breaks])
         flat_breaks = np.concatenate([b[:-1] + k * _ROW_OFFSET for k, b in enumerate(breaks)])
+        # each piece's own start and end (the last piece of a row never ends)
         piece_starts = np.concatenate([b[:-1] for b in breaks])
+        piece_ends = np.concatenate([np.append(b[1:-1], np.inf) for b in breaks])
         flat_pieces = np.concatenate(pieces)
         starts = np.concatenate(([0], np.cumsum([p.shape[0] for p in pieces])))
-        return rows, first, last, flat_breaks, piece_starts, flat_pieces, starts
+        return rows, first, last, flat_breaks, piece_starts, piece_ends, flat_pieces, starts
 
     def _locate(self, stack, values: np.ndarray):
-        rows, first, last, flat_breaks, piece_starts, flat_pieces, starts = stack
+        rows, first, last, flat_breaks, piece_starts, piece_ends, flat_pieces, starts = stack
         inside = np.clip(values, first[:, None], last[:, None])
         flat = (inside + rows[:, None] * _ROW_OFFSET).ravel()
         index = np.searchsorted(flat_breaks, flat, side="right") - 1
-        lo, hi = starts[:-1, None], starts[1:, None] - 1
-        index = np.clip(index.reshape(values.shape), lo, hi)
+        index = np.clip(index.reshape(values.shape), starts[:-1, None], starts[1:, None] - 1)
         # The offset search rounds at the row's offset (ulp(k 1e7) is up to 6e-8 for
-        # k = 50), so it can pick a neighbouring piece near a break; the pieces and h
-        # come from the unshifted breaks, so a row's values do not depend on its
-        # place in the batch (the fleet's trajectories did, by up to 4e-7 m).
-        while True:
-            up = (index < hi) & (piece_starts[np.minimum(index + 1, hi)] <= inside)
-            down = (index > lo) & (piece_starts[index] > inside)
-            if not (up.any() or down.any()):
-                break
+        # k = 50), so near a break it can pick the neighbouring piece: the piece is
+        # checked and h taken against the unshifted breaks, so a row's values do not
+        # depend on its place in the batch (the fleet's references did, by 6e-8 m).
+        up = piece_ends[index] <= inside
+        down = piece_starts[index] > inside
+        while up.any() or down.any():
             index = index + up - down
+            up = piece_ends[index] <= inside
+            down = piece_starts[index] > inside
         h = inside - piece_starts[index]
         return inside, index, h, flat_pieces[index]
 
