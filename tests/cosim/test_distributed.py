@@ -93,17 +93,31 @@ def states(run_dir: Path) -> tuple[list[tuple[int, str]], np.ndarray]:
 
 
 def assert_same_trajectories(a: Path, b: Path) -> None:
+    """Every recorded (step, id) in both runs, with equal STATE_COLUMNS (EQUIVALENCE_TOL)."""
     keys_a, sa = states(a)
     keys_b, sb = states(b)
-    assert keys_a == keys_b
-    diff = np.abs(sa - sb)
-    if diff.max() > EQUIVALENCE_TOL:
-        row, col = np.unravel_index(int(np.argmax(diff > EQUIVALENCE_TOL)), diff.shape)
-        dxy = float(np.hypot(sa[:, 0] - sb[:, 0], sa[:, 1] - sb[:, 1]).max())
+    common = sorted(set(keys_a) & set(keys_b))
+    ia = {k: i for i, k in enumerate(keys_a)}
+    ib = {k: i for i, k in enumerate(keys_b)}
+    sa = sa[[ia[k] for k in common]]
+    sb = sb[[ib[k] for k in common]]
+    # NaN (a SUMO-driven vehicle's jerk) equals NaN; NaN against a number differs
+    both_nan = np.isnan(sa) & np.isnan(sb)
+    diff = np.where(both_nan, 0.0, np.nan_to_num(np.abs(sa - sb), nan=np.inf))
+    only = sorted(set(keys_a) ^ set(keys_b))
+    if only or diff.max(initial=0.0) > EQUIVALENCE_TOL:
+        bad = (diff > EQUIVALENCE_TOL).any(axis=1)
+        first = ""
+        if bad.any():
+            row = int(np.argmax(bad))
+            col = int(np.argmax(diff[row] > EQUIVALENCE_TOL))
+            first = f"; first at (step, id) = {common[row]} in {STATE_COLUMNS[col]} by "
+            first += f"{diff[row, col]:.3e}"
+        dxy = float(np.hypot(sa[:, 0] - sb[:, 0], sa[:, 1] - sb[:, 1]).max(initial=0.0))
         raise AssertionError(
-            f"{a.name} vs {b.name}: {int((diff > EQUIVALENCE_TOL).any(axis=1).sum())} of "
-            f"{len(keys_a)} vehicle-steps differ; first at step, id = {keys_a[row]} in "
-            f"{STATE_COLUMNS[col]} by {diff[row, col]:.3e}; max position difference {dxy:.3e} m"
+            f"{a.name} vs {b.name}: {int(bad.sum())} of {len(common)} common vehicle-steps "
+            f"differ{first}; max position difference {dxy:.3e} m; {len(only)} vehicle-steps "
+            f"in one run only{' from ' + str(only[0]) if only else ''}"
         )
 
 
@@ -154,10 +168,10 @@ def test_distributed_runs_give_the_embedded_trajectories_bit_for_bit(
     code, report = run(out, "--fleets", fleets)
     assert report["timing"]["deadline_misses"] == 0 and report["timing"]["handovers"] == 0
     assert len({f for f in read_table(out, "vehicles")["fleet"].to_pylist() if f}) == int(fleets)
-    if int(fleets) > 1:
-        assert cross_fleet_active_rows(out) >= MIN_CROSS_FLEET_ROWS
     assert_same_trajectories(embedded[0], out)
     assert code == embedded[1]
+    if int(fleets) > 1:  # the split mattered
+        assert cross_fleet_active_rows(out) >= MIN_CROSS_FLEET_ROWS
 
 
 def test_router_deployment_gives_the_embedded_trajectories_bit_for_bit(embedded, tmp_path) -> None:
@@ -174,9 +188,9 @@ def test_router_deployment_gives_the_embedded_trajectories_bit_for_bit(embedded,
         out = tmp_path / "router"
         code, report = run(out, "--fleets", "2", "-m", "client", "-e", f"tcp/127.0.0.1:{port}")
         assert report["timing"]["deadline_misses"] == 0
-        assert cross_fleet_active_rows(out) >= MIN_CROSS_FLEET_ROWS
         assert_same_trajectories(embedded[0], out)
         assert code == embedded[1]
+        assert cross_fleet_active_rows(out) >= MIN_CROSS_FLEET_ROWS
     finally:
         router.send_signal(signal.SIGTERM)
         router.wait(timeout=30)
