@@ -233,9 +233,10 @@ def test_compiled_substeps_equal_the_plain_loop_bit_for_bit() -> None:
 
 @pytest.mark.parametrize("n_fleets", [2, 4])
 def test_a_vehicle_moves_the_same_whichever_fleet_hosts_it(n_fleets: int) -> None:
-    """Bit for bit. Fails with a reference evaluation that depends on the vehicle's row in
-    the fleet's TrajectoryBatch (the offset search's rounding: 4e-7 m in four_way_dense)
-    or with warm starts kept per row instead of per vehicle (a5's join re-dealt them)."""
+    """Bit for bit, with a5 joining while the filter acts. Fails (step 0, a1's X) with the
+    reference evaluation that depended on the vehicle's row in the fleet's
+    TrajectoryBatch (the offset search's rounding; 3.8e-7 m in four_way_dense). Warm
+    starts kept per row instead of per vehicle did not change a bit in this scene."""
     plans, human = scene()
     one = drive([make_fleet()], plans, human)
     split = drive([make_fleet() for _ in range(n_fleets)], plans, human)
