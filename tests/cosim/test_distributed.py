@@ -160,9 +160,12 @@ def test_distributed_runs_give_the_embedded_trajectories_bit_for_bit(
     With 3 fleets the filter acts on vehicles whose nearest neighbour is another
     fleet's (counted from the record), so the split matters. Broken variants it
     catches (each tried once, 2026-12-20): a fleet whose filter ignores the other
-    fleets' vehicles ("3 fleets: 20071 of 22345 vehicle-steps differ; first at step
-    ... max position difference ... m"), the fleet's reference evaluation depending on
-    the vehicle's row in its TrajectoryBatch (before f794f87: max 3.8e-7 m).
+    fleets' vehicles ("embedded vs fleets3: 1451 of 6351 common vehicle-steps differ;
+    first at (step, id) = (327, 'E_N_0.0') in x by 9.038e-08; max position difference
+    4.194e-01 m"); the fleet's reference depending on the vehicle's row in its
+    TrajectoryBatch (before f794f87; 120 s: 20437 of 22345 vehicle-steps differ, from
+    step 89, max 3.8e-7 m); QP warm starts kept per row of the fleet (before b3cc8b8;
+    120 s: 6 vehicle-steps differ, in omega by 1.6e-30, positions equal).
     """
     out = tmp_path / f"fleets{fleets}"
     code, report = run(out, "--fleets", fleets)
