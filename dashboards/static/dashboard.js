@@ -1,6 +1,8 @@
 // cosim dashboard page: draws the frames that /api/stream pushes (see dashboards/server.py).
 // No library, no network beyond this server. State for tests and curious readers:
-// window.cosimDashboard = {frames, last, meta, errors}.
+// window.cosimDashboard = {frames, last, meta, errors, drawn}; `drawn` is what the map
+// shows: {seq, step, t, cx, cy, scale, width, height} with a world point (x, y) [m] at
+// CSS pixel (width / 2 + (x - cx) * scale, height / 2 - (y - cy) * scale) of the canvas.
 "use strict";
 
 const TRAIL_POINTS = 120;      // positions kept per automated vehicle (client side)
@@ -13,44 +15,68 @@ const COLOURS = {
 
 const state = {
   meta: null, last: null, frames: 0, errors: [], paths: {}, pathsVersion: -1,
-  trails: new Map(), view: null, drag: null,
+  trails: new Map(), view: null, drag: null, drawn: null,
+  size: { w: 1, h: 1, dpr: 1 },   // the map's CSS size its backing store was last fitted to
 };
 window.cosimDashboard = state;
+// anything that goes wrong on the page is kept for the reader (and the browser tests)
+window.addEventListener("error", (e) => state.errors.push(`error: ${e.message}`));
+window.addEventListener("unhandledrejection", (e) => state.errors.push(`unhandled: ${e.reason}`));
 
 const $ = (id) => document.getElementById(id);
 const canvas = $("map");
 let ctx = canvas.getContext("2d");  // drawNetwork points it at its offscreen canvas for a moment
 
 // --- view transform (world metres -> CSS pixels) ------------------------------------
+// `fitted`: the view is a fit (junction or network), refitted when the canvas changes
+// size; a zoom or a pan keeps its centre and scale instead
 function fitView(kind) {
   const net = state.meta.net;
   const [x0, y0, x1, y1] = net.bounds;
-  const w = canvas.clientWidth, h = canvas.clientHeight;
+  const { w, h } = state.size;
   let cx, cy, half;
   if (kind === "network") {
     cx = (x0 + x1) / 2; cy = (y0 + y1) / 2; half = Math.max(x1 - x0, y1 - y0) / 2 * 1.05;
   } else {
     [cx, cy] = net.centre; half = JUNCTION_HALF_M;
   }
-  state.view = { cx, cy, scale: Math.min(w, h) / (2 * half) };
+  state.view = { cx, cy, scale: Math.min(w, h) / (2 * half), kind, fitted: true };
   draw();
 }
+// the size the backing store was fitted to, not the live clientWidth: between a layout
+// change and its ResizeObserver callback, drawing stays consistent with the bitmap
 function toScreen(x, y) {
-  const v = state.view;
-  return [canvas.clientWidth / 2 + (x - v.cx) * v.scale, canvas.clientHeight / 2 - (y - v.cy) * v.scale];
+  const v = state.view, { w, h } = state.size;
+  return [w / 2 + (x - v.cx) * v.scale, h / 2 - (y - v.cy) * v.scale];
 }
 function toWorld(px, py) {
-  const v = state.view;
-  return [v.cx + (px - canvas.clientWidth / 2) / v.scale, v.cy - (py - canvas.clientHeight / 2) / v.scale];
+  const v = state.view, { w, h } = state.size;
+  return [v.cx + (px - w / 2) / v.scale, v.cy - (py - h / 2) / v.scale];
 }
-function resize() {
+// A canvas' bitmap is its CSS size times devicePixelRatio; a canvas whose CSS size
+// changes (window resize, the replay bar shown, the header wrapping onto two lines) is
+// otherwise stretched to it: the map drawn off its lanes, and a bitmap reset by a new
+// size is blank until drawn again. Returns whether the bitmap changed.
+function fitCanvas(c) {
   const dpr = window.devicePixelRatio || 1;
-  for (const c of document.querySelectorAll("canvas")) {
-    c.width = Math.max(1, Math.round(c.clientWidth * dpr));
-    c.height = Math.max(1, Math.round(c.clientHeight * dpr));
-    c.getContext("2d").setTransform(dpr, 0, 0, dpr, 0, 0);
+  const w = Math.max(1, Math.round(c.clientWidth * dpr)), h = Math.max(1, Math.round(c.clientHeight * dpr));
+  if (c === canvas) state.size = { w: w / dpr, h: h / dpr, dpr };
+  if (c.width === w && c.height === h && c.dataset.dpr === String(dpr)) return false;
+  c.width = w; c.height = h; c.dataset.dpr = String(dpr);   // clears the bitmap
+  c.getContext("2d").setTransform(dpr, 0, 0, dpr, 0, 0);
+  return true;
+}
+function onCanvasResize(canvases) {
+  let map = false, sparks = false;
+  for (const c of canvases) {
+    const changed = fitCanvas(c);
+    if (c === canvas) map = true; else sparks = sparks || changed;
   }
-  if (state.meta) draw();
+  if (!state.meta) return;
+  if (map) {
+    if (state.view && state.view.fitted) fitView(state.view.kind); else draw();
+  }
+  if (sparks && state.last) drawSparks(state.last);
 }
 
 // --- drawing -------------------------------------------------------------------------
@@ -65,8 +91,8 @@ function polyline(points) {
 // copied each frame: it is most of the page's drawing, and the browser may share the
 // run's machine
 function drawNetwork() {
-  const dpr = window.devicePixelRatio || 1, v = state.view;
-  const key = [v.cx, v.cy, v.scale, canvas.width, canvas.height, dpr].join(",");
+  const { w, h, dpr } = state.size, v = state.view;
+  const key = [v.cx, v.cy, v.scale, w, h, dpr, canvas.width, canvas.height].join(",");
   if (!state.netCache || state.netCache.key !== key) {
     const off = document.createElement("canvas");
     off.width = canvas.width; off.height = canvas.height;
@@ -116,11 +142,16 @@ function drawVehicle(v, L, W, close) {
 }
 function draw() {
   if (!state.meta || !state.view) return;
-  const w = canvas.clientWidth, h = canvas.clientHeight;
+  const { w, h } = state.size, v = state.view, f = state.last;
   ctx.clearRect(0, 0, w, h);
   drawNetwork();
-  const f = state.last;
-  if (!f) return;
+  if (f) drawTraffic(f);
+  state.drawn = {
+    seq: (state.drawn?.seq ?? 0) + 1, step: f ? f.drawn_step : null, t: f ? f.t : null,
+    cx: v.cx, cy: v.cy, scale: v.scale, width: w, height: h,
+  };
+}
+function drawTraffic(f) {
   const present = new Set(f.vehicles.map((v) => v.id));
   if ($("show-paths").checked) {
     ctx.setLineDash([6, 4]); ctx.strokeStyle = COLOURS.path; ctx.lineWidth = 1.5;
@@ -214,6 +245,10 @@ function updateGauges(f) {
   setValue("rejected", f.rejected, String(f.rejected));
   setValue("received", f.received, String(f.received));
   setValue("steps-counted", f.steps_counted, String(f.steps_counted));
+  drawSparks(f);
+}
+function drawSparks(f) {
+  const dmin = f.gauges.d_min;
   spark("spark-spacing", f.history, "min_distance", { colour: COLOURS.ink, line: dmin, lo: 0, unit: "m" });
   spark("spark-filter", f.history, "filter_active", { colour: COLOURS.active, lo: 0, hiMin: 1, scale: 100, digits: 0, unit: "%" });
   spark("spark-error", f.history, "error_max", { colour: COLOURS.auto, lo: 0, hiMin: 0.05, scale: 100, unit: "cm" });
@@ -254,8 +289,7 @@ function updateTrails(f) {
 async function refreshPaths(version) {
   if (version === state.pathsVersion) return;
   state.pathsVersion = version;
-  const r = await fetch("/api/paths");
-  const data = await r.json();
+  const data = await getJSON("/api/paths");
   state.paths = data.paths;
   draw();
 }
@@ -285,6 +319,7 @@ function bindControls() {
     const [wx, wy] = toWorld(e.offsetX, e.offsetY);
     const k = Math.exp(-e.deltaY * 0.0015);
     const v = state.view;
+    v.fitted = false;
     v.scale *= k;
     v.cx = wx - (wx - v.cx) / k; v.cy = wy - (wy - v.cy) / k;
     draw();
@@ -294,6 +329,7 @@ function bindControls() {
   canvas.addEventListener("mousemove", (e) => {
     if (!state.drag) return;
     const v = state.view;
+    v.fitted = false;
     v.cx -= (e.offsetX - state.drag[0]) / v.scale; v.cy += (e.offsetY - state.drag[1]) / v.scale;
     state.drag = [e.offsetX, e.offsetY];
     draw();
@@ -310,15 +346,24 @@ function bindControls() {
   }
 }
 
+async function getJSON(url) {
+  const r = await fetch(url);
+  if (!r.ok) throw new Error(`GET ${url}: ${r.status} ${await r.text()}`);
+  return r.json();
+}
 async function main() {
-  const r = await fetch("/api/meta");
-  state.meta = await r.json();
+  state.meta = await getJSON("/api/meta");
   $("run").textContent = `run ${state.meta.run}${state.meta.scenario ? " · " + state.meta.scenario : ""}`;
   document.title = `cosim dashboard: ${state.meta.run}`;
-  resize();
+  bindControls();   // shows the replay bar (the observer below would refit the map anyway)
+  const canvases = [...document.querySelectorAll("canvas")];
+  canvases.forEach(fitCanvas);
   fitView("junction");
-  bindControls();
-  window.addEventListener("resize", resize);
+  // every later change of a canvas' CSS size, whatever its cause; a window resize also
+  // catches a change of devicePixelRatio alone (browser zoom, another monitor)
+  const observer = new ResizeObserver((entries) => onCanvasResize(entries.map((e) => e.target)));
+  canvases.forEach((c) => observer.observe(c));
+  window.addEventListener("resize", () => onCanvasResize(canvases));
   const es = new EventSource("/api/stream");
   es.onmessage = (e) => onFrame(JSON.parse(e.data));
   es.onerror = () => {
