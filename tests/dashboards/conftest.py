@@ -47,9 +47,24 @@ def browser():
 
 
 class PageLog:
-    """Console errors and uncaught exceptions of a page."""
+    """What went wrong on a page: console errors, uncaught exceptions, requests that
+    failed and responses with an HTTP error status; with :meth:`all`, also the errors the
+    page kept itself (``window.cosimDashboard.errors``: failed fetches, rejections)."""
 
     def __init__(self, page) -> None:
+        self.page = page
         self.errors: list[str] = []
         page.on("console", lambda m: m.type == "error" and self.errors.append(m.text))
         page.on("pageerror", lambda e: self.errors.append(f"uncaught: {e}"))
+        page.on(
+            "requestfailed",
+            lambda r: self.errors.append(f"failed: {r.method} {r.url}: {r.failure}"),
+        )
+        page.on(
+            "response",
+            lambda r: r.status >= 400 and self.errors.append(f"HTTP {r.status}: {r.url}"),
+        )
+
+    def all(self) -> list[str]:
+        kept = self.page.evaluate("window.cosimDashboard ? window.cosimDashboard.errors : []")
+        return [*self.errors, *(f"page: {e}" for e in kept)]

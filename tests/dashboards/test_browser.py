@@ -1,9 +1,12 @@
 """The dashboard in a real browser (Debian's Chromium via Playwright) against a real run.
 
 Live: ``cosim run four_way`` in its own process, ``cosim dashboard`` in another,
-joined over Zenoh on loopback; the page must load without console errors, show
-vehicles whose positions change, update its gauges, and show the run's end.
-Replay: the same page on a recorded run, paused and seeked from the page.
+joined over Zenoh on loopback; the page must load without errors, show vehicles whose
+positions change, update its gauges, and show the run's end. Replay: the same page on a
+recorded run, paused and seeked from the page. In both, and again after a window resize,
+the map's screenshot must have every vehicle of the record's step where the page's
+published transform puts it and nothing but background off the road
+(``tests/dashboards/picture.py``), and the sparklines must be drawn.
 Screenshots go to the test's folder (and to ``$COSIM_SCREENSHOT_DIR`` if set:
 ``docs/dashboard.png`` is made that way, see docs/dashboards.md).
 """
@@ -25,6 +28,8 @@ import numpy as np
 import pytest
 
 from cosim.report.recorder import read_table
+from dashboards.model import DEFAULT_LENGTH_M, DEFAULT_WIDTH_M
+from tests.dashboards import picture
 from tests.dashboards.conftest import PageLog
 
 pytestmark = pytest.mark.slow
@@ -39,6 +44,13 @@ SCREENSHOT_AT_S = 90.0  # simulated time of the live screenshot (traffic has bui
 TRAIL_GAP_MAX_M = 10.0  # trail points: every 0.5 s simulated, at most 16 m/s * 0.5 s apart
 MIN_COUNTED_SHARE = 0.5  # of the run's steps the dashboard must have counted (it joins late)
 GAUGE_ROUNDING_M = 1e-4  # the frame rounds distances to 4 decimals
+VIEWPORT = {"width": 1400, "height": 850}
+RESIZED = {"width": 1100, "height": 700}  # the window after a resize (header wraps)
+MIN_SEEN_LIVE = 5  # vehicles on the map at least, in the live run's pictures
+MIN_SEEN_REPLAY = 2  # ... at the replay's seek target
+MIN_OFF_ROAD = 500  # off-road sample points at least, per picture
+SEEK_T_S = 29.0  # replay seek target: two vehicles near the junction by then
+REPLAY_SPEED = "2"  # slow enough that the page pauses it before its end on a busy machine
 
 
 def free_port() -> int:
@@ -96,7 +108,54 @@ def positions(page) -> dict[str, tuple[float, float]]:
     )
 
 
+def vehicle_table(run_dir: Path) -> dict[str, np.ndarray]:
+    cols = ("step", "id", "automated", "x", "y", "psi")
+    table = read_table(run_dir, "vehicles").select(list(cols))
+    return {c: table[c].to_numpy(zero_copy_only=False) for c in cols}
+
+
+def assert_drawn_as_recorded(shot, table, net, minimum: int, what: str) -> None:
+    """The vehicles of the record's row for the step the page drew are on the map where
+    its published transform puts them, and off-road points are background."""
+    step = shot.drawn["step"]
+    assert step is not None and step == shot.frame["drawn_step"], (what, shot.drawn)
+    at = table["step"] == step
+    rows = {c: v[at] for c, v in table.items()}
+    assert sorted(rows["id"]) == sorted(v["id"] for v in shot.frame["vehicles"]), what
+    auto = rows["automated"].astype(bool)  # drawn at the run's size, others at the default
+    rows["length"] = np.where(auto, shot.frame["length"], DEFAULT_LENGTH_M)
+    rows["width"] = np.where(auto, shot.frame["width"], DEFAULT_WIDTH_M)
+    looked, misses = picture.vehicle_misses(shot, rows)
+    assert looked >= minimum, f"{what}: {looked} vehicles on the map at step {step}"
+    assert not misses, (
+        f"{what}, step {step}: {len(misses)} of {looked} vehicles not drawn where the "
+        "record has them:\n" + "\n".join(misses)
+    )
+    n, hits = picture.off_road_hits(shot, net, rows)
+    assert n >= MIN_OFF_ROAD, f"{what}: only {n} off-road points to look at"
+    assert not hits, f"{what}: {len(hits)} of {n} off-road points not background: {hits[:10]}"
+
+
+def resize_window(page, size: dict) -> None:
+    old = page.evaluate("window.cosimDashboard.drawn.width")
+    page.set_viewport_size(size)
+    page.wait_for_function(f"window.cosimDashboard.drawn.width !== {old}", timeout=10_000)
+
+
+def assert_sparklines_drawn(page, what: str) -> None:
+    cover = picture.spark_coverage(page)
+    blank = {k: v for k, v in cover.items() if v < picture.SPARK_MIN_SHARE}
+    assert not blank, f"{what}: sparklines blank or cut short (share of width drawn): {cover}"
+
+
 def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
+    """Live page against a real run, checked against the run's record.
+
+    Fails if the page draws vehicles off their recorded places (tried: vehicles drawn
+    3 m north of their pose), if the cached network or the sparklines are not redrawn
+    after a window resize once the run has ended (tried: no redraw on resize), and on any
+    console error, uncaught exception or failed request.
+    """
     port = free_port()
     name = f"dash-{os.getpid()}"
     run = subprocess.Popen(
@@ -107,7 +166,7 @@ def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
     dash = None
     try:
         dash, url = start_dashboard(["--run", name, "-e", f"tcp/127.0.0.1:{port}"])
-        page = browser.new_page(viewport={"width": 1400, "height": 850})
+        page = browser.new_page(viewport=VIEWPORT)
         log = PageLog(page)
         page.goto(url)
         page.wait_for_function(
@@ -136,6 +195,7 @@ def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
             f"window.cosimDashboard.last.t >= {SCREENSHOT_AT_S}", timeout=START_S * 1000
         )
         save(page, tmp_path, "dashboard.png")
+        shots = {f"live, t >= {SCREENSHOT_AT_S:.0f} s": picture.capture(page)}
         # trails are the sim's samples, not chords between snapshots seconds apart
         gaps = page.evaluate(
             "[...window.cosimDashboard.trails.values()].filter(t => t.length > 1).map(t =>"
@@ -149,8 +209,15 @@ def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
             timeout=300_000,
         )
         assert page.locator("#status").inner_text().startswith("ended")
-        assert log.errors == [], log.errors
+        shots["live, ended"] = picture.capture(page)
+        # no frame comes after the end: whatever a resize clears must be redrawn by the page
+        resize_window(page, RESIZED)
+        shots["live, ended, resized"] = picture.capture(page)
+        save(page, tmp_path, "dashboard-resized.png")
+        assert_sparklines_drawn(page, "live, ended, resized")
+        assert log.all() == [], log.all()
         final = page.evaluate("window.cosimDashboard.last")
+        net = page.evaluate("window.cosimDashboard.meta.net")
         page.close()
         assert run.wait(timeout=120) in (0, 1), run.stdout.read()
         # the spacing gauges counted every step since the dashboard joined: the same
@@ -164,6 +231,10 @@ def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
         g = final["gauges"]
         assert g["below_steps"] == int((tail < g["d_min"]).sum())
         assert g["min_so_far"] == pytest.approx(float(tail.min()), abs=GAUGE_ROUNDING_M)
+        # the pictures against the record
+        table = vehicle_table(tmp_path / "run")
+        for what, shot in shots.items():
+            assert_drawn_as_recorded(shot, table, net, MIN_SEEN_LIVE, what)
     finally:
         if dash is not None:
             stop(dash)
@@ -171,9 +242,18 @@ def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
 
 
 def test_replay_plays_pauses_and_seeks_from_the_page(browser, recorded_run, tmp_path):
-    dash, url = start_dashboard(["--replay", str(recorded_run), "--speed", "4"])
+    """Replay page: paused and seeked from the page, its map checked against the record,
+    before and after a window resize.
+
+    Fails if the map is fitted before the replay bar takes its height and not refitted
+    (tried: the page before the ResizeObserver: vehicles 18 px, 2.7 m, off their lanes),
+    if vehicles are drawn off their recorded places (tried: 3 m north), if a resize of a
+    paused replay leaves the sparklines blank (tried: no redraw on resize), and on any
+    console error, uncaught exception or failed request.
+    """
+    dash, url = start_dashboard(["--replay", str(recorded_run), "--speed", REPLAY_SPEED])
     try:
-        page = browser.new_page(viewport={"width": 1400, "height": 850})
+        page = browser.new_page(viewport=VIEWPORT)
         log = PageLog(page)
         page.goto(url)
         page.wait_for_function(
@@ -186,17 +266,25 @@ def test_replay_plays_pauses_and_seeks_from_the_page(browser, recorded_run, tmp_
         t_pause = page.evaluate("window.cosimDashboard.last.t")
         page.wait_for_timeout(800)
         assert page.evaluate("window.cosimDashboard.last.t") == t_pause, "paused replay moved"
-        target = 10.0
         page.evaluate(
             "(t) => { const s = document.getElementById('seek'); s.value = t;"
             " s.dispatchEvent(new Event('change')); }",
-            target,
+            SEEK_T_S,
         )
         page.wait_for_function(
-            f"Math.abs(window.cosimDashboard.last.t - {target}) <= 0.11", timeout=10_000
+            f"Math.abs(window.cosimDashboard.drawn.t - {SEEK_T_S}) <= 0.11", timeout=10_000
         )
         save(page, tmp_path, "dashboard-replay.png")
-        assert log.errors == [], log.errors
+        shots = {"replay": picture.capture(page)}
+        resize_window(page, RESIZED)  # paused: no frame comes to redraw what it clears
+        shots["replay, resized"] = picture.capture(page)
+        save(page, tmp_path, "dashboard-replay-resized.png")
+        assert_sparklines_drawn(page, "replay, resized")
+        assert log.all() == [], log.all()
+        net = page.evaluate("window.cosimDashboard.meta.net")
         page.close()
     finally:
         stop(dash)
+    table = vehicle_table(recorded_run)
+    for what, shot in shots.items():
+        assert_drawn_as_recorded(shot, table, net, MIN_SEEN_REPLAY, what)
