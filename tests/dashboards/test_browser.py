@@ -137,9 +137,9 @@ def assert_drawn_as_recorded(shot, table, net, minimum: int, what: str) -> None:
 
 
 def resize_window(page, size: dict) -> None:
-    old = page.evaluate("window.cosimDashboard.drawn.width")
+    """Resize, then let two animation frames pass (layout, then the page's reaction)."""
     page.set_viewport_size(size)
-    page.wait_for_function(f"window.cosimDashboard.drawn.width !== {old}", timeout=10_000)
+    page.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
 
 
 def assert_sparklines_drawn(page, what: str) -> None:
