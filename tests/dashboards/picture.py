@@ -25,7 +25,7 @@ BODY_SAMPLES = ((-0.3, 0.25), (-0.3, -0.25))  # (along, across) a vehicle / its 
 OFF_ROAD_MARGIN_M = 1.0  # a point at least this far outside every lane and junction
 OFF_ROAD_GRID_PX = 9  # spacing of the off-road sample grid [CSS px]
 VEHICLE_CLEAR_M = 4.0  # off-road samples this far from any vehicle centre
-PAIR_CLEAR_PX = 4.0  # ... and from the closest-pair line
+PAIR_CLEAR_PX = 2.0  # ... and from the closest-pair line (1 px wide); vehicle samples too
 LABEL_CLEAR_PX = 70.0  # ... and from its label (next to the line's midpoint)
 EDGE_PX = 2  # vehicle samples this far inside the canvas
 
@@ -140,7 +140,7 @@ def vehicle_misses(shot: MapShot, rows: dict[str, np.ndarray]) -> tuple[int, lis
             pts.append((cx + a * math.cos(psi) + c * math.sin(psi),
                         cy - a * math.sin(psi) + c * math.cos(psi)))  # fmt: skip
         px, py = np.array(pts).T
-        vis = shot.visible(px, py)
+        vis = shot.visible(px, py) & _clear_of_pair(shot, rows, px, py)
         if not vis.any():
             continue
         looked += 1
@@ -187,6 +187,15 @@ def off_road_points(shot: MapShot, net: dict, rows: dict[str, np.ndarray]) -> np
         centres = np.stack([rows["x"], rows["y"]], axis=1)
         d = np.hypot(*(p[:, None, :] - centres[None]).transpose(2, 0, 1)).min(axis=1)
         keep &= d > VEHICLE_CLEAR_M
+    keep &= _clear_of_pair(shot, rows, px, py, LABEL_CLEAR_PX)
+    return np.stack([px[keep], py[keep]], axis=1)
+
+
+def _clear_of_pair(shot: MapShot, rows, px, py, label_px: float = 0.0) -> np.ndarray:
+    """Points away from the line the page draws between the closest pair (and from its
+    label, within ``label_px`` of the line's midpoint)."""
+    px, py = np.asarray(px, float), np.asarray(py, float)
+    keep = np.ones(px.shape, bool)
     pair = (shot.frame or {}).get("gauges", {}).get("min_pair")
     ids = list(rows["id"])
     if pair and all(v in ids for v in pair):
@@ -195,8 +204,8 @@ def off_road_points(shot: MapShot, net: dict, rows: dict[str, np.ndarray]) -> np
         q = np.stack([px, py], axis=1)
         keep &= _segment_distance(q, a, b)[:, 0] > PAIR_CLEAR_PX
         mid = (a + b)[0] / 2
-        keep &= np.hypot(px - mid[0], py - mid[1]) > LABEL_CLEAR_PX
-    return np.stack([px[keep], py[keep]], axis=1)
+        keep &= np.hypot(px - mid[0], py - mid[1]) > label_px
+    return keep
 
 
 def off_road_hits(shot: MapShot, net: dict, rows: dict[str, np.ndarray]) -> tuple[int, list]:

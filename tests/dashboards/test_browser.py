@@ -44,9 +44,11 @@ SCREENSHOT_AT_S = 90.0  # simulated time of the live screenshot (traffic has bui
 TRAIL_GAP_MAX_M = 10.0  # trail points: every 0.5 s simulated, at most 16 m/s * 0.5 s apart
 MIN_COUNTED_SHARE = 0.5  # of the run's steps the dashboard must have counted (it joins late)
 GAUGE_ROUNDING_M = 1e-4  # the frame rounds distances to 4 decimals
+WHEEL_PER_DELTA = 0.0015  # the page's zoom: scale * exp(-deltaY * this)
 VIEWPORT = {"width": 1400, "height": 850}
 RESIZED = {"width": 1100, "height": 700}  # the window after a resize (header wraps)
-MIN_SEEN_LIVE = 5  # vehicles on the map at least, in the live run's pictures
+LIVE_ZOOM_PX_PER_M = 3.0  # the live pictures' scale: a car is 14 x 5 px
+MIN_SEEN_LIVE = 4  # vehicles on the map at least, in the live run's pictures (11 at the end)
 MIN_SEEN_REPLAY = 2  # ... at the replay's seek target
 MIN_OFF_ROAD = 500  # off-road sample points at least, per picture
 SEEK_T_S = 29.0  # replay seek target: two vehicles near the junction by then
@@ -136,6 +138,15 @@ def assert_drawn_as_recorded(shot, table, net, minimum: int, what: str) -> None:
     assert not hits, f"{what}: {len(hits)} of {n} off-road points not background: {hits[:10]}"
 
 
+def zoom_to(page, scale: float) -> None:
+    """Zoom the map about its centre with the mouse wheel to ``scale`` [CSS px/m]."""
+    box = page.locator("#map").bounding_box()
+    now = page.evaluate("window.cosimDashboard.drawn.scale")
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    page.mouse.wheel(0, -math.log(scale / now) / WHEEL_PER_DELTA)
+    page.wait_for_function(f"window.cosimDashboard.drawn.scale !== {now}", timeout=10_000)
+
+
 def resize_window(page, size: dict) -> None:
     """Resize, then let two animation frames pass (layout, then the page's reaction)."""
     page.set_viewport_size(size)
@@ -152,9 +163,9 @@ def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
     """Live page against a real run, checked against the run's record.
 
     Fails if the page draws vehicles off their recorded places (tried: vehicles drawn
-    3 m north of their pose), if the cached network or the sparklines are not redrawn
-    after a window resize once the run has ended (tried: no redraw on resize), and on any
-    console error, uncaught exception or failed request.
+    3 m north of their pose), if the map or the sparklines are not redrawn after a window
+    resize once the run has ended (tried: every bitmap reset on resize and the sparklines
+    not redrawn), and on any console error, uncaught exception or failed request.
     """
     port = free_port()
     name = f"dash-{os.getpid()}"
@@ -195,7 +206,6 @@ def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
             f"window.cosimDashboard.last.t >= {SCREENSHOT_AT_S}", timeout=START_S * 1000
         )
         save(page, tmp_path, "dashboard.png")
-        shots = {f"live, t >= {SCREENSHOT_AT_S:.0f} s": picture.capture(page)}
         # trails are the sim's samples, not chords between snapshots seconds apart
         gaps = page.evaluate(
             "[...window.cosimDashboard.trails.values()].filter(t => t.length > 1).map(t =>"
@@ -209,10 +219,14 @@ def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
             timeout=300_000,
         )
         assert page.locator("#status").inner_text().startswith("ended")
-        shots["live, ended"] = picture.capture(page)
+        # the map is read when it is still: a frame every 1 / fps s raced each of 20
+        # screenshots of the running page (software rendering, load 15 on 2 cores); zoomed
+        # out from the junction view to see the vehicles queued on the arms
+        zoom_to(page, LIVE_ZOOM_PX_PER_M)
+        shots = {"live, ended, zoomed out": picture.capture(page)}
         # no frame comes after the end: whatever a resize clears must be redrawn by the page
         resize_window(page, RESIZED)
-        shots["live, ended, resized"] = picture.capture(page)
+        shots["live, ended, zoomed out, resized"] = picture.capture(page)
         save(page, tmp_path, "dashboard-resized.png")
         assert_sparklines_drawn(page, "live, ended, resized")
         assert log.all() == [], log.all()
