@@ -1,0 +1,152 @@
+"""State gate of the sim node: which fleet answers and vehicle states it accepts.
+
+A fleet answers step ``k`` with one :class:`~cosim.bus.messages.FleetDone` on
+``fleet/<name>/done``. The gate decodes each one and takes it, or counts why not
+(:class:`~cosim.bus.rejects.RejectCounter`, per key class and reason):
+
+- the answer: undecodable (the decoder's reason), ``foreign_run``, ``wrong_fleet``
+  (the key names another fleet than the message), ``stale`` / ``future`` (another
+  step), ``duplicate`` (that fleet already answered step ``k``);
+- each state in a taken answer: ``foreign_run``, ``stale`` / ``future``,
+  ``duplicate`` (that vehicle already has a state), ``not_controlled``, ``not_owner``
+  (the vehicle is another fleet's), ``implausible_speed`` (faster than
+  ``PLAUSIBLE_SPEED_FACTOR`` times the planner's ``v_max``) and ``implausible_jump``
+  (farther from the vehicle's state at step ``k`` than it can move in one step at
+  the higher of the two speeds plus ``a_bound * dt``, plus :data:`JUMP_MARGIN_M`).
+
+A rejected message never moves a vehicle. No bus, no SUMO here: the caller drains
+the inbox and hands the ``(key, payload)`` pairs in.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from cosim.bus import messages as msg
+from cosim.bus.rejects import RejectCounter
+from cosim.errors import MessageError
+
+PLAUSIBLE_SPEED_FACTOR = 2.0  # states faster than this times planner.v_max are rejected
+JUMP_MARGIN_M = 1.0  # a state farther than speed * dt + this from the last one is rejected
+
+
+@dataclass
+class StepAnswers:
+    """What the gate has taken for step ``step`` so far.
+
+    ``owners`` maps each controlled vehicle to the fleet whose state is expected,
+    ``poses`` each to its state ``X`` at this step (the plausibility reference);
+    ``done`` collects the fleets that answered, ``states`` the accepted states.
+    """
+
+    step: int
+    owners: Mapping[str, str]
+    poses: Mapping[str, np.ndarray]
+    done: set[str] = field(default_factory=set)
+    states: dict[str, msg.VehicleState] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Answer:
+    """A fleet answer the gate took (for the dashboards' feed and the roster)."""
+
+    fleet: str
+    t: float
+    payload: bytes
+
+
+class StateGate:
+    """Acceptance checks of the fleets' answers (module docstring).
+
+    Parameters
+    ----------
+    run : str
+        This run's name.
+    fleet_of : callable
+        The fleet named by a ``fleet/<name>/done`` key (:meth:`cosim.bus.keys.Keys.fleet_of`).
+    plausible_speed : float
+        Highest accepted speed [m/s].
+    a_bound : float
+        Largest acceleration magnitude [m/s^2].
+    dt : float
+        SUMO step [s].
+    rejected : RejectCounter
+        Where rejections are counted.
+    """
+
+    def __init__(
+        self,
+        run: str,
+        fleet_of: Callable[[str], str | None],
+        plausible_speed: float,
+        a_bound: float,
+        dt: float,
+        rejected: RejectCounter,
+    ) -> None:
+        self.run = run
+        self.fleet_of = fleet_of
+        self.plausible_speed = plausible_speed
+        self.a_bound = a_bound
+        self.dt = dt
+        self.rejected = rejected
+
+    def admit(self, messages: Iterable[tuple[str, bytes]], answers: StepAnswers) -> list[Answer]:
+        """Check the ``(key, payload)`` answers in order into ``answers``; the taken ones."""
+        k = answers.step
+        taken: list[Answer] = []
+        for key, payload in messages:
+            try:
+                m = msg.decode(msg.FleetDone, payload)
+            except MessageError as exc:
+                self.rejected.count(key, msg.reason(exc), exc)
+                continue
+            if m.run != self.run:
+                self.rejected.count(key, "foreign_run")
+            elif self.fleet_of(key) != m.fleet:
+                self.rejected.count(key, "wrong_fleet")
+            elif m.step != k:
+                self.rejected.count(key, "stale" if m.step < k else "future")
+            elif m.fleet in answers.done:
+                self.rejected.count(key, "duplicate")
+            else:
+                answers.done.add(m.fleet)
+                taken.append(Answer(m.fleet, m.t, payload))
+                for state in m.states:
+                    self._accept(key, m.fleet, state, answers)
+        return taken
+
+    def _accept(self, key: str, fleet: str, m: msg.VehicleState, answers: StepAnswers) -> None:
+        """Take one state of ``fleet``'s answer, or count why not."""
+        k = answers.step
+        if m.run != self.run:
+            self.rejected.count(key, "foreign_run")
+        elif m.step != k:
+            self.rejected.count(key, "stale" if m.step < k else "future")
+        elif m.id in answers.states:
+            self.rejected.count(key, "duplicate")
+        elif m.id not in answers.owners:
+            self.rejected.count(key, "not_controlled")
+        elif m.fleet != fleet or fleet != answers.owners[m.id]:
+            self.rejected.count(key, "not_owner")
+        else:
+            reason = self.implausible(m, answers.poses.get(m.id))
+            if reason:
+                self.rejected.count(key, reason, f"{m.id} at step {k}")
+            else:
+                answers.states[m.id] = m
+
+    def implausible(self, m: msg.VehicleState, prev: np.ndarray | None) -> str:
+        """Why a well-formed state cannot follow ``prev`` (the vehicle's ``X`` at this
+        step, if known) physically; "" if it can."""
+        speed = math.hypot(m.X[3], m.X[4])
+        if speed > self.plausible_speed:
+            return "implausible_speed"
+        if prev is not None:
+            reach = (max(speed, math.hypot(prev[3], prev[4])) + self.a_bound * self.dt) * self.dt
+            if math.hypot(m.X[0] - prev[0], m.X[1] - prev[1]) > reach + JUMP_MARGIN_M:
+                return "implausible_jump"
+        return ""

@@ -1,0 +1,253 @@
+"""Zone membership: which automated vehicles the fleets control at this step.
+
+:class:`ZoneLocator` places a vehicle on its junction movement (arc length ``s`` of
+the reference point) and says whether it is inside the control zone: from
+``radius`` before the junction entry to ``release_distance`` after its exit, and in
+any case :data:`END_MARGIN_M` before the end of the movement's exit lane (SUMO then
+drives the vehicle off the network: a vehicle placed by ``moveToXY`` would be pinned
+at the lane end and never arrive).
+
+:class:`ZoneMembership` decides, vehicle by vehicle in id order, the step's changes:
+
+- a controlled vehicle out of the zone past the junction entry is *released* to SUMO;
+- an automated vehicle that was never controlled *joins* inside the zone, with the
+  fleet the roster assigns (:meth:`cosim.runtime.roster.FleetRoster.assign`);
+- a controlled vehicle pending handover is *handed over* to another usable fleet or,
+  with none left, *falls back* to SUMO's driver model.
+
+Each decision counts in the load the next one sees. The result is a frozen
+:class:`ZoneChanges`; the sim node applies it (bridge calls, record events).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from cosim.runtime.roster import FleetRoster
+from planner import Movement
+from planner.errors import GeometryError
+
+END_MARGIN_M = 15.0  # controlled vehicles are released this far before their exit lane ends
+
+
+class MovementFinder(Protocol):
+    """What the zone needs of the junction (:class:`planner.JunctionGeometry`)."""
+
+    def movement_for(self, lane_id: str, next_edges: Iterable[str] = ()) -> Movement | None: ...
+
+
+class ZoneLocator:
+    """Where a vehicle is on its movement, and whether that is inside the control zone.
+
+    Parameters
+    ----------
+    geometry : MovementFinder
+        The junction (:class:`planner.JunctionGeometry`).
+    radius : float
+        Zone start before the junction entry, measured at the front bumper [m].
+    release_distance : float
+        Zone end after the junction exit, at the reference point [m].
+    front_offset : float
+        Reference point to front bumper [m] (``planner.reference_to_front``).
+    """
+
+    def __init__(
+        self, geometry: MovementFinder, radius: float, release_distance: float, front_offset: float
+    ) -> None:
+        self.geometry = geometry
+        self.radius = radius
+        self.release_distance = release_distance
+        self.front_offset = front_offset
+
+    def movement(
+        self, route: Sequence[str], lane: str, known: Movement | None, fixed: bool
+    ) -> Movement | None:
+        """The vehicle's movement: ``known`` when ``fixed`` (controlled), else the one of
+        ``lane`` and the route ahead, or ``known`` when none is found there."""
+        if known is not None and fixed:
+            return known
+        edge = lane.rsplit("_", 1)[0]
+        ahead = route[route.index(edge) + 1 :] if edge in route else route
+        found = self.geometry.movement_for(lane, ahead)
+        return found if found is not None else known
+
+    def arc_length(self, movement: Movement, lane: str, lane_pos: float, xy: np.ndarray) -> float:
+        """Arc length [m] of the reference point; the projection of ``xy`` (the centre
+        [m]) when SUMO's lane (front bumper at ``lane_pos`` [m]) is off the path."""
+        try:
+            return movement.arc_length(lane, lane_pos) - self.front_offset
+        except GeometryError:
+            poly = movement.polyline()
+            seg = np.diff(poly, axis=0)
+            seg_len = np.hypot(seg[:, 0], seg[:, 1])
+            rel = xy - poly[:-1]
+            u = np.clip(np.einsum("ij,ij->i", rel, seg) / np.maximum(seg_len**2, 1e-12), 0, 1)
+            d = np.hypot(*(poly[:-1] + u[:, None] * seg - xy).T)
+            i = int(np.argmin(d))
+            return float(np.concatenate(([0.0], np.cumsum(seg_len)))[i] + u[i] * seg_len[i])
+
+    def contains(self, movement: Movement, s: float) -> bool:
+        """Whether arc length ``s`` [m] of the reference point is inside the zone."""
+        s_front = s + self.front_offset
+        release = min(
+            movement.junction_exit + self.release_distance,
+            movement.length - self.front_offset - END_MARGIN_M,
+        )
+        return (s_front >= movement.junction_entry - self.radius) and s <= release
+
+
+@dataclass(frozen=True)
+class ZoneVehicle:
+    """One vehicle of the step as the membership rule sees it (flags before the step's
+    changes; ``s`` [m] is NaN without a movement)."""
+
+    id: str
+    automated: bool
+    controlled: bool
+    released: bool
+    fleet: str
+    movement: Movement | None
+    s: float
+    in_zone: bool
+
+
+@dataclass(frozen=True)
+class Join:
+    """``id`` on ``movement`` is controlled from this step by ``fleet``."""
+
+    id: str
+    movement: str
+    fleet: str
+
+
+@dataclass(frozen=True)
+class Release:
+    """``id`` left the zone at arc length ``s`` [m]; SUMO drives it from here."""
+
+    id: str
+    s: float
+
+
+@dataclass(frozen=True)
+class Handover:
+    """``id`` on ``movement`` moves from fleet ``old`` to fleet ``new`` (``reason``)."""
+
+    id: str
+    movement: str
+    old: str
+    new: str
+    reason: str
+
+
+@dataclass(frozen=True)
+class Fallback:
+    """``id`` had to leave its fleet (``reason``) and no usable fleet is left: SUMO drives it."""
+
+    id: str
+    reason: str
+
+
+Change = Join | Release | Handover | Fallback
+
+
+@dataclass(frozen=True)
+class ZoneChanges:
+    """The membership decisions of one step.
+
+    ``changes`` are in vehicle order, the order they are applied and recorded. The
+    per-vehicle tuples are aligned with the vehicles given to
+    :meth:`ZoneMembership.decide` and hold their state after the changes:
+    ``controlled``, and ``movement`` / ``s`` [m] of the vehicles in the planner's scope
+    (in the zone and controlled or SUMO-driven; ``""`` / NaN for the others).
+    """
+
+    changes: tuple[Change, ...]
+    controlled: tuple[bool, ...]
+    movement: tuple[str, ...]
+    s: tuple[float, ...]
+
+    @property
+    def joins(self) -> tuple[Join, ...]:
+        return tuple(c for c in self.changes if isinstance(c, Join))
+
+    @property
+    def releases(self) -> tuple[Release, ...]:
+        return tuple(c for c in self.changes if isinstance(c, Release))
+
+    @property
+    def handovers(self) -> tuple[Handover, ...]:
+        return tuple(c for c in self.changes if isinstance(c, Handover))
+
+    @property
+    def fallbacks(self) -> tuple[Fallback, ...]:
+        return tuple(c for c in self.changes if isinstance(c, Fallback))
+
+
+class ZoneMembership:
+    """The join / release / handover rule (module docstring).
+
+    Parameters
+    ----------
+    roster : FleetRoster
+        Assigns fleets to joining and handed-over vehicles.
+    """
+
+    def __init__(self, roster: FleetRoster) -> None:
+        self.roster = roster
+
+    def decide(
+        self,
+        vehicles: Sequence[ZoneVehicle],
+        load: Mapping[str, int],
+        pending: Mapping[str, str],
+    ) -> ZoneChanges:
+        """The changes of one step.
+
+        Parameters
+        ----------
+        vehicles : sequence of ZoneVehicle
+            The step's vehicles, in the order the decisions are taken (by id).
+        load : mapping of str to int
+            Controlled vehicles per fleet before the step's changes.
+        pending : mapping of str to str
+            Vehicles pending handover -> reason (:attr:`FleetRoster.pending`); not
+            modified: the caller drops the handed-over and fallen-back ones.
+        """
+        load = Counter(load)
+        changes: list[Change] = []
+        controlled: list[bool] = []
+        movement_ids: list[str] = []
+        s_list: list[float] = []
+        for v in vehicles:
+            now_controlled = v.controlled
+            m = v.movement
+            if v.controlled and not v.in_zone and m is not None and v.s > m.junction_entry:
+                now_controlled = False
+                load[v.fleet] -= 1
+                changes.append(Release(v.id, v.s))
+            elif v.automated and not v.controlled and not v.released and v.in_zone:
+                fleet = self.roster.assign(load)
+                if fleet is not None and m is not None:
+                    now_controlled = True
+                    load[fleet] += 1
+                    changes.append(Join(v.id, m.id, fleet))
+            elif v.controlled and v.id in pending and m is not None:
+                fleet = self.roster.assign(load, exclude=v.fleet)
+                load[v.fleet] -= 1
+                if fleet is None:
+                    now_controlled = False
+                    changes.append(Fallback(v.id, pending[v.id]))
+                else:
+                    load[fleet] += 1
+                    changes.append(Handover(v.id, m.id, v.fleet, fleet, pending[v.id]))
+            controlled.append(now_controlled)
+            in_scope = v.in_zone and (now_controlled or not v.automated)
+            movement_ids.append(m.id if (m is not None and in_scope) else "")
+            s_list.append(v.s if in_scope else math.nan)
+        return ZoneChanges(tuple(changes), tuple(controlled), tuple(movement_ids), tuple(s_list))
