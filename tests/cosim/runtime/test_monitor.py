@@ -1,0 +1,95 @@
+"""Safety monitor (cosim/runtime/monitor.py): the closest pair, spacing violations and
+footprint overlaps of one step, and the run's tally. Plain arrays, no SUMO."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from cosim.runtime.monitor import SafetyMonitor
+
+D_MIN_M = 5.0  # spacing bound between centres
+LENGTH_M, WIDTH_M = 4.0, 2.0  # every vehicle's footprint
+DIST_TOL_M = 1e-12  # distances are one hypot: exact to rounding
+
+
+def X_of(*poses: tuple[float, float, float]) -> np.ndarray:
+    """States (x, y, psi, vx, vy, omega) at the given centres [m] and headings [rad]."""
+    X = np.zeros((len(poses), 6))
+    X[:, :3] = poses
+    return X
+
+
+def check(monitor: SafetyMonitor, k: int, X: np.ndarray, automated: list[bool]):
+    ids = [f"v{i}" for i in range(len(X))]
+    n = len(ids)
+    return monitor.check(k, 0.1 * k, ids, X, np.array(automated), [LENGTH_M] * n, [WIDTH_M] * n)
+
+
+def test_the_closest_pair_with_an_automated_vehicle_is_found_and_tallied() -> None:
+    """Breaks if the minimum is taken over the wrong pairs (v1|v2 are both SUMO-driven
+    and closest of all, so they do not count), if the distance or pair name is wrong, or
+    if the run's minimum is not kept with where it happened."""
+    monitor = SafetyMonitor(D_MIN_M)
+    X = X_of((0.0, 0.0, 0.0), (30.0, 0.0, 0.0), (31.0, 0.0, 0.0), (0.0, 9.0, 0.0))
+    step = check(monitor, 3, X, [True, False, False, False])
+    assert step.min_distance == pytest.approx(9.0, abs=DIST_TOL_M)
+    assert step.pair == "v0|v3"
+    assert step.overlaps == ()
+    assert monitor.tally.min_distance == pytest.approx(9.0, abs=DIST_TOL_M)
+    assert monitor.tally.min_where[0] == 3
+    assert monitor.tally.min_where[2:] == ("v0", "v3", 0.0, 0.0)
+    later = check(monitor, 4, X_of((0.0, 0.0, 0.0), (0.0, 12.0, 0.0)), [True, True])
+    assert later.min_distance == pytest.approx(12.0, abs=DIST_TOL_M)
+    assert monitor.tally.min_where[0] == 3  # the run's minimum stays at step 3
+
+
+def test_pairs_below_d_min_count_once_per_step_and_by_pair() -> None:
+    """Breaks if violations are counted per pair instead of per step, or if a pair at
+    d_min or farther counts."""
+    monitor = SafetyMonitor(D_MIN_M)
+    X = X_of((0.0, 0.0, 0.0), (0.0, 4.0, 0.0), (0.0, -4.5, 0.0), (0.0, 9.0 + D_MIN_M, 0.0))
+    check(monitor, 1, X, [True, True, True, True])
+    check(monitor, 2, X_of((0.0, 0.0, 0.0), (0.0, D_MIN_M, 0.0)), [True, True])
+    assert monitor.tally.violation_steps == 1
+    assert monitor.tally.violation_pairs == {("v0", "v1"), ("v0", "v2")}
+
+
+@pytest.mark.parametrize(
+    ("psi", "overlap"),
+    [
+        (0.0, True),  # B spans x from 1.2 m: into A, which ends at 2 m
+        (math.pi / 2, False),  # B spans x from 2.2 m: clear of A
+        (math.pi / 4, True),  # a corner of B at (1.08, -0.71) m, inside A
+    ],
+)
+def test_an_overlap_of_two_rotated_rectangles(psi: float, overlap: bool) -> None:
+    """A (4 m x 2 m) at the origin along x, B the same 3.2 m ahead rotated by ``psi``:
+    their bounding circles always intersect, so only the rotated rectangles decide.
+    Breaks if the overlap test ignores the heading or the footprint, or if an overlap is
+    not reported and tallied."""
+    monitor = SafetyMonitor(D_MIN_M)
+    step = check(monitor, 5, X_of((0.0, 0.0, 0.0), (3.2, 0.0, psi)), [True, True])
+    assert step.overlaps == ((("v0", "v1"),) if overlap else ())
+    assert monitor.tally.overlaps == ([(5, 0.5, "v0", "v1")] if overlap else [])
+
+
+def test_fewer_than_two_vehicles_or_no_automated_one_has_no_pair() -> None:
+    """Breaks if a step without a pair to check reports a distance or touches the tally."""
+    monitor = SafetyMonitor(D_MIN_M)
+    for X, automated in [
+        (X_of((0.0, 0.0, 0.0)), [True]),
+        (X_of((0.0, 0.0, 0.0), (1.0, 0.0, 0.0)), [False, False]),
+    ]:
+        step = check(monitor, 1, X, automated)
+        assert (step.min_distance, step.pair, step.overlaps) == (math.inf, "", ())
+    assert monitor.tally.min_distance == math.inf and monitor.tally.overlaps == []
+
+
+def test_sumo_collisions_are_tallied() -> None:
+    """Breaks if a collision SUMO reports is dropped."""
+    monitor = SafetyMonitor(D_MIN_M)
+    monitor.collision(7, 0.7, "a", "b", "collision")
+    assert monitor.tally.sumo_collisions == [(7, 0.7, "a", "b", "collision")]
