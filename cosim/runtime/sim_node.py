@@ -34,6 +34,7 @@ import time
 from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -200,7 +201,7 @@ class SimNode:
         return list(self.live)
 
     # --- the step ----------------------------------------------------------------
-    def step(self) -> dict[str, object]:
+    def step(self) -> dict[str, Any]:
         """One SUMO step; returns the step's figures (its row of the steps table)."""
         w0 = time.perf_counter()
         steptrace.mark("s_start", self.step_index)
@@ -220,10 +221,7 @@ class SimNode:
         expected = {vid for vid, c in zip(ids, changes.controlled, strict=True) if c}
         previous = {vid: self.vehicles[vid].state for vid in expected}
         w2 = time.perf_counter()
-        states = self._collect(k, t, expected, ids, X)
-        for vid in expected - states.keys():  # missed: carry the vehicle over the step
-            i = ids.index(vid)
-            states[vid] = self._carried(k, t, vid, X[i], U[i])
+        states = self._collect(k, t, expected, ids, X, U)
         w3 = time.perf_counter()
         steptrace.mark("s_got", k)
         self._write_back(states)
@@ -232,7 +230,7 @@ class SimNode:
         self.watch.spacing(k, t, safety.min_distance, safety.pair)
         self.recorder.vehicles(rows)  # with the step row: an interrupted step leaves neither
         w4 = time.perf_counter()
-        row: dict[str, object] = {
+        row: dict[str, Any] = {
             "step": k,
             "t": t,
             "wall_ms": (w4 - w0) * 1e3,
@@ -422,11 +420,11 @@ class SimNode:
     # --- collect through the gate ------------------------------------------------------
     def _fleet_events(self, k: int, t: float) -> None:
         """Apply liveliness changes: new fleets become usable, lost ones lose vehicles."""
-        changes = []
+        changes: list[tuple[str, bool]] = []
         for key, alive in self.alive_events.drain():
             node = self.keys.node_of(key)
             if node is not None:
-                changes.append((node, alive))
+                changes.append((node, bool(alive)))  # a bool already; Inbox types it as bytes
         if changes:
             self._record_fleet(k, t, self.roster.liveliness(changes, self._vehicles_of))
 
@@ -438,10 +436,11 @@ class SimNode:
             self.recorder.event(k, t, "", event.kind, event.fleet)
 
     def _collect(
-        self, k: int, t: float, expected: set[str], ids: list[str], X: np.ndarray
+        self, k: int, t: float, expected: set[str], ids: list[str], X: np.ndarray, U: np.ndarray
     ) -> dict[str, msg.VehicleState]:
-        """States of step k: until every live fleet that owns a vehicle or may take one
-        has answered (or the deadline)."""
+        """States of step k of the ``expected`` vehicles: what the gate took until every
+        live fleet that owns a vehicle or may take one has answered (or the deadline),
+        and for each vehicle still without one its state carried over the step."""
         owners = {vid: self.vehicles[vid].fleet for vid in expected}
         poses = {vid: X[i] for i, vid in enumerate(ids) if vid in expected}
         answers = StepAnswers(k, owners, poses)
@@ -471,7 +470,11 @@ class SimNode:
             activity.wait(remaining)
         missing = {vid: owners[vid] for vid in expected - answers.states.keys()}
         self.roster.unanswered(k, missing, answers.done)
-        return answers.states
+        states = answers.states
+        for vid in expected - states.keys():  # missed: carry the vehicle over the step
+            i = ids.index(vid)
+            states[vid] = self._carried(k, t, vid, X[i], U[i])
+        return states
 
     def _admit(self, answers: StepAnswers) -> None:
         """Pass what waits in the done inbox through the gate."""

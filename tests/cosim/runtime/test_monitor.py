@@ -39,11 +39,11 @@ def test_the_closest_pair_with_an_automated_vehicle_is_found_and_tallied() -> No
     assert step.pair == "v0|v3"
     assert step.overlaps == ()
     assert monitor.tally.min_distance == pytest.approx(9.0, abs=DIST_TOL_M)
-    assert monitor.tally.min_where[0] == 3
+    assert monitor.tally.min_where[:1] == (3,)
     assert monitor.tally.min_where[2:] == ("v0", "v3", 0.0, 0.0)
     later = check(monitor, 4, X_of((0.0, 0.0, 0.0), (0.0, 12.0, 0.0)), [True, True])
     assert later.min_distance == pytest.approx(12.0, abs=DIST_TOL_M)
-    assert monitor.tally.min_where[0] == 3  # the run's minimum stays at step 3
+    assert monitor.tally.min_where[:1] == (3,)  # the run's minimum stays at step 3
 
 
 def test_pairs_below_d_min_count_once_per_step_and_by_pair() -> None:

@@ -177,8 +177,14 @@ def sim_node(
     local = [FakeFleet(bus, name) for name in fleets]
     for name in fleets:
         bus.alive.put(KEYS.alive(name), True)
-    fakes: tuple[Any, ...] = (bus, KEYS, bridge, junction(), scenario(), recorder)
-    node = SimNode(*fakes, local_nodes=[f.pump for f in local], deadline=DEADLINE_S)
+    fake_bus: Any = bus  # the fakes have only what the sim node uses
+    fake_bridge: Any = bridge
+    fake_recorder: Any = recorder
+    fake_scenario: Any = scenario()
+    node = SimNode(
+        fake_bus, KEYS, fake_bridge, junction(), fake_scenario, fake_recorder,
+        local_nodes=[f.pump for f in local], deadline=DEADLINE_S,
+    )  # fmt: skip
     return node, bus, bridge, recorder
 
 

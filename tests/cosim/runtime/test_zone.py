@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from typing import Any
 
 import numpy as np
 import pytest
@@ -48,7 +49,7 @@ def roster(*fleets: str, unresponsive: tuple[str, ...] = ()) -> FleetRoster:
     return r
 
 
-def vehicle(vid: str, **changes: object) -> ZoneVehicle:
+def vehicle(vid: str, **changes: Any) -> ZoneVehicle:
     """An automated, uncontrolled vehicle inside the zone on the straight movement."""
     inside = ZoneVehicle(vid, True, False, False, "", STRAIGHT, ZONE_START_S + 10.0, True)
     return dataclasses.replace(inside, **changes)
