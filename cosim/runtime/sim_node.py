@@ -162,7 +162,7 @@ class SimNode:
             self.dt,
             self.rejected,
         )
-        self.monitor = SafetyMonitor(scenario.cbf.d_min)
+        self.monitor = SafetyMonitor(scenario.envelope.d_min)
         self.vehicles: dict[str, Tracked] = {}
         self.step_index = 0
         self.joined_total = 0
@@ -471,7 +471,7 @@ class SimNode:
         missing = {vid: owners[vid] for vid in expected - answers.states.keys()}
         self.roster.unanswered(k, missing, answers.done)
         states = answers.states
-        for vid in expected - states.keys():  # missed: carry the vehicle over the step
+        for vid in sorted(expected - states.keys()):  # missed: carry it over the step
             i = ids.index(vid)
             states[vid] = self._carried(k, t, vid, X[i], U[i])
         return states
