@@ -159,7 +159,7 @@ def scenario() -> SimpleNamespace:
         control_zone=SimpleNamespace(radius=RADIUS_M, release_distance=RELEASE_M),
         planner=SimpleNamespace(reference_to_front=FRONT_M, v_max=15.0),
         limits=SimpleNamespace(a_min=-6.0, a_max=3.0),
-        cbf=SimpleNamespace(d_min=5.0),
+        envelope=SimpleNamespace(d_min=5.0),
     )
 
 
