@@ -32,16 +32,21 @@ import queue
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import zenoh
 
 from cosim.bus import steptrace
 from cosim.errors import BusError
 
+if TYPE_CHECKING:
+    from cosim.bus.security import Security
+
 log = logging.getLogger(__name__)
 
 MODES = ("peer", "client")  # what nodes use; cosim router also opens "router"
 DEFAULT_LISTEN = ("tcp/127.0.0.1:0",)
+SECURE_DEFAULT_LISTEN = ("tls/127.0.0.1:0",)
 
 
 @dataclass(frozen=True)
@@ -58,6 +63,9 @@ class BusConfig:
         A Zenoh JSON5 configuration file, applied first; flags override it.
     multicast_scouting : bool
         Off by default: peers find each other through ``connect``/``listen``.
+    security : cosim.bus.security.Security or None
+        TLS with mutual authentication and the run's access control
+        (:mod:`cosim.bus.security`); endpoints are then ``tls/...``.
     """
 
     mode: str = "peer"
@@ -66,6 +74,7 @@ class BusConfig:
     config_file: Path | None = None
     multicast_scouting: bool = False
     extra: dict[str, str] = field(default_factory=dict)
+    security: Security | None = None
 
     def __post_init__(self) -> None:
         if self.mode not in (*MODES, "router"):
@@ -86,11 +95,15 @@ class BusConfig:
         listen = self.listen
         if listen is None:
             listen = DEFAULT_LISTEN if self.mode == "peer" else ()
+            if self.security is not None:
+                listen = SECURE_DEFAULT_LISTEN if self.mode == "peer" else ()
         settings = {
             "mode": json.dumps(self.mode),
             "scouting/multicast/enabled": json.dumps(self.multicast_scouting),
             **self.extra,
         }
+        if self.security is not None:  # TLS + mTLS + ACL; may not be weakened by `extra`
+            settings.update(self.security.settings())
         if self.connect:
             settings["connect/endpoints"] = json.dumps(list(self.connect))
         if listen or self.config_file is None:

@@ -31,6 +31,7 @@ import time
 from pathlib import Path
 
 from cosim.bus.keys import Keys
+from cosim.bus.security import add_security_arguments, secured
 from cosim.bus.session import Bus, BusConfig, add_zenoh_arguments
 from cosim.errors import CosimError
 from cosim.report.netgeom import read_net_geometry
@@ -84,6 +85,7 @@ def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
         help="stop after this many wall seconds (0: until Ctrl-C)",
     )
     add_zenoh_arguments(p)
+    add_security_arguments(p, cert_name="dashboard")
 
 
 def _board(config: dict, run: str, mode: str) -> Board:
@@ -172,7 +174,7 @@ def run(args: argparse.Namespace) -> int:
     bus: Bus | None = None
     try:
         if args.replay is None:
-            bus = Bus(BusConfig.from_args(args))
+            bus = Bus(secured(BusConfig.from_args(args), args.secure, args.cert_name))
             bus.open()
         board, source, server = _open(args, bus)
     except (CosimError, ValueError, OSError) as exc:

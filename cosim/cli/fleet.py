@@ -22,6 +22,7 @@ import time
 from pathlib import Path
 
 from cosim.bus.keys import Keys
+from cosim.bus.security import add_security_arguments, secured
 from cosim.bus.session import Bus, BusConfig, add_zenoh_arguments
 from cosim.errors import CosimError
 from cosim.runtime.fleet_node import FleetNode
@@ -41,6 +42,7 @@ def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
         "--timeout", type=float, default=60.0, help="wall seconds to wait for the run's sim"
     )
     add_zenoh_arguments(p)
+    add_security_arguments(p)  # its certificate is DIR/<name>.crt
 
 
 def run(args: argparse.Namespace) -> int:
@@ -52,7 +54,7 @@ def run(args: argparse.Namespace) -> int:
         return EXIT_BAD_INPUT
     keys = Keys(args.run_name)
     try:
-        config = BusConfig.from_args(args)
+        config = secured(BusConfig.from_args(args), args.secure, name)
         with Bus(config) as bus:
             payload = None
             end = time.monotonic() + args.timeout

@@ -11,6 +11,7 @@ import logging
 import sys
 from collections.abc import Sequence
 
+from cosim.cli import certs as certs_command
 from cosim.cli import compare as compare_command
 from cosim.cli import dashboard as dashboard_command
 from cosim.cli import fleet as fleet_command
@@ -31,6 +32,7 @@ SUBCOMMANDS = {
     "compare": compare_command,
     "sweep": sweep_command,
     "dashboard": dashboard_command,
+    "certs": certs_command,
 }
 
 

@@ -17,6 +17,7 @@ import signal
 import sys
 import threading
 
+from cosim.bus.security import add_security_arguments, secured
 from cosim.bus.session import Bus, BusConfig
 from cosim.errors import BusError
 
@@ -36,16 +37,19 @@ def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
         "-e", "--connect", action="append", metavar="ENDPOINT", help="other routers to connect to"
     )
     p.add_argument("--for", dest="duration", type=float, help="stop after this many wall seconds")
+    add_security_arguments(p, cert_name="router")
 
 
 def run(args: argparse.Namespace) -> int:
-    listen = tuple(args.listen or ("tcp/127.0.0.1:7447",))
+    proto = "tls" if args.secure is not None else "tcp"
+    listen = tuple(args.listen or (f"{proto}/127.0.0.1:7447",))
     stop = threading.Event()
     previous = {
         sig: signal.signal(sig, lambda *_: stop.set()) for sig in (signal.SIGINT, signal.SIGTERM)
     }
     try:
-        with Bus(BusConfig(mode="router", listen=listen, connect=tuple(args.connect or ()))) as bus:
+        config = BusConfig(mode="router", listen=listen, connect=tuple(args.connect or ()))
+        with Bus(secured(config, args.secure, args.cert_name)) as bus:
             print(f"cosim router {bus.zid} listening on {', '.join(listen)}", flush=True)
             stop.wait(args.duration)
     except BusError as exc:

@@ -13,6 +13,7 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
+from cosim.bus.security import add_security_arguments, ensure_certs, secured
 from cosim.bus.session import BusConfig, add_zenoh_arguments
 from cosim.errors import BusError, CosimError, ScenarioError
 from cosim.report.summary import summary_text
@@ -75,6 +76,7 @@ def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
         help="wall seconds to wait for the fleets at the start",
     )
     add_zenoh_arguments(p)
+    add_security_arguments(p, generate=True)
 
 
 class Progress:
@@ -139,13 +141,15 @@ def watchable(config: BusConfig, name: str) -> tuple[BusConfig, str]:
     A peer run without ``-l`` listens on a free loopback port chosen here (rather
     than one Zenoh picks and nobody knows), so a dashboard or a fleet can join.
     """
+    proto = "tls" if config.security is not None else "tcp"
+    secure = f" --secure {config.security.folder}" if config.security is not None else ""
     if config.mode == "peer":
         if config.listen is None:
-            config = replace(config, listen=(f"tcp/127.0.0.1:{free_port()}",))
-        endpoint = (config.listen or ("tcp/127.0.0.1:7447",))[0]
-        return config, f"cosim dashboard --run {name} -e {endpoint}"
-    endpoint = (config.connect or ("tcp/ROUTER:7447",))[0]
-    return config, f"cosim dashboard --run {name} -m client -e {endpoint}"
+            config = replace(config, listen=(f"{proto}/127.0.0.1:{free_port()}",))
+        endpoint = (config.listen or (f"{proto}/127.0.0.1:7447",))[0]
+        return config, f"cosim dashboard --run {name} -e {endpoint}{secure}"
+    endpoint = (config.connect or (f"{proto}/ROUTER:7447",))[0]
+    return config, f"cosim dashboard --run {name} -m client -e {endpoint}{secure}"
 
 
 def run(args: argparse.Namespace) -> int:
@@ -157,6 +161,10 @@ def run(args: argparse.Namespace) -> int:
                 "expected numbers > 0 (wall seconds)"
             )
         bus_config = BusConfig.from_args(args)
+        if args.secure is not None:
+            spawned = fleets if isinstance(fleets, int) else 0
+            ensure_certs(args.secure, ["sim", *(f"fleet-{i}" for i in range(1, spawned + 1))])
+            bus_config = secured(bus_config, args.secure, "sim")
         overrides: dict[str, object] = dict(parse_sets(args.set))
         if args.until is not None:
             overrides["run.duration"] = args.until

@@ -102,11 +102,18 @@ class FleetNode:
         return answered
 
     def _handle(self, key: str, payload: bytes) -> int:
-        if key == self.keys.end:
+        if key == self.keys.end:  # checked like any message (its sender: the ACL, sim only)
             try:
-                self.ended = msg.decode(msg.RunEnd, payload).reason
+                end = msg.decode(msg.RunEnd, payload)
             except MessageError as exc:
                 self.rejected.count(key, msg.reason(exc), exc)
+                return 0
+            if end.run != self.keys.run:
+                self.rejected.count(key, "foreign_run")
+            elif end.step <= self.last_step:  # the sim ends after the last step answered
+                self.rejected.count(key, "stale")
+            else:
+                self.ended = end.reason
             return 0
         kind = msg.World if key == self.keys.world else msg.Plan
         try:

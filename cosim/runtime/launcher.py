@@ -95,7 +95,10 @@ def fleet_process_command(name: str, config: BusConfig, fleet: str) -> list[str]
         for endpoint in config.connect:
             cmd += ["-e", endpoint]
     else:
-        cmd += ["-e", (config.listen or config.connect)[0], "-l", "tcp/127.0.0.1:0"]
+        proto = "tls" if config.security is not None else "tcp"
+        cmd += ["-e", (config.listen or config.connect)[0], "-l", f"{proto}/127.0.0.1:0"]
+    if config.security is not None:  # its own certificate, <folder>/<fleet>.crt
+        cmd += ["--secure", str(Path(config.security.folder).resolve())]
     return [*cmd, "--no-multicast-scouting"]
 
 
@@ -270,7 +273,8 @@ def run_scenario(
     wall0 = time.perf_counter()
     config = bus_config or BusConfig()
     if fleets != 0 and config.mode == "peer" and config.listen is None:
-        config = replace(config, listen=(f"tcp/127.0.0.1:{free_port()}",))
+        proto = "tls" if config.security is not None else "tcp"
+        config = replace(config, listen=(f"{proto}/127.0.0.1:{free_port()}",))
     spawned = fleets if isinstance(fleets, int) else 0
     fleet_nodes: list[FleetNode] = []
     # embedded: sim and fleet share the session; a put hands the sample to the
