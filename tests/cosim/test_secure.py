@@ -1,0 +1,451 @@
+"""Only the run's own nodes: TLS with mutual authentication and the generated ACL.
+
+Real Zenoh sessions on loopback (free ports, TLS), a real ``cosim router`` process
+where the test needs one, and real ``cosim run --secure`` runs with fleet processes.
+Nothing waits on a sleep: a check that something did *not* arrive waits for a
+marker the same sender sends afterwards on the same link, which Zenoh delivers in
+order (same priority, reliable), to callbacks that run in the receiving thread.
+"""
+
+from __future__ import annotations
+
+import json
+import socket
+import subprocess
+import sys
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+import zenoh
+
+from cosim.bus import messages as msg
+from cosim.bus.keys import Keys
+from cosim.bus.security import (
+    Security,
+    SecurityError,
+    access_control,
+    default_nodes,
+    fleet_identity,
+    make_certs,
+    read_roster,
+    secured,
+)
+from cosim.bus.session import Bus, BusConfig
+from cosim.errors import BusError
+from cosim.report.recorder import read_table
+from cosim.runtime.fleet_node import FleetNode
+
+ROOT = Path(__file__).resolve().parents[2]
+WAIT_S = 30.0  # hard bound on any wait for a marker on the bus
+CONNECT_TIMEOUT_MS = 3000  # a refused client gives up after this
+RUN_TIMEOUT_S = 600  # hard bound on one `cosim run` process
+RUN_S = "20"  # simulated seconds of the equivalence runs
+FORGE_AT_STEP = 40  # the impostors strike once the world of this step is out
+RUN = "sec-test"
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+@pytest.fixture(scope="module")
+def certs(tmp_path_factory) -> Path:
+    folder = tmp_path_factory.mktemp("certs")
+    make_certs(folder, default_nodes(fleets=3))
+    return folder
+
+
+@pytest.fixture(scope="module")
+def foreign_certs(tmp_path_factory) -> Path:
+    folder = tmp_path_factory.mktemp("foreign")
+    make_certs(folder, default_nodes(fleets=1))
+    return folder
+
+
+def node(certs: Path, name: str, *, listen=None, connect=(), mode="peer") -> Bus:
+    config = BusConfig(
+        mode=mode,
+        listen=listen,
+        connect=tuple(connect),
+        extra={"connect/timeout_ms": str(CONNECT_TIMEOUT_MS)},
+    )
+    return Bus(secured(config, certs, name))
+
+
+def raw_client(endpoint: str, **tls: str) -> zenoh.Config:
+    conf = zenoh.Config()
+    for key, value in {
+        "mode": '"client"',
+        "scouting/multicast/enabled": "false",
+        "connect/endpoints": json.dumps([endpoint]),
+        "connect/timeout_ms": str(CONNECT_TIMEOUT_MS),
+        **{f"transport/link/tls/{k}": json.dumps(v) for k, v in tls.items()},
+    }.items():
+        conf.insert_json5(key, value)
+    return conf
+
+
+class Seen:
+    """Keys received by callbacks that run in Zenoh's receiving thread (order kept)."""
+
+    def __init__(self) -> None:
+        self.keys: list[str] = []
+        self.marker = threading.Event()
+
+    def subscribe(self, bus: Bus, key: str, marker: str | None = None) -> None:
+        def push(sample: zenoh.Sample) -> None:
+            k = str(sample.key_expr)
+            self.keys.append(k)
+            if marker is not None and k == marker:
+                self.marker.set()
+
+        sub = bus.session.declare_subscriber(key, zenoh.handlers.Callback(push, indirect=False))
+        bus._declared.append(sub)
+
+    def serve_marker(self, bus: Bus, key: str) -> None:
+        def reply(query: zenoh.Query) -> None:
+            self.marker.set()
+            query.reply(key, b"{}")
+
+        q = bus.session.declare_queryable(key, zenoh.handlers.Callback(reply, indirect=False))
+        bus._declared.append(q)
+
+
+def world(keys: Keys, step: int) -> bytes:
+    return msg.encode(
+        msg.World(
+            schema=msg.SCHEMA, run=keys.run, step=step, t=0.1 * step, ids=[], automated=[],
+            controlled=[], X=[], U=[], movement=[], s=[],
+        )
+    )  # fmt: skip
+
+
+def end(run: str, step: int) -> bytes:
+    return msg.encode(msg.RunEnd(schema=msg.SCHEMA, run=run, step=step, t=0.1 * step, reason="x"))
+
+
+def done(keys: Keys, fleet: str, step: int) -> bytes:
+    return msg.encode(
+        msg.FleetDone(schema=msg.SCHEMA, run=keys.run, step=step, t=0.1, fleet=fleet, states=[])
+    )
+
+
+# --- the generated configuration ------------------------------------------------
+
+
+def test_acl_gives_each_role_only_its_own_keys(certs) -> None:
+    acl = access_control(read_roster(certs))
+    assert acl["enabled"] and acl["default_permission"] == "deny"
+    rules = {r["id"]: r for r in acl["rules"]}
+    by_cn = {
+        s["cert_common_names"][0]: [rules[r] for p in acl["policies"] if s["id"] in p["subjects"]
+                                    for r in p["rules"]]
+        for s in acl["subjects"]
+    }  # fmt: skip
+
+    def puts(cn: str) -> set[str]:
+        return {
+            k
+            for r in by_cn[cn]
+            if "put" in r["messages"] and r["flows"] == ["ingress"]
+            for k in r["key_exprs"]
+        }
+
+    assert puts("sim:sim") == {
+        "cosim/*/world", "cosim/*/vehicle/*/plan", "cosim/*/end", "cosim/*/watch",
+    }  # fmt: skip
+    assert puts("fleet:fleet-2") == {"cosim/*/fleet/fleet-2/**", "cosim/*/vehicle/*/state"}
+    assert puts("dashboard:dashboard") == set()
+    assert puts("router:router") == {"**"}  # it applies the ACL to each of its clients
+
+
+def test_a_node_refuses_plain_tcp_endpoints_and_foreign_files(certs, foreign_certs) -> None:
+    with pytest.raises(SecurityError, match="not TLS"):
+        secured(BusConfig(listen=("tcp/127.0.0.1:0",)), certs, "sim")
+    with pytest.raises(SecurityError, match="missing"):
+        secured(BusConfig(), certs, "fleet-9")
+    mixed = certs.parent / "mixed"
+    mixed.mkdir()
+    for name in ("ca.crt", "roster.json"):
+        (mixed / name).write_bytes((certs / name).read_bytes())
+    for name in ("sim.crt", "sim.key"):
+        (mixed / name).write_bytes((foreign_certs / name).read_bytes())
+    with pytest.raises(SecurityError, match="not issued by"):
+        Security(mixed, "sim").check()
+
+
+# --- who can connect ----------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def router(certs):
+    """A real `cosim router --secure` process; yields its endpoint."""
+    endpoint = f"tls/127.0.0.1:{free_port()}"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "cosim", "router", "--secure", str(certs), "-l", endpoint,
+         "--for", str(RUN_TIMEOUT_S)],
+        cwd=ROOT, stdout=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    try:
+        assert "listening" in proc.stdout.readline()  # up before anyone connects
+        yield endpoint
+    finally:
+        proc.terminate()
+        proc.wait(timeout=30)
+
+
+def test_a_client_without_a_certificate_cannot_connect(router, certs) -> None:
+    with pytest.raises(zenoh.ZError, match="Unable to connect"):
+        zenoh.open(raw_client("tcp" + router[3:]))  # plain TCP on the TLS port
+    with pytest.raises(zenoh.ZError, match="Unable to connect"):  # TLS, trusts the CA, no cert
+        zenoh.open(raw_client(router, root_ca_certificate=str(certs / "ca.crt")))
+    with node(certs, "fleet-1", connect=[router], mode="client") as ok:  # the control
+        assert [link.auth_identifier for link in ok.session.info.links()] == ["router:router"]
+
+
+def test_a_certificate_from_another_authority_is_refused(router, certs, foreign_certs) -> None:
+    foreign = {
+        "root_ca_certificate": str(certs / "ca.crt"),  # it even trusts the run's CA
+        "connect_certificate": str(foreign_certs / "fleet-1.crt"),
+        "connect_private_key": str(foreign_certs / "fleet-1.key"),
+    }
+    with pytest.raises(zenoh.ZError, match="Unable to connect"):
+        zenoh.open(raw_client(router, **foreign))
+    with (  # nor does it trust ours
+        pytest.raises(BusError, match="Unable to connect"),
+        node(foreign_certs, "fleet-1", connect=[router], mode="client"),
+    ):
+        pass
+
+
+# --- what each certificate may publish ---------------------------------------------
+
+
+@pytest.fixture(params=["peer", "router"])
+def sim_side(request, certs, router):
+    """The sim's session: listening itself (peer) or a client of the router; yields
+    (bus, endpoint and mode for the others)."""
+    if request.param == "peer":
+        endpoint = f"tls/127.0.0.1:{free_port()}"
+        with node(certs, "sim", listen=(endpoint,)) as bus:
+            yield bus, endpoint, "peer"
+    else:
+        with node(certs, "sim", connect=[router], mode="client") as bus:
+            yield bus, router, "client"
+
+
+def other(certs, name, endpoint, mode) -> Bus:
+    listen = ("tls/127.0.0.1:0",) if mode == "peer" else None
+    return node(certs, name, listen=listen, connect=[endpoint], mode=mode)
+
+
+def test_a_dashboard_certificate_cannot_publish_answers_world_or_end(sim_side, certs) -> None:
+    sim, endpoint, mode = sim_side
+    keys = Keys(RUN)
+    seen = Seen()
+    for key in (keys.all_fleet_done, keys.world, keys.end):
+        seen.subscribe(sim, key)
+    seen.serve_marker(sim, keys.scenario)
+    with other(certs, "dashboard", endpoint, mode) as dash:
+        readable = Seen()
+        readable.subscribe(dash, keys.world, marker=keys.world)
+        dash.put(keys.fleet_done("fleet-1"), done(keys, "fleet-1", 3))
+        dash.put(keys.world, world(keys, 3))
+        dash.put(keys.end, end(RUN, 4))
+        # the marker: a query it may send, on the same link after the puts
+        assert dash.fetch(keys.scenario, timeout=WAIT_S) == b"{}"
+        assert seen.marker.is_set()
+        assert seen.keys == []  # 0 accepted: dropped by Zenoh before the sim's callbacks
+        sim.put(keys.world, world(keys, 5))  # and the dashboard can still read
+        assert readable.marker.wait(WAIT_S)
+
+
+def test_a_fleet_certificate_cannot_speak_for_another_fleet(sim_side, certs) -> None:
+    sim, endpoint, mode = sim_side
+    keys = Keys(RUN)
+    seen = Seen()
+    seen.subscribe(sim, keys.all_fleet_done, marker=keys.fleet_done("fleet-2"))
+    seen.subscribe(sim, keys.world)
+    tokens = sim.watch_liveliness(keys.all_alive)
+    with other(certs, "fleet-2", endpoint, mode) as impostor:
+        impostor.put(keys.fleet_done("fleet-1"), done(keys, "fleet-1", 3))
+        impostor.put(keys.world, world(keys, 3))
+        impostor.token(keys.alive("fleet-1"))  # announce itself as fleet-1
+        impostor.token(keys.alive("fleet-2"))  # marker of the tokens
+        impostor.put(keys.fleet_done("fleet-2"), done(keys, "fleet-2", 3))  # its own: allowed
+        assert seen.marker.wait(WAIT_S)
+        assert seen.keys == [keys.fleet_done("fleet-2")]
+        alive = tokens.get(timeout=WAIT_S)
+        assert alive == (keys.alive("fleet-2"), True)
+        assert tokens.drain() == []  # no token of fleet-1 came before (or with) it
+        # the sim's own look at the certificate behind a fleet name
+        expected = {"peer": True, "client": None}[mode]  # through a router: the router's ACL
+        assert fleet_identity(sim.session, "fleet-2") is expected
+        assert fleet_identity(sim.session, "fleet-1") is (False if mode == "peer" else None)
+
+
+# --- the end message, and replays ----------------------------------------------------
+
+
+class _NoFleet:
+    """A fleet without vehicles: enough for a FleetNode's message checks."""
+
+    vehicles: dict = {}  # noqa: RUF012 (read-only here)
+
+    def warm_up(self) -> None:
+        pass
+
+
+def test_a_fleet_checks_end_like_every_message_and_rejects_replays() -> None:
+    keys = Keys(RUN)
+    with Bus(BusConfig(), inline=True) as bus:  # puts reach the inbox before they return
+        fleet = FleetNode(bus, keys, "fleet-1", _NoFleet(), 0.1)  # type: ignore[arg-type]
+        fleet.last_step = 40  # it has answered steps up to 40
+        bus.put(keys.end, end("an-earlier-run", 200))  # recorded in an earlier run
+        bus.put(keys.end, end(RUN, 12))  # an end from an earlier step of this run
+        bus.put(keys.world, world(keys, 12))  # a world from an earlier step
+        fleet.pump()
+        assert fleet.ended is None
+        assert fleet.rejected.as_dict() == {
+            keys.end: {"foreign_run": 1, "stale": 1},
+            keys.world: {"stale": 1},
+        }
+        bus.put(keys.end, end(RUN, 41))  # the sim's end after the last step
+        fleet.pump()
+        assert fleet.ended == "x"
+
+
+# --- whole runs ---------------------------------------------------------------------
+
+
+def cosim_run(out: Path, *args: str) -> subprocess.Popen:
+    return subprocess.Popen(
+        [sys.executable, "-m", "cosim", "run", "four_way", "--quiet", "--until", RUN_S,
+         "--out", str(out), "--fleets", "2", *args],
+        cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+
+
+def finished(proc: subprocess.Popen, out: Path) -> dict:
+    _, err = proc.communicate(timeout=RUN_TIMEOUT_S)
+    assert proc.returncode == 0, err[-3000:]
+    return json.loads((out / "report.json").read_text())
+
+
+def xy(run_dir: Path) -> tuple[np.ndarray, np.ndarray, list]:
+    v = read_table(run_dir, "vehicles")
+    return (
+        v["x"].to_numpy(),
+        v["y"].to_numpy(),
+        list(zip(v["step"].to_pylist(), v["id"].to_pylist(), strict=True)),
+    )
+
+
+@pytest.fixture(scope="module")
+def plain_run(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("plain") / "run"
+    report = finished(cosim_run(out), out)
+    assert report["vehicles"]["automated"] > 0
+    return out
+
+
+def strike(certs: Path, endpoint: str, keys: Keys) -> None:
+    """Forgeries during a secure run: a dashboard's answer, world and end, and a fleet
+    certificate (fleet-3, not in the run) answering for vehicles of others and replaying."""
+    with (
+        node(certs, "dashboard", listen=("tls/127.0.0.1:0",), connect=[endpoint]) as dash,
+        node(certs, "fleet-3", listen=("tls/127.0.0.1:0",), connect=[endpoint]) as fleet3,
+    ):
+        worlds = dash.subscribe(keys.world)
+        got = None
+        while got is None or got.step < FORGE_AT_STEP:
+            item = worlds.get(timeout=WAIT_S)
+            assert item is not None, "the secure run published no world"
+            got = msg.decode(msg.World, item[1])
+        k = got.step
+        owned = [vid for vid, c in zip(got.ids, got.controlled, strict=True) if c]
+        assert owned, "no controlled vehicle to steal at the forging step"
+        X = np.asarray(got.X).reshape(-1, 6)
+        taken = []
+        for vid in owned:
+            i = got.ids.index(vid)
+            state = msg.VehicleState(
+                schema=msg.SCHEMA, run=keys.run, step=k, t=got.t + 0.1, id=vid, fleet="fleet-3",
+                X=[*X[i, :2], X[i, 2], 0.0, 0.0, 0.0], U=[0.0, 0.0], udot=[0.0, 0.0],
+                plan_revision=0, reference=list(X[i, :2]), error=[0.0, 0.0, 0.0],
+                filter=msg.FilterStats(), nr_us=0.0, qp_us=0.0,
+            )  # fmt: skip
+            taken.append(state)
+        forged = msg.FleetDone(
+            schema=msg.SCHEMA, run=keys.run, step=k, t=got.t + 0.1, fleet="fleet-3", states=taken
+        )
+        fleet3.put(keys.fleet_done("fleet-3"), msg.encode(forged))  # vehicles it was not given
+        fleet3.put(keys.fleet_done("fleet-3"), done(keys, "fleet-3", k - 10))  # a replay
+        fleet3.put(keys.fleet_done("fleet-1"), done(keys, "fleet-1", k + 1))  # ACL: dropped
+        dash.put(keys.fleet_done("fleet-1"), done(keys, "fleet-1", k + 1))  # ACL: dropped
+        dash.put(keys.world, world(keys, k + 1))  # ACL: dropped (an empty world)
+        dash.put(keys.end, end(keys.run, k + 1))  # ACL: dropped (would stop every fleet)
+        assert dash.fetch(keys.scenario, timeout=WAIT_S) is not None  # after the puts
+
+
+@pytest.mark.slow
+def test_a_secure_run_with_impostors_gives_the_plain_trajectories(plain_run, certs, tmp_path):
+    out = tmp_path / "secure"
+    endpoint = f"tls/127.0.0.1:{free_port()}"
+    keys = Keys(RUN + "-run")
+    proc = cosim_run(out, "--secure", str(certs), "--run", keys.run, "-l", endpoint)
+    try:
+        strike(certs, endpoint, keys)
+    except BaseException:
+        proc.kill()
+        raise
+    report = finished(proc, out)
+    xa, ya, ka = xy(plain_run)
+    xb, yb, kb = xy(out)
+    assert ka == kb
+    assert np.array_equal(xa, xb) and np.array_equal(ya, yb)  # exactly
+    rejected = report["rejected_messages"]["sim"]
+    assert set(rejected) == {keys.fleet_done("fleet-3")}  # nothing of the dropped ones
+    assert sum(rejected[keys.fleet_done("fleet-3")].values()) >= 2
+    assert report["timing"]["deadline_misses"] == 0
+    for fleet in ("fleet-1", "fleet-2"):  # neither took the forged end
+        log = (out / "fleets" / f"{fleet}.log").read_text()
+        assert f"ended (complete); {int(float(RUN_S) * 10)} steps answered" in log
+
+
+# --- the dashboard's web server -------------------------------------------------------
+
+
+def listening_on(port: int) -> set[str]:
+    """Local addresses with a TCP socket listening on ``port`` (``/proc/net/tcp``)."""
+    out = set()
+    for table in ("/proc/net/tcp", "/proc/net/tcp6"):
+        for line in Path(table).read_text().splitlines()[1:]:
+            local, state = line.split()[1], line.split()[3]
+            address, hexport = local.rsplit(":", 1)
+            if state == "0A" and int(hexport, 16) == port:
+                out.add(address)
+    return out
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("args", "address"), [((), "0100007F"), (("--host", "127.0.0.2"), "0200007F")]
+)
+def test_the_dashboard_listens_on_loopback_unless_asked(plain_run, args, address) -> None:
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "cosim", "dashboard", "--replay", str(plain_run), "--port", "0",
+         "--for", str(RUN_TIMEOUT_S), *args],
+        cwd=ROOT, stdout=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    try:
+        line = proc.stdout.readline()  # printed once the server is bound
+        port = int(line.rsplit(":", 1)[1].strip().rstrip("/"))
+        assert listening_on(port) == {address}  # 127.0.0.1 (or what was asked), nothing else
+    finally:
+        proc.terminate()
+        proc.wait(timeout=30)
