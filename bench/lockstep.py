@@ -16,6 +16,15 @@ seconds and read each run's per-step record:
     python bench/lockstep.py [--seconds 120] [--repeat 3] [--fleets 0,1,2,4] [--json]
     python bench/lockstep.py --tree /path/to/checkout-a --tree /path/to/checkout-b
 
+``--secure`` adds, for each distributed fleet count, the same run over TLS with
+mutual authentication and the generated ACL (``--secure DIR`` with certificates
+made once by ``cosim certs``), interleaved in the same rounds; the table then has
+a row ``N tls`` per count, and ``tls_overhead_ms_per_step`` is the median over
+rounds of the per-step difference of the TLS run to the plain TCP run of the same
+round and fleet count.
+
+    python bench/lockstep.py --fleets 2 --secure [--seconds 60] [--repeat 3]
+
 ``--tree`` runs each given source tree (a checkout of this repository, run with
 this interpreter) in the same interleaved rounds, so two versions are compared
 side by side on the same (shared, noisy) machine state.
@@ -47,8 +56,9 @@ from cosim.report.recorder import read_table  # noqa: E402
 FLEETS = (0, 1, 2, 4)
 
 
-def one_run(tree: Path, fleets: int, seconds: float, out: Path) -> dict:
+def one_run(tree: Path, fleets: int, seconds: float, out: Path, certs: Path | None = None) -> dict:
     """Per-step wall and wait ms and the stepping loop's simulated/wall ratio of one run."""
+    secure = ["--secure", str(certs)] if certs is not None else []
     subprocess.run(
         [
             sys.executable,
@@ -63,6 +73,7 @@ def one_run(tree: Path, fleets: int, seconds: float, out: Path) -> dict:
             str(out),
             "--fleets",
             str(fleets),
+            *secure,
         ],
         cwd=tree,
         check=False,
@@ -109,11 +120,22 @@ def main() -> int:
         type=Path,
         help="source tree to run (repeatable; default: this checkout)",
     )
+    p.add_argument("--secure", action="store_true", help="also run each fleet count over TLS")
     p.add_argument("--json", action="store_true")
     args = p.parse_args()
     fleets = tuple(sorted({0, *(int(n) for n in args.fleets.split(","))}))
     trees = [t.resolve() for t in (args.tree or [ROOT])]
     tmp = Path(tempfile.mkdtemp(prefix="lockstep_"))
+    certs = None
+    tls: dict = {}  # (tree, fleets) -> {"overhead": [...], "rtf": [...], "wait": [...]}
+    if args.secure:
+        certs = tmp / "certs"
+        subprocess.run(
+            [sys.executable, "-m", "cosim", "certs", str(certs), "--fleets", str(max(fleets))],
+            cwd=trees[0],
+            check=True,
+            stdout=subprocess.DEVNULL,
+        )
     data = {
         t: {k: {n: [] for n in fleets} for k in ("overhead", "rtf", "wait", "own")} for t in trees
     }
@@ -131,6 +153,16 @@ def main() -> int:
                     base = wall_ms
                 m = min(len(base), len(wall_ms))
                 d["overhead"][n].append(float(np.median(wall_ms[:m] - base[:m])))
+                if certs is None or n == 0:
+                    continue
+                sec = one_run(tree, n, args.seconds, tmp / f"t{ti}-r{r}-f{n}-tls", certs)
+                t = tls.setdefault((tree, n), {"overhead": [], "rtf": [], "wait": [], "tls": []})
+                m = min(len(base), len(sec["wall_ms"]))
+                t["overhead"].append(float(np.median(sec["wall_ms"][:m] - base[:m])))
+                m = min(len(wall_ms), len(sec["wall_ms"]))
+                t["tls"].append(float(np.median(sec["wall_ms"][:m] - wall_ms[:m])))
+                t["rtf"].append(sec["rtf"])
+                t["wait"].append(float(np.median(sec["wait_ms"])))
     results = {
         str(t): summary(
             fleets, data[t]["overhead"], data[t]["rtf"], data[t]["wait"], data[t]["own"]
@@ -155,6 +187,26 @@ def main() -> int:
                 f"  {n:6d} | {res['overhead_ms_per_step'][k]:23.3f} | {res['rtf'][k]:19.1f} | "
                 f"{res['rtf_ratio_to_embedded'][k]:14.2f} | {res['median_wait_ms'][k]:7.2f} | "
                 f"{res['median_own_ms'][k]:6.2f}"
+            )
+            t = tls.get((tree, n))
+            if t is None:
+                continue
+            rtf = statistics.median(t["rtf"])
+            print(
+                f"  {k + ' tls':>6} | {statistics.median(t['overhead']):23.3f} | {rtf:19.1f} | "
+                f"{rtf / res['rtf']['0']:14.2f} | {statistics.median(t['wait']):7.2f} |"
+            )
+            res.setdefault("tls_overhead_ms_per_step", {})[k] = statistics.median(t["tls"])
+            res.setdefault("tls_rtf", {})[k] = rtf
+            res.setdefault("tls_rounds", {})[k] = t["tls"]
+        if "tls_overhead_ms_per_step" in res:
+            print(
+                "  TLS against plain TCP, ms per SUMO step (median of per-step differences, "
+                "rounds): "
+                + ", ".join(
+                    f"{k} fleets {v:.3f} ({', '.join(f'{x:.3f}' for x in res['tls_rounds'][k])})"
+                    for k, v in res["tls_overhead_ms_per_step"].items()
+                )
             )
     common = {"seconds": args.seconds, "cpu_count": os.cpu_count(), "run_folders": str(tmp)}
     if args.json:

@@ -361,23 +361,28 @@ def strike(certs: Path, endpoint: str, keys: Keys) -> None:
         node(certs, "fleet-3", listen=("tls/127.0.0.1:0",), connect=[endpoint]) as fleet3,
     ):
         worlds = dash.subscribe(keys.world)
-        got = None
-        while got is None or got.step < FORGE_AT_STEP:
+        owned: list[str] = []
+        while not owned:  # the first world with vehicles under control
             item = worlds.get(timeout=WAIT_S)
-            assert item is not None, "the secure run published no world"
+            assert item is not None, "the secure run published no world with controlled vehicles"
             got = msg.decode(msg.World, item[1])
+            if got.step >= FORGE_AT_STEP:
+                owned = [vid for vid, c in zip(got.ids, got.controlled, strict=True) if c]
+        for _, payload in worlds.drain():  # the latest world: forge for the current step
+            latest = msg.decode(msg.World, payload)
+            now = [vid for vid, c in zip(latest.ids, latest.controlled, strict=True) if c]
+            if now:
+                got, owned = latest, now
         k = got.step
-        owned = [vid for vid, c in zip(got.ids, got.controlled, strict=True) if c]
-        assert owned, "no controlled vehicle to steal at the forging step"
-        X = np.asarray(got.X).reshape(-1, 6)
         taken = []
         for vid in owned:
             i = got.ids.index(vid)
+            x, y, psi = got.X[6 * i : 6 * i + 3]
             state = msg.VehicleState(
                 schema=msg.SCHEMA, run=keys.run, step=k, t=got.t + 0.1, id=vid, fleet="fleet-3",
-                X=[*X[i, :2], X[i, 2], 0.0, 0.0, 0.0], U=[0.0, 0.0], udot=[0.0, 0.0],
-                plan_revision=0, reference=list(X[i, :2]), error=[0.0, 0.0, 0.0],
-                filter=msg.FilterStats(), nr_us=0.0, qp_us=0.0,
+                X=[x, y, psi, 0.0, 0.0, 0.0], U=[0.0, 0.0], udot=[0.0, 0.0], plan_revision=0,
+                reference=[x, y], error=[0.0, 0.0, 0.0], filter=msg.FilterStats(), nr_us=0.0,
+                qp_us=0.0,
             )  # fmt: skip
             taken.append(state)
         forged = msg.FleetDone(
