@@ -506,3 +506,18 @@ def secured(config, folder: Path | None, name: str):
                 f"(e.g. {secure_endpoint(endpoint, True)!r})"
             )
     return replace(config, security=security)
+
+
+def admits_fleet(bus, fleet: str) -> bool:
+    """Whether the sim on ``bus`` (a :class:`~cosim.bus.session.Bus`) should take
+    ``fleet``'s liveliness token as a fleet of the run.
+
+    Plain bus: True (no certificates to check). Secure: False only when
+    :func:`fleet_identity` finds no direct link with ``fleet:<fleet>``'s certificate
+    (through a router it cannot tell, and the router's ACL has admitted the token
+    only from that certificate). To be called where the sim sees a new fleet token
+    (``SimNode._fleet_events``), before the fleet is taken as live.
+    """
+    if bus.config.security is None:
+        return True
+    return fleet_identity(bus.session, fleet) is not False

@@ -26,6 +26,7 @@ from cosim.bus.security import (
     Security,
     SecurityError,
     access_control,
+    admits_fleet,
     default_nodes,
     fleet_identity,
     make_certs,
@@ -286,6 +287,8 @@ def test_a_fleet_certificate_cannot_speak_for_another_fleet(sim_side, certs) -> 
         expected = {"peer": True, "client": None}[mode]  # through a router: the router's ACL
         assert fleet_identity(sim.session, "fleet-2") is expected
         assert fleet_identity(sim.session, "fleet-1") is (False if mode == "peer" else None)
+        assert admits_fleet(sim, "fleet-2")
+        assert admits_fleet(sim, "fleet-1") is (mode != "peer")
 
 
 # --- the end message, and replays ----------------------------------------------------
