@@ -42,6 +42,7 @@ from cosim.bus import messages as msg
 from cosim.bus import steptrace
 from cosim.bus.keys import Keys
 from cosim.bus.rejects import RejectCounter
+from cosim.bus.security import admits_fleet
 from cosim.bus.session import Bus
 from cosim.control.fleet import extrapolate
 from cosim.report.recorder import Recorder
@@ -423,8 +424,13 @@ class SimNode:
         changes: list[tuple[str, bool]] = []
         for key, alive in self.alive_events.drain():
             node = self.keys.node_of(key)
-            if node is not None:
-                changes.append((node, bool(alive)))  # a bool already; Inbox types it as bytes
+            if node is None:
+                continue
+            new_fleet = alive and node.startswith("fleet") and node not in self.roster.live
+            if new_fleet and not admits_fleet(self.bus, node):
+                self.rejected.count(key, "identity", "no link with that fleet's certificate")
+                continue
+            changes.append((node, bool(alive)))  # a bool already; Inbox types it as bytes
         if changes:
             self._record_fleet(k, t, self.roster.liveliness(changes, self._vehicles_of))
 

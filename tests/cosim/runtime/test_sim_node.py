@@ -57,6 +57,7 @@ class FakeBus:
         self.alive = Inbox(self.activity)
         self.done = Inbox(self.activity)
         self.world = Publisher()
+        self.config = SimpleNamespace(security=None)  # a plain bus: every fleet is admitted
 
     def watch_liveliness(self, key: str) -> Inbox:
         return self.alive
