@@ -1,9 +1,10 @@
 """Exception family of the :mod:`cosim` package.
 
 Each error also subclasses the builtin it resembles, so callers may catch either
-(``except ValueError`` keeps working), as python-control does. The CLI maps
-:class:`ScenarioError` (bad scenario file or option) to exit code 2; a run that
-fails for any other :class:`CosimError` exits with code 1.
+(``except ValueError`` keeps working), as python-control does. The CLI
+(:mod:`cosim.cli.exit_codes`) maps :class:`ScenarioError`, :class:`NotARunFolder`
+and :class:`UsageError` to exit code 2 (bad input); a run that fails for any other
+:class:`CosimError` exits with code 1.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ __all__ = [
     "NotARunFolder",
     "ScenarioError",
     "SumoError",
+    "UsageError",
 ]
 
 
@@ -49,3 +51,13 @@ class FleetError(CosimError, RuntimeError):
 
 class NotARunFolder(CosimError, ValueError):  # noqa: N818 (reads as a sentence)
     """A path given as a run folder is not one (``config.json``, ``manifest.json``, ``record/``)."""
+
+
+class UsageError(CosimError, ValueError):
+    """A command-line argument is invalid or cannot be used.
+
+    A bad option value, an ``--out`` folder that is not empty, a run name or
+    endpoint nobody answers on.
+
+    The CLI maps it to exit code 2 (bad input), like an argparse usage error.
+    """

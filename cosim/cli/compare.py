@@ -14,15 +14,14 @@ from __future__ import annotations
 import argparse
 import html
 import json
-import sys
 from pathlib import Path
 
-from cosim.errors import CosimError, NotARunFolder, ScenarioError
+from cosim.cli.exit_codes import BAD_INPUT_ERRORS, ExitCode
+from cosim.errors import CosimError, NotARunFolder, UsageError
 from cosim.report.builder import rebuild_report
 from cosim.report.headline import headline
 from cosim.report.run_folder import open_run
 
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 IGNORED_SETTINGS = ("description",)  # differ without changing the run
 
 
@@ -181,28 +180,23 @@ def write_outputs(table: dict, text_path: Path | None, html_path: Path | None) -
         html_path.write_text(compare_html(table), encoding="utf-8")
 
 
-def run(args: argparse.Namespace) -> int:
+def run(args: argparse.Namespace) -> ExitCode:
     if args.html is not None and not args.html.parent.is_dir():
-        print(
-            f"cosim compare: --html {args.html}: folder {args.html.parent} does not exist "
-            "(expected a file path in an existing folder)",
-            file=sys.stderr,
+        raise UsageError(
+            f"--html {args.html}: folder {args.html.parent} does not exist "
+            "(expected a file path in an existing folder)"
         )
-        return EXIT_BAD_INPUT
     try:
         table = compare_table(args.run_dirs, args.label)
-    except (NotARunFolder, ScenarioError) as exc:
-        print(f"cosim compare: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+    except BAD_INPUT_ERRORS:
+        raise
     except (CosimError, OSError, ValueError, KeyError) as exc:
-        print(f"cosim compare: building a report failed: {exc}", file=sys.stderr)
-        return EXIT_FAILED
+        raise CosimError(f"building a report failed: {exc}") from exc
     print(compare_text(table))
     if args.html is not None:
         try:
             write_outputs(table, None, args.html)
         except OSError as exc:
-            print(f"cosim compare: --html {args.html}: cannot write: {exc}", file=sys.stderr)
-            return EXIT_BAD_INPUT
+            raise UsageError(f"--html {args.html}: cannot write: {exc}") from exc
         print(f"wrote {args.html}")
-    return EXIT_OK
+    return ExitCode.OK

@@ -25,14 +25,14 @@ import errno
 import json
 import logging
 import math
-import sys
 import threading
 import time
 from pathlib import Path
 
 from cosim.bus.keys import Keys
 from cosim.bus.session import Bus, BusConfig, add_zenoh_arguments
-from cosim.errors import CosimError
+from cosim.cli.exit_codes import ExitCode
+from cosim.errors import CosimError, UsageError
 from cosim.report.netgeom import read_net_geometry
 from dashboards.live import LiveSource, fetch_config
 from dashboards.model import DEFAULT_LENGTH_M, DEFAULT_WIDTH_M, Board, Source
@@ -40,7 +40,6 @@ from dashboards.replay import ReplaySource
 from dashboards.server import DashboardServer
 
 log = logging.getLogger(__name__)
-EXIT_OK, EXIT_BAD_INPUT = 0, 2
 DEFAULT_PORT = 8765
 
 
@@ -127,17 +126,17 @@ def _meta(config: dict, board: Board, net: Path, replay=None) -> dict:
 
 def _validate(args: argparse.Namespace) -> None:
     if not 0 <= args.port <= 65535:
-        raise ValueError(f"--port {args.port}: expected 0 to 65535")
+        raise UsageError(f"--port {args.port}: expected 0 to 65535")
     if args.speed is not None and args.replay is None:
-        raise ValueError("--speed is for --replay: a live dashboard follows the run's own pace")
+        raise UsageError("--speed is for --replay: a live dashboard follows the run's own pace")
     if args.speed is None:
         args.speed = 1.0
     for name in ("wait", "fps", "speed"):
         value = getattr(args, name)
         if not (math.isfinite(value) and value > 0):
-            raise ValueError(f"--{name} {value!r}: expected a positive number")
+            raise UsageError(f"--{name} {value!r}: expected a positive number")
     if not (math.isfinite(args.for_seconds) and args.for_seconds >= 0):
-        raise ValueError(f"--for {args.for_seconds!r}: expected seconds >= 0")
+        raise UsageError(f"--for {args.for_seconds!r}: expected seconds >= 0")
 
 
 def _open(args: argparse.Namespace, bus: Bus | None) -> tuple[Board, Source, DashboardServer]:
@@ -163,12 +162,8 @@ def _open(args: argparse.Namespace, bus: Bus | None) -> tuple[Board, Source, Das
     return board, source, server
 
 
-def run(args: argparse.Namespace) -> int:
-    try:
-        _validate(args)
-    except ValueError as exc:
-        print(f"cosim dashboard: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+def run(args: argparse.Namespace) -> ExitCode:
+    _validate(args)
     bus: Bus | None = None
     try:
         if args.replay is None:
@@ -176,12 +171,15 @@ def run(args: argparse.Namespace) -> int:
             bus.open()
         board, source, server = _open(args, bus)
     except (CosimError, ValueError, OSError) as exc:
-        if isinstance(exc, OSError) and exc.errno == errno.EADDRINUSE:
-            exc = OSError(f"{args.host}:{args.port} is in use: pick another --port (0: any free)")
-        print(f"cosim dashboard: {exc}", file=sys.stderr)
+        # nothing is served yet: no run on the bus, no network file, a port in use
+        # are all the arguments' fault
         if bus is not None:
             bus.close()
-        return EXIT_BAD_INPUT
+        if isinstance(exc, OSError) and exc.errno == errno.EADDRINUSE:
+            raise UsageError(
+                f"{args.host}:{args.port} is in use: pick another --port (0: any free)"
+            ) from exc
+        raise UsageError(str(exc)) from exc
     source.start()
     print(f"dashboard of run {board.run!r} ({board.mode}): {server.url}", flush=True)
     serving = threading.Thread(target=server.serve_forever, name="dashboard-http", daemon=True)
@@ -200,4 +198,4 @@ def run(args: argparse.Namespace) -> int:
         source.stop()
         if bus is not None:
             bus.close()
-    return EXIT_OK
+    return ExitCode.OK

@@ -23,13 +23,13 @@ from pathlib import Path
 
 from cosim.bus.keys import Keys
 from cosim.bus.session import Bus, BusConfig, add_zenoh_arguments
-from cosim.errors import CosimError
+from cosim.cli.exit_codes import ExitCode
+from cosim.errors import UsageError
 from cosim.runtime.fleet_node import FleetNode
 from cosim.runtime.launcher import make_fleet
 from cosim.scenario.loader import load_scenario
 
 log = logging.getLogger(__name__)
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 POLL_S = 0.2
 
 
@@ -43,56 +43,48 @@ def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
     add_zenoh_arguments(p)
 
 
-def run(args: argparse.Namespace) -> int:
+def run(args: argparse.Namespace) -> ExitCode:
     name = args.name or f"fleet-{socket.gethostname()}-{os.getpid()}"
     if not name.startswith("fleet"):
-        print(
-            f"cosim fleet: --name {name!r}: expected a name starting with 'fleet'", file=sys.stderr
-        )
-        return EXIT_BAD_INPUT
+        raise UsageError(f"--name {name!r}: expected a name starting with 'fleet'")
+    args.error_label = f"cosim fleet {name}"  # several fleets may share one terminal
     keys = Keys(args.run_name)
-    try:
-        config = BusConfig.from_args(args)
-        with Bus(config) as bus:
-            payload = None
-            end = time.monotonic() + args.timeout
-            while payload is None and time.monotonic() < end:
-                payload = bus.fetch(keys.scenario, timeout=min(2.0, args.timeout))
-            if payload is None:
-                print(
-                    f"cosim fleet: no run {args.run_name!r} answered within {args.timeout:g} s "
-                    f"(is `cosim run --run {args.run_name}` running, and can this process reach "
-                    f"it: --connect {', '.join(config.connect) or '(none given)'}?)",
-                    file=sys.stderr,
-                )
-                return EXIT_BAD_INPUT
-            with tempfile.TemporaryDirectory() as tmp:
-                path = Path(tmp) / "config.json"
-                path.write_text(json.dumps(json.loads(payload)))
-                scenario = load_scenario(path)
-            node = FleetNode(
-                bus, keys, name, make_fleet(scenario, scenario.cbf_enabled), scenario.run.dt_sumo
+    config = BusConfig.from_args(args)
+    with Bus(config) as bus:
+        payload = None
+        end = time.monotonic() + args.timeout
+        while payload is None and time.monotonic() < end:
+            payload = bus.fetch(keys.scenario, timeout=min(2.0, args.timeout))
+        if payload is None:
+            raise UsageError(
+                f"no run {args.run_name!r} answered within {args.timeout:g} s "
+                f"(is `cosim run --run {args.run_name}` running, and can this process reach "
+                f"it: --connect {', '.join(config.connect) or '(none given)'}?)"
             )
-            sim_alive = bus.watch_liveliness(keys.alive("sim"))
-            seen_sim = False
-            log.info("%s joined run %s", name, args.run_name)
-            while node.ended is None:
-                node.pump(timeout=POLL_S)
-                for _, alive in sim_alive.drain():
-                    if alive:
-                        seen_sim = True
-                    elif seen_sim:
-                        print(
-                            f"cosim fleet {name}: the sim of {args.run_name!r} is gone",
-                            file=sys.stderr,
-                        )
-                        return EXIT_FAILED
-            print(
-                f"cosim fleet {name}: run {args.run_name!r} ended ({node.ended}); "
-                f"{node.steps} steps answered",
-                file=sys.stderr,
-            )
-            return EXIT_OK
-    except CosimError as exc:
-        print(f"cosim fleet {name}: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT if isinstance(exc, ValueError) else EXIT_FAILED
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / "config.json"
+            path.write_text(json.dumps(json.loads(payload)))
+            scenario = load_scenario(path)
+        node = FleetNode(
+            bus, keys, name, make_fleet(scenario, scenario.cbf_enabled), scenario.run.dt_sumo
+        )
+        sim_alive = bus.watch_liveliness(keys.alive("sim"))
+        seen_sim = False
+        log.info("%s joined run %s", name, args.run_name)
+        while node.ended is None:
+            node.pump(timeout=POLL_S)
+            for _, alive in sim_alive.drain():
+                if alive:
+                    seen_sim = True
+                elif seen_sim:
+                    print(
+                        f"cosim fleet {name}: the sim of {args.run_name!r} is gone",
+                        file=sys.stderr,
+                    )
+                    return ExitCode.FAILED
+        print(
+            f"cosim fleet {name}: run {args.run_name!r} ended ({node.ended}); "
+            f"{node.steps} steps answered",
+            file=sys.stderr,
+        )
+        return ExitCode.OK

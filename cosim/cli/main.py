@@ -1,6 +1,7 @@
 """The ``cosim`` command line: one entry point, one subcommand per job.
 
-``main(argv) -> int`` is what tests call; exit codes: 0 success, 1 failed run,
+``main(argv) -> int`` is what tests call. Commands raise; :func:`main` maps what
+they raise to an exit code (:mod:`cosim.cli.exit_codes`): 0 success, 1 failed run,
 2 bad input (unknown option, malformed file, nonsense parameter).
 """
 
@@ -10,6 +11,7 @@ import argparse
 import logging
 import sys
 from collections.abc import Sequence
+from typing import Protocol
 
 from cosim.cli import compare as compare_command
 from cosim.cli import dashboard as dashboard_command
@@ -19,10 +21,20 @@ from cosim.cli import router as router_command
 from cosim.cli import run as run_command
 from cosim.cli import sweep as sweep_command
 from cosim.cli import track as track_command
+from cosim.cli.exit_codes import HANDLED_ERRORS, ExitCode, exit_code_for
 
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+log = logging.getLogger(__name__)
 
-SUBCOMMANDS = {
+
+class Command(Protocol):
+    """What a subcommand module provides."""
+
+    def add_parser(self, sub: argparse._SubParsersAction, name: str) -> None: ...
+
+    def run(self, args: argparse.Namespace) -> ExitCode: ...
+
+
+SUBCOMMANDS: dict[str, Command] = {
     "run": run_command,
     "fleet": fleet_command,
     "router": router_command,
@@ -54,13 +66,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:  # argparse: --help (0) or a usage error (2)
-        return int(exc.code) if isinstance(exc.code, int) else EXIT_BAD_INPUT
+        return int(exc.code) if isinstance(exc.code, int) else ExitCode.BAD_INPUT
     logging.basicConfig(
         level=logging.WARNING - 10 * min(args.verbose, 2),
         format="%(levelname)s %(name)s: %(message)s",
         stream=sys.stderr,
     )
-    return SUBCOMMANDS[args.command].run(args)
+    try:
+        return SUBCOMMANDS[args.command].run(args)
+    except HANDLED_ERRORS as exc:
+        log.debug("cosim %s failed", args.command, exc_info=True)
+        # a command may name itself more precisely (``cosim fleet NAME``, argparse style)
+        label = getattr(args, "error_label", None) or f"cosim {args.command}"
+        print(f"{label}: {exc}", file=sys.stderr)
+        return exit_code_for(exc)
 
 
 def entry() -> None:

@@ -15,13 +15,13 @@ import logging
 import sys
 from pathlib import Path
 
-from cosim.errors import CosimError, NotARunFolder, ScenarioError
+from cosim.cli.exit_codes import BAD_INPUT_ERRORS, ExitCode
+from cosim.errors import CosimError
 from cosim.report.builder import rebuild_report
 from cosim.report.run_folder import write_report
 from cosim.report.summary import summary_text
 
 log = logging.getLogger(__name__)
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 
 
 def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
@@ -47,19 +47,20 @@ def build(run_dir: Path, html: bool = True) -> tuple[dict, list[Path]]:
     return report, paths
 
 
-def run(args: argparse.Namespace) -> int:
-    code = EXIT_OK
+def run(args: argparse.Namespace) -> ExitCode:
+    # one bad folder does not stop the others: the worst outcome is the exit code
+    code = ExitCode.OK
     for run_dir in args.run_dirs:
         try:
             report, paths = build(run_dir, html=not args.no_html)
-        except (NotARunFolder, ScenarioError) as exc:
+        except BAD_INPUT_ERRORS as exc:
             print(f"cosim report: {exc}", file=sys.stderr)
-            code = max(code, EXIT_BAD_INPUT)
+            code = max(code, ExitCode.BAD_INPUT)
             continue
         except (CosimError, OSError, ValueError, KeyError) as exc:
             log.debug("report of %s failed", run_dir, exc_info=True)
             print(f"cosim report: {run_dir}: building the report failed: {exc}", file=sys.stderr)
-            code = max(code, EXIT_FAILED)
+            code = max(code, ExitCode.FAILED)
             continue
         if not args.quiet:
             print(summary_text(report))

@@ -14,13 +14,11 @@ from __future__ import annotations
 
 import argparse
 import signal
-import sys
 import threading
 
 from cosim.bus.session import Bus, BusConfig
-from cosim.errors import BusError
-
-EXIT_OK, EXIT_BAD_INPUT = 0, 2
+from cosim.cli.exit_codes import ExitCode
+from cosim.errors import BusError, UsageError
 
 
 def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
@@ -38,7 +36,7 @@ def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
     p.add_argument("--for", dest="duration", type=float, help="stop after this many wall seconds")
 
 
-def run(args: argparse.Namespace) -> int:
+def run(args: argparse.Namespace) -> ExitCode:
     listen = tuple(args.listen or ("tcp/127.0.0.1:7447",))
     stop = threading.Event()
     previous = {
@@ -48,10 +46,9 @@ def run(args: argparse.Namespace) -> int:
         with Bus(BusConfig(mode="router", listen=listen, connect=tuple(args.connect or ()))) as bus:
             print(f"cosim router {bus.zid} listening on {', '.join(listen)}", flush=True)
             stop.wait(args.duration)
-    except BusError as exc:
-        print(f"cosim router: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+    except BusError as exc:  # a router that cannot listen: the endpoints given are bad
+        raise UsageError(str(exc)) from exc
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)
-    return EXIT_OK
+    return ExitCode.OK

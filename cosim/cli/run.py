@@ -14,7 +14,8 @@ from dataclasses import replace
 from pathlib import Path
 
 from cosim.bus.session import BusConfig, add_zenoh_arguments
-from cosim.errors import BusError, CosimError, ScenarioError
+from cosim.cli.exit_codes import ExitCode
+from cosim.errors import BusError, CosimError, ScenarioError, UsageError
 from cosim.report.summary import summary_text
 from cosim.runtime.launcher import (
     DEFAULT_DEADLINE_S,
@@ -26,7 +27,6 @@ from cosim.runtime.launcher import (
 from cosim.scenario.loader import available_scenarios, load_scenario
 
 log = logging.getLogger(__name__)
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 DEFAULT_SCENARIO = "four_way"
 DEFAULT_OUT = Path("runs")
 
@@ -148,35 +148,32 @@ def watchable(config: BusConfig, name: str) -> tuple[BusConfig, str]:
     return config, f"cosim dashboard --run {name} -m client -e {endpoint}"
 
 
-def run(args: argparse.Namespace) -> int:
+def run(args: argparse.Namespace) -> ExitCode:
+    fleets = parse_fleets(args.fleets)
+    if not args.deadline > 0 or not args.fleet_timeout > 0:
+        raise ScenarioError(
+            f"--deadline {args.deadline} / --fleet-timeout {args.fleet_timeout}: "
+            "expected numbers > 0 (wall seconds)"
+        )
     try:
-        fleets = parse_fleets(args.fleets)
-        if not args.deadline > 0 or not args.fleet_timeout > 0:
-            raise ScenarioError(
-                f"--deadline {args.deadline} / --fleet-timeout {args.fleet_timeout}: "
-                "expected numbers > 0 (wall seconds)"
-            )
         bus_config = BusConfig.from_args(args)
-        overrides: dict[str, object] = dict(parse_sets(args.set))
-        if args.until is not None:
-            overrides["run.duration"] = args.until
-        if args.seed is not None:
-            overrides["run.seed"] = args.seed
-        if args.no_cbf:
-            overrides["cbf.enabled"] = False
-        scenario = load_scenario(args.scenario, overrides)
-    except (ScenarioError, BusError) as exc:
-        print(f"cosim run: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+    except BusError as exc:  # before any session is opened it can only be the flags
+        raise UsageError(str(exc)) from exc
+    overrides: dict[str, object] = dict(parse_sets(args.set))
+    if args.until is not None:
+        overrides["run.duration"] = args.until
+    if args.seed is not None:
+        overrides["run.seed"] = args.seed
+    if args.no_cbf:
+        overrides["cbf.enabled"] = False
+    scenario = load_scenario(args.scenario, overrides)
     name = args.run_name or run_name()
     out = args.out or DEFAULT_OUT / f"{scenario.name}-{name}"
     if out.exists() and any(out.iterdir()):
-        print(
-            f"cosim run: --out {out}: folder exists and is not empty; "
-            "expected a new or empty folder (nothing was overwritten)",
-            file=sys.stderr,
+        raise UsageError(
+            f"--out {out}: folder exists and is not empty; "
+            "expected a new or empty folder (nothing was overwritten)"
         )
-        return EXIT_BAD_INPUT
     print(
         f"cosim run: scenario {scenario.name}, run {name}, seed {scenario.run.seed}, "
         f"{scenario.run.duration:g} s, safety filter {'on' if scenario.cbf_enabled else 'OFF'}",
@@ -198,19 +195,18 @@ def run(args: argparse.Namespace) -> int:
             fleet_timeout=args.fleet_timeout,
             announce=lambda text: print(f"cosim run: {text}", file=sys.stderr),
         )
-    except CosimError as exc:
+    except CosimError:
         progress.close()
-        print(f"cosim run: {exc}", file=sys.stderr)
         print(f"run folder (incomplete): {out}")
-        return EXIT_FAILED
+        raise
     except KeyboardInterrupt:
         progress.close()
         print(
             f"cosim run: interrupted; partial record in {out} (manifest: complete = false)",
             file=sys.stderr,
         )
-        return EXIT_FAILED
+        return ExitCode.FAILED
     progress.close()
     print(summary_text(outcome.report))
     print(f"run folder: {outcome.run_dir}")
-    return EXIT_OK if outcome.passed else EXIT_FAILED
+    return ExitCode.OK if outcome.passed else ExitCode.FAILED

@@ -29,10 +29,10 @@ from pathlib import Path
 
 from cosim.cli.compare import compare_table, write_outputs
 from cosim.cli.compare import compare_text as table_text
-from cosim.errors import ScenarioError
+from cosim.cli.exit_codes import ExitCode
+from cosim.errors import ScenarioError, UsageError
 from cosim.scenario.loader import available_scenarios, load_scenario
 
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 DEFAULT_OUT = Path("runs")
 SAFE = re.compile(r"[^A-Za-z0-9._=+-]")
 
@@ -133,9 +133,9 @@ def _outcome(job: Job, code: int | None, wall: float, timed_out: bool) -> Job:
         pass
     if timed_out:
         status = "timeout"
-    elif code == EXIT_BAD_INPUT:
+    elif code == ExitCode.BAD_INPUT:
         status = "bad_input"
-    elif complete and report.is_file() and code in (EXIT_OK, EXIT_FAILED):
+    elif complete and report.is_file() and code in (ExitCode.OK, ExitCode.FAILED):
         status = "completed"
     else:
         status = "failed"
@@ -171,41 +171,35 @@ def _tail(path: str, lines: int = 5) -> str:
     return "\n".join("      " + line for line in text[-lines:])
 
 
-def run(args: argparse.Namespace) -> int:
-    try:
-        if args.jobs < 1:
-            raise ScenarioError(f"--jobs {args.jobs}: expected an integer >= 1")
-        if args.timeout is not None and not args.timeout > 0:
-            raise ScenarioError(f"--timeout {args.timeout}: expected seconds > 0")
-        grid = parse_grid(args.set)
-        combos = combinations(grid)
-        base: dict[str, object] = {}
-        if args.until is not None:
-            base["run.duration"] = args.until
-        if args.seed is not None:
-            base["run.seed"] = args.seed
-        if args.no_cbf:
-            base["cbf.enabled"] = False
-        load_scenario(args.scenario, base)  # the scenario itself first: its error is its own
-        scenarios = []
-        for settings in combos:  # every combination loads, or nothing runs
-            try:
-                scenarios.append(load_scenario(args.scenario, {**base, **settings}))
-            except ScenarioError as exc:
-                shown = " ".join(f"{k}={v}" for k, v in settings.items())
-                raise ScenarioError(f"--set {shown}: {exc}") from None
-    except ScenarioError as exc:
-        print(f"cosim sweep: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+def run(args: argparse.Namespace) -> ExitCode:
+    if args.jobs < 1:
+        raise ScenarioError(f"--jobs {args.jobs}: expected an integer >= 1")
+    if args.timeout is not None and not args.timeout > 0:
+        raise ScenarioError(f"--timeout {args.timeout}: expected seconds > 0")
+    grid = parse_grid(args.set)
+    combos = combinations(grid)
+    base: dict[str, object] = {}
+    if args.until is not None:
+        base["run.duration"] = args.until
+    if args.seed is not None:
+        base["run.seed"] = args.seed
+    if args.no_cbf:
+        base["cbf.enabled"] = False
+    load_scenario(args.scenario, base)  # the scenario itself first: its error is its own
+    scenarios = []
+    for settings in combos:  # every combination loads, or nothing runs
+        try:
+            scenarios.append(load_scenario(args.scenario, {**base, **settings}))
+        except ScenarioError as exc:
+            shown = " ".join(f"{k}={v}" for k, v in settings.items())
+            raise ScenarioError(f"--set {shown}: {exc}") from None
     scenario = scenarios[0]  # the product of any grid has at least one combination
     out = args.out or DEFAULT_OUT / f"sweep-{scenario.name}-{time.strftime('%Y%m%dT%H%M%S')}"
     if out.exists() and (not out.is_dir() or any(out.iterdir())):
-        print(
-            f"cosim sweep: --out {out}: exists and is not an empty folder; expected a new or "
-            "empty folder (nothing was overwritten)",
-            file=sys.stderr,
+        raise UsageError(
+            f"--out {out}: exists and is not an empty folder; expected a new or "
+            "empty folder (nothing was overwritten)"
         )
-        return EXIT_BAD_INPUT
     (out / "logs").mkdir(parents=True, exist_ok=True)
     swept = [k for k, v in grid.items() if len(v) > 1]
     jobs, seen = [], set()
@@ -270,5 +264,5 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(f"cosim sweep: no run completed; see {out / 'logs'}", file=sys.stderr)
     if any(j.status == "bad_input" for j in done):
-        return EXIT_BAD_INPUT
-    return EXIT_OK if len(completed) == len(done) else EXIT_FAILED
+        return ExitCode.BAD_INPUT
+    return ExitCode.OK if len(completed) == len(done) else ExitCode.FAILED

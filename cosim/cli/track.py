@@ -11,16 +11,16 @@ import io
 import json
 import logging
 import math
-import sys
 from pathlib import Path
 
+from cosim.cli.exit_codes import BAD_INPUT_ERRORS, ExitCode
+from cosim.errors import UsageError
 from tracker import closed_loop
 from tracker.errors import TrackerError
 from tracker.params import BicycleParams, InputLimits, Law, Sensitivity, TrackerParams
 from tracker.reference import EXTRAPOLATE, Reference, load_csv
 
 log = logging.getLogger(__name__)
-EXIT_OK, EXIT_BAD_INPUT = 0, 2
 DEFAULTS = TrackerParams()
 
 
@@ -75,17 +75,17 @@ def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
     )
     p.add_argument("--plot", type=Path, help="write a plot: FILE.png or FILE.html")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(error_label=f"cosim {name}: error")  # argparse's style of message
 
 
-def run(args: argparse.Namespace) -> int:
+def run(args: argparse.Namespace) -> ExitCode:
     if args.plot is not None and args.plot.suffix.lower() not in (".png", ".html"):
-        return _bad(f"--plot {args.plot}: expected a file name ending in .png or .html")
+        raise UsageError(f"--plot {args.plot}: expected a file name ending in .png or .html")
+    if not (math.isfinite(args.predictor_mass_factor) and args.predictor_mass_factor > 0):
+        raise UsageError(
+            f"--predictor-mass-factor {args.predictor_mass_factor!r}: expected a finite number > 0"
+        )
     try:
-        if not (math.isfinite(args.predictor_mass_factor) and args.predictor_mass_factor > 0):
-            return _bad(
-                f"--predictor-mass-factor {args.predictor_mass_factor!r}: expected a "
-                "finite number > 0"
-            )
         plant = BicycleParams(m=args.mass)
         predictor = plant.scaled(mass=args.predictor_mass_factor)
         tp = TrackerParams(
@@ -106,8 +106,10 @@ def run(args: argparse.Namespace) -> int:
             settle=args.settle,
             start_at_rest=args.start_at_rest,
         )
-    except (TrackerError, ValueError) as exc:
-        return _bad(str(exc))
+    except BAD_INPUT_ERRORS:  # ParameterError, ReferenceDataError: main maps them
+        raise
+    except (TrackerError, ValueError) as exc:  # any other refusal is bad input here too
+        raise UsageError(str(exc)) from exc
     metrics = result.metrics()
     metrics["settings"] = {
         "law": tp.law.name.lower(),
@@ -145,12 +147,7 @@ def run(args: argparse.Namespace) -> int:
             f"delta {metrics['input_peak']['delta']:.4f} rad"
         )
         print(f"  compute         {metrics['us_per_step_median']:.1f} us per step (median)")
-    return EXIT_OK
-
-
-def _bad(message: str) -> int:
-    print(f"cosim track: error: {message}", file=sys.stderr)
-    return EXIT_BAD_INPUT
+    return ExitCode.OK
 
 
 def _plot(result: closed_loop.TrackResult, metrics: dict, path: Path, title: str) -> None:
