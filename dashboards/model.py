@@ -29,9 +29,12 @@ import itertools
 import math
 import threading
 from collections import deque
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import Self
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from cosim.bus.messages import N_STATE
 
@@ -39,7 +42,8 @@ PATH_SAMPLES_PER_PIECE = 4  # points per cubic piece of a reference path
 DEFAULT_LENGTH_M = 4.8  # drawing size of a vehicle whose size the run does not give
 DEFAULT_WIDTH_M = 1.8
 REF_STEP_SLACK = 1  # steps between a vehicle's state and the drawn snapshot for its reference
-_NO_SNAPSHOT = ([], np.zeros((0, N_STATE)), np.zeros(0, bool), np.zeros(0, bool))
+Snapshot = tuple[list[str], np.ndarray, np.ndarray, np.ndarray]  # ids, X, automated, controlled
+_NO_SNAPSHOT: Snapshot = ([], np.zeros((0, N_STATE)), np.zeros(0, bool), np.zeros(0, bool))
 RECENT_SNAPSHOTS = 256  # snapshots kept to draw the one the latest states belong to
 TRAIL_BUFFER = 20_000  # trail points kept for pages that join (live; about 50 per vehicle)
 
@@ -56,7 +60,7 @@ class Source:
     def _loop(self) -> None:  # pragma: no cover - subclasses
         raise NotImplementedError
 
-    def start(self):
+    def start(self) -> Self:
         self._thread.start()
         return self
 
@@ -82,7 +86,9 @@ def closest_pair(xy: np.ndarray, automated: np.ndarray) -> tuple[float, int, int
     return float(d[i, j]), i, j
 
 
-def sample_path(breaks, coefficients, per_piece: int = PATH_SAMPLES_PER_PIECE) -> list:
+def sample_path(
+    breaks: ArrayLike, coefficients: ArrayLike, per_piece: int = PATH_SAMPLES_PER_PIECE
+) -> list:
     """Points of a piecewise-cubic path (``(4, n, 2)`` coefficients, highest power first,
     in the local variable ``s - breaks[i]``: :meth:`planner.Trajectory.to_arrays`)."""
     b = np.asarray(breaks, float)
@@ -147,7 +153,7 @@ class Board:
         self.t = math.nan
         # the last snapshots by step, insertion order, each (ids, X, automated, controlled)
         # kept as arrays (dicts are built in frame()); the newest is self._recent[self.step]
-        self._recent: dict[int, tuple] = {}
+        self._recent: dict[int, Snapshot] = {}
         self.tracked: dict[str, _Tracked] = {}
         self.paths: dict[str, dict] = {}
         self.paths_version = 0
@@ -205,13 +211,17 @@ class Board:
             if count:
                 self._count([t], [dist], t, list(self.min_pair or ()))
 
-    def on_spacing(self, times, minima, low_t: float, low_pair: str) -> None:
+    def on_spacing(
+        self, times: Sequence[float], minima: Sequence[float], low_t: float, low_pair: str
+    ) -> None:
         """Steps at ``times`` had minimum spacing ``minima`` (the sim's figures); the
         lowest of them at ``low_t`` between the vehicles of ``low_pair`` (``"a|b"``)."""
         with self._lock:
             self._count(times, minima, low_t, low_pair.split("|") if low_pair else [])
 
-    def _count(self, times, minima, low_t: float, low_pair: list[str]) -> None:
+    def _count(
+        self, times: Sequence[float], minima: Sequence[float], low_t: float, low_pair: list[str]
+    ) -> None:
         if not minima:
             return
         gauges = self._gauges()  # error and filter activity: the latest states
@@ -308,8 +318,8 @@ class Board:
         ``[id, x, y]`` each, and ``trail_seq`` to ask from next time."""
         with self._lock:
             vehicles = []
-            drawn, *snapshot = self._drawn()
-            for v in self._vehicle_dicts(*snapshot):
+            drawn, ids, X, automated, controlled = self._drawn()
+            for v in self._vehicle_dicts(ids, X, automated, controlled):
                 tr = self.tracked.get(v["id"]) if v["automated"] else None
                 item = dict(v)
                 if tr is not None:
@@ -370,10 +380,12 @@ class Board:
             return (newest, *self._recent[newest])
         return (self.step, *self._latest())
 
-    def _latest(self) -> tuple:
+    def _latest(self) -> Snapshot:
         return self._recent.get(self.step, _NO_SNAPSHOT)
 
-    def _vehicle_dicts(self, ids, X, automated, controlled) -> list[dict]:
+    def _vehicle_dicts(
+        self, ids: list[str], X: np.ndarray, automated: np.ndarray, controlled: np.ndarray
+    ) -> list[dict]:
         return [
             {
                 "id": vid,

@@ -19,6 +19,7 @@ from __future__ import annotations
 import json
 import logging
 import math
+import socket
 import sys
 import threading
 from http import HTTPStatus
@@ -26,6 +27,7 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 
 from dashboards.model import Board
+from dashboards.replay import ReplaySource
 
 log = logging.getLogger(__name__)
 
@@ -39,7 +41,7 @@ FILES = {
 MAX_BODY = 4096  # bytes of a control request
 
 
-def _json_bytes(data) -> bytes:
+def _json_bytes(data: object) -> bytes:
     return json.dumps(data, allow_nan=False, separators=(",", ":")).encode()
 
 
@@ -49,7 +51,14 @@ class DashboardServer(ThreadingHTTPServer):
     daemon_threads = True
     allow_reuse_address = True
 
-    def __init__(self, address, board: Board, meta: dict, replay=None, fps: float = 10.0):
+    def __init__(
+        self,
+        address: tuple[str, int],
+        board: Board,
+        meta: dict,
+        replay: ReplaySource | None = None,
+        fps: float = 10.0,
+    ) -> None:
         if not (math.isfinite(fps) and fps > 0):
             raise ValueError(f"--fps {fps!r}: expected a positive number")
         super().__init__(address, _Handler)
@@ -67,7 +76,9 @@ class DashboardServer(ThreadingHTTPServer):
         self.stopping.set()
         super().shutdown()
 
-    def handle_error(self, request, client_address) -> None:
+    def handle_error(
+        self, request: socket.socket | tuple[bytes, socket.socket], client_address: tuple[str, int]
+    ) -> None:
         """A browser that goes away mid-response is normal: one debug line, no traceback."""
         if isinstance(sys.exc_info()[1], (BrokenPipeError, ConnectionResetError)):
             log.debug("dashboard http: %s went away", client_address)
@@ -79,7 +90,7 @@ class _Handler(BaseHTTPRequestHandler):
     server: DashboardServer
     protocol_version = "HTTP/1.1"
 
-    def log_message(self, format, *args) -> None:
+    def log_message(self, format: str, *args: object) -> None:
         log.debug("dashboard http: " + format, *args)
 
     def _send(self, status: int, body: bytes, ctype: str = "application/json") -> None:

@@ -14,6 +14,7 @@ plant state ``X = (x, y, psi, vx, vy, omega)`` of the centre of gravity, input
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence, Sized
 from typing import TypeVar
 
 import msgspec
@@ -26,7 +27,7 @@ N_STATE = 6
 N_INPUT = 2
 
 
-def _finite(name: str, values) -> None:
+def _finite(name: str, values: Sequence[float]) -> None:
     if math.isfinite(sum(values)):  # fast path: any NaN or infinity makes the sum non-finite
         return
     bad = next((v for v in values if not math.isfinite(v)), None)
@@ -34,7 +35,7 @@ def _finite(name: str, values) -> None:
         raise ValueError(f"{name} contains {bad!r}: expected finite numbers")
 
 
-def _length(name: str, values, n: int) -> None:
+def _length(name: str, values: Sized, n: int) -> None:
     if len(values) != n:
         raise ValueError(f"{name} has {len(values)} values: expected {n}")
 

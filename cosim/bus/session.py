@@ -166,7 +166,7 @@ class Inbox:
 
     def drain(self) -> list[tuple[str, bytes]]:
         """Every waiting pair, in arrival order."""
-        out = []
+        out: list[tuple[str, bytes]] = []
         while True:
             item = self.get_nowait()
             if item is None:
@@ -201,7 +201,8 @@ class Publisher:
     @property
     def matched(self) -> bool:
         """Whether any subscriber (in this process or on the network) matches the key."""
-        return bool(self._pub.matching_status.matching)
+        # zenoh's stub says bool; at run time it is a MatchingStatus
+        return bool(self._pub.matching_status.matching)  # type: ignore[attr-defined]
 
     def undeclare(self) -> None:
         """Drop the publisher."""
@@ -223,7 +224,7 @@ class Interest:
         self.any = False
         self._listener = self._pub.declare_matching_listener(self._on_matching)
         # read after the listener exists: a change from here on is notified
-        self.any = bool(self._pub.matching_status.matching)
+        self.any = bool(self._pub.matching_status.matching)  # type: ignore[attr-defined]
 
     def _on_matching(self, status: zenoh.MatchingStatus) -> None:
         self.any = bool(status.matching)
@@ -259,7 +260,7 @@ class Bus:
         self.open()
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
     def open(self) -> None:
@@ -338,7 +339,7 @@ class Bus:
         self._declared.append(interest)
         return interest
 
-    def token(self, key: str):
+    def token(self, key: str) -> zenoh.LivelinessToken:
         """Declare a liveliness token on ``key`` (gone when the session closes or dies)."""
         tok = self.session.liveliness().declare_token(key)
         self._declared.append(tok)

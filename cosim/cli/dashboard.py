@@ -110,7 +110,7 @@ def _net_file(args: argparse.Namespace, config: dict) -> Path:
     return path
 
 
-def _meta(config: dict, board: Board, net: Path, replay=None) -> dict:
+def _meta(config: dict, board: Board, net: Path, replay: ReplaySource | None = None) -> dict:
     meta = {
         "run": board.run,
         "mode": board.mode,

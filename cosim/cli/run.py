@@ -12,6 +12,7 @@ import sys
 import time
 from dataclasses import replace
 from pathlib import Path
+from typing import TextIO
 
 from cosim.bus.session import BusConfig, add_zenoh_arguments
 from cosim.cli.exit_codes import ExitCode
@@ -82,7 +83,7 @@ class Progress:
 
     WIDTH = 30
 
-    def __init__(self, stream=sys.stderr, enabled: bool | None = None) -> None:
+    def __init__(self, stream: TextIO = sys.stderr, enabled: bool | None = None) -> None:
         self.stream = stream
         self.enabled = stream.isatty() if enabled is None else enabled
         self.start = time.perf_counter()

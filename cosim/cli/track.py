@@ -12,6 +12,7 @@ import json
 import logging
 import math
 from pathlib import Path
+from typing import Any
 
 from cosim.cli.exit_codes import BAD_INPUT_ERRORS, ExitCode
 from cosim.errors import UsageError
@@ -110,7 +111,7 @@ def run(args: argparse.Namespace) -> ExitCode:
         raise
     except (TrackerError, ValueError) as exc:  # any other refusal is bad input here too
         raise UsageError(str(exc)) from exc
-    metrics = result.metrics()
+    metrics: dict[str, Any] = result.metrics()  # JSON-ready figures
     metrics["settings"] = {
         "law": tp.law.name.lower(),
         "alpha": tp.alpha,

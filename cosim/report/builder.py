@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pyarrow as pa
 import pyarrow.compute as pc
 
 from cosim.report.metrics import (
@@ -43,7 +44,7 @@ FLEET_EVENTS = (
 )
 
 
-def _event_counts(events) -> dict[str, int]:
+def _event_counts(events: pa.Table) -> dict[str, int]:
     """Counts of the distributed-run events (all zero in an embedded run)."""
     kinds = events["kind"].to_pylist()
     return {kind: kinds.count(kind) for kind in FLEET_EVENTS}
@@ -207,7 +208,7 @@ def rebuild_report(run_dir: Path) -> dict:
     """
     run = open_run(run_dir)
     previous = read_json(run.path / "report.json") or {}
-    timing = previous.get("timing") if isinstance(previous.get("timing"), dict) else {}
+    timing = previous["timing"] if isinstance(previous.get("timing"), dict) else {}
     return build_report(
         run.path,
         run.scenario,

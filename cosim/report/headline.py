@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import cast
+
 # --- headline figures: the header of report.html and the rows of `cosim compare` ---
 # (key, label, path into report.json, unit, format)
 HEADLINE = (
@@ -46,7 +48,7 @@ HEADLINE = (
 )
 
 
-def lookup(report: dict, path: tuple[str, ...]):
+def lookup(report: dict, path: tuple[str, ...]) -> object:
     """``report[path[0]][path[1]]...``, ``None`` where a level is missing or null."""
     value = report
     for part in path:
@@ -56,7 +58,7 @@ def lookup(report: dict, path: tuple[str, ...]):
     return value
 
 
-def format_value(value, fmt: str) -> str:
+def format_value(value: object, fmt: str) -> str:
     """A headline value as text (``n/a`` for a missing one)."""
     if value is None:
         return "n/a"
@@ -65,7 +67,7 @@ def format_value(value, fmt: str) -> str:
     if fmt == "bool":
         return "yes" if value else "no"
     if fmt == "pct":
-        return f"{100 * value:.1f}"
+        return f"{100 * cast(float, value):.1f}"  # a fraction
     return format(value, fmt)
 
 

@@ -22,14 +22,21 @@ import io
 import json
 import logging
 import math
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+import pyarrow as pa
 
 from cosim.report.headline import headline
 from cosim.report.metrics import vehicle_groups
 from cosim.report.netgeom import read_net_geometry
 from cosim.report.recorder import read_table
+
+if TYPE_CHECKING:  # matplotlib itself is imported where a plot is drawn
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
 log = logging.getLogger(__name__)
 
@@ -44,11 +51,13 @@ MAX_RASTER_COLUMNS = 1500  # raster time columns; longer runs take the max of se
 
 
 # --- data --------------------------------------------------------------------------
-def _col(table, name: str) -> np.ndarray:
+def _col(table: pa.Table, name: str) -> np.ndarray:
     return table[name].to_numpy(zero_copy_only=False)
 
 
-def _per_vehicle(vehicles, automated_only: bool = True) -> dict[str, dict[str, np.ndarray]]:
+def _per_vehicle(
+    vehicles: pa.Table, automated_only: bool = True
+) -> dict[str, dict[str, np.ndarray]]:
     """Columns of each vehicle's rows, in record (step) order; vehicles in order of entry."""
     if vehicles.num_rows == 0:
         return {}
@@ -76,19 +85,24 @@ def _stride(rows: int, budget: int) -> int:
 
 
 # --- figures -----------------------------------------------------------------------
-def _figure(width: float, height: float):
+def _figure(width: float, height: float) -> Figure:
     from matplotlib.figure import Figure
 
     return Figure(figsize=(width, height), dpi=DPI, layout="constrained")
 
 
-def _png(fig) -> str:
+def _png(fig: Figure) -> str:
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=DPI)
     return base64.b64encode(buf.getvalue()).decode("ascii")
 
 
-def _draw_net(ax, lanes, internal, junctions) -> None:
+def _draw_net(
+    ax: Axes,
+    lanes: Sequence[tuple[np.ndarray, float]],
+    internal: Sequence[tuple[np.ndarray, float]],
+    junctions: Sequence[np.ndarray],
+) -> None:
     from matplotlib.patches import Polygon
 
     for poly in junctions:
@@ -101,7 +115,9 @@ def _draw_net(ax, lanes, internal, junctions) -> None:
         ax.plot(shape[:, 0], shape[:, 1], color="0.65", lw=0.6, ls=":", zorder=1)
 
 
-def map_figure(vehicles, report: dict, net_file: Path, centre=None):
+def map_figure(
+    vehicles: pa.Table, report: dict, net_file: Path, centre: np.ndarray | None = None
+) -> Figure:
     """The intersection with each automated vehicle's path against its reference.
 
     Left: the whole network; right: a close-up of ``ZOOM_M`` metres around the
@@ -153,7 +169,7 @@ def map_figure(vehicles, report: dict, net_file: Path, centre=None):
     return fig
 
 
-def spacing_figure(steps, report: dict):
+def spacing_figure(steps: pa.Table, report: dict) -> Figure:
     fig = _figure(12, 3.2)
     ax = fig.subplots()
     t = _col(steps, "t")
@@ -175,7 +191,7 @@ def spacing_figure(steps, report: dict):
     return fig
 
 
-def tracking_figure(vehicles):
+def tracking_figure(vehicles: pa.Table) -> Figure:
     per = _per_vehicle(vehicles)
     errs = {}
     for vid, c in per.items():
@@ -218,7 +234,7 @@ def tracking_figure(vehicles):
     return fig
 
 
-def raster_figure(vehicles, report: dict):
+def raster_figure(vehicles: pa.Table, report: dict) -> Figure:
     """Filter activity per vehicle and step: active-substep fraction, hold in orange."""
     from matplotlib.colors import LinearSegmentedColormap, ListedColormap
 
@@ -277,7 +293,7 @@ def raster_figure(vehicles, report: dict):
     return fig
 
 
-def speed_figure(vehicles):
+def speed_figure(vehicles: pa.Table) -> Figure:
     fig = _figure(12, 3.5)
     ax = fig.subplots()
     per = _per_vehicle(vehicles, automated_only=False)
@@ -299,7 +315,7 @@ def speed_figure(vehicles):
     return fig
 
 
-def timing_figure(steps, vehicles):
+def timing_figure(steps: pa.Table, vehicles: pa.Table) -> Figure:
     ctrl = vehicles.select(["nr_us", "qp_us"]).filter(vehicles["controlled"])
     fig = _figure(12, 3.2)
     axes = fig.subplots(1, 3)
@@ -341,7 +357,7 @@ img { max-width: 100%; } .muted { color: #777; font-size: 0.85em; }
 """
 
 
-def _e(text) -> str:
+def _e(text: object) -> str:
     return html.escape(str(text), quote=True)
 
 
@@ -412,9 +428,9 @@ def render_html(run_dir: Path, report: dict, net_file: Path | None = None) -> st
     if net_file is None:
         config = json.loads((run_dir / "config.json").read_text())
         net_file = Path(config["files"]["net"])
-    sections: list[tuple[str, str, object]] = []
+    sections: list[tuple[str, str, str | None]] = []
 
-    def add(title: str, note: str, draw) -> None:
+    def add(title: str, note: str, draw: Callable[[], Figure]) -> None:
         try:
             fig = draw()
         except (OSError, ValueError, KeyError, IndexError) as exc:  # a plot, not the page

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
+import pyarrow as pa
 
 
 def finite(x: float) -> float | None:
@@ -48,12 +50,12 @@ REPORT_COLUMNS = sorted(
 )  # the vehicle-table columns build_report reads
 
 
-def controlled_rows(vehicles, columns):
+def controlled_rows(vehicles: pa.Table, columns: Sequence[str]) -> pa.Table:
     """Rows of controlled vehicles, only ``columns`` (no copy of the other columns)."""
     return vehicles.select(list(columns)).filter(vehicles["controlled"])
 
 
-def vehicle_groups(ids) -> list[tuple[str, np.ndarray]]:
+def vehicle_groups(ids: pa.ChunkedArray) -> list[tuple[str, np.ndarray]]:
     """Rows of each vehicle in an Arrow column of ids: ``[(id, row indices)]``, ids sorted.
 
     One sort (Arrow's dictionary codes), not a comparison of every row with every id:
@@ -74,7 +76,7 @@ def vehicle_groups(ids) -> list[tuple[str, np.ndarray]]:
     return sorted(((names[codes[p[0]]], p) for p in parts), key=lambda item: item[0])
 
 
-def tracking_from_record(vehicles) -> dict:
+def tracking_from_record(vehicles: pa.Table) -> dict:
     """Per-vehicle and overall tracking error of controlled automated vehicles."""
     ctrl = controlled_rows(vehicles, TRACKING_COLUMNS)
     pos = ctrl["err_pos"].to_numpy()
@@ -91,7 +93,7 @@ def tracking_from_record(vehicles) -> dict:
         [v["position"]["rms"] for v in per.values() if v["position"]["rms"] is not None]
     )
 
-    def errors(m) -> dict:
+    def errors(m: np.ndarray | slice) -> dict:
         return {
             "position": error_stats(pos[m]),
             "lateral": error_stats(lat[m]),
@@ -116,7 +118,7 @@ def tracking_from_record(vehicles) -> dict:
     return out
 
 
-def filter_from_record(vehicles, substeps: int) -> dict:
+def filter_from_record(vehicles: pa.Table, substeps: int) -> dict:
     """Safety-filter activity of the controlled vehicles."""
     ctrl = controlled_rows(vehicles, ("plan_revision", *FILTER_COLUMNS))
     rev = ctrl["plan_revision"].to_numpy()

@@ -98,7 +98,7 @@ def git_commit() -> str:
 
 def manifest(scenario: Any, name: str, argv: list[str] | None) -> dict:
     """The manifest of a run that starts now (``complete`` false until it ends)."""
-    versions = {}
+    versions: dict[str, str | None] = {}
     for pkg in PACKAGES:
         try:
             versions[pkg] = metadata.version(pkg)

@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pyarrow as pa
 
 from cosim.report.metrics import finite
 from cosim.safety.footprint import overlapping, pair_distances
@@ -59,7 +60,7 @@ def _episodes(found: list[dict]) -> dict:
     return {"count": len(found), "listed": listed, "sumo_driven_steps_by_onset": by_onset}
 
 
-def spacing_from_record(vehicles, d_min: float) -> dict:
+def spacing_from_record(vehicles: pa.Table, d_min: float) -> dict:
     """Minimum distance, violation steps and overlaps recomputed from the vehicle table."""
     step = vehicles["step"].to_numpy()
     order = np.argsort(step, kind="stable")
@@ -69,7 +70,7 @@ def spacing_from_record(vehicles, d_min: float) -> dict:
         for n in ("x", "y", "psi", "vx", "length", "width", "automated", "id", "t")
     }
     bounds = np.flatnonzero(np.diff(step)) + 1
-    best = (math.inf, None)
+    best: tuple[float, tuple[int, float, str, str, float, float] | None] = (math.inf, None)
     violation_steps = 0
     by_kind = {"automated_pairs": 0, "with_sumo_driven": 0}
     below_s = 0.0
@@ -108,7 +109,8 @@ def spacing_from_record(vehicles, d_min: float) -> dict:
             by_kind["automated_pairs"] += int(both.any())
             by_kind["with_sumo_driven"] += int((~both).any())
             for q, two_automated in zip(np.flatnonzero(close), both, strict=True):
-                pair = tuple(sorted((str(cols["id"][a + ii[q]]), str(cols["id"][a + jj[q]]))))
+                first, second = sorted((str(cols["id"][a + ii[q]]), str(cols["id"][a + jj[q]])))
+                pair = (first, second)
                 k = int(step[a])
                 e = episodes.get(pair)
                 if e is None or e["last_step"] != k - 1:  # a new episode of this pair

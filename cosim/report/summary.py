@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 
-def _m(value, unit: str = "m", digits: int = 2) -> str:
+def _m(value: float | None, unit: str = "m", digits: int = 2) -> str:
     return "n/a" if value is None else f"{value:.{digits}f} {unit}"
 
 
-def _cm(value) -> str:
+def _cm(value: float | None) -> str:
     return "n/a" if value is None else f"{100 * value:.1f} cm"
 
 

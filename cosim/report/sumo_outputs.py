@@ -76,7 +76,7 @@ def ssm_from_file(path: Path) -> dict:
                         continue
                     if math.isfinite(value):
                         rec[key] = fn(rec[key], value)
-    overall = {
+    overall: dict[str, float | None] = {
         "min_ttc_s": min((r["min_ttc_s"] for r in per.values()), default=math.inf),
         # no conflict: no DRAC (None, like TTC and PET), not a DRAC of 0
         "max_drac_mps2": max((r["max_drac_mps2"] for r in per.values()), default=math.inf),
@@ -97,7 +97,7 @@ def ssm_from_file(path: Path) -> dict:
 
 def sumo_collisions(path: Path) -> list[dict]:
     """Collisions from SUMO's collision output."""
-    out = []
+    out: list[dict] = []
     if path.is_file():
         try:
             root = ET.parse(path).getroot()

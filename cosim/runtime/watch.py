@@ -21,6 +21,9 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Sequence
+
+import numpy as np
 
 from cosim.bus import messages as msg
 from cosim.bus.keys import Keys
@@ -73,7 +76,7 @@ class WatchFeed:
         if distance < self._low[0]:
             self._low = (distance, t, pair)
 
-    def trail(self, k: int, ids: list[str], X, automated) -> None:
+    def trail(self, k: int, ids: list[str], X: np.ndarray, automated: Sequence[bool]) -> None:
         """Every ``TRAIL_EVERY_STEPS`` steps: the automated vehicles' centres (``X[:, :2]``)."""
         if not self.interest.any or k % TRAIL_EVERY_STEPS:
             return

@@ -11,7 +11,9 @@ from __future__ import annotations
 import numpy as np
 
 
-def pair_distances(xy: np.ndarray, automated: np.ndarray):
+def pair_distances(
+    xy: np.ndarray, automated: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Index pairs ``(i, j)``, ``i < j``, with at least one automated vehicle, and distances.
 
     Parameters
@@ -46,7 +48,12 @@ def corners(xy: np.ndarray, psi: np.ndarray, length: np.ndarray, width: np.ndarr
 
 
 def overlapping(
-    xy: np.ndarray, psi: np.ndarray, length: np.ndarray, width: np.ndarray, ii, jj
+    xy: np.ndarray,
+    psi: np.ndarray,
+    length: np.ndarray,
+    width: np.ndarray,
+    ii: np.ndarray,
+    jj: np.ndarray,
 ) -> np.ndarray:
     """True for each pair ``(ii[p], jj[p])`` whose footprints intersect (separating axes)."""
     if len(ii) == 0:

@@ -29,7 +29,7 @@ import contextlib
 import logging
 import os
 import sys
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import NamedTuple
@@ -39,6 +39,7 @@ import numpy as np
 from libsumo import constants as tc
 
 from cosim.errors import SumoError
+from cosim.sumo.departures import DepartureGuard
 
 log = logging.getLogger(__name__)
 
@@ -71,7 +72,7 @@ SUMO_OUTPUTS = ("tripinfo", "collision", "statistic", "ssm", "log")  # kinds SUM
 
 
 @contextlib.contextmanager
-def _quiet_stdout():
+def _quiet_stdout() -> Iterator[None]:
     """SUMO prints its banner and statistics on file descriptor 1; they go to the log."""
     sys.stdout.flush()
     try:
@@ -152,7 +153,7 @@ class SumoBridge:
         output_files: Mapping[str, str],
         extra_args: tuple[str, ...] = (),
         ssm: bool = True,
-        departures=None,
+        departures: DepartureGuard | None = None,
     ) -> None:
         self.sumocfg = Path(sumocfg)
         self.out_dir = Path(out_dir).resolve()  # SUMO resolves relative outputs against the sumocfg

@@ -15,6 +15,7 @@ import logging
 import os
 from pathlib import Path
 
+import numpy as np
 import sumolib
 
 from planner.conflicts import find_conflict_areas
@@ -31,7 +32,7 @@ def _lane(sumo_lane: sumolib.net.lane.Lane) -> Lane:
     edge = sumo_lane.getEdge()
     return Lane(
         id=sumo_lane.getID(),
-        shape=[(x, y) for x, y, *_ in sumo_lane.getShape()],
+        shape=np.array([(x, y) for x, y, *_ in sumo_lane.getShape()], float),
         length=sumo_lane.getLength(),
         speed=sumo_lane.getSpeed(),
         edge_id=edge.getID(),
