@@ -1,10 +1,10 @@
-# Two entry points for a newcomer:  `make run` (set up + main job) and `make test`.
+# Two entry points for a newcomer:  `make run` (set up + main job) and `make check` (what CI runs).
 PYTHON ?= python3
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: run test setup lint bench clean chromium
+.PHONY: run check test setup lint bench clean chromium
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 $(STAMP): pyproject.toml
@@ -25,10 +25,15 @@ chromium:
 	  $(SUDO) apt-get update -qq && \
 	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; }
 
-## Set everything up and run the whole test suite (what CI runs).
+## Set everything up, lint, type-check, then run the whole test suite (what CI runs).
+check: lint chromium
+	$(PY) -m pytest -q
+
+## Set everything up and run the whole test suite.
 test: $(STAMP) chromium
 	$(PY) -m pytest -q
 
+## Set everything up and run the linter, the format check and mypy (no tests).
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/ruff format --check .
