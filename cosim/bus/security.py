@@ -31,11 +31,22 @@ import datetime as dt
 import ipaddress
 import json
 import os
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING, Any, cast
 
 from cosim.bus.keys import ROOT, escape
 from cosim.errors import BusError
+
+if TYPE_CHECKING:  # cryptography and the session are imported where they are used
+    import argparse
+
+    from cryptography import x509
+    from cryptography.hazmat.primitives.asymmetric import ec
+    from cryptography.hazmat.primitives.asymmetric.types import CertificateIssuerPrivateKeyTypes
+
+    from cosim.bus.session import Bus, BusConfig
 
 CA_CERT, CA_KEY, ROSTER = "ca.crt", "ca.key", "roster.json"
 ROSTER_SCHEMA = "cosim-roster/1"
@@ -90,7 +101,7 @@ def _write(path: Path, data: bytes, private: bool = False) -> None:
         f.write(data)
 
 
-def _san(hosts: tuple[str, ...]):
+def _san(hosts: tuple[str, ...]) -> x509.SubjectAlternativeName:
     from cryptography import x509
 
     names: list[x509.GeneralName] = []
@@ -102,7 +113,9 @@ def _san(hosts: tuple[str, ...]):
     return x509.SubjectAlternativeName(names)
 
 
-def make_ca(cn: str = "cosim run CA", days: int = DEFAULT_DAYS):
+def make_ca(
+    cn: str = "cosim run CA", days: int = DEFAULT_DAYS
+) -> tuple[x509.Certificate, ec.EllipticCurvePrivateKey]:
     """A new self-signed certificate authority: ``(certificate, private key)``."""
     from cryptography import x509
     from cryptography.hazmat.primitives import hashes
@@ -141,7 +154,13 @@ def make_ca(cn: str = "cosim run CA", days: int = DEFAULT_DAYS):
     return cert, key
 
 
-def make_node_cert(ca_cert, ca_key, cn: str, hosts=DEFAULT_HOSTS, days: int = DEFAULT_DAYS):
+def make_node_cert(
+    ca_cert: x509.Certificate,
+    ca_key: CertificateIssuerPrivateKeyTypes,
+    cn: str,
+    hosts: tuple[str, ...] = DEFAULT_HOSTS,
+    days: int = DEFAULT_DAYS,
+) -> tuple[x509.Certificate, ec.EllipticCurvePrivateKey]:
     """A node certificate signed by the CA, for both TLS sides: ``(certificate, key)``."""
     from cryptography import x509
     from cryptography.hazmat.primitives import hashes
@@ -175,16 +194,38 @@ def make_node_cert(ca_cert, ca_key, cn: str, hosts=DEFAULT_HOSTS, days: int = DE
     return cert, key
 
 
-def _pem(cert=None, key=None) -> bytes:
+def _pem(
+    cert: x509.Certificate | None = None, key: CertificateIssuerPrivateKeyTypes | None = None
+) -> bytes:
     from cryptography.hazmat.primitives import serialization
 
     if cert is not None:
         return cert.public_bytes(serialization.Encoding.PEM)
+    if key is None:
+        raise ValueError("_pem: expected a certificate or a key")
     return key.private_bytes(
         serialization.Encoding.PEM,
         serialization.PrivateFormat.PKCS8,
         serialization.NoEncryption(),
     )
+
+
+def _load_ca_key(path: Path) -> CertificateIssuerPrivateKeyTypes:
+    """A CA's private key from PEM, refused unless it can sign certificates."""
+    from cryptography.hazmat.primitives import serialization
+    from cryptography.hazmat.primitives.asymmetric import dsa, ec, ed448, ed25519, rsa
+
+    key = serialization.load_pem_private_key(path.read_bytes(), None)
+    signing = (
+        rsa.RSAPrivateKey,
+        ec.EllipticCurvePrivateKey,
+        ed25519.Ed25519PrivateKey,
+        ed448.Ed448PrivateKey,
+        dsa.DSAPrivateKey,
+    )
+    if not isinstance(key, signing):
+        raise SecurityError(f"{path}: expected a private key that can sign certificates")
+    return cast("CertificateIssuerPrivateKeyTypes", key)
 
 
 def default_nodes(fleets: int = 1, dashboards: int = 1) -> list[str]:
@@ -211,19 +252,18 @@ def make_certs(
     --node fleet-3`` on the same folder).
     """
     from cryptography import x509
-    from cryptography.hazmat.primitives import serialization
 
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     if ca_files is not None:
         ca_cert = x509.load_pem_x509_certificate(Path(ca_files[0]).read_bytes())
-        ca_key = serialization.load_pem_private_key(Path(ca_files[1]).read_bytes(), None)
+        ca_key = _load_ca_key(Path(ca_files[1]))
         _write(folder / CA_CERT, _pem(cert=ca_cert))
     elif (folder / CA_CERT).is_file():
         if not (folder / CA_KEY).is_file():
             raise SecurityError(f"{folder / CA_KEY}: missing; cannot issue more certificates")
         ca_cert = x509.load_pem_x509_certificate((folder / CA_CERT).read_bytes())
-        ca_key = serialization.load_pem_private_key((folder / CA_KEY).read_bytes(), None)
+        ca_key = _load_ca_key(folder / CA_KEY)
     else:
         ca_cert, ca_key = make_ca(days=days)
         _write(folder / CA_CERT, _pem(cert=ca_cert))
@@ -274,7 +314,12 @@ def certificate_common_name(path: Path) -> str:
 # --- access control ------------------------------------------------------------
 
 
-def _rule(rule_id: str, messages, key_exprs, flows=("ingress",)) -> dict:
+def _rule(
+    rule_id: str,
+    messages: Sequence[str],
+    key_exprs: Sequence[str],
+    flows: Sequence[str] = ("ingress",),
+) -> dict:
     return {
         "id": rule_id,
         "permission": "allow",
@@ -431,7 +476,7 @@ def secure_endpoint(endpoint: str, secure: bool) -> str:
     return endpoint
 
 
-def fleet_identity(session, fleet: str) -> bool | None:
+def fleet_identity(session: Any, fleet: str) -> bool | None:
     """Whether ``fleet`` is connected to ``session`` with its own certificate.
 
     True: a direct link's certificate (Zenoh's ``Link.auth_identifier``, the common
@@ -453,7 +498,9 @@ def fleet_identity(session, fleet: str) -> bool | None:
 # --- command line --------------------------------------------------------------
 
 
-def add_security_arguments(parser, cert_name: str | None = None, generate: bool = False) -> None:
+def add_security_arguments(
+    parser: argparse.ArgumentParser, cert_name: str | None = None, generate: bool = False
+) -> None:
     """Add ``--secure DIR`` (and ``--cert-name NAME`` when ``cert_name`` is given)."""
     g = parser.add_argument_group("security (TLS with mutual authentication, access control)")
     g.add_argument(
@@ -490,7 +537,7 @@ def ensure_certs(folder: Path, nodes: list[str]) -> None:
         make_certs(folder, missing)
 
 
-def secured(config, folder: Path | None, name: str):
+def secured(config: BusConfig, folder: Path | None, name: str) -> BusConfig:
     """``config`` (a :class:`~cosim.bus.session.BusConfig`) with this node's TLS and ACL,
     or unchanged when ``folder`` is None. Every endpoint must then be ``tls/``."""
     from dataclasses import replace
@@ -508,7 +555,7 @@ def secured(config, folder: Path | None, name: str):
     return replace(config, security=security)
 
 
-def admits_fleet(bus, fleet: str) -> bool:
+def admits_fleet(bus: Bus, fleet: str) -> bool:
     """Whether the sim on ``bus`` (a :class:`~cosim.bus.session.Bus`) should take
     ``fleet``'s liveliness token as a fleet of the run.
 

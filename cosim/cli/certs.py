@@ -16,7 +16,6 @@ See docs/security.md. Exit codes: 0 written, 2 bad input.
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
 from cosim.bus.security import (
@@ -26,8 +25,8 @@ from cosim.bus.security import (
     default_nodes,
     make_certs,
 )
-
-EXIT_OK, EXIT_BAD_INPUT = 0, 2
+from cosim.cli.exit_codes import ExitCode
+from cosim.errors import UsageError
 
 
 def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
@@ -59,7 +58,7 @@ def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
     p.add_argument("--ca-key", type=Path, metavar="FILE", help="its private key (PEM)")
 
 
-def run(args: argparse.Namespace) -> int:
+def run(args: argparse.Namespace) -> ExitCode:
     try:
         if (args.ca_cert is None) != (args.ca_key is None):
             raise SecurityError("--ca-cert and --ca-key go together")
@@ -70,7 +69,6 @@ def run(args: argparse.Namespace) -> int:
         ca = (args.ca_cert, args.ca_key) if args.ca_cert is not None else None
         roster = make_certs(args.folder, nodes, hosts, args.days, ca)
     except (SecurityError, OSError, ValueError) as exc:
-        print(f"cosim certs: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+        raise UsageError(str(exc)) from exc
     print(f"cosim certs: {args.folder}: CA ca.crt, roster of {len(roster)}: {', '.join(roster)}")
-    return EXIT_OK
+    return ExitCode.OK

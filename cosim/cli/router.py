@@ -14,14 +14,12 @@ from __future__ import annotations
 
 import argparse
 import signal
-import sys
 import threading
 
 from cosim.bus.security import add_security_arguments, secured
 from cosim.bus.session import Bus, BusConfig
-from cosim.errors import BusError
-
-EXIT_OK, EXIT_BAD_INPUT = 0, 2
+from cosim.cli.exit_codes import ExitCode
+from cosim.errors import BusError, UsageError
 
 
 def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
@@ -40,7 +38,7 @@ def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
     add_security_arguments(p, cert_name="router")
 
 
-def run(args: argparse.Namespace) -> int:
+def run(args: argparse.Namespace) -> ExitCode:
     proto = "tls" if args.secure is not None else "tcp"
     listen = tuple(args.listen or (f"{proto}/127.0.0.1:7447",))
     stop = threading.Event()
@@ -52,10 +50,9 @@ def run(args: argparse.Namespace) -> int:
         with Bus(secured(config, args.secure, args.cert_name)) as bus:
             print(f"cosim router {bus.zid} listening on {', '.join(listen)}", flush=True)
             stop.wait(args.duration)
-    except BusError as exc:
-        print(f"cosim router: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+    except BusError as exc:  # a router that cannot listen: the endpoints given are bad
+        raise UsageError(str(exc)) from exc
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)
-    return EXIT_OK
+    return ExitCode.OK

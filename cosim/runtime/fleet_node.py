@@ -134,7 +134,7 @@ class FleetNode:
                 self.rejected.count(key, "duplicate")
                 return 0
             self._world = m
-        else:
+        elif isinstance(m, msg.Plan):
             if self.keys.vehicle_of(key) != m.id:
                 self.rejected.count(key, "wrong_vehicle")
                 return 0

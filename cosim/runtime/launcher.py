@@ -21,9 +21,11 @@ import subprocess
 import sys
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
+from types import FrameType
+from typing import Any
 
 from cbf import SafetyFilter
 from cosim.bus import messages as msg
@@ -113,9 +115,9 @@ class _StopOnSigint:
 
     def __init__(self) -> None:
         self.requested = False
-        self._previous = None
+        self._previous: Callable[[int, FrameType | None], Any] | int | None = None
 
-    def _handler(self, signum, frame) -> None:
+    def _handler(self, signum: int, frame: FrameType | None) -> None:
         self.requested = True
 
     def __enter__(self) -> _StopOnSigint:
@@ -123,7 +125,7 @@ class _StopOnSigint:
             self._previous = signal.signal(signal.SIGINT, self._handler)
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         if self._previous is not None:
             signal.signal(signal.SIGINT, self._previous)
 
@@ -198,7 +200,7 @@ def step_until(
     return False
 
 
-def end_run(bus: Bus, keys: Keys, sim: SimNode, local: list[Callable[[], int]]) -> None:
+def end_run(bus: Bus, keys: Keys, sim: SimNode, local: Sequence[Callable[[], int]]) -> None:
     """Tell every node the run is over, then count what arrived too late for the last step."""
     sim.watch.flush()  # the last steps' spacing, before the end
     end = msg.RunEnd(
@@ -320,7 +322,8 @@ def run_scenario(
         "sim": sim.rejected.as_dict(),
         **{f.name: f.rejected.as_dict() for f in fleet_nodes},
     }
-    write_departures(out_dir, bridge.departures, sim.step_index * sim.dt)
+    if bridge.departures is not None:
+        write_departures(out_dir, bridge.departures, sim.step_index * sim.dt)
     man.update(complete=not interrupted, interrupted=interrupted, record_rows=rows)
     write_json(out_dir / "manifest.json", man)
     report = build_report(
