@@ -14,6 +14,14 @@ pytestmark = pytest.mark.slow
 
 
 def test_dense_demand_waits_outside_instead_of_violating_the_spacing(tmp_path) -> None:
+    """Regression (four_way_dense, seed 42, 300 s, before the departure guard): 1225-1455
+    steps below 5 m, min 3.20 m; 13 of 32 spacing episodes, 87 % of the pair-steps below
+    5 m, started at most 1.1 s after SUMO inserted one of the two within 13 m of the edge
+    start, next to or right behind a queue that had grown back to the network boundary
+    (3.20-4.57 m, up to 773 steps each). SUMO checks an insertion against the leader on
+    its own lane with its own car following (decel 6 m/s^2), not against the parallel
+    lane 3.2 m away nor against the planner's 3 m/s^2. With the guard: 0 steps below 5 m,
+    min 5.35 m (2026-12-14)."""
     out = tmp_path / "dense"
     proc, report = run_scenario(out, "four_way_dense", RUN_S)
     assert proc.returncode == 0, report["reasons"]

@@ -21,6 +21,13 @@ pytestmark = pytest.mark.slow
 
 
 def test_mixed_traffic_flows_without_collisions(tmp_path) -> None:
+    """Regression (four_way_mixed, seed 42, 600 s, 2026-12-14): from t = 150.7 s the
+    automated W_S_0.0 stood at s = 188 m on W2C_0 beside the stopped SUMO-driven W_E_0.2
+    and got 410 best-effort plans, each arriving about 67 s after it was made; at
+    t = 200 s the junction was empty while automated vehicles waited for the windows of
+    SUMO-driven ones queued behind automated ones. 14 of 82 automated vehicles got
+    through, RTF 0.5. The planner's two rules for SUMO-driven vehicles
+    (tests/planner/test_humans.py) took it to 76 of 102 through."""
     out = tmp_path / "mixed"
     proc, report = run_scenario(out, "four_way_mixed", RUN_S)
     assert report["complete"], proc.stderr[-2000:]
