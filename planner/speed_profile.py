@@ -42,11 +42,9 @@ from planner.validation import require_finite, require_non_negative, require_pos
 BOUND_TOL = 1e-6  # numerical slack on bound checks [m/s], [m/s^2]
 RAMP_FRACTIONS = (0.25, 0.5, 1.0)
 CRAWL_SPEED = 1.0  # m/s: below this cruise speed the stop-and-wait profile is preferred
-# m/s: a start speed at or below this counts as at rest. A stopped plant reports speeds
-# like 1e-21 m/s; the stop-and-go then "cruised" to its stop at that speed (a wait of
-# 1e20 s), no profile was found, and the unconstrained best-effort cubic drove the
-# reference backwards (four_way_mixed seed 3: E_W_0.8 at rest 136 m before the junction
-# from t = 220.7 s, 185 steps, and 17 more vehicles in that run; docs/planner.md)
+# m/s: a start speed at or below this counts as at rest, because a stopped plant reports
+# speeds like 1e-21 m/s, at which a "cruise" to the stop would take forever
+# (tests/planner/test_speed_profile.py::test_at_rest_with_a_stop_limit_just_ahead_waits_and_goes)
 REST_SPEED = 1e-6
 
 

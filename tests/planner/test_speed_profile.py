@@ -111,8 +111,14 @@ def test_optimal_when_within_bounds_and_fallback_when_waiting():
 
 @pytest.mark.parametrize("v0", [0.0, 9.48947424970463e-22, 5.9e-18, 1e-9])
 def test_at_rest_with_a_stop_limit_just_ahead_waits_and_goes(v0):
-    # four_way_mixed seed 3, E_W_0.8 at t = 220.7 s: stopped (the plant's speed 9.5e-22 m/s)
-    # 136.4 m before its start point, its queue limit 0.056 m ahead, slot 95.6 s later
+    """Regression (four_way_mixed seed 3, 600 s, E_W_0.8 at t = 220.7 s): stopped (the
+    plant's speed 9.5e-22 m/s) 136.4 m before its start point, its queue limit 0.056 m
+    ahead, slot 95.6 s later. The stop-and-go compared the start speed with exactly zero,
+    "cruised" to its stop at 1e-21 m/s (a wait of 1e20 s) and found nothing; the
+    best-effort cubic then ran the reference backwards (185 steps for E_W_0.8, 839 for
+    N_S_1.9, 18 vehicles in that run). Vehicle-steps at rest more than 1 m from the
+    reference with the filter passive: 1418 (17 vehicles) before REST_SPEED, 84 (5) after
+    (2026-12-19)."""
     t0, s0, t1, s1, v1, limit = 220.7, 91.56885529398988, 316.2717696223971, 228.0, 13.89, 91.6247
     result = plan_profile(t0, s0, v0, t1, s1, v1, BOUNDS, stop_limit=limit)
     assert result.status == ProfileStatus.FALLBACK
