@@ -4,6 +4,13 @@ Regression for the co-simulation's wind-up at rest: a vehicle held at v = 0 by t
 safety filter kept its steering at the limit (released, it swung sideways), and a
 vehicle at rest with its reference a few millimetres behind it integrated the brake
 to a_min. Both the reference law and the compiled kernel are exercised.
+
+The run that showed it (``cosim run four_way``, seed 42, 600 s, 2026-12-14): N_S_0.9
+stopped with ``delta`` at the 0.5 rad limit (wound while braking from 3.5 m/s with a
+1.2 m lateral error) and held it 25 s at v = 0, and N_S_0.11 and others sat at
+``a = -6 m/s^2`` for tens of seconds. Before the rule the tests below failed: steering
+0.5 rad after 5 s held, an 11 cm crossing of the path when released, and the brake at
+-6 m/s^2.
 """
 
 from __future__ import annotations
