@@ -120,8 +120,8 @@ class PlannerParams:
         parallel lane (no stop closer than about 39 m to the edge start). Needed only
         when SUMO inserts vehicles on its own; ``cosim run`` holds every departure until
         its entry is safe (docs/cosim.md, "Departures"), so the scenarios set it false:
-        with it on, a vehicle behind a queue near the boundary found no plan and drove
-        up beside the queue (four_way_dense t = 239.5 s).
+        with it on, a vehicle behind a queue near the boundary finds no plan and drives
+        up beside the queue on its best effort.
     barrier : FilterBarrier
         The safety filter's set the crossing plans are checked against (not a TOML key).
     """

@@ -156,10 +156,10 @@ def queue_release(
     ``arrival``: the leader's ``(earliest, latest)`` arrival (front at the junction
     entry) [s]; the follower's front gets there once the leader's rear has passed, at
     the leader's speed ``v_fast`` (earliest) or ``v_slow`` (latest) [m/s]. Without it a
-    SUMO-driven vehicle queued behind a planned automated one got windows from "full
-    acceleration from now" that the queue made impossible and that moved on with time:
-    the automated vehicles of other approaches waited for them while their leaders waited
-    for those automated vehicles (four_way_mixed 600 s, gridlock from t = 350 s).
+    SUMO-driven vehicle queued behind a planned automated one gets windows from "full
+    acceleration from now" that the queue makes impossible and that move on with time:
+    a circular wait between approaches
+    (``tests/planner/test_humans.py::test_a_queued_human_is_expected_after_its_automated_leader``).
     """
     length = params.vehicle_length
     return (
@@ -173,9 +173,9 @@ def padded(slot: Slot, pad: float) -> Slot:
 
     The scheduler plans against padded SUMO-driven windows and re-checks against the plain
     ones: a human window moves with the observation (a stopped vehicle's latest exit moves
-    0.1 s per 0.1 s step), so a plan made against the plain window is violated at the next
-    step and was re-planned at every step (four_way_mixed: W_E_0.0 from revision 15 to 142
-    in 13 s); with the pad it holds for ``pad`` seconds of such drift.
+    0.1 s per 0.1 s step), so a plan made against the plain window would be violated at the
+    next step and re-planned at every step; with the pad it holds for ``pad`` seconds of
+    such drift (``test_a_stopped_human_does_not_force_a_replan_at_every_step``).
     """
     return replace(
         slot,
@@ -216,7 +216,7 @@ def forbidden_arrivals(
             # a SUMO-driven vehicle behind the candidate on its lane follows it (SUMO's car
             # following) and cannot reach the junction first; its windows, which assume
             # "full acceleration from now", would make the candidate wait for the vehicle
-            # queued behind it: a circular wait (four_way_mixed, W_E_1.2 and W_N_1.2)
+            # queued behind it: a circular wait (tests/planner/test_humans.py)
             continue
         for cid, (e_k, x_k) in offsets.items():
             window = other.occupancies.get(cid)

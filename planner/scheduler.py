@@ -78,9 +78,9 @@ HUMAN_REPLAN_PAD = 1.0  # s: SUMO-driven windows are this much longer when (re-)
 # crossing speed as a share of the movement's v_cross, tried in turn when no feasible slot is found
 SLOWDOWN_FACTORS = (1.0, 0.75, 0.5, 0.35)
 # Crossing plans are checked against the safety filter's braking-aware barrier and cone
-# (PlannerParams.barrier, built from the scenario's [cbf] table): otherwise the filter
-# brakes both vehicles of a schedule the conflict areas allow (four_way t = 1931-1940 s,
-# docs/planner.md "Plans inside the safety filter's set").
+# (PlannerParams.barrier, built from the scenario's [cbf] table), because otherwise the
+# filter brakes both vehicles of a schedule the conflict areas allow
+# (test_crossing_plans_stay_inside_the_filters_braking_barrier).
 BARRIER_SAMPLE = 0.1  # s: sampling step of the barrier check
 BARRIER_LEAD = 6.0  # s: the check starts this long before the first shared conflict area
 _DEFAULT_BARRIER = FilterBarrier()
@@ -726,9 +726,10 @@ class CrossingPlanner:
         The conflict areas only keep the footprints ``clearance_time`` apart; the safety
         filter's braking-aware barrier asks more of two vehicles converging on a crossing
         point (at 13.89 m/s each, perpendicular, about 2.7 s instead of 1.9 s), so a schedule
-        the areas allow made the filter brake both, the vehicle missed its slot where it
-        could no longer stop and met the other inside the junction (four_way t = 1931-1940 s,
-        a permanent lock at 4.92 m). Sampled every ``BARRIER_SAMPLE`` from ``BARRIER_LEAD``
+        the areas allow makes the filter brake both, and a vehicle that misses its slot where
+        it can no longer stop meets the other inside the junction (the regression test
+        ``test_crossing_plans_stay_inside_the_filters_braking_barrier`` has the run).
+        Sampled every ``BARRIER_SAMPLE`` from ``BARRIER_LEAD``
         before the first shared area to the end of the last one (the junction windows when
         no area is shared, see :class:`_Crossers`).
         """

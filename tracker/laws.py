@@ -1,6 +1,6 @@
 r"""The Newton-Raphson flow laws (reference implementation, one vehicle).
 
-Notation of NR_FLOW.md: prediction ``g(x, u)``, reference ``r``, horizon ``T``,
+Notation of docs/tracker.md: prediction ``g(x, u)``, reference ``r``, horizon ``T``,
 predicted residual ``e_p = r(t + T) - g(x, u)``, ``J = dg/du`` (damped inverse,
 :mod:`tracker.damped_inverse`).
 

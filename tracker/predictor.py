@@ -5,8 +5,9 @@ integrated by forward Euler with ``n = round(T / h)`` steps::
 
     xi_{k+1} = xi_k + h f(xi_k, u),  xi_0 = x(t),   g(x, u) = C xi_n,  C = [I_2 0]
 
-Sensitivities (NR_FLOW.md section 2), discretised with the same Euler steps, so
-that in the FULL variant they are the *exact* derivatives of the discrete map::
+Sensitivities (docs/tracker.md, "Choices the literature leaves open"), discretised
+with the same Euler steps, so that in the FULL variant they are the *exact*
+derivatives of the discrete map::
 
     Phi_{k+1} = Phi_k + h (A_k Phi_k + B_k),  Phi_0 = 0,   dg/du = C Phi_n
     Psi_{k+1} = Psi_k + h A_k Psi_k,          Psi_0 = I,   dg/dx = C Psi_n

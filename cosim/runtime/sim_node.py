@@ -1,6 +1,6 @@
 """Sim node: owns SUMO, the clock and the recorder.
 
-One SUMO step ``k`` (DESIGN.md):
+One SUMO step ``k`` (docs/architecture.md, "One step of the world"):
 
 1. step SUMO; read every vehicle; automated vehicles entering the control zone
    join (SUMO stops driving them, a fleet takes them from SUMO's state),
@@ -12,9 +12,9 @@ One SUMO step ``k`` (DESIGN.md):
    (one ``fleet/<name>/done`` each; the deadline is wall time; in the embedded run
    the in-process fleet is pumped here);
 4. write the controlled vehicles' poses and speeds into SUMO (``moveToXY``,
-   ``setSpeed``) for step k+1; record step k and check its spacing. (Doing the
-   last two while the fleets compute was measured: on 2 cores with 2 fleets the
-   sim is then starved by the fleets and answers their done later, a net loss.)
+   ``setSpeed``) for step k+1; record step k and check its spacing. (Not while the
+   fleets compute: on a machine with few cores the sim then answers the fleets later,
+   a net loss; docs/cosim.md, "History".)
 
 The decisions are stages without bus or SUMO, each with its own tests: the fleet
 roster (:mod:`cosim.runtime.roster`), zone membership (:mod:`cosim.runtime.zone`),

@@ -2,7 +2,7 @@
 
 A process that subscribes to the run's per-step keys (``world``, ``fleet/*/done``)
 costs the run: Zenoh then serialises and sends two messages per SUMO step to it
-(measured: 0.4 ms of a 1.85 ms step, ``bench/dashboard_load.py``). The sim therefore
+(``bench/dashboard_load.py`` measures the cost; docs/measured.md). The sim therefore
 publishes one :class:`~cosim.bus.messages.Watch` on ``cosim/<run>/watch`` at most
 ``1 / period`` times per wall second, and only while someone subscribes to it:
 

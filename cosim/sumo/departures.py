@@ -34,10 +34,10 @@ class DepartureGuard:
 
     SUMO inserts a vehicle when its own car-following model says the lane ahead is free
     (with the vType's ``decel``, against the leader on the same lane only). At a network
-    boundary with a queue that has grown back to it, that put vehicles 3.2 m beside a
+    boundary with a queue that has grown back to it, that puts vehicles 3.2 m beside a
     stopped vehicle on the parallel lane, or at 13.89 m/s right behind a queue the
-    planner (which brakes at ``planner.a_min``) cannot stop for: in ``four_way_dense``
-    87 % of the pair-steps below 5 m started within 1.1 s of such an insertion.
+    planner (which brakes at ``planner.a_min``) cannot stop for, a violation no
+    controller can undo (the run is in ``tests/cosim/test_dense.py``).
 
     So the sim inserts the scenario's vehicles itself: SUMO is started with the route
     file's vTypes and routes but without its ``<vehicle>`` elements (a copy in the run

@@ -70,6 +70,11 @@ def test_a_human_queued_behind_does_not_hold_its_leader(shared_planner):
 
 
 def test_a_queued_human_is_expected_after_its_automated_leader(shared_planner):
+    """Regression (four_way_mixed, seed 42, 600 s, 2026-12-14: gridlock from t = 150 s,
+    14 of 82 automated vehicles through, RTF 0.5): a SUMO-driven vehicle stopped in a
+    queue 100 m out held every conflicting movement with "full acceleration from now"
+    windows that moved on with time, while its own automated leader waited for those
+    movements."""
     planner = _planner(shared_planner)
     leader = VehicleState("a", "W2C_1>C2E_1", 150.0, 0.0)
     follower = VehicleState("h", "W2C_1>C2N_1", 140.0, 0.0)
