@@ -1,7 +1,7 @@
 """Departures held until their entry is safe for the automated stack (libsumo).
 
 :class:`DepartureGuard` inserts the route file's vehicles itself, each once its entry
-lane and the lanes beside it are clear (docs/scenarios.md, "Departures").
+lane and the lanes beside it are clear (docs/cosim.md, "Departures").
 """
 
 from __future__ import annotations
