@@ -1,4 +1,4 @@
-"""The published tracking cases of NR_FLOW.md section 6, on our documented geometry.
+"""The published tracking cases (docs/tracker.md), on our documented geometry.
 
 The papers do not publish their trajectories or vehicle parameters; these are
 ours, stated here and printed by ``bench/tracker_figures.py``:

@@ -1,4 +1,4 @@
-"""Published tracking figures (NR_FLOW.md section 6) against ours, side by side.
+"""Published tracking figures (docs/tracker.md) against ours, side by side.
 
 Usage::
 

@@ -7,7 +7,7 @@ Usage::
 For each (law, T, alpha): peak lateral error, peak |a| and peak |delta| rate on
 the closed curve at 35 km/h and the lane change at 19 m/s
 (``bench/tracker_cases.py``). Diverged runs (error > 1 m) are marked. The plot
-shows the trade-off NR_FLOW.md section 3 describes: small T makes the prediction
+shows the trade-off docs/tracker.md ("T x alpha") describes: small T makes the prediction
 faithful but needs a large alpha to stay stable.
 """
 

@@ -2,7 +2,7 @@
 
 Each vehicle follows a straight reference: constant speed, then a smooth stop at
 its goal (``STOP_DECEL_MPS2``), timed so that the references collide. The loop
-per control step is the fleet seam of DESIGN.md, ``rates -> filter -> limit ->
+per control step is the fleet seam of docs/architecture.md, ``rates -> filter -> limit ->
 advance``, with the tracker's ``FleetKernel``; unfiltered runs skip the filter.
 """
 

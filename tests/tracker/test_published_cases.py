@@ -1,4 +1,4 @@
-"""Rows of the published-figures table (NR_FLOW.md section 6): at half the published
+"""Rows of the published-figures table (docs/tracker.md): at half the published
 figure (the goal) and within about twice today's measured value (a regression bound).
 
 The cases are those of ``bench/tracker_cases.py`` run with the package's default
@@ -38,7 +38,7 @@ from tracker.params import BicycleParams, InputLimits, TrackerParams
 
 GOAL_FRACTION = 0.5  # ours at or below half the published figure (the issue's goal)
 
-# Published peaks [m] (NR_FLOW.md section 6) and the goal (half of them).
+# Published peaks [m] (docs/tracker.md) and the goal (half of them).
 CLOSED_CURVE_PUBLISHED_M = {15: 0.02, 25: 0.05, 35: 0.08}  # lateral peak, km/h [1811.08033]
 LANE_CHANGE_PUBLISHED_M = {10: 0.07, 15: 0.16, 19: 0.25}  # lateral peak, m/s [1811.08033]
 CLOSED_CURVE_35_LATERAL_TOL_M = GOAL_FRACTION * CLOSED_CURVE_PUBLISHED_M[35]
