@@ -4,7 +4,7 @@
 automated vehicles' tracking error and filter activity, each one's reference
 path, the gauges and a short history of them. It is plain Python and numpy
 (no bus, no web server), thread-safe, and cheap enough to take every world
-snapshot of a running ``four_way`` (about 50 us per snapshot of 40 vehicles).
+snapshot of a running ``four_way``.
 
 Gauges (the same definitions as ``report.json``):
 

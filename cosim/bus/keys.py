@@ -2,7 +2,7 @@
 
     cosim/<run>/world                 world snapshot of SUMO step k (sim -> all); its
                                       joins name the fleet that owns each new or
-                                      handed-over vehicle (DESIGN.md's "assign"), its
+                                      handed-over vehicle (docs/cosim.md, "Faults"), its
                                       revisions the plan each vehicle follows
     cosim/<run>/vehicle/<id>/plan     reference trajectory (planner -> fleets), published
                                       before the world that lists its revision

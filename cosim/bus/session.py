@@ -19,8 +19,8 @@ GIL contention between the putting thread and the callback thread). Samples from
 other processes (a dashboard, junk on the bus) still go through the callback
 thread: each key has a session-local inline subscriber and a remote one.
 Liveliness and matching callbacks (rare) always use the callback thread.
-Distributed nodes keep the default (a separate callback thread measured faster for
-round trips between processes).
+Distributed nodes keep the default callback thread (docs/cosim.md, History: taking the
+GIL from Zenoh's own thread cost more than the hand-over).
 """
 
 from __future__ import annotations

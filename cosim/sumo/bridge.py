@@ -1,6 +1,6 @@
 """The one module that owns libsumo: start, step, read, write back, close.
 
-SUMO runs headless with the options that keep evidence (DESIGN.md):
+SUMO runs headless with the options that keep evidence (docs/cosim.md, "SUMO options"):
 
 * ``--collision.check-junctions true --collision.action warn
   --collision.mingap-factor 0``: physical collisions (overlapping bodies, also on
