@@ -28,17 +28,20 @@ import math
 import threading
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
+from cosim.bus.config import BusConfig, add_zenoh_arguments
 from cosim.bus.keys import Keys
 from cosim.bus.security import add_security_arguments, secured
-from cosim.bus.session import Bus, BusConfig, add_zenoh_arguments
 from cosim.cli.exit_codes import ExitCode
 from cosim.errors import CosimError, UsageError
 from cosim.report.netgeom import read_net_geometry
-from dashboards.live import LiveSource, fetch_config
 from dashboards.model import DEFAULT_LENGTH_M, DEFAULT_WIDTH_M, Board, Source
 from dashboards.replay import ReplaySource
 from dashboards.server import DashboardServer
+
+if TYPE_CHECKING:
+    from cosim.bus.session import Bus
 
 log = logging.getLogger(__name__)
 DEFAULT_PORT = 8765
@@ -154,6 +157,8 @@ def _open(args: argparse.Namespace, bus: Bus | None) -> tuple[Board, Source, Das
         meta = _meta(config, board, _net_file(args, config), replay=replay)
         source = replay
     else:
+        from dashboards.live import LiveSource, fetch_config  # Zenoh: only for a live run
+
         assert bus is not None
         keys = Keys(args.run)
         config = fetch_config(bus, keys, args.wait)
@@ -169,6 +174,8 @@ def run(args: argparse.Namespace) -> ExitCode:
     bus: Bus | None = None
     try:
         if args.replay is None:
+            from cosim.bus.session import Bus  # Zenoh: only for a live run
+
             bus = Bus(secured(BusConfig.from_args(args), args.secure, args.cert_name))
             bus.open()
         board, source, server = _open(args, bus)

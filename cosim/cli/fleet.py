@@ -21,13 +21,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from cosim.bus.config import BusConfig, add_zenoh_arguments
 from cosim.bus.keys import Keys
 from cosim.bus.security import add_security_arguments, secured
-from cosim.bus.session import Bus, BusConfig, add_zenoh_arguments
 from cosim.cli.exit_codes import ExitCode
 from cosim.errors import UsageError
-from cosim.runtime.fleet_node import FleetNode
-from cosim.runtime.launcher import make_fleet
 from cosim.scenario.loader import load_scenario
 
 log = logging.getLogger(__name__)
@@ -51,6 +49,10 @@ def run(args: argparse.Namespace) -> ExitCode:
         raise UsageError(f"--name {name!r}: expected a name starting with 'fleet'")
     args.error_label = f"cosim fleet {name}"  # several fleets may share one terminal
     keys = Keys(args.run_name)
+    from cosim.bus.session import Bus  # Zenoh and the fleet's kernels: only to run
+    from cosim.runtime.fleet_node import FleetNode
+    from cosim.runtime.launcher import make_fleet
+
     config = secured(BusConfig.from_args(args), args.secure, name)
     with Bus(config) as bus:
         payload = None

@@ -16,8 +16,8 @@ import argparse
 import signal
 import threading
 
+from cosim.bus.config import BusConfig
 from cosim.bus.security import add_security_arguments, secured
-from cosim.bus.session import Bus, BusConfig
 from cosim.cli.exit_codes import ExitCode
 from cosim.errors import BusError, UsageError
 
@@ -39,6 +39,8 @@ def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
 
 
 def run(args: argparse.Namespace) -> ExitCode:
+    from cosim.bus.session import Bus  # Zenoh: only to run
+
     proto = "tls" if args.secure is not None else "tcp"
     listen = tuple(args.listen or (f"{proto}/127.0.0.1:7447",))
     stop = threading.Event()

@@ -14,18 +14,13 @@ from dataclasses import replace
 from pathlib import Path
 from typing import TextIO
 
+from cosim.bus.config import BusConfig, add_zenoh_arguments, free_port
 from cosim.bus.security import add_security_arguments, ensure_certs, secured
-from cosim.bus.session import BusConfig, add_zenoh_arguments
 from cosim.cli.exit_codes import ExitCode
 from cosim.errors import BusError, CosimError, ScenarioError, UsageError
+from cosim.report.run_folder import run_name
 from cosim.report.summary import summary_text
-from cosim.runtime.launcher import (
-    DEFAULT_DEADLINE_S,
-    DEFAULT_FLEET_TIMEOUT_S,
-    free_port,
-    run_name,
-    run_scenario,
-)
+from cosim.runtime.defaults import DEFAULT_DEADLINE_S, DEFAULT_FLEET_TIMEOUT_S
 from cosim.scenario.loader import available_scenarios, load_scenario
 
 log = logging.getLogger(__name__)
@@ -192,6 +187,8 @@ def run(args: argparse.Namespace) -> ExitCode:
     print(f"cosim run: watch it live with `{watch}`", file=sys.stderr)
     progress = Progress(enabled=None if not args.quiet else False)
     try:
+        from cosim.runtime.launcher import run_scenario  # SUMO and Zenoh: only to run
+
         outcome = run_scenario(
             scenario,
             out,

@@ -16,7 +16,6 @@ import datetime as dt
 import json
 import logging
 import signal
-import socket
 import subprocess
 import sys
 import threading
@@ -29,8 +28,9 @@ from typing import Any
 
 from cbf import SafetyFilter
 from cosim.bus import messages as msg
+from cosim.bus.config import BusConfig, free_port
 from cosim.bus.keys import Keys
-from cosim.bus.session import Bus, BusConfig
+from cosim.bus.session import Bus
 from cosim.control.fleet import Fleet
 from cosim.errors import FleetError
 from cosim.report.builder import build_report
@@ -42,6 +42,11 @@ from cosim.report.run_folder import (
     run_name,
     write_json,
     write_report,
+)
+from cosim.runtime.defaults import (
+    DEFAULT_DEADLINE_S,
+    DEFAULT_EMBEDDED_DEADLINE_S,
+    DEFAULT_FLEET_TIMEOUT_S,
 )
 from cosim.runtime.fleet_node import FleetNode
 from cosim.runtime.planner_node import PlannerNode
@@ -56,17 +61,7 @@ from tracker.fleet_kernel import FleetKernel
 log = logging.getLogger(__name__)
 
 EMBEDDED_FLEET = "fleet-0"
-DEFAULT_DEADLINE_S = 0.5  # wall seconds a distributed fleet has to answer a step
-DEFAULT_EMBEDDED_DEADLINE_S = 30.0  # in-process: only a bug can make it miss
-DEFAULT_FLEET_TIMEOUT_S = 60.0
 CHILD_EXIT_S = 10.0
-
-
-def free_port() -> int:
-    """A free TCP port on loopback."""
-    with socket.socket() as sock:
-        sock.bind(("127.0.0.1", 0))
-        return int(sock.getsockname()[1])
 
 
 @dataclass(frozen=True)
