@@ -14,6 +14,7 @@ carries one message per fleet and step).
 
 from __future__ import annotations
 
+import json
 import logging
 
 import numpy as np
@@ -104,9 +105,20 @@ class FleetNode:
     def _handle(self, key: str, payload: bytes) -> int:
         if key == self.keys.end:
             try:
-                self.ended = msg.decode(msg.RunEnd, payload).reason
+                end = msg.decode(msg.RunEnd, payload)  # checks the schema
             except MessageError as exc:
                 self.rejected.count(key, msg.reason(exc), exc)
+                return 0
+            if end.run != self.keys.run:
+                self.rejected.count(key, "foreign_run")
+            elif end.step < self.last_step:  # the sim ends after the last step it published
+                self.rejected.count(key, "stale")
+            else:
+                self.ended = end.reason
+                if self.rejected.total:  # a fleet process's counters are in no report
+                    log.warning(
+                        "%s: rejected messages %s", self.name, json.dumps(self.rejected.as_dict())
+                    )
             return 0
         kind = msg.World if key == self.keys.world else msg.Plan
         try:
