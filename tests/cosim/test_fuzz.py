@@ -1,12 +1,33 @@
-"""Fuzz: 10,000 malformed messages per message type at a running sim and fleet.
+"""Fuzz a live distributed run with fixed quotas per mutation kind, each counted by reason.
 
-A real run (``cosim run four_way`` listening on a loopback port) is fuzzed from
-this process over Zenoh with payloads drawn by hypothesis: random bytes,
-truncated encodings, a field dropped, NaN / wrong-typed / oversized fields (also
-inside the states a fleet's done carries), a wrong schema, a foreign run.
-Afterwards: the run completed (no node crashed), every fuzz message was counted
-as rejected under its key, and the automated vehicles' trajectories equal those
-of a clean run with the same seed.
+The fuzzed run is ``cosim run four_way --fleets 1`` (the sim in one process, fleet
+``fleet-1`` in another) joined by a second fleet, ``fleet-fuzz``, that this test hosts:
+a real :class:`~cosim.runtime.fleet_node.FleetNode` whose answer (``fleet/fleet-fuzz/done``)
+the test takes before it goes out. The sim waits for every live fleet's answer, so
+while the test holds its answer to step k the sim is in step k: everything the test
+sends before that answer (on the same session, so in order) is judged at step k. At
+each fuzzed step the test mutates the live messages of that step: world k (and k - 1),
+the plans the fleets hold, fleet-1's previous answer and its own fleet's answer to k;
+it then sends its answer with its real states last, preceded by states that must be
+rejected one by one (implausible speed, teleport jump, stale, future, foreign run,
+not controlled) and followed by second copies (duplicate); another name,
+``fleet-ghost``, answers for fleet-fuzz's vehicles (not owner) and answers twice
+(duplicate). ``fuzz_testlib.TABLE`` maps every (family, kind) to the reason the
+receiving node must count; ``QUOTA`` messages (or states) of each are sent.
+
+Afterwards: the run completed with no deadline missed and no handover, fleet-1 ended
+on the sim's end (not on one of the fuzzed ones), every node's counters (the sim's from
+report.json, fleet-1's from the line its end handling logs, fleet-fuzz's in this
+process) equal exactly what was sent per key and reason, and every state of every
+vehicle equals a clean ``--fleets 2`` run's with the same seed (tolerance 0).
+
+Broken variants it catches (each tried once, see the commit note): a fleet that ends on
+an end message of a foreign run (fleet_node.py before c293fc8) fails: fleet-1 leaves
+at the first fuzzed end, the sim hands its vehicles over, and the counts and the
+trajectories differ. A sim accepting a state from a fleet that does not own the
+vehicle (``_accept`` without its owner check) fails the counts (not_owner short) and
+the trajectories (the ghost's copies are taken as the vehicle's state, its owner's
+answer counted duplicate).
 """
 
 from __future__ import annotations
@@ -14,29 +35,52 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import time
+from collections import Counter
 from pathlib import Path
+from types import SimpleNamespace
 
 import msgspec
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
+import zenoh
+from fuzz_testlib import MALFORMED, ORACLE, TABLE, decode_reason, malformed, rng
 
 from cosim.bus import messages as msg
 from cosim.bus.keys import Keys
-from cosim.bus.session import Bus, BusConfig
+from cosim.bus.rejects import key_class
+from cosim.bus.session import Bus, BusConfig, Inbox
 from cosim.report.recorder import read_table
+from cosim.runtime.fleet_node import FleetNode
+from cosim.runtime.launcher import make_fleet
+from cosim.runtime.sim_node import JUMP_MARGIN_M, PLAUSIBLE_SPEED_FACTOR
+from cosim.scenario.loader import load_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
-N_PER_TYPE = 10_000
-RUN_UNTIL_S = "3600"  # the fuzzed run is stopped with SIGINT once the fuzzing is done
-RUN_TIMEOUT_S = 900
-EQUIVALENCE_TOL_M = 1e-9  # junk must not change a single trajectory
+SCENARIO = "four_way"
+RUN_S = 45  # simulated seconds; the fuzzing takes FUZZ_STEPS of them once fleet-fuzz has vehicles
+QUOTA = 1000  # messages (or states) of every (family, kind) of fuzz_testlib.TABLE
+PER_STEP = 5  # of each (family, kind) per fuzzed step
+FUZZ_STEPS = QUOTA // PER_STEP
+# wall seconds a fleet has to answer a step: the fuzzing is not a fault of the fleets
+# (2 shared cores, a fleet in this busy process); a missed deadline fails the test
+DEADLINE_S = 60.0
+RUN_TIMEOUT_S = 900  # hard bound on one run process
+UP_TIMEOUT_S = 180.0  # hard bound on the run and its fleet coming up
+EQUIVALENCE_TOL = 0.0  # junk must not change a bit (distributed runs are bit-identical)
+STATE_COLUMNS = ("x", "y", "psi", "vx", "vy", "omega", "a", "delta", "jerk", "steer_rate")
+PROCESS_FLEET = "fleet-1"  # spawned by cosim run --fleets 2
+TEST_FLEET = "fleet-2"  # hosted here, in place of the spawned fleet-2 (killed at its start)
+SPAWN_POLL_S = 0.01  # the spawned fleet-2 is killed within this of its start (it needs ~1 s to
+# import before it opens a session)
+GHOST = "fleet-ghost"  # a name with no token and no vehicle
+FLEETS = (PROCESS_FLEET, TEST_FLEET)
 RUN = f"fuzz-{os.getpid()}"
 pytestmark = pytest.mark.slow
 
@@ -47,219 +91,391 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
-PORT = free_port()
-KEYS = Keys(RUN)
-HEADER = {"schema": msg.SCHEMA, "run": RUN, "step": 5, "t": 0.6}
-VALID = {
-    "world": (
-        KEYS.world,
-        {
-            **HEADER,
-            "ids": ["a"],
-            "automated": [True],
-            "controlled": [True],
-            "X": [0.0] * 6,
-            "U": [0.0, 0.0],
-            "movement": ["m"],
-            "s": [1.0],
-            "joined": [],
-            "left": [],
-            "revisions": {"a": 1},
-        },
-    ),
-    "plan": (
-        KEYS.plan("fuzz-car"),
-        {
-            **HEADER,
-            "id": "fuzz-car",
-            "revision": 99,
-            "status": "optimal",
-            "arrival_time": 3.0,
-            "path_breaks": [0.0, 1.0],
-            "path_coefficients": [0.0] * 8,
-            "profile_breaks": [0.0, 1.0],
-            "profile_coefficients": [0.0] * 4,
-        },
-    ),
-    "fleet_done": (
-        KEYS.fleet_done("fleet-fuzz"),
-        {
-            **HEADER,
-            "fleet": "fleet-fuzz",
-            "states": [
-                {
-                    **HEADER,
-                    "id": "fuzz-car",
-                    "fleet": "fleet-fuzz",
-                    "X": [0.0] * 6,
-                    "U": [0.0, 0.0],
-                    "udot": [0.0, 0.0],
-                    "plan_revision": 0,
-                    "reference": [0.0, 0.0],
-                    "error": [0.0] * 3,
-                    "filter": {},
-                    "nr_us": 1.0,
-                    "qp_us": 1.0,
-                }
-            ],
-        },
-    ),
-}
-# which node counts which key (report.json rejected_messages) and the key class it uses
-COUNTED_BY = {
-    "world": ("fleet-0", KEYS.world),
-    "plan": ("fleet-0", f"{KEYS.prefix}/vehicle/*/plan"),
-    "fleet_done": ("sim", KEYS.fleet_done("fleet-fuzz")),
-}
-
-
-HUGE = b"HUGE"  # stands for a payload one byte over msg.MAX_PAYLOAD
-HUGE_PAYLOAD = b"\x00" * (msg.MAX_PAYLOAD + 1)
-
-
-def mutations(valid: dict) -> st.SearchStrategy[bytes]:
-    encoded = msgspec.msgpack.encode(valid)
-    fields = sorted(valid)
-
-    def changed(field: str, value) -> bytes:
-        return msgspec.msgpack.encode({**valid, field: value})
-
-    def dropped(field: str) -> bytes:
-        return msgspec.msgpack.encode({k: v for k, v in valid.items() if k != field})
-
-    def poisoned(field: str) -> bytes:
-        value = valid[field]
-        if isinstance(value, list) and value and isinstance(value[0], float):
-            return changed(field, [math.nan, *value[1:]])
-        return changed(field, {"not": "this"})
-
-    nested = [
-        f
-        for f in fields
-        if isinstance(valid[f], list) and valid[f] and isinstance(valid[f][0], dict)
-    ]
-
-    def poisoned_inside(field_and_inner: tuple[str, str]) -> bytes:
-        """One field of the first struct of a list of structs (a state inside a fleet's done)."""
-        field, inner = field_and_inner
-        first = valid[field][0]
-        value = first[inner]
-        if isinstance(value, list) and value and isinstance(value[0], float):
-            bad = [math.nan, *value[1:]]
-        else:
-            bad = {"not": "this"}
-        return changed(field, [{**first, inner: bad}, *valid[field][1:]])
-
-    return st.one_of(
-        st.binary(max_size=300),
-        st.integers(0, len(encoded) - 1).map(lambda n: encoded[:n]),
-        st.sampled_from(fields).map(dropped),
-        st.sampled_from(fields).map(poisoned),
-        st.integers(-(2**63), 2**63 - 1)
-        .filter(lambda s: s != msg.SCHEMA)
-        .map(lambda s: changed("schema", s)),
-        st.text(min_size=1, max_size=10)
-        .filter(lambda r: r != RUN)
-        .map(lambda r: changed("run", r)),
-        st.integers(-(2**31), -1).map(lambda s: changed("step", s)),
-        st.just(HUGE),  # a marker: the payload itself is built when sent (not printed)
-        *(
+def start(out: Path, *extra: str) -> subprocess.Popen:
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with (out.parent / f"{out.name}.stderr").open("w") as err:  # a pipe could fill up
+        return subprocess.Popen(
             [
-                st.sampled_from([(f, i) for f in nested for i in sorted(valid[f][0])]).map(
-                    poisoned_inside
-                )
-            ]
-            if nested
-            else []
-        ),
-    )
+                sys.executable,
+                "-m",
+                "cosim",
+                "run",
+                SCENARIO,
+                "--quiet",
+                "--until",
+                str(RUN_S),
+                "--out",
+                str(out),
+                "--deadline",
+                str(DEADLINE_S),
+                *extra,
+            ],
+            cwd=ROOT,
+            stdout=subprocess.DEVNULL,
+            stderr=err,
+        )
 
 
-def start(out: Path, until: str, *extra: str) -> subprocess.Popen:
-    return subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "cosim",
-            "run",
-            "four_way",
-            "--quiet",
-            "--until",
-            until,
-            "--out",
-            str(out),
-            *extra,
-        ],
-        cwd=ROOT,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.PIPE,
-        text=True,
+def tail(out: Path) -> str:
+    return (out.parent / f"{out.name}.stderr").read_text()[-3000:]
+
+
+def remote_inbox(bus: Bus, key: str, keep: list) -> Inbox:
+    """Samples on ``key`` from other processes only (not this test's own fuzz)."""
+    inbox = Inbox()
+    keep.append(
+        bus.session.declare_subscriber(key, inbox._push, allowed_origin=zenoh.Locality.REMOTE)
     )
+    return inbox
+
+
+def builtins(m: msgspec.Struct) -> dict:
+    return msgspec.to_builtins(m)
+
+
+class Fuzzer:
+    """Takes fleet-fuzz's answers (its ``done_pub``) and sends each step's fuzz before it."""
+
+    def __init__(self, bus: Bus, keys: Keys, scenario) -> None:
+        self.bus, self.keys = bus, keys
+        self.dt = scenario.run.dt_sumo
+        self.plausible = PLAUSIBLE_SPEED_FACTOR * scenario.planner.v_max
+        self.a_bound = max(abs(scenario.limits.a_min), scenario.limits.a_max)
+        self._keep: list = []
+        self.plan_inbox = remote_inbox(bus, keys.all_plans, self._keep)
+        self.fleet1_inbox = remote_inbox(bus, keys.fleet_done(PROCESS_FLEET), self._keep)
+        self.plans: dict[str, dict[int, bytes]] = {}  # vehicle -> revision -> real payload
+        self.fleet1: dict[int, bytes] = {}  # step -> fleet-1's real answer
+        self.worlds: dict[int, msg.World] = {}  # the worlds fleet-fuzz stepped on
+        self.sent: Counter[tuple[str, str]] = Counter()  # (family, kind) -> messages/states
+        self.expected: dict[str, Counter] = {n: Counter() for n in ("sim", *FLEETS)}
+        self.by_reason: Counter[tuple[str, str, str]] = Counter()  # (family, kind, reason)
+        self.fuzzed_steps = 0
+        self.oversized_s = 0.0  # wall seconds spent putting oversized payloads
+        self.done_pub = None  # fleet-fuzz's real publisher
+        self.node: FleetNode | None = None
+
+    # --- bookkeeping ---------------------------------------------------------------
+    def left(self, family: str, kind: str) -> int:
+        return min(PER_STEP, QUOTA - self.sent[(family, kind)])
+
+    @property
+    def finished(self) -> bool:
+        return all(self.sent[fk] >= QUOTA for fk in TABLE)
+
+    def expect(self, family: str, kind: str, key: str, reason: str | None = None, n=1) -> None:
+        reason = reason or TABLE[(family, kind)]
+        self.sent[(family, kind)] += n
+        self.by_reason[(family, kind, reason)] += n
+        for node in ("sim",) if family in ("done", "state") else FLEETS:
+            self.expected[node][(key_class(key), reason)] += n
+
+    def put(self, family: str, kind: str, key: str, payload: bytes, reason=None) -> None:
+        if TABLE[(family, kind)] == ORACLE:
+            reason = decode_reason(family, payload)
+            assert reason is not None, (family, kind, payload)
+        t0 = time.perf_counter()
+        self.bus.put(key, payload)
+        if kind == "oversized":
+            self.oversized_s += time.perf_counter() - t0
+        self.expect(family, kind, key, reason)
+
+    def expected_counts(self, node: str) -> dict[str, dict[str, int]]:
+        out: dict[str, dict[str, int]] = {}
+        for (key, reason), n in sorted(self.expected[node].items()):
+            out.setdefault(key, {})[reason] = n
+        return out
+
+    # --- hooks on fleet-fuzz ------------------------------------------------------
+    def stepped(self, world: msg.World) -> None:
+        self.worlds[world.step] = world
+        self.worlds.pop(world.step - 3, None)
+
+    def answer(self, payload: bytes) -> None:
+        """fleet-fuzz's answer: fuzz for its step first, then the answer (forged)."""
+        for _, raw in self.plan_inbox.drain():
+            p = msg.decode(msg.Plan, raw)
+            self.plans.setdefault(p.id, {})[p.revision] = raw
+        for _, raw in self.fleet1_inbox.drain():
+            self.fleet1[msg.decode(msg.FleetDone, raw).step] = raw
+        done = msg.decode(msg.FleetDone, payload)
+        k = done.step
+        world, prev = self.worlds.get(k), self.worlds.get(k - 1)
+        old1 = [s for s in self.fleet1 if s < k]
+        plan = self.plan_template(world, prev) if world and prev else None
+        if self.finished or not done.states or plan is None or not old1 or k < 5:
+            self.done_pub.put(payload)
+            return
+        self.fuzzed_steps += 1
+        world_t, done_t = builtins(world), builtins(done)
+        end_t = {"schema": msg.SCHEMA, "run": self.keys.run, "step": k, "t": world.t}
+        end_t["reason"] = "complete"
+        self.fleet_side(k, world_t, msg.encode(prev), plan, end_t)
+        self.answers(k, world, done_t, self.fleet1[max(old1)])
+        for s in [s for s in self.fleet1 if s < k - 3]:
+            del self.fleet1[s]
+
+    def plan_template(self, world: msg.World, prev: msg.World):
+        """A plan every fleet holds at step k: the revision world k - 1 listed for a vehicle
+        still controlled at k (the one farthest from its release), and its payload."""
+        controlled = {v for v, c in zip(world.ids, world.controlled, strict=True) if c}
+        s = dict(zip(world.ids, world.s, strict=True))
+        held = self.node._plans  # fleet-fuzz joined later than fleet-1: not every plan
+        candidates = [
+            v
+            for v, r in prev.revisions.items()
+            if v in controlled
+            and v not in prev.left
+            and r in self.plans.get(v, {})
+            and v in held
+            and held[v].revision >= r
+        ]
+        if not candidates:
+            return None
+        v = min(candidates, key=lambda v: (s[v], v))
+        return v, self.plans[v][prev.revisions[v]]
+
+    # --- world, plan, end: counted by both fleets ----------------------------------
+    def fleet_side(self, k, world_t, prev_raw, plan, end_t) -> None:
+        vid, plan_raw = plan
+        plan_t = builtins(msg.decode(msg.Plan, plan_raw))
+        plan_key = self.keys.plan(vid)
+        for family, key, template in (
+            ("world", self.keys.world, world_t),
+            ("plan", plan_key, plan_t),
+            ("end", self.keys.end, end_t),
+        ):
+            for kind in MALFORMED:
+                for _ in range(self.left(family, kind)):
+                    j = self.sent[(family, kind)]
+                    self.put(family, kind, key, malformed(family, kind, j, template))
+        for _ in range(self.left("world", "stale")):
+            r = rng("world", "stale", self.sent[("world", "stale")])
+            stale = {**world_t, "step": k - 1 - r.randrange(3)}
+            self.put("world", "stale", self.keys.world, msgspec.msgpack.encode(stale))
+        for _ in range(self.left("world", "duplicate")):
+            self.put("world", "duplicate", self.keys.world, prev_raw)
+        for _ in range(self.left("plan", "stale")):
+            r = rng("plan", "stale", self.sent[("plan", "stale")])
+            older = {**plan_t, "revision": plan_t["revision"] - 1 - r.randrange(3)}
+            self.put("plan", "stale", plan_key, msgspec.msgpack.encode(older))
+        for _ in range(self.left("plan", "duplicate")):
+            self.put("plan", "duplicate", plan_key, plan_raw)
+        others = [v for v in world_t["ids"] if v != vid] or ["fuzz-car"]
+        for _ in range(self.left("plan", "wrong_vehicle")):
+            r = rng("plan", "wrong_vehicle", self.sent[("plan", "wrong_vehicle")])
+            wrong = {**plan_t, "id": r.choice([*others, f"fuzz-car-{r.randrange(100)}"])}
+            self.put("plan", "wrong_vehicle", plan_key, msgspec.msgpack.encode(wrong))
+        for _ in range(self.left("end", "stale")):
+            r = rng("end", "stale", self.sent[("end", "stale")])
+            stale = {**end_t, "step": k - 2 - r.randrange(3)}  # fleet-1 handled k - 1
+            self.put("end", "stale", self.keys.end, msgspec.msgpack.encode(stale))
+
+    # --- answers: counted by the sim ---------------------------------------------
+    def answers(self, k: int, world: msg.World, done_t: dict, fleet1_old: bytes) -> None:
+        own = self.keys.fleet_done(TEST_FLEET)
+        other = self.keys.fleet_done(PROCESS_FLEET)
+        ghost = self.keys.fleet_done(GHOST)
+        enc = msgspec.msgpack.encode
+        for kind in MALFORMED:
+            for _ in range(self.left("done", kind)):
+                j = self.sent[("done", kind)]
+                self.put("done", kind, own, malformed("done", kind, j, done_t))
+        for _ in range(self.left("done", "stale")):
+            j = self.sent[("done", "stale")]
+            if j % 2:  # fleet-1's real answer to an earlier step, replayed
+                self.put("done", "stale", other, fleet1_old)
+            else:
+                r = rng("done", "stale", j)
+                self.put("done", "stale", own, enc({**done_t, "step": k - 1 - r.randrange(3)}))
+        for _ in range(self.left("done", "future")):
+            r = rng("done", "future", self.sent[("done", "future")])
+            self.put("done", "future", own, enc({**done_t, "step": k + 1 + r.randrange(3)}))
+        for _ in range(self.left("done", "wrong_fleet")):
+            j = self.sent[("done", "wrong_fleet")]
+            r = rng("done", "wrong_fleet", j)
+            key, name = (other, TEST_FLEET) if j % 2 else (own, r.choice([PROCESS_FLEET, GHOST]))
+            self.put("done", "wrong_fleet", key, enc({**done_t, "fleet": name}))
+        states = done_t["states"]
+        # the ghost's first answer to step k passes the answer's checks: each of its
+        # states is another fleet's vehicle (not owner); its further answers are duplicates
+        not_owner = []
+        for _ in range(self.left("state", "not_owner")):
+            r = rng("state", "not_owner", self.sent[("state", "not_owner")] + len(not_owner))
+            s = r.choice(states)
+            not_owner.append({**s, "fleet": r.choice([GHOST, TEST_FLEET, PROCESS_FLEET])})
+        ghost_answer = enc({**done_t, "fleet": GHOST, "states": not_owner})
+        self.bus.put(ghost, ghost_answer)
+        self.expect("state", "not_owner", ghost, n=len(not_owner))
+        for _ in range(self.left("done", "duplicate")):
+            self.put("done", "duplicate", ghost, ghost_answer)
+        # fleet-fuzz's answer: states to reject, its real states, then second copies
+        rows = {vid: i for i, vid in enumerate(world.ids)}
+        X = np.asarray(world.X).reshape(-1, 6)
+        first, after = [], []
+
+        def fuzz_states(kind: str, make) -> list:
+            out = []
+            for _ in range(self.left("state", kind)):
+                r = rng("state", kind, self.sent[("state", kind)] + len(out))
+                out.append(make(r, r.choice(states)))
+            self.expect("state", kind, own, n=len(out))
+            return out
+
+        def jump(r, s):
+            prev = X[rows[s["id"]]]
+            speed = max(math.hypot(s["X"][3], s["X"][4]), float(math.hypot(prev[3], prev[4])))
+            reach = (speed + self.a_bound * self.dt) * self.dt + JUMP_MARGIN_M
+            d, a = reach + 0.5 + r.uniform(0.0, 30.0), r.uniform(-math.pi, math.pi)
+            x, y = float(prev[0]) + d * math.cos(a), float(prev[1]) + d * math.sin(a)
+            return {**s, "X": [x, y, *s["X"][2:]]}
+
+        def speeding(r, s):
+            v = self.plausible + 0.5 + r.uniform(0.0, 50.0)
+            a = r.uniform(-math.pi, math.pi)
+            return {**s, "X": [*s["X"][:3], v * math.cos(a), v * math.sin(a), s["X"][5]]}
+
+        gone = sorted(set(world.left) | {"fuzz-car"})
+        first += fuzz_states(
+            "foreign_run", lambda r, s: {**s, "run": f"{s['run']}-{r.randrange(99)}"}
+        )
+        first += fuzz_states("stale", lambda r, s: {**s, "step": k - 1 - r.randrange(3)})
+        first += fuzz_states("future", lambda r, s: {**s, "step": k + 1 + r.randrange(3)})
+        first += fuzz_states(
+            "not_controlled",
+            lambda r, s: {**s, "id": r.choice([*gone, f"ghost-car-{r.randrange(100)}"])},
+        )
+        first += fuzz_states("implausible_speed", speeding)
+        first += fuzz_states("teleport_jump", jump)
+        after += fuzz_states("duplicate", lambda r, s: r.choice([s, jump(r, s), speeding(r, s)]))
+        forged = {**done_t, "states": [*first, *states, *after]}
+        self.done_pub.put(enc(forged))
+
+
+def fleet_counts(log_text: str) -> dict:
+    """The counters fleet-1 logged on the end (fleet_node.py's end handling)."""
+    found = re.findall(rf"{PROCESS_FLEET}: rejected messages (\{{.*\}})$", log_text, re.M)
+    assert len(found) == 1, log_text[-3000:]
+    return json.loads(found[0])
+
+
+def fleet_pids(fleet: str) -> list[int]:
+    """The ``cosim fleet`` processes of the fuzzed run named ``fleet`` (its children)."""
+    pattern = f"cosim fleet --run {RUN} --name {fleet} "
+    out = subprocess.run(["pgrep", "-f", pattern], capture_output=True, text=True, check=False)
+    return [int(p) for p in out.stdout.split()]
+
+
+def states(run_dir: Path) -> tuple[list[tuple[int, str]], np.ndarray]:
+    v = read_table(run_dir, "vehicles").sort_by([("step", "ascending"), ("id", "ascending")])
+    keys = list(zip(v["step"].to_pylist(), v["id"].to_pylist(), strict=True))
+    return keys, np.stack([v[c].to_numpy() for c in STATE_COLUMNS], 1)
 
 
 @pytest.fixture(scope="module")
-def runs(tmp_path_factory):
+def fuzzed(tmp_path_factory):
+    """Run the fuzzed run (and, alongside, the clean one); what was sent and counted."""
     base = tmp_path_factory.mktemp("fuzz")
-    fuzzed = start(base / "fuzzed", RUN_UNTIL_S, "--run", RUN, "-l", f"tcp/127.0.0.1:{PORT}")
-    bus = Bus(BusConfig(listen=(), connect=(f"tcp/127.0.0.1:{PORT}",)))
-    end = time.monotonic() + 120
-    bus.open()
-    alive = bus.watch_liveliness(KEYS.alive("fleet-0"))
-    while alive.get(timeout=1.0) is None:  # the run's fleet is up: the run is on the bus
-        if fuzzed.poll() is not None or time.monotonic() > end:
-            fuzzed.kill()
-            pytest.fail(f"the fuzzed run never came up: {fuzzed.communicate()[1][-2000:]}")
-    sent: dict[str, int] = {}
-    yield bus, sent, base, fuzzed
-    bus.close()
-    if fuzzed.poll() is None:
-        fuzzed.kill()
+    port = free_port()
+    keys = Keys(RUN)
+    wall0 = time.monotonic()
+    clean = start(base / "clean", "--fleets", "2")
+    proc = start(base / "fuzzed", "--fleets", "2", "--run", RUN, "-l", f"tcp/127.0.0.1:{port}")
+    try:
+        # the sim waits for 2 fleets before its first step; the test's takes fleet-2's place
+        # (a fleet joining a running run may answer a step the sim did not wait for it
+        # in: that answer would be counted stale, or not, by timing)
+        end = time.monotonic() + UP_TIMEOUT_S
+        while not (pids := fleet_pids(TEST_FLEET)):
+            assert proc.poll() is None and time.monotonic() < end, tail(base / "fuzzed")
+            time.sleep(SPAWN_POLL_S)
+        for pid in pids:
+            os.kill(pid, signal.SIGKILL)
+        with Bus(BusConfig(listen=(), connect=(f"tcp/127.0.0.1:{port}",))) as bus:
+            end = time.monotonic() + UP_TIMEOUT_S
+            payload = None
+            while payload is None and time.monotonic() < end and proc.poll() is None:
+                payload = bus.fetch(keys.scenario, timeout=2.0)
+            assert payload is not None, "the fuzzed run never came up: " + tail(base / "fuzzed")
+            with tempfile.TemporaryDirectory() as tmp:  # the scenario as cosim fleet loads it
+                (Path(tmp) / "config.json").write_text(payload.decode())
+                scenario = load_scenario(Path(tmp) / "config.json")
+            fuzzer = Fuzzer(bus, keys, scenario)
+            fleet = make_fleet(scenario, scenario.cbf_enabled)
+            fleet.warm_up()
+            node = FleetNode(bus, keys, TEST_FLEET, fleet, scenario.run.dt_sumo)
+            fuzzer.node, fuzzer.done_pub = node, node.done_pub
+            node.done_pub = SimpleNamespace(put=fuzzer.answer)  # its answers go through here
+            real_step = node.step
+
+            def step(world: msg.World) -> None:
+                fuzzer.stepped(world)
+                real_step(world)
+
+            node.step = step
+            end = time.monotonic() + RUN_TIMEOUT_S
+            while node.ended is None:
+                node.pump(timeout=0.2)
+                assert time.monotonic() < end, "the fuzzed run did not end in time"
+                assert proc.poll() is None or node.ended is not None, tail(base / "fuzzed")
+            node.pump()  # whatever came with the end
+            counted_here = node.rejected.as_dict()
+            expected_here = fuzzer.expected_counts(TEST_FLEET)
+        code = proc.wait(timeout=RUN_TIMEOUT_S)
+        clean_code = clean.wait(timeout=RUN_TIMEOUT_S)
+    finally:
+        for p in (proc, clean):
+            if p.poll() is None:
+                p.kill()
+    return {
+        "base": base,
+        "fuzzer": fuzzer,
+        "code": code,
+        "clean_code": clean_code,
+        "here": (counted_here, expected_here),
+        "wall_s": time.monotonic() - wall0,
+    }
 
 
-@pytest.mark.parametrize("kind", list(VALID))
-def test_fuzz_one_message_type(runs, kind) -> None:
-    bus, sent, *_ = runs
-    key, valid = VALID[kind]
-    publisher = bus.publisher(key)
-    sent[kind] = 0
-
-    @settings(
-        max_examples=N_PER_TYPE,
-        deadline=None,
-        database=None,
-        suppress_health_check=list(HealthCheck),
-    )
-    @given(mutations(valid))
-    def fuzz(payload: bytes) -> None:
-        publisher.put(HUGE_PAYLOAD if payload == HUGE else payload)
-        sent[kind] += 1
-
-    fuzz()
-    assert sent[kind] >= N_PER_TYPE
-
-
-def test_run_survived_counted_everything_and_is_unchanged(runs) -> None:
-    bus, sent, base, fuzzed = runs
-    assert bus.alive(KEYS.alive("sim")), "the fuzzed run ended before the fuzzing did"
-    fuzzed.send_signal(signal.SIGINT)  # a partial run: its report is still written
-    assert fuzzed.wait(timeout=RUN_TIMEOUT_S) == 1, fuzzed.stderr.read()[-2000:]
-    steps = len(read_table(base / "fuzzed", "steps"))
-    assert steps > 0
-    clean = start(base / "clean", f"{steps * 0.1:.1f}")  # same steps, after: no shared cores
-    assert clean.wait(timeout=RUN_TIMEOUT_S) in (0, 1)
+def test_every_fuzzed_message_is_counted_by_its_reason(fuzzed) -> None:
+    fuzzer: Fuzzer = fuzzed["fuzzer"]
+    base = fuzzed["base"]
     report = json.loads((base / "fuzzed" / "report.json").read_text())
-    assert report["complete"] is False and report["pass"] is False  # interrupted: partial
-    rejected = report["rejected_messages"]
-    for kind, (node, key_class) in COUNTED_BY.items():
-        counted = sum(rejected.get(node, {}).get(key_class, {}).values())
-        assert counted == sent[kind], (kind, rejected.get(node))
+    log_text = (base / "fuzzed" / "fleets" / f"{PROCESS_FLEET}.log").read_text()
+    rows = [
+        (family, kind, reason, fuzzer.by_reason[(family, kind, reason)])
+        for (family, kind, reason) in sorted(fuzzer.by_reason)
+    ]
+    table = "\n".join(f"{f:6} {k:18} {r:18} {n:6}" for f, k, r, n in rows)
+    (base / "fuzz_table.txt").write_text(
+        f"{table}\nfuzzed steps {fuzzer.fuzzed_steps}, wall {fuzzed['wall_s']:.0f} s, "
+        f"oversized puts {fuzzer.oversized_s:.1f} s\n"
+    )
+    print(f"\n{table}\nfuzzed steps {fuzzer.fuzzed_steps}, wall {fuzzed['wall_s']:.0f} s")
+    assert report["complete"], tail(fuzzed["base"] / "fuzzed")
+    assert all(fuzzer.sent[fk] == QUOTA for fk in TABLE), [
+        fk for fk in TABLE if fuzzer.sent[fk] != QUOTA
+    ]
+    assert report["timing"]["deadline_misses"] == 0 and report["timing"]["handovers"] == 0
+    assert report["timing"]["fleet_events"]["fleet_down"] == 0
+    # fleet-1 ended on the sim's end, not on a fuzzed one
+    assert f"run {RUN!r} ended (complete)" in log_text, log_text[-3000:]
+    counted = {
+        "sim": report["rejected_messages"]["sim"],
+        PROCESS_FLEET: fleet_counts(log_text),
+        TEST_FLEET: fuzzed["here"][0],
+    }
+    for node, got in counted.items():
+        assert got == fuzzer.expected_counts(node), node
 
-    def xy(d):
-        v = read_table(d, "vehicles")
-        v = v.filter(v["automated"])
-        keys = list(zip(v["step"].to_pylist(), v["id"].to_pylist(), strict=True))
-        return dict(zip(keys, np.stack([v["x"].to_numpy(), v["y"].to_numpy()], 1), strict=True))
 
-    a, b = xy(base / "fuzzed"), xy(base / "clean")
-    assert a.keys() == b.keys()
-    assert max(float(np.hypot(*(a[k] - b[k]))) for k in a) <= EQUIVALENCE_TOL_M
+def test_the_fuzzed_run_is_the_clean_run(fuzzed) -> None:
+    """Every state of every vehicle equal to the last bit to a clean --fleets 2 run's."""
+    base = fuzzed["base"]
+    assert fuzzed["code"] == fuzzed["clean_code"], tail(fuzzed["base"] / "fuzzed")
+    keys_a, a = states(base / "fuzzed")
+    keys_b, b = states(base / "clean")
+    assert keys_a == keys_b
+    both_nan = np.isnan(a) & np.isnan(b)  # NaN (a SUMO-driven vehicle's jerk) equals NaN
+    diff = np.where(both_nan, 0.0, np.nan_to_num(np.abs(a - b), nan=np.inf))
+    assert diff.max(initial=0.0) <= EQUIVALENCE_TOL, keys_a[int(np.argmax(diff.max(axis=1)))]
