@@ -1,33 +1,36 @@
 """Fuzz a live distributed run with fixed quotas per mutation kind, each counted by reason.
 
-The fuzzed run is ``cosim run four_way --fleets 1`` (the sim in one process, fleet
-``fleet-1`` in another) joined by a second fleet, ``fleet-fuzz``, that this test hosts:
-a real :class:`~cosim.runtime.fleet_node.FleetNode` whose answer (``fleet/fleet-fuzz/done``)
-the test takes before it goes out. The sim waits for every live fleet's answer, so
-while the test holds its answer to step k the sim is in step k: everything the test
-sends before that answer (on the same session, so in order) is judged at step k. At
-each fuzzed step the test mutates the live messages of that step: world k (and k - 1),
-the plans the fleets hold, fleet-1's previous answer and its own fleet's answer to k;
-it then sends its answer with its real states last, preceded by states that must be
-rejected one by one (implausible speed, teleport jump, stale, future, foreign run,
-not controlled) and followed by second copies (duplicate); another name,
-``fleet-ghost``, answers for fleet-fuzz's vehicles (not owner) and answers twice
-(duplicate). ``fuzz_testlib.TABLE`` maps every (family, kind) to the reason the
-receiving node must count; ``QUOTA`` messages (or states) of each are sent.
+The fuzzed run is ``cosim run four_way --fleets 2``: the sim in one process, fleet-1 in
+another, and fleet-2 hosted by this test (the spawned fleet-2 is killed as it starts,
+before it opens a session; the sim waits for both fleets before its first step, so
+neither joins a running run). fleet-2 is a real
+:class:`~cosim.runtime.fleet_node.FleetNode` whose answer (``fleet/fleet-2/done``) the
+test takes before it goes out. The sim waits for every live fleet's answer, so while
+the test holds its answer to step k the sim is in step k: everything the test sends
+before that answer (on the same session, so in order) is judged at step k. At each of
+``FUZZ_STEPS`` steps the test mutates that step's live messages: world k (and k - 1),
+a plan both fleets hold, fleet-1's answer to an earlier step, an end built from world
+k's header, and its own fleet's answer to k. It then sends that answer with its real
+states, preceded by states that must each be rejected (implausible speed, teleport
+jump, stale, future, foreign run, not controlled) and followed by second copies
+(duplicate); a third name, ``fleet-ghost`` (no token, no vehicle), answers for fleet-2's
+vehicles (not owner) and answers again (duplicate). ``fuzz_testlib.TABLE`` maps every
+(family, kind) to the reason the receiving node must count; ``QUOTA`` messages (or
+states) of each are sent, every one generated from a seeded ``random.Random``.
 
-Afterwards: the run completed with no deadline missed and no handover, fleet-1 ended
-on the sim's end (not on one of the fuzzed ones), every node's counters (the sim's from
-report.json, fleet-1's from the line its end handling logs, fleet-fuzz's in this
-process) equal exactly what was sent per key and reason, and every state of every
-vehicle equals a clean ``--fleets 2`` run's with the same seed (tolerance 0).
+Afterwards: the run completed with no deadline missed, no handover and no fleet lost;
+fleet-1 ended on the sim's end, not on a fuzzed one; each node's counters (the sim's
+in report.json, fleet-1's in the line its end handling logs, since a fleet process's
+counters are in no report; fleet-2's in this process) equal exactly, per key class and
+reason, what was sent; every state of every vehicle equals a clean ``--fleets 2`` run's
+with the same seed (tolerance 0).
 
-Broken variants it catches (each tried once, see the commit note): a fleet that ends on
-an end message of a foreign run (fleet_node.py before c293fc8) fails: fleet-1 leaves
-at the first fuzzed end, the sim hands its vehicles over, and the counts and the
-trajectories differ. A sim accepting a state from a fleet that does not own the
-vehicle (``_accept`` without its owner check) fails the counts (not_owner short) and
-the trajectories (the ghost's copies are taken as the vehicle's state, its owner's
-answer counted duplicate).
+Broken variants it catches: a fleet that ends on any decodable end message (the end
+handling before c293fc8) fails: fleet-1 and fleet-2 leave at the first fuzzed end of a
+foreign run, the sim loses both fleets and hands the vehicles to SUMO (counts short,
+fleet_down events, trajectories differ). A sim that accepts a state from a fleet that
+does not own the vehicle (``SimNode._accept`` without its owner check) would take the
+ghost's copies: not_owner is short, and the owner's real states are counted duplicate.
 """
 
 from __future__ import annotations
@@ -64,7 +67,7 @@ from cosim.scenario.loader import load_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIO = "four_way"
-RUN_S = 45  # simulated seconds; the fuzzing takes FUZZ_STEPS of them once fleet-fuzz has vehicles
+RUN_S = 45  # simulated seconds; the fuzzing takes FUZZ_STEPS of them once fleet-2 has vehicles
 QUOTA = 1000  # messages (or states) of every (family, kind) of fuzz_testlib.TABLE
 PER_STEP = 5  # of each (family, kind) per fuzzed step
 FUZZ_STEPS = QUOTA // PER_STEP
@@ -134,7 +137,7 @@ def builtins(m: msgspec.Struct) -> dict:
 
 
 class Fuzzer:
-    """Takes fleet-fuzz's answers (its ``done_pub``) and sends each step's fuzz before it."""
+    """Takes fleet-2's answers (its ``done_pub``) and sends each step's fuzz before it."""
 
     def __init__(self, bus: Bus, keys: Keys, scenario) -> None:
         self.bus, self.keys = bus, keys
@@ -146,13 +149,13 @@ class Fuzzer:
         self.fleet1_inbox = remote_inbox(bus, keys.fleet_done(PROCESS_FLEET), self._keep)
         self.plans: dict[str, dict[int, bytes]] = {}  # vehicle -> revision -> real payload
         self.fleet1: dict[int, bytes] = {}  # step -> fleet-1's real answer
-        self.worlds: dict[int, msg.World] = {}  # the worlds fleet-fuzz stepped on
+        self.worlds: dict[int, msg.World] = {}  # the worlds fleet-2 stepped on
         self.sent: Counter[tuple[str, str]] = Counter()  # (family, kind) -> messages/states
         self.expected: dict[str, Counter] = {n: Counter() for n in ("sim", *FLEETS)}
         self.by_reason: Counter[tuple[str, str, str]] = Counter()  # (family, kind, reason)
         self.fuzzed_steps = 0
         self.oversized_s = 0.0  # wall seconds spent putting oversized payloads
-        self.done_pub = None  # fleet-fuzz's real publisher
+        self.done_pub = None  # fleet-2's real publisher
         self.node: FleetNode | None = None
 
     # --- bookkeeping ---------------------------------------------------------------
@@ -186,13 +189,13 @@ class Fuzzer:
             out.setdefault(key, {})[reason] = n
         return out
 
-    # --- hooks on fleet-fuzz ------------------------------------------------------
+    # --- hooks on fleet-2 ------------------------------------------------------
     def stepped(self, world: msg.World) -> None:
         self.worlds[world.step] = world
         self.worlds.pop(world.step - 3, None)
 
     def answer(self, payload: bytes) -> None:
-        """fleet-fuzz's answer: fuzz for its step first, then the answer (forged)."""
+        """fleet-2's answer: fuzz for its step first, then the answer (forged)."""
         for _, raw in self.plan_inbox.drain():
             p = msg.decode(msg.Plan, raw)
             self.plans.setdefault(p.id, {})[p.revision] = raw
@@ -220,7 +223,7 @@ class Fuzzer:
         still controlled at k (the one farthest from its release), and its payload."""
         controlled = {v for v, c in zip(world.ids, world.controlled, strict=True) if c}
         s = dict(zip(world.ids, world.s, strict=True))
-        held = self.node._plans  # fleet-fuzz joined later than fleet-1: not every plan
+        held = self.node._plans  # fleet-2 joined later than fleet-1: not every plan
         candidates = [
             v
             for v, r in prev.revisions.items()
@@ -309,7 +312,7 @@ class Fuzzer:
         self.expect("state", "not_owner", ghost, n=len(not_owner))
         for _ in range(self.left("done", "duplicate")):
             self.put("done", "duplicate", ghost, ghost_answer)
-        # fleet-fuzz's answer: states to reject, its real states, then second copies
+        # fleet-2's answer: states to reject, its real states, then second copies
         rows = {vid: i for i, vid in enumerate(world.ids)}
         X = np.asarray(world.X).reshape(-1, 6)
         first, after = [], []
@@ -355,8 +358,8 @@ class Fuzzer:
 def fleet_counts(log_text: str) -> dict:
     """The counters fleet-1 logged on the end (fleet_node.py's end handling)."""
     found = re.findall(rf"{PROCESS_FLEET}: rejected messages (\{{.*\}})$", log_text, re.M)
-    assert len(found) == 1, log_text[-3000:]
-    return json.loads(found[0])
+    assert len(found) <= 1, log_text[-3000:]
+    return json.loads(found[0]) if found else {}
 
 
 def fleet_pids(fleet: str) -> list[int]:
@@ -438,21 +441,34 @@ def fuzzed(tmp_path_factory):
 
 
 def test_every_fuzzed_message_is_counted_by_its_reason(fuzzed) -> None:
+    """Per node, key and reason: counted == sent (fuzz_table.txt in the test's folder)."""
     fuzzer: Fuzzer = fuzzed["fuzzer"]
     base = fuzzed["base"]
     report = json.loads((base / "fuzzed" / "report.json").read_text())
     log_text = (base / "fuzzed" / "fleets" / f"{PROCESS_FLEET}.log").read_text()
-    rows = [
-        (family, kind, reason, fuzzer.by_reason[(family, kind, reason)])
-        for (family, kind, reason) in sorted(fuzzer.by_reason)
-    ]
-    table = "\n".join(f"{f:6} {k:18} {r:18} {n:6}" for f, k, r, n in rows)
-    (base / "fuzz_table.txt").write_text(
-        f"{table}\nfuzzed steps {fuzzer.fuzzed_steps}, wall {fuzzed['wall_s']:.0f} s, "
-        f"oversized puts {fuzzer.oversized_s:.1f} s\n"
+    counted = {
+        "sim": report["rejected_messages"]["sim"],
+        PROCESS_FLEET: fleet_counts(log_text),
+        TEST_FLEET: fuzzed["here"][0],
+    }
+    lines = [f"{'family':6} {'kind':18} {'reason':18} {'sent':>6}"]
+    lines += [f"{f:6} {k:18} {r:18} {n:6}" for (f, k, r), n in sorted(fuzzer.by_reason.items())]
+    lines.append(f"\n{'node':8} {'key class':34} {'reason':18} {'sent':>6} {'counted':>7}")
+    for node, got in counted.items():
+        want = fuzzer.expected_counts(node)
+        for key in sorted(set(want) | set(got)):
+            for reason in sorted(set(want.get(key, {})) | set(got.get(key, {}))):
+                short = key.replace(f"cosim/{RUN}/", "")
+                a, b = want.get(key, {}).get(reason, 0), got.get(key, {}).get(reason, 0)
+                lines.append(f"{node:8} {short:34} {reason:18} {a:6} {b:7}")
+    lines.append(
+        f"\nfuzzed steps {fuzzer.fuzzed_steps}, wall {fuzzed['wall_s']:.0f} s "
+        f"(both runs), oversized puts {fuzzer.oversized_s:.1f} s"
     )
-    print(f"\n{table}\nfuzzed steps {fuzzer.fuzzed_steps}, wall {fuzzed['wall_s']:.0f} s")
-    assert report["complete"], tail(fuzzed["base"] / "fuzzed")
+    table = "\n".join(lines)
+    (base / "fuzz_table.txt").write_text(table + "\n")
+    print(f"\n{table}")
+    assert report["complete"], tail(base / "fuzzed")
     assert all(fuzzer.sent[fk] == QUOTA for fk in TABLE), [
         fk for fk in TABLE if fuzzer.sent[fk] != QUOTA
     ]
@@ -460,11 +476,6 @@ def test_every_fuzzed_message_is_counted_by_its_reason(fuzzed) -> None:
     assert report["timing"]["fleet_events"]["fleet_down"] == 0
     # fleet-1 ended on the sim's end, not on a fuzzed one
     assert f"run {RUN!r} ended (complete)" in log_text, log_text[-3000:]
-    counted = {
-        "sim": report["rejected_messages"]["sim"],
-        PROCESS_FLEET: fleet_counts(log_text),
-        TEST_FLEET: fuzzed["here"][0],
-    }
     for node, got in counted.items():
         assert got == fuzzer.expected_counts(node), node
 
