@@ -223,7 +223,7 @@ class Fuzzer:
         still controlled at k (the one farthest from its release), and its payload."""
         controlled = {v for v, c in zip(world.ids, world.controlled, strict=True) if c}
         s = dict(zip(world.ids, world.s, strict=True))
-        held = self.node._plans  # fleet-2 joined later than fleet-1: not every plan
+        held = self.node._plans  # what fleet-2 holds (fleet-1 has every plan since its start)
         candidates = [
             v
             for v, r in prev.revisions.items()
