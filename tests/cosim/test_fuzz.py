@@ -26,11 +26,12 @@ reason, what was sent; every state of every vehicle equals a clean ``--fleets 2`
 with the same seed (tolerance 0).
 
 Broken variants it catches: a fleet that ends on any decodable end message (the end
-handling before c293fc8) fails: fleet-1 and fleet-2 leave at the first fuzzed end of a
-foreign run, the sim loses both fleets and hands the vehicles to SUMO (counts short,
-fleet_down events, trajectories differ). A sim that accepts a state from a fleet that
-does not own the vehicle (``SimNode._accept`` without its owner check) would take the
-ghost's copies: not_owner is short, and the owner's real states are counted duplicate.
+handling before c293fc8; tried once, 2026-12-21): both fleets left on the first fuzzed
+end (fleet-1: "ended (complete); 47 steps answered" of 450), the vehicles fell back to
+SUMO; "fuzzed steps 1", the quotas unmet, and the trajectories differed from step 48
+(N_S_1.0). A sim that accepts a state from a fleet that does not own the vehicle
+(``SimNode._accept`` without its owner check) would take the ghost's copies: not_owner
+short, the owner's real states counted duplicate.
 """
 
 from __future__ import annotations
@@ -423,6 +424,7 @@ def fuzzed(tmp_path_factory):
                 assert proc.poll() is None or node.ended is not None, tail(base / "fuzzed")
             node.pump()  # whatever came with the end
             counted_here = node.rejected.as_dict()
+            fleet2_steps = node.steps
             expected_here = fuzzer.expected_counts(TEST_FLEET)
         code = proc.wait(timeout=RUN_TIMEOUT_S)
         clean_code = clean.wait(timeout=RUN_TIMEOUT_S)
@@ -436,6 +438,7 @@ def fuzzed(tmp_path_factory):
         "code": code,
         "clean_code": clean_code,
         "here": (counted_here, expected_here),
+        "fleet2_steps": fleet2_steps,
         "wall_s": time.monotonic() - wall0,
     }
 
@@ -474,8 +477,10 @@ def test_every_fuzzed_message_is_counted_by_its_reason(fuzzed) -> None:
     ]
     assert report["timing"]["deadline_misses"] == 0 and report["timing"]["handovers"] == 0
     assert report["timing"]["fleet_events"]["fleet_down"] == 0
-    # fleet-1 ended on the sim's end, not on a fuzzed one
-    assert f"run {RUN!r} ended (complete)" in log_text, log_text[-3000:]
+    # fleet-1 ended on the sim's end (after answering every step), not on a fuzzed one
+    ended = f"run {RUN!r} ended (complete); {report['steps']} steps answered"
+    assert ended in log_text, log_text[-3000:]
+    assert fuzzed["fleet2_steps"] == report["steps"]
     for node, got in counted.items():
         assert got == fuzzer.expected_counts(node), node
 
