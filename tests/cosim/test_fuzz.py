@@ -76,7 +76,9 @@ FUZZ_STEPS = QUOTA // PER_STEP
 # (2 shared cores, a fleet in this busy process); a missed deadline fails the test
 DEADLINE_S = 60.0
 RUN_TIMEOUT_S = 900  # hard bound on one run process
-UP_TIMEOUT_S = 180.0  # hard bound on the run and its fleet coming up
+# wall seconds for the fleets to come up (a cold numba cache compiles the kernels: minutes)
+FLEET_TIMEOUT_S = 600.0
+UP_TIMEOUT_S = FLEET_TIMEOUT_S  # hard bound on the run and the spawned fleet coming up
 EQUIVALENCE_TOL = 0.0  # junk must not change a bit (distributed runs are bit-identical)
 STATE_COLUMNS = ("x", "y", "psi", "vx", "vy", "omega", "a", "delta", "jerk", "steer_rate")
 PROCESS_FLEET = "fleet-1"  # spawned by cosim run --fleets 2
@@ -112,6 +114,8 @@ def start(out: Path, *extra: str) -> subprocess.Popen:
                 str(out),
                 "--deadline",
                 str(DEADLINE_S),
+                "--fleet-timeout",
+                str(FLEET_TIMEOUT_S),
                 *extra,
             ],
             cwd=ROOT,
