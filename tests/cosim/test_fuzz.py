@@ -25,13 +25,15 @@ counters are in no report; fleet-2's in this process) equal exactly, per key cla
 reason, what was sent; every state of every vehicle equals a clean ``--fleets 2`` run's
 with the same seed (tolerance 0).
 
-Broken variants it catches: a fleet that ends on any decodable end message (the end
-handling before c293fc8; tried once, 2026-12-21): both fleets left on the first fuzzed
-end (fleet-1: "ended (complete); 47 steps answered" of 450), the vehicles fell back to
-SUMO; "fuzzed steps 1", the quotas unmet, and the trajectories differed from step 48
-(N_S_1.0). A sim that accepts a state from a fleet that does not own the vehicle
-(``SimNode._accept`` without its owner check) would take the ghost's copies: not_owner
-short, the owner's real states counted duplicate.
+Broken variants it catches (each tried once, 2026-12-21): a fleet that ends on any
+decodable end message (the end handling before c293fc8): both fleets left on the first
+fuzzed end (fleet-1: "ended (complete); 47 steps answered" of 450), the vehicles fell
+back to SUMO; "fuzzed steps 1", the quotas unmet, the trajectories differ from step 48
+(N_S_1.0). A sim that takes a state from a fleet that does not own the vehicle
+(``SimNode._accept`` without its owner check, in a throw-away copy of the tree): the
+ghost's nudged copies were taken (sim counters: ghost not_owner 0 of 1000, duplicate
+3248 instead of 1000 on fleet-2's key) and the trajectories differ from step 127
+(N_S_1.0, by 5.0e-2 m).
 """
 
 from __future__ import annotations
@@ -87,6 +89,9 @@ SPAWN_POLL_S = 0.01  # the spawned fleet-2 is killed within this of its start (i
 # import before it opens a session)
 GHOST = "fleet-ghost"  # a name with no token and no vehicle
 FLEETS = (PROCESS_FLEET, TEST_FLEET)
+# m: states to be rejected for their header or owner are the real ones moved by this much
+# (plausible), so a node that took one in place of the real state changes the trajectory
+NUDGE_M = (0.01, 0.05)
 RUN = f"fuzz-{os.getpid()}"
 pytestmark = pytest.mark.slow
 
@@ -305,13 +310,23 @@ class Fuzzer:
             key, name = (other, TEST_FLEET) if j % 2 else (own, r.choice([PROCESS_FLEET, GHOST]))
             self.put("done", "wrong_fleet", key, enc({**done_t, "fleet": name}))
         states = done_t["states"]
+
         # the ghost's first answer to step k passes the answer's checks: each of its
         # states is another fleet's vehicle (not owner); its further answers are duplicates
+        def nudged(r, s: dict) -> dict:
+            """``s`` moved by 1-5 cm: taken in place of the real state, it moves the vehicle."""
+            d, a = r.uniform(*NUDGE_M), r.uniform(-math.pi, math.pi)
+            return {
+                **s,
+                "X": [s["X"][0] + d * math.cos(a), s["X"][1] + d * math.sin(a), *s["X"][2:]],
+            }
+
         not_owner = []
         for _ in range(self.left("state", "not_owner")):
             r = rng("state", "not_owner", self.sent[("state", "not_owner")] + len(not_owner))
             s = r.choice(states)
-            not_owner.append({**s, "fleet": r.choice([GHOST, TEST_FLEET, PROCESS_FLEET])})
+            fleet = r.choice([GHOST, TEST_FLEET, PROCESS_FLEET])
+            not_owner.append({**nudged(r, s), "fleet": fleet})
         ghost_answer = enc({**done_t, "fleet": GHOST, "states": not_owner})
         self.bus.put(ghost, ghost_answer)
         self.expect("state", "not_owner", ghost, n=len(not_owner))
@@ -345,10 +360,12 @@ class Fuzzer:
 
         gone = sorted(set(world.left) | {"fuzz-car"})
         first += fuzz_states(
-            "foreign_run", lambda r, s: {**s, "run": f"{s['run']}-{r.randrange(99)}"}
+            "foreign_run", lambda r, s: {**nudged(r, s), "run": f"{s['run']}-{r.randrange(99)}"}
         )
-        first += fuzz_states("stale", lambda r, s: {**s, "step": k - 1 - r.randrange(3)})
-        first += fuzz_states("future", lambda r, s: {**s, "step": k + 1 + r.randrange(3)})
+        first += fuzz_states("stale", lambda r, s: {**nudged(r, s), "step": k - 1 - r.randrange(3)})
+        first += fuzz_states(
+            "future", lambda r, s: {**nudged(r, s), "step": k + 1 + r.randrange(3)}
+        )
         first += fuzz_states(
             "not_controlled",
             lambda r, s: {**s, "id": r.choice([*gone, f"ghost-car-{r.randrange(100)}"])},
@@ -498,4 +515,8 @@ def test_the_fuzzed_run_is_the_clean_run(fuzzed) -> None:
     assert keys_a == keys_b
     both_nan = np.isnan(a) & np.isnan(b)  # NaN (a SUMO-driven vehicle's jerk) equals NaN
     diff = np.where(both_nan, 0.0, np.nan_to_num(np.abs(a - b), nan=np.inf))
-    assert diff.max(initial=0.0) <= EQUIVALENCE_TOL, keys_a[int(np.argmax(diff.max(axis=1)))]
+    bad = diff.max(axis=1, initial=0.0) > EQUIVALENCE_TOL
+    assert not bad.any(), (
+        f"{int(bad.sum())} of {len(keys_a)} vehicle-steps differ, first at (step, id) = "
+        f"{keys_a[int(np.argmax(bad))]}, by up to {diff.max():.3e}"
+    )
