@@ -1,0 +1,203 @@
+r"""Rejoin governor (ours): a feasible way back to the reference after a large error.
+
+Why. The NR flow closes the *predicted* error over the horizon ``T``. Far from the
+reference (from rest on a moving reference, metres off, a large heading error)
+that asks for inputs far beyond their bounds; the integrated input saturates,
+braking starts on the line ``e + T edot = 0`` (much too late for a speed
+difference of metres per second) and the loop overshoots into a bang-bang limit
+cycle, or spins in a turn. No (T, alpha) of the sweep is both accurate and safe
+(``bench/tracker_robust_sweep.py``, docs/tracker.md). The cure here is the
+planner's own one, made local: track a reference that starts where the vehicle
+is and joins ``r(t)`` within the limits.
+
+What. Per vehicle an offset ``d(s)`` (world frame, 2 components), ``s`` the time
+since the rejoin began, added to the window the inner law sees::
+
+    r~(t + tau) = r(t + tau) + d(s + tau),   rdot~ = rdot + d'(s + tau)
+
+``d`` is the minimum-jerk quintic from the measured error
+``d(0) = p - r(t)``, ``d'(0) = v - rdot(t)``, ``d''(0) = 0`` to rest at
+``d = d' = d'' = 0`` after ``T_j``; it is zero afterwards. ``T_j`` is the
+shortest duration whose bound on the offset's acceleration stays within
+``accel_budget``: with the basis maxima ``max|p''| = 10 / sqrt(3)`` and
+``max|q''| = 3.94`` of the position and velocity shapes,
+``accel_budget T_j^2 - |d'(0)| q'' T_j - |d(0)| p'' = 0``, at least ``min_duration``.
+
+When. A rejoin starts when the measured position is more than ``trigger_m`` from
+the reference the inner law currently tracks (``r~(t)``), or its velocity more
+than ``trigger_mps`` from ``rdot~(t)``. Within those bounds the inner law runs
+unchanged (on the reference, every published-figure case is untouched).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from tracker.batch_law import BatchLaw, RefWindow
+from tracker.errors import ParameterError
+
+P2_MAX = 10.0 / math.sqrt(3.0)  # max |p''| of p(s) = 1 - 10 s^3 + 15 s^4 - 6 s^5
+Q2_MAX = 3.94  # max |q''| of q(s) = s - 6 s^3 + 8 s^4 - 3 s^5 (at s = 0.243)
+WINDOW_BACK_S = 12.0  # s of reference behind t the time warp may reach
+WINDOW_STEP_S = 0.05  # s between window samples
+MOVING_MPS = 0.5  # m/s: below this reference speed no time warp (the path has no direction)
+
+
+@dataclass(frozen=True)
+class RejoinParams:
+    """Rejoin governor settings.
+
+    Parameters
+    ----------
+    trigger_m : float
+        Position error [m] that starts a rejoin.
+    trigger_mps : float
+        Velocity error [m/s] that starts a rejoin.
+    accel_budget : float
+        Bound [m/s^2] on the offset's acceleration (added to the reference's own).
+    min_duration : float
+        Shortest rejoin [s].
+    """
+
+    trigger_m: float = 0.5
+    trigger_mps: float = 1.5
+    accel_budget: float = 2.0
+    min_duration: float = 3.0
+
+    def __post_init__(self) -> None:
+        for name in ("trigger_m", "trigger_mps", "accel_budget", "min_duration"):
+            v = getattr(self, name)
+            if not (isinstance(v, int | float) and math.isfinite(v) and v > 0):
+                raise ParameterError(f"RejoinParams.{name} = {v!r}: expected a finite number > 0")
+
+
+def rejoin_duration(
+    d0: np.ndarray, v0: np.ndarray, lag_speed: np.ndarray, rp: RejoinParams
+) -> np.ndarray:
+    """``T_j`` [s] for offsets ``d0`` (N, 2) [m], offset rates ``v0`` (N, 2) [m/s]
+    and along-track speed deficits ``lag_speed`` (N,) [m/s] (the time warp's)."""
+    D = np.hypot(d0[:, 0], d0[:, 1]) * P2_MAX
+    V = (np.hypot(v0[:, 0], v0[:, 1]) + lag_speed) * Q2_MAX
+    a = rp.accel_budget
+    return np.maximum(rp.min_duration, (V + np.sqrt(V * V + 4.0 * a * D)) / (2.0 * a))
+
+
+def hermite(tau: np.ndarray, P: np.ndarray, V: np.ndarray, tq: np.ndarray):
+    """Cubic Hermite interpolation of window samples at offsets ``tq`` (N, M).
+
+    ``tau`` (H,) increasing, ``P``/``V`` (N, H, 2). Queries outside the window are
+    clamped to its ends. Returns position and velocity (N, M, 2).
+    """
+    tq = np.clip(tq, tau[0], tau[-1])
+    j = np.clip(np.searchsorted(tau, tq, side="right") - 1, 0, len(tau) - 2)
+    h = (tau[j + 1] - tau[j])[..., None]
+    u = (tq - tau[j])[..., None] / h
+    n = np.arange(P.shape[0])[:, None]
+    p0, p1, v0, v1 = P[n, j], P[n, j + 1], V[n, j] * h, V[n, j + 1] * h
+    u2, u3 = u * u, u * u * u
+    pos = (
+        (2 * u3 - 3 * u2 + 1) * p0
+        + (u3 - 2 * u2 + u) * v0
+        + (-2 * u3 + 3 * u2) * p1
+        + (u3 - u2) * v1
+    )
+    vel = (
+        (6 * u2 - 6 * u) * p0
+        + (3 * u2 - 4 * u + 1) * v0
+        + (-6 * u2 + 6 * u) * p1
+        + (3 * u2 - 2 * u) * v1
+    ) / h
+    return pos, vel
+
+
+def _quintic(x0: np.ndarray, v0: np.ndarray, Tj: np.ndarray, s: np.ndarray):
+    """Minimum-jerk quintic from (x0, v0, 0) to rest at Tj: value and rate at s (N, M)."""
+    sig = np.clip(s / Tj[:, None], 0.0, 1.0)
+    s2, s3 = sig * sig, sig * sig * sig
+    p = 1.0 - 10.0 * s3 + 15.0 * s3 * sig - 6.0 * s3 * s2
+    dp = (-30.0 * s2 + 60.0 * s3 - 30.0 * s2 * s2) / Tj[:, None]
+    q = sig - 6.0 * s3 + 8.0 * s3 * sig - 3.0 * s3 * s2
+    dq = 1.0 - 18.0 * s2 + 32.0 * s3 - 15.0 * s2 * s2
+    T = Tj[:, None]
+    return x0[:, None] * p + v0[:, None] * T * q, x0[:, None] * dp + v0[:, None] * dq
+
+
+class Rejoin:
+    """Wrap any :class:`~tracker.batch_law.BatchLaw` with the rejoin governor.
+
+    The window it asks for covers ``-WINDOW_BACK_S`` to the inner law's largest
+    offset every ``WINDOW_STEP_S`` (for the time warp), plus the inner offsets.
+    """
+
+    def __init__(self, inner: BatchLaw, params: RejoinParams | None = None) -> None:
+        self.inner = inner
+        self.params = params or RejoinParams()
+        self.name = f"{inner.name}+rejoin"
+        itau = np.asarray(inner.tau, float)
+        hi = max(float(itau.max()), 0.0) + WINDOW_STEP_S
+        grid = WINDOW_STEP_S * np.arange(
+            -round(WINDOW_BACK_S / WINDOW_STEP_S), round(hi / WINDOW_STEP_S) + 1
+        )
+        self.tau = np.unique(np.round(np.concatenate([grid, itau]), 12))
+        self._i0 = int(np.argmin(np.abs(self.tau)))
+        self._itau = itau
+        self.reset(1)
+
+    def reset(self, n: int) -> None:
+        """No rejoin active for any of ``n`` vehicles."""
+        self.inner.reset(n)
+        self._s = np.full(n, np.inf)  # time since the rejoin began [s]
+        self._d0 = np.zeros((n, 2))
+        self._v0 = np.zeros((n, 2))
+        self._l0 = np.zeros(n)  # lag rate at the start (1 - along-track speed ratio)
+        self._Tj = np.ones(n)
+
+    @property
+    def active(self) -> np.ndarray:
+        """Vehicles currently rejoining (N,) bool."""
+        return self._s < self._Tj
+
+    def _shaped(self, W: RefWindow, tq: np.ndarray):
+        s = self._s[:, None] + tq
+        lag, dlag = _quintic(np.zeros_like(self._l0), self._l0, self._Tj, s)
+        P, V = hermite(W.tau, W.P, W.V, tq - lag)
+        V = V * (1.0 - dlag)[..., None]
+        dx, ddx = _quintic(self._d0[:, 0], self._v0[:, 0], self._Tj, s)
+        dy, ddy = _quintic(self._d0[:, 1], self._v0[:, 1], self._Tj, s)
+        P = P + np.stack([dx, dy], axis=-1)
+        V = V + np.stack([ddx, ddy], axis=-1)
+        return P, V
+
+    def rates(self, X: np.ndarray, U: np.ndarray, W: RefWindow, dt: float) -> np.ndarray:
+        n = X.shape[0]
+        if self._s.shape[0] != n:
+            self.reset(n)
+        c, s = np.cos(X[:, 2]), np.sin(X[:, 2])
+        p = X[:, :2]
+        v = np.column_stack([X[:, 3] * c - X[:, 4] * s, X[:, 3] * s + X[:, 4] * c])
+        P0, V0 = self._shaped(W, np.zeros((n, 1)))
+        ep = np.hypot(*(p - P0[:, 0]).T)
+        ev = np.hypot(*(v - V0[:, 0]).T)
+        start = (ep > self.params.trigger_m) | (ev > self.params.trigger_mps)
+        if start.any():
+            r0, rd0 = W.P[start, self._i0], W.V[start, self._i0]
+            speed = np.hypot(rd0[:, 0], rd0[:, 1])
+            moving = speed > MOVING_MPS
+            t_hat = rd0 / np.where(moving, speed, 1.0)[:, None]
+            v_along = np.einsum("ni,ni->n", v[start], t_hat)
+            l0 = np.where(
+                moving, 1.0 - np.clip(v_along / np.where(moving, speed, 1.0), 0.0, 1.0), 0.0
+            )
+            self._l0[start] = l0
+            self._d0[start] = p[start] - r0
+            self._v0[start] = v[start] - rd0 * (1.0 - l0)[:, None]
+            self._Tj[start] = rejoin_duration(
+                self._d0[start], self._v0[start], l0 * speed, self.params
+            )
+            self._s[start] = 0.0
+        Pi, Vi = self._shaped(W, np.broadcast_to(self._itau, (n, len(self._itau))))
+        self._s = self._s + dt
+        return self.inner.rates(X, U, RefWindow(self._itau, Pi, Vi), dt)
