@@ -1,0 +1,123 @@
+"""Robustness family of the default tuning (tracker.tuning) behind the rejoin governor.
+
+From rest, 2 m lateral offset, 0.5 rad heading error and 50 % speed error
+(tracker.trial.family_start), on bench cases and on hypothesis-drawn smooth
+references within the vehicle's limits. Pass: position error after SETTLE_S at most
+POSITION_TOL_M, the acceleration switching between its bounds at most
+MAX_SWITCHES times (a bang-bang limit cycle makes dozens).
+
+What breaks these tests: removing the governor (the bare NR at T = 0.3 s,
+alpha = 20 fails 19 of the 28 bench-case runs: spins and limit cycles, see
+test_bare_default_tuning_loses_the_path), a governor whose rejoin exceeds the
+limits (re-triggers and never settles), or a default tuning with T = 0.08 s
+(diverges on the 35 km/h curve from a zero input).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from tracker_testlib import bench_cases
+
+from tracker import trial
+from tracker.batch_law import NRLaw
+from tracker.params import BicycleParams, InputLimits
+from tracker.reference import Reference
+from tracker.rejoin import Rejoin
+from tracker.tuning import DEFAULT_REJOIN, DEFAULT_TRACKER
+
+P = BicycleParams()
+LIM = InputLimits()
+SETTLE_S = 45.0  # s: longest rejoin of these cases (from rest at 9.7 m/s: ~19 s) + margin
+DURATION_S = 60.0  # s, reference extrapolated at its final velocity past its end
+POSITION_TOL_M = 0.05  # m, position error after SETTLE_S
+MAX_SWITCHES = 2  # bound-to-bound switches of the acceleration input
+DIVERGED_M = 1.0  # m: the bare law counts as having lost the path beyond this
+
+
+def _law():
+    return Rejoin(NRLaw(P, DEFAULT_TRACKER, LIM), DEFAULT_REJOIN)
+
+
+def _ref(name: str) -> Reference:
+    c = bench_cases()
+    r = {
+        "curve35": lambda: c.closed_curve(35 / 3.6),
+        "lane10": lambda: c.lane_change(10.0),
+        "intersection": c.intersection_turn,
+    }[name]()
+    return Reference(r.samples, extrapolate="hold-velocity")
+
+
+def _check(ref: Reference, member: str, settle: float = SETTLE_S, duration: float = DURATION_S):
+    res = trial.run(
+        ref, P, _law(), LIM, trial.family_start(ref, member), duration=duration, settle=settle
+    )
+    m = res.metrics()
+    assert m["finite"]
+    assert m["position_peak_after_settle_m"] <= POSITION_TOL_M, m
+    assert m["saturated_switches"] <= MAX_SWITCHES, m
+    return m
+
+
+@pytest.mark.parametrize("member", trial.FAMILY)
+@pytest.mark.parametrize("case", ["curve35", "lane10", "intersection"])
+def test_family_converges_on_bench_cases(case: str, member: str) -> None:
+    _check(_ref(case), member)
+
+
+def test_bare_default_tuning_loses_the_path() -> None:
+    # the governor is what makes the family pass: without it, 2 m beside the 35 km/h
+    # curve the NR at the default tuning saturates and spins off (tens of metres)
+    ref = _ref("curve35")
+    law = NRLaw(P, DEFAULT_TRACKER, LIM)
+    m = trial.run(
+        ref, P, law, LIM, trial.family_start(ref, "lateral"), duration=30.0, settle=20.0
+    ).metrics()
+    assert m["position_peak_after_settle_m"] > DIVERGED_M
+
+
+def _smooth_reference(speed: float, k1: float, w1: float, k2: float, w2: float) -> Reference:
+    """Constant speed, curvature k1 sin(w1 s) + k2 sin(w2 s) along the arc length s."""
+    ds = 0.05
+    s = np.arange(0.0, speed * (DURATION_S + 5.0), ds)
+    kappa = k1 * np.sin(w1 * s) + k2 * np.sin(w2 * s)
+    psi = np.concatenate([[0.0], np.cumsum(0.5 * (kappa[1:] + kappa[:-1]) * ds)])
+    x = np.concatenate([[0.0], np.cumsum(np.cos(psi[:-1]) * ds)])
+    y = np.concatenate([[0.0], np.cumsum(np.sin(psi[:-1]) * ds)])
+    t_end = s[-1] / speed
+    return Reference.from_function(
+        lambda t: (np.interp(speed * t, s, x), np.interp(speed * t, s, y)),
+        t_end,
+        0.02,
+        extrapolate="hold-velocity",
+    )
+
+
+LAT_ACCEL_MAX = 2.0  # m/s^2, drawn references stay below this lateral acceleration
+STEER_RATE_MAX = 0.2  # rad/s of kinematic steering rate (limit 0.7 rad/s)
+
+
+@settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    speed=st.floats(3.0, 12.0),
+    a1=st.floats(0.0, 1.0),
+    w1=st.floats(0.01, 0.05),
+    a2=st.floats(0.0, 1.0),
+    w2=st.floats(0.05, 0.15),
+    member=st.sampled_from(trial.FAMILY),
+)
+def test_family_converges_on_drawn_smooth_references(speed, a1, w1, a2, w2, member) -> None:
+    # curvature amplitudes scaled so that v^2 |kappa| <= LAT_ACCEL_MAX and the
+    # steering rate L v |dkappa/ds| <= STEER_RATE_MAX (within the vehicle's limits)
+    k_max = min(LAT_ACCEL_MAX / speed**2, 0.3 / P.wheelbase)
+    k1, k2 = 0.5 * a1 * k_max, 0.5 * a2 * k_max
+    rate = P.wheelbase * speed * (k1 * w1 + k2 * w2)
+    if rate > STEER_RATE_MAX:
+        k1, k2 = k1 * STEER_RATE_MAX / rate, k2 * STEER_RATE_MAX / rate
+    assert math.isfinite(k1 + k2)
+    _check(_smooth_reference(speed, k1, w1, k2, w2), member)
