@@ -1,0 +1,252 @@
+"""Every law on every case: NR flow against pure pursuit, Stanley and LTV-MPC.
+
+Usage::
+
+    python bench/tracker_rivals.py [--json] [--cases curve35,lane19,intersection]
+                                   [--laws nr,nr_published,pure_pursuit,stanley,mpc]
+
+Laws: ``nr`` = the default (tracker.tuning: compensated, T 0.3 s, alpha 20, rejoin
+governor); ``nr_published`` = the published-figure tuning (T 0.08 s, alpha 100,
+no governor); ``pure_pursuit``, ``stanley`` (tracker.rivals); ``mpc``
+(tracker.mpc, OSQP). Per case four columns of the fair published-figure rows:
+``clean`` (on the reference, plant = predictor except where the paper states a
+mismatch: the intersection's predictor mass +100 %), ``noise`` (position noise
+2 cm std), ``delay`` (one-step actuation delay), and the robustness family
+(``rest``, ``lateral``, ``heading``, ``speed``; the intersection's "initial
+transient" row is the family's ``lateral`` start, 2 m off the reference).
+Figures: peak / RMS lateral and position error, position error after the
+settling time, input peaks, bound-to-bound switches of ``a``, controller compute
+per step (median, one vehicle). Then compute per vehicle in a fleet of 100 (one
+batch call), the NR / MPC ratio next to the paper's (2508.14185: NR 0.84-0.96 ms,
+NMPC near its 10 ms budget), and one vehicle with its input filter (NR rates +
+cbf.SafetyFilter + plant step) against the published 71 us (2408.11197).
+Last line with ``--json``: one JSON object. Timings on a shared machine: medians.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import tracker_cases as cases
+
+from tracker import trial
+from tracker.batch_law import NRLaw, RefWindow
+from tracker.fleet_kernel import FleetKernel
+from tracker.mpc import LTVMPC, MPCParams
+from tracker.params import BicycleParams, InputLimits, TrackerParams
+from tracker.reference import Reference
+from tracker.rejoin import Rejoin
+from tracker.rivals import PurePursuit, PurePursuitParams, Stanley, StanleyParams
+from tracker.tuning import DEFAULT_REJOIN, DEFAULT_TRACKER
+
+NOISE_M = 0.02  # m, position noise std of the "noise" column
+SETTLE_S = 45.0  # s, family settling time (tests/tracker/test_robustness.py)
+SETTLE_CLEAN_S = 3.0  # s, "after about 3 s" (2004.10226)
+MIN_DURATION_S = 60.0
+FLEET_N = 100
+PUBLISHED_FILTER_US = 71.0
+PAPER_NR_MS, PAPER_NMPC_MS = 0.9, 10.0
+
+
+def make_law(name: str, model: BicycleParams, lim: InputLimits):
+    if name == "nr":
+        return Rejoin(NRLaw(model, DEFAULT_TRACKER, lim), DEFAULT_REJOIN)
+    if name == "nr_published":
+        return NRLaw(model, TrackerParams(), lim)
+    if name == "pure_pursuit":
+        return PurePursuit(model, lim, PurePursuitParams())
+    if name == "stanley":
+        return Stanley(model, lim, StanleyParams())
+    if name == "mpc":
+        return LTVMPC(model, lim, MPCParams())
+    raise SystemExit(f"unknown law {name!r}")
+
+
+def all_cases() -> dict[str, tuple[Reference, float]]:
+    """name -> (reference, predictor mass factor)."""
+    out = {f"curve{k}": (cases.closed_curve(k / 3.6), 1.0) for k in (15, 25, 35)}
+    out |= {f"lane{v}": (cases.lane_change(float(v)), 1.0) for v in (10, 15, 19)}
+    out["intersection"] = (cases.intersection_turn(), 2.0)
+    return out
+
+
+def one(law_name, ref, factor, column, plant, lim):
+    model = plant.scaled(mass=factor)
+    law = make_law(law_name, model, lim)
+    if column in trial.FAMILY:
+        ext = Reference(ref.samples, extrapolate="hold-velocity")
+        x0 = trial.family_start(ext, column)
+        kw = dict(duration=max(ext.t_end - ext.t_start, MIN_DURATION_S), settle=SETTLE_S)
+        res = trial.run(ext, plant, law, lim, x0, **kw)
+    else:
+        from tracker.closed_loop import initial_input, initial_state
+
+        start_rest = ref.velocity(ref.t_start)[0] @ ref.velocity(ref.t_start)[0] < 1e-6
+        x0 = initial_state(ref, ref.t_start, start_rest)
+        u0 = np.clip(
+            initial_input(x0, ref, ref.t_start, model, DEFAULT_TRACKER, lim),
+            [lim.a_min, -lim.delta_max],
+            [lim.a_max, lim.delta_max],
+        )
+        res = trial.run(
+            Reference(ref.samples, extrapolate="hold-velocity"),
+            plant,
+            law,
+            lim,
+            x0,
+            u0,
+            duration=ref.t_end - ref.t_start,
+            settle=SETTLE_CLEAN_S,
+            noise_m=NOISE_M if column == "noise" else 0.0,
+            delay_steps=1 if column == "delay" else 0,
+        )
+    m = res.metrics()
+    m["pass"] = bool(
+        column not in trial.FAMILY
+        or (
+            m["finite"]
+            and (m["position_peak_after_settle_m"] or 0.0) <= 0.05
+            and m["saturated_switches"] <= 2
+        )
+    )
+    return m
+
+
+def fleet_window(n: int, tau: np.ndarray, rng) -> tuple[np.ndarray, np.ndarray, RefWindow]:
+    X = np.zeros((n, 6))
+    X[:, :2] = rng.uniform(-100, 100, (n, 2))
+    X[:, 2] = rng.uniform(-np.pi, np.pi, n)
+    X[:, 3] = rng.uniform(3.0, 15.0, n)
+    U = np.column_stack([rng.uniform(-1, 1, n), rng.uniform(-0.05, 0.05, n)])
+    head = np.column_stack([np.cos(X[:, 2]), np.sin(X[:, 2])])
+    P = X[:, None, :2] + head[:, None, :] * (X[:, 3, None, None] * tau[None, :, None])
+    P = P + rng.normal(0, 0.1, (n, 1, 2))
+    V = np.broadcast_to(head[:, None, :] * X[:, 3, None, None], P.shape).copy()
+    return X, U, RefWindow(tau, P, V)
+
+
+def fleet_us(law_name: str, plant, lim, repeats: int) -> float:
+    law = make_law(law_name, plant, lim)
+    rng = np.random.default_rng(0)
+    X, U, W = fleet_window(FLEET_N, np.asarray(law.tau, float), rng)
+    law.reset(FLEET_N)
+    law.rates(X, U, W, 0.01)  # warm up / build solvers
+    calls = 3 if law_name == "mpc" else 50
+    samples = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        for _ in range(calls):
+            law.rates(X, U, W, 0.01)
+        samples.append((time.perf_counter() - t0) / (calls * FLEET_N) * 1e6)
+    return float(np.median(samples))
+
+
+def filtered_one_vehicle_us(plant, lim, repeats: int) -> float:
+    """NR rates + input filter (cbf.SafetyFilter, alone: input barriers) + plant step."""
+    from cbf import SafetyFilter
+
+    k = FleetKernel(plant, plant, DEFAULT_TRACKER, lim)
+    f = SafetyFilter()
+    X = np.array([[0.0, 0.0, 0.0, 8.0, 0.0, 0.0]])
+    U = np.array([[0.2, 0.01]])
+    R, Rd = np.array([[2.45, 0.05]]), np.array([[8.0, 0.0]])
+    samples = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        for _ in range(500):
+            phi = k.rates(X, U, R, Rd, 0.01).udot
+            res = f.filter(X, U, phi)
+            udot = k.limit(U, np.asarray(getattr(res, "udot", phi)), 0.01)
+            k.advance(X, U, udot, 0.01)
+        samples.append((time.perf_counter() - t0) / 500 * 1e6)
+    return float(np.median(samples))
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--json", action="store_true")
+    ap.add_argument("--cases", default=",".join(all_cases()))
+    ap.add_argument("--laws", default="nr,nr_published,pure_pursuit,stanley,mpc")
+    ap.add_argument("--columns", default="clean,noise,delay," + ",".join(trial.FAMILY))
+    ap.add_argument("--repeats", type=int, default=5)
+    args = ap.parse_args(argv)
+    plant, lim = BicycleParams(), InputLimits()
+    table = []
+    cs = all_cases()
+    print(f"load: {os.getloadavg()} (2 shared cores; timings are medians, noisy)")
+    hdr = (
+        f"{'law':13s} {'case':13s} {'column':8s} {'lat pk':>8s} {'lat rms':>8s} "
+        f"{'pos pk':>8s} {'pos rms':>8s} {'after':>8s} {'a pk':>5s} {'d pk':>5s} "
+        f"{'sw':>3s} {'us/step':>8s} pass"
+    )
+    print(hdr)
+    for law_name in args.laws.split(","):
+        for case in args.cases.split(","):
+            ref, factor = cs[case]
+            for col in args.columns.split(","):
+                m = one(law_name, ref, factor, col, plant, lim)
+                row = {"law": law_name, "case": case, "column": col, **m}
+                table.append(row)
+                after = m["position_peak_after_settle_m"]
+                print(
+                    f"{law_name:13s} {case:13s} {col:8s} {m['lateral_peak_m']:8.4f} "
+                    f"{m['lateral_rms_m']:8.4f} {m['position_peak_m']:8.3f} "
+                    f"{m['position_rms_m']:8.3f} {after if after is not None else float('nan'):8.4f} "
+                    f"{m['a_peak']:5.2f} {m['delta_peak']:5.2f} {m['saturated_switches']:3d} "
+                    f"{m['compute_us_median']:8.1f} {'yes' if m['pass'] else 'NO'}",
+                    flush=True,
+                )
+    one_us = {}
+    for law_name in args.laws.split(","):
+        vals = [r["compute_us_median"] for r in table if r["law"] == law_name]
+        one_us[law_name] = float(np.median(vals)) if vals else None
+    fleet = {ln: fleet_us(ln, plant, lim, args.repeats) for ln in args.laws.split(",")}
+    print(
+        f"\ncompute us per step: one vehicle (median over its runs) / per vehicle in a "
+        f"fleet of {FLEET_N} (one batch call, median of {args.repeats})"
+    )
+    for ln in fleet:
+        print(f"  {ln:13s} {one_us[ln]:10.1f} {fleet[ln]:10.1f}")
+    ratio = None
+    if "mpc" in fleet and "nr" in fleet:
+        ratio = {"one_vehicle": one_us["nr"] / one_us["mpc"], "fleet": fleet["nr"] / fleet["mpc"]}
+        print(
+            f"NR / MPC compute: {ratio['one_vehicle']:.3f} (one vehicle), "
+            f"{ratio['fleet']:.3f} (fleet of {FLEET_N}); paper (2508.14185): "
+            f"{PAPER_NR_MS / PAPER_NMPC_MS:.2f} (NR ~{PAPER_NR_MS} ms vs NMPC ~{PAPER_NMPC_MS} ms)"
+        )
+    filt = filtered_one_vehicle_us(plant, lim, args.repeats)
+    print(
+        f"one vehicle, NR + input filter + plant step: {filt:.1f} us per step "
+        f"(published 71 us, 2408.11197): ratio {filt / PUBLISHED_FILTER_US:.2f}"
+    )
+    if args.json:
+        print(
+            json.dumps(
+                {
+                    "rows": table,
+                    "compute_one_vehicle_us": one_us,
+                    "compute_fleet_per_vehicle_us": fleet,
+                    "fleet_n": FLEET_N,
+                    "nr_over_mpc": ratio,
+                    "paper_nr_over_nmpc": PAPER_NR_MS / PAPER_NMPC_MS,
+                    "one_vehicle_filtered_us": filt,
+                    "published_filtered_us": PUBLISHED_FILTER_US,
+                    "load": os.getloadavg(),
+                }
+            )
+        )
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
