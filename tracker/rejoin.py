@@ -144,6 +144,7 @@ class Rejoin:
         self.tau = np.unique(np.round(np.concatenate([grid, itau]), 12))
         self._i0 = int(np.argmin(np.abs(self.tau)))
         self._itau = itau
+        self._inner_idx = np.array([int(np.argmin(np.abs(self.tau - x))) for x in itau])
         self.reset(1)
 
     def reset(self, n: int) -> None:
@@ -178,7 +179,11 @@ class Rejoin:
         c, s = np.cos(X[:, 2]), np.sin(X[:, 2])
         p = X[:, :2]
         v = np.column_stack([X[:, 3] * c - X[:, 4] * s, X[:, 3] * s + X[:, 4] * c])
-        P0, V0 = self._shaped(W, np.zeros((n, 1)))
+        idle = not self.active.any()  # fast path: the window as given, no time warp
+        if idle:
+            P0, V0 = W.P[:, self._i0 : self._i0 + 1], W.V[:, self._i0 : self._i0 + 1]
+        else:
+            P0, V0 = self._shaped(W, np.zeros((n, 1)))
         ep = np.hypot(*(p - P0[:, 0]).T)
         ev = np.hypot(*(v - V0[:, 0]).T)
         start = (ep > self.params.trigger_m) | (ev > self.params.trigger_mps)
@@ -198,6 +203,9 @@ class Rejoin:
                 self._d0[start], self._v0[start], l0 * speed, self.params
             )
             self._s[start] = 0.0
-        Pi, Vi = self._shaped(W, np.broadcast_to(self._itau, (n, len(self._itau))))
+        if idle and not start.any():
+            Pi, Vi = W.P[:, self._inner_idx], W.V[:, self._inner_idx]
+        else:
+            Pi, Vi = self._shaped(W, np.broadcast_to(self._itau, (n, len(self._itau))))
         self._s = self._s + dt
         return self.inner.rates(X, U, RefWindow(self._itau, Pi, Vi), dt)

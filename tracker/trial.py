@@ -84,6 +84,7 @@ class TrialResult:
     U: np.ndarray
     R: np.ndarray
     lateral: np.ndarray
+    longitudinal: np.ndarray
     position: np.ndarray
     compute_us: np.ndarray
     settle: float
@@ -200,5 +201,6 @@ def run(
         U[k + 1] = queue[0][0][0] if queue else u[0]
     R = ref.position(t)
     pos = np.hypot(*(X[:, :2] - R).T)
-    lat, _ = path_errors(X[:, :2], R, window=max(1, int(LATERAL_WINDOW_S / dt)))
-    return TrialResult(t, X, U, R, lat, pos, compute, settle, saturated_switches(U[:, 0], limits))
+    lat, lon = path_errors(X[:, :2], R, window=max(1, int(LATERAL_WINDOW_S / dt)))
+    sw = saturated_switches(U[:, 0], limits)
+    return TrialResult(t, X, U, R, lat, lon, pos, compute, settle, sw)

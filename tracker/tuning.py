@@ -21,5 +21,5 @@ from __future__ import annotations
 from tracker.params import Law, TrackerParams
 from tracker.rejoin import RejoinParams
 
-DEFAULT_TRACKER = TrackerParams(law=Law.COMPENSATED, alpha=20.0, horizon=0.3)
+DEFAULT_TRACKER = TrackerParams(law=Law.COMPENSATED, alpha=20.0, horizon=0.2)
 DEFAULT_REJOIN = RejoinParams()

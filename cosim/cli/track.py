@@ -14,14 +14,20 @@ import math
 import sys
 from pathlib import Path
 
-from tracker import closed_loop
+from tracker import closed_loop, trial
+from tracker.batch_law import NRLaw
 from tracker.errors import TrackerError
+from tracker.mpc import LTVMPC, MPCParams
 from tracker.params import BicycleParams, InputLimits, Law, Sensitivity, TrackerParams
 from tracker.reference import EXTRAPOLATE, Reference, load_csv
+from tracker.rejoin import Rejoin
+from tracker.rivals import PurePursuit, PurePursuitParams, Stanley, StanleyParams
+from tracker.tuning import DEFAULT_REJOIN, DEFAULT_TRACKER
 
 log = logging.getLogger(__name__)
 EXIT_OK, EXIT_BAD_INPUT = 0, 2
-DEFAULTS = TrackerParams()
+DEFAULTS = DEFAULT_TRACKER  # docs/tracker.md, "Safe default"
+RIVALS = ("pure_pursuit", "stanley", "mpc")  # tracker.rivals, tracker.mpc
 
 
 def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
@@ -30,7 +36,14 @@ def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
     )
     p.add_argument("reference", type=Path, help="CSV with header t,x,y[,heading] (s, m, rad)")
     p.add_argument(
-        "--law", choices=[m.name.lower() for m in Law], default=DEFAULTS.law.name.lower()
+        "--law",
+        choices=[m.name.lower() for m in Law] + list(RIVALS),
+        default=DEFAULTS.law.name.lower(),
+    )
+    p.add_argument(
+        "--no-rejoin",
+        action="store_true",
+        help="NR laws without the rejoin governor (tracker.rejoin)",
     )
     p.add_argument("--alpha", type=float, default=DEFAULTS.alpha, help="controller speed-up [1/s]")
     p.add_argument(
@@ -88,29 +101,34 @@ def run(args: argparse.Namespace) -> int:
             )
         plant = BicycleParams(m=args.mass)
         predictor = plant.scaled(mass=args.predictor_mass_factor)
+        rival = args.law in RIVALS
         tp = TrackerParams(
-            law=args.law,
+            law=DEFAULTS.law if rival else args.law,
             alpha=args.alpha,
             horizon=args.horizon,
             predictor_step=args.predictor_step,
             sensitivity=args.sensitivity,
         )
         ref = Reference(load_csv(args.reference), extrapolate=args.extrapolate)
-        result = closed_loop.run(
-            ref,
-            plant,
-            predictor,
-            tp,
-            InputLimits(),
-            dt=args.dt,
-            settle=args.settle,
-            start_at_rest=args.start_at_rest,
-        )
+        if rival or not args.no_rejoin:
+            result = _run_batch_law(args, ref, plant, predictor, tp, rival)
+        else:
+            result = closed_loop.run(
+                ref,
+                plant,
+                predictor,
+                tp,
+                InputLimits(),
+                dt=args.dt,
+                settle=args.settle,
+                start_at_rest=args.start_at_rest,
+            )
     except (TrackerError, ValueError) as exc:
         return _bad(str(exc))
     metrics = result.metrics()
     metrics["settings"] = {
-        "law": tp.law.name.lower(),
+        "law": args.law,
+        "rejoin": not args.no_rejoin and args.law not in RIVALS,
         "alpha": tp.alpha,
         "horizon_s": tp.horizon,
         "predictor_step_s": tp.predictor_step,
@@ -128,7 +146,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(
             f"{args.reference}: {metrics['steps']} steps of {args.dt} s "
-            f"({tp.law.name.lower()}, alpha={tp.alpha:g}, T={tp.horizon:g} s)"
+            f"({args.law}, alpha={tp.alpha:g}, T={tp.horizon:g} s)"
         )
         print(
             f"  lateral error   peak {metrics['lateral_error_peak_m']:.4f} m  "
@@ -146,6 +164,37 @@ def run(args: argparse.Namespace) -> int:
         )
         print(f"  compute         {metrics['us_per_step_median']:.1f} us per step (median)")
     return EXIT_OK
+
+
+def _run_batch_law(args, ref, plant, predictor, tp, rival: bool) -> closed_loop.TrackResult:
+    """A rival law, or an NR law behind the rejoin governor (tracker.trial loop)."""
+    lim = InputLimits()
+    if args.law == "pure_pursuit":
+        law = PurePursuit(predictor, lim, PurePursuitParams())
+    elif args.law == "stanley":
+        law = Stanley(predictor, lim, StanleyParams())
+    elif args.law == "mpc":
+        law = LTVMPC(predictor, lim, MPCParams())
+    else:
+        law = Rejoin(NRLaw(predictor, tp, lim), DEFAULT_REJOIN)
+    t0 = ref.t_start
+    x0 = closed_loop.initial_state(ref, t0, args.start_at_rest)
+    u0 = (
+        None
+        if args.start_at_rest
+        else closed_loop.initial_input(x0, ref, t0, predictor, tp, lim).clip(
+            [lim.a_min, -lim.delta_max], [lim.a_max, lim.delta_max]
+        )
+    )
+    # the window may reach past the reference's ends (the governor looks back, the
+    # geometric laws ahead): sample a copy extrapolated at its end velocities, and end
+    # the run where the NR run ends (t_end - T without --extrapolate)
+    span = ref.t_end - t0 - (tp.horizon if ref.extrapolate == "none" else 0.0)
+    ext = Reference(ref.samples, extrapolate="hold-velocity")
+    r = trial.run(ext, plant, law, lim, x0, u0, dt=args.dt, duration=span, settle=args.settle)
+    return closed_loop.TrackResult(
+        r.t, r.X, r.U, r.R, r.lateral, r.longitudinal, r.position, r.compute_us, r.settle
+    )
 
 
 def _bad(message: str) -> int:
