@@ -10,18 +10,23 @@ cycle, or spins in a turn. No (T, alpha) of the sweep is both accurate and safe
 planner's own one, made local: track a reference that starts where the vehicle
 is and joins ``r(t)`` within the limits.
 
-What. Per vehicle an offset ``d(s)`` (world frame, 2 components), ``s`` the time
-since the rejoin began, added to the window the inner law sees::
+What. Per vehicle a time warp and a spatial offset, both minimum-jerk quintics
+of the time ``s`` since the rejoin began, applied to the window the inner law sees::
 
-    r~(t + tau) = r(t + tau) + d(s + tau),   rdot~ = rdot + d'(s + tau)
+    r~(t + tau) = r(t + tau - l(s + tau)) + d(s + tau)
+    rdot~       = rdot(t + tau - l) (1 - l') + d'
 
-``d`` is the minimum-jerk quintic from the measured error
-``d(0) = p - r(t)``, ``d'(0) = v - rdot(t)``, ``d''(0) = 0`` to rest at
-``d = d' = d'' = 0`` after ``T_j``; it is zero afterwards. ``T_j`` is the
-shortest duration whose bound on the offset's acceleration stays within
-``accel_budget``: with the basis maxima ``max|p''| = 10 / sqrt(3)`` and
-``max|q''| = 3.94`` of the position and velocity shapes,
-``accel_budget T_j^2 - |d'(0)| q'' T_j - |d(0)| p'' = 0``, at least ``min_duration``.
+The lag ``l`` (``l(0) = 0``, ``l'(0) = 1 - v_along / |rdot|``) lets the reference
+slow down to the vehicle's along-track speed and catch up again, so a vehicle at
+rest is not asked for the reference's centripetal acceleration; the offset ``d``
+(``d(0) = p - r(t)``, ``d'(0)`` the rest of the velocity error) carries the
+position error and the cross-track velocity. Both reach ``0`` with zero rate and
+acceleration after ``T_j``, the shortest duration whose bound on the added
+acceleration stays within ``accel_budget``: with the basis maxima
+``max|p''| = 10 / sqrt(3)`` and ``max|q''| = 3.94``,
+``accel_budget T_j^2 - (|d'(0)| + |rdot| l'(0)) q'' T_j - |d(0)| p'' = 0``, at least
+``min_duration``. The window reaches ``WINDOW_BACK_S`` into the past (cubic Hermite
+interpolation between samples); the lag stays below ``0.2 T_j l'(0)``.
 
 When. A rejoin starts when the measured position is more than ``trigger_m`` from
 the reference the inner law currently tracks (``r~(t)``), or its velocity more

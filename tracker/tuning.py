@@ -1,19 +1,19 @@
-"""The default tuning of the tracker for ``cosim track`` and new scenarios.
+"""The default tuning of the tracker for ``cosim track`` (docs/tracker.md, "Safe default").
 
-Compensated NR flow, ``T = 0.3 s``, ``alpha = 20 1/s`` (the shipped scenarios'
-tuning), behind the rejoin governor (:mod:`tracker.rejoin`). Chosen for robustness
-first, accuracy second, from ``python bench/tracker_robust_sweep.py`` (docs/tracker.md,
-"Safe default"):
+Compensated NR flow, ``T = 0.2 s``, ``alpha = 20 1/s``, behind the rejoin governor
+(:mod:`tracker.rejoin`). Chosen for robustness first, accuracy second
+(``python bench/tracker_robust_sweep.py``, ``tests/tracker/test_robustness.py``):
 
 - ``T = 0.08 s, alpha = 100`` (the published-figure tuning, still
   ``TrackerParams()``'s field defaults) diverges on the 35 km/h closed curve when it
-  merely starts with a zero input on the reference (31 m), and fails most of the
-  robustness family; no ``(T, alpha)`` with ``T <= 0.3 s`` passes the family on its
-  own (bound-to-bound limit cycles of the acceleration, spins in the turns), and
-  ``T >= 0.5 s`` converges but leaves 20-45 cm of prediction mismatch on the curves.
-- ``T = 0.3 s, alpha = 20`` tracks every bench case within its published error
-  (worst ratio 0.67, closed curve 15 km/h) and, with the rejoin governor, passes the
-  whole family (position error after the settling time <= 5 cm, no limit cycle).
+  merely starts with a zero input on the reference (31 m) and fails most of the
+  robustness family; no ``(T, alpha)`` of the sweep passes the family without the
+  governor (``T <= 0.3 s``: bound-to-bound limit cycles and spins; ``T >= 0.5 s``:
+  converges, but 20-45 cm of prediction mismatch on the curves).
+- with the governor, ``T = 0.3 s`` and ``T = 0.2 s`` (alpha 20) pass the family;
+  ``T = 0.2 s`` keeps the mass-mismatch error of a gentle arc under 2 cm
+  (1.9 cm; 3.3 cm at ``T = 0.3 s``), so it is the default. The shipped scenarios
+  keep their ``T = 0.3 s`` (their files set it).
 """
 
 from __future__ import annotations
