@@ -200,7 +200,7 @@ def main(argv: list[str] | None = None) -> int:
                 print(
                     f"{law_name:13s} {case:13s} {col:8s} {m['lateral_peak_m']:8.4f} "
                     f"{m['lateral_rms_m']:8.4f} {m['position_peak_m']:8.3f} "
-                    f"{m['position_rms_m']:8.3f} {after if after is not None else float('nan'):8.4f} "
+                    f"{m['position_rms_m']:8.3f} {float('nan') if after is None else after:8.4f} "
                     f"{m['a_peak']:5.2f} {m['delta_peak']:5.2f} {m['saturated_switches']:3d} "
                     f"{m['compute_us_median']:8.1f} {'yes' if m['pass'] else 'NO'}",
                     flush=True,
@@ -214,8 +214,8 @@ def main(argv: list[str] | None = None) -> int:
         f"\ncompute us per step: one vehicle (median over its runs) / per vehicle in a "
         f"fleet of {FLEET_N} (one batch call, median of {args.repeats})"
     )
-    for ln in fleet:
-        print(f"  {ln:13s} {one_us[ln]:10.1f} {fleet[ln]:10.1f}")
+    for ln, us in fleet.items():
+        print(f"  {ln:13s} {one_us[ln]:10.1f} {us:10.1f}")
     ratio = None
     if "mpc" in fleet and "nr" in fleet:
         ratio = {"one_vehicle": one_us["nr"] / one_us["mpc"], "fleet": fleet["nr"] / fleet["mpc"]}
