@@ -362,3 +362,110 @@ def test_bad_distribution_flags_exit_2(args, needle, tmp_path) -> None:
         check=False,
     )
     assert proc.returncode == 2 and needle in proc.stderr
+
+
+STALL_DEADLINE_S = 3.0  # wall s a fleet has to answer in the stall test (a loaded CI: > 0.5)
+STALL_S = 2 * STALL_DEADLINE_S  # misses a deadline; below Zenoh's 10 s lease, so the link stays
+
+
+@pytest.fixture(scope="module")
+def stalled_run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, int]:
+    """A --fleets 3 run whose fleet-2 is stopped (SIGSTOP) for STALL_S once it answered
+    KILL_AT_STEP with vehicles, then resumed; (run folder, the step it stalled after)."""
+    run_name = f"stall-{os.getpid()}"
+    port = free_port()
+    out = tmp_path_factory.mktemp("stall") / run_name
+    proc = subprocess.Popen(
+        cosim("run", "four_way", "--quiet", "--until", "40", "--out", str(out),
+              "--fleets", "3", "--run", run_name, "-l", f"tcp/127.0.0.1:{port}",
+              "--deadline", str(STALL_DEADLINE_S)),
+        cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    keys = Keys(run_name)
+    stalled_at = -1
+    try:
+        with Bus(BusConfig(listen=(), connect=(f"tcp/127.0.0.1:{port}",))) as bus:
+            done = bus.subscribe(keys.fleet_done("fleet-2"))
+            end = time.monotonic() + WAIT_S
+            while stalled_at < 0 and time.monotonic() < end:
+                item = done.get(timeout=1.0)
+                if item is None:
+                    continue
+                m = msg.decode(msg.FleetDone, item[1])
+                if m.step >= KILL_AT_STEP and m.states:
+                    pids = fleet_pids(run_name, "fleet-2")
+                    for pid in pids:
+                        os.kill(pid, signal.SIGSTOP)
+                    stalled_at = m.step
+                    time.sleep(STALL_S)  # the stall itself: the point of the test
+                    for pid in pids:
+                        os.kill(pid, signal.SIGCONT)
+        assert stalled_at >= 0, "fleet-2 never answered with vehicles"
+        proc.communicate(timeout=RUN_TIMEOUT_S)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    return out, stalled_at
+
+
+def test_a_stalled_fleet_misses_the_deadline_and_loses_its_vehicles(stalled_run) -> None:
+    """The README: a fleet that misses the step deadline loses its vehicles to a live
+    fleet. The sim records fleet-2's deadline miss and hands its vehicles to fleet-1 or
+    fleet-3 in the next snapshot. A sim that waited for a stalled fleet (no deadline)
+    records no miss and fails here."""
+    out, stalled_at = stalled_run
+    report = json.loads((out / "report.json").read_text())
+    assert report["complete"] and report["collisions"]["count"] == 0
+    events = read_table(out, "events").to_pylist()
+    misses = [e for e in events if e["kind"] == "deadline_miss" and e["detail"] == "fleet-2"]
+    assert misses and min(e["step"] for e in misses) > stalled_at
+    handovers = [e for e in events if e["kind"] == "handover" and "fleet-2 ->" in e["detail"]]
+    assert handovers
+    assert min(e["step"] for e in handovers) == min(e["step"] for e in misses) + 1
+    assert report["timing"]["deadline_misses"] >= 1
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="found 2026-12-20: after a SIGSTOP/SIGCONT stall the fleet answers every later "
+    "world (its log: 400 steps answered) but the sim receives none of its answers (no "
+    "fleet_back, not even a stale rejection); not yet understood",
+)
+def test_a_stalled_fleet_that_answers_again_is_taken_back(stalled_run) -> None:
+    """The sim's docstring: a fleet that answers again may take vehicles (``fleet_back``)."""
+    out, _ = stalled_run
+    events = read_table(out, "events").to_pylist()
+    assert any(e["kind"] == "fleet_back" and e["detail"] == "fleet-2" for e in events)
+
+
+def test_external_fleets_that_come_serve_the_run(tmp_path) -> None:
+    """The README: `--fleets external` waits for `cosim fleet` processes started by hand.
+    One is started after the sim: the run completes, passes, and the record shows that
+    fleet driving the automated vehicles (a fleet that never joins times out: above)."""
+    run_name = f"external-{os.getpid()}"
+    port = free_port()
+    out = tmp_path / run_name
+    sim = subprocess.Popen(
+        cosim("run", "four_way", "--quiet", "--until", "20", "--out", str(out),
+              "--fleets", "external", "--run", run_name, "-l", f"tcp/127.0.0.1:{port}",
+              "--deadline", str(EQUIVALENCE_DEADLINE_S)),
+        cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    fleet = subprocess.Popen(
+        cosim("fleet", "--run", run_name, "--name", "fleet-by-hand",
+              "-e", f"tcp/127.0.0.1:{port}", "-l", "tcp/127.0.0.1:0", "--timeout", "120"),
+        cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    try:
+        _, sim_err = sim.communicate(timeout=RUN_TIMEOUT_S)
+        _, fleet_err = fleet.communicate(timeout=RUN_TIMEOUT_S)
+    finally:
+        for p in (sim, fleet):
+            if p.poll() is None:
+                p.kill()
+    assert sim.returncode == 0, sim_err[-2000:]
+    assert fleet.returncode == 0, fleet_err[-2000:]
+    assert "ended (complete)" in fleet_err
+    v = read_table(out, "vehicles")
+    owners = set(v.filter(v["controlled"])["fleet"].to_pylist())
+    assert owners == {"fleet-by-hand"}

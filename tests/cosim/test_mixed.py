@@ -17,6 +17,8 @@ from tests.cosim.scenario_run import run_scenario
 RUN_S = "300"  # simulated seconds; the old gridlock set in at 150 s
 THROUGH_SHARE_MIN = 0.6  # automated vehicles through / inserted (0.71 measured, 0.33 gridlocked)
 CONTROLLED_MAX = 25  # most automated vehicles under control at once (19 measured)
+SUMO_DRIVEN_SHARE = 0.30  # the route file's vTypeDistribution: 30 % SUMO-driven
+SHARE_TOL = 0.12  # about 2.5 binomial standard deviations at the 80 vehicles of 300 s
 pytestmark = pytest.mark.slow
 
 
@@ -37,3 +39,5 @@ def test_mixed_traffic_flows_without_collisions(tmp_path) -> None:
     vehicles = report["vehicles"]
     assert vehicles["automated_completed"] >= THROUGH_SHARE_MIN * vehicles["automated"]
     assert vehicles["max_controlled_at_once"] <= CONTROLLED_MAX
+    share = vehicles["sumo_driven"] / (vehicles["sumo_driven"] + vehicles["automated"])
+    assert share == pytest.approx(SUMO_DRIVEN_SHARE, abs=SHARE_TOL)
