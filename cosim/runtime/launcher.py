@@ -46,6 +46,7 @@ from cosim.runtime.planner_node import PlannerNode
 from cosim.runtime.sim_node import SimNode
 from cosim.scenario.loader import Scenario
 from cosim.sumo.bridge import SumoBridge
+from cosim.sumo.demand import expand_demand, needs_expansion
 from cosim.sumo.departures import DepartureGuard
 from cosim.sumo.junction import read_junction
 from planner import CrossingPlanner
@@ -125,8 +126,20 @@ class _StopOnSigint:
             signal.signal(signal.SIGINT, self._previous)
 
 
+def demand_file(scenario: Scenario, out_dir: Path) -> Path:
+    """The explicit vehicles of the run: the route file itself, or duarouter's expansion
+    of its trips, flows and distributions into ``out_dir`` (:mod:`cosim.sumo.demand`)."""
+    routes = scenario.files.routes
+    if not needs_expansion(routes):
+        return routes
+    return expand_demand(
+        scenario.files.net, routes, out_dir, scenario.run.seed, scenario.run.duration
+    )
+
+
 def make_bridge(scenario: Scenario, out_dir: Path) -> SumoBridge:
     """The SUMO bridge of a run, its outputs in ``out_dir`` and its departures guarded."""
+    routes = demand_file(scenario, out_dir)
     return SumoBridge(
         scenario.files.sumocfg,
         out_dir,
@@ -134,7 +147,8 @@ def make_bridge(scenario: Scenario, out_dir: Path) -> SumoBridge:
         scenario.run.seed,
         scenario.automated_types,
         output_files=OUTPUT_FILES,
-        departures=DepartureGuard.from_envelope(scenario.files.routes, out_dir, scenario.envelope),
+        departures=DepartureGuard.from_envelope(routes, out_dir, scenario.envelope),
+        net=scenario.files.net,
     )
 
 
@@ -250,7 +264,11 @@ def run_scenario(
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     write_json(out_dir / "config.json", scenario.resolved())
-    man = {**manifest(scenario, name, argv), "fleets": fleets}
+    man = {
+        **manifest(scenario, name, argv),
+        "fleets": fleets,
+        "defaulted": list(scenario.defaulted),
+    }
     write_json(out_dir / "manifest.json", man)
     geometry = read_junction(
         scenario.files.net,
@@ -304,6 +322,8 @@ def run_scenario(
                     f"{fleet_timeout:g} s; expected {want} (fleet logs: {out_dir / 'fleets'})"
                 )
             bridge.start()
+            for tls in bridge.signals_off(scenario.control_zone.junction):
+                log.info("traffic light %s switched off: the planner takes over", tls)
             try:
                 steps = round(scenario.run.duration / scenario.run.dt_sumo)
                 interrupted = step_until(sim, steps, scenario.run.duration, progress)

@@ -1,22 +1,29 @@
 """Load a scenario folder (``scenario.toml`` plus SUMO files) into frozen dataclasses.
 
 A scenario is named by a folder under :data:`SCENARIO_ROOT` (``"four_way"``), by a
-path to a folder of the same shape (users bring their own networks), or by a path
-to a scenario file: a ``scenario.toml``, or the JSON written from
-:meth:`Scenario.resolved` into a run folder (so a recorded run can be repeated
+path to a folder of the same shape (users bring their own networks), by a path to a
+``.sumocfg``, or by a path to a scenario file: a ``scenario.toml``, or the JSON written
+from :meth:`Scenario.resolved` into a run folder (so a recorded run can be repeated
 exactly). The schema (``schema = "scenario/1"``) is documented key by key in
-``docs/scenarios.md``.
+``docs/scenarios.md``; docs/your_network.md is the user's guide.
 
-Validation happens here, once, before a run starts. Every problem raises
-:class:`~cosim.errors.ScenarioError` whose message names the file, the dotted key,
-the offending value and what was expected: a missing folder or file, a TOML syntax
-error (with its line), a missing or unknown key (also in overrides), a wrong type,
-a value the parameter classes of :mod:`tracker`, :mod:`cbf` or :mod:`planner`
-reject, ``dt_sumo / dt_ctrl`` not an integer, a wrong schema tag, tables that disagree
-on the safety envelope (:mod:`cosim.safety.envelope`), and a scenario
-inconsistent with its SUMO files (the sumocfg's ``step-length``, ``net-file`` and
-``route-files`` when it sets them, the control-zone junction in the network, the
-automated vTypes in the routes).
+Every key has a default (``cosim/scenario/defaults.toml``, the shipped scenarios'
+values) except the ones found in the folder: ``[files]`` (the folder's one ``.sumocfg``,
+or its one ``.net.xml`` and ``.rou.xml``), ``name`` (the folder's name) and
+``control_zone.junction`` (the network's one junction joining three or more roads). A
+folder of SUMO files without any ``scenario.toml`` therefore loads.
+
+Validation happens here, once, before a run starts. Every problem of a file is collected
+and reported together in one :class:`~cosim.errors.ScenarioError` (one line each, also in
+its ``problems`` attribute) naming the file, the dotted key, the offending value and what
+was expected: a missing folder or file, a TOML syntax error (with its line), an unknown
+key (also in overrides), a wrong type, a value the parameter classes of :mod:`tracker`,
+:mod:`cbf` or :mod:`planner` reject, ``dt_sumo / dt_ctrl`` not an integer, a wrong schema
+tag, tables that disagree on the safety envelope (:mod:`cosim.safety.envelope`), and a
+scenario inconsistent with its SUMO files (the sumocfg's ``step-length``, ``net-file``
+and ``route-files`` when it sets them, the control-zone junction in the network and its
+type, the automated vTypes in the routes). Checks that need SUMO itself (sumolib,
+duarouter) are :mod:`cosim.sumo.checks`, run by ``cosim check`` and ``cosim run``.
 
 Overrides map dotted keys to values (``{"run.seed": 7, "cbf.enabled": False}``);
 a value may also be a command-line string (``"7"``, ``"false"``, ``"a,b"`` for a
@@ -26,6 +33,8 @@ list), converted to the type the key has in the schema.
 from __future__ import annotations
 
 import enum
+import functools
+import importlib.resources
 import json
 import logging
 import math
@@ -33,15 +42,15 @@ import os
 import re
 import tomllib
 import typing
-import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
 import sumo_scenarios
 from cbf.params import FilterParams, InputBounds
 from cosim.errors import ScenarioError
 from cosim.safety.envelope import SafetyEnvelope
+from cosim.scenario import sumo_files
 from planner.parameters import PlannerParams
 from tracker.params import BicycleParams, InputLimits, TrackerParams
 
@@ -64,6 +73,22 @@ SCENARIO_FILE = "scenario.toml"
 RATIO_TOL = 1e-9  # relative tolerance of the integer check on dt_sumo / dt_ctrl
 STEP_TOL_S = 1e-9  # |run.dt_sumo - sumocfg step-length| accepted as equal [s]
 MAX_SEED = 2**31 - 1  # SUMO's --seed is a C int
+DEFAULTS_FILE = "defaults.toml"  # package data of cosim.scenario
+# junction types the planner can take over (docs/your_network.md); traffic lights are
+# switched off for the run (control_zone.traffic_light = "off")
+JUNCTION_TYPES = (
+    "priority",
+    "priority_stop",
+    "right_before_left",
+    "left_before_right",
+    "unregulated",
+    "allway_stop",
+    "zipper",
+    "traffic_light",
+    "traffic_light_unregulated",
+    "traffic_light_right_on_red",
+)
+TRAFFIC_LIGHT_OPTIONS = ("off",)
 
 
 @dataclass(frozen=True)
@@ -74,18 +99,23 @@ class ScenarioFiles:
     ----------
     folder : Path
         Folder of the scenario file; relative paths in ``[files]`` are relative to it.
-    sumocfg, net, routes : Path
-        SUMO configuration, network (``.net.xml``) and routes (``.rou.xml``).
+    sumocfg : Path or None
+        SUMO configuration; None for a folder with a network and routes but no
+        ``.sumocfg`` (SUMO is then started with ``-n`` and ``-r``).
+    net, routes : Path
+        Network (``.net.xml``) and routes (``.rou.xml``).
     """
 
     folder: Path
-    sumocfg: Path
+    sumocfg: Path | None
     net: Path
     routes: Path
 
     def __post_init__(self) -> None:
         for f in fields(self):
             path = getattr(self, f.name)
+            if path is None and f.name == "sumocfg":
+                continue
             if not (isinstance(path, Path) and path.is_absolute() and path.exists()):
                 raise ScenarioError(
                     f"ScenarioFiles.{f.name} = {str(path)!r}: expected an absolute path that exists"
@@ -150,11 +180,15 @@ class ControlZone:
         scheduled [m].
     release_distance : float
         Distance past the junction exit after which the planner forgets a vehicle [m].
+    traffic_light : str
+        What happens to the signals of a ``traffic_light`` junction: ``"off"``, switched
+        off for the run and the planner takes over (the only option so far).
     """
 
     junction: str
     radius: float
     release_distance: float
+    traffic_light: str = "off"
 
     def __post_init__(self) -> None:
         if not (isinstance(self.junction, str) and self.junction):
@@ -165,6 +199,12 @@ class ControlZone:
             value = getattr(self, name)
             if not (_is_number(value) and math.isfinite(value) and value > 0):
                 raise ScenarioError(f"ControlZone.{name} = {value!r}: expected a number > 0 [m]")
+        if self.traffic_light not in TRAFFIC_LIGHT_OPTIONS:
+            raise ScenarioError(
+                f"ControlZone.traffic_light = {self.traffic_light!r}: expected one of "
+                f"{', '.join(map(repr, TRAFFIC_LIGHT_OPTIONS))} (automated vehicles obeying the "
+                "light is not implemented)"
+            )
 
 
 @dataclass(frozen=True)
@@ -190,6 +230,8 @@ class Scenario:
     predictor: BicycleParams
     limits: InputLimits
     envelope: SafetyEnvelope
+    # dotted keys taken from the defaults or found in the folder (not in the file)
+    defaulted: tuple[str, ...] = field(default=(), compare=False)
 
     def resolved(self) -> dict[str, object]:
         """Every setting as a plain JSON-serialisable nested dict.
@@ -202,7 +244,7 @@ class Scenario:
             "schema": SCHEMA,
             "name": self.name,
             "description": self.description,
-            "files": {k: str(getattr(self.files, k)) for k in _SCHEMA["files"]},
+            "files": {k: str(getattr(self.files, k) or "") for k in _SCHEMA["files"]},
             "run": _plain(self.run, _SCHEMA["run"]),
             "vehicles": {"automated_types": list(self.automated_types)},
             "control_zone": _plain(self.control_zone, _SCHEMA["control_zone"]),
@@ -245,7 +287,7 @@ def _kinds(cls: type, skip: Iterable[str] = ()) -> dict[str, str]:
 
 
 _SCHEMA: dict[str, dict[str, str]] = {
-    "files": _kinds(ScenarioFiles, skip={"folder"}),
+    "files": {"sumocfg": STR, "net": STR, "routes": STR},
     "run": _kinds(RunSettings),
     "vehicles": {"automated_types": STRS},
     "control_zone": _kinds(ControlZone),
@@ -317,6 +359,18 @@ def available_scenarios() -> list[str]:
     return sorted(p.parent.name for p in SCENARIO_ROOT.glob(f"*/{SCENARIO_FILE}"))
 
 
+@functools.cache
+def default_document() -> dict[str, typing.Any]:
+    """The defaults of every key (``cosim/scenario/defaults.toml``), as a TOML document."""
+    text = importlib.resources.files("cosim.scenario").joinpath(DEFAULTS_FILE).read_text("utf-8")
+    return tomllib.loads(text)
+
+
+def defaults_text() -> str:
+    """The commented text of ``defaults.toml`` (``cosim init`` quotes it)."""
+    return importlib.resources.files("cosim.scenario").joinpath(DEFAULTS_FILE).read_text("utf-8")
+
+
 def load_scenario(
     spec: str | os.PathLike[str], overrides: Mapping[str, object] | None = None
 ) -> Scenario:
@@ -325,9 +379,9 @@ def load_scenario(
     Parameters
     ----------
     spec : str or path
-        A scenario name under :data:`SCENARIO_ROOT`, a folder containing
-        ``scenario.toml``, or a scenario file (``.toml``, or ``.json`` as written
-        from :meth:`Scenario.resolved`). A path that exists wins over a name.
+        A scenario name under :data:`SCENARIO_ROOT`, a folder (with or without a
+        ``scenario.toml``), a ``.sumocfg``, or a scenario file (``.toml``, or ``.json``
+        as written from :meth:`Scenario.resolved`). A path that exists wins over a name.
     overrides : mapping, optional
         Dotted keys to values, applied after the file is read and checked; strings
         are converted to the key's type.
@@ -339,20 +393,48 @@ def load_scenario(
     Raises
     ------
     ScenarioError
-        For any problem; the message names the file, key, value and expectation.
+        For any problem; one line per problem, each naming the file, key, value and
+        expectation (``error.problems`` holds the lines).
     """
-    source = _locate(spec)
-    document = _read(source)
-    _check_document(source, document)
-    touched = _apply_overrides(source, document, overrides or {})
-    return _build(source, document, touched)
+    source, document = _locate(spec)
+    problems = _Problems()
+    defaulted = _check_document(problems, source, document)
+    touched = _apply_overrides(problems, source, document, overrides or {})
+    problems.raise_if_any()
+    return _build(problems, source, document, touched, defaulted)
+
+
+class _Problems:
+    """Every problem found, raised together as one ScenarioError."""
+
+    def __init__(self) -> None:
+        self.items: list[str] = []
+
+    def add(self, text: str) -> None:
+        if text not in self.items:
+            self.items.append(text)
+
+    def raise_if_any(self) -> None:
+        if self.items:
+            error = ScenarioError("\n".join(self.items))
+            error.problems = tuple(self.items)  # type: ignore[attr-defined]
+            raise error
 
 
 # --- steps of load_scenario --------------------------------------------------------
-def _locate(spec: str | os.PathLike[str]) -> Path:
+def _locate(spec: str | os.PathLike[str]) -> tuple[Path, dict[str, object]]:
+    """The scenario file (which may not exist: all defaults) and its document."""
     path = Path(spec).expanduser()
+    if path.is_file() and path.suffix == ".sumocfg":
+        source = (path.parent / SCENARIO_FILE).resolve()
+        document = _read(source) if source.is_file() else {}
+        files = document.setdefault("files", {})
+        if isinstance(files, dict):
+            files.setdefault("sumocfg", path.name)
+        return source, document
     if path.is_file():
-        return path.resolve()
+        source = path.resolve()
+        return source, _read(source)
     if not path.is_dir():
         named = SCENARIO_ROOT / str(spec)
         if not (isinstance(spec, str) and spec and named.is_dir()):
@@ -362,11 +444,14 @@ def _locate(spec: str | os.PathLike[str]) -> Path:
             )
         path = named
     source = (path / SCENARIO_FILE).resolve()
-    if not source.is_file():
+    if source.is_file():
+        return source, _read(source)
+    if not any(path.glob("*.net.xml")) and not any(path.glob("*.sumocfg")):
         raise ScenarioError(
-            f"{source}: no such file (expected a scenario folder containing {SCENARIO_FILE})"
+            f"{source}: no such file, and {path} has no .sumocfg or .net.xml (expected a "
+            f"folder of SUMO files, with or without a {SCENARIO_FILE})"
         )
-    return source
+    return source, {}
 
 
 def _read(source: Path) -> dict[str, object]:
@@ -388,50 +473,75 @@ def _read(source: Path) -> dict[str, object]:
     return document
 
 
-def _check_document(source: Path, document: dict[str, object]) -> None:
-    """Schema tag, then every table and key: present, known, of the right kind."""
-    tag = document.get("schema")
+def _check_document(problems: _Problems, source: Path, document: dict[str, object]) -> list[str]:
+    """Schema tag, then every table and key: known, of the right kind; fills in defaults.
+
+    Returns the dotted keys taken from the defaults.
+    """
+    defaults = default_document()
+    defaulted: list[str] = []
+    tag = document.setdefault("schema", SCHEMA)
     if tag != SCHEMA:
-        raise ScenarioError(f"{source}: schema = {tag!r}: expected {SCHEMA!r}")
+        problems.add(f"{source}: schema = {tag!r}: expected {SCHEMA!r}")
     expected = [*_TOP, *_SCHEMA]
-    for key, value in document.items():
+    for key, value in list(document.items()):
         if key not in expected:
-            raise ScenarioError(
+            problems.add(
                 f"{source}: {key} = {_short(value)}: unknown key (expected one of "
                 f"{', '.join(expected)})"
             )
-    for key, kind in _TOP.items():
-        document[key] = _checked(source, key, document, kind)
+            del document[key]
+    for key in ("name", "description"):
+        if key in document:
+            value = _checked(problems, source, key, document, _TOP[key])
+            if value is _BAD:
+                del document[key]
+            else:
+                document[key] = value
     for table, keys in _SCHEMA.items():
-        if table not in document:
-            raise ScenarioError(
-                f"{source}: [{table}]: missing table (expected keys {', '.join(keys)})"
-            )
-        body = document[table]
+        body = document.setdefault(table, {})
         if not isinstance(body, dict):
-            raise ScenarioError(f"{source}: {table} = {_short(body)}: expected a table")
-        for key in body:
+            problems.add(f"{source}: {table} = {_short(body)}: expected a table")
+            body = document[table] = {}
+        for key in list(body):
             if key not in keys:
-                raise ScenarioError(
+                problems.add(
                     f"{source}: {table}.{key} = {_short(body[key])}: unknown key (expected "
                     f"one of {', '.join(keys)})"
                 )
+                del body[key]
         for key, kind in keys.items():
-            body[key] = _checked(source, f"{table}.{key}", body, kind)
+            if key not in body:
+                if key in defaults.get(table, {}):
+                    body[key] = defaults[table][key]
+                    defaulted.append(f"{table}.{key}")
+                continue  # found in the folder (files, junction) by _build
+            value = _checked(problems, source, f"{table}.{key}", body, kind)
+            if value is _BAD and key in defaults.get(table, {}):
+                value = defaults[table][key]  # reported: build on the default, no repeats
+            if value is _BAD:
+                del body[key]
+            else:
+                body[key] = value
+    return defaulted
 
 
-def _checked(source: Path, dotted: str, body: Mapping[str, object], kind: str) -> object:
+_BAD = object()  # a value of the wrong kind (reported)
+
+
+def _checked(
+    problems: _Problems, source: Path, dotted: str, body: dict[str, object], kind: str
+) -> object:
     key = dotted.rpartition(".")[2]
-    if key not in body:
-        raise ScenarioError(f"{source}: {dotted}: missing key (expected {kind})")
     try:
         return _coerce(kind, body[key], text=False)
     except ValueError as exc:
-        raise ScenarioError(f"{source}: {dotted} = {_short(body[key])}: {exc}") from None
+        problems.add(f"{source}: {dotted} = {_short(body[key])}: {exc}")
+        return _BAD
 
 
 def _apply_overrides(
-    source: Path, document: dict[str, object], overrides: Mapping[str, object]
+    problems: _Problems, source: Path, document: dict[str, object], overrides: Mapping[str, object]
 ) -> set[str]:
     touched: set[str] = set()
     for dotted, value in overrides.items():
@@ -440,22 +550,22 @@ def _apply_overrides(
         if key not in keys:
             known = [*_TOP, *(f"{t}.{k}" for t, ks in _SCHEMA.items() for k in ks)]
             hint = ", ".join(k for k in known if k.startswith(f"{table}.")) if table else ""
-            raise ScenarioError(
+            problems.add(
                 f"{source}: override {dotted} = {_short(value)}: unknown key (expected a dotted "
                 f"key such as run.seed{'; keys of ' + table + ': ' + hint if hint else ''})"
             )
+            continue
         try:
             converted = _coerce(keys[key], value, text=True)
         except ValueError as exc:
-            raise ScenarioError(f"{source}: override {dotted} = {_short(value)}: {exc}") from None
+            problems.add(f"{source}: override {dotted} = {_short(value)}: {exc}")
+            continue
         body = typing.cast(dict[str, object], document[table]) if table else document
         body[key] = converted
         touched.add(str(dotted))
         logger.debug("scenario %s: override %s = %r", source, dotted, converted)
     if "schema" in touched and document["schema"] != SCHEMA:
-        raise ScenarioError(
-            f"{source}: override schema = {document['schema']!r}: expected {SCHEMA!r}"
-        )
+        problems.add(f"{source}: override schema = {document['schema']!r}: expected {SCHEMA!r}")
     return touched
 
 
@@ -463,39 +573,77 @@ _FIELD_IN_MESSAGE = re.compile(r"^\w+\.(\w+) = ")
 
 
 def _construct(
-    source: Path, table: str, touched: set[str], cls: type, kwargs: Mapping[str, object]
+    problems: _Problems,
+    source: Path,
+    table: str,
+    touched: set[str],
+    cls: type,
+    kwargs: Mapping[str, object],
 ) -> typing.Any:
-    """``cls(**kwargs)``, with its ValueError prefixed by the file and the dotted key."""
+    """``cls(**kwargs)``; its ValueError is added, prefixed by the file and the dotted key.
+
+    Returns None when the class refused.
+    """
     try:
         return cls(**kwargs)
     except (ValueError, TypeError) as exc:
         match = _FIELD_IN_MESSAGE.match(str(exc))
         dotted = f"{table}.{match.group(1)}" if match else f"[{table}]"
         where = f"override {dotted}" if dotted in touched else dotted
-        raise ScenarioError(f"{source}: {where} ({cls.__name__}): {exc}") from exc
+        problems.add(f"{source}: {where} ({cls.__name__}): {exc}")
+        return None
 
 
-def _build(source: Path, doc: Mapping[str, typing.Any], touched: set[str]) -> Scenario:
-    files = _files(source, doc["files"], touched)
-    run = _construct(source, "run", touched, RunSettings, doc["run"])
-    sumocfg = _parse(files.sumocfg)
-    _check_sumocfg(source, files, sumocfg, run, touched)
-    zone = _construct(source, "control_zone", touched, ControlZone, doc["control_zone"])
-    _check_junction(source, files.net, zone.junction)
+def _build(
+    problems: _Problems,
+    source: Path,
+    doc: dict[str, typing.Any],
+    touched: set[str],
+    defaulted: list[str],
+) -> Scenario:
+    files = _files(problems, source, doc["files"], touched, defaulted)
+    run = _construct(problems, source, "run", touched, RunSettings, doc["run"])
+    if files is not None and run is not None:
+        _check_sumocfg(problems, source, files, run, touched)
+    zone_table = dict(doc["control_zone"])
+    if files is not None and "junction" not in zone_table:
+        found = _default_junction(problems, source, files.net)
+        if found is not None:
+            zone_table["junction"] = found
+            defaulted.append("control_zone.junction")
+    elif "junction" not in zone_table:
+        zone_table["junction"] = "?"  # the network is missing: reported already
+    zone = _construct(problems, source, "control_zone", touched, ControlZone, zone_table)
+    if files is not None and zone is not None and zone.junction != "?":
+        _check_junction(problems, source, files.net, zone.junction)
     automated = tuple(doc["vehicles"]["automated_types"])
-    _check_vtypes(source, files, sumocfg, automated)
+    if files is not None:
+        _check_vtypes(problems, source, files, automated)
     # [limits] is the one source of the input bounds of the tracker and of the filter;
     # either class's rejection names the limits.* key
-    limits = _construct(source, "limits", touched, InputLimits, doc["limits"])
-    bounds = _construct(source, "limits", touched, InputBounds, _plain(limits, doc["limits"]))
-    planner = _construct(source, "planner", touched, PlannerParams, doc["planner"])
-    tracker = _construct(source, "tracker", touched, TrackerParams, doc["tracker"])
-    cbf_table = {k: v for k, v in doc["cbf"].items() if k != "enabled"}
-    cbf = _construct(source, "cbf", touched, FilterParams, {**cbf_table, "bounds": bounds})
+    limits = _construct(problems, source, "limits", touched, InputLimits, doc["limits"])
+    bounds = None
+    if limits is not None:
+        bounds = _construct(
+            problems, source, "limits", touched, InputBounds, _plain(limits, doc["limits"])
+        )
+    planner = _construct(problems, source, "planner", touched, PlannerParams, doc["planner"])
+    tracker = _construct(problems, source, "tracker", touched, TrackerParams, doc["tracker"])
+    cbf = None
+    if bounds is not None:
+        cbf_table = {k: v for k, v in doc["cbf"].items() if k != "enabled"}
+        cbf = _construct(
+            problems, source, "cbf", touched, FilterParams, {**cbf_table, "bounds": bounds}
+        )
+    plant = _construct(problems, source, "plant", touched, BicycleParams, doc["plant"])
+    predictor = _construct(problems, source, "predictor", touched, BicycleParams, doc["predictor"])
+    parts = (files, run, zone, limits, planner, tracker, cbf, plant, predictor)
+    if any(part is None for part in parts):
+        problems.raise_if_any()
     envelope = SafetyEnvelope.from_params(cbf, planner)
     scenario = Scenario(
-        name=doc["name"],
-        description=doc["description"],
+        name=doc.get("name") or (files.folder.name if files else source.parent.name),
+        description=doc.get("description", ""),
         source=source,
         files=files,
         run=run,
@@ -505,149 +653,253 @@ def _build(source: Path, doc: Mapping[str, typing.Any], touched: set[str]) -> Sc
         tracker=tracker,
         cbf_enabled=doc["cbf"]["enabled"],
         cbf=cbf,
-        plant=_construct(source, "plant", touched, BicycleParams, doc["plant"]),
-        predictor=_construct(source, "predictor", touched, BicycleParams, doc["predictor"]),
+        plant=plant,
+        predictor=predictor,
         limits=limits,
         envelope=envelope,
+        defaulted=tuple(defaulted),
     )
-    _check_across_tables(scenario, touched)
+    _check_across_tables(problems, scenario, touched)
+    problems.raise_if_any()
     return scenario
 
 
-def _check_across_tables(s: Scenario, touched: set[str]) -> None:
+def _check_across_tables(problems: _Problems, s: Scenario, touched: set[str]) -> None:
     """Constraints between tables that no single parameter class can check."""
 
     def where(dotted: str) -> str:
         return f"override {dotted}" if dotted in touched else dotted
 
     if s.cbf.gamma_input * s.run.dt_ctrl > 1.0 + RATIO_TOL:
-        raise ScenarioError(
+        problems.add(
             f"{s.source}: {where('cbf.gamma_input')} = {s.cbf.gamma_input!r}: expected "
             f"<= 1 / run.dt_ctrl = {1.0 / s.run.dt_ctrl:.6g} 1/s "
             "(one control step must not overshoot an input bound)"
         )
     if s.planner.a_min < s.limits.a_min:
-        raise ScenarioError(
+        problems.add(
             f"{s.source}: {where('planner.a_min')} = {s.planner.a_min!r}: expected "
             f">= limits.a_min = {s.limits.a_min!r} m/s^2 (plans within the plant's input limits)"
         )
     if s.planner.a_max > s.limits.a_max:
-        raise ScenarioError(
+        problems.add(
             f"{s.source}: {where('planner.a_max')} = {s.planner.a_max!r}: expected "
             f"<= limits.a_max = {s.limits.a_max!r} m/s^2 (plans within the plant's input limits)"
         )
-    problems = s.envelope.inconsistencies()
-    if problems:
-        first = problems[0]
-        overridden = [k for k in first.keys if k in touched]
+    for problem in s.envelope.inconsistencies():
+        overridden = [k for k in problem.keys if k in touched]
         note = f" (overridden: {', '.join(overridden)})" if overridden else ""
-        raise ScenarioError(f"{s.source}: safety envelope: {first.message}{note}")
+        problems.add(f"{s.source}: safety envelope: {problem.message}{note}")
 
 
-def _files(source: Path, table: Mapping[str, str], touched: set[str]) -> ScenarioFiles:
+def _files(
+    problems: _Problems,
+    source: Path,
+    table: Mapping[str, str],
+    touched: set[str],
+    defaulted: list[str],
+) -> ScenarioFiles | None:
+    """The files named in ``[files]``, the others found in the folder (or the sumocfg)."""
     folder = source.parent
-    paths: dict[str, Path] = {}
+    paths: dict[str, Path | None] = {}
+    ok = True
     for key, value in table.items():
+        if key == "sumocfg" and value == "":
+            paths[key] = None  # no sumocfg: SUMO gets -n and -r
+            continue
         path = (folder / value).resolve()
         if not path.is_file():
             where = "override files" if f"files.{key}" in touched else "files"
-            raise ScenarioError(
+            problems.add(
                 f"{source}: {where}.{key} = {value!r}: no such file {path} (expected a path "
                 f"relative to {folder})"
             )
+            ok = False
         paths[key] = path
-    return ScenarioFiles(folder=folder, **paths)
+    if "sumocfg" not in paths:
+        found = sorted(folder.glob("*.sumocfg"))
+        if len(found) > 1:
+            problems.add(
+                f"{source}: files.sumocfg: {len(found)} .sumocfg files in {folder} "
+                f"({', '.join(p.name for p in found)}): expected the one to use in [files]"
+            )
+            return None
+        paths["sumocfg"] = found[0].resolve() if found else None
+        defaulted.append("files.sumocfg")
+    options: dict[str, str] = {}
+    sumocfg = paths["sumocfg"]
+    if sumocfg is not None and sumocfg.is_file():
+        try:
+            options = sumo_files.sumocfg_options(sumocfg)
+        except sumo_files.XmlError as exc:
+            problems.add(str(exc))
+            return None
+    base = sumocfg.parent if sumocfg is not None else folder
+    for key, option, pattern in (
+        ("net", "net-file", "*.net.xml"),
+        ("routes", "route-files", "*.rou.xml"),
+    ):
+        if key in paths:
+            continue
+        named = [p.strip() for p in options.get(option, "").split(",") if p.strip()]
+        if len(named) == 1:
+            candidates = [(base / named[0]).resolve()]
+        elif named:
+            problems.add(
+                f"{source}: files.{key}: the {option} of {sumocfg} name {len(named)} files "
+                f"({', '.join(named)}): expected the one with the vehicles in [files]"
+            )
+            ok = False
+            continue
+        else:
+            candidates = sorted(p.resolve() for p in folder.glob(pattern))
+        if len(candidates) != 1:
+            what = f"{len(candidates)} {pattern} files" if candidates else f"no {pattern} file"
+            problems.add(
+                f"{source}: files.{key}: {what} in {folder} and no {option} in a .sumocfg: "
+                f"expected one, or files.{key} in {SCENARIO_FILE}"
+            )
+            ok = False
+            continue
+        if not candidates[0].is_file():
+            problems.add(
+                f"{sumocfg}: {option} = {named[0]!r}: no such file {candidates[0]} (expected a "
+                f"path relative to {base})"
+            )
+            ok = False
+            continue
+        paths[key] = candidates[0]
+        defaulted.append(f"files.{key}")
+    if not ok:
+        return None
+    for key in ("net", "routes"):
+        try:
+            for _ in sumo_files.iter_elements(typing.cast(Path, paths[key]), ()):
+                pass
+        except sumo_files.XmlError as exc:
+            problems.add(str(exc))
+            ok = False
+    if not ok:
+        return None
+    return ScenarioFiles(folder=folder, **paths)  # type: ignore[arg-type]
 
 
 def _check_sumocfg(
-    source: Path, files: ScenarioFiles, root: ET.Element, run: RunSettings, touched: set[str]
+    problems: _Problems, source: Path, files: ScenarioFiles, run: RunSettings, touched: set[str]
 ) -> None:
     """The sumocfg's step-length, net-file and route-files must agree with the scenario."""
-    options = {el.tag: el.get("value", "") for el in root.iter() if el.get("value") is not None}
+    if files.sumocfg is None:
+        return
+    try:
+        options = sumo_files.sumocfg_options(files.sumocfg)
+    except sumo_files.XmlError as exc:
+        problems.add(str(exc))
+        return
     step = options.get("step-length")
     if step is not None:
         try:
             step_s = float(step)
         except ValueError:
-            raise ScenarioError(
-                f"{files.sumocfg}: step-length = {step!r}: expected a number [s]"
-            ) from None
+            problems.add(f"{files.sumocfg}: step-length = {step!r}: expected a number [s]")
+            step_s = run.dt_sumo
         if abs(step_s - run.dt_sumo) > STEP_TOL_S:
             where = "override run.dt_sumo" if "run.dt_sumo" in touched else "run.dt_sumo"
-            raise ScenarioError(
+            problems.add(
                 f"{source}: {where} = {run.dt_sumo!r}: expected the step-length of "
                 f"{files.sumocfg} ({step_s!r} s); change both together"
             )
     base = files.sumocfg.parent
     if "net-file" in options and (base / options["net-file"]).resolve() != files.net:
-        raise ScenarioError(
+        problems.add(
             f"{source}: files.net = {str(files.net)!r}: expected the net-file of "
             f"{files.sumocfg} ({options['net-file']!r})"
         )
     routes = [(base / r.strip()).resolve() for r in options.get("route-files", "").split(",")]
     if "route-files" in options and files.routes not in routes:
-        raise ScenarioError(
+        problems.add(
             f"{source}: files.routes = {str(files.routes)!r}: expected one of the route-files "
             f"of {files.sumocfg} ({options['route-files']!r})"
         )
 
 
-def _check_junction(source: Path, net: Path, junction: str) -> None:
-    found = False
-    for element in _iter_elements(net, "junction"):
-        if element.get("id") == junction and element.get("type") != "internal":
-            found = True
-            break
-    if not found:
-        raise ScenarioError(
+def _describe(junctions: Iterable[sumo_files.JunctionInfo]) -> str:
+    return ", ".join(f"{j.id} ({j.type}, {j.roads} roads)" for j in junctions) or "none"
+
+
+def _default_junction(problems: _Problems, source: Path, net: Path) -> str | None:
+    """The network's one crossing (a junction joining three or more roads)."""
+    try:
+        found = sumo_files.junctions(net)
+    except sumo_files.XmlError as exc:
+        problems.add(str(exc))
+        return None
+    crossings = [j for j in found if j.is_crossing]
+    if len(crossings) == 1:
+        return crossings[0].id
+    problems.add(
+        f"{source}: control_zone.junction: missing key, and {net} has {len(crossings)} "
+        f"junctions joining three or more roads ({_describe(crossings)}): expected the id "
+        "of the one to control (cosim init lists them)"
+    )
+    return None
+
+
+def _check_junction(problems: _Problems, source: Path, net: Path, junction: str) -> None:
+    try:
+        found = {j.id: j for j in sumo_files.junctions(net)}
+    except sumo_files.XmlError as exc:
+        problems.add(str(exc))
+        return
+    info = found.get(junction)
+    if info is None:
+        crossings = [j for j in found.values() if j.is_crossing]
+        problems.add(
             f"{source}: control_zone.junction = {junction!r}: expected the id of a "
-            f"(non-internal) junction in {net}"
+            f"(non-internal) junction in {net} (junctions joining three or more roads: "
+            f"{_describe(crossings)})"
+        )
+    elif info.type not in JUNCTION_TYPES:
+        problems.add(
+            f"{net}: <junction id={junction!r}> type = {info.type!r}: expected one of "
+            f"{', '.join(JUNCTION_TYPES)} (control_zone.junction in {source})"
         )
 
 
 def _check_vtypes(
-    source: Path, files: ScenarioFiles, root: ET.Element, automated: tuple[str, ...]
+    problems: _Problems, source: Path, files: ScenarioFiles, automated: tuple[str, ...]
 ) -> None:
     """Every automated type is a vType of the routes, or of the sumocfg's route/additional files."""
     if not automated:
-        raise ScenarioError(
-            f"{source}: vehicles.automated_types = []: expected at least one vType id"
-        )
-    extra = [
-        (files.sumocfg.parent / name.strip()).resolve()
-        for tag in ("route-files", "additional-files")
-        for el in root.iter(tag)
-        for name in el.get("value", "").split(",")
-        if name.strip()
-    ]
+        problems.add(f"{source}: vehicles.automated_types = []: expected at least one vType id")
+        return
+    extra: list[Path] = []
+    if files.sumocfg is not None:
+        try:
+            options = sumo_files.sumocfg_options(files.sumocfg)
+        except sumo_files.XmlError:
+            options = {}  # reported by _check_sumocfg
+        extra = [
+            (files.sumocfg.parent / name.strip()).resolve()
+            for tag in ("route-files", "additional-files")
+            for name in options.get(tag, "").split(",")
+            if name.strip()
+        ]
     known: set[str] = set()
     for path in dict.fromkeys([files.routes, *extra]):
         if path.is_file():
-            known.update(el.get("id", "") for el in _iter_elements(path, "vType"))
+            try:
+                known.update(el.get("id", "") for el in sumo_files.iter_elements(path, ("vType",)))
+            except sumo_files.XmlError as exc:
+                problems.add(str(exc))
+                return
     missing = [t for t in automated if t not in known]
     if missing:
-        raise ScenarioError(
+        problems.add(
             f"{source}: vehicles.automated_types = {list(automated)!r}: {missing[0]!r} is not "
-            f"a vType id of {files.routes} (expected one of {', '.join(sorted(known))})"
+            f"a vType id of {files.routes} (expected one of {', '.join(sorted(known)) or 'none'}"
+            f"; add <vType id={missing[0]!r} .../> to the routes or set "
+            "vehicles.automated_types)"
         )
-
-
-def _parse(path: Path) -> ET.Element:
-    try:
-        return ET.parse(path).getroot()
-    except (ET.ParseError, OSError) as exc:
-        raise ScenarioError(f"{path}: XML error: {exc}") from exc
-
-
-def _iter_elements(path: Path, tag: str) -> typing.Iterator[ET.Element]:
-    """Stream the elements ``tag`` of a possibly large XML file (clears as it goes)."""
-    try:
-        for _, element in ET.iterparse(path, events=("end",)):
-            if element.tag == tag:
-                yield element
-            element.clear()
-    except (ET.ParseError, OSError) as exc:
-        raise ScenarioError(f"{path}: XML error: {exc}") from exc
 
 
 def _short(value: object, limit: int = 60) -> str:

@@ -121,8 +121,9 @@ class SumoBridge:
 
     Parameters
     ----------
-    sumocfg : Path
-        The scenario's SUMO configuration.
+    sumocfg : Path or None
+        The scenario's SUMO configuration; None: SUMO is started with ``-n net`` (and
+        the departure guard's routes) instead.
     out_dir : Path
         Run folder; SUMO's outputs are written there.
     dt_sumo : float
@@ -153,8 +154,12 @@ class SumoBridge:
         extra_args: tuple[str, ...] = (),
         ssm: bool = True,
         departures=None,
+        net: Path | None = None,
     ) -> None:
-        self.sumocfg = Path(sumocfg)
+        self.sumocfg = Path(sumocfg) if sumocfg is not None else None
+        self.net = Path(net) if net is not None else None
+        if self.sumocfg is None and self.net is None:
+            raise SumoError("SumoBridge: expected a sumocfg or a net file")
         self.out_dir = Path(out_dir).resolve()  # SUMO resolves relative outputs against the sumocfg
         self.dt_sumo = float(dt_sumo)
         self.seed = int(seed)
@@ -177,10 +182,10 @@ class SumoBridge:
     def command(self) -> list[str]:
         """The SUMO command line of this run."""
         out = self.out_dir
+        source = ["-c", str(self.sumocfg)] if self.sumocfg else ["-n", str(self.net)]
         cmd = [
             "sumo",
-            "-c",
-            str(self.sumocfg),
+            *source,
             "--step-length",
             repr(self.dt_sumo),
             "--seed",
@@ -225,7 +230,7 @@ class SumoBridge:
             with _quiet_stdout():
                 libsumo.start(self.command())
         except Exception as exc:
-            raise SumoError(f"SUMO did not start with {self.sumocfg}: {exc}") from None
+            raise SumoError(f"SUMO did not start with {self.sumocfg or self.net}: {exc}") from None
         self._open = True
         if self.ssm:
             known = set(libsumo.vehicletype.getIDList())
@@ -234,6 +239,17 @@ class SumoBridge:
                     continue  # distributions define types lazily; checked at departure
                 for key, value in _SSM_TYPE_PARAMS.items():
                     libsumo.vehicletype.setParameter(type_id, key, value)
+
+    def signals_off(self, junction_id: str) -> list[str]:
+        """Switch off every traffic light controlling ``junction_id`` for the run (SUMO's
+        ``off`` program: the junction's links become uncontrolled and the planner takes
+        over); returns the ids of the lights switched off."""
+        off = []
+        for tls in libsumo.trafficlight.getIDList():
+            if junction_id in libsumo.trafficlight.getControlledJunctions(tls):
+                libsumo.trafficlight.setProgram(tls, "off")
+                off.append(tls)
+        return off
 
     @property
     def time(self) -> float:

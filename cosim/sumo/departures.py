@@ -24,7 +24,7 @@ class Departure:
     id: str
     depart: float
     attrs: dict[str, str]
-    lane: str = ""  # lane id of the entry (first edge + departLane)
+    lane: str = ""  # lane id(s) of the entry (first edge + departLane), space-separated
 
 
 @dataclass
@@ -128,11 +128,24 @@ class DepartureGuard:
         the lanes are closer than ``spacing`` (4.47 m for the scenarios' 3.2 m)."""
         return math.sqrt(max(self.spacing**2 - lateral**2, 0.0))
 
-    def _entry(self, d: Departure) -> str:
+    def _entry(self, d: Departure) -> list[str]:
+        """The lanes to check before adding ``d``: its ``departLane`` on the route's first
+        edge; for a lane SUMO chooses at insertion (``best``, ``free``, ``random``,
+        ``first``, ``allowed``, ...) every lane of that edge open to passenger cars, since
+        SUMO may put it on any of them."""
         if not d.lane:
             first = self._route_edges[d.attrs["route"]][0]
-            d.lane = f"{first}_{int(d.attrs.get('departLane', '0'))}"
-        return d.lane
+            depart_lane = d.attrs.get("departLane", "0").strip()
+            if depart_lane.isdigit():
+                d.lane = f"{first}_{int(depart_lane)}"
+            else:
+                lanes = [
+                    f"{first}_{i}"
+                    for i in range(libsumo.edge.getLaneNumber(first))
+                    if "passenger" not in libsumo.lane.getDisallowed(f"{first}_{i}")
+                ]
+                d.lane = " ".join(lanes) or f"{first}_0"
+        return d.lane.split()
 
     def _parallel_lanes(self, lane: str) -> list[tuple[str, float]]:
         """The other lanes of ``lane``'s edge that passenger cars may use (not a median),
@@ -192,11 +205,15 @@ class DepartureGuard:
         busy_edges = {self._released[v] for v in waiting if v in self._released}
         held = []
         for d in self._due:
-            lane = self._entry(d)
-            edge = lane.rsplit("_", 1)[0]
+            lanes = self._entry(d)
+            edge = lanes[0].rsplit("_", 1)[0]
             length = float(d.attrs.get("length", 0.0)) or self._type_length(d)
-            if lane in blocked or edge in busy_edges or not self._clear(lane, length):
-                blocked.add(lane)
+            if (
+                blocked.intersection(lanes)
+                or edge in busy_edges
+                or not all(self._clear(lane, length) for lane in lanes)
+            ):
+                blocked.update(lanes)
                 self._waiting_since.setdefault(d.id, d.depart)
                 held.append(d)
                 continue

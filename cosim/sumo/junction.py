@@ -55,6 +55,16 @@ def _internal_chain(net: sumolib.net.Net, first_via: str) -> list[str]:
     return chain
 
 
+def _forbids(node: sumolib.net.node.Node, prohibitor, prohibited) -> bool:
+    """``node.forbids``, False where the junction has no foe matrix: an ``unregulated``
+    junction (no ``<request>`` rows: sumolib raised KeyError) or a traffic light switched
+    off for the run."""
+    try:
+        return bool(node.forbids(prohibitor, prohibited))
+    except (KeyError, IndexError):
+        return False
+
+
 def read_junction(
     net_file: str | os.PathLike[str],
     junction_id: str,
@@ -110,12 +120,13 @@ def read_junction(
     if not movements:
         raise NetworkError(f"{path}: junction {junction_id!r} has no connections")
     conflicts = find_conflict_areas(movements, vehicle_width, lateral_margin)
-    # right of way: node.forbids(b, a) is bit b of link a's request "response"
+    # right of way: node.forbids(b, a) is bit b of link a's request "response"; the
+    # conflict areas above come from the geometry alone, whatever the foe matrix says
     yields = frozenset(
         (a, b)
         for a, conn_a in connections.items()
         for b, conn_b in connections.items()
-        if a != b and node.forbids(conn_b, conn_a)
+        if a != b and _forbids(node, conn_b, conn_a)
     )
     x, y = node.getCoord()[:2]
     logger.info(
