@@ -11,9 +11,11 @@ import logging
 import sys
 from collections.abc import Sequence
 
+from cosim.cli import check as check_command
 from cosim.cli import compare as compare_command
 from cosim.cli import dashboard as dashboard_command
 from cosim.cli import fleet as fleet_command
+from cosim.cli import init as init_command
 from cosim.cli import report as report_command
 from cosim.cli import router as router_command
 from cosim.cli import run as run_command
@@ -31,6 +33,8 @@ SUBCOMMANDS = {
     "compare": compare_command,
     "sweep": sweep_command,
     "dashboard": dashboard_command,
+    "check": check_command,
+    "init": init_command,
 }
 
 

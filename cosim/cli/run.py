@@ -23,6 +23,7 @@ from cosim.runtime.launcher import (
     run_name,
     run_scenario,
 )
+from cosim.runtime.preflight import errors_of, preflight
 from cosim.scenario.loader import available_scenarios, load_scenario
 
 log = logging.getLogger(__name__)
@@ -165,8 +166,13 @@ def run(args: argparse.Namespace) -> int:
         if args.no_cbf:
             overrides["cbf.enabled"] = False
         scenario = load_scenario(args.scenario, overrides)
+        findings = preflight(scenario)  # before anything is written (cosim check)
     except (ScenarioError, BusError) as exc:
         print(f"cosim run: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    for finding in findings:
+        print(f"cosim run: {finding}", file=sys.stderr)
+    if errors_of(findings):
         return EXIT_BAD_INPUT
     name = args.run_name or run_name()
     out = args.out or DEFAULT_OUT / f"{scenario.name}-{name}"
