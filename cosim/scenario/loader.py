@@ -400,7 +400,8 @@ def load_scenario(
     problems = _Problems()
     defaulted = _check_document(problems, source, document)
     touched = _apply_overrides(problems, source, document, overrides or {})
-    problems.raise_if_any()
+    # go on: a value of the wrong kind was replaced by its default, so the checks of
+    # the files and across tables still run and every problem is reported together
     return _build(problems, source, document, touched, defaulted)
 
 

@@ -49,9 +49,7 @@ def write_network(
         y = ARM_M * math.sin(math.radians(bearing))
         nodes.append(f'  <node id="{arm}" x="{x:.2f}" y="{y:.2f}" type="dead_end"/>')
         n = lanes + (1 if median else 0)
-        lane_tags = (
-            f'<lane index="{lanes}" width="1.2" disallow="all"/>' if median else ""
-        )
+        lane_tags = f'<lane index="{lanes}" width="1.2" disallow="all"/>' if median else ""
         attrs = f'numLanes="{n}" speed="{SPEED_MS}"'
         if arm not in one_way_out:
             edges.append(f'  <edge id="{arm}2C" from="{arm}" to="C" {attrs}>{lane_tags}</edge>')
@@ -131,3 +129,26 @@ def zipper(folder: Path) -> Path:
     )
     write_flows(folder, "z", [("A", "E"), ("B", "E")])
     return folder
+
+
+def four_way(folder: Path, junction_type: str = "priority", **kwargs: object) -> Path:
+    """A four-way junction, flows on all twelve movements (``lanes`` per direction)."""
+    arms = kwargs.pop("arms", FOUR_ARMS)
+    write_network(folder, "x", junction_type, arms, **kwargs)  # type: ignore[arg-type]
+    write_flows(folder, "x", FOUR_MOVES, veh_per_hour=60.0)
+    return folder
+
+
+# name -> builder of a user's folder (SUMO files only, no scenario.toml); the median
+# lane keeps the two directions of a road 5.6 m apart (cosim check refuses 3.2 m under
+# the current any-pair spacing rule: docs/your_network.md)
+NETWORKS = {
+    "priority": lambda f: t_junction(f, "priority", median=True),
+    "unregulated": lambda f: t_junction(f, "unregulated", median=True),
+    "right_before_left": lambda f: t_junction(f, "right_before_left", median=True),
+    "allway_stop": lambda f: t_junction(f, "allway_stop", median=True),
+    "zipper": zipper,
+    "traffic_light": lambda f: four_way(f, "traffic_light", median=True),
+    "three_lane_four_way": lambda f: four_way(f, "priority", lanes=3, median=True),
+    "skewed_four_way": lambda f: four_way(f, "priority", arms=SKEWED_ARMS, median=True),
+}

@@ -1,0 +1,219 @@
+"""``cosim check`` and ``cosim init`` on a user's folder: broken folders exit 2 with a message
+naming the file and the element; a folder of SUMO files alone passes (docs/your_network.md)."""
+
+from __future__ import annotations
+
+import shutil
+import tomllib
+from pathlib import Path
+
+import pytest
+
+from cosim.cli.main import main
+from cosim.scenario.loader import load_scenario
+from tests.cosim import netlib
+
+EXIT_OK, EXIT_BAD_INPUT = 0, 2
+
+
+@pytest.fixture(scope="module")
+def good(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A T-junction with a median: SUMO files only, flows with departLane="best"."""
+    return netlib.t_junction(tmp_path_factory.mktemp("good") / "t", "priority", median=True)
+
+
+@pytest.fixture
+def user(good: Path, tmp_path: Path) -> Path:
+    """A writable copy of the good folder."""
+    return Path(shutil.copytree(good, tmp_path / "mine"))
+
+
+def check(folder: Path, capsys: pytest.CaptureFixture[str]) -> tuple[int, str]:
+    code = main(["check", str(folder)])
+    captured = capsys.readouterr()
+    return code, captured.err + captured.out
+
+
+def assert_names(text: str, *parts: str) -> None:
+    for part in parts:
+        assert part in text, f"{part!r} not in {text!r}"
+
+
+def test_sumo_files_alone_pass(user: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    code, text = check(user, capsys)
+    assert code == EXIT_OK, text
+    assert_names(text, "junction C", "t.net.xml", "t.rou.xml", "ok")
+
+
+def test_a_toml_naming_only_the_files_passes(user: Path, capsys) -> None:
+    (user / "scenario.toml").write_text(
+        '[files]\nnet = "t.net.xml"\nroutes = "t.rou.xml"\nsumocfg = ""\n', encoding="utf-8"
+    )
+    code, text = check(user, capsys)
+    assert code == EXIT_OK, text
+    scenario = load_scenario(user)
+    assert "run.seed" in scenario.defaulted and "control_zone.junction" in scenario.defaulted
+    assert scenario.envelope.inconsistencies() == []  # the defaults pass the cross-table check
+
+
+def test_missing_file(user: Path, capsys) -> None:
+    (user / "scenario.toml").write_text('[files]\nroutes = "nope.rou.xml"\n', encoding="utf-8")
+    code, text = check(user, capsys)
+    assert code == EXIT_BAD_INPUT
+    assert_names(text, "scenario.toml", "files.routes", "'nope.rou.xml'", "no such file")
+
+
+def test_no_sumo_files(tmp_path: Path, capsys) -> None:
+    code, text = check(tmp_path, capsys)
+    assert code == EXIT_BAD_INPUT
+    assert_names(text, str(tmp_path), ".net.xml", "expected a folder of SUMO files")
+
+
+@pytest.mark.parametrize("name", ["t.net.xml", "t.rou.xml"])
+def test_bad_xml(user: Path, name: str, capsys) -> None:
+    (user / name).write_text("<routes><vType id='automated'></routes>", encoding="utf-8")
+    code, text = check(user, capsys)
+    assert code == EXIT_BAD_INPUT
+    assert_names(text, str(user / name), "XML error", "line 1")
+
+
+def test_no_automated_type(user: Path, capsys) -> None:
+    routes = user / "t.rou.xml"
+    routes.write_text(
+        routes.read_text()
+        .replace('id="automated"', 'id="car"')
+        .replace('type="automated"', 'type="car"'),
+        encoding="utf-8",
+    )
+    code, text = check(user, capsys)
+    assert code == EXIT_BAD_INPUT
+    assert_names(text, "vehicles.automated_types", "'automated'", "t.rou.xml", "car")
+
+
+def test_unreachable_named_route(user: Path, capsys) -> None:
+    # no turnarounds in netlib's networks: W2C C2W is a U-turn that does not exist
+    (user / "t.rou.xml").write_text(
+        f"<routes>{netlib.AUTOMATED}<route id='back' edges='W2C C2W'/>"
+        "<vehicle id='v0' type='automated' route='back' depart='0'/></routes>",
+        encoding="utf-8",
+    )
+    code, text = check(user, capsys)
+    assert code == EXIT_BAD_INPUT
+    assert_names(text, "t.rou.xml", "<route id='back'>", "no connection from 'W2C' to 'C2W'")
+
+
+def test_unreachable_trip(user: Path, capsys) -> None:
+    netlib.write_flows(user, "t", [("W", "W")])
+    code, text = check(user, capsys)
+    assert code == EXIT_BAD_INPUT
+    assert_names(text, "t.rou.xml", "duarouter", "W2C", "C2W")
+
+
+def test_depart_lane_beyond_the_edge(user: Path, capsys) -> None:
+    netlib.write_flows(user, "t", [("W", "E")], depart_lane="3")
+    code, text = check(user, capsys)
+    assert code == EXIT_BAD_INPUT
+    assert_names(text, "<vehicle id='W_E.0'>", "departLane = '3'", "edge 'W2C' has 2")
+
+
+def test_opposing_lanes_too_close(tmp_path: Path, capsys) -> None:
+    folder = netlib.t_junction(tmp_path / "nomedian", "unregulated")
+    code, text = check(folder, capsys)
+    assert code == EXIT_BAD_INPUT
+    assert_names(text, "t.net.xml", "<edge id='W2C'> and <edge id='C2W'>", "3.20 m apart", "median")
+
+
+def test_approach_too_short_to_stop(tmp_path: Path, capsys, monkeypatch) -> None:
+    monkeypatch.setattr(netlib, "ARM_M", 40.0)
+    folder = netlib.t_junction(tmp_path / "short", "priority", median=True)
+    code, text = check(folder, capsys)
+    assert code == EXIT_BAD_INPUT
+    assert_names(text, "t.net.xml", "<lane id='W2C_0'>", "length", "cannot hold it")
+
+
+def test_no_internal_links(tmp_path: Path, capsys) -> None:
+    netlib.write_network(
+        tmp_path / "noint",
+        "t",
+        "priority",
+        netlib.T_ARMS,
+        median=True,
+        extra_options=("--no-internal-links", "true"),
+    )
+    netlib.write_flows(tmp_path / "noint", "t", netlib.T_MOVES)
+    code, text = check(tmp_path / "noint", capsys)
+    assert code == EXIT_BAD_INPUT
+    assert_names(text, "t.net.xml", "has no internal lane", "--no-internal-links")
+
+
+def test_unknown_junction_and_every_error_together(user: Path, capsys) -> None:
+    (user / "scenario.toml").write_text(
+        '[control_zone]\njunction = "X"\n[run]\nseed = "one"\nsed = 1\n', encoding="utf-8"
+    )
+    code, text = check(user, capsys)
+    assert code == EXIT_BAD_INPUT
+    assert_names(
+        text, "control_zone.junction = 'X'", "C (priority, 3 roads)", "run.seed = 'one'", "run.sed"
+    )
+    assert text.count(str(user / "scenario.toml")) >= 3
+
+
+def test_several_junctions_need_a_choice(tmp_path: Path, capsys) -> None:
+    folder = netlib.t_junction(tmp_path / "two", "priority", median=True)
+    nodes = folder / "t.nod.xml"
+    # a second T-junction D on the east arm
+    text = nodes.read_text().replace(
+        "</nodes>",
+        '  <node id="D" x="100" y="0" type="priority"/>\n'
+        '  <node id="DS" x="100" y="-200" type="dead_end"/>\n</nodes>',
+    )
+    nodes.write_text(text, encoding="utf-8")
+    edges = folder / "t.edg.xml"
+    lane = '<lane index="1" width="1.2" disallow="all"/>'
+    e = edges.read_text()
+    e = e.replace('from="E" to="C"', 'from="D" to="C"').replace(
+        'from="C" to="E"', 'from="C" to="D"'
+    )
+    e = e.replace(
+        "</edges>",
+        f'  <edge id="E2D" from="E" to="D" numLanes="2" speed="13.89">{lane}</edge>\n'
+        f'  <edge id="D2E" from="D" to="E" numLanes="2" speed="13.89">{lane}</edge>\n'
+        f'  <edge id="DS2D" from="DS" to="D" numLanes="2" speed="13.89">{lane}</edge>\n'
+        f'  <edge id="D2DS" from="D" to="DS" numLanes="2" speed="13.89">{lane}</edge>\n</edges>',
+    )
+    edges.write_text(e, encoding="utf-8")
+    netlib.write_network  # the files are rebuilt by netconvert below
+    import subprocess
+
+    subprocess.run(
+        [
+            str(netlib.netconvert_binary()),
+            "-n",
+            "t.nod.xml",
+            "-e",
+            "t.edg.xml",
+            "-o",
+            "t.net.xml",
+            "--no-turnarounds",
+            "true",
+        ],
+        cwd=folder,
+        check=True,
+        capture_output=True,
+    )
+    code, text = check(folder, capsys)
+    assert code == EXIT_BAD_INPUT
+    assert_names(
+        text, "control_zone.junction: missing key", "C (priority", "D (priority", "cosim init"
+    )
+
+
+def test_init_writes_a_commented_scenario_that_loads(user: Path, capsys) -> None:
+    assert main(["init", str(user)]) == EXIT_OK
+    text = (user / "scenario.toml").read_text(encoding="utf-8")
+    assert_names(text, 'junction = "C"', "C (priority, 3 roads)", 'net = "t.net.xml"', "# [cbf]")
+    document = tomllib.loads(text)
+    assert set(document) == {"schema", "name", "description", "files", "vehicles", "control_zone"}
+    assert load_scenario(user).control_zone.junction == "C"
+    assert main(["init", str(user)]) == EXIT_BAD_INPUT  # no overwrite without --force
+    capsys.readouterr()
