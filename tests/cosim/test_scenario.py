@@ -14,7 +14,13 @@ import pytest
 
 from cbf.params import InputBounds
 from cosim.errors import CosimError, ScenarioError
-from cosim.scenario.loader import SCENARIO_ROOT, Scenario, available_scenarios, load_scenario
+from cosim.scenario.loader import (
+    SCENARIO_ROOT,
+    Scenario,
+    available_scenarios,
+    default_document,
+    load_scenario,
+)
 from tracker.params import Law, Sensitivity
 
 SHIPPED = ("four_way", "four_way_dense", "four_way_mixed")
@@ -139,7 +145,7 @@ def test_resolved_round_trips_through_json(name: str, tmp_path: Path) -> None:
     again = load_scenario(record)
     assert again.resolved() == resolved
     for f in fields(Scenario):
-        if f.name not in ("source", "files"):
+        if f.name not in ("source", "files", "defaulted"):  # a JSON names every key
             assert getattr(again, f.name) == getattr(scenario, f.name), f.name
     assert again.files.net == scenario.files.net
     assert again.source == record.resolve()
@@ -155,8 +161,23 @@ def test_resolved_covers_every_key_of_the_file() -> None:
 
     with (SCENARIO_ROOT / "four_way" / "scenario.toml").open("rb") as handle:
         document = tomllib.load(handle)
-    resolved = load_scenario("four_way").resolved()
-    assert set(flatten(resolved)) == set(flatten(document))
+    scenario = load_scenario("four_way")
+    resolved = flatten(scenario.resolved())
+    assert set(resolved) == set(flatten(document)) | set(scenario.defaulted)
+    assert scenario.defaulted == ("control_zone.traffic_light",)  # the one key added since
+
+
+def test_defaults_are_the_shipped_values() -> None:
+    """defaults.toml holds four_way's values: a file with only the folder's keys equals it."""
+    with (SCENARIO_ROOT / "four_way" / "scenario.toml").open("rb") as handle:
+        document = tomllib.load(handle)
+    minimal = {k: document[k] for k in ("name", "description")}
+    shipped = load_scenario("four_way").resolved()
+    defaults = flatten(default_document())
+    for key, value in flatten(shipped).items():
+        if key in defaults:
+            assert defaults[key] == value, key
+    assert minimal  # name and description are not defaulted to the shipped ones
 
 
 # --- overrides -----------------------------------------------------------------------
@@ -220,10 +241,20 @@ def test_missing_folder(tmp_path: Path) -> None:
     assert_names(load_error("no_such_scenario"), "'no_such_scenario'", "four_way")
 
 
-def test_missing_scenario_toml(tmp_path: Path) -> None:
+def test_missing_scenario_toml_takes_every_default(tmp_path: Path) -> None:
     folder = copy_scenario(tmp_path)
     (folder / "scenario.toml").unlink()
-    assert_names(load_error(folder), str(folder / "scenario.toml"), "no such file")
+    scenario = load_scenario(folder)
+    shipped = load_scenario("four_way")
+    assert scenario.name == "four_way"  # the folder's name
+    assert scenario.files.sumocfg == folder.resolve() / "four_way.sumocfg"
+    assert scenario.control_zone == shipped.control_zone  # junction C found in the network
+    assert scenario.cbf == shipped.cbf and scenario.planner == shipped.planner
+    assert "files.net" in scenario.defaulted and "control_zone.junction" in scenario.defaulted
+
+
+def test_folder_without_sumo_files(tmp_path: Path) -> None:
+    assert_names(load_error(tmp_path), str(tmp_path), "no .sumocfg or .net.xml")
 
 
 @pytest.mark.parametrize(
@@ -256,19 +287,38 @@ def test_wrong_schema_tag(tmp_path: Path) -> None:
 
 
 # --- errors: keys and types ------------------------------------------------------------
-def test_missing_key(tmp_path: Path) -> None:
+def test_missing_key_takes_its_default(tmp_path: Path) -> None:
     folder = copy_scenario(tmp_path)
     set_key(folder / "scenario.toml", "run", "seed", None)
-    assert_names(load_error(folder), "scenario.toml", "run.seed", "missing key", "an integer")
+    scenario = load_scenario(folder)
+    assert scenario.run.seed == default_document()["run"]["seed"]
+    assert "run.seed" in scenario.defaulted
 
 
-def test_missing_table(tmp_path: Path) -> None:
+def test_missing_table_takes_its_defaults(tmp_path: Path) -> None:
     folder = copy_scenario(tmp_path)
     toml = folder / "scenario.toml"
     text = toml.read_text(encoding="utf-8")
     start, end = text.index("\n[limits]") + 1, len(text)
     toml.write_text(text[:start] + text[end:], encoding="utf-8")
-    assert_names(load_error(folder), str(toml), "[limits]", "missing table", "a_min")
+    scenario = load_scenario(folder)
+    assert scenario.limits == load_scenario("four_way").limits
+    assert {f"limits.{k}" for k in ("a_min", "a_max", "jerk_max")} <= set(scenario.defaulted)
+
+
+def test_every_problem_of_a_file_is_reported_together(tmp_path: Path) -> None:
+    folder = copy_scenario(tmp_path)
+    toml = folder / "scenario.toml"
+    set_key(toml, "run", "seed", '"x"')
+    set_key(toml, "cbf", "kappa1", '"fast"')
+    add_line(toml, "planner", "v_maxx = 10.0")
+    set_key(toml, "control_zone", "junction", '"Z"')
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(folder)
+    problems = info.value.problems  # type: ignore[attr-defined]
+    assert len(problems) == 4, problems
+    for part in ("run.seed = 'x'", "cbf.kappa1 = 'fast'", "planner.v_maxx", "junction = 'Z'"):
+        assert any(part in p and str(toml) in p for p in problems), part
 
 
 @pytest.mark.parametrize(
