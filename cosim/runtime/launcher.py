@@ -324,6 +324,7 @@ def run_scenario(
             bridge.start()
             for tls in bridge.signals_off(scenario.control_zone.junction):
                 log.info("traffic light %s switched off: the planner takes over", tls)
+                recorder.event(0, 0.0, "", "signals_off", f"traffic light {tls}")
             try:
                 steps = round(scenario.run.duration / scenario.run.dt_sumo)
                 interrupted = step_until(sim, steps, scenario.run.duration, progress)

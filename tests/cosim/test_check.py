@@ -4,6 +4,7 @@ naming the file and the element; a folder of SUMO files alone passes (docs/your_
 from __future__ import annotations
 
 import shutil
+import subprocess
 import tomllib
 from pathlib import Path
 
@@ -182,9 +183,6 @@ def test_several_junctions_need_a_choice(tmp_path: Path, capsys) -> None:
         f'  <edge id="D2DS" from="D" to="DS" numLanes="2" speed="13.89">{lane}</edge>\n</edges>',
     )
     edges.write_text(e, encoding="utf-8")
-    netlib.write_network  # the files are rebuilt by netconvert below
-    import subprocess
-
     subprocess.run(
         [
             str(netlib.netconvert_binary()),

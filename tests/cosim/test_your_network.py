@@ -1,0 +1,54 @@
+"""A user's own network, as docs/your_network.md describes it: SUMO files built with netconvert
+from plain XML inside the test, ``<flow>`` demand with ``departLane="best"``, no
+``scenario.toml``: ``cosim run`` for 120 s, one run per junction type.
+
+Figures measured with these runs (seed 42, 120 s, 2026-12-20, shared 2-core machine):
+T-junctions (1 lane + 1.2 m median per direction, 6 flows of 120 veh/h): priority,
+unregulated, right_before_left, allway_stop each 24 automated vehicles, 16-18 through,
+no collision, min distance 5.60 m (the opposing lanes' spacing), pass. Zipper (two one-way
+approaches merging): 8 vehicles, 6 through, min distance 17.2 m. The four-way networks are
+in the report of the branch (net17).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from cosim.cli.main import main
+from cosim.report.recorder import read_table
+from tests.cosim import netlib
+
+RUN_S = 120.0
+EXIT_OK = 0
+
+
+def run_folder(name: str, tmp_path: Path) -> tuple[int, dict]:
+    folder = netlib.NETWORKS[name](tmp_path / name)
+    assert not (folder / "scenario.toml").exists()
+    out = tmp_path / "run"
+    code = main(["run", str(folder), "--until", f"{RUN_S:g}", "--out", str(out), "--quiet"])
+    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    return code, report
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(netlib.NETWORKS))
+def test_a_users_network_runs(name: str, tmp_path: Path) -> None:
+    code, report = run_folder(name, tmp_path)
+    assert report["complete"] and report["simulated_s"] == RUN_S
+    assert report["collisions"]["count"] == 0
+    assert report["vehicles"]["automated"] > 0
+    assert report["vehicles"]["automated_completed"] > 0  # through the junction and out
+    assert report["spacing_violations"] == 0, (report["min_distance_m"], report["reasons"])
+    assert code == EXIT_OK and report["pass"], report["reasons"]
+    config = json.loads((tmp_path / "run" / "config.json").read_text(encoding="utf-8"))
+    assert config["control_zone"]["junction"] == "C"  # found in the network
+    manifest = json.loads((tmp_path / "run" / "manifest.json").read_text(encoding="utf-8"))
+    assert "run.seed" in manifest["defaulted"]
+    assert (tmp_path / "run" / "demand.rou.xml").is_file()  # duarouter's expansion
+    if name == "traffic_light":
+        kinds = read_table(tmp_path / "run", "events")["kind"].to_pylist()
+        assert "signals_off" in kinds
