@@ -44,6 +44,7 @@ from cosim.report.run_folder import (
 from cosim.runtime.fleet_node import FleetNode
 from cosim.runtime.planner_node import PlannerNode
 from cosim.runtime.sim_node import SimNode
+from cosim.runtime.watchdog import Deadlock, Watchdog
 from cosim.scenario.loader import Scenario
 from cosim.sumo.bridge import SumoBridge
 from cosim.sumo.demand import expand_demand, needs_expansion
@@ -185,13 +186,28 @@ class FleetProcesses:
                 child.wait()
 
 
+def watch_for_deadlock(sim: SimNode, watchdog: Watchdog) -> Deadlock | None:
+    """Feed the step SUMO just made to ``watchdog``; on a deadlock, say so and record it."""
+    view = sim.last_view
+    vehicles = {vid: (v.x_front, v.y_front, v.speed) for vid, v in view.vehicles.items()}
+    found = watchdog.update(view.time, vehicles, len(view.arrived))
+    if found is not None:
+        log.warning("%s", found.describe())
+        sim.recorder.event(
+            sim.step_index - 1, view.time, " ".join(found.cycle), "deadlock", found.describe()
+        )
+    return found
+
+
 def step_until(
     sim: SimNode,
     steps: int,
     duration: float,
     progress: Callable[[float, float, dict], None] | None,
+    watchdog: Watchdog | None = None,
 ) -> bool:
-    """Step the sim ``steps`` times; True if SIGINT broke the loop off first."""
+    """Step the sim ``steps`` times; True if SIGINT broke the loop off first (or the
+    watchdog found a deadlock: ``watchdog.fired``)."""
     stop = _StopOnSigint()
     try:
         with stop:
@@ -201,6 +217,8 @@ def step_until(
                 row = sim.step()
                 if progress is not None:
                     progress(row["t"], duration, row)
+                if watchdog is not None and watch_for_deadlock(sim, watchdog) is not None:
+                    return True
     except KeyboardInterrupt:  # Ctrl-C / SIGINT: stop here, keep a readable record
         log.warning(
             "interrupted at t = %.1f s; the record and report are partial", sim.step_index * sim.dt
@@ -327,7 +345,8 @@ def run_scenario(
                 recorder.event(0, 0.0, "", "signals_off", f"traffic light {tls}")
             try:
                 steps = round(scenario.run.duration / scenario.run.dt_sumo)
-                interrupted = step_until(sim, steps, scenario.run.duration, progress)
+                watchdog = Watchdog(scenario.run.deadlock_timeout)
+                interrupted = step_until(sim, steps, scenario.run.duration, progress, watchdog)
             finally:
                 bridge.close()
                 end_run(bus, keys, sim, local)
@@ -339,6 +358,8 @@ def run_scenario(
     }
     write_departures(out_dir, bridge.departures, sim.step_index * sim.dt)
     man.update(complete=not interrupted, interrupted=interrupted, record_rows=rows)
+    if watchdog.fired is not None:  # ended by the watchdog, not by SIGINT
+        man.update(deadlock=watchdog.fired.describe())
     write_json(out_dir / "manifest.json", man)
     report = build_report(
         out_dir,

@@ -206,6 +206,7 @@ class SimNode:
         w0 = time.perf_counter()
         steptrace.mark("s_start", self.step_index)
         view = self.bridge.step()
+        self.last_view = view  # the launcher's deadlock watchdog reads it
         w1 = time.perf_counter()
         k, t = self.step_index, view.time
         self._fleet_events(k, t)

@@ -136,12 +136,17 @@ class RunSettings:
         Controller and plant substep [s]; ``dt_sumo / dt_ctrl`` must be an integer.
     seed : int
         SUMO ``--seed`` and the seed of every random draw of the run, in [0, 2^31 - 1].
+    deadlock_timeout : float
+        Simulated seconds [s] without a vehicle leaving the network while some vehicle
+        stands still, after which the run ends as a deadlock (:mod:`cosim.runtime.watchdog`);
+        0 disables the watchdog.
     """
 
     duration: float
     dt_sumo: float
     dt_ctrl: float
     seed: int
+    deadlock_timeout: float = 60.0
 
     def __post_init__(self) -> None:
         for name in ("duration", "dt_sumo", "dt_ctrl"):
@@ -153,6 +158,12 @@ class RunSettings:
         if not 0 <= self.seed <= MAX_SEED:
             raise ScenarioError(
                 f"RunSettings.seed = {self.seed!r}: expected an integer in [0, {MAX_SEED}]"
+            )
+        timeout = self.deadlock_timeout
+        if not (_is_number(timeout) and math.isfinite(timeout) and timeout >= 0):
+            raise ScenarioError(
+                f"RunSettings.deadlock_timeout = {timeout!r}: expected a number >= 0 [s] "
+                "(0: no watchdog)"
             )
         ratio = self.dt_sumo / self.dt_ctrl
         if round(ratio) < 1 or abs(ratio - round(ratio)) > RATIO_TOL * ratio:

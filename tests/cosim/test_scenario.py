@@ -164,7 +164,8 @@ def test_resolved_covers_every_key_of_the_file() -> None:
     scenario = load_scenario("four_way")
     resolved = flatten(scenario.resolved())
     assert set(resolved) == set(flatten(document)) | set(scenario.defaulted)
-    assert scenario.defaulted == ("control_zone.traffic_light",)  # the one key added since
+    # the keys added since the shipped files were written
+    assert set(scenario.defaulted) == {"control_zone.traffic_light", "run.deadlock_timeout"}
 
 
 def test_defaults_are_the_shipped_values() -> None:
