@@ -60,6 +60,8 @@ DEFAULT_DEADLINE_S = 0.5  # wall seconds a distributed fleet has to answer a ste
 DEFAULT_EMBEDDED_DEADLINE_S = 30.0  # in-process: only a bug can make it miss
 DEFAULT_FLEET_TIMEOUT_S = 60.0
 CHILD_EXIT_S = 10.0
+SIGINT_GRACE_S = 0.5  # wall seconds a step has to end after SIGINT before it is broken off
+SIGINT_REPEAT_S = 0.1  # then KeyboardInterrupt is raised again this often until it lands
 
 
 def free_port() -> int:
@@ -102,29 +104,42 @@ def fleet_process_command(name: str, config: BusConfig, fleet: str) -> list[str]
 
 
 class _StopOnSigint:
-    """SIGINT sets a flag the stepping loop checks once per step.
+    """SIGINT sets a flag the stepping loop checks once per step, and arms an alarm.
 
     A KeyboardInterrupt raised inside a Zenoh callback that runs inline (in a
-    ``put``, embedded bus) is caught by zenoh-python and lost; a flag is not.
-    Outside the main thread (tests calling :func:`run_scenario` from a thread)
-    the default handling stays.
+    ``put``, embedded bus) is caught by zenoh-python and lost; a flag is not. A step
+    that takes long (a slow planner update) would hold the flag for its whole length,
+    so the SIGINT also arms a SIGALRM after ``SIGINT_GRACE_S`` that raises
+    KeyboardInterrupt wherever the step is, repeated every ``SIGINT_REPEAT_S`` until one
+    lands outside a callback (the run then stops within about a second). Outside the
+    main thread (tests calling :func:`run_scenario` from a thread) the default handling
+    stays.
     """
 
     def __init__(self) -> None:
         self.requested = False
         self._previous = None
+        self._previous_alarm = None
 
     def _handler(self, signum, frame) -> None:
         self.requested = True
+        signal.setitimer(signal.ITIMER_REAL, SIGINT_GRACE_S, SIGINT_REPEAT_S)
+
+    @staticmethod
+    def _alarm(signum, frame) -> None:
+        raise KeyboardInterrupt
 
     def __enter__(self) -> _StopOnSigint:
         if threading.current_thread() is threading.main_thread():
             self._previous = signal.signal(signal.SIGINT, self._handler)
+            self._previous_alarm = signal.signal(signal.SIGALRM, self._alarm)
         return self
 
     def __exit__(self, *exc) -> None:
         if self._previous is not None:
+            signal.setitimer(signal.ITIMER_REAL, 0.0)
             signal.signal(signal.SIGINT, self._previous)
+            signal.signal(signal.SIGALRM, self._previous_alarm)
 
 
 def demand_file(scenario: Scenario, out_dir: Path) -> Path:

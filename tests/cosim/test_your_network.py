@@ -34,8 +34,11 @@ def run_folder(name: str, tmp_path: Path) -> tuple[int, dict]:
     return code, report
 
 
+LOCKS = {"skewed_four_way"}  # ends in a deadlock inside the junction (module docstring)
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("name", sorted(netlib.NETWORKS))
+@pytest.mark.parametrize("name", sorted(set(netlib.NETWORKS) - LOCKS))
 def test_a_users_network_runs(name: str, tmp_path: Path) -> None:
     code, report = run_folder(name, tmp_path)
     assert report["complete"] and report["simulated_s"] == RUN_S
@@ -52,3 +55,19 @@ def test_a_users_network_runs(name: str, tmp_path: Path) -> None:
     if name == "traffic_light":
         kinds = read_table(tmp_path / "run", "events")["kind"].to_pylist()
         assert "signals_off" in kinds
+
+
+@pytest.mark.slow
+def test_the_skewed_four_way_locks_and_the_watchdog_says_who_waits(tmp_path: Path) -> None:
+    """The 65-degree four-way: two vehicles inside the junction stop 5.1 m apart (the
+    barrier distance) and the filter holds both; nobody leaves after t = 48 s, so the
+    watchdog ends the run 60 s later (exit 1) and names the circular wait."""
+    code, report = run_folder("skewed_four_way", tmp_path)
+    assert code == 1 and not report["pass"]
+    assert report["collisions"]["count"] == 0
+    assert report["vehicles"]["automated_completed"] > 0  # some got through before the lock
+    manifest = json.loads((tmp_path / "run" / "manifest.json").read_text(encoding="utf-8"))
+    assert "circular wait" in manifest["deadlock"]
+    events = read_table(tmp_path / "run", "events").to_pylist()
+    (deadlock,) = [e for e in events if e["kind"] == "deadlock"]
+    assert deadlock["t"] < RUN_S and len(deadlock["vehicle"].split()) >= 2
