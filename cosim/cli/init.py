@@ -98,12 +98,31 @@ def scenario_text(folder: Path) -> str:
         lines.append(f"# junctions joining three or more roads: {listing}")
     else:
         lines.append('# junction = ""   # no junction joins three or more roads: name one')
+    sections = _sections(defaults_text())
+    lines += [_commented(line) for line in sections.pop("control_zone", [])]
+    sections.pop("vehicles", None)  # written above
+    sections.pop("", None)  # the file's header and schema
     lines += ["", "# --- defaults of every other key (uncomment a line to change it) ---"]
-    for line in defaults_text().splitlines():
-        if line.startswith("schema") or not line.strip():
-            continue
-        lines.append(line if line.startswith("#") else f"# {line}")
+    for name, body in sections.items():
+        lines += [f"# [{name}]", *(_commented(line) for line in body)]
     return "\n".join(lines) + "\n"
+
+
+def _sections(text: str) -> dict[str, list[str]]:
+    """Lines of each ``[table]`` of a TOML text (the header's under ""), blank lines dropped."""
+    out: dict[str, list[str]] = {"": []}
+    current = ""
+    for line in text.splitlines():
+        if line.startswith("["):
+            current = line[1 : line.index("]")]
+            out[current] = []
+        elif line.strip():
+            out[current].append(line)
+    return out
+
+
+def _commented(line: str) -> str:
+    return line if line.startswith("#") else f"# {line}"
 
 
 def run(args: argparse.Namespace) -> int:

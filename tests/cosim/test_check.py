@@ -3,6 +3,7 @@ naming the file and the element; a folder of SUMO files alone passes (docs/your_
 
 from __future__ import annotations
 
+import re
 import shutil
 import subprocess
 import tomllib
@@ -212,6 +213,12 @@ def test_init_writes_a_commented_scenario_that_loads(user: Path, capsys) -> None
     assert_names(text, 'junction = "C"', "C (priority, 3 roads)", 'net = "t.net.xml"', "# [cbf]")
     document = tomllib.loads(text)
     assert set(document) == {"schema", "name", "description", "files", "vehicles", "control_zone"}
-    assert load_scenario(user).control_zone.junction == "C"
+    before = load_scenario(user)
+    assert before.control_zone.junction == "C"
+    # every default uncommented: still one table each, and the same scenario
+    uncommented = re.sub(r"(?m)^# ((?:\[|[A-Za-z_][A-Za-z0-9_]* = ).*)$", r"\1", text)
+    (user / "scenario.toml").write_text(uncommented, encoding="utf-8")
+    after = load_scenario(user)
+    assert after.defaulted == () and after.resolved() == before.resolved()
     assert main(["init", str(user)]) == EXIT_BAD_INPUT  # no overwrite without --force
     capsys.readouterr()
