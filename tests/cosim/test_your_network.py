@@ -6,8 +6,11 @@ Figures measured with these runs (seed 42, 120 s, 2026-12-20, shared 2-core mach
 T-junctions (1 lane + 1.2 m median per direction, 6 flows of 120 veh/h): priority,
 unregulated, right_before_left, allway_stop each 24 automated vehicles, 16-18 through,
 no collision, min distance 5.60 m (the opposing lanes' spacing), pass. Zipper (two one-way
-approaches merging): 8 vehicles, 6 through, min distance 17.2 m. The four-way networks are
-in the report of the branch (net17).
+approaches merging): 8 vehicles, 6 through, min distance 17.2 m. Four-way with the light
+switched off: 24 / 20 through; three lanes per direction: 24 / 23, min 5.61 m. The skewed
+four-way (65 / 115 degree corners) locks inside the junction: E_N.0 and N_S.0 stop 5.1 m
+apart at t = 20-27 s, 3 through, and the watchdog ends the run at t = 109.2 s naming the
+circular wait E_N.0 -> N_S.0 -> E_N.0 (docs/your_network.md).
 """
 
 from __future__ import annotations
