@@ -14,9 +14,11 @@ from collections.abc import Sequence
 from typing import Protocol
 
 from cosim.cli import certs as certs_command
+from cosim.cli import check as check_command
 from cosim.cli import compare as compare_command
 from cosim.cli import dashboard as dashboard_command
 from cosim.cli import fleet as fleet_command
+from cosim.cli import init as init_command
 from cosim.cli import report as report_command
 from cosim.cli import router as router_command
 from cosim.cli import run as run_command
@@ -45,6 +47,8 @@ SUBCOMMANDS: dict[str, Command] = {
     "sweep": sweep_command,
     "dashboard": dashboard_command,
     "certs": certs_command,
+    "check": check_command,
+    "init": init_command,
 }
 
 

@@ -171,6 +171,13 @@ def run(args: argparse.Namespace) -> ExitCode:
     if args.no_cbf:
         overrides["cbf.enabled"] = False
     scenario = load_scenario(args.scenario, overrides)
+    from cosim.runtime.preflight import errors_of, preflight  # SUMO's tools: only to run
+
+    findings = preflight(scenario)  # before anything is written (cosim check)
+    for finding in findings:
+        print(f"cosim run: {finding}", file=sys.stderr)
+    if errors_of(findings):
+        return ExitCode.BAD_INPUT
     name = args.run_name or run_name()
     out = args.out or DEFAULT_OUT / f"{scenario.name}-{name}"
     if out.exists() and any(out.iterdir()):

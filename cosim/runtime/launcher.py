@@ -51,8 +51,10 @@ from cosim.runtime.defaults import (
 from cosim.runtime.fleet_node import FleetNode
 from cosim.runtime.planner_node import PlannerNode
 from cosim.runtime.sim_node import SimNode
+from cosim.runtime.watchdog import Deadlock, Watchdog
 from cosim.scenario.loader import Scenario
 from cosim.sumo.bridge import SumoBridge
+from cosim.sumo.demand import expand_demand, needs_expansion
 from cosim.sumo.departures import DepartureGuard
 from cosim.sumo.junction import read_junction
 from planner import CrossingPlanner
@@ -62,6 +64,8 @@ log = logging.getLogger(__name__)
 
 EMBEDDED_FLEET = "fleet-0"
 CHILD_EXIT_S = 10.0
+SIGINT_GRACE_S = 0.5  # wall seconds a step has to end after SIGINT before it is broken off
+SIGINT_REPEAT_S = 0.1  # then KeyboardInterrupt is raised again this often until it lands
 
 
 @dataclass(frozen=True)
@@ -100,33 +104,58 @@ def fleet_process_command(name: str, config: BusConfig, fleet: str) -> list[str]
 
 
 class _StopOnSigint:
-    """SIGINT sets a flag the stepping loop checks once per step.
+    """SIGINT sets a flag the stepping loop checks once per step, and arms an alarm.
 
     A KeyboardInterrupt raised inside a Zenoh callback that runs inline (in a
-    ``put``, embedded bus) is caught by zenoh-python and lost; a flag is not.
-    Outside the main thread (tests calling :func:`run_scenario` from a thread)
-    the default handling stays.
+    ``put``, embedded bus) is caught by zenoh-python and lost; a flag is not. A step
+    that takes long (a slow planner update) would hold the flag for its whole length,
+    so the SIGINT also arms a SIGALRM after ``SIGINT_GRACE_S`` that raises
+    KeyboardInterrupt wherever the step is, repeated every ``SIGINT_REPEAT_S`` until one
+    lands outside a callback (the run then stops within about a second). Outside the
+    main thread (tests calling :func:`run_scenario` from a thread) the default handling
+    stays.
     """
 
     def __init__(self) -> None:
         self.requested = False
         self._previous: Callable[[int, FrameType | None], Any] | int | None = None
+        self._previous_alarm: Callable[[int, FrameType | None], Any] | int | None = None
 
     def _handler(self, signum: int, frame: FrameType | None) -> None:
         self.requested = True
+        signal.setitimer(signal.ITIMER_REAL, SIGINT_GRACE_S, SIGINT_REPEAT_S)
+
+    @staticmethod
+    def _alarm(signum: int, frame: FrameType | None) -> None:
+        raise KeyboardInterrupt
 
     def __enter__(self) -> _StopOnSigint:
         if threading.current_thread() is threading.main_thread():
             self._previous = signal.signal(signal.SIGINT, self._handler)
+            self._previous_alarm = signal.signal(signal.SIGALRM, self._alarm)
         return self
 
     def __exit__(self, *exc: object) -> None:
         if self._previous is not None:
+            signal.setitimer(signal.ITIMER_REAL, 0.0)
             signal.signal(signal.SIGINT, self._previous)
+            signal.signal(signal.SIGALRM, self._previous_alarm)
+
+
+def demand_file(scenario: Scenario, out_dir: Path) -> Path:
+    """The explicit vehicles of the run: the route file itself, or duarouter's expansion
+    of its trips, flows and distributions into ``out_dir`` (:mod:`cosim.sumo.demand`)."""
+    routes = scenario.files.routes
+    if not needs_expansion(routes):
+        return routes
+    return expand_demand(
+        scenario.files.net, routes, out_dir, scenario.run.seed, scenario.run.duration
+    )
 
 
 def make_bridge(scenario: Scenario, out_dir: Path) -> SumoBridge:
     """The SUMO bridge of a run, its outputs in ``out_dir`` and its departures guarded."""
+    routes = demand_file(scenario, out_dir)
     return SumoBridge(
         scenario.files.sumocfg,
         out_dir,
@@ -134,7 +163,8 @@ def make_bridge(scenario: Scenario, out_dir: Path) -> SumoBridge:
         scenario.run.seed,
         scenario.automated_types,
         output_files=OUTPUT_FILES,
-        departures=DepartureGuard.from_envelope(scenario.files.routes, out_dir, scenario.envelope),
+        departures=DepartureGuard.from_envelope(routes, out_dir, scenario.envelope),
+        net=scenario.files.net,
     )
 
 
@@ -171,13 +201,28 @@ class FleetProcesses:
                 child.wait()
 
 
+def watch_for_deadlock(sim: SimNode, watchdog: Watchdog) -> Deadlock | None:
+    """Feed the step SUMO just made to ``watchdog``; on a deadlock, say so and record it."""
+    view = sim.last_view
+    vehicles = {vid: (v.x_front, v.y_front, v.speed) for vid, v in view.vehicles.items()}
+    found = watchdog.update(view.time, vehicles, len(view.arrived))
+    if found is not None:
+        log.warning("%s", found.describe())
+        sim.recorder.event(
+            sim.step_index - 1, view.time, " ".join(found.cycle), "deadlock", found.describe()
+        )
+    return found
+
+
 def step_until(
     sim: SimNode,
     steps: int,
     duration: float,
     progress: Callable[[float, float, dict], None] | None,
+    watchdog: Watchdog | None = None,
 ) -> bool:
-    """Step the sim ``steps`` times; True if SIGINT broke the loop off first."""
+    """Step the sim ``steps`` times; True if SIGINT broke the loop off first (or the
+    watchdog found a deadlock: ``watchdog.fired``)."""
     stop = _StopOnSigint()
     try:
         with stop:
@@ -187,6 +232,8 @@ def step_until(
                 row = sim.step()
                 if progress is not None:
                     progress(row["t"], duration, row)
+                if watchdog is not None and watch_for_deadlock(sim, watchdog) is not None:
+                    return True
     except KeyboardInterrupt:  # Ctrl-C / SIGINT: stop here, keep a readable record
         log.warning(
             "interrupted at t = %.1f s; the record and report are partial", sim.step_index * sim.dt
@@ -250,7 +297,11 @@ def run_scenario(
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     write_json(out_dir / "config.json", scenario.resolved())
-    man = {**manifest(scenario, name, argv), "fleets": fleets}
+    man = {
+        **manifest(scenario, name, argv),
+        "fleets": fleets,
+        "defaulted": list(scenario.defaulted),
+    }
     write_json(out_dir / "manifest.json", man)
     geometry = read_junction(
         scenario.files.net,
@@ -305,9 +356,13 @@ def run_scenario(
                     f"{fleet_timeout:g} s; expected {want} (fleet logs: {out_dir / 'fleets'})"
                 )
             bridge.start()
+            for tls in bridge.signals_off(scenario.control_zone.junction):
+                log.info("traffic light %s switched off: the planner takes over", tls)
+                recorder.event(0, 0.0, "", "signals_off", f"traffic light {tls}")
             try:
                 steps = round(scenario.run.duration / scenario.run.dt_sumo)
-                interrupted = step_until(sim, steps, scenario.run.duration, progress)
+                watchdog = Watchdog(scenario.run.deadlock_timeout)
+                interrupted = step_until(sim, steps, scenario.run.duration, progress, watchdog)
             finally:
                 bridge.close()
                 end_run(bus, keys, sim, local)
@@ -320,6 +375,8 @@ def run_scenario(
     if bridge.departures is not None:
         write_departures(out_dir, bridge.departures, sim.step_index * sim.dt)
     man.update(complete=not interrupted, interrupted=interrupted, record_rows=rows)
+    if watchdog.fired is not None:  # ended by the watchdog, not by SIGINT
+        man.update(deadlock=watchdog.fired.describe())
     write_json(out_dir / "manifest.json", man)
     report = build_report(
         out_dir,
