@@ -64,8 +64,8 @@ from cosim.bus.rejects import key_class
 from cosim.bus.session import Bus, BusConfig, Inbox
 from cosim.report.recorder import read_table
 from cosim.runtime.fleet_node import FleetNode
+from cosim.runtime.gate import JUMP_MARGIN_M, PLAUSIBLE_SPEED_FACTOR
 from cosim.runtime.launcher import make_fleet
-from cosim.runtime.sim_node import JUMP_MARGIN_M, PLAUSIBLE_SPEED_FACTOR
 from cosim.scenario.loader import load_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
