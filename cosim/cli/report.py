@@ -16,7 +16,7 @@ import sys
 from pathlib import Path
 
 from cosim.errors import CosimError, NotARunFolder, ScenarioError
-from cosim.report.builder import rebuild_report
+from cosim.report.builder import RULES, rebuild_report
 from cosim.report.run_folder import write_report
 from cosim.report.summary import summary_text
 
@@ -34,11 +34,18 @@ def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
     p.add_argument("run_dirs", nargs="+", type=Path, metavar="RUN_DIR", help="run folder(s)")
     p.add_argument("--no-html", action="store_true", help="write report.json only")
     p.add_argument("--quiet", action="store_true", help="print only the written paths")
+    p.add_argument(
+        "--rule",
+        choices=RULES,
+        default="relation",
+        help="what PASS is judged by: the pair relations (default) or any pair within "
+        "d_min; report.json holds both verdicts (docs/reports.md)",
+    )
 
 
-def build(run_dir: Path, html: bool = True) -> tuple[dict, list[Path]]:
+def build(run_dir: Path, html: bool = True, rule: str = "relation") -> tuple[dict, list[Path]]:
     """Rebuild and write the report files of ``run_dir``; returns the report and paths."""
-    report = rebuild_report(run_dir)
+    report = rebuild_report(run_dir, rule=rule)
     paths = [write_report(run_dir, report)]
     if html:
         from cosim.report.html import write_html
@@ -51,7 +58,7 @@ def run(args: argparse.Namespace) -> int:
     code = EXIT_OK
     for run_dir in args.run_dirs:
         try:
-            report, paths = build(run_dir, html=not args.no_html)
+            report, paths = build(run_dir, html=not args.no_html, rule=args.rule)
         except (NotARunFolder, ScenarioError) as exc:
             print(f"cosim report: {exc}", file=sys.stderr)
             code = max(code, EXIT_BAD_INPUT)

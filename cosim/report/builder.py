@@ -5,9 +5,16 @@ outputs), so :func:`rebuild_report` rebuilds the same report after the run from 
 folder alone (``cosim report RUN_DIR``). Every key and its unit is listed in
 ``docs/reports.md``; the JSON Schema is ``cosim/report/report.schema.json``.
 
-Spec (pass when all hold): no SUMO collision and no footprint overlap involving
-an automated vehicle, no step with a pair involving an automated vehicle closer
-than ``d_min`` (centre-of-gravity distance, 5 m by default).
+Spec (pass when all hold), by the rule the report is judged by (``rule``):
+
+* ``"relation"`` (the default; :mod:`cosim.safety.rule`, docs/reports.md "The relation
+  rule"): no SUMO collision and no footprint overlap involving an automated vehicle,
+  and no episode below its relation's bound that an automated vehicle is responsible for;
+* ``"any-pair"`` (the rule before it, kept for comparison under ``any_pair``): no
+  collision and no step with a pair involving an automated vehicle closer than ``d_min``
+  (centre-of-gravity distance, 5 m by default), whatever their lanes.
+
+An incomplete or damaged record fails either.
 """
 
 from __future__ import annotations
@@ -18,6 +25,7 @@ from typing import Any
 import numpy as np
 import pyarrow.compute as pc
 
+from cosim.report.episodes import relation_episodes
 from cosim.report.metrics import (
     REPORT_COLUMNS,
     controlled_rows,
@@ -25,12 +33,14 @@ from cosim.report.metrics import (
     percentiles,
     tracking_from_record,
 )
-from cosim.report.recorder import read_table
+from cosim.report.recorder import read_table, table_columns
 from cosim.report.run_folder import DEPARTURES_FILE, OUTPUT_FILES, open_run, read_json
 from cosim.report.spacing import spacing_from_record
 from cosim.report.sumo_outputs import ssm_from_file, sumo_collisions, traffic_from_tripinfo
+from cosim.safety.lanes import LANES_FILE, LaneRelations, LanesError
 
-REPORT_SCHEMA = "report/2"
+REPORT_SCHEMA = "report/3"
+RULES = ("relation", "any-pair")  # what `pass` is judged by (module docstring)
 SCHEMA_FILE = Path(__file__).with_name("report.schema.json")
 
 FLEET_EVENTS = (
@@ -49,6 +59,41 @@ def _event_counts(events) -> dict[str, int]:
     return {kind: kinds.count(kind) for kind in FLEET_EVENTS}
 
 
+def _lanes(run_dir: Path, columns: list[str]) -> tuple[LaneRelations | None, str]:
+    """The run's lane relations, or None and why the relation rule falls back."""
+    if "lane" not in columns:
+        return None, (
+            "the record has no lane column (written before it was added): every pair judged "
+            "by the centre distance, the automated vehicle responsible (the any-pair rule)"
+        )
+    data = read_json(run_dir / LANES_FILE)
+    if data is None:
+        return None, (
+            f"no {LANES_FILE} in the run folder: every pair judged by the centre distance, "
+            "the automated vehicle responsible (the any-pair rule)"
+        )
+    try:
+        return LaneRelations.from_json(data), f"pairs related by their lanes ({LANES_FILE})"
+    except LanesError as exc:
+        return None, f"{LANES_FILE} unreadable ({exc}): the any-pair rule"
+
+
+def _relation_reasons(relation: dict) -> list[str]:
+    """Why the relation rule fails: the episodes an automated vehicle is responsible for."""
+    eps = relation["episodes"]
+    n = eps["by_responsibility"]["automated"]
+    if not n:
+        return []
+    by = ", ".join(
+        f"{kind} {row['automated']}"
+        for kind, row in eps["by_relation_and_responsibility"].items()
+        if row["automated"]
+    )
+    return [
+        f"{n} episode(s) below the relation's bound an automated vehicle is responsible for ({by})"
+    ]
+
+
 def build_report(
     run_dir: Path,
     scenario: Any,
@@ -58,6 +103,7 @@ def build_report(
     *,
     complete: bool | None = None,
     deadline_misses: int | None = None,
+    rule: str = "relation",
 ) -> dict:
     """The report of a finished (or partial) run folder.
 
@@ -78,9 +124,15 @@ def build_report(
     deadline_misses : int, optional
         Steps a fleet missed its deadline (the sim's count at the end of a run, the
         previous report's in a rebuild); default: the recorded ``deadline_miss`` events.
+    rule : {"relation", "any-pair"}
+        The rule ``pass`` and ``reasons`` are judged by; both verdicts are in the report.
     """
+    if rule not in RULES:
+        raise ValueError(f"rule = {rule!r}: expected one of {', '.join(RULES)}")
     run_dir = Path(run_dir)
-    vehicles = read_table(run_dir, "vehicles", REPORT_COLUMNS)
+    recorded = table_columns(run_dir, "vehicles")
+    extra = [c for c in ("a", "movement", "lane") if c in recorded and c not in REPORT_COLUMNS]
+    vehicles = read_table(run_dir, "vehicles", [*REPORT_COLUMNS, *extra])
     steps = read_table(run_dir, "steps")
     events = read_table(run_dir, "events")
     manifest = read_json(run_dir / "manifest.json")
@@ -88,6 +140,14 @@ def build_report(
         complete = bool(manifest and manifest.get("complete"))
     d_min = scenario.envelope.d_min
     spacing = spacing_from_record(vehicles, d_min)
+    lanes, lanes_note = _lanes(run_dir, recorded)
+    params = scenario.envelope.rule_params()
+    relation = {
+        "lanes": lanes is not None,
+        "note": lanes_note,
+        "parameters": params.as_dict(),
+        **relation_episodes(vehicles, lanes, params),
+    }
     automated = set(scenario.automated_types)
     collisions = sumo_collisions(run_dir / OUTPUT_FILES["collision"])
     auto_ids = set(
@@ -129,11 +189,22 @@ def build_report(
         reasons.append(f"{len(coll_auto)} SUMO collision(s) involving automated vehicles")
     if spacing["overlaps"]:
         reasons.append(f"{len(spacing['overlaps'])} footprint overlap(s)")
+    any_pair_reasons = list(reasons)
     if spacing["spacing_violations"]:
-        reasons.append(
+        any_pair_reasons.append(
             f"{spacing['spacing_violations']} step(s) with a pair closer than {d_min} m "
             f"(min {spacing['min_distance_m']:.2f} m)"
         )
+    relation_reasons = reasons + _relation_reasons(relation)
+    relation["pass"] = not relation_reasons
+    relation["reasons"] = relation_reasons or [
+        "no collision, no footprint overlap, no episode an automated vehicle is responsible for"
+    ]
+    any_pair = {
+        "pass": not any_pair_reasons,
+        "reasons": any_pair_reasons or ["no collision, no footprint overlap, every pair >= d_min"],
+    }
+    judged = relation if rule == "relation" else any_pair
     filt = filter_from_record(vehicles, scenario.run.substeps) if cbf_enabled else None
     fleet_events = _event_counts(events)
     # a rebuild without a previous report counts the recorded events
@@ -192,18 +263,21 @@ def build_report(
         },
         "rejected_messages": rejected or {},
         "manifest": manifest,
-        "pass": not reasons,
-        "reasons": reasons or ["no collision, no footprint overlap, every pair >= d_min"],
+        "rule": rule,
+        "relation": relation,
+        "any_pair": any_pair,
+        "pass": judged["pass"],
+        "reasons": judged["reasons"],
     }
     return report
 
 
-def rebuild_report(run_dir: Path) -> dict:
+def rebuild_report(run_dir: Path, rule: str = "relation") -> dict:
     """The report of a run folder from the folder alone (what ``cosim report`` writes).
 
     Figures only known while the run went (rejected messages, deadline misses) are
     kept from the folder's previous ``report.json`` when there is one; the wall time
-    is the manifest's.
+    is the manifest's. ``rule``: what ``pass`` is judged by (:data:`RULES`).
     """
     run = open_run(run_dir)
     previous = read_json(run.path / "report.json") or {}
@@ -216,4 +290,5 @@ def rebuild_report(run_dir: Path) -> dict:
         cbf_enabled=run.scenario.cbf_enabled,
         complete=bool(run.manifest.get("complete")),
         deadline_misses=timing.get("deadline_misses"),
+        rule=rule,
     )

@@ -28,6 +28,7 @@ VEHICLE_SCHEMA = pa.schema(
         ("controlled", pa.bool_()),  # currently driven by a fleet
         ("fleet", pa.string()),
         ("movement", pa.string()),
+        ("lane", pa.string()),  # SUMO lane id after the step ("" when SUMO reports none)
         ("s", pa.float64()),  # m, arc length of the reference point along the movement
         ("x", pa.float64()),  # m, centre of gravity
         ("y", pa.float64()),
@@ -176,3 +177,10 @@ def read_table(run_dir: Path, name: str, columns: list[str] | None = None) -> pa
         empty = TABLES[name].empty_table()
         return empty.select(columns) if columns is not None else empty
     return pa.concat_tables([pq.read_table(p, columns=columns) for p in parts])
+
+
+def table_columns(run_dir: Path, name: str) -> list[str]:
+    """Column names of table ``name`` as recorded (its first part's; the schema's if
+    none): an older record may lack a column added since (``lane``)."""
+    parts = sorted((Path(run_dir) / "record" / name).glob("part-*.parquet"))
+    return pq.read_schema(parts[0]).names if parts else list(TABLES[name].names)

@@ -44,10 +44,11 @@ from cosim.report.run_folder import (
 from cosim.runtime.fleet_node import FleetNode
 from cosim.runtime.planner_node import PlannerNode
 from cosim.runtime.sim_node import SimNode
+from cosim.safety.lanes import LANES_FILE
 from cosim.scenario.loader import Scenario
 from cosim.sumo.bridge import SumoBridge
 from cosim.sumo.departures import DepartureGuard
-from cosim.sumo.junction import read_junction
+from cosim.sumo.junction import lane_relations, read_junction
 from planner import CrossingPlanner
 from tracker.fleet_kernel import FleetKernel
 
@@ -252,6 +253,7 @@ def run_scenario(
     write_json(out_dir / "config.json", scenario.resolved())
     man = {**manifest(scenario, name, argv), "fleets": fleets}
     write_json(out_dir / "manifest.json", man)
+    write_json(out_dir / LANES_FILE, lane_relations(scenario.files.net).to_json())  # for the report
     geometry = read_junction(
         scenario.files.net,
         scenario.control_zone.junction,

@@ -226,6 +226,7 @@ class SimNode:
         steptrace.mark("s_got", k)
         self._write_back(states)
         rows = self._record(k, t, ids, X, U, automated, changes, previous)
+        rows["lane"] = [view.vehicles[vid].lane for vid in ids]
         safety = self._monitor(k, t, ids, X, automated)
         self.watch.spacing(k, t, safety.min_distance, safety.pair)
         self.recorder.vehicles(rows)  # with the step row: an interrupted step leaves neither

@@ -15,6 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from cbf.params import FilterParams
+from cosim.safety.rule import RuleParams
 from planner.parameters import FilterBarrier, PlannerParams
 
 __all__ = ["SOURCE_KEYS", "Inconsistency", "SafetyEnvelope"]
@@ -32,7 +33,11 @@ SOURCE_KEYS: dict[str, tuple[str, ...]] = {
     "vehicle_length": ("planner.vehicle_length",),
     "standstill_gap": ("planner.standstill_gap",),
     "conflict_distance": ("planner.vehicle_width", "planner.lateral_margin"),
+    "lateral_clearance": ("safety.lateral_clearance",),
+    "look_ahead": ("safety.look_ahead",),
 }
+# [safety] is optional in scenario.toml: a missing key takes its default
+SAFETY_DEFAULTS = {"lateral_clearance": 0.5, "look_ahead": 40.0}
 
 
 @dataclass(frozen=True)
@@ -77,6 +82,13 @@ class SafetyEnvelope:
         Distance [m] below which two paths form a conflict area
         (``planner.vehicle_width + planner.lateral_margin``); the planner's parallel-lane
         offsets and the departure guard's abreast check use it too.
+    lateral_clearance : float
+        Footprint gap [m] two vehicles beside each other keep (``safety.lateral_clearance``,
+        default 0.5): the rule's bound for the ``beside`` relation (:mod:`cosim.safety.rule`).
+    look_ahead : float
+        Length [m] of the path ahead along which the rule relates two vehicles
+        (``safety.look_ahead``, default 40: the stop distance at 13.9 m/s and 3 m/s^2,
+        32 m, plus ``d_min`` and a margin).
     """
 
     d_min: float
@@ -90,10 +102,18 @@ class SafetyEnvelope:
     vehicle_length: float
     standstill_gap: float
     conflict_distance: float
+    lateral_clearance: float = SAFETY_DEFAULTS["lateral_clearance"]
+    look_ahead: float = SAFETY_DEFAULTS["look_ahead"]
 
     @classmethod
-    def from_params(cls, cbf: FilterParams, planner: PlannerParams) -> SafetyEnvelope:
-        """The envelope of the validated ``[cbf]`` and ``[planner]`` tables."""
+    def from_params(
+        cls,
+        cbf: FilterParams,
+        planner: PlannerParams,
+        lateral_clearance: float = SAFETY_DEFAULTS["lateral_clearance"],
+        look_ahead: float = SAFETY_DEFAULTS["look_ahead"],
+    ) -> SafetyEnvelope:
+        """The envelope of the validated ``[cbf]``, ``[planner]`` and ``[safety]`` tables."""
         return cls(
             d_min=cbf.d_min,
             margin=cbf.margin,
@@ -106,6 +126,18 @@ class SafetyEnvelope:
             vehicle_length=planner.vehicle_length,
             standstill_gap=planner.standstill_gap,
             conflict_distance=planner.vehicle_width + planner.lateral_margin,
+            lateral_clearance=lateral_clearance,
+            look_ahead=look_ahead,
+        )
+
+    def rule_params(self) -> RuleParams:
+        """The parameters of the pair rule (:mod:`cosim.safety.rule`) this envelope sets;
+        the reaction and response thresholds are the rule's defaults."""
+        return RuleParams(
+            d_min=self.d_min,
+            lateral_clearance=self.lateral_clearance,
+            look_ahead=self.look_ahead,
+            braking_decel=self.braking_decel,
         )
 
     @property
@@ -135,10 +167,26 @@ class SafetyEnvelope:
         * the planner stops no harder than the barrier budgets for: a plan braking at
           more than A closes faster than the barrier allows and the filter overrides it;
         * vehicles stopped in a queue are outside the barrier distance;
+        * ``lateral_clearance >= 0`` and ``look_ahead >= d_min``;
         * conflict areas cover the barrier distance: paths closer than ``d_min + margin``
           without a conflict area would be scheduled side by side into the filter.
         """
         out = []
+        if not self.lateral_clearance >= 0.0:
+            out.append(
+                Inconsistency(
+                    ("safety.lateral_clearance",),
+                    f"safety.lateral_clearance = {self.lateral_clearance!r}: expected >= 0 m",
+                )
+            )
+        if not self.look_ahead >= self.d_min:
+            out.append(
+                Inconsistency(
+                    ("safety.look_ahead", "cbf.d_min"),
+                    f"safety.look_ahead = {self.look_ahead!r}: expected >= cbf.d_min = "
+                    f"{self.d_min!r} m (the rule relates vehicles at least d_min apart)",
+                )
+            )
         if self.stop_decel > self.braking_decel:
             out.append(
                 Inconsistency(

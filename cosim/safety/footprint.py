@@ -63,3 +63,29 @@ def overlapping(
         pb = np.einsum("pkd,pd->pk", B, ax)
         separated |= (pa.max(1) < pb.min(1)) | (pb.max(1) < pa.min(1))
     return ~separated
+
+
+def _point_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distances [m] of points p (..., 2) to segments a-b (..., 2)."""
+    ab = b - a
+    sq = np.maximum(np.einsum("...d,...d->...", ab, ab), 1e-12)
+    u = np.clip(np.einsum("...d,...d->...", p - a, ab) / sq, 0.0, 1.0)
+    return np.linalg.norm(a + u[..., None] * ab - p, axis=-1)
+
+
+def footprint_gaps(
+    xy: np.ndarray, psi: np.ndarray, length: np.ndarray, width: np.ndarray, ii, jj
+) -> np.ndarray:
+    """Distance [m] between the footprints of each pair ``(ii[p], jj[p])``; 0 where they
+    overlap. For two cars side by side it is their lateral gap."""
+    if len(ii) == 0:
+        return np.zeros(0)
+    C = corners(xy, psi, np.asarray(length, float), np.asarray(width, float))
+    A, B = C[ii], C[jj]  # (P, 4, 2)
+    gaps = np.full(len(ii), np.inf)
+    for P, Q in ((A, B), (B, A)):
+        q0, q1 = Q, np.roll(Q, -1, axis=1)  # the 4 edges of Q
+        d = _point_segment(P[:, :, None, :], q0[:, None, :, :], q1[:, None, :, :])  # (P, 4, 4)
+        gaps = np.minimum(gaps, d.reshape(len(ii), -1).min(axis=1))
+    hit = overlapping(xy, psi, np.asarray(length, float), np.asarray(width, float), ii, jj)
+    return np.where(hit, 0.0, gaps)

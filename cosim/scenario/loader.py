@@ -41,7 +41,7 @@ from pathlib import Path
 import sumo_scenarios
 from cbf.params import FilterParams, InputBounds
 from cosim.errors import ScenarioError
-from cosim.safety.envelope import SafetyEnvelope
+from cosim.safety.envelope import SAFETY_DEFAULTS, SafetyEnvelope
 from planner.parameters import PlannerParams
 from tracker.params import BicycleParams, InputLimits, TrackerParams
 
@@ -212,6 +212,7 @@ class Scenario:
             "plant": _plain(self.plant, _SCHEMA["plant"]),
             "predictor": _plain(self.predictor, _SCHEMA["predictor"]),
             "limits": _plain(self.limits, _SCHEMA["limits"]),
+            "safety": {k: getattr(self.envelope, k) for k in _SCHEMA["safety"]},
         }
 
 
@@ -255,7 +256,9 @@ _SCHEMA: dict[str, dict[str, str]] = {
     "plant": _kinds(BicycleParams),
     "predictor": _kinds(BicycleParams),
     "limits": _kinds(InputLimits),
+    "safety": {"lateral_clearance": FLOAT, "look_ahead": FLOAT},  # optional (SAFETY_DEFAULTS)
 }
+_OPTIONAL = {"safety": SAFETY_DEFAULTS}  # tables a file may leave out, with their defaults
 _TRUE, _FALSE = {"true", "1", "yes", "on"}, {"false", "0", "no", "off"}
 
 
@@ -402,6 +405,11 @@ def _check_document(source: Path, document: dict[str, object]) -> None:
             )
     for key, kind in _TOP.items():
         document[key] = _checked(source, key, document, kind)
+    for table, defaults in _OPTIONAL.items():
+        body = document.setdefault(table, {})
+        if isinstance(body, dict):
+            for key, value in defaults.items():
+                body.setdefault(key, value)
     for table, keys in _SCHEMA.items():
         if table not in document:
             raise ScenarioError(
@@ -492,7 +500,7 @@ def _build(source: Path, doc: Mapping[str, typing.Any], touched: set[str]) -> Sc
     tracker = _construct(source, "tracker", touched, TrackerParams, doc["tracker"])
     cbf_table = {k: v for k, v in doc["cbf"].items() if k != "enabled"}
     cbf = _construct(source, "cbf", touched, FilterParams, {**cbf_table, "bounds": bounds})
-    envelope = SafetyEnvelope.from_params(cbf, planner)
+    envelope = SafetyEnvelope.from_params(cbf, planner, **doc["safety"])
     scenario = Scenario(
         name=doc["name"],
         description=doc["description"],

@@ -17,6 +17,7 @@ from pathlib import Path
 
 import sumolib
 
+from cosim.safety.lanes import LaneRelations
 from planner.conflicts import find_conflict_areas
 from planner.geometry import JunctionGeometry, Lane, Movement
 
@@ -132,3 +133,51 @@ def read_junction(
         center=(x, y),
         yields=yields,
     )
+
+
+def lane_relations(net_file: str | os.PathLike[str]) -> LaneRelations:
+    """The lane relations of the whole network (:mod:`cosim.safety.lanes`): every lane's
+    shape, width and successors, and which internal lanes give way to which.
+
+    Parameters
+    ----------
+    net_file : path
+        SUMO network (with internal links, netconvert's default; without them the
+        successors are the outgoing lanes and no right of way is recorded).
+    """
+    path = Path(net_file)
+    if not path.is_file():
+        raise NetworkError(f"{path}: network file not found")
+    net = sumolib.net.readNet(str(path), withInternal=True)
+    lanes: dict[str, tuple] = {}
+    for edge in net.getEdges(withInternal=True):
+        internal = edge.getFunction() == "internal"
+        for lane in edge.getLanes():
+            nxt = []
+            for conn in lane.getOutgoing():
+                via = conn.getViaLaneID()
+                nxt.append(via or conn.getToLane().getID())
+            lanes[lane.getID()] = (
+                [(x, y) for x, y, *_ in lane.getShape()],
+                lane.getWidth(),
+                internal,
+                list(dict.fromkeys(nxt)),
+            )
+    yields: set[tuple[str, str]] = set()
+    for node in net.getNodes():
+        conns = [
+            (c, _internal_chain(net, c.getViaLaneID()))
+            for edge in node.getIncoming()
+            if edge.getFunction() != "internal"
+            for group in edge.getOutgoing().values()
+            for c in group
+            if c.getViaLaneID()
+        ]
+        for conn_a, chain_a in conns:
+            for conn_b, chain_b in conns:
+                if conn_a is not conn_b and node.forbids(conn_b, conn_a):
+                    yields.update((a, b) for a in chain_a for b in chain_b)
+    logger.info(
+        "%s: lane relations of %d lanes, %d yielding pairs", path.name, len(lanes), len(yields)
+    )
+    return LaneRelations.build(lanes, yields)

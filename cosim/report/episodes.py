@@ -1,0 +1,206 @@
+"""The relation rule judged on a run's record: each near pair's relation per step, the
+episodes below their relation's bound, and who was responsible for each
+(:mod:`cosim.safety.rule`; docs/reports.md, "The relation rule").
+
+A pair is *near* when its centre distance is below ``max(d_min, half diagonals +
+lateral_clearance)``: farther apart neither bound can be broken. An episode is a run of
+consecutive steps in which one pair (involving an automated vehicle) is below its
+bound; its relation and responsibility are those of its first step (the onset).
+
+Without lanes (a record written before the ``lane`` column, or a run folder without
+``lanes.json``) every pair is ``unclassified`` and judged by the centre distance, and
+the automated vehicle is responsible for every episode: today's any-pair rule.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from cosim.safety.footprint import footprint_gaps, pair_distances
+from cosim.safety.lanes import LaneRelations
+from cosim.safety.rule import (
+    CAUSES,
+    RELATIONS,
+    RESPONSIBLE,
+    UNCLASSIFIED,
+    RuleParams,
+    Track,
+    Vehicle,
+    paths_ahead,
+    relate,
+    responsibility,
+    violates,
+)
+
+MAX_LISTED = 100  # episodes listed in report.json (the longest; all are counted)
+KINDS = (*RELATIONS, UNCLASSIFIED)
+COLUMNS = ("step", "t", "id", "automated", "x", "y", "psi", "vx", "a", "length", "width")
+
+
+def _columns(vehicles) -> dict[str, np.ndarray]:
+    step = vehicles["step"].to_numpy()
+    order = np.argsort(step, kind="stable")
+    cols = {n: vehicles[n].to_numpy(zero_copy_only=False)[order] for n in COLUMNS}
+    for name in ("lane", "movement"):
+        if name in vehicles.column_names:
+            raw = vehicles[name].to_pylist()
+            cols[name] = np.array([raw[i] or "" for i in order], dtype=object)
+        else:
+            cols[name] = np.full(len(order), "", dtype=object)
+    return cols
+
+
+def _track(cols: dict[str, np.ndarray], rows: np.ndarray) -> Track:
+    return Track(
+        t=cols["t"][rows].astype(float),
+        x=cols["x"][rows].astype(float),
+        y=cols["y"][rows].astype(float),
+        psi=cols["psi"][rows].astype(float),
+        v=cols["vx"][rows].astype(float),
+        a=np.nan_to_num(cols["a"][rows].astype(float)),
+        lane=tuple(cols["lane"][rows]),
+    )
+
+
+def relation_episodes(vehicles, lanes: LaneRelations | None, params: RuleParams) -> dict:
+    """The relation rule's figures of a vehicle table (``report.json``'s ``relation``
+    without ``pass``, ``reasons`` and ``note``)."""
+    cols = _columns(vehicles)
+    step = cols["step"]
+    n = step.size
+    bounds = np.flatnonzero(np.diff(step)) + 1
+    starts = np.concatenate(([0], bounds)).astype(int)
+    ends = np.concatenate((bounds, [n])).astype(int)
+    near_steps = dict.fromkeys(KINDS, 0)
+    below_steps = dict.fromkeys(KINDS, 0)
+    steps_below = 0
+    open_eps: dict[tuple[str, str], dict] = {}
+    found: list[dict] = []
+    for a, b in zip(starts, ends, strict=True):
+        if b - a < 2:
+            continue
+        xy = np.stack([cols["x"][a:b], cols["y"][a:b]], -1).astype(float)
+        auto = cols["automated"][a:b].astype(bool)
+        ii, jj, d = pair_distances(xy, auto)
+        if d.size == 0:
+            continue
+        L = cols["length"][a:b].astype(float)
+        W = cols["width"][a:b].astype(float)
+        hd = 0.5 * np.hypot(L, W)
+        reach = np.maximum(params.d_min, hd[ii] + hd[jj] + params.lateral_clearance)
+        near = np.flatnonzero(d < reach)
+        if near.size == 0:
+            continue
+        gaps = footprint_gaps(xy, cols["psi"][a:b].astype(float), L, W, ii[near], jj[near])
+        paths: dict[int, object] = {}
+        vehicles_here: dict[int, Vehicle] = {}
+        k = int(step[a])
+        any_below = False
+        for q, gap in zip(near, gaps, strict=True):
+            i, j = int(ii[q]), int(jj[q])
+            if not auto[i]:  # the automated vehicle first: A
+                i, j = j, i
+            for r in (i, j):
+                if r not in vehicles_here:
+                    g = a + r
+                    vehicles_here[r] = Vehicle(
+                        cols["lane"][g], cols["movement"][g], float(cols["x"][g]),
+                        float(cols["y"][g]), float(cols["psi"][g]), float(cols["vx"][g]),
+                        float(L[r]), float(W[r]),
+                    )  # fmt: skip
+                    paths[r] = (
+                        paths_ahead(lanes, vehicles_here[r], params.look_ahead)
+                        if lanes is not None
+                        else None
+                    )
+            rel = relate(lanes, vehicles_here[i], vehicles_here[j], params, (paths[i], paths[j]))
+            near_steps[rel.kind] += 1
+            if not violates(rel.kind, float(d[q]), float(gap), params):
+                continue
+            any_below = True
+            below_steps[rel.kind] += 1
+            ida, ids = str(cols["id"][a + i]), str(cols["id"][a + j])
+            pair = (ida, ids)
+            e = open_eps.get(pair)
+            if e is None or e["last_step"] != k - 1:
+                e = {
+                    "vehicles": [ida, ids],
+                    "two_automated": bool(auto[j]),
+                    "relation": rel.kind,
+                    "_relation": rel,
+                    "start_step": k,
+                    "start_t": float(cols["t"][a]),
+                    "last_step": k,
+                    "duration_steps": 0,
+                    "min_distance_m": math.inf,
+                    "min_gap_m": math.inf,
+                    "min_t": float(cols["t"][a]),
+                }
+                open_eps[pair] = e
+                found.append(e)
+            e["last_step"] = k
+            e["duration_steps"] += 1
+            if d[q] < e["min_distance_m"]:
+                e["min_distance_m"], e["min_t"] = float(d[q]), float(cols["t"][a])
+            e["min_gap_m"] = min(e["min_gap_m"], float(gap))
+        steps_below += int(any_below)
+    _judge(found, cols, lanes, params)
+    return _summarise(found, near_steps, below_steps, steps_below)
+
+
+def _around(rows: np.ndarray, t: np.ndarray, t0: float, t1: float) -> np.ndarray:
+    """The rows (of one vehicle, in step order) with t0 <= t <= t1 [s]."""
+    tr = t[rows]
+    return rows[(tr >= t0 - 1e-9) & (tr <= t1 + 1e-9)]
+
+
+def _judge(found: list[dict], cols, lanes: LaneRelations | None, params: RuleParams) -> None:
+    """Responsibility and the proper-response check of every episode."""
+    if not found:
+        return
+    order = np.lexsort((cols["step"], cols["id"].astype(str)))
+    ids_sorted = cols["id"][order].astype(str)
+    uniq, first = np.unique(ids_sorted, return_index=True)
+    last = np.append(first[1:], ids_sorted.size)
+    where = {str(u): order[f:e] for u, f, e in zip(uniq, first, last, strict=True)}
+    before = params.cut_in_window + params.reaction_time
+    after = params.reaction_time + 0.5
+    for e in found:
+        rel = e.pop("_relation")
+        e.pop("last_step")
+        t0 = e["start_t"]
+
+        va, vs = e["vehicles"]
+        ta, ts = (
+            _track(cols, _around(where[v], cols["t"], t0 - before, t0 + after)) for v in (va, vs)
+        )
+        verdict = responsibility(lanes, rel, ta, ts, t0, params, s_automated=e["two_automated"])
+        e["responsible"] = verdict.responsible
+        e["cause"] = verdict.cause
+        e["proper_response"] = verdict.response.as_dict() if verdict.response else None
+        e["min_gap_m"] = e["min_gap_m"] if math.isfinite(e["min_gap_m"]) else None
+
+
+def _summarise(found: list[dict], near_steps, below_steps, steps_below: int) -> dict:
+    table = {k: dict.fromkeys(RESPONSIBLE, 0) for k in KINDS}
+    by_cause = dict.fromkeys(CAUSES, 0)
+    for e in found:
+        table[e["relation"]][e["responsible"]] += 1
+        by_cause[e["cause"]] += 1
+    longest = sorted(found, key=lambda e: (-e["duration_steps"], e["start_step"]))
+    listed = sorted(longest[:MAX_LISTED], key=lambda e: e["start_step"])
+    return {
+        "near_pair_steps": near_steps,
+        "pair_steps_below": below_steps,
+        "steps_below": steps_below,
+        "episodes": {
+            "count": len(found),
+            "by_relation": {k: sum(table[k].values()) for k in KINDS},
+            "by_responsibility": {r: sum(table[k][r] for k in KINDS) for r in RESPONSIBLE},
+            "by_relation_and_responsibility": table,
+            "by_cause": by_cause,
+            "listed": listed,
+        },
+    }
