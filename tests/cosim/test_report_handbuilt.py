@@ -245,9 +245,24 @@ def test_footprint_overlaps_and_the_verdict(report) -> None:
     assert report["collisions"]["count"] == len(OVERLAPS)
     assert report["pass"] is False
     assert f"{len(OVERLAPS)} footprint overlap(s)" in report["reasons"]
+    assert report["any_pair"]["pass"] is False
     assert any(
-        r.startswith(f"{VIOLATION_STEPS} step(s) with a pair closer") for r in report["reasons"]
+        r.startswith(f"{VIOLATION_STEPS} step(s) with a pair closer")
+        for r in report["any_pair"]["reasons"]
     )
+
+
+def test_without_lanes_the_relation_rule_is_the_any_pair_rule(report) -> None:
+    """The folder has no lanes.json: every pair is unclassified, judged by the centre
+    distance, and the automated vehicle is responsible for each of the 3 episodes (the
+    any-pair rule, said in the note). Fails if a record without lanes passes under the
+    relation rule, or its episodes are attributed to the SUMO-driven vehicle."""
+    rel = report["relation"]
+    assert report["rule"] == "relation" and rel["lanes"] is False
+    assert "lanes.json" in rel["note"] and "any-pair" in rel["note"]
+    assert rel["episodes"]["by_relation"]["unclassified"] == rel["episodes"]["count"] == 3
+    assert rel["episodes"]["by_responsibility"] == {"automated": 3, "sumo_driven": 0}
+    assert rel["pass"] is False and report["reasons"] == rel["reasons"]
 
 
 def test_filter_activity_holds_and_infeasible_substeps(report) -> None:
