@@ -400,6 +400,31 @@ def _episodes_html(report: dict) -> str:
     )
 
 
+def _relation_html(report: dict) -> str:
+    """Episodes by relation and responsibility (the relation rule), and both verdicts."""
+    rel = report.get("relation")
+    if not rel:  # a report written before the relation rule
+        return "<p>no relation rule in this report</p>"
+    table = rel["episodes"]["by_relation_and_responsibility"]
+    head = (
+        "<tr><th>relation</th><th>automated responsible</th><th>SUMO-driven responsible</th></tr>"
+    )
+    body = "".join(
+        f"<tr><th>{_e(kind)}</th><td class='num'>{row['automated']}</td>"
+        f"<td class='num'>{row['sumo_driven']}</td></tr>"
+        for kind, row in table.items()
+        if kind != "unclassified" or sum(row.values())
+    )
+    ap = report.get("any_pair") or {}
+    verdicts = (
+        f"<p>judged by: <b>{_e(report.get('rule', 'relation'))}</b>; relation rule "
+        f"{'PASS' if rel['pass'] else 'FAIL'}, any-pair rule "
+        f"{'PASS' if ap.get('pass') else 'FAIL'} ({report.get('spacing_violations', 0)} "
+        f"step(s) with a pair below d_min). {_e(rel['note'])}.</p>"
+    )
+    return verdicts + f"<table id='relations'>{head}{body}</table>"
+
+
 def _img(b64: str, alt: str) -> str:
     return f'<p><img alt="{_e(alt)}" src="data:image/png;base64,{b64}"></p>'
 
@@ -462,6 +487,8 @@ def render_html(run_dir: Path, report: dict, net_file: Path | None = None) -> st
         f"folder {_e(report['run_dir'])}; schema {_e(report['schema'])}</p>",
         "<ul>" + "".join(f"<li>{_e(r)}</li>" for r in report["reasons"]) + "</ul>",
         _headline_html(report),
+        "<h2>Episodes by relation and responsibility</h2>",
+        _relation_html(report),
     ]
     for title, note, b64 in sections:
         if title == "Tracking error":  # after the spacing plot: who was close, when

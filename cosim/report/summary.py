@@ -35,6 +35,7 @@ def summary_text(report: dict) -> str:
         + f", steps below {report['d_min_m']:g} m: {report['spacing_violations']}"
         + _by_pair(report, v),
         *filter(None, [_onsets(report)]),  # under the safety line, when there is one
+        *_relation_lines(report),
         f"tracking (position / lateral): RMS {_cm(tr['position']['rms'])} / "
         f"{_cm(tr['lateral']['rms'])}, p95 {_cm(tr['position']['p95'])} / "
         f"{_cm(tr['lateral']['p95'])}, peak {_cm(tr['position']['peak'])} / "
@@ -94,3 +95,26 @@ def _by_pair(report: dict, vehicles: dict) -> str:
         f" (two automated: {by['automated_pairs']}, "
         f"with a SUMO-driven vehicle: {by['with_sumo_driven']})"
     )
+
+
+def _relation_lines(report: dict) -> list[str]:
+    """Episodes of the relation rule by relation and responsibility, and both verdicts."""
+    rel = report.get("relation")
+    if not rel:
+        return []
+    table = rel["episodes"]["by_relation_and_responsibility"]
+    cells = ", ".join(
+        f"{kind} {row['automated']} / {row['sumo_driven']}"
+        for kind, row in table.items()
+        if kind != "unclassified" or sum(row.values())
+    )
+    ap = report.get("any_pair") or {}
+    lines = [
+        f"relation rule: {'PASS' if rel['pass'] else 'FAIL'}, episodes "
+        f"{rel['episodes']['count']} (automated / SUMO-driven responsible: {cells}); "
+        f"any-pair rule: {'PASS' if ap.get('pass') else 'FAIL'}; judged by "
+        f"{report.get('rule', 'relation')}"
+    ]
+    if not rel["lanes"]:
+        lines.append(f"   {rel['note']}")
+    return lines
