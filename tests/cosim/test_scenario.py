@@ -14,6 +14,7 @@ import pytest
 
 from cbf.params import InputBounds
 from cosim.errors import CosimError, ScenarioError
+from cosim.safety.envelope import SAFETY_DEFAULTS
 from cosim.scenario.loader import SCENARIO_ROOT, Scenario, available_scenarios, load_scenario
 from tracker.params import Law, Sensitivity
 
@@ -152,11 +153,15 @@ def test_resolved_round_trips_through_overrides() -> None:
 
 
 def test_resolved_covers_every_key_of_the_file() -> None:
-
+    """Every key of the file is resolved, and the optional [safety] table (absent from
+    the shipped files) is written with its defaults. Fails if resolved() drops a key or
+    a run folder's config.json lacks the rule's parameters."""
     with (SCENARIO_ROOT / "four_way" / "scenario.toml").open("rb") as handle:
         document = tomllib.load(handle)
     resolved = load_scenario("four_way").resolved()
-    assert set(flatten(resolved)) == set(flatten(document))
+    optional = {f"safety.{k}" for k in SAFETY_DEFAULTS}
+    assert set(flatten(resolved)) == set(flatten(document)) | optional
+    assert resolved["safety"] == SAFETY_DEFAULTS
 
 
 # --- overrides -----------------------------------------------------------------------
