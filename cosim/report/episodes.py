@@ -20,17 +20,14 @@ import numpy as np
 
 from cosim.safety.footprint import footprint_gaps, pair_distances
 from cosim.safety.lanes import LaneRelations
+from cosim.safety.responsibility import CAUSES, RESPONSIBLE, Track, responsibility
 from cosim.safety.rule import (
-    CAUSES,
     RELATIONS,
-    RESPONSIBLE,
     UNCLASSIFIED,
     RuleParams,
-    Track,
     Vehicle,
     paths_ahead,
     relate,
-    responsibility,
     violates,
 )
 

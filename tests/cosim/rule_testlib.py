@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from cosim.safety.lanes import LaneRelations
-from cosim.safety.rule import Track
+from cosim.safety.responsibility import Track
 
 LANE_WIDTH_M = 3.2
 DT_S = 0.1

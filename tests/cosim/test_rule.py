@@ -11,15 +11,8 @@ import pytest
 
 from cosim.safety.footprint import footprint_gaps
 from cosim.safety.lanes import LaneRelations, LanesError
-from cosim.safety.rule import (
-    PairRelation,
-    RuleError,
-    RuleParams,
-    Vehicle,
-    relate,
-    responsibility,
-    violates,
-)
+from cosim.safety.responsibility import responsibility
+from cosim.safety.rule import PairRelation, RuleError, RuleParams, Vehicle, relate, violates
 from tests.cosim.rule_testlib import LANE_WIDTH_M, network, track
 
 P = RuleParams()
