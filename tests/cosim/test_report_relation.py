@@ -25,8 +25,10 @@ the acceleration: improper response, FAIL.
 from __future__ import annotations
 
 import json
+import shutil
 
 import jsonschema
+import pyarrow.parquet as pq
 import pytest
 
 from cosim.cli.main import main
@@ -138,3 +140,20 @@ def test_rule_any_pair_judges_the_same_folder_by_distance(run_dir) -> None:
     assert r["reasons"] == r["any_pair"]["reasons"]
     assert any(x.startswith(f"{STEPS} step(s) with a pair closer") for x in r["reasons"])
     assert r["relation"]["pass"] is True
+
+
+def test_a_record_without_the_lane_column_is_judged_by_the_any_pair_rule(run_dir, tmp_path):
+    """The same folder with the ``lane`` column dropped from every Parquet part (a record
+    written before it existed) still reports: every pair unclassified, the automated
+    vehicle responsible, FAIL, and the note says why. Fails if reading an old record
+    raises or it passes unjudged."""
+    old = tmp_path / "old"
+    shutil.copytree(run_dir, old)
+    for part in (old / "record" / "vehicles").glob("part-*.parquet"):
+        table = pq.read_table(part)
+        pq.write_table(table.drop_columns(["lane"]), part)
+    r = _report(old)
+    rel = r["relation"]
+    assert rel["lanes"] is False and "no lane column" in rel["note"]
+    assert r["pass"] is False and rel["episodes"]["by_relation"]["unclassified"] >= 2
+    assert rel["episodes"]["by_responsibility"]["sumo_driven"] == 0
