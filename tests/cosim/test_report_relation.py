@@ -157,3 +157,15 @@ def test_a_record_without_the_lane_column_is_judged_by_the_any_pair_rule(run_dir
     assert rel["lanes"] is False and "no lane column" in rel["note"]
     assert r["pass"] is False and rel["episodes"]["by_relation"]["unclassified"] >= 2
     assert rel["episodes"]["by_responsibility"]["sumo_driven"] == 0
+
+
+def test_summary_and_page_show_the_episodes_by_relation_and_responsibility(run_dir, capsys):
+    """The printed summary has the relation line and report.html the table (following:
+    0 automated, 1 SUMO-driven). Fails if either drops the counts or the verdicts."""
+    assert main(["report", str(run_dir)]) == EXIT_OK
+    out = capsys.readouterr().out
+    assert "relation rule: PASS, episodes 1" in out and "following 0 / 1" in out
+    assert "any-pair rule: FAIL" in out
+    page = (run_dir / "report.html").read_text()
+    assert "<table id='relations'>" in page
+    assert "<tr><th>following</th><td class='num'>0</td><td class='num'>1</td></tr>" in page
