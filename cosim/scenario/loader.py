@@ -265,6 +265,7 @@ class Scenario:
             "plant": _plain(self.plant, _SCHEMA["plant"]),
             "predictor": _plain(self.predictor, _SCHEMA["predictor"]),
             "limits": _plain(self.limits, _SCHEMA["limits"]),
+            "safety": {k: getattr(self.envelope, k) for k in _SCHEMA["safety"]},
         }
 
 
@@ -308,6 +309,7 @@ _SCHEMA: dict[str, dict[str, str]] = {
     "plant": _kinds(BicycleParams),
     "predictor": _kinds(BicycleParams),
     "limits": _kinds(InputLimits),
+    "safety": {"lateral_clearance": FLOAT, "look_ahead": FLOAT},  # cosim.safety.envelope
 }
 _TRUE, _FALSE = {"true", "1", "yes", "on"}, {"false", "0", "no", "off"}
 
@@ -655,7 +657,7 @@ def _build(
     # raise_if_any raised for any part left None
     assert files and run and zone and limits and planner and tracker and cbf and plant
     assert predictor is not None
-    envelope = SafetyEnvelope.from_params(cbf, planner)
+    envelope = SafetyEnvelope.from_params(cbf, planner, **doc["safety"])
     scenario = Scenario(
         name=doc.get("name") or (files.folder.name if files else source.parent.name),
         description=doc.get("description", ""),

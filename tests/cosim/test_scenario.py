@@ -14,6 +14,7 @@ import pytest
 
 from cbf.params import InputBounds
 from cosim.errors import CosimError, ScenarioError
+from cosim.safety.envelope import SAFETY_DEFAULTS
 from cosim.scenario.loader import (
     SCENARIO_ROOT,
     Scenario,
@@ -158,14 +159,21 @@ def test_resolved_round_trips_through_overrides() -> None:
 
 
 def test_resolved_covers_every_key_of_the_file() -> None:
-
+    """Every key of the file is resolved, and the optional [safety] table (absent from
+    the shipped files) is written with its defaults. Fails if resolved() drops a key or
+    a run folder's config.json lacks the rule's parameters."""
     with (SCENARIO_ROOT / "four_way" / "scenario.toml").open("rb") as handle:
         document = tomllib.load(handle)
     scenario = load_scenario("four_way")
     resolved = flatten(scenario.resolved())
     assert set(resolved) == set(flatten(document)) | set(scenario.defaulted)
     # the keys added since the shipped files were written
-    assert set(scenario.defaulted) == {"control_zone.traffic_light", "run.deadlock_timeout"}
+    assert set(scenario.defaulted) == {
+        "control_zone.traffic_light",
+        "run.deadlock_timeout",
+        *(f"safety.{k}" for k in SAFETY_DEFAULTS),
+    }
+    assert scenario.resolved()["safety"] == SAFETY_DEFAULTS
 
 
 def test_defaults_are_the_shipped_values() -> None:
