@@ -15,6 +15,7 @@ Results equal :mod:`tracker.laws` / :mod:`tracker.predictor` to 1e-9
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -55,6 +56,33 @@ class StepResult:
     g: np.ndarray
     J: np.ndarray
     sigma_min: np.ndarray
+
+
+class PackedKernel(NamedTuple):
+    """The constants the compiled substep cores take, in their argument order.
+
+    For a caller that fuses :func:`substep_begin` and :func:`substep_end` into its own
+    compiled loop (``cosim.control.fused_step``): ``Ppred``, ``Pplant``, ``TP``,
+    ``LIM`` are the packed parameter vectors of :mod:`tracker.params`, ``law`` the
+    law code, ``n`` the predictor's Euler steps, ``frozen`` the sensitivity variant,
+    ``newton`` the static law's iterations.
+    """
+
+    Ppred: np.ndarray
+    Pplant: np.ndarray
+    TP: np.ndarray
+    LIM: np.ndarray
+    law: int
+    n: int
+    frozen: bool
+    newton: int
+
+
+# The compiled cores of one filtered substep (see FleetKernel.begin_substep_into and
+# end_substep_into), for callers that put the filter between them in their own
+# compiled loop; the same functions the methods call, so the results are the same.
+substep_begin = core.substep_begin
+substep_end = core.substep_end
 
 
 def _as(a: np.ndarray, shape_tail: tuple[int, ...], name: str) -> np.ndarray:
@@ -125,6 +153,20 @@ class FleetKernel:
         self._frozen = tracker.sensitivity is Sensitivity.FROZEN
         self._newton = tracker.newton_iterations
         self._step_fn = core.step_parallel if parallel else core.step
+
+    @property
+    def packed(self) -> PackedKernel:
+        """The constants of the compiled cores (:class:`PackedKernel`)."""
+        return PackedKernel(
+            self._Ppred,
+            self._Pplant,
+            self._TP,
+            self._LIM,
+            self._law,
+            self._n,
+            self._frozen,
+            self._newton,
+        )
 
     @property
     def law(self) -> Law:

@@ -33,6 +33,7 @@ import numpy as np
 
 from cbf import FilterStatus, SafetyFilter
 from cbf.filter_kernel import filter_fleet
+from cosim.control.fused_step import NR_CYCLES, QP_CYCLES, fused_substeps
 from planner import Trajectory, TrajectoryBatch
 from tracker.fleet_kernel import FleetKernel
 
@@ -221,16 +222,26 @@ class Fleet:
         Substep [s].
     substeps : int
         Substeps per SUMO step.
+    fused : bool
+        With the fast filter, run all substeps of a step in one compiled call
+        (:mod:`cosim.control.fused_step`, the default); False runs three compiled
+        calls per substep from Python (the reference path; equal bit for bit).
     """
 
     def __init__(
-        self, kernel: FleetKernel, safety: SafetyFilter | None, dt_ctrl: float, substeps: int
+        self,
+        kernel: FleetKernel,
+        safety: SafetyFilter | None,
+        dt_ctrl: float,
+        substeps: int,
+        fused: bool = True,
     ) -> None:
         self.kernel = kernel
         self.safety = safety
         self.dt = float(dt_ctrl)
         self.substeps = int(substeps)
         self.horizon = kernel.tracker.horizon
+        self.fused = bool(fused)
         self.vehicles: dict[str, Vehicle] = {}
         self._batch: TrajectoryBatch | None = None
         self._batch_ids: tuple[str, ...] = ()
@@ -422,6 +433,7 @@ class Fleet:
         assert safety is not None  # the caller checked
         N, n, dt = len(ids), self.substeps, self.dt
         M = world.X.shape[0]
+        # the filter's rows: this fleet's vehicles first, then every row of the snapshot
         automated = np.concatenate([np.ones(N, dtype=bool), world.cooperative])
         controlled = np.arange(N, dtype=np.int64)
         # ego rows: identity = their snapshot row, never a neighbour; snapshot rows: neighbours
@@ -431,15 +443,20 @@ class Fleet:
         neighbour = np.concatenate([np.zeros(N, dtype=bool), np.ones(M, dtype=bool)])
         Xs = np.ascontiguousarray(world.X, dtype=np.float64)
         Us = np.ascontiguousarray(world.U, dtype=np.float64)
+        fast = safety.backend == "fast"
+        if fast and self._warm_ids != ids:
+            self._warm = self._warm_starts(ids)
+        if fast and self.fused:
+            return self._fused_substeps(
+                Xs, Us, automated, identity, neighbour, controlled, X, U, R, Rdot, udot, counts,
+                summary,
+            )  # fmt: skip
         X_all = np.empty((N + M, 6))
         U_all = np.empty((N + M, 2))
         Phi_all = np.empty((N + M, 2))
         phi = np.empty((N, 2))
-        fast = safety.backend == "fast"
         if fast:
             K = self._filter_rows
-            if self._warm_ids != ids:
-                self._warm = self._warm_starts(ids)
             V = np.empty((N, 2))
             slack = np.empty(N)
             active = np.empty((N, K + 4), dtype=np.bool_)
@@ -491,3 +508,37 @@ class Fleet:
             nr_s += (c1 - c0) + (time.perf_counter() - c2)
             qp_s += c2 - c1
         return nr_s, qp_s
+
+    def _fused_substeps(
+        self,
+        Xs,
+        Us,
+        automated,
+        identity,
+        neighbour,
+        controlled,
+        X,
+        U,
+        R,
+        Rdot,
+        udot,
+        counts,
+        summary,
+    ):
+        """:meth:`_filtered_substeps` in one compiled call; (NR s, filter s) of wall time,
+        the call's wall time split by the CPU cycles the call counted in each part."""
+        pk = self.kernel.packed
+        cycles = np.zeros(2, dtype=np.int64)
+        c0 = time.perf_counter()
+        n_invalid = fused_substeps()(
+            X, U, R, Rdot, Xs, Us, automated, identity, neighbour, controlled, pk.Ppred,
+            pk.Pplant, pk.TP, pk.LIM, pk.law, pk.n, pk.frozen, pk.newton, self.dt, self.substeps,
+            self._filter_prm, self._filter_sw, self._filter_rows, self._warm, udot, counts,
+            summary, cycles,
+        )  # fmt: skip
+        wall = time.perf_counter() - c0
+        if n_invalid:
+            log.warning("%d of %d vehicles have non-finite data; excluded", n_invalid, Xs.shape[0])
+        total = int(cycles[NR_CYCLES] + cycles[QP_CYCLES])
+        share = int(cycles[NR_CYCLES]) / total if total > 0 else 1.0
+        return wall * share, wall * (1.0 - share)
