@@ -206,58 +206,175 @@ def _rotate(c, s, dpsi):
 
 
 @njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def _fj(vx, vy, om, c, s, a, delta, cd, sd, td, P):
+    """_deriv_jacobian on scalars: returns (xdot[0:6], then the 17 non-zeros of A, B)."""
+    w, dw = _blend(vx, P)
+    lf, lr = P[P_LF], P[P_LR]
+    L = lf + lr
+    tau = P[P_TAU]
+    kvy = (vx * lr * td / L - vy) / tau
+    kom = (vx * td / L - om) / tau
+    k = 1.0 - w
+    sec2 = 1.0 / (cd * cd)
+    j_vy_vx = k * (lr * td / (L * tau))
+    j_vy_vy = k * (-1.0 / tau)
+    j_vy_om = 0.0
+    j_om_vx = k * (td / (L * tau))
+    j_om_vy = 0.0
+    j_om_om = k * (-1.0 / tau)
+    j_b_vy_d = k * (vx * lr * sec2 / (L * tau))
+    j_b_om_d = k * (vx * sec2 / (L * tau))
+    if w > 0.0:
+        m, Iz, Cf, Cr = P[P_M], P[P_IZ], P[P_CF], P[P_CR]
+        nf = vy + lf * om
+        nr = vy - lr * om
+        qf = nf * nf + vx * vx
+        qr = nr * nr + vx * vx
+        af_vx, af_vy, af_om = nf / qf, -vx / qf, -lf * vx / qf
+        ar_vx, ar_vy, ar_om = nr / qr, -vx / qr, lr * vx / qr
+        alpha_f = delta - math.atan2(nf, vx)
+        alpha_r = -math.atan2(nr, vx)
+        fyf = Cf * alpha_f
+        fyr = Cr * alpha_r
+        dvy = (fyf * cd + fyr) / m - om * vx
+        dom = (lf * fyf * cd - lr * fyr) / Iz
+        j_vy_vx += w * ((Cf * cd * af_vx + Cr * ar_vx) / m - om) + dw * (dvy - kvy)
+        j_vy_vy += w * ((Cf * cd * af_vy + Cr * ar_vy) / m)
+        j_vy_om += w * ((Cf * cd * af_om + Cr * ar_om) / m - vx)
+        j_om_vx += w * ((lf * Cf * cd * af_vx - lr * Cr * ar_vx) / Iz) + dw * (dom - kom)
+        j_om_vy += w * ((lf * Cf * cd * af_vy - lr * Cr * ar_vy) / Iz)
+        j_om_om += w * ((lf * Cf * cd * af_om - lr * Cr * ar_om) / Iz)
+        j_b_vy_d += w * (Cf * (cd - alpha_f * sd) / m)
+        j_b_om_d += w * (lf * Cf * (cd - alpha_f * sd) / Iz)
+        vydot = w * dvy + k * kvy
+        omdot = w * dom + k * kom
+    else:
+        vydot = kvy
+        omdot = kom
+    vxdot = a + w * om * vy
+    if vx <= 0.0 and vxdot < 0.0:
+        vxdot = 0.0
+    return (
+        vx * c - vy * s,
+        vx * s + vy * c,
+        om,
+        vxdot,
+        vydot,
+        omdot,
+        -vx * s - vy * c,
+        c,
+        -s,
+        vx * c - vy * s,
+        s,
+        c,
+        dw * om * vy,
+        w * om,
+        w * vy,
+        j_vy_vx,
+        j_vy_vy,
+        j_vy_om,
+        j_om_vx,
+        j_om_vy,
+        j_om_om,
+        j_b_vy_d,
+        j_b_om_d,
+    )
+
+
+@njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def _f(vx, vy, om, c, s, a, delta, cd, td, P):
+    """_deriv_cs on scalars: returns xdot[3:6] (the kinematic rows are the caller's)."""
+    w, _ = _blend(vx, P)
+    L = P[P_LF] + P[P_LR]
+    tau = P[P_TAU]
+    kvy = (vx * P[P_LR] * td / L - vy) / tau
+    kom = (vx * td / L - om) / tau
+    if w > 0.0:
+        alpha_f = delta - math.atan2(vy + P[P_LF] * om, vx)
+        alpha_r = -math.atan2(vy - P[P_LR] * om, vx)
+        fyf = P[P_CF] * alpha_f
+        fyr = P[P_CR] * alpha_r
+        dvy = (fyf * cd + fyr) / P[P_M] - om * vx
+        dom = (P[P_LF] * fyf * cd - P[P_LR] * fyr) / P[P_IZ]
+        vydot = w * dvy + (1.0 - w) * kvy
+        omdot = w * dom + (1.0 - w) * kom
+    else:
+        vydot = kvy
+        omdot = kom
+    vxdot = a + w * om * vy
+    if vx <= 0.0 and vxdot < 0.0:
+        vxdot = 0.0
+    return vxdot, vydot, omdot
+
+
+@njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def predict_one(x, a, delta, P, TP, n, frozen, want_z, scratch, g, dgdu, z_out):
     """Held-input Euler predictor with sensitivities for one vehicle.
 
-    scratch: float64[64] work space. Writes g (2,), dgdu (2, 2), z_out (2,).
+    Writes g (2,), dgdu (2, 2), z_out (2,); ``scratch`` is not used (kept for the
+    callers' signature). Every quantity of the loop is a local scalar, so the
+    compiler keeps them in registers (with arrays it could not tell the work space
+    from the parameters and reloaded both every Euler step).
     """
     h = TP[T_STEP]
     cd, sd, td = math.cos(delta), math.sin(delta), math.tan(delta)
-    xi = scratch[0:6]
-    f = scratch[6:12]
-    J = scratch[12 : 12 + N_JAC]
-    pa = scratch[29:35]  # Phi column for a
-    pd = scratch[35:41]  # Phi column for delta
-    z = scratch[41:47]
-    tmp = scratch[47:53]
-    for i in range(6):
-        xi[i] = x[i]
-        pa[i] = 0.0
-        pd[i] = 0.0
-    c, s = math.cos(xi[2]), math.sin(xi[2])
-    _deriv(xi, a, delta, cd, td, P, z)
-    if frozen:
-        _deriv_jacobian(xi, c, s, a, delta, cd, sd, td, P, f, J)  # f is overwritten below
+    x0, x1, x2, x3, x4, x5 = x[0], x[1], x[2], x[3], x[4], x[5]
+    a0 = a1 = a2 = a3 = a4 = a5 = 0.0  # Phi column for a
+    d0 = d1 = d2 = d3 = d4 = d5 = 0.0  # Phi column for delta
+    c, s = math.cos(x2), math.sin(x2)
+    z0, z1, z2, z3, z4, z5, J0, J1, J2, J3, J4, J5, J6, J7, J8, J9, J10, J11, J12, J13, J14, \
+        J15, J16 = _fj(x3, x4, x5, c, s, a, delta, cd, sd, td, P)  # fmt: skip
     for _ in range(n):
         if frozen:
-            _deriv_cs(xi, c, s, a, delta, cd, td, P, f)
+            f0 = x3 * c - x4 * s
+            f1 = x3 * s + x4 * c
+            f2 = x5
+            f3, f4, f5 = _f(x3, x4, x5, c, s, a, delta, cd, td, P)
         else:
-            _deriv_jacobian(xi, c, s, a, delta, cd, sd, td, P, f, J)
-        _a_times(J, pa, tmp)
-        tmp[3] += 1.0
-        for i in range(6):
-            pa[i] += h * tmp[i]
-        _a_times(J, pd, tmp)
-        tmp[4] += J[J_B_VY_D]
-        tmp[5] += J[J_B_OM_D]
-        for i in range(6):
-            pd[i] += h * tmp[i]
+            f0, f1, f2, f3, f4, f5, J0, J1, J2, J3, J4, J5, J6, J7, J8, J9, J10, J11, J12, \
+                J13, J14, J15, J16 = _fj(x3, x4, x5, c, s, a, delta, cd, sd, td, P)  # fmt: skip
+        # Phi' = A Phi + B, one column per input (A by its non-zeros, see _a_times)
+        t0 = J0 * a2 + J1 * a3 + J2 * a4
+        t1 = J3 * a2 + J4 * a3 + J5 * a4
+        t2 = a5
+        t3 = J6 * a3 + J7 * a4 + J8 * a5 + 1.0
+        t4 = J9 * a3 + J10 * a4 + J11 * a5
+        t5 = J12 * a3 + J13 * a4 + J14 * a5
+        a0, a1, a2, a3, a4, a5 = (
+            a0 + h * t0, a1 + h * t1, a2 + h * t2, a3 + h * t3, a4 + h * t4, a5 + h * t5
+        )  # fmt: skip
+        t0 = J0 * d2 + J1 * d3 + J2 * d4
+        t1 = J3 * d2 + J4 * d3 + J5 * d4
+        t2 = d5
+        t3 = J6 * d3 + J7 * d4 + J8 * d5
+        t4 = J9 * d3 + J10 * d4 + J11 * d5 + J15
+        t5 = J12 * d3 + J13 * d4 + J14 * d5 + J16
+        d0, d1, d2, d3, d4, d5 = (
+            d0 + h * t0, d1 + h * t1, d2 + h * t2, d3 + h * t3, d4 + h * t4, d5 + h * t5
+        )  # fmt: skip
         if want_z:
-            _a_times(J, z, tmp)
-            for i in range(6):
-                z[i] += h * tmp[i]
-        for i in range(6):
-            xi[i] += h * f[i]
-        xi[3] = max(xi[3], 0.0)
-        c, s = _rotate(c, s, h * f[2])
-    g[0] = xi[0]
-    g[1] = xi[1]
-    dgdu[0, 0] = pa[0]
-    dgdu[1, 0] = pa[1]
-    dgdu[0, 1] = pd[0]
-    dgdu[1, 1] = pd[1]
-    z_out[0] = z[0]
-    z_out[1] = z[1]
+            t0 = J0 * z2 + J1 * z3 + J2 * z4
+            t1 = J3 * z2 + J4 * z3 + J5 * z4
+            t2 = z5
+            t3 = J6 * z3 + J7 * z4 + J8 * z5
+            t4 = J9 * z3 + J10 * z4 + J11 * z5
+            t5 = J12 * z3 + J13 * z4 + J14 * z5
+            z0, z1, z2, z3, z4, z5 = (
+                z0 + h * t0, z1 + h * t1, z2 + h * t2, z3 + h * t3, z4 + h * t4, z5 + h * t5
+            )  # fmt: skip
+        x0, x1, x2, x3, x4, x5 = (
+            x0 + h * f0, x1 + h * f1, x2 + h * f2, x3 + h * f3, x4 + h * f4, x5 + h * f5
+        )  # fmt: skip
+        x3 = max(x3, 0.0)
+        c, s = _rotate(c, s, h * f2)
+    g[0] = x0
+    g[1] = x1
+    dgdu[0, 0] = a0
+    dgdu[1, 0] = a1
+    dgdu[0, 1] = d0
+    dgdu[1, 1] = d1
+    z_out[0] = z0
+    z_out[1] = z1
 
 
 @njit(cache=True, error_model="numpy", fastmath=FASTMATH)
