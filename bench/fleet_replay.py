@@ -16,6 +16,7 @@ from __future__ import annotations
 import pickle
 import sys
 import tempfile
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -162,3 +163,67 @@ def main(argv: list[str]) -> int:
 
 if __name__ == "__main__":
     raise SystemExit(main(sys.argv[1:]))
+
+
+def outcome_mix(steps) -> dict[str, int]:
+    """Vehicle-substeps per filter outcome, from ``Fleet.step`` results (10 substeps each)."""
+    mix = {"inactive": 0, "active": 0, "hold": 0, "infeasible": 0, "invalid": 0}
+    for s in steps:
+        for name in ("active", "hold", "infeasible", "invalid"):
+            mix[name] += getattr(s, name)
+    return mix
+
+
+def time_replay(rec: Recording, repeats: int = 3) -> dict:
+    """Per recorded step, ``Fleet.step`` of the fused and of the per-substep path on the
+    step's recorded input, alternating which goes first; wall and CPU (process) time.
+
+    Returns per path the medians over the steps of: ms per SUMO step, us per vehicle
+    and SUMO step, us per vehicle-substep (wall and CPU), the compiled part's
+    NR / QP split (``nr_us``, ``qp_us``), and the outcome mix of the replayed steps.
+    """
+    paths = {"fused": make_replay_fleet(rec, True), "per_substep": make_replay_fleet(rec, False)}
+    plans: dict = {name: {} for name in paths}
+    samples: dict = {name: {"wall": [], "cpu": [], "nr": [], "qp": [], "n": []} for name in paths}
+    mix: dict[str, int] = {}
+    substeps = paths["fused"].substeps
+    for k, s in enumerate(rec.steps):  # once untimed: every kernel loaded
+        for name, f in paths.items():
+            fleet_at(f, rec, k, plans[name]).step(s.t0, s.world)
+        if k > 2:
+            break
+    for r in range(repeats):
+        for k, s in enumerate(rec.steps):
+            order = list(paths) if (k + r) % 2 == 0 else list(paths)[::-1]
+            for name in order:
+                f = fleet_at(paths[name], rec, k, plans[name])
+                w0, c0 = time.perf_counter(), time.process_time()
+                out = f.step(s.t0, s.world)
+                w1, c1 = time.perf_counter(), time.process_time()
+                d = samples[name]
+                d["wall"].append(w1 - w0)
+                d["cpu"].append(c1 - c0)
+                d["nr"].append(out[0].nr_us)
+                d["qp"].append(out[0].qp_us)
+                d["n"].append(len(out))
+                if r == 0 and name == "fused":
+                    for key, v in outcome_mix(out).items():
+                        mix[key] = mix.get(key, 0) + v
+    mix["inactive"] = sum(len(s.ids) for s in rec.steps) * substeps - sum(mix.values())
+    result = {}
+    for name, d in samples.items():
+        n = np.asarray(d["n"], dtype=float)
+        wall, cpu = np.asarray(d["wall"]), np.asarray(d["cpu"])
+        result[name] = {
+            "ms_per_step_wall": float(np.median(wall)) * 1e3,
+            "ms_per_step_cpu": float(np.median(cpu)) * 1e3,
+            "us_per_vehicle_step_wall": float(np.median(wall / n)) * 1e6,
+            "us_per_vehicle_step_cpu": float(np.median(cpu / n)) * 1e6,
+            "us_per_vehicle_substep_wall": float(np.median(wall / n)) * 1e6 / substeps,
+            "nr_us_per_vehicle_substep": float(np.median(d["nr"])),
+            "qp_us_per_vehicle_substep": float(np.median(d["qp"])),
+        }
+    result["mean_vehicles"] = float(np.mean([len(s.ids) for s in rec.steps]))
+    result["steps"] = len(rec.steps)
+    result["outcome_mix_vehicle_substeps"] = mix
+    return result

@@ -11,15 +11,28 @@ times over a block of steps and the median is reported per vehicle-step,
 single-threaded (the default) and with numba threads (``parallel=True``), for
 the FULL and FROZEN sensitivity variants. Published: 71 us per control step for
 NR flow + input I-CBF (2408.11197), one vehicle.
+
+Then the whole filtered fleet step, fused (every substep of a SUMO step in one
+compiled call, ``cosim.control.fused_step``) and per substep (three compiled calls
+per substep), on the inputs of every step of a ``--replay-seconds`` run of
+``--replay-scenario`` recorded in this process (``bench/fleet_replay.py``: real
+states, plans and snapshots, so the warm starts do not always hit), both paths
+timed on each step alternately: median ms per SUMO step, us per vehicle and SUMO
+step (wall and CPU), the compiled part's NR / QP split, and the mix of filter
+outcomes of the replayed vehicle-substeps. ``--replay-seconds 0`` skips it.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from tracker.fleet_kernel import FleetKernel
 from tracker.params import BicycleParams, InputLimits, Sensitivity, TrackerParams
@@ -63,6 +76,10 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", action="store_true", help="last line: one JSON object")
     ap.add_argument("--repeats", type=int, default=7)
+    ap.add_argument("--replay-scenario", default="four_way_dense")
+    ap.add_argument(
+        "--replay-seconds", type=float, default=60.0, help="simulated s to record; 0 skips"
+    )
     args = ap.parse_args(argv)
     p, lim = BicycleParams(), InputLimits()
     results: dict[str, dict[str, float]] = {}
@@ -92,10 +109,18 @@ def main(argv: list[str] | None = None) -> int:
         f"target <= 8 us per vehicle-step for N >= 10 (single thread, full sensitivity): "
         f"worst {target:.2f} us -> {'met' if target <= 8.0 else 'NOT met'}"
     )
+    replay = None
+    if args.replay_seconds > 0:
+        from bench.fleet_replay import record, time_replay
+
+        rec = record(args.replay_scenario, args.replay_seconds)
+        replay = time_replay(rec, repeats=3)
+        print_replay(replay, args.replay_scenario, args.replay_seconds)
     if args.json:
         print(
             json.dumps(
                 {
+                    "fleet_step_replayed": replay,
                     "us_per_vehicle_step": results["full"],
                     "variants": results,
                     "published_us_per_step": 71,
@@ -109,6 +134,32 @@ def main(argv: list[str] | None = None) -> int:
             )
         )
     return 0
+
+
+def print_replay(r: dict, scenario: str, seconds: float) -> None:
+    print(
+        f"filtered fleet step on {r['steps']} steps replayed from {seconds:g} s of {scenario} "
+        f"({r['mean_vehicles']:.1f} vehicles on average; medians over the steps of 3 passes)"
+    )
+    print(
+        f"{'path':12s}{'ms/step':>9s}{'cpu ms':>9s}{'us/veh-step':>13s}{'cpu us':>9s}"
+        f"{'us/veh-sub':>12s}{'NR us':>8s}{'QP us':>8s}"
+    )
+    for name in ("fused", "per_substep"):
+        p = r[name]
+        print(
+            f"{name:12s}{p['ms_per_step_wall']:9.3f}{p['ms_per_step_cpu']:9.3f}"
+            f"{p['us_per_vehicle_step_wall']:13.1f}{p['us_per_vehicle_step_cpu']:9.1f}"
+            f"{p['us_per_vehicle_substep_wall']:12.2f}{p['nr_us_per_vehicle_substep']:8.2f}"
+            f"{p['qp_us_per_vehicle_substep']:8.2f}"
+        )
+    f, b = r["fused"], r["per_substep"]
+    print(
+        f"per_substep / fused: wall {b['ms_per_step_wall'] / f['ms_per_step_wall']:.2f}, "
+        f"cpu {b['ms_per_step_cpu'] / max(f['ms_per_step_cpu'], 1e-9):.2f}"
+    )
+    mix = r["outcome_mix_vehicle_substeps"]
+    print("outcome mix (vehicle-substeps): " + ", ".join(f"{k} {v}" for k, v in mix.items()))
 
 
 if __name__ == "__main__":

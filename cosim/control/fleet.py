@@ -34,6 +34,7 @@ import numpy as np
 from cbf import FilterStatus, SafetyFilter
 from cbf.filter_kernel import filter_fleet
 from cosim.control.fused_step import NR_CYCLES, QP_CYCLES, fused_substeps
+from cosim.control.references import ReferenceBatch
 from planner import Trajectory, TrajectoryBatch
 from tracker.fleet_kernel import FleetKernel
 
@@ -243,7 +244,7 @@ class Fleet:
         self.horizon = kernel.tracker.horizon
         self.fused = bool(fused)
         self.vehicles: dict[str, Vehicle] = {}
-        self._batch: TrajectoryBatch | None = None
+        self._batch: TrajectoryBatch | ReferenceBatch | None = None
         self._batch_ids: tuple[str, ...] = ()
         # the compiled filter's constants and warm starts (SafetyFilter's, for its fast path)
         fp = safety.params if safety is not None else None
@@ -297,7 +298,9 @@ class Fleet:
 
     def _references(self, ids: tuple[str, ...], times: np.ndarray):
         if self._batch is None or self._batch_ids != ids:
-            self._batch = TrajectoryBatch([self.vehicles[i].trajectory for i in ids])
+            # the fused path's compiled evaluation equals TrajectoryBatch's bit for bit
+            batch = ReferenceBatch if self.fused else TrajectoryBatch
+            self._batch = batch([self.vehicles[i].trajectory for i in ids])
             self._batch_ids = ids
         return self._batch.evaluate(times)
 

@@ -1,0 +1,75 @@
+"""ReferenceBatch (compiled) equals planner.TrajectoryBatch bit for bit."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from cosim.control.references import ReferenceBatch
+from planner import Trajectory, TrajectoryBatch
+from tests.cosim.test_fleet_speedpath import line
+
+# times of a fleet step: substeps + horizon, off the grid of round numbers
+STEP_TIMES = 12.0 + 1.0 / 3.0 + 0.01 * np.arange(11)
+
+
+def curve(seed: int, pieces: int, start: float) -> Trajectory:
+    """A random smooth-ish trajectory: cubic path pieces and a cubic speed profile."""
+    rng = np.random.default_rng(seed)
+    path_breaks = np.concatenate(([0.0], np.cumsum(rng.uniform(0.5, 20.0, pieces))))
+    path_c = rng.normal(0.0, 0.05, (4, pieces, 2))
+    path_c[2] = rng.normal(0.0, 1.0, (pieces, 2))
+    path_c[3] = rng.normal(0.0, 50.0, (pieces, 2))
+    n_prof = max(1, pieces // 2)
+    prof_breaks = start + np.concatenate(([0.0], np.cumsum(rng.uniform(0.1, 5.0, n_prof))))
+    prof_c = rng.normal(0.0, 0.1, (4, n_prof))
+    prof_c[2] = rng.uniform(0.0, 14.0, n_prof)
+    prof_c[3] = np.cumsum(rng.uniform(0.0, 30.0, n_prof))
+    return Trajectory.from_arrays(
+        {
+            "path_breaks": path_breaks,
+            "path_coefficients": path_c,
+            "profile_breaks": prof_breaks,
+            "profile_coefficients": prof_c,
+        }
+    )
+
+
+def assert_same(trajectories: list[Trajectory], times: np.ndarray) -> None:
+    want_r, want_v = TrajectoryBatch(trajectories).evaluate(times)
+    got_r, got_v = ReferenceBatch(trajectories).evaluate(times)
+    assert np.array_equal(got_r, want_r)
+    assert np.array_equal(got_v, want_v)
+
+
+def test_straight_lines_at_fleet_step_times() -> None:
+    plans = [line(-30.0, 0.0, 0.3 * k, 10.0 + k, start=-1.0 / 3.0) for k in range(7)]
+    assert_same(plans, STEP_TIMES)
+
+
+def test_before_the_start_after_the_end_and_on_breaks() -> None:
+    plans = [curve(k, 3 + k, start=-2.0 * k) for k in range(6)]
+    breaks = np.concatenate([p.profile.breaks for p in plans])
+    times = np.concatenate(([-1e4, -50.0, 1e4], breaks, np.nextafter(breaks, math.inf)))
+    assert_same(plans, times)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    seeds=st.lists(st.integers(0, 10_000), min_size=1, max_size=40),
+    t0=st.floats(-20.0, 200.0, allow_nan=False),
+)
+def test_any_batch_any_time(seeds: list[int], t0: float) -> None:
+    """Up to 40 rows (the offset search of the batch rounds more at later rows)."""
+    plans = [curve(s, 1 + s % 9, start=(s % 13) - 6.0) for s in seeds]
+    assert_same(plans, t0 + 0.01 * np.arange(11) + 0.3)
+
+
+def test_a_row_is_the_same_wherever_it_sits() -> None:
+    plans = [curve(k, 5, start=0.0) for k in range(30)]
+    alone_r, alone_v = ReferenceBatch(plans[-1:]).evaluate(STEP_TIMES)
+    all_r, all_v = ReferenceBatch(plans).evaluate(STEP_TIMES)
+    assert np.array_equal(alone_r[0], all_r[-1]) and np.array_equal(alone_v[0], all_v[-1])
