@@ -549,29 +549,44 @@ def limit_one(a, delta, ra, rd, LIM, dt):
 
 
 @njit(cache=True, error_model="numpy", fastmath=FASTMATH)
+def _xdot(psi, vx, vy, om, a, delta, cd, td, P):
+    """xdot (as _deriv) on scalars; the position does not enter it."""
+    c, s = math.cos(psi), math.sin(psi)
+    f3, f4, f5 = _f(vx, vy, om, c, s, a, delta, cd, td, P)
+    return vx * c - vy * s, vx * s + vy * c, om, f3, f4, f5
+
+
+@njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def advance_one(x, a, delta, ra, rd, P, dt, scratch, xout):
-    """RK4 step of the plant with the input ramped by (ra, rd); clips vx >= 0."""
-    k1 = scratch[0:6]
-    k2 = scratch[6:12]
-    k3 = scratch[12:18]
-    k4 = scratch[18:24]
-    xs = scratch[24:30]
+    """RK4 step of the plant with the input ramped by (ra, rd); clips vx >= 0.
+
+    On local scalars, as :func:`predict_one`; ``scratch`` is not used.
+    """
     am, dm = a + 0.5 * dt * ra, delta + 0.5 * dt * rd
     ae, de = a + dt * ra, delta + dt * rd
     cdm, tdm = math.cos(dm), math.tan(dm)
-    _deriv(x, a, delta, math.cos(delta), math.tan(delta), P, k1)
-    for i in range(6):
-        xs[i] = x[i] + 0.5 * dt * k1[i]
-    _deriv(xs, am, dm, cdm, tdm, P, k2)
-    for i in range(6):
-        xs[i] = x[i] + 0.5 * dt * k2[i]
-    _deriv(xs, am, dm, cdm, tdm, P, k3)
-    for i in range(6):
-        xs[i] = x[i] + dt * k3[i]
-    _deriv(xs, ae, de, math.cos(de), math.tan(de), P, k4)
-    for i in range(6):
-        xout[i] = x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-    xout[3] = max(xout[3], 0.0)
+    hh = 0.5 * dt
+    x0, x1, x2, x3, x4, x5 = x[0], x[1], x[2], x[3], x[4], x[5]
+    k10, k11, k12, k13, k14, k15 = _xdot(
+        x2, x3, x4, x5, a, delta, math.cos(delta), math.tan(delta), P
+    )
+    k20, k21, k22, k23, k24, k25 = _xdot(
+        x2 + hh * k12, x3 + hh * k13, x4 + hh * k14, x5 + hh * k15, am, dm, cdm, tdm, P
+    )
+    k30, k31, k32, k33, k34, k35 = _xdot(
+        x2 + hh * k22, x3 + hh * k23, x4 + hh * k24, x5 + hh * k25, am, dm, cdm, tdm, P
+    )
+    k40, k41, k42, k43, k44, k45 = _xdot(
+        x2 + dt * k32, x3 + dt * k33, x4 + dt * k34, x5 + dt * k35, ae, de, math.cos(de),
+        math.tan(de), P,
+    )  # fmt: skip
+    w = dt / 6.0
+    xout[0] = x0 + w * (k10 + 2.0 * k20 + 2.0 * k30 + k40)
+    xout[1] = x1 + w * (k11 + 2.0 * k21 + 2.0 * k31 + k41)
+    xout[2] = x2 + w * (k12 + 2.0 * k22 + 2.0 * k32 + k42)
+    xout[3] = max(x3 + w * (k13 + 2.0 * k23 + 2.0 * k33 + k43), 0.0)
+    xout[4] = x4 + w * (k14 + 2.0 * k24 + 2.0 * k34 + k44)
+    xout[5] = x5 + w * (k15 + 2.0 * k25 + 2.0 * k35 + k45)
 
 
 # ---- N-vehicle loops (called by tracker.fleet_kernel.FleetKernel) ----
