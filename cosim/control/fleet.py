@@ -43,6 +43,7 @@ N_STATUS_CODES = max(FilterStatus) + 1  # rows of the per-step status tally
 # m: the tracker's reference is never more than this far behind the vehicle's predicted
 # position along the direction of travel (see hold_reference_ahead)
 AHEAD_CAP = 0.5
+HEADING_CACHE_SIZE = 4096  # entries of the at-rest heading cache before it is emptied
 
 
 def hold_reference_ahead(
@@ -246,6 +247,7 @@ class Fleet:
         self.vehicles: dict[str, Vehicle] = {}
         self._batch: TrajectoryBatch | ReferenceBatch | None = None
         self._batch_ids: tuple[str, ...] = ()
+        self._headings: dict[tuple[str, int, float], float] = {}  # see _rest_heading
         # the compiled filter's constants and warm starts (SafetyFilter's, for its fast path)
         fp = safety.params if safety is not None else None
         self._filter_prm = fp.vector() if fp is not None else np.zeros(0)
@@ -297,12 +299,41 @@ class Fleet:
         return self.vehicles.pop(vehicle_id, None)
 
     def _references(self, ids: tuple[str, ...], times: np.ndarray):
+        """Positions and velocities (N, k, 2) of the vehicles ``ids`` at ``times`` (k,)."""
+        R, Rdot, _ = self._references_and_arc_lengths(ids, times)
+        return R, Rdot
+
+    def _references_and_arc_lengths(self, ids: tuple[str, ...], times: np.ndarray):
+        """:meth:`_references` and the arc lengths (N, k), or None without the compiled batch."""
         if self._batch is None or self._batch_ids != ids:
             # the fused path's compiled evaluation equals TrajectoryBatch's bit for bit
             batch = ReferenceBatch if self.fused else TrajectoryBatch
             self._batch = batch([self.vehicles[i].trajectory for i in ids])
             self._batch_ids = ids
-        return self._batch.evaluate(times)
+        if isinstance(self._batch, ReferenceBatch):
+            return self._batch.evaluate_with_arc_length(times)
+        R, Rdot = self._batch.evaluate(times)
+        return R, Rdot, None
+
+    def _rest_heading(self, v: Vehicle, t: float, s: np.ndarray | None, column: int) -> float:
+        """``v.trajectory.heading(t)`` for a reference at rest; with the arc length ``s``
+        (row of the compiled evaluation) from a cache keyed by vehicle, plan and ``s``.
+
+        A reference at rest keeps its arc length from step to step, so the heading is
+        computed once per stop instead of twice a step (it costs about 36 us in numpy:
+        in four_way_dense 16 % of the vehicle-steps are at rest). ``path.heading(s)`` is
+        ``heading(t)`` with ``s = profile.position(t)``, which ``s`` equals bit for bit.
+        """
+        if s is None:
+            return float(v.trajectory.heading(t))
+        key = (v.id, v.revision, float(s[column]))
+        psi = self._headings.get(key)
+        if psi is None:
+            if len(self._headings) >= HEADING_CACHE_SIZE:
+                self._headings.clear()
+            psi = float(v.trajectory.path.heading(s[column]))
+            self._headings[key] = psi
+        return psi
 
     def step(self, t0: float, world: Snapshot) -> list[VehicleStep]:
         """Advance every vehicle from ``t0`` by ``substeps * dt_ctrl``.
@@ -314,9 +345,15 @@ class Fleet:
         world : Snapshot
             Every vehicle at ``t0`` (this fleet's, other fleets', SUMO-driven).
 
-        Per substep three compiled calls and no array work in Python: the tracker
-        up to the filter (:meth:`FleetKernel.begin_substep_into`: nominal rate, the
-        filter's rows with the snapshot extrapolated to the substep), the filter
+        Fused (the default, with the fast filter): the references of the step in one
+        compiled call (:class:`~cosim.control.references.ReferenceBatch`), then every
+        substep in one compiled call (:mod:`cosim.control.fused_step`); Python only
+        at the step boundary. ``tests/cosim/test_fused_step.py`` checks it equals
+        the per-substep path bit for bit.
+
+        Per substep (``fused=False``): three compiled calls and no array work in
+        Python: the tracker up to the filter (:meth:`FleetKernel.begin_substep_into`:
+        nominal rate, the filter's rows with the snapshot extrapolated to the substep), the filter
         (``cbf.filter_kernel.filter_fleet``, the fast path of
         :meth:`SafetyFilter.filter` with this fleet's warm starts; another backend
         goes through :meth:`SafetyFilter.filter`), and the tracker's integration
@@ -339,11 +376,13 @@ class Fleet:
         # one evaluation: column j < n is r(t_j + T) for substep j, column n is r(t_{k+1})
         when = times + self.horizon
         when[n] = times[n]
-        R, Rdot = self._references(ids, when)
+        R, Rdot, S = self._references_and_arc_lengths(ids, when)
         R, Rdot = np.ascontiguousarray(R), np.ascontiguousarray(Rdot)
         psi_rest = np.zeros(N)
         for r in np.flatnonzero(np.hypot(Rdot[:, 0, 0], Rdot[:, 0, 1]) <= 1e-6):
-            psi_rest[r] = float(vehicles[r].trajectory.heading(when[0]))
+            psi_rest[r] = self._rest_heading(
+                vehicles[r], when[0], S[r] if S is not None else None, 0
+            )
         hold_reference_ahead(X, R, Rdot, self.horizon, psi_rest)
         summary = np.empty((4, N))
         summary[0:2] = -math.inf
@@ -361,7 +400,9 @@ class Fleet:
         reference = ref_now.copy()
         psi_ref = np.zeros(N)
         for r in np.flatnonzero(np.hypot(vel_now[:, 0], vel_now[:, 1]) <= 1e-6):  # at rest only
-            psi_ref[r] = float(vehicles[r].trajectory.heading(times[-1]))
+            psi_ref[r] = self._rest_heading(
+                vehicles[r], times[-1], S[r] if S is not None else None, n
+            )
         e_pos, e_lat, e_lon = tracking_error(X, ref_now, vel_now, psi_ref)
         error = np.stack([e_pos, e_lat, e_lon], axis=1)
         per = 1e6 / (N * n)

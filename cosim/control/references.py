@@ -46,8 +46,9 @@ def _locate(breaks, lo, hi, value):
 
 
 @njit(cache=True)
-def _evaluate(pb, pstart, pc, sb, sstart, sc, t, R, Rdot):
-    """R, Rdot (N, k, 2) at times t (k,); see ReferenceBatch.evaluate."""
+def _evaluate(pb, pstart, pc, sb, sstart, sc, t, R, Rdot, S):
+    """R, Rdot (N, k, 2) and the arc lengths S (N, k) at times t (k,); see
+    ReferenceBatch.evaluate."""
     N = pstart.shape[0] - 1
     for i in range(N):
         for j in range(t.shape[0]):
@@ -58,6 +59,7 @@ def _evaluate(pb, pstart, pc, sb, sstart, sc, t, R, Rdot):
             s = ((c0 * h + c1) * h + c2) * h + c3
             v = (3.0 * c0 * h + 2.0 * c1) * h + c2
             s = s + v * (time - inside)
+            S[i, j] = s
             s_in, p, hs = _locate(sb, sstart[i], sstart[i + 1], s)
             p -= i
             for d in range(2):
@@ -95,8 +97,15 @@ class ReferenceBatch:
     def evaluate(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Positions [m] and velocities [m/s] at times ``t`` (k,) [s]: two (size, k, 2) arrays,
         equal to :meth:`planner.TrajectoryBatch.evaluate`."""
+        R, Rdot, _ = self.evaluate_with_arc_length(t)
+        return R, Rdot
+
+    def evaluate_with_arc_length(self, t: np.ndarray):
+        """:meth:`evaluate` and the arc lengths ``s(t)`` [m], (size, k): each equal to the
+        row's ``Trajectory.profile.position(t)`` bit for bit."""
         t = np.ascontiguousarray(t, dtype=np.float64)
         R = np.empty((self.size, t.shape[0], 2))
         Rdot = np.empty((self.size, t.shape[0], 2))
-        _evaluate(self._pb, self._pstart, self._pc, self._sb, self._sstart, self._sc, t, R, Rdot)
-        return R, Rdot
+        S = np.empty((self.size, t.shape[0]))
+        _evaluate(self._pb, self._pstart, self._pc, self._sb, self._sstart, self._sc, t, R, Rdot, S)
+        return R, Rdot, S

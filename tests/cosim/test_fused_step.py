@@ -21,7 +21,8 @@ from tests.cosim.test_fleet_speedpath import drive, make_fleet, scene
 
 EQUAL_TOL = 0.0  # same compiled cores, same flags: bit for bit
 REPLAY_SCENARIO = "four_way_dense"  # queues and crossings: active, hold and infeasible substeps
-REPLAY_S = 60.0
+REPLAY_S = 120.0
+REST_SPEED_MPS = 1e-6  # Fleet.step's "reference at rest"
 ARRAYS = ("X", "U", "udot", "reference", "error")
 SCALARS = (
     "active",
@@ -55,11 +56,11 @@ def assert_equal_steps(a: list[VehicleStep], b: list[VehicleStep], where) -> flo
 
 @pytest.mark.slow
 def test_fused_equals_per_substep_on_states_replayed_from_a_dense_run() -> None:
-    """Every step of 60 s of four_way_dense (seed 42), replayed from its recorded fleet
+    """Every step of 120 s of four_way_dense (seed 42), replayed from its recorded fleet
     inputs (states, plans, snapshot, warm starts) through both paths: bit for bit, and
-    the warm starts the two leave behind are the same. Seen when written: 542 steps,
-    11.6 vehicles on average, vehicle-substeps 62459 inactive, 353 active, 17 hold,
-    21 infeasible; largest difference 0.0.
+    the warm starts the two leave behind are the same. Seen when written: 1142 steps,
+    19.3 vehicles on average; vehicle-substeps 3733 active, 743 hold, 77 infeasible;
+    1876 vehicle-steps with the reference at rest; largest difference 0.0.
     """
     rec = record(REPLAY_SCENARIO, REPLAY_S)
     fused, reference = make_replay_fleet(rec, fused=True), make_replay_fleet(rec, fused=False)
@@ -67,17 +68,23 @@ def test_fused_equals_per_substep_on_states_replayed_from_a_dense_run() -> None:
     plans_a: dict = {}
     plans_b: dict = {}
     mix = {"active": 0, "hold": 0, "infeasible": 0}
+    worst = 0.0
+    rest = 0  # vehicle-steps whose reference is at rest (Fleet.step's heading branch)
     for k, s in enumerate(rec.steps):
         a = fleet_at(fused, rec, k, plans_a).step(s.t0, s.world)
         b = fleet_at(reference, rec, k, plans_b).step(s.t0, s.world)
-        assert_equal_steps(a, b, k)
+        worst = max(worst, assert_equal_steps(a, b, k))
         assert fused._warm_ids == reference._warm_ids
         assert np.array_equal(fused._warm, reference._warm), k
         for name in mix:
             mix[name] += sum(getattr(v, name) for v in a)
+        _, vel = fused._references(s.ids, np.array([s.t0 + fused.horizon]))
+        rest += int(np.count_nonzero(np.hypot(vel[:, 0, 0], vel[:, 0, 1]) <= REST_SPEED_MPS))
     assert len(rec.steps) > 100
     # the filter's every branch was exercised, so its path was compared
     assert all(n > 0 for n in mix.values()), mix
+    assert worst <= EQUAL_TOL
+    assert rest > 0  # references at rest: the heading cache of the fused path was compared
 
 
 def test_fused_equals_per_substep_closed_loop_with_a_join() -> None:

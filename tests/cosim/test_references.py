@@ -73,3 +73,15 @@ def test_a_row_is_the_same_wherever_it_sits() -> None:
     alone_r, alone_v = ReferenceBatch(plans[-1:]).evaluate(STEP_TIMES)
     all_r, all_v = ReferenceBatch(plans).evaluate(STEP_TIMES)
     assert np.array_equal(alone_r[0], all_r[-1]) and np.array_equal(alone_v[0], all_v[-1])
+
+
+def test_arc_lengths_and_rest_headings_equal_the_trajectory() -> None:
+    """The arc lengths equal ``profile.position(t)`` and ``path.heading(s)`` then equals
+    ``Trajectory.heading(t)`` bit for bit (the fleet's at-rest heading cache relies on it)."""
+    plans = [curve(k, 4 + k % 3, start=-3.0 + k) for k in range(12)]
+    times = np.concatenate((STEP_TIMES, [-40.0, 500.0]))
+    _, _, S = ReferenceBatch(plans).evaluate_with_arc_length(times)
+    for row, plan in enumerate(plans):
+        for j, t in enumerate(times):
+            assert S[row, j] == plan.profile.position(t)
+            assert float(plan.path.heading(S[row, j])) == float(plan.heading(t))
