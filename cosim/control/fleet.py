@@ -247,7 +247,7 @@ class Fleet:
         self.vehicles: dict[str, Vehicle] = {}
         self._batch: TrajectoryBatch | ReferenceBatch | None = None
         self._batch_ids: tuple[str, ...] = ()
-        self._headings: dict[tuple[str, int, float], float] = {}  # see _rest_heading
+        self._headings: dict[tuple, tuple[float, Trajectory]] = {}  # see _rest_heading
         # the compiled filter's constants and warm starts (SafetyFilter's, for its fast path)
         fp = safety.params if safety is not None else None
         self._filter_prm = fp.vector() if fp is not None else np.zeros(0)
@@ -326,13 +326,16 @@ class Fleet:
         """
         if s is None:
             return float(v.trajectory.heading(t))
-        key = (v.id, v.revision, float(s[column]))
-        psi = self._headings.get(key)
-        if psi is None:
-            if len(self._headings) >= HEADING_CACHE_SIZE:
-                self._headings.clear()
-            psi = float(v.trajectory.path.heading(s[column]))
-            self._headings[key] = psi
+        # the trajectory's id as well (a joining vehicle has revision -1 for a moment);
+        # the entry holds the trajectory, so the id is not reused while it exists
+        key = (v.id, v.revision, id(v.trajectory), float(s[column]))
+        hit = self._headings.get(key)
+        if hit is not None:
+            return hit[0]
+        if len(self._headings) >= HEADING_CACHE_SIZE:
+            self._headings.clear()
+        psi = float(v.trajectory.path.heading(s[column]))
+        self._headings[key] = (psi, v.trajectory)
         return psi
 
     def step(self, t0: float, world: Snapshot) -> list[VehicleStep]:
