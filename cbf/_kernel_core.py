@@ -383,8 +383,8 @@ def pair_row(kin, X, i, j, d_min, A, k1, k2, z0, zf, ctol, typ):
     if not want and ctol > 0.0 and r > d_min and h2dot + k2 * h2 < 0.0:
         dpsi = math.sin(X[i, 2] - X[j, 2])
         # opposing pairs keep the cone up to CONE_OPPOSING_TOL: a car turning off an
-        # opposing lane left the 0.15 rad gate while passing (four_way t = 232.8 s)
-        # and the jump to the braking row made the QP infeasible
+        # opposing lane would leave the 0.15 rad gate while passing, and the jump to
+        # the braking row made the QP infeasible
         opposing = math.cos(X[i, 2] - X[j, 2]) < 0.0 and abs(dpsi) <= SIN_OPPOSING
         want = abs(dpsi) <= ctol or opposing
     if want:
@@ -805,9 +805,9 @@ def fallback(U_i, Phi_i, prm, Gq, bq, loq, hiq, udot_q, v_q):
     is violated at one end of the box wants *more* jerk (``G[k, 0] >= 0``: every
     such neighbour is behind, forward motion opens every gap) and one of them is
     violated under maximum braking: then the high end (escape forward). A row
-    that holds at both ends does not take part (a stopped car 61 m ahead made a
-    leader with an automated follower closing 5 m behind brake at full jerk, and
-    the follower ran into it: four_way_mixed seed 3, t = 315.5 s). The steering
+    that holds at both ends does not take part (a harmless car far ahead would turn
+    a leader's escape into braking in front of its follower:
+    ``test_a_harmless_car_far_ahead_does_not_turn_the_escape_into_braking``). The steering
     rate is the tracker's nominal one, clipped into its box (lane keeping; the
     braking argument of h1 does not use the steering). Writes the rate and the
     correction; returns the slack: the largest violation [m/s^3] of a spacing row

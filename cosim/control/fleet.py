@@ -1,7 +1,7 @@
 """The automated vehicles of one fleet, advanced together over one SUMO step.
 
 Per substep ``j`` of the SUMO step ``[t_k, t_k + dt_sumo]`` (``dt_ctrl`` each),
-for all vehicles of the fleet at once (DESIGN.md, "One step of the world")::
+for all vehicles of the fleet at once (docs/architecture.md, "One step of the world")::
 
     phi      = NR flow rate    (tracker.FleetKernel.rates, reference at t + T)
     phi      = saturate(phi)   (jerk / steering-rate bounds, input box)
@@ -33,6 +33,8 @@ import numpy as np
 
 from cbf import FilterStatus, SafetyFilter
 from cbf.filter_kernel import filter_fleet
+from cosim.control.fused_step import NR_CYCLES, QP_CYCLES, fused_substeps
+from cosim.control.references import ReferenceBatch
 from planner import Trajectory, TrajectoryBatch
 from tracker.fleet_kernel import FleetKernel
 
@@ -41,6 +43,7 @@ N_STATUS_CODES = max(FilterStatus) + 1  # rows of the per-step status tally
 # m: the tracker's reference is never more than this far behind the vehicle's predicted
 # position along the direction of travel (see hold_reference_ahead)
 AHEAD_CAP = 0.5
+HEADING_CACHE_SIZE = 4096  # entries of the at-rest heading cache before it is emptied
 
 
 def hold_reference_ahead(
@@ -52,8 +55,8 @@ def hold_reference_ahead(
     vehicle the safety filter pushes ahead of its plan (escape forward from a vehicle
     closing from behind) has its reference *behind* it; aiming at a point behind steers
     the vehicle round, and with the along-track error of 1.5 m or more the steering
-    swung to its limit until the vehicle left its lane (four_way_mixed 600 s,
-    N_E_1.0 at t = 336-340 s, a collision; ``tests/cosim/test_fleet_ahead.py``). Here
+    swung to its limit until the vehicle left its lane (``tests/cosim/test_fleet_ahead.py``
+    repeats the scene). Here
     the along-track excess beyond :data:`AHEAD_CAP` is removed from the references of
     every substep (``R[:, :-1]``; ``R[:, -1]``, the step's reported reference, is
     kept): the tracker then brakes as for an error of ``AHEAD_CAP`` and steers on the
@@ -179,7 +182,9 @@ class Snapshot:
         return self.automated & ~self.fallback
 
 
-def tracking_error(X: np.ndarray, ref: np.ndarray, ref_vel: np.ndarray, psi_ref: np.ndarray):
+def tracking_error(
+    X: np.ndarray, ref: np.ndarray, ref_vel: np.ndarray, psi_ref: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Position, lateral and longitudinal error [m] of CG positions against ``ref``.
 
     The frame is the reference's direction of travel (``ref_vel``), or the path
@@ -221,19 +226,30 @@ class Fleet:
         Substep [s].
     substeps : int
         Substeps per SUMO step.
+    fused : bool
+        With the fast filter, run all substeps of a step in one compiled call
+        (:mod:`cosim.control.fused_step`, the default); False runs three compiled
+        calls per substep from Python (the reference path; equal bit for bit).
     """
 
     def __init__(
-        self, kernel: FleetKernel, safety: SafetyFilter | None, dt_ctrl: float, substeps: int
+        self,
+        kernel: FleetKernel,
+        safety: SafetyFilter | None,
+        dt_ctrl: float,
+        substeps: int,
+        fused: bool = True,
     ) -> None:
         self.kernel = kernel
         self.safety = safety
         self.dt = float(dt_ctrl)
         self.substeps = int(substeps)
         self.horizon = kernel.tracker.horizon
+        self.fused = bool(fused)
         self.vehicles: dict[str, Vehicle] = {}
-        self._batch: TrajectoryBatch | None = None
+        self._batch: TrajectoryBatch | ReferenceBatch | None = None
         self._batch_ids: tuple[str, ...] = ()
+        self._headings: dict[tuple, tuple[float, Trajectory]] = {}  # see _rest_heading
         # the compiled filter's constants and warm starts (SafetyFilter's, for its fast path)
         fp = safety.params if safety is not None else None
         self._filter_prm = fp.vector() if fp is not None else np.zeros(0)
@@ -284,11 +300,47 @@ class Fleet:
         self._batch = None
         return self.vehicles.pop(vehicle_id, None)
 
-    def _references(self, ids: tuple[str, ...], times: np.ndarray):
+    def _references(self, ids: tuple[str, ...], times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Positions and velocities (N, k, 2) of the vehicles ``ids`` at ``times`` (k,)."""
+        R, Rdot, _ = self._references_and_arc_lengths(ids, times)
+        return R, Rdot
+
+    def _references_and_arc_lengths(
+        self, ids: tuple[str, ...], times: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+        """:meth:`_references` and the arc lengths (N, k), or None without the compiled batch."""
         if self._batch is None or self._batch_ids != ids:
-            self._batch = TrajectoryBatch([self.vehicles[i].trajectory for i in ids])
+            # the fused path's compiled evaluation equals TrajectoryBatch's bit for bit
+            batch = ReferenceBatch if self.fused else TrajectoryBatch
+            self._batch = batch([self.vehicles[i].trajectory for i in ids])
             self._batch_ids = ids
-        return self._batch.evaluate(times)
+        if isinstance(self._batch, ReferenceBatch):
+            return self._batch.evaluate_with_arc_length(times)
+        R, Rdot = self._batch.evaluate(times)
+        return R, Rdot, None
+
+    def _rest_heading(self, v: Vehicle, t: float, s: np.ndarray | None, column: int) -> float:
+        """``v.trajectory.heading(t)`` for a reference at rest; with the arc length ``s``
+        (row of the compiled evaluation) from a cache keyed by vehicle, plan and ``s``.
+
+        A reference at rest keeps its arc length from step to step, so the heading is
+        computed once per stop instead of twice a step (it costs about 36 us in numpy:
+        in four_way_dense 16 % of the vehicle-steps are at rest). ``path.heading(s)`` is
+        ``heading(t)`` with ``s = profile.position(t)``, which ``s`` equals bit for bit.
+        """
+        if s is None:
+            return float(v.trajectory.heading(t))
+        # the trajectory's id as well (a joining vehicle has revision -1 for a moment);
+        # the entry holds the trajectory, so the id is not reused while it exists
+        key = (v.id, v.revision, id(v.trajectory), float(s[column]))
+        hit = self._headings.get(key)
+        if hit is not None:
+            return hit[0]
+        if len(self._headings) >= HEADING_CACHE_SIZE:
+            self._headings.clear()
+        psi = float(v.trajectory.path.heading(s[column]))
+        self._headings[key] = (psi, v.trajectory)
+        return psi
 
     def step(self, t0: float, world: Snapshot) -> list[VehicleStep]:
         """Advance every vehicle from ``t0`` by ``substeps * dt_ctrl``.
@@ -300,9 +352,15 @@ class Fleet:
         world : Snapshot
             Every vehicle at ``t0`` (this fleet's, other fleets', SUMO-driven).
 
-        Per substep three compiled calls and no array work in Python: the tracker
-        up to the filter (:meth:`FleetKernel.begin_substep_into`: nominal rate, the
-        filter's rows with the snapshot extrapolated to the substep), the filter
+        Fused (the default, with the fast filter): the references of the step in one
+        compiled call (:class:`~cosim.control.references.ReferenceBatch`), then every
+        substep in one compiled call (:mod:`cosim.control.fused_step`); Python only
+        at the step boundary. ``tests/cosim/test_fused_step.py`` checks it equals
+        the per-substep path bit for bit.
+
+        Per substep (``fused=False``): three compiled calls and no array work in
+        Python: the tracker up to the filter (:meth:`FleetKernel.begin_substep_into`:
+        nominal rate, the filter's rows with the snapshot extrapolated to the substep), the filter
         (``cbf.filter_kernel.filter_fleet``, the fast path of
         :meth:`SafetyFilter.filter` with this fleet's warm starts; another backend
         goes through :meth:`SafetyFilter.filter`), and the tracker's integration
@@ -325,11 +383,13 @@ class Fleet:
         # one evaluation: column j < n is r(t_j + T) for substep j, column n is r(t_{k+1})
         when = times + self.horizon
         when[n] = times[n]
-        R, Rdot = self._references(ids, when)
+        R, Rdot, S = self._references_and_arc_lengths(ids, when)
         R, Rdot = np.ascontiguousarray(R), np.ascontiguousarray(Rdot)
         psi_rest = np.zeros(N)
         for r in np.flatnonzero(np.hypot(Rdot[:, 0, 0], Rdot[:, 0, 1]) <= 1e-6):
-            psi_rest[r] = float(vehicles[r].trajectory.heading(when[0]))
+            psi_rest[r] = self._rest_heading(
+                vehicles[r], when[0], S[r] if S is not None else None, 0
+            )
         hold_reference_ahead(X, R, Rdot, self.horizon, psi_rest)
         summary = np.empty((4, N))
         summary[0:2] = -math.inf
@@ -347,7 +407,9 @@ class Fleet:
         reference = ref_now.copy()
         psi_ref = np.zeros(N)
         for r in np.flatnonzero(np.hypot(vel_now[:, 0], vel_now[:, 1]) <= 1e-6):  # at rest only
-            psi_ref[r] = float(vehicles[r].trajectory.heading(times[-1]))
+            psi_ref[r] = self._rest_heading(
+                vehicles[r], times[-1], S[r] if S is not None else None, n
+            )
         e_pos, e_lat, e_lon = tracking_error(X, ref_now, vel_now, psi_ref)
         error = np.stack([e_pos, e_lat, e_lon], axis=1)
         per = 1e6 / (N * n)
@@ -416,12 +478,24 @@ class Fleet:
         self._warm_ids = ids
         return warm
 
-    def _filtered_substeps(self, ids, world: Snapshot, X, U, R, Rdot, udot, counts, summary):
+    def _filtered_substeps(
+        self,
+        ids: tuple[str, ...],
+        world: Snapshot,
+        X: np.ndarray,
+        U: np.ndarray,
+        R: np.ndarray,
+        Rdot: np.ndarray,
+        udot: np.ndarray,
+        counts: np.ndarray,
+        summary: np.ndarray,
+    ) -> tuple[float, float]:
         """The substeps of one SUMO step with the safety filter; (NR s, filter s) of wall time."""
         safety = self.safety
         assert safety is not None  # the caller checked
         N, n, dt = len(ids), self.substeps, self.dt
         M = world.X.shape[0]
+        # the filter's rows: this fleet's vehicles first, then every row of the snapshot
         automated = np.concatenate([np.ones(N, dtype=bool), world.cooperative])
         controlled = np.arange(N, dtype=np.int64)
         # ego rows: identity = their snapshot row, never a neighbour; snapshot rows: neighbours
@@ -431,15 +505,20 @@ class Fleet:
         neighbour = np.concatenate([np.zeros(N, dtype=bool), np.ones(M, dtype=bool)])
         Xs = np.ascontiguousarray(world.X, dtype=np.float64)
         Us = np.ascontiguousarray(world.U, dtype=np.float64)
+        fast = safety.backend == "fast"
+        if fast and self._warm_ids != ids:
+            self._warm = self._warm_starts(ids)
+        if fast and self.fused:
+            return self._fused_substeps(
+                Xs, Us, automated, identity, neighbour, controlled, X, U, R, Rdot, udot, counts,
+                summary,
+            )  # fmt: skip
         X_all = np.empty((N + M, 6))
         U_all = np.empty((N + M, 2))
         Phi_all = np.empty((N + M, 2))
         phi = np.empty((N, 2))
-        fast = safety.backend == "fast"
         if fast:
             K = self._filter_rows
-            if self._warm_ids != ids:
-                self._warm = self._warm_starts(ids)
             V = np.empty((N, 2))
             slack = np.empty(N)
             active = np.empty((N, K + 4), dtype=np.bool_)
@@ -491,3 +570,37 @@ class Fleet:
             nr_s += (c1 - c0) + (time.perf_counter() - c2)
             qp_s += c2 - c1
         return nr_s, qp_s
+
+    def _fused_substeps(
+        self,
+        Xs: np.ndarray,
+        Us: np.ndarray,
+        automated: np.ndarray,
+        identity: np.ndarray,
+        neighbour: np.ndarray,
+        controlled: np.ndarray,
+        X: np.ndarray,
+        U: np.ndarray,
+        R: np.ndarray,
+        Rdot: np.ndarray,
+        udot: np.ndarray,
+        counts: np.ndarray,
+        summary: np.ndarray,
+    ) -> tuple[float, float]:
+        """:meth:`_filtered_substeps` in one compiled call; (NR s, filter s) of wall time,
+        the call's wall time split by the CPU cycles the call counted in each part."""
+        pk = self.kernel.packed
+        cycles = np.zeros(2, dtype=np.int64)
+        c0 = time.perf_counter()
+        n_invalid = fused_substeps()(
+            X, U, R, Rdot, Xs, Us, automated, identity, neighbour, controlled, pk.Ppred,
+            pk.Pplant, pk.TP, pk.LIM, pk.law, pk.n, pk.frozen, pk.newton, self.dt, self.substeps,
+            self._filter_prm, self._filter_sw, self._filter_rows, self._warm, udot, counts,
+            summary, cycles,
+        )  # fmt: skip
+        wall = time.perf_counter() - c0
+        if n_invalid:
+            log.warning("%d of %d vehicles have non-finite data; excluded", n_invalid, Xs.shape[0])
+        total = int(cycles[NR_CYCLES] + cycles[QP_CYCLES])
+        share = int(cycles[NR_CYCLES]) / total if total > 0 else 1.0
+        return wall * share, wall * (1.0 - share)
