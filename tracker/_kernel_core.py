@@ -46,7 +46,7 @@ from tracker.params import (
 )
 
 LAW_BASIC, LAW_COMPENSATED, LAW_STATIC = 0, 1, 2
-# Structural non-zeros of A (16) and B (3), in the order written by _deriv_jacobian.
+# Structural non-zeros of A (16) and B (3), in the order written by _fj.
 J_X_PSI, J_X_VX, J_X_VY, J_Y_PSI, J_Y_VX, J_Y_VY = range(6)
 J_VX_VX, J_VX_VY, J_VX_OM = 6, 7, 8
 J_VY_VX, J_VY_VY, J_VY_OM = 9, 10, 11
@@ -72,123 +72,6 @@ def _blend(vx, P):
 
 
 @njit(cache=True, error_model="numpy", fastmath=FASTMATH)
-def _deriv(x, a, delta, cd, td, P, out):
-    """xdot into out[0:6]; cd = cos(delta), td = tan(delta)."""
-    _deriv_cs(x, math.cos(x[2]), math.sin(x[2]), a, delta, cd, td, P, out)
-
-
-@njit(cache=True, error_model="numpy", fastmath=FASTMATH)
-def _deriv_cs(x, c, s, a, delta, cd, td, P, out):
-    """_deriv with c = cos(psi), s = sin(psi) given."""
-    vx, vy, om = x[3], x[4], x[5]
-    w, _ = _blend(vx, P)
-    L = P[P_LF] + P[P_LR]
-    tau = P[P_TAU]
-    kvy = (vx * P[P_LR] * td / L - vy) / tau
-    kom = (vx * td / L - om) / tau
-    if w > 0.0:
-        alpha_f = delta - math.atan2(vy + P[P_LF] * om, vx)
-        alpha_r = -math.atan2(vy - P[P_LR] * om, vx)
-        fyf = P[P_CF] * alpha_f
-        fyr = P[P_CR] * alpha_r
-        dvy = (fyf * cd + fyr) / P[P_M] - om * vx
-        dom = (P[P_LF] * fyf * cd - P[P_LR] * fyr) / P[P_IZ]
-        vydot = w * dvy + (1.0 - w) * kvy
-        omdot = w * dom + (1.0 - w) * kom
-    else:
-        vydot = kvy
-        omdot = kom
-    vxdot = a + w * om * vy
-    if vx <= 0.0 and vxdot < 0.0:
-        vxdot = 0.0
-    out[0] = vx * c - vy * s
-    out[1] = vx * s + vy * c
-    out[2] = om
-    out[3] = vxdot
-    out[4] = vydot
-    out[5] = omdot
-
-
-@njit(cache=True, error_model="numpy", fastmath=FASTMATH)
-def _deriv_jacobian(x, c, s, a, delta, cd, sd, td, P, out, J):
-    """xdot (as _deriv) and the structural non-zeros of A = df/dx, B = df/du of the
-    unclamped model, in one pass sharing the transcendental functions."""
-    vx, vy, om = x[3], x[4], x[5]
-    w, dw = _blend(vx, P)
-    lf, lr = P[P_LF], P[P_LR]
-    L = lf + lr
-    tau = P[P_TAU]
-    kvy = (vx * lr * td / L - vy) / tau
-    kom = (vx * td / L - om) / tau
-    J[J_X_PSI] = -vx * s - vy * c
-    J[J_X_VX] = c
-    J[J_X_VY] = -s
-    J[J_Y_PSI] = vx * c - vy * s
-    J[J_Y_VX] = s
-    J[J_Y_VY] = c
-    J[J_VX_VX] = dw * om * vy
-    J[J_VX_VY] = w * om
-    J[J_VX_OM] = w * vy
-    k = 1.0 - w
-    sec2 = 1.0 / (cd * cd)
-    J[J_VY_VX] = k * (lr * td / (L * tau))
-    J[J_VY_VY] = k * (-1.0 / tau)
-    J[J_VY_OM] = 0.0
-    J[J_OM_VX] = k * (td / (L * tau))
-    J[J_OM_VY] = 0.0
-    J[J_OM_OM] = k * (-1.0 / tau)
-    J[J_B_VY_D] = k * (vx * lr * sec2 / (L * tau))
-    J[J_B_OM_D] = k * (vx * sec2 / (L * tau))
-    if w > 0.0:
-        m, Iz, Cf, Cr = P[P_M], P[P_IZ], P[P_CF], P[P_CR]
-        nf = vy + lf * om
-        nr = vy - lr * om
-        qf = nf * nf + vx * vx
-        qr = nr * nr + vx * vx
-        af_vx, af_vy, af_om = nf / qf, -vx / qf, -lf * vx / qf
-        ar_vx, ar_vy, ar_om = nr / qr, -vx / qr, lr * vx / qr
-        alpha_f = delta - math.atan2(nf, vx)
-        alpha_r = -math.atan2(nr, vx)
-        fyf = Cf * alpha_f
-        fyr = Cr * alpha_r
-        dvy = (fyf * cd + fyr) / m - om * vx
-        dom = (lf * fyf * cd - lr * fyr) / Iz
-        J[J_VY_VX] += w * ((Cf * cd * af_vx + Cr * ar_vx) / m - om) + dw * (dvy - kvy)
-        J[J_VY_VY] += w * ((Cf * cd * af_vy + Cr * ar_vy) / m)
-        J[J_VY_OM] += w * ((Cf * cd * af_om + Cr * ar_om) / m - vx)
-        J[J_OM_VX] += w * ((lf * Cf * cd * af_vx - lr * Cr * ar_vx) / Iz) + dw * (dom - kom)
-        J[J_OM_VY] += w * ((lf * Cf * cd * af_vy - lr * Cr * ar_vy) / Iz)
-        J[J_OM_OM] += w * ((lf * Cf * cd * af_om - lr * Cr * ar_om) / Iz)
-        J[J_B_VY_D] += w * (Cf * (cd - alpha_f * sd) / m)
-        J[J_B_OM_D] += w * (lf * Cf * (cd - alpha_f * sd) / Iz)
-        vydot = w * dvy + k * kvy
-        omdot = w * dom + k * kom
-    else:
-        vydot = kvy
-        omdot = kom
-    vxdot = a + w * om * vy
-    if vx <= 0.0 and vxdot < 0.0:
-        vxdot = 0.0
-    out[0] = vx * c - vy * s
-    out[1] = vx * s + vy * c
-    out[2] = om
-    out[3] = vxdot
-    out[4] = vydot
-    out[5] = omdot
-
-
-@njit(cache=True, error_model="numpy", fastmath=FASTMATH)
-def _a_times(J, v, out):
-    """out = A v for a 6-vector v (A given by its structural non-zeros J)."""
-    out[0] = J[J_X_PSI] * v[2] + J[J_X_VX] * v[3] + J[J_X_VY] * v[4]
-    out[1] = J[J_Y_PSI] * v[2] + J[J_Y_VX] * v[3] + J[J_Y_VY] * v[4]
-    out[2] = v[5]
-    out[3] = J[J_VX_VX] * v[3] + J[J_VX_VY] * v[4] + J[J_VX_OM] * v[5]
-    out[4] = J[J_VY_VX] * v[3] + J[J_VY_VY] * v[4] + J[J_VY_OM] * v[5]
-    out[5] = J[J_OM_VX] * v[3] + J[J_OM_VY] * v[4] + J[J_OM_OM] * v[5]
-
-
-@njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def _rotate(c, s, dpsi):
     """(cos, sin) of psi + dpsi from those of psi.
 
@@ -207,7 +90,7 @@ def _rotate(c, s, dpsi):
 
 @njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def _fj(vx, vy, om, c, s, a, delta, cd, sd, td, P):
-    """_deriv_jacobian on scalars: returns (xdot[0:6], then the 17 non-zeros of A, B)."""
+    """xdot[0:6] and the 17 structural non-zeros of A = df/dx, B = df/du, on scalars."""
     w, dw = _blend(vx, P)
     lf, lr = P[P_LF], P[P_LR]
     L = lf + lr
@@ -283,7 +166,7 @@ def _fj(vx, vy, om, c, s, a, delta, cd, sd, td, P):
 
 @njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def _f(vx, vy, om, c, s, a, delta, cd, td, P):
-    """_deriv_cs on scalars: returns xdot[3:6] (the kinematic rows are the caller's)."""
+    """The dynamic rows xdot[3:6] on scalars (the kinematic rows are the caller's)."""
     w, _ = _blend(vx, P)
     L = P[P_LF] + P[P_LR]
     tau = P[P_TAU]
@@ -333,7 +216,7 @@ def predict_one(x, a, delta, P, TP, n, frozen, want_z, scratch, g, dgdu, z_out):
         else:
             f0, f1, f2, f3, f4, f5, J0, J1, J2, J3, J4, J5, J6, J7, J8, J9, J10, J11, J12, \
                 J13, J14, J15, J16 = _fj(x3, x4, x5, c, s, a, delta, cd, sd, td, P)  # fmt: skip
-        # Phi' = A Phi + B, one column per input (A by its non-zeros, see _a_times)
+        # Phi' = A Phi + B, one column per input (A by its non-zeros)
         t0 = J0 * a2 + J1 * a3 + J2 * a4
         t1 = J3 * a2 + J4 * a3 + J5 * a4
         t2 = a5
@@ -550,7 +433,7 @@ def limit_one(a, delta, ra, rd, LIM, dt):
 
 @njit(cache=True, error_model="numpy", fastmath=FASTMATH)
 def _xdot(psi, vx, vy, om, a, delta, cd, td, P):
-    """xdot (as _deriv) on scalars; the position does not enter it."""
+    """xdot on scalars; the position does not enter it."""
     c, s = math.cos(psi), math.sin(psi)
     f3, f4, f5 = _f(vx, vy, om, c, s, a, delta, cd, td, P)
     return vx * c - vy * s, vx * s + vy * c, om, f3, f4, f5
