@@ -191,7 +191,7 @@ def lane_relations(net_file: str | os.PathLike[str]) -> LaneRelations:
         ]
         for conn_a, chain_a in conns:
             for conn_b, chain_b in conns:
-                if conn_a is not conn_b and node.forbids(conn_b, conn_a):
+                if conn_a is not conn_b and _forbids(node, conn_b, conn_a):
                     yields.update((a, b) for a in chain_a for b in chain_b)
     logger.info(
         "%s: lane relations of %d lanes, %d yielding pairs", path.name, len(lanes), len(yields)
