@@ -365,6 +365,10 @@ def test_bad_distribution_flags_exit_2(args, needle, tmp_path) -> None:
 
 
 STALL_DEADLINE_S = 3.0  # wall s a fleet has to answer in the stall test (a loaded CI: > 0.5)
+# simulated s: long enough that the sim, racing on without the stalled fleet, is still
+# stepping when it resumes (a 40 s run ended during the stall, so no answer of the resumed
+# fleet could reach it)
+STALL_RUN_S = "600"
 STALL_S = 2 * STALL_DEADLINE_S  # misses a deadline; below Zenoh's 10 s lease, so the link stays
 
 
@@ -376,7 +380,7 @@ def stalled_run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, int]:
     port = free_port()
     out = tmp_path_factory.mktemp("stall") / run_name
     proc = subprocess.Popen(
-        cosim("run", "four_way", "--quiet", "--until", "40", "--out", str(out),
+        cosim("run", "four_way", "--quiet", "--until", STALL_RUN_S, "--out", str(out),
               "--fleets", "3", "--run", run_name, "-l", f"tcp/127.0.0.1:{port}",
               "--deadline", str(STALL_DEADLINE_S)),
         cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
@@ -425,14 +429,11 @@ def test_a_stalled_fleet_misses_the_deadline_and_loses_its_vehicles(stalled_run)
     assert report["timing"]["deadline_misses"] >= 1
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="found 2026-12-20: after a SIGSTOP/SIGCONT stall the fleet answers every later "
-    "world (its log: 400 steps answered) but the sim receives none of its answers (no "
-    "fleet_back, not even a stale rejection); not yet understood",
-)
 def test_a_stalled_fleet_that_answers_again_is_taken_back(stalled_run) -> None:
-    """The sim's docstring: a fleet that answers again may take vehicles (``fleet_back``)."""
+    """A fleet that answers again is taken back (``fleet_back``) and may take vehicles:
+    the resumed fleet works through its backlog of worlds (its late answers are counted
+    stale), catches up with the live step, and the sim records it back. A sim that never
+    lets an unresponsive fleet back fails here."""
     out, _ = stalled_run
     events = read_table(out, "events").to_pylist()
     assert any(e["kind"] == "fleet_back" and e["detail"] == "fleet-2" for e in events)
