@@ -266,6 +266,7 @@ def reason(exc: MessageError) -> str:
         ("schema", "schema ="),
         ("missing_field", "missing required field"),
         ("non_finite", "expected finite"),
+        ("non_finite", "expected a finite"),  # a header's t, a moving vehicle's s
         ("bad_length", "values: expected"),
         ("malformed", "truncated"),
         ("malformed", "MessagePack"),

@@ -45,9 +45,6 @@ TABLE: dict[tuple[str, str], str] = {
     ("plan", "duplicate"): "duplicate",  # a held plan replayed
     ("plan", "wrong_vehicle"): "wrong_vehicle",  # on vehicle/<a>/plan, a plan for b
     **{("end", k): r for k, r in MALFORMED.items()},
-    # t = NaN: the header's "t = nan: expected a finite time" is not one of
-    # messages.reason's needles ("expected finite"), so it is filed as invalid
-    ("end", "non_finite"): "invalid",
     ("end", "stale"): "stale",  # step older than the last world every fleet handled
     **{("done", k): r for k, r in MALFORMED.items()},
     ("done", "stale"): "stale",  # step < k: also fleet-1's real answer to k - 1 replayed

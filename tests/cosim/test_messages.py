@@ -151,3 +151,14 @@ def test_keys_name_vehicles_and_nodes_back() -> None:
 def test_huge_but_finite_values_are_accepted() -> None:
     s = state(X=[1e308, 1e308, 0.5, 10.0, 0.1, 0.01])  # their sum overflows, each is finite
     assert msg.decode(msg.VehicleState, msg.encode(s)) == s
+
+
+def test_a_non_finite_time_is_counted_as_non_finite() -> None:
+    """A header's ``t = nan`` ("expected a finite time") is filed with the other non-finite
+    fields, not as ``invalid`` (the fuzzing of the end key found it filed as invalid)."""
+    end = msg.RunEnd(schema=msg.SCHEMA, run="r1", step=3, t=0.4, reason="complete")
+    d = raw(end)
+    d["t"] = math.nan
+    with pytest.raises(MessageError, match="finite time") as exc:
+        msg.decode(msg.RunEnd, msgspec.msgpack.encode(d))
+    assert msg.reason(exc.value) == "non_finite"
