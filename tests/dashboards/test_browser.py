@@ -176,14 +176,21 @@ def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
     """
     port = free_port()
     name = f"dash-{os.getpid()}"
-    run = subprocess.Popen(
-        [*COSIM, "run", "four_way", "--until", LIVE_RUN_S, "--run", name, "--out",
-         str(tmp_path / "run"), "--quiet", "-l", f"tcp/127.0.0.1:{port}"],
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT,
-    )  # fmt: skip
+    procs: dict[str, subprocess.Popen] = {}
+
+    def start_run() -> None:
+        procs["run"] = subprocess.Popen(
+            [*COSIM, "run", "four_way", "--until", LIVE_RUN_S, "--run", name, "--out",
+             str(tmp_path / "run"), "--quiet", "-l", f"tcp/127.0.0.1:{port}"],
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT,
+        )  # fmt: skip
+
     dash = None
     try:
-        dash, url = start_dashboard(["--run", name, "-e", f"tcp/127.0.0.1:{port}"])
+        # the dashboard first: a quick run can be over before a dashboard started after it
+        # has subscribed (the grid's live test failed so in CI)
+        dash, url = start_dashboard(["--run", name, "-e", f"tcp/127.0.0.1:{port}"], then=start_run)
+        run = procs["run"]
         page = browser.new_page(viewport=VIEWPORT)
         log = PageLog(page)
         page.goto(url)
@@ -262,7 +269,8 @@ def test_live_dashboard_follows_a_running_four_way(browser, tmp_path):
     finally:
         if dash is not None:
             stop(dash)
-        stop(run)
+        if "run" in procs:
+            stop(procs["run"])
 
 
 def test_replay_plays_pauses_and_seeks_from_the_page(browser, recorded_run, tmp_path):
