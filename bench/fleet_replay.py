@@ -3,7 +3,8 @@
 ``record`` runs a shipped scenario embedded, in this process, and keeps what
 :meth:`cosim.control.fleet.Fleet.step` was given at every step: the time, the
 world snapshot, every vehicle's state, plan and revision, and the filter's warm
-starts. ``fleet_at`` rebuilds a fleet in the state of one recorded step, so the
+starts. ``fleet_at`` rebuilds a fleet in the state of one recorded step (with the scenario's
+relation rule: the snapshot's lanes, movements and sizes are recorded), so the
 fused and the per-substep path can be run on the same real inputs (tests and
 benches), step by step: the states are not identical from step to step, so the
 warm starts do not always hit.
@@ -78,6 +79,9 @@ def record(scenario: str, seconds: float, overrides: dict | None = None) -> Reco
                         world.automated.copy(),
                         dict(world.rows),
                         None if world.fallback is None else world.fallback.copy(),
+                        None if world.lanes is None else list(world.lanes),
+                        None if world.movements is None else list(world.movements),
+                        None if world.sizes is None else world.sizes.copy(),
                     ),
                     ids,
                     np.array([v.X for v in vs]),
@@ -119,10 +123,10 @@ def load(path: Path) -> Recording:
 
 
 def make_replay_fleet(rec: Recording, fused: bool) -> Fleet:
-    """A fleet of the recording's scenario (tracker, filter, substeps), empty."""
+    """A fleet of the recording's scenario (tracker, filter, substeps, relation rule), empty."""
     sc = load_scenario(rec.scenario, rec.overrides)
     f = make_fleet(sc, sc.cbf_enabled)
-    return Fleet(f.kernel, f.safety, f.dt, f.substeps, fused=fused)
+    return Fleet(f.kernel, f.safety, f.dt, f.substeps, fused=fused, rule=f.rule)
 
 
 def fleet_at(fleet: Fleet, rec: Recording, k: int, trajectories: dict | None = None) -> Fleet:

@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from cosim.control import pair_kernel
 from cosim.safety.lanes import LaneRelations
 from cosim.safety.rule import Branch, RuleParams, Vehicle, paths_ahead, relate, relate_pairs
 
@@ -40,6 +41,7 @@ __all__ = [
     "TURNING_YAW_RATE",
     "PairRule",
     "beside_rows",
+    "beside_rows_python",
     "beside_rows_reference",
     "relevant",
 ]
@@ -96,6 +98,8 @@ class PairRule:
     _distances: dict = field(default_factory=dict, repr=False, compare=False)
     # lane -> row of every lane's segments, padded with its last one: (index, starts, ends)
     _segments: dict = field(default_factory=dict, repr=False, compare=False)
+    # the compiled path's tables (_Keys): lane and (lane, movement) indices, their bounds
+    _keys: dict = field(default_factory=dict, repr=False, compare=False)
 
 
 def relevant(d: np.ndarray, rdot: np.ndarray, h1: np.ndarray, rule: PairRule) -> np.ndarray:
@@ -318,6 +322,20 @@ def _lane_offsets(
     array operation over every lane's segments (padded with its last segment)."""
     if not rows:
         return {}
+    _segment_table(rule)
+    which = [rule._segments["index"][lanes[r]] for r in rows]
+    a, b = rule._segments["starts"][which], rule._segments["ends"][which]
+    pts = X[rows, :2][:, None, :]
+    seg = b - a
+    sq = np.maximum(np.einsum("rij,rij->ri", seg, seg), 1e-12)
+    u = np.clip(np.einsum("rij,rij->ri", pts - a, seg) / sq, 0.0, 1.0)
+    foot = a + u[..., None] * seg
+    d = np.hypot(foot[..., 0] - pts[..., 0], foot[..., 1] - pts[..., 1]).min(axis=1)
+    return dict(zip(rows, d.tolist(), strict=True))
+
+
+def _segment_table(rule: PairRule) -> None:
+    """Every lane's segments, padded with its last one, on the rule (built once)."""
     if not rule._segments:
         table = rule.lanes.lanes
         n = max(info.shape.shape[0] - 1 for info in table.values())
@@ -330,18 +348,9 @@ def _lane_offsets(
             starts[i, :m], ends[i, :m] = sh[:-1], sh[1:]
             starts[i, m:], ends[i, m:] = sh[-2], sh[-1]
         rule._segments.update(index=index, starts=starts, ends=ends)
-    which = [rule._segments["index"][lanes[r]] for r in rows]
-    a, b = rule._segments["starts"][which], rule._segments["ends"][which]
-    pts = X[rows, :2][:, None, :]
-    seg = b - a
-    sq = np.maximum(np.einsum("rij,rij->ri", seg, seg), 1e-12)
-    u = np.clip(np.einsum("rij,rij->ri", pts - a, seg) / sq, 0.0, 1.0)
-    foot = a + u[..., None] * seg
-    d = np.hypot(foot[..., 0] - pts[..., 0], foot[..., 1] - pts[..., 1]).min(axis=1)
-    return dict(zip(rows, d.tolist(), strict=True))
 
 
-def beside_rows(
+def beside_rows_python(
     rule: PairRule,
     egos: list[int],
     X: np.ndarray,
@@ -351,7 +360,9 @@ def beside_rows(
     offset: int,
 ) -> np.ndarray:
     """The filter's beside table (P, 6) for the egos of one fleet step: bit for bit
-    :func:`beside_rows_reference` (same parameters), at a fraction of its cost.
+    :func:`beside_rows_reference` (same parameters), at a fraction of its cost; the
+    Python reference of the compiled :func:`beside_rows` (which repeats it operation for
+    operation).
 
     * the candidate pairs of every ego in one array operation (the same elementwise
       arithmetic as the reference, so the same pairs);
@@ -432,3 +443,133 @@ def beside_rows(
     if not rows:
         return np.zeros((0, N_COLUMNS))
     return np.array(rows, dtype=np.float64)
+
+
+class _Keys:
+    """The compiled path's view of the lane table, grown as keys appear: every lane's
+    index (-1: not in the table), every (lane, movement) seen its index, and
+    ``bounds[a, b]`` the :func:`_apart` bound of keys a and b (NaN until asked for)."""
+
+    def __init__(self, rule: PairRule) -> None:
+        self.lane = {k: i for i, k in enumerate(rule.lanes.lanes)}
+        self.key: dict[tuple[str, str], int] = {}
+        self.names: list[tuple[str, str]] = []
+        self.bounds = np.full((0, 0), np.nan)
+
+    def keys_of(self, lanes: list[str], movements: list[str]) -> np.ndarray:
+        """(M,) key index of every row (new keys get the next index; the bounds grow)."""
+        key, out = self.key, []
+        for pair in zip(lanes, movements, strict=True):
+            k = key.get(pair)
+            if k is None:
+                k = key[pair] = len(self.names)
+                self.names.append(pair)
+            out.append(k)
+        n = len(self.names)
+        if n > self.bounds.shape[0]:
+            grown = np.full((2 * n, 2 * n), np.nan)
+            m = self.bounds.shape[0]
+            grown[:m, :m] = self.bounds
+            self.bounds = grown
+        return np.array(out, dtype=np.int64)
+
+    def fill(self, rule: PairRule, a: np.ndarray, b: np.ndarray) -> None:
+        """The bounds of the key pairs ``(a[i], b[i])`` (:func:`_apart`)."""
+        for ka, kb in set(zip(a.tolist(), b.tolist(), strict=True)):
+            (la, ma), (lb, mb) = self.names[ka], self.names[kb]
+            self.bounds[ka, kb] = _apart(rule, la, ma, lb, mb)
+
+
+def _keys(rule: PairRule) -> _Keys:
+    found = rule._keys.get("keys")
+    if found is None:
+        found = rule._keys["keys"] = _Keys(rule)
+    return found
+
+
+def beside_rows(
+    rule: PairRule,
+    egos: list[int],
+    X: np.ndarray,
+    lanes: list[str],
+    movements: list[str],
+    sizes: np.ndarray,
+    offset: int,
+) -> np.ndarray:
+    """The filter's beside table (P, 6) for the egos of one fleet step, the pair
+    enumeration and the rows compiled (:mod:`cosim.control.pair_kernel`): bit for bit
+    :func:`beside_rows_python` and :func:`beside_rows_reference` (same parameters;
+    ``tests/cosim/test_pair_kernel.py``).
+
+    Left in Python: each row's lane and (lane, movement) index (one dictionary look-up
+    per row), the bound of a pair of keys not met before, and the pairs whose paths may
+    come within the corridor, related exactly (:func:`cosim.safety.rule.relate`: the
+    rule's geometry, in the safety room, on each vehicle's paths ahead).
+    """
+    M = X.shape[0]
+    if M == 0:
+        return np.zeros((0, N_COLUMNS))
+    egos_a = np.asarray(egos, dtype=np.int64)
+    slots = np.flatnonzero(egos_a >= 0).astype(np.int64)
+    if slots.size == 0:
+        return np.zeros((0, N_COLUMNS))
+    E = egos_a[slots]
+    p = rule.params
+    d0 = p.d_min + rule.margin
+    table = _keys(rule)
+    lane_ix = np.array([table.lane.get(k, -1) for k in lanes], dtype=np.int64)
+    key = table.keys_of(lanes, movements)
+    X = np.ascontiguousarray(X, dtype=np.float64)
+    sizes = np.ascontiguousarray(sizes, dtype=np.float64)
+    vx, vy = X[:, 3] * np.cos(X[:, 2]), X[:, 3] * np.sin(X[:, 2])
+    widths = np.ascontiguousarray(sizes[:, 1])
+    out = np.empty((E.size * M, 4), dtype=np.int64)
+    thresholds = np.empty(E.size * M)
+
+    def enumerate_pairs() -> int:
+        return pair_kernel.candidates(
+            X, vx, vy, E, slots, lane_ix, key, table.bounds, widths, d0, rule.barrier_offset,
+            rule.braking_decel, RELEVANCE_BUFFER, H1_RELEVANT, p.lateral_clearance,
+            EXACT_MARGIN, out, thresholds,
+        )  # fmt: skip
+
+    P = enumerate_pairs()
+    missing = out[:P, 3] == pair_kernel.MISSING
+    if missing.any():  # keys met for the first time: their bounds, then once more
+        e, j = out[:P, 1][missing], out[:P, 2][missing]
+        table.fill(rule, key[e], key[j])
+        P = enumerate_pairs()
+    if P == 0:
+        return np.zeros((0, N_COLUMNS))
+    pairs = out[:P]
+    _segment_table(rule)
+    rows = np.empty((P, N_COLUMNS))
+    exact = np.empty(P, dtype=np.bool_)
+    pair_kernel.rows_of(
+        X, sizes, pairs, thresholds, table.bounds, key, lane_ix, rule._segments["starts"],
+        rule._segments["ends"], offset, p.lateral_clearance, rule.margin, EXACT_MARGIN,
+        LATERAL_REACH, TURNING_YAW_RATE, PARALLEL_SIN, rows, exact,
+    )  # fmt: skip
+    keep = ~exact
+    if exact.any():
+        vehicles: dict[int, Vehicle] = {}
+        paths: dict[int, list[Branch] | None] = {}
+
+        def vehicle(r: int) -> Vehicle:
+            v = vehicles.get(r)
+            if v is None:
+                v = Vehicle(
+                    lanes[r], movements[r], float(X[r, 0]), float(X[r, 1]), float(X[r, 2]),
+                    float(X[r, 3]), float(sizes[r, 0]), float(sizes[r, 1]),
+                )  # fmt: skip
+                vehicles[r] = v
+                paths[r] = paths_ahead(rule.lanes, v, p.look_ahead)
+            return v
+
+        for i in np.flatnonzero(exact).tolist():
+            e, j = int(pairs[i, 1]), int(pairs[i, 2])
+            rel = relate(rule.lanes, vehicle(e), vehicle(j), p, (paths[e], paths[j]))
+            keep[i] = rel.kind == "beside"
+    if not keep.any():
+        return np.zeros((0, N_COLUMNS))
+    return rows[keep]

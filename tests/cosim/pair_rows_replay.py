@@ -4,7 +4,9 @@
 :func:`cosim.control.relations.beside_rows` is wrapped so that each call also runs
 :func:`cosim.control.relations.beside_rows_reference` on the same snapshot and
 compares the two tables bit for bit (``np.array_equal`` on the float64 arrays, shapes
-included). Prints one JSON line: calls, rows, mismatches, and the wall seconds of each
+included), and the compiled table with its Python reference
+:func:`cosim.control.relations.beside_rows_python` (``python_mismatches``). Prints one
+JSON line: calls, rows, mismatches, and the wall seconds of each
 function over the run (fast first, in the same call: same snapshot, same load) (slow test
 ``tests/cosim/test_pair_rows_fast.py``; its own process, as libsumo holds one
 simulation per process).
@@ -23,7 +25,10 @@ from cosim.control import fleet, relations
 
 
 def run(scenario: str, until: str, out: str) -> dict[str, float]:
-    tally: dict[str, float] = {"calls": 0, "rows": 0, "mismatches": 0, "fast_s": 0.0, "ref_s": 0.0}
+    tally: dict[str, float] = {
+        "calls": 0, "rows": 0, "mismatches": 0, "python_mismatches": 0, "fast_s": 0.0,
+        "ref_s": 0.0,
+    }  # fmt: skip
 
     def both(rule, egos, X, lanes, movements, sizes, offset):  # type: ignore[no-untyped-def]
         t0 = time.perf_counter()
@@ -36,6 +41,9 @@ def run(scenario: str, until: str, out: str) -> dict[str, float]:
         tally["rows"] += int(ref.shape[0])
         if fast.shape != ref.shape or not np.array_equal(fast, ref):
             tally["mismatches"] += 1
+        python = relations.beside_rows_python(rule, egos, X, lanes, movements, sizes, offset)
+        if fast.shape != python.shape or not np.array_equal(fast, python):
+            tally["python_mismatches"] += 1
         return ref
 
     fleet.beside_rows = both  # type: ignore[assignment]

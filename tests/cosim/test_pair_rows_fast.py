@@ -131,3 +131,4 @@ def test_the_fast_table_equals_the_reference_every_step_of_a_run(scenario, tmp_p
     assert tally["calls"] > 400
     assert tally["rows"] > 0
     assert tally["mismatches"] == 0
+    assert tally["python_mismatches"] == 0

@@ -1,0 +1,272 @@
+"""Where a fleet's step goes, by part, on steps replayed from a recorded run.
+
+    python bench/fleet_replay.py four_way_dense 150 /tmp/dense150.pkl
+    python bench/fleet_parts.py /tmp/dense150.pkl [--baseline DIR|COMMIT] [--repeats 3]
+
+Each recorded step (``bench/fleet_replay.py``: states, plans, snapshot with lanes,
+movements and sizes, warm starts) is put back into a fleet of the recording's scenario
+(tracker, filter and relation rule) and stepped, with the parts of the step timed by
+wrapping the functions that do them (``time.perf_counter`` around each call; the
+wrappers add about a microsecond per call):
+
+* ``references``: the plans evaluated at the substeps (``Fleet._references_and_arc_lengths``);
+* ``rest_heading``: path headings of references at rest (``Fleet._rest_heading``);
+* ``hold_ahead``: :func:`cosim.control.fleet.hold_reference_ahead`;
+* ``pair_rows``: the relation rule's beside table (``beside_rows`` as the fleet calls it),
+  and inside it ``relate`` (the pairs related exactly, in Python), ``lane_offsets``;
+* ``compiled``: the fused step's compiled call (every substep's NR, filter, plant);
+* ``error``: the tracking error (:func:`cosim.control.fleet.tracking_error`);
+* ``other``: the rest of ``Fleet.step`` (sorting ids, stacking states into arrays, the
+  filter's row data, warm starts, one record per vehicle);
+* ``messages``: the fleet node's boundary after the step: one ``VehicleState`` per vehicle
+  (:func:`cosim.runtime.fleet_node.state_message`, or the node's own bulk builder where
+  the tree has one) and the encoded ``FleetDone``.
+
+Per part: microseconds per SUMO step (median over the steps and mean), and the least-squares
+slope over the steps with 10-40 vehicles in microseconds per vehicle (the part's marginal
+cost). With ``--baseline`` the same recording is profiled by the other tree in its own
+process (same ``.venv``), alternating which tree goes first per repeat; medians over the
+repeats of each process's figures. ``--json``: the last line is one JSON object.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+PARTS = (
+    "references",
+    "rest_heading",
+    "hold_ahead",
+    "pair_rows",
+    "relate",
+    "lane_offsets",
+    "compiled",
+    "error",
+    "other",
+    "messages",
+)
+RANGE = (10, 40)  # vehicles over which the marginal cost is fitted
+
+
+def profile(path: Path, passes: int) -> dict:
+    """The per-part figures of this process's tree on the recording ``path``."""
+    import importlib.util
+
+    import numpy as np
+
+    # the tree on sys.path first (PYTHONPATH): import its modules before fleet_replay,
+    # which puts this file's tree on sys.path
+    from cosim.bus import messages as msg
+    from cosim.control import fleet as fleet_mod
+    from cosim.control import relations
+    from cosim.runtime import fleet_node, launcher  # noqa: F401
+    from cosim.scenario import loader  # noqa: F401
+
+    spec = importlib.util.spec_from_file_location(
+        "fleet_replay", ROOT / "bench" / "fleet_replay.py"
+    )
+    assert spec is not None and spec.loader is not None
+    replay = importlib.util.module_from_spec(spec)
+    sys.modules["fleet_replay"] = replay  # its dataclasses look their module up
+    spec.loader.exec_module(replay)
+    fleet_at, load, make_replay_fleet = replay.fleet_at, replay.load, replay.make_replay_fleet
+
+    acc = dict.fromkeys(PARTS, 0.0)
+
+    def timed(name: str, fn):
+        def wrapper(*args, **kwargs):
+            t0 = time.perf_counter()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                acc[name] += time.perf_counter() - t0
+
+        return wrapper
+
+    fleet_mod.hold_reference_ahead = timed("hold_ahead", fleet_mod.hold_reference_ahead)
+    fleet_mod.tracking_error = timed("error", fleet_mod.tracking_error)
+    fleet_mod.beside_rows = timed("pair_rows", fleet_mod.beside_rows)
+    relations.relate = timed("relate", relations.relate)
+    relations._lane_offsets = timed("lane_offsets", relations._lane_offsets)
+    fused = fleet_mod.fused_substeps
+    fleet_mod.fused_substeps = lambda: timed("compiled", fused())
+    F = fleet_mod.Fleet
+    F._references_and_arc_lengths = timed("references", F._references_and_arc_lengths)
+    F._rest_heading = timed("rest_heading", F._rest_heading)
+
+    rec = load(path)
+    f = make_replay_fleet(rec, True)
+    plans: dict = {}
+    bulk = getattr(fleet_node, "done_message", None)  # a tree with a bulk builder uses it
+    nested = ("relate", "lane_offsets")  # inside pair_rows
+
+    def one(k: int) -> tuple[int, float, dict[str, float]]:
+        s = rec.steps[k]
+        fleet_at(f, rec, k, plans)
+        for key in acc:
+            acc[key] = 0.0
+        t0 = time.perf_counter()
+        if bulk is not None:
+            result = f.step_columns(s.t0, s.world)
+            t1 = time.perf_counter()
+            done = bulk("run", k, s.t0 + 0.1, "fleet", result)
+        else:
+            out = f.step(s.t0, s.world)
+            t1 = time.perf_counter()
+            states = [fleet_node.state_message("run", k, s.t0 + 0.1, "fleet", v) for v in out]
+            done = msg.FleetDone(
+                schema=msg.SCHEMA, run="run", step=k, t=s.t0 + 0.1, fleet="fleet", states=states
+            )
+        msg.encode(done)
+        t2 = time.perf_counter()
+        parts = dict(acc)
+        parts["messages"] = t2 - t1
+        measured = [name for name in PARTS if name not in (*nested, "other", "messages")]
+        parts["other"] = (t1 - t0) - sum(parts[name] for name in measured)
+        return len(s.ids), t2 - t0, parts
+
+    for k in range(min(5, len(rec.steps))):  # untimed: every kernel loaded
+        one(k)
+    samples: list[tuple[int, float, dict[str, float]]] = []
+    for _ in range(passes):
+        samples.extend(one(k) for k in range(len(rec.steps)))
+    n = np.array([s[0] for s in samples], dtype=float)
+    total = np.array([s[1] for s in samples])
+    in_range = (n >= RANGE[0]) & (n <= RANGE[1])
+
+    def figures(x: np.ndarray) -> dict[str, float]:
+        slope = float(np.polyfit(n[in_range], x[in_range], 1)[0]) if in_range.sum() > 2 else None
+        return {
+            "median_us": float(np.median(x)) * 1e6,
+            "mean_us": float(np.mean(x)) * 1e6,
+            "slope_us_per_vehicle": None if slope is None else slope * 1e6,
+        }
+
+    out = {name: figures(np.array([s[2][name] for s in samples])) for name in PARTS}
+    out["total"] = figures(total)
+    return {
+        "parts": out,
+        "steps": len(rec.steps),
+        "mean_vehicles": float(n.mean()),
+        "steps_in_range": int(in_range.sum()) // passes,
+        "scenario": rec.scenario,
+        "seconds": rec.seconds,
+    }
+
+
+def in_tree(tree: Path, path: Path, passes: int) -> dict:
+    """:func:`profile` in a fresh process whose ``cosim`` (and the rest) is ``tree``'s;
+    the recording's helpers are this tree's ``bench/fleet_replay.py`` either way (the
+    baseline's may not restore the relation rule)."""
+    env = dict(os.environ, PYTHONPATH=str(tree))
+    res = subprocess.run(
+        [
+            sys.executable,
+            str(Path(__file__).resolve()),
+            "--child",
+            str(path),
+            "--passes",
+            str(passes),
+        ],
+        env=env,
+        cwd=tree,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    if res.returncode != 0:
+        raise SystemExit(f"profile in {tree} failed:\n{res.stderr[-3000:]}")
+    return json.loads(res.stdout.strip().splitlines()[-1])
+
+
+def print_table(runs: dict[str, dict]) -> None:
+    names = list(runs)
+    first = runs[names[0]]
+    print(
+        f"{first['steps']} steps of {first['seconds']:g} s of {first['scenario']}, "
+        f"{first['mean_vehicles']:.1f} vehicles on average, {first['steps_in_range']} steps "
+        f"with {RANGE[0]}-{RANGE[1]}; us per SUMO step (median / mean) and slope us per vehicle"
+    )
+    head = "| part | " + " | ".join(f"{n}: median | mean | slope" for n in names) + " |"
+    print(head)
+    print("|---|" + "---|---|---|" * len(names))
+    for part in (*PARTS, "total"):
+        cells = []
+        for n in names:
+            p = runs[n]["parts"][part]
+            slope = p["slope_us_per_vehicle"]
+            cells.append(
+                f"{p['median_us']:.1f} | {p['mean_us']:.1f} | "
+                + ("-" if slope is None else f"{slope:.2f}")
+            )
+        print(f"| {part} | " + " | ".join(cells) + " |")
+
+
+def median_of(runs: list[dict]) -> dict:
+    out = dict(runs[0])
+    out["parts"] = {
+        part: {
+            key: (
+                None
+                if any(r["parts"][part][key] is None for r in runs)
+                else statistics.median(r["parts"][part][key] for r in runs)
+            )
+            for key in runs[0]["parts"][part]
+        }
+        for part in runs[0]["parts"]
+    }
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("recording", type=Path)
+    ap.add_argument("--baseline", help="a folder or a commit (bench/source_tree.py)")
+    ap.add_argument("--repeats", type=int, default=3, help="processes per tree")
+    ap.add_argument("--passes", type=int, default=1, help="passes over the steps per process")
+    ap.add_argument("--json", action="store_true")
+    ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    args = ap.parse_args(argv)
+    if args.child:  # one tree's figures, as JSON (in_tree)
+        print(json.dumps(profile(args.recording, args.passes)))
+        return 0
+    trees = {"this": ROOT}
+    if args.baseline:
+        sys.path.insert(0, str(ROOT))
+        from bench.source_tree import baseline_tree
+
+        trees = {"baseline": baseline_tree(args.baseline), "this": ROOT}
+    print(f"load average at start: {os.getloadavg()}")
+    runs: dict[str, list[dict]] = {n: [] for n in trees}
+    for r in range(args.repeats):
+        order = list(trees) if r % 2 == 0 else list(trees)[::-1]
+        for name in order:
+            runs[name].append(in_tree(trees[name], args.recording.resolve(), args.passes))
+    res = {n: median_of(v) for n, v in runs.items()}
+    print_table(res)
+    if "baseline" in res:
+        b, t = res["baseline"]["parts"]["total"], res["this"]["parts"]["total"]
+        print(
+            f"this / baseline, whole boundary step: median {t['median_us'] / b['median_us']:.2f}"
+            + (
+                f", slope {t['slope_us_per_vehicle'] / b['slope_us_per_vehicle']:.2f}"
+                if b["slope_us_per_vehicle"] and t["slope_us_per_vehicle"] is not None
+                else ""
+            )
+        )
+    print(f"load average at end: {os.getloadavg()}")
+    if args.json:
+        print(json.dumps({"trees": {n: str(p) for n, p in trees.items()}, **res}))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
