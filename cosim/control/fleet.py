@@ -166,6 +166,57 @@ class VehicleStep(NamedTuple):
     qp_us: float
 
 
+class StepColumns(NamedTuple):
+    """What the vehicles of a fleet did over one SUMO step, one row per vehicle (sorted by
+    id): the columns of :class:`VehicleStep` as arrays, so that the boundary of the step
+    (the fleet node's messages) converts them once per step, not per vehicle and field.
+    """
+
+    ids: tuple[str, ...]
+    X: np.ndarray  # (N, 6)
+    U: np.ndarray  # (N, 2)
+    udot: np.ndarray  # (N, 2)
+    revision: list[int]  # (N,)
+    reference: np.ndarray  # (N, 2) r(t_{k+1}) [m]
+    error: np.ndarray  # (N, 3) (position, lateral, longitudinal) [m]
+    counts: np.ndarray  # (N_STATUS_CODES, N) substeps per FilterStatus
+    summary: np.ndarray  # (4, N) intervention, slack, barrier, distance
+    nr_us: float
+    qp_us: float
+
+    @classmethod
+    def empty(cls) -> StepColumns:
+        z = np.zeros
+        return cls((), z((0, 6)), z((0, 2)), z((0, 2)), [], z((0, 2)), z((0, 3)),
+                   z((N_STATUS_CODES, 0), dtype=np.int64), z((4, 0)), 0.0, 0.0)  # fmt: skip
+
+    def records(self) -> list[VehicleStep]:
+        """One :class:`VehicleStep` per row (its arrays are rows of these columns)."""
+        intervention, slack, barrier, distance = self.summary.tolist()
+        c = self.counts
+        return [
+            VehicleStep._make((*row, self.nr_us, self.qp_us))
+            for row in zip(
+                self.ids,
+                self.X,
+                self.U,
+                self.udot,
+                self.revision,
+                self.reference,
+                self.error,
+                c[FilterStatus.ACTIVE].tolist(),
+                c[FilterStatus.HOLD].tolist(),
+                c[FilterStatus.INFEASIBLE].tolist(),
+                c[FilterStatus.INVALID_INPUT].tolist(),
+                intervention,
+                slack,
+                barrier,
+                distance,
+                strict=True,
+            )
+        ]
+
+
 @dataclass(frozen=True)
 class Snapshot:
     """Every vehicle of the world snapshot of step k (rows), the fleet's own included."""
@@ -369,7 +420,12 @@ class Fleet:
         return psi
 
     def step(self, t0: float, world: Snapshot) -> list[VehicleStep]:
-        """Advance every vehicle from ``t0`` by ``substeps * dt_ctrl``.
+        """:meth:`step_columns`, one :class:`VehicleStep` per vehicle (sorted by id)."""
+        return self.step_columns(t0, world).records()
+
+    def step_columns(self, t0: float, world: Snapshot) -> StepColumns:
+        """Advance every vehicle from ``t0`` by ``substeps * dt_ctrl``; the step's outputs
+        as arrays, one row per vehicle (sorted by id).
 
         Parameters
         ----------
@@ -400,7 +456,7 @@ class Fleet:
         ids = tuple(sorted(self.vehicles))
         N = len(ids)
         if N == 0:
-            return []
+            return StepColumns.empty()
         n, dt = self.substeps, self.dt
         vehicles = [self.vehicles[i] for i in ids]
         X = np.array([v.X for v in vehicles])
@@ -446,54 +502,22 @@ class Fleet:
         e_pos, e_lat, e_lon = tracking_error(X, ref_now, vel_now, psi_ref)
         error = np.stack([e_pos, e_lat, e_lon], axis=1)
         per = 1e6 / (N * n)
-        nr_us, qp_us = nr_s * per, qp_s * per
-        intervention, slack, barrier, distance = summary.tolist()
-        active = counts[FilterStatus.ACTIVE].tolist()
-        hold = counts[FilterStatus.HOLD].tolist()
-        infeasible = counts[FilterStatus.INFEASIBLE].tolist()
-        invalid = counts[FilterStatus.INVALID_INPUT].tolist()
-        out = []
         # rows of this step's fresh arrays (nothing writes to them after this point)
-        for v, x, u, ud, ref, err, n_act, n_hold, n_inf, n_inv, iv, sl, h1, d in zip(
-            vehicles,
+        for v, x, u, ud in zip(vehicles, X, U, udot, strict=True):
+            v.X, v.U, v.udot = x, u, ud
+        return StepColumns(
+            ids,
             X,
             U,
             udot,
+            [v.revision for v in vehicles],
             reference,
             error,
-            active,
-            hold,
-            infeasible,
-            invalid,
-            intervention,
-            slack,
-            barrier,
-            distance,
-            strict=True,
-        ):
-            v.X, v.U, v.udot = x, u, ud
-            out.append(
-                VehicleStep(
-                    v.id,
-                    x,
-                    u,
-                    ud,
-                    v.revision,
-                    ref,
-                    err,
-                    n_act,
-                    n_hold,
-                    n_inf,
-                    n_inv,
-                    iv,
-                    sl,
-                    h1,
-                    d,
-                    nr_us,
-                    qp_us,
-                )
-            )
-        return out
+            counts,
+            summary,
+            nr_s * per,
+            qp_s * per,
+        )
 
     def _windows(self, ids: tuple[str, ...], times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The rival law's reference windows of the substeps at ``times`` (n,): positions

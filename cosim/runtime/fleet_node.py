@@ -19,13 +19,14 @@ import logging
 
 import numpy as np
 
+from cbf import FilterStatus
 from cosim.bus import messages as msg
 from cosim.bus import steptrace
 from cosim.bus.codecs import trajectory_arrays
 from cosim.bus.keys import Keys
 from cosim.bus.rejects import RejectCounter
 from cosim.bus.session import Bus
-from cosim.control.fleet import Fleet, Snapshot, Vehicle, VehicleStep
+from cosim.control.fleet import Fleet, Snapshot, StepColumns, Vehicle, VehicleStep
 from cosim.errors import MessageError
 from planner import Trajectory, TrajectoryError
 
@@ -60,6 +61,61 @@ def state_message(run: str, step: int, t: float, fleet: str, s: VehicleStep) -> 
         nr_us=s.nr_us,
         qp_us=s.qp_us,
     )
+
+
+def done_message(run: str, step: int, t: float, fleet: str, c: StepColumns) -> msg.FleetDone:
+    """The fleet's answer to step ``step``: :func:`state_message` of every row of ``c``,
+    each array column converted to lists once for all vehicles."""
+    intervention, slack, barrier, distance = c.summary.tolist()
+    counts = c.counts
+    nr_us, qp_us = c.nr_us, c.qp_us
+    states = [
+        msg.VehicleState(
+            schema=msg.SCHEMA,
+            run=run,
+            step=step,
+            t=t,
+            fleet=fleet,
+            id=vid,
+            X=x,
+            U=u,
+            udot=ud,
+            plan_revision=rev,
+            reference=ref,
+            error=err,
+            filter=msg.FilterStats(
+                active=n_act,
+                hold=n_hold,
+                infeasible=n_inf,
+                invalid=n_inv,
+                intervention=iv,
+                slack=sl,
+                barrier=h1,
+                distance=d,
+            ),
+            nr_us=nr_us,
+            qp_us=qp_us,
+        )
+        for vid, x, u, ud, rev, ref, err, n_act, n_hold, n_inf, n_inv, iv, sl, h1, d in zip(
+            c.ids,
+            c.X.tolist(),
+            c.U.tolist(),
+            c.udot.tolist(),
+            c.revision,
+            c.reference.tolist(),
+            c.error.tolist(),
+            counts[FilterStatus.ACTIVE].tolist(),
+            counts[FilterStatus.HOLD].tolist(),
+            counts[FilterStatus.INFEASIBLE].tolist(),
+            counts[FilterStatus.INVALID_INPUT].tolist(),
+            intervention,
+            slack,
+            barrier,
+            distance,
+            strict=True,
+        )
+    ]
+    return msg.FleetDone(schema=msg.SCHEMA, run=run, step=step, t=t, fleet=fleet, states=states)
 
 
 def world_snapshot(
@@ -223,12 +279,8 @@ class FleetNode:
         snapshot = world_snapshot(world, X, U, rows)
         t1 = world.t + self.dt_sumo
         run, name = self.keys.run, self.name
-        states = [
-            state_message(run, world.step, t1, name, s) for s in self.fleet.step(world.t, snapshot)
-        ]
-        done = msg.FleetDone(
-            schema=msg.SCHEMA, run=run, step=world.step, t=t1, fleet=name, states=states
-        )
+        done = done_message(run, world.step, t1, name, self.fleet.step_columns(world.t, snapshot))
+        states = done.states
         steptrace.mark("f_enc", world.step)
         self.done_pub.put(msg.encode(done))
         steptrace.mark("f_put", world.step)
