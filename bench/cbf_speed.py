@@ -27,6 +27,15 @@ Each figure is the median over ``--repeats`` repeats of the mean over a batch of
 calls (the machine is shared and noisy). ``--json`` prints one JSON object on the
 last line. Run: ``python bench/cbf_speed.py [--json] [--repeats 7]``.
 
+Then the filter in the fleet's step as a run calls it: every step of a
+``--replay-seconds`` run of ``--replay-scenario`` recorded in this process
+(``bench/fleet_replay.py``: real states, plans, snapshots and relation rows, so the
+warm starts do not always hit), the fused step (every substep's NR, filter and plant in
+one compiled call) and the per-substep path timed on each step alternately: ms per SUMO
+step, us per vehicle and SUMO step, the QP's share per vehicle-substep, and those times by
+the steps' most severe outcome beside the mix of outcomes (inactive / active / hold /
+infeasible). ``--replay-seconds 0`` skips it.
+
 ``--baseline DIR|COMMIT`` (a folder, or a commit exported by ``bench/source_tree.py``)
 measures the filter with the relation rule's rows against that tree's filter, side by
 side in one run: the whole fleet call (:meth:`cbf.SafetyFilter.filter`, fast path) per
@@ -383,11 +392,21 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--only-baseline", action="store_true", help="with --baseline: skip the solver table"
     )
+    parser.add_argument("--replay-scenario", default="four_way_dense")
+    parser.add_argument(
+        "--replay-seconds", type=float, default=60.0, help="simulated s to record; 0 skips"
+    )
     args = parser.parse_args(argv)
     res: dict = {}
     if not (args.only_baseline and args.baseline):
         res = run(args.repeats)
         print_table(res)
+        if args.replay_seconds > 0:
+            from bench.fleet_replay import print_replay, record, time_replay
+
+            rec = record(args.replay_scenario, args.replay_seconds)
+            res["fleet_step_replayed"] = time_replay(rec, repeats=3)
+            print_replay(res["fleet_step_replayed"], args.replay_scenario, args.replay_seconds)
     if args.baseline:
         res["relation_rows"] = relation_rows_vs_baseline(args.baseline, args.repeats)
         print_relation(res["relation_rows"])

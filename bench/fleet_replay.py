@@ -178,18 +178,33 @@ def outcome_mix(steps) -> dict[str, int]:
     return mix
 
 
+OUTCOMES = ("inactive", "active", "hold", "infeasible")  # a step's class, mildest first
+
+
+def step_outcome(mix: dict[str, int]) -> str:
+    """The class of a step: its most severe outcome of any vehicle-substep (infeasible, then
+    hold, then active; inactive when the filter changed nothing)."""
+    for kind in ("infeasible", "hold", "active"):
+        if mix.get(kind, 0) > 0:
+            return kind
+    return "inactive"
+
+
 def time_replay(rec: Recording, repeats: int = 3) -> dict:
     """Per recorded step, ``Fleet.step`` of the fused and of the per-substep path on the
     step's recorded input, alternating which goes first; wall and CPU (process) time.
 
     Returns per path the medians over the steps of: ms per SUMO step, us per vehicle
     and SUMO step, us per vehicle-substep (wall and CPU), the compiled part's
-    NR / QP split (``nr_us``, ``qp_us``), and the outcome mix of the replayed steps.
+    NR / QP split (``nr_us``, ``qp_us``), the same times by the steps' outcome class
+    (:func:`step_outcome`: inactive, active, hold, infeasible), and the outcome mix of the
+    replayed vehicle-substeps.
     """
     paths = {"fused": make_replay_fleet(rec, True), "per_substep": make_replay_fleet(rec, False)}
     plans: dict = {name: {} for name in paths}
     samples: dict = {name: {"wall": [], "cpu": [], "nr": [], "qp": [], "n": []} for name in paths}
     mix: dict[str, int] = {}
+    kinds: dict[int, str] = {}  # step -> its outcome class (step_outcome)
     substeps = paths["fused"].substeps
     for k, s in enumerate(rec.steps):  # once untimed: every kernel loaded
         for name, f in paths.items():
@@ -210,8 +225,11 @@ def time_replay(rec: Recording, repeats: int = 3) -> dict:
                 d["nr"].append(out[0].nr_us)
                 d["qp"].append(out[0].qp_us)
                 d["n"].append(len(out))
+                d.setdefault("k", []).append(k)
                 if r == 0 and name == "fused":
-                    for key, v in outcome_mix(out).items():
+                    step_mix = outcome_mix(out)
+                    kinds[k] = step_outcome(step_mix)
+                    for key, v in step_mix.items():
                         mix[key] = mix.get(key, 0) + v
     mix["inactive"] = sum(len(s.ids) for s in rec.steps) * substeps - sum(mix.values())
     result = {}
@@ -226,8 +244,61 @@ def time_replay(rec: Recording, repeats: int = 3) -> dict:
             "us_per_vehicle_substep_wall": float(np.median(wall / n)) * 1e6 / substeps,
             "nr_us_per_vehicle_substep": float(np.median(d["nr"])),
             "qp_us_per_vehicle_substep": float(np.median(d["qp"])),
+            "by_outcome": {
+                kind: {
+                    "steps": int(sel.sum()) // repeats,
+                    "us_per_vehicle_step_wall": float(np.median(wall[sel] / n[sel])) * 1e6,
+                    "ms_per_step_wall": float(np.median(wall[sel])) * 1e3,
+                }
+                for kind in OUTCOMES
+                if (sel := np.array([kinds[k] == kind for k in d["k"]], dtype=bool)).any()
+            },
         }
     result["mean_vehicles"] = float(np.mean([len(s.ids) for s in rec.steps]))
     result["steps"] = len(rec.steps)
+    result["passes"] = repeats
     result["outcome_mix_vehicle_substeps"] = mix
     return result
+
+
+def print_replay(r: dict, scenario: str, seconds: float) -> None:
+    """The table of :func:`time_replay`: both paths, then the times by outcome class
+    beside the outcome mix."""
+    print(
+        f"filtered fleet step on {r['steps']} steps replayed from {seconds:g} s of {scenario} "
+        f"({r['mean_vehicles']:.1f} vehicles on average; medians over the steps of "
+        f"{r['passes']} passes)"
+    )
+    print(
+        f"{'path':12s}{'ms/step':>9s}{'cpu ms':>9s}{'us/veh-step':>13s}{'cpu us':>9s}"
+        f"{'us/veh-sub':>12s}{'NR us':>8s}{'QP us':>8s}"
+    )
+    for name in ("fused", "per_substep"):
+        p = r[name]
+        print(
+            f"{name:12s}{p['ms_per_step_wall']:9.3f}{p['ms_per_step_cpu']:9.3f}"
+            f"{p['us_per_vehicle_step_wall']:13.1f}{p['us_per_vehicle_step_cpu']:9.1f}"
+            f"{p['us_per_vehicle_substep_wall']:12.2f}{p['nr_us_per_vehicle_substep']:8.2f}"
+            f"{p['qp_us_per_vehicle_substep']:8.2f}"
+        )
+    f, b = r["fused"], r["per_substep"]
+    print(
+        f"per_substep / fused: wall {b['ms_per_step_wall'] / f['ms_per_step_wall']:.2f}, "
+        f"cpu {b['ms_per_step_cpu'] / max(f['ms_per_step_cpu'], 1e-9):.2f}"
+    )
+    mix = r["outcome_mix_vehicle_substeps"]
+    print(
+        "by the step's most severe outcome (steps; fused / per_substep us per vehicle and "
+        "SUMO step, wall) beside the vehicle-substeps of each outcome:"
+    )
+    for kind in OUTCOMES:
+        fk, bk = f["by_outcome"].get(kind), b["by_outcome"].get(kind)
+        times = (
+            f"{fk['steps']:5d} steps {fk['us_per_vehicle_step_wall']:8.1f} / "
+            f"{bk['us_per_vehicle_step_wall']:8.1f} us"
+            if fk and bk
+            else f"{0:5d} steps {'-':>8s} / {'-':>8s}   "
+        )
+        print(f"  {kind:11s}{times}   vehicle-substeps {mix.get(kind, 0)}")
+    if mix.get("invalid"):
+        print(f"  invalid    vehicle-substeps {mix['invalid']}")

@@ -18,8 +18,10 @@ per substep), on the inputs of every step of a ``--replay-seconds`` run of
 ``--replay-scenario`` recorded in this process (``bench/fleet_replay.py``: real
 states, plans and snapshots, so the warm starts do not always hit), both paths
 timed on each step alternately: median ms per SUMO step, us per vehicle and SUMO
-step (wall and CPU), the compiled part's NR / QP split, and the mix of filter
-outcomes of the replayed vehicle-substeps. ``--replay-seconds 0`` skips it.
+step (wall and CPU), the compiled part's NR / QP split, the same times by the steps'
+most severe filter outcome (inactive / active / hold / infeasible) beside the mix of
+outcomes of the replayed vehicle-substeps. ``--replay-seconds 0`` skips it. The replay
+relates the pairs by the scenario's relation rule as a run does (beside rows included).
 """
 
 from __future__ import annotations
@@ -111,7 +113,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     replay = None
     if args.replay_seconds > 0:
-        from bench.fleet_replay import record, time_replay
+        from bench.fleet_replay import print_replay, record, time_replay
 
         rec = record(args.replay_scenario, args.replay_seconds)
         replay = time_replay(rec, repeats=3)
@@ -134,32 +136,6 @@ def main(argv: list[str] | None = None) -> int:
             )
         )
     return 0
-
-
-def print_replay(r: dict, scenario: str, seconds: float) -> None:
-    print(
-        f"filtered fleet step on {r['steps']} steps replayed from {seconds:g} s of {scenario} "
-        f"({r['mean_vehicles']:.1f} vehicles on average; medians over the steps of 3 passes)"
-    )
-    print(
-        f"{'path':12s}{'ms/step':>9s}{'cpu ms':>9s}{'us/veh-step':>13s}{'cpu us':>9s}"
-        f"{'us/veh-sub':>12s}{'NR us':>8s}{'QP us':>8s}"
-    )
-    for name in ("fused", "per_substep"):
-        p = r[name]
-        print(
-            f"{name:12s}{p['ms_per_step_wall']:9.3f}{p['ms_per_step_cpu']:9.3f}"
-            f"{p['us_per_vehicle_step_wall']:13.1f}{p['us_per_vehicle_step_cpu']:9.1f}"
-            f"{p['us_per_vehicle_substep_wall']:12.2f}{p['nr_us_per_vehicle_substep']:8.2f}"
-            f"{p['qp_us_per_vehicle_substep']:8.2f}"
-        )
-    f, b = r["fused"], r["per_substep"]
-    print(
-        f"per_substep / fused: wall {b['ms_per_step_wall'] / f['ms_per_step_wall']:.2f}, "
-        f"cpu {b['ms_per_step_cpu'] / max(f['ms_per_step_cpu'], 1e-9):.2f}"
-    )
-    mix = r["outcome_mix_vehicle_substeps"]
-    print("outcome mix (vehicle-substeps): " + ", ".join(f"{k} {v}" for k, v in mix.items()))
 
 
 if __name__ == "__main__":
