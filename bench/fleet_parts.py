@@ -6,8 +6,9 @@
 Each recorded step (``bench/fleet_replay.py``: states, plans, snapshot with lanes,
 movements and sizes, warm starts) is put back into a fleet of the recording's scenario
 (tracker, filter and relation rule) and stepped, with the parts of the step timed by
-wrapping the functions that do them (``time.perf_counter`` around each call; the
-wrappers add about a microsecond per call):
+wrapping the functions that do them (the process's CPU time around each call,
+``time.process_time``, or with ``--clock wall`` ``time.perf_counter``; the wrappers add
+about a microsecond per call):
 
 * ``references``: the plans evaluated at the substeps (``Fleet._references_and_arc_lengths``);
 * ``rest_heading``: path headings of references at rest (``Fleet._rest_heading``);
@@ -54,10 +55,14 @@ PARTS = (
     "messages",
 )
 RANGE = (10, 40)  # vehicles over which the marginal cost is fitted
+# the process's CPU time by default: on the shared machine wall time mostly measures the
+# wait for a core
+CLOCKS = {"cpu": time.process_time, "wall": time.perf_counter}
 
 
-def profile(path: Path, passes: int) -> dict:
+def profile(path: Path, passes: int, clock_name: str = "cpu") -> dict:
     """The per-part figures of this process's tree on the recording ``path``."""
+    clock = CLOCKS[clock_name]
     import importlib.util
 
     import numpy as np
@@ -83,11 +88,11 @@ def profile(path: Path, passes: int) -> dict:
 
     def timed(name: str, fn):
         def wrapper(*args, **kwargs):
-            t0 = time.perf_counter()
+            t0 = clock()
             try:
                 return fn(*args, **kwargs)
             finally:
-                acc[name] += time.perf_counter() - t0
+                acc[name] += clock() - t0
 
         return wrapper
 
@@ -113,20 +118,20 @@ def profile(path: Path, passes: int) -> dict:
         fleet_at(f, rec, k, plans)
         for key in acc:
             acc[key] = 0.0
-        t0 = time.perf_counter()
+        t0 = clock()
         if bulk is not None:
             result = f.step_columns(s.t0, s.world)
-            t1 = time.perf_counter()
+            t1 = clock()
             done = bulk("run", k, s.t0 + 0.1, "fleet", result)
         else:
             out = f.step(s.t0, s.world)
-            t1 = time.perf_counter()
+            t1 = clock()
             states = [fleet_node.state_message("run", k, s.t0 + 0.1, "fleet", v) for v in out]
             done = msg.FleetDone(
                 schema=msg.SCHEMA, run="run", step=k, t=s.t0 + 0.1, fleet="fleet", states=states
             )
         msg.encode(done)
-        t2 = time.perf_counter()
+        t2 = clock()
         parts = dict(acc)
         parts["messages"] = t2 - t1
         measured = [name for name in PARTS if name not in (*nested, "other", "messages")]
@@ -162,7 +167,7 @@ def profile(path: Path, passes: int) -> dict:
     }
 
 
-def in_tree(tree: Path, path: Path, passes: int) -> dict:
+def in_tree(tree: Path, path: Path, passes: int, clock: str) -> dict:
     """:func:`profile` in a fresh process whose ``cosim`` (and the rest) is ``tree``'s;
     the recording's helpers are this tree's ``bench/fleet_replay.py`` either way (the
     baseline's may not restore the relation rule)."""
@@ -233,10 +238,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--repeats", type=int, default=3, help="processes per tree")
     ap.add_argument("--passes", type=int, default=1, help="passes over the steps per process")
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--clock", choices=("cpu", "wall"), default="cpu")
     ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.child:  # one tree's figures, as JSON (in_tree)
-        print(json.dumps(profile(args.recording, args.passes)))
+        print(json.dumps(profile(args.recording, args.passes, args.clock)))
         return 0
     trees = {"this": ROOT}
     if args.baseline:
@@ -244,12 +250,14 @@ def main(argv: list[str] | None = None) -> int:
         from bench.source_tree import baseline_tree
 
         trees = {"baseline": baseline_tree(args.baseline), "this": ROOT}
-    print(f"load average at start: {os.getloadavg()}")
+    print(f"load average at start: {os.getloadavg()}; clock: {args.clock}")
     runs: dict[str, list[dict]] = {n: [] for n in trees}
     for r in range(args.repeats):
         order = list(trees) if r % 2 == 0 else list(trees)[::-1]
         for name in order:
-            runs[name].append(in_tree(trees[name], args.recording.resolve(), args.passes))
+            runs[name].append(
+                in_tree(trees[name], args.recording.resolve(), args.passes, args.clock)
+            )
     res = {n: median_of(v) for n, v in runs.items()}
     print_table(res)
     if "baseline" in res:
