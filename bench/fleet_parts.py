@@ -26,8 +26,11 @@ about a microsecond per call):
 Per part: microseconds per SUMO step (median over the steps and mean), and the least-squares
 slope over the steps with 10-40 vehicles in microseconds per vehicle (the part's marginal
 cost). With ``--baseline`` the same recording is profiled by the other tree in its own
-process (same ``.venv``), alternating which tree goes first per repeat; medians over the
-repeats of each process's figures. ``--json``: the last line is one JSON object.
+process (same ``.venv``), both processes at the same time in each repeat so that both see
+the same load (``--one-by-one``: one after the other, alternating which goes first; on
+the shared machine the processes' speeds then differ by 20-30 % in code neither tree
+changed); medians over the repeats of each process's figures. ``--json``: the last line
+is one JSON object.
 """
 
 from __future__ import annotations
@@ -167,12 +170,12 @@ def profile(path: Path, passes: int, clock_name: str = "cpu") -> dict:
     }
 
 
-def in_tree(tree: Path, path: Path, passes: int, clock: str) -> dict:
+def start_in_tree(tree: Path, path: Path, passes: int, clock: str) -> subprocess.Popen:
     """:func:`profile` in a fresh process whose ``cosim`` (and the rest) is ``tree``'s;
     the recording's helpers are this tree's ``bench/fleet_replay.py`` either way (the
-    baseline's may not restore the relation rule)."""
+    baseline's may not restore the relation rule). :func:`result` reads its answer."""
     env = dict(os.environ, PYTHONPATH=str(tree))
-    res = subprocess.run(
+    return subprocess.Popen(
         [
             sys.executable,
             str(Path(__file__).resolve()),
@@ -180,16 +183,22 @@ def in_tree(tree: Path, path: Path, passes: int, clock: str) -> dict:
             str(path),
             "--passes",
             str(passes),
+            "--clock",
+            clock,
         ],
         env=env,
         cwd=tree,
-        capture_output=True,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
         text=True,
-        check=False,
     )
-    if res.returncode != 0:
-        raise SystemExit(f"profile in {tree} failed:\n{res.stderr[-3000:]}")
-    return json.loads(res.stdout.strip().splitlines()[-1])
+
+
+def result(proc: subprocess.Popen, tree: Path) -> dict:
+    out, err = proc.communicate()
+    if proc.returncode != 0:
+        raise SystemExit(f"profile in {tree} failed:\n{err[-3000:]}")
+    return json.loads(out.strip().splitlines()[-1])
 
 
 def print_table(runs: dict[str, dict]) -> None:
@@ -239,6 +248,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--passes", type=int, default=1, help="passes over the steps per process")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--clock", choices=("cpu", "wall"), default="cpu")
+    ap.add_argument(
+        "--one-by-one", action="store_true", help="the trees one after the other, not together"
+    )
     ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.child:  # one tree's figures, as JSON (in_tree)
@@ -254,10 +266,17 @@ def main(argv: list[str] | None = None) -> int:
     runs: dict[str, list[dict]] = {n: [] for n in trees}
     for r in range(args.repeats):
         order = list(trees) if r % 2 == 0 else list(trees)[::-1]
-        for name in order:
-            runs[name].append(
-                in_tree(trees[name], args.recording.resolve(), args.passes, args.clock)
-            )
+        if args.one_by_one:
+            for name in order:
+                proc = start_in_tree(trees[name], args.recording.resolve(), args.passes, args.clock)
+                runs[name].append(result(proc, trees[name]))
+            continue
+        procs = {
+            name: start_in_tree(trees[name], args.recording.resolve(), args.passes, args.clock)
+            for name in order
+        }  # both trees at the same time: the same load on both
+        for name, proc in procs.items():
+            runs[name].append(result(proc, trees[name]))
     res = {n: median_of(v) for n, v in runs.items()}
     print_table(res)
     if "baseline" in res:

@@ -62,7 +62,9 @@ def record(scenario: str, seconds: float, overrides: dict | None = None) -> Reco
     sc = load_scenario(scenario, overrides)
     steps: list[StepInput] = []
     plans: dict[tuple[str, int], dict[str, np.ndarray]] = {}
-    original = Fleet.step
+    # every step goes through step_columns (Fleet.step included); a tree without it: step
+    name = "step_columns" if hasattr(Fleet, "step_columns") else "step"
+    original = getattr(Fleet, name)
 
     def capture(self: Fleet, t0: float, world: Snapshot):
         ids = tuple(sorted(self.vehicles))
@@ -94,12 +96,12 @@ def record(scenario: str, seconds: float, overrides: dict | None = None) -> Reco
             )
         return original(self, t0, world)
 
-    Fleet.step = capture  # type: ignore[method-assign]
+    setattr(Fleet, name, capture)
     try:
         with tempfile.TemporaryDirectory(prefix="fleet_replay_") as out:
             run_scenario(sc, Path(out))
     finally:
-        Fleet.step = original  # type: ignore[method-assign]
+        setattr(Fleet, name, original)
     return Recording(scenario, float(seconds), overrides, steps, plans)
 
 
