@@ -38,7 +38,10 @@ PARTS: list[tuple[str, list[tuple[str, str]]]] = [
         [("planner/reservations.py", "forbidden_arrivals")],
     ),
     ("  of which the plans' arc length at t", [("planner/trajectory.py", "arc_length")]),
-    ("fleet step (`FleetController.step`)", [("control/fleet.py", "step")]),
+    (
+        "fleet step (`Fleet.step_columns`, `Fleet.step` before it)",
+        [("control/fleet.py", "step"), ("control/fleet.py", "step_columns")],
+    ),
     (
         "  of which relation pairs and filter rows (`beside_rows`)",
         [("control/relations.py", "beside_rows")],
@@ -48,6 +51,10 @@ PARTS: list[tuple[str, list[tuple[str, str]]]] = [
         [("control/fleet.py", "_references_and_arc_lengths")],
     ),
     ("  of which the fused step's compiled call", [("control/fused_step.py", "fused")]),
+    (
+        "fleet node's answer (`done_message`, or a `state_message` per vehicle)",
+        [("runtime/fleet_node.py", "done_message"), ("runtime/fleet_node.py", "state_message")],
+    ),
     (
         "bus: world encode and put, plan and state decode",
         [("runtime/sim_node.py", "_publish"), ("bus/messages.py", "decode")],
