@@ -2,6 +2,7 @@
 
     python bench/fleet_replay.py four_way_dense 150 /tmp/dense150.pkl
     python bench/fleet_parts.py /tmp/dense150.pkl [--baseline DIR|COMMIT] [--repeats 3]
+    python bench/fleet_parts.py /tmp/dense150.pkl --side-by-side [--passes 3]
 
 Each recorded step (``bench/fleet_replay.py``: states, plans, snapshot with lanes,
 movements and sizes, warm starts) is put back into a fleet of the recording's scenario
@@ -170,6 +171,74 @@ def profile(path: Path, passes: int, clock_name: str = "cpu") -> dict:
     }
 
 
+def side_by_side(path: Path, passes: int) -> dict:
+    """The two parts this tree changed, old and new code in this process on each recorded
+    step, alternating which goes first (CPU time): the beside table
+    (``beside_rows_python`` against the compiled ``beside_rows``, each with its own rule
+    and caches, warm from the steps before as in a run) and the fleet node's answer (one
+    ``state_message`` per ``VehicleStep`` against ``done_message`` from the columns).
+    Per part and code: median us per step and the slope over 10-40 vehicles."""
+    import numpy as np
+
+    sys.path.insert(0, str(ROOT))
+    from bench.fleet_replay import fleet_at, load, make_replay_fleet
+    from cosim.bus import messages as msg
+    from cosim.control import relations
+    from cosim.runtime.fleet_node import done_message, state_message
+
+    rec = load(path)
+    f = make_replay_fleet(rec, True)
+    assert f.rule is not None
+    plans: dict = {}
+    r = f.rule
+
+    def fresh() -> relations.PairRule:
+        return relations.PairRule(r.lanes, r.params, r.margin, r.braking_decel, r.barrier_offset)
+
+    def old_message(c) -> bytes:  # type: ignore[no-untyped-def]
+        states = [state_message("run", 0, 0.1, "f", v) for v in c.records()]
+        return msg.encode(
+            msg.FleetDone(schema=msg.SCHEMA, run="run", step=0, t=0.1, fleet="f", states=states)
+        )
+
+    def new_message(c) -> bytes:  # type: ignore[no-untyped-def]
+        return msg.encode(done_message("run", 0, 0.1, "f", c))
+
+    times: dict[str, list[float]] = {k: [] for k in ("rows_python", "rows_compiled", "msg_old",
+                                                      "msg_new")}  # fmt: skip
+    n: list[int] = []
+    for _ in range(passes):
+        rules = {"rows_python": fresh(), "rows_compiled": fresh()}
+        for k, s in enumerate(rec.steps):
+            w = s.world
+            egos = [w.rows.get(i, -1) for i in s.ids]
+            args = (egos, w.X, w.lanes, w.movements, w.sizes, len(s.ids))
+            cols = fleet_at(f, rec, k, plans).step_columns(s.t0, w)
+            calls = [
+                ("rows_python", relations.beside_rows_python, (rules["rows_python"], *args)),
+                ("rows_compiled", relations.beside_rows, (rules["rows_compiled"], *args)),
+                ("msg_old", old_message, (cols,)),
+                ("msg_new", new_message, (cols,)),
+            ]
+            for first, second in ((calls[0], calls[1]), (calls[2], calls[3])):
+                for name, fn, fargs in (first, second) if k % 2 == 0 else (second, first):
+                    t0 = time.process_time()
+                    fn(*fargs)
+                    times[name].append(time.process_time() - t0)
+            n.append(len(s.ids))
+    nv = np.asarray(n, dtype=float)
+    sel = (nv >= RANGE[0]) & (nv <= RANGE[1])
+    out: dict = {}
+    for name, t in times.items():
+        x = np.asarray(t)
+        out[name] = {
+            "median_us": float(np.median(x)) * 1e6,
+            "mean_us": float(np.mean(x)) * 1e6,
+            "slope_us_per_vehicle": float(np.polyfit(nv[sel], x[sel], 1)[0]) * 1e6,
+        }
+    return {"parts": out, "steps": len(rec.steps), "mean_vehicles": float(nv.mean())}
+
+
 def start_in_tree(tree: Path, path: Path, passes: int, clock: str) -> subprocess.Popen:
     """:func:`profile` in a fresh process whose ``cosim`` (and the rest) is ``tree``'s;
     the recording's helpers are this tree's ``bench/fleet_replay.py`` either way (the
@@ -251,8 +320,32 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--one-by-one", action="store_true", help="the trees one after the other, not together"
     )
+    ap.add_argument(
+        "--side-by-side",
+        action="store_true",
+        help="old and new code of the changed parts in this process (side_by_side)",
+    )
     ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
+    if args.side_by_side:
+        print(f"load average at start: {os.getloadavg()}; clock: cpu")
+        res = side_by_side(args.recording, args.passes)
+        print(f"{res['steps']} steps, {res['mean_vehicles']:.1f} vehicles on average")
+        for name, v in res["parts"].items():
+            print(
+                f"  {name:14s} median {v['median_us']:8.1f} us  mean {v['mean_us']:8.1f} us  "
+                f"slope {v['slope_us_per_vehicle']:6.2f} us per vehicle"
+            )
+        p = res["parts"]
+        for a, b in (("rows_compiled", "rows_python"), ("msg_new", "msg_old")):
+            print(
+                f"  {a} / {b}: median {p[a]['median_us'] / p[b]['median_us']:.2f}, mean "
+                f"{p[a]['mean_us'] / p[b]['mean_us']:.2f}"
+            )
+        print(f"load average at end: {os.getloadavg()}")
+        if args.json:
+            print(json.dumps(res))
+        return 0
     if args.child:  # one tree's figures, as JSON (in_tree)
         print(json.dumps(profile(args.recording, args.passes, args.clock)))
         return 0
