@@ -191,6 +191,7 @@ def forbidden_arrivals(
     v_cross: float,
     s: float,
     others: list[Slot],
+    offsets: tuple[dict[str, tuple[float, float]], float] | None = None,
 ) -> tuple[float, list[tuple[float, float]]]:
     """Lower bound on ``t_a`` [s] and the forbidden open intervals of ``t_a`` [s].
 
@@ -204,9 +205,12 @@ def forbidden_arrivals(
         The candidate's current smooth arc length [m] (to tell leaders on its lane).
     others : list of Slot
         Reservations to respect.
+    offsets : optional
+        ``crossing_offsets(route, params, v_cross)``, when the caller has it (the
+        scheduler's pair checks call this once per pair).
     """
-    offsets, exit_offset = crossing_offsets(route, params, v_cross)
-    offset_items = list(offsets.items())
+    by_area, exit_offset = crossing_offsets(route, params, v_cross) if offsets is None else offsets
+    offset_items = list(by_area.items())
     clearance = params.clearance_time
     incoming, outgoing = route.movement.incoming.id, route.movement.outgoing.id
     lower = -math.inf

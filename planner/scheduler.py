@@ -264,6 +264,23 @@ class Overrun:
 
 
 @dataclass(frozen=True)
+class UpdateCounts:
+    """Work of one :meth:`CrossingPlanner.update` (``CrossingPlanner.counts``).
+
+    ``rechecked``: open plans re-checked against the checks (conflict areas, headways,
+    exit gaps, the light); ``pairs``: (open plan, check) pairs those re-checks needed
+    (with ``incremental``, up to the first that rejects the plan); ``evaluated``: pairs
+    of them computed (the others were cached verdicts of unchanged pairs; all of them
+    without ``incremental``); ``scheduled``: vehicles (re-)planned (``_schedule``).
+    """
+
+    rechecked: int = 0
+    pairs: int = 0
+    evaluated: int = 0
+    scheduled: int = 0
+
+
+@dataclass(frozen=True)
 class PlannerUpdate:
     """Result of one :meth:`CrossingPlanner.update`: new or changed plans and releases.
 
@@ -353,6 +370,12 @@ class CrossingPlanner:
     params : PlannerParams
     clock : callable, optional
         Wall clock [s] the update budget is measured with (``time.perf_counter``).
+    incremental : bool, optional
+        True (default): the re-check of the open plans reuses the verdicts of pairs
+        whose inputs are unchanged since the previous update, and the others' sampled
+        motions of the barrier check are kept across updates; False: every pair is
+        computed at every update (the reference; the plans are the same bit for bit,
+        docs/planner.md, "Incremental updates").
     """
 
     def __init__(
@@ -360,9 +383,11 @@ class CrossingPlanner:
         geometry: JunctionGeometry,
         params: PlannerParams | None = None,
         clock: Callable[[], float] = time.perf_counter,
+        incremental: bool = True,
     ) -> None:
         self.geometry = geometry
         self.clock = clock
+        self.incremental = incremental
         self.params = params or PlannerParams()
         self.bounds = Bounds(self.params.v_max, self.params.a_min, self.params.a_max)
         self.routes: dict[str, MovementRoute] = {
@@ -374,9 +399,13 @@ class CrossingPlanner:
         self._next_order = 0
         self._policy = make_policy(self.params)
         self._closing_scale = 1.0 / (2.0 * -self.params.a_min)  # s^2/m
-        # the others' sampled motions of the barrier check, per update (_their_motion)
+        # the others' sampled motions of the barrier check (_their_motion)
         self._motions: dict[tuple[int, float], tuple] = {}
         self._motions_t = math.nan
+        # pair verdicts of the open plans' re-check, those of the latest update (_recheck)
+        self._verdicts: dict[tuple[int, int, bool, bool], tuple[bool, Plan, Plan]] = {}
+        self._verdicts_params = self.params
+        self.counts = UpdateCounts()  # of the latest update
 
     def obey_signals(self, signals: dict[str, SignalTimes]) -> None:
         """Schedule the arrivals of these movements only in their green (movement id ->
@@ -441,8 +470,12 @@ class CrossingPlanner:
         # windows padded by HUMAN_REPLAN_PAD); checks: what open plans are re-checked against
         reservations: list[Slot] = []
         checks: list[Slot] = []
+        # per check, the plan it is the reservation of and whether it is a safe plan's
+        # stop (_any_slot), None for a SUMO-driven window (_recheck)
+        sources: list[tuple[Plan, bool] | None] = []
         for slot in self._human_slots(t, human, smooth):
             checks.append(slot)
+            sources.append(None)
             reservations.append(padded(slot, HUMAN_REPLAN_PAD))
         for vid, state in states.items():
             if (
@@ -459,6 +492,11 @@ class CrossingPlanner:
         started = self.clock()
         budget = self.params.update_budget
         scheduled = 0
+        counts = [0, 0, 0]  # rechecked, pairs, evaluated
+        verdicts: dict[tuple[int, int, bool, bool], tuple[bool, Plan, Plan]] = {}
+        if self._verdicts_params is not self.params:
+            self._verdicts = {}  # the verdicts read the parameters
+            self._verdicts_params = self.params
         over: float | None = None  # elapsed wall time [s] when the budget ran out
         held: list[str] = []
         kept: list[str] = []
@@ -486,6 +524,7 @@ class CrossingPlanner:
             elif self._committed(plan, smooth[vid], states[vid].v):
                 reservations.append(self._slot(plan, smooth[vid]))
                 checks.append(reservations[-1])
+                sources.append((plan, False))
             else:
                 open_plans.append(plan)
         newcomers = [state for vid, state in states.items() if vid not in self._plans]
@@ -523,18 +562,14 @@ class CrossingPlanner:
                 changed.append(plan)
                 reservations.append(self._any_slot(plan, smooth[vid]))
                 checks.append(reservations[-1])
+                sources.append((plan, plan.status == ProfileStatus.HOLD))
                 continue
             plan = item
             vid = plan.vehicle_id
             current = plan
             due = vid in deviated
             if not due:
-                route = self.routes[plan.movement_id]
-                lower, intervals = forbidden_arrivals(
-                    route, self.params, plan.crossing_speed, smooth[vid], checks
-                )
-                red = self._red(plan.movement_id, t, plan.arrival_time)
-                due = not is_allowed(plan.arrival_time, lower, intervals + red)
+                due = not self._recheck(t, plan, smooth[vid], checks, sources, verdicts, counts)
             if not due and vid in arrangement.replan:
                 due = not self._still_clear(t, plan, smooth[vid], reservations)
             if due and out_of_budget():
@@ -562,12 +597,81 @@ class CrossingPlanner:
                 changed.append(current)
             reservations.append(self._any_slot(current, smooth[vid]))
             checks.append(reservations[-1])
+            sources.append((current, current.status == ProfileStatus.HOLD))
+        self._verdicts = verdicts  # the pairs of this update: the others cannot recur
+        self.counts = UpdateCounts(counts[0], counts[1], counts[2], scheduled)
         overrun = None
         if over is not None:
             overrun = Overrun(over, budget, scheduled, tuple(held), tuple(kept))
         return PlannerUpdate(t=t, plans=tuple(changed), released=released, overrun=overrun)
 
     # -- internals ---------------------------------------------------------------------
+
+    def _recheck(
+        self,
+        t: float,
+        plan: Plan,
+        s: float,
+        checks: list[Slot],
+        sources: list[tuple[Plan, bool] | None],
+        verdicts: dict[tuple[int, int, bool, bool], tuple[bool, Plan, Plan]],
+        counts: list[int],
+    ) -> bool:
+        """Whether the open ``plan`` (its vehicle at smooth ``s``) still respects ``checks``.
+
+        ``is_allowed(t_a, max_i lower_i, union_i intervals_i)`` is the AND over the checks
+        of ``is_allowed(t_a, lower_i, intervals_i)`` (floating-point rounding is monotone,
+        so ``t_a < max_i lower_i - tol`` exactly when some ``t_a < lower_i - tol``), and so
+        the verdict of the light's red. A pair's verdict reads the plan's route, crossing
+        speed and arrival, the check's occupancies, latest arrival, exit times, crossing
+        speed, lanes and human flag, and the two arc lengths only through ``other.s > s``
+        (and ``other.s < s`` for a SUMO-driven check). An automated check is the slot of a
+        plan (``_slot``, or ``_any_slot`` for a safe plan): all of it but ``s`` is the
+        plan's. So with ``incremental`` the verdict of (plan, check's plan, safe-plan stop,
+        ``other.s > s``) is kept while both plans are the same objects (a re-plan is a new
+        object; the cached entries hold both, so their ids are not reused) and reused at
+        the next update. SUMO-driven windows move with every observation: computed always.
+        """
+        route = self.routes[plan.movement_id]
+        t_a = plan.arrival_time
+        counts[0] += 1
+        if not self.incremental:
+            counts[1] += len(checks)
+            counts[2] += len(checks)
+            lower, intervals = forbidden_arrivals(
+                route, self.params, plan.crossing_speed, s, checks
+            )
+            red = self._red(plan.movement_id, t, t_a)
+            return is_allowed(t_a, lower, intervals + red)
+        red = self._red(plan.movement_id, t, t_a)
+        if red and not is_allowed(t_a, -math.inf, red):
+            return False
+        offsets = None
+        previous = self._verdicts
+        mine = id(plan)
+        for other, source in zip(checks, sources, strict=True):
+            counts[1] += 1
+            key: tuple[int, int, bool, bool] | None = None
+            if source is not None:
+                key = (mine, id(source[0]), source[1], other.s > s)
+                hit = previous.get(key) or verdicts.get(key)
+                if hit is not None:
+                    verdicts[key] = hit
+                    if not hit[0]:
+                        return False
+                    continue
+            counts[2] += 1
+            if offsets is None:
+                offsets = crossing_offsets(route, self.params, plan.crossing_speed)
+            lower, intervals = forbidden_arrivals(
+                route, self.params, plan.crossing_speed, s, [other], offsets
+            )
+            ok = is_allowed(t_a, lower, intervals)
+            if key is not None and source is not None:
+                verdicts[key] = (ok, plan, source[0])
+            if not ok:
+                return False
+        return True
 
     def _policy_context(
         self, t: float, human: Sequence[VehicleState], smooth: dict[str, float]
@@ -1013,8 +1117,7 @@ class CrossingPlanner:
         return not np.any(barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, self.params.barrier))
 
     def _their_motion(self, t: float, theirs: Trajectory, lo: float, n: int):
-        """``_motion(theirs, lo + BARRIER_SAMPLE * arange(n))``, from a cache of the
-        update at ``t``.
+        """``_motion(theirs, lo + BARRIER_SAMPLE * arange(n))``, from a cache.
 
         The candidates of one vehicle (every retry, crossing speed and stop-and-wait
         alternative) check the same plans of the others, mostly from the same ``lo``
@@ -1023,10 +1126,22 @@ class CrossingPlanner:
         is a prefix of a longer one's and every operation of :func:`_motion` is per
         sample, so a prefix of the cached arrays is the evaluation bit for bit; the one
         exception (the path's linear continuation past its ends is added only when some
-        sample is beyond them) takes only a cached evaluation of the same length.
+        sample is beyond them) takes only a cached evaluation of the same length. The grid
+        does not depend on ``t``: with ``incremental`` the entries of plans still current
+        are kept across updates (those of replaced plans, and of a ``lo`` before ``t``,
+        which no later check asks for while time goes forward, are dropped); without it
+        the cache is the update's.
         """
         if self._motions_t != t:
-            self._motions.clear()
+            if self.incremental:
+                current = {id(plan.trajectory) for plan in self._plans.values()}
+                self._motions = {
+                    key: hit
+                    for key, hit in self._motions.items()
+                    if key[0] in current and key[1] >= t
+                }
+            else:
+                self._motions.clear()
             self._motions_t = t
         key = (id(theirs), lo)
         hit = self._motions.get(key)
