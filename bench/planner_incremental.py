@@ -1,0 +1,180 @@
+"""The incremental planner against its cache-free reference, the planner alone, side by side.
+
+    python bench/planner_incremental.py [--scenario four_way_dense] [--seconds 150]
+                                        [--repeat 3] [--json]
+
+The scenario's demand is replayed as in ``bench/policy_cost.py`` (perfect tracking, the
+departure guard, the planner called every SUMO step) into ``CrossingPlanner`` (the
+default, ``incremental=True``), and every update's inputs are given at once to a second
+planner built with ``incremental=False``: the two updates of a step run one after the
+other, so both see the same load. Checked: every update's plans are the same bit for bit
+(profile breaks and coefficients, every field). Printed per planner: the median over
+repeats of the mean and p99 CPU time per update [ms], the ratio reference / incremental
+of the mean (per repeat, and the median), and the pair evaluations of the open plans'
+re-check per update (``CrossingPlanner.counts``: mean, p99, max; the same every repeat).
+The last line with ``--json`` is one JSON object.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from bench.policy_cost import GUARD_GAP, INSERTION_S, _demand  # noqa: E402
+from cosim.scenario.loader import load_scenario  # noqa: E402
+from cosim.sumo.junction import read_junction  # noqa: E402
+from planner import CrossingPlanner, VehicleState  # noqa: E402
+
+
+def _same(a, b) -> bool:
+    fields = [f.name for f in dataclasses.fields(a) if f.name != "trajectory"]
+    pa, pb = a.trajectory.profile, b.trajectory.profile
+    return (
+        all(getattr(a, f) == getattr(b, f) for f in fields)
+        and np.array_equal(pa.breaks, pb.breaks)
+        and np.array_equal(pa.coefficients, pb.coefficients)
+    )
+
+
+def replay(scenario, geometry, seconds: float) -> dict[str, object]:
+    params = scenario.planner
+    planners = {
+        "incremental": CrossingPlanner(geometry, params),
+        "reference": CrossingPlanner(geometry, params, incremental=False),
+    }
+    lead = planners["incremental"]
+    dt = scenario.run.dt_sumo
+    pending = [
+        (t, vid, geometry.movement_for(f"{edges[0]}_{lane}", edges[1:]).id)
+        for t, vid, edges, lane in _demand(scenario, seconds)
+    ]
+    brake = -params.a_min
+    history: dict[str, object] = {}
+    costs: dict[str, list[float]] = {name: [] for name in planners}
+    evaluated: dict[str, list[int]] = {name: [] for name in planners}
+    pairs: list[int] = []
+    identical = True
+    for k in range(round(seconds / dt) + 1):
+        t = round(k * dt, 6)
+        states = []
+        for vid, plan in history.items():
+            route = lead.routes[plan.movement_id]
+            s = float(plan.trajectory.arc_length(t))
+            if s > route.exit + scenario.control_zone.release_distance:
+                continue
+            raw = float(np.interp(s, route.smooth_s, route.raw_s))
+            v = max(0.0, float(plan.trajectory.speed(t)))
+            states.append(VehicleState(vid, plan.movement_id, raw, v))
+        waiting = []
+        for item in pending:
+            due, vid, movement_id = item
+            if due > t + 1e-9:
+                waiting.append(item)
+                continue
+            route = lead.routes[movement_id]
+            lanes = {route.movement.incoming.id, *route.parallel}
+            need = params.vehicle_length + GUARD_GAP + params.v_max**2 / (2.0 * brake)
+            clear = all(
+                lead.routes[o.movement_id].movement.incoming.id not in lanes
+                or o.s - INSERTION_S >= need
+                for o in states
+            )
+            if clear:
+                states.append(VehicleState(vid, movement_id, INSERTION_S, params.v_max))
+            else:
+                waiting.append(item)
+        pending = waiting
+        updates = {}
+        for name, planner in planners.items():
+            start = time.process_time()
+            updates[name] = planner.update(t, states)
+            costs[name].append(time.process_time() - start)
+            evaluated[name].append(planner.counts.evaluated)
+        pairs.append(lead.counts.pairs)
+        a, b = updates["incremental"], updates["reference"]
+        identical &= a.released == b.released and len(a.plans) == len(b.plans)
+        identical &= all(_same(x, y) for x, y in zip(a.plans, b.plans, strict=False))
+        for plan in a.plans:
+            history[plan.vehicle_id] = plan
+        for vid in a.released:
+            history.pop(vid, None)
+    out: dict[str, object] = {"identical": identical, "updates": len(pairs)}
+    for name in planners:
+        ms = 1e3 * np.asarray(costs[name])
+        n = np.asarray(evaluated[name])
+        out[name] = {
+            "update_ms_mean": float(ms.mean()),
+            "update_ms_p99": float(np.percentile(ms, 99)),
+            "evaluated_mean": float(n.mean()),
+            "evaluated_p99": float(np.percentile(n, 99)),
+            "evaluated_max": int(n.max()),
+        }
+    out["pairs_mean"] = float(np.mean(pairs))
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--scenario", default="four_way_dense")
+    parser.add_argument("--seconds", type=float, default=150.0)
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--json", action="store_true")
+    args = parser.parse_args(argv)
+    scenario = load_scenario(args.scenario)
+    p = scenario.planner
+    geometry = read_junction(
+        scenario.files.net,
+        scenario.control_zone.junction,
+        p.vehicle_width,
+        p.lateral_margin,
+        lateral_clearance=scenario.envelope.lateral_clearance,
+    )
+    runs = [replay(scenario, geometry, args.seconds) for _ in range(args.repeat)]
+    result: dict[str, object] = {
+        "scenario": args.scenario,
+        "seconds": args.seconds,
+        "identical": all(r["identical"] for r in runs),
+        "updates": runs[0]["updates"],
+    }
+    ratios = [
+        r["reference"]["update_ms_mean"] / r["incremental"]["update_ms_mean"]  # type: ignore[index]
+        for r in runs
+    ]
+    for name in ("incremental", "reference"):
+        keys = runs[0][name].keys()  # type: ignore[union-attr]
+        result[name] = {k: statistics.median(r[name][k] for r in runs) for k in keys}  # type: ignore[index]
+    result["ratio_reference_to_incremental"] = statistics.median(ratios)
+    result["ratios"] = ratios
+    print(
+        f"{args.scenario} {args.seconds:g} s, {result['updates']} updates, plans identical: "
+        f"{'yes' if result['identical'] else 'NO'}"
+    )
+    for name in ("incremental", "reference"):
+        r = result[name]
+        print(
+            f"{name}: update mean {r['update_ms_mean']:.2f} ms, p99 {r['update_ms_p99']:.1f} ms; "  # type: ignore[index]
+            f"pairs evaluated per update mean {r['evaluated_mean']:.1f}, p99 "  # type: ignore[index]
+            f"{r['evaluated_p99']:.0f}, max {r['evaluated_max']:.0f}"  # type: ignore[index]
+        )
+    print(
+        f"reference / incremental mean update time: {result['ratio_reference_to_incremental']:.2f} "
+        f"(per repeat {', '.join(f'{x:.2f}' for x in ratios)}); re-check pairs per update "
+        f"{runs[0]['pairs_mean']:.1f} (mean, incremental)"
+    )
+    if args.json:
+        print(json.dumps(result))
+    return 0 if result["identical"] else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
