@@ -199,16 +199,18 @@ def test_the_incremental_planner_obeys_a_light_as_the_reference_does(dense) -> N
 
 
 def test_pair_evaluations_per_update_in_queues_are_bounded(dense) -> None:
-    """The bound (docs/planner.md, "Incremental updates"): an update evaluates at most
+    """The bound (docs/planner.md, "Incremental updates"): with FCFS an update evaluates
+    at most
 
         R * H + |C| * (R + K) + F
 
     pairs, R open plans re-checked, H SUMO-driven windows, K checks, C the vehicles whose
-    plan was made in this update or the previous one or that committed in this one, F the
-    (re-checked plan, automated check) pairs whose order along the lane (``other.s > s``)
-    changed since the previous update. All automated and perfectly tracked, so H = 0: an
-    update with no new plan and no commitment evaluates no pair at all, where the
-    reference evaluates every (open plan, check) pair.
+    plan was made in this update or the previous one, or that committed (or, slowing
+    down, ceased to be committed) in this one, F the (re-checked plan, automated check)
+    pairs whose order along the lane (``other.s > s``) changed since the previous update.
+    All automated and perfectly tracked here, so H = 0: an update with no new plan and no
+    commitment evaluates no pair at all, where the reference evaluates every (open plan,
+    check) pair.
     """
     scenario, geometry, demand = dense
     planner = CrossingPlanner(geometry, scenario.planner)
@@ -227,7 +229,7 @@ def test_pair_evaluations_per_update_in_queues_are_bounded(dense) -> None:
             for vid, plan in before.items()
             if vid in smooth and planner._committed(plan, smooth[vid], speed[vid])
         }
-        changed = made | made_before | (committed - committed_before)
+        changed = made | made_before | (committed ^ committed_before)
         maybe_open = [vid for vid in before if vid in smooth and vid not in committed]
         flips = sum(
             1
