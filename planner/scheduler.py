@@ -477,6 +477,7 @@ class CrossingPlanner:
             checks.append(slot)
             sources.append(None)
             reservations.append(padded(slot, HUMAN_REPLAN_PAD))
+        windows = len(checks)  # the checks begin with the SUMO-driven windows
         for vid, state in states.items():
             if (
                 state.movement_id != (self._plans[vid].movement_id if vid in self._plans else None)
@@ -569,7 +570,9 @@ class CrossingPlanner:
             current = plan
             due = vid in deviated
             if not due:
-                due = not self._recheck(t, plan, smooth[vid], checks, sources, verdicts, counts)
+                due = not self._recheck(
+                    t, plan, smooth[vid], checks, sources, windows, verdicts, counts
+                )
             if not due and vid in arrangement.replan:
                 due = not self._still_clear(t, plan, smooth[vid], reservations)
             if due and out_of_budget():
@@ -614,6 +617,7 @@ class CrossingPlanner:
         s: float,
         checks: list[Slot],
         sources: list[tuple[Plan, bool] | None],
+        windows: int,
         verdicts: dict[tuple[int, int, bool, bool], tuple[bool, Plan, Plan]],
         counts: list[int],
     ) -> bool:
@@ -630,7 +634,8 @@ class CrossingPlanner:
         plan's. So with ``incremental`` the verdict of (plan, check's plan, safe-plan stop,
         ``other.s > s``) is kept while both plans are the same objects (a re-plan is a new
         object; the cached entries hold both, so their ids are not reused) and reused at
-        the next update. SUMO-driven windows move with every observation: computed always.
+        the next update. SUMO-driven windows (the first ``windows`` checks, ``sources``
+        None) move with every observation: computed always, in one call.
         """
         route = self.routes[plan.movement_id]
         t_a = plan.arrival_time
@@ -646,29 +651,34 @@ class CrossingPlanner:
         red = self._red(plan.movement_id, t, t_a)
         if red and not is_allowed(t_a, -math.inf, red):
             return False
-        offsets = None
+        offsets = crossing_offsets(route, self.params, plan.crossing_speed)
+        if windows:
+            counts[1] += windows
+            counts[2] += windows
+            lower, intervals = forbidden_arrivals(
+                route, self.params, plan.crossing_speed, s, checks[:windows], offsets
+            )
+            if not is_allowed(t_a, lower, intervals):
+                return False
         previous = self._verdicts
         mine = id(plan)
-        for other, source in zip(checks, sources, strict=True):
+        for k in range(windows, len(checks)):
+            other, source = checks[k], sources[k]
+            assert source is not None  # only the first ``windows`` checks are windows
             counts[1] += 1
-            key: tuple[int, int, bool, bool] | None = None
-            if source is not None:
-                key = (mine, id(source[0]), source[1], other.s > s)
-                hit = previous.get(key) or verdicts.get(key)
-                if hit is not None:
-                    verdicts[key] = hit
-                    if not hit[0]:
-                        return False
-                    continue
+            key = (mine, id(source[0]), source[1], other.s > s)
+            hit = previous.get(key) or verdicts.get(key)
+            if hit is not None:
+                verdicts[key] = hit
+                if not hit[0]:
+                    return False
+                continue
             counts[2] += 1
-            if offsets is None:
-                offsets = crossing_offsets(route, self.params, plan.crossing_speed)
             lower, intervals = forbidden_arrivals(
                 route, self.params, plan.crossing_speed, s, [other], offsets
             )
             ok = is_allowed(t_a, lower, intervals)
-            if key is not None and source is not None:
-                verdicts[key] = (ok, plan, source[0])
+            verdicts[key] = (ok, plan, source[0])
             if not ok:
                 return False
         return True

@@ -279,7 +279,7 @@ def test_a_pair_whose_order_on_the_lane_flips_is_checked_again(geometry, params)
         for s_b in (s_a - 10.0, s_a + 1.0):  # behind, then ahead
             found: dict = {}
             allowed = planner._recheck(
-                0.3, a, s_a, [planner._slot(b, s_b)], [(b, False)], found, [0, 0, 0]
+                0.3, a, s_a, [planner._slot(b, s_b)], [(b, False)], 0, found, [0, 0, 0]
             )
             planner._verdicts = found
             verdicts.append(allowed)
