@@ -36,6 +36,17 @@ from cosim.sumo.junction import read_junction  # noqa: E402
 from planner import CrossingPlanner, VehicleState  # noqa: E402
 
 
+def _to_raw(route, s: float) -> float:
+    """Raw arc length [m] of smooth ``s`` [m]: the inverse of ``MovementRoute.to_smooth``,
+    linear beyond the table as it is (``np.interp`` alone would hold a vehicle past the
+    exit at the table's end, its plan running on: a deviation and a re-plan every step)."""
+    if s <= route.smooth_s[0]:
+        return float(route.raw_s[0] + (s - route.smooth_s[0]))
+    if s >= route.smooth_s[-1]:
+        return float(route.raw_s[-1] + (s - route.smooth_s[-1]))
+    return float(np.interp(s, route.smooth_s, route.raw_s))
+
+
 def _same(a, b) -> bool:
     fields = [f.name for f in dataclasses.fields(a) if f.name != "trajectory"]
     pa, pb = a.trajectory.profile, b.trajectory.profile
@@ -72,7 +83,7 @@ def replay(scenario, geometry, seconds: float) -> dict[str, object]:
             s = float(plan.trajectory.arc_length(t))
             if s > route.exit + scenario.control_zone.release_distance:
                 continue
-            raw = float(np.interp(s, route.smooth_s, route.raw_s))
+            raw = _to_raw(route, s)
             v = max(0.0, float(plan.trajectory.speed(t)))
             states.append(VehicleState(vid, plan.movement_id, raw, v))
         waiting = []

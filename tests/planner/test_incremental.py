@@ -44,6 +44,17 @@ REPLANS_MIN = 10  # the sequence must re-plan open plans
 STEADY_UPDATES_MIN = 20  # updates with nothing new to check must occur, and cost no pair
 
 
+def _to_raw(route, s: float) -> float:
+    """Raw arc length [m] of smooth ``s`` [m]: the inverse of ``MovementRoute.to_smooth``,
+    linear beyond the table as it is (``np.interp`` alone would hold a vehicle past the
+    exit at the table's end, its plan running on: a deviation and a re-plan every step)."""
+    if s <= route.smooth_s[0]:
+        return float(route.raw_s[0] + (s - route.smooth_s[0]))
+    if s >= route.smooth_s[-1]:
+        return float(route.raw_s[-1] + (s - route.smooth_s[-1]))
+    return float(np.interp(s, route.smooth_s, route.raw_s))
+
+
 @pytest.fixture(scope="module")
 def dense():
     scenario = load_scenario("four_way_dense")
@@ -89,7 +100,7 @@ def _record(planner: CrossingPlanner, scenario, demand, *, humans: bool, lags: b
                 continue
             if vid == lagging:
                 s -= LAG_M
-            raw = float(np.interp(s, route.smooth_s, route.raw_s))
+            raw = _to_raw(route, s)
             v = max(0.0, float(plan.trajectory.speed(t)))
             automated.append(VehicleState(vid, plan.movement_id, raw, v))
         human = []
