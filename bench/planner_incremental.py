@@ -12,7 +12,8 @@ other, so both see the same load. Checked: every update's plans are the same bit
 repeats of the mean and p99 CPU time per update [ms], the ratio reference / incremental
 of the mean (per repeat, and the median), and the pair evaluations of the open plans'
 re-check per update (``CrossingPlanner.counts``: mean, p99, max; the same every repeat).
-The last line with ``--json`` is one JSON object.
+The load average is printed at the start and the end; the last line with ``--json`` is
+one JSON object.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import os
 import statistics
 import sys
 import time
@@ -141,6 +143,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
+    print(f"load average at start: {os.getloadavg()}", flush=True)
     scenario = load_scenario(args.scenario)
     p = scenario.planner
     geometry = read_junction(
@@ -182,6 +185,7 @@ def main(argv: list[str] | None = None) -> int:
         f"(per repeat {', '.join(f'{x:.2f}' for x in ratios)}); re-check pairs per update "
         f"{runs[0]['pairs_mean']:.1f} (mean, incremental)"
     )
+    print(f"load average at end: {os.getloadavg()}")
     if args.json:
         print(json.dumps(result))
     return 0 if result["identical"] else 1
