@@ -7,7 +7,7 @@ The scenario's demand is replayed as in ``bench/policy_cost.py`` (perfect tracki
 departure guard, the planner called every SUMO step) into ``CrossingPlanner`` (the
 default, ``incremental=True``), and every update's inputs are given at once to a second
 planner built with ``incremental=False``: the two updates of a step run one after the
-other, so both see the same load. Checked: every update's plans are the same bit for bit
+other (in turn one first, the other first), so both see the same load. Checked: every update's plans are the same bit for bit
 (profile breaks and coefficients, every field). Printed per planner: the median over
 repeats of the mean and p99 CPU time per update [ms], the ratio reference / incremental
 of the mean (per repeat, and the median), and the pair evaluations of the open plans'
@@ -108,7 +108,10 @@ def replay(scenario, geometry, seconds: float) -> dict[str, object]:
                 waiting.append(item)
         pending = waiting
         updates = {}
-        for name, planner in planners.items():
+        # in turn first and second (the first of two calls pays for what the second finds
+        # warm in the processor's caches)
+        for name in sorted(planners, reverse=k % 2 == 1):
+            planner = planners[name]
             start = time.process_time()
             updates[name] = planner.update(t, states)
             costs[name].append(time.process_time() - start)
