@@ -7,13 +7,13 @@ The scenario's demand is replayed as in ``bench/policy_cost.py`` (perfect tracki
 departure guard, the planner called every SUMO step) into ``CrossingPlanner`` (the
 default, ``incremental=True``), and every update's inputs are given at once to a second
 planner built with ``incremental=False``: the two updates of a step run one after the
-other (in turn one first, the other first), so both see the same load. Checked: every update's plans are the same bit for bit
-(profile breaks and coefficients, every field). Printed per planner: the median over
-repeats of the mean and p99 CPU time per update [ms], the ratio reference / incremental
-of the mean (per repeat, and the median), and the pair evaluations of the open plans'
-re-check per update (``CrossingPlanner.counts``: mean, p99, max; the same every repeat).
-The load average is printed at the start and the end; the last line with ``--json`` is
-one JSON object.
+other (in turn one first, the other first), so both see the same load. Checked: every
+update's plans are the same bit for bit (profile breaks and coefficients, every field).
+Printed per planner: the median over repeats of the mean and p99 CPU time per update
+[ms], the ratio reference / incremental of the mean (per repeat, and the median), and the
+pair evaluations of the open plans' re-check per update (``CrossingPlanner.counts``:
+mean, p99, max; the same every repeat). The load average is printed at the start and the
+end; the last line with ``--json`` is one JSON object.
 """
 
 from __future__ import annotations
