@@ -25,6 +25,20 @@ round and fleet count.
 
     python bench/lockstep.py --fleets 2 --secure [--seconds 60] [--repeat 3]
 
+The messaging part of a distributed step and its floor, in the same run: every run is
+traced (``COSIM_TRACE``, :mod:`cosim.bus.steptrace`); per step, messaging is the sim's
+time from its world put to its having every answer, less the compute of the fleet that
+answered last (so: the world's put, its hop to each fleet, the hand-over to the fleet's
+loop and its decode, the done's encode and put, its hop back and the sim's hand-over).
+The floor is a raw Zenoh round trip measured after the runs: this script's session
+(listening on loopback TCP, as the sim does) puts a payload of the world's size, and
+one or more pong processes (sessions of their own, connected to it, as fleets are)
+each answer with a payload of a done's size from their subscriber callback; the
+putting thread waits on an event the reply callback sets (as the sim's inbox does).
+Sizes are those of the median step of the embedded run (its World and FleetDone
+encoded from its record). Printed: messaging, the raw round trip with as many pongs as
+fleets, and their ratio.
+
 ``--tree`` runs each given source tree (a checkout of this repository, run with
 this interpreter) in the same interleaved rounds, so two versions are compared
 side by side on the same (shared, noisy) machine state.
@@ -44,6 +58,8 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -51,14 +67,160 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from step_trace import load  # noqa: E402
+
+from cosim.bus import messages as msg  # noqa: E402
+from cosim.bus.config import BusConfig, free_port  # noqa: E402
 from cosim.report.recorder import read_table  # noqa: E402
 
 FLEETS = (0, 1, 2, 4)
+PING_KEY, PONG_KEY = "lockstep/ping", "lockstep/pong"
+PINGS = 2000  # round trips measured per pong count (after WARM_PINGS)
+WARM_PINGS = 200
+TRACE_FROM = 100  # steps before this are start-up (the first plans, numba loading)
+
+
+def step_payload_sizes(run_dir: Path, fleets: int) -> tuple[int, int]:
+    """Bytes of the World and of one fleet's FleetDone at the embedded run's median step
+    (by vehicle count), encoded from its record as the sim and a fleet would."""
+    v = read_table(run_dir, "vehicles").to_pydict()
+    steps = np.asarray(v["step"])
+    counts = np.bincount(steps)
+    k = int(np.flatnonzero(counts == int(np.median(counts[counts > 0])))[0])
+    rows = np.flatnonzero(steps == k)
+    col = {name: [v[name][i] for i in rows] for name in v}
+    n = len(rows)
+    X = [float(col[c][i]) for i in range(n) for c in ("x", "y", "psi", "vx", "vy", "omega")]
+    U = [float(col[c][i]) for i in range(n) for c in ("a", "delta")]
+    ctrl = [i for i in range(n) if col["controlled"][i]]
+    world = msg.World(
+        schema=msg.SCHEMA, run="lockstep-bench", step=k, t=float(col["t"][0]), ids=col["id"],
+        automated=col["automated"], controlled=col["controlled"], X=X, U=U,
+        movement=col["movement"], s=[float(x) for x in col["s"]], lane=col["lane"],
+        size=[float(col[c][i]) for i in range(n) for c in ("length", "width")],
+        revisions={col["id"][i]: 1 for i in ctrl},
+    )  # fmt: skip
+    mine = ctrl[: max(1, -(-len(ctrl) // max(fleets, 1)))]
+    states = [
+        msg.VehicleState(
+            schema=msg.SCHEMA, run="lockstep-bench", step=k, t=float(col["t"][0]),
+            id=col["id"][i], fleet="fleet-1", X=X[6 * i : 6 * i + 6], U=U[2 * i : 2 * i + 2],
+            udot=[0.1, 0.01], plan_revision=1, reference=[X[6 * i], X[6 * i + 1]],
+            error=[0.01, 0.01, 0.01], filter=msg.FilterStats(), nr_us=3.0, qp_us=2.0,
+        )
+        for i in mine
+    ]  # fmt: skip
+    done = msg.FleetDone(
+        schema=msg.SCHEMA, run="lockstep-bench", step=k, t=0.0, fleet="fleet-1", states=states
+    )
+    return len(msg.encode(world)), len(msg.encode(done))
+
+
+def pong(endpoint: str, index: int, reply_bytes: int) -> int:
+    """A pong process: answer every ping at once from the subscriber callback."""
+    import zenoh
+
+    session = zenoh.open(BusConfig(connect=(endpoint,), listen=()).to_zenoh())
+    pub = session.declare_publisher(f"{PONG_KEY}/{index}")
+    reply = bytes(reply_bytes)
+    session.declare_subscriber(PING_KEY, lambda _sample: pub.put(reply))
+    sys.stdin.read()  # until the parent closes the pipe
+    session.close()
+    return 0
+
+
+def zenoh_round_trip(pongs: int, ping_bytes: int, reply_bytes: int) -> dict:
+    """Median and p90 [ms] of a raw Zenoh round trip to ``pongs`` pong processes."""
+    import zenoh
+
+    endpoint = f"tcp/127.0.0.1:{free_port()}"
+    session = zenoh.open(BusConfig(listen=(endpoint,)).to_zenoh())
+    got: set[str] = set()
+    lock = threading.Lock()
+    all_in = threading.Event()
+
+    def on_reply(sample) -> None:
+        with lock:
+            got.add(str(sample.key_expr))
+            if len(got) == pongs:
+                all_in.set()
+
+    session.declare_subscriber(f"{PONG_KEY}/*", on_reply)
+    pub = session.declare_publisher(PING_KEY)
+    procs = [
+        subprocess.Popen(
+            [sys.executable, __file__, "--pong", endpoint, str(i), str(reply_bytes)],
+            stdin=subprocess.PIPE,
+            cwd=ROOT,
+        )
+        for i in range(pongs)
+    ]
+    payload = bytes(ping_bytes)
+    times = []
+    try:
+        end = time.monotonic() + 60.0
+        while True:  # until every pong is connected and answers
+            with lock:
+                got.clear()
+            all_in.clear()
+            pub.put(payload)
+            if all_in.wait(0.2):
+                break
+            if time.monotonic() > end:
+                raise SystemExit(f"the {pongs} pong process(es) did not answer within 60 s")
+        for i in range(WARM_PINGS + PINGS):
+            with lock:
+                got.clear()
+            all_in.clear()
+            t0 = time.perf_counter()
+            pub.put(payload)
+            if not all_in.wait(5.0):
+                raise SystemExit(f"ping {i}: no answer from every pong within 5 s")
+            if i >= WARM_PINGS:
+                times.append((time.perf_counter() - t0) * 1e3)
+    finally:
+        for p in procs:
+            p.stdin.close()  # type: ignore[union-attr]
+            p.wait(timeout=30)
+        session.close()
+    xs = sorted(times)
+    return {"median_ms": statistics.median(xs), "p90_ms": xs[int(0.9 * (len(xs) - 1))]}
+
+
+def messaging_ms(trace_dir: Path) -> float:
+    """Median over steps of the messaging part of a distributed step (module docstring)."""
+    procs = load(trace_dir)
+    sims = [p for p in procs if any(r[1] == "s_start" for r in p)]
+    fleets = [p for p in procs if p not in sims and any(r[1] == "f_start" for r in p)]
+    if len(sims) != 1 or not fleets:
+        raise SystemExit(f"{trace_dir}: expected one sim's and some fleets' trace files")
+    S: dict[int, dict[str, int]] = {}
+    for ns, kind, step, _ in sims[0]:
+        S.setdefault(step, {})[kind] = ns
+    F = []
+    for p in fleets:
+        f: dict[int, dict[str, int]] = {}
+        for ns, kind, step, _ in p:
+            if kind != "cb":
+                f.setdefault(step, {})[kind] = ns
+        F.append(f)
+    out = []
+    for k, s in S.items():
+        if k < TRACE_FROM or not {"s_put0", "s_got"} <= s.keys():
+            continue
+        answers = [f[k] for f in F if {"f_start", "f_enc", "f_put"} <= f.get(k, {}).keys()]
+        if len(answers) != len(F):
+            continue
+        last = max(answers, key=lambda a: a["f_put"])
+        out.append((s["s_got"] - s["s_put0"] - (last["f_enc"] - last["f_start"])) * 1e-6)
+    return statistics.median(out)
 
 
 def one_run(tree: Path, fleets: int, seconds: float, out: Path, certs: Path | None = None) -> dict:
-    """Per-step wall and wait ms and the stepping loop's simulated/wall ratio of one run."""
+    """Per-step wall and wait ms and the stepping loop's simulated/wall ratio of one run
+    (traced into ``out``/trace)."""
     secure = ["--secure", str(certs)] if certs is not None else []
+    env = {**os.environ, "COSIM_TRACE": str(out.parent / f"{out.name}-trace")}
     subprocess.run(
         [
             sys.executable,
@@ -79,6 +241,7 @@ def one_run(tree: Path, fleets: int, seconds: float, out: Path, certs: Path | No
         check=False,
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
+        env=env,
     )
     steps = read_table(out, "steps")
     wall_ms = steps["wall_ms"].to_numpy()
@@ -86,6 +249,7 @@ def one_run(tree: Path, fleets: int, seconds: float, out: Path, certs: Path | No
         "wall_ms": wall_ms,
         "wait_ms": steps["wait_ms"].to_numpy(),
         "rtf": seconds / (wall_ms.sum() / 1e3),
+        "messaging_ms": messaging_ms(Path(env["COSIM_TRACE"])) if fleets else None,
     }
 
 
@@ -122,7 +286,13 @@ def main() -> int:
     )
     p.add_argument("--secure", action="store_true", help="also run each fleet count over TLS")
     p.add_argument("--json", action="store_true")
+    p.add_argument(
+        "--pong", nargs=3, metavar=("ENDPOINT", "INDEX", "BYTES"), help=argparse.SUPPRESS
+    )
     args = p.parse_args()
+    if args.pong:
+        return pong(args.pong[0], int(args.pong[1]), int(args.pong[2]))
+    load0 = os.getloadavg()
     fleets = tuple(sorted({0, *(int(n) for n in args.fleets.split(","))}))
     trees = [t.resolve() for t in (args.tree or [ROOT])]
     tmp = Path(tempfile.mkdtemp(prefix="lockstep_"))
@@ -137,8 +307,10 @@ def main() -> int:
             stdout=subprocess.DEVNULL,
         )
     data = {
-        t: {k: {n: [] for n in fleets} for k in ("overhead", "rtf", "wait", "own")} for t in trees
+        t: {k: {n: [] for n in fleets} for k in ("overhead", "rtf", "wait", "own", "messaging")}
+        for t in trees
     }
+    first_embedded: Path | None = None
     for r in range(args.repeat):
         for ti, tree in enumerate(trees):
             d = data[tree]
@@ -149,8 +321,11 @@ def main() -> int:
                 d["rtf"][n].append(res["rtf"])
                 d["wait"][n].append(float(np.median(res["wait_ms"])))
                 d["own"][n].append(float(np.median(wall_ms - res["wait_ms"])))
+                if res["messaging_ms"] is not None:
+                    d["messaging"][n].append(res["messaging_ms"])
                 if n == 0:
                     base = wall_ms
+                    first_embedded = first_embedded or tmp / f"t{ti}-r{r}-f{n}"
                 m = min(len(base), len(wall_ms))
                 d["overhead"][n].append(float(np.median(wall_ms[:m] - base[:m])))
                 if certs is None or n == 0:
@@ -208,7 +383,54 @@ def main() -> int:
                     for k, v in res["tls_overhead_ms_per_step"].items()
                 )
             )
-    common = {"seconds": args.seconds, "cpu_count": os.cpu_count(), "run_folders": str(tmp)}
+    assert first_embedded is not None
+    raw: dict[str, dict] = {}
+    for n in fleets:
+        if n == 0:
+            continue
+        world_b, done_b = step_payload_sizes(first_embedded, n)
+        raw[str(n)] = {
+            **zenoh_round_trip(n, world_b, done_b),
+            "world_bytes": world_b,
+            "done_bytes": done_b,
+        }
+    load1 = os.getloadavg()
+    print(
+        f"messaging per distributed step against a raw Zenoh round trip (same run; the "
+        f"median step's payloads), load average {load0[0]:.1f} -> {load1[0]:.1f}"
+    )
+    print("  fleets | messaging ms (rounds) | raw round trip ms (p90) | bytes out / back | ratio")
+    for n in fleets:
+        if n == 0:
+            continue
+        k, rt = str(n), raw[str(n)]
+        for tree in trees:
+            m = data[tree]["messaging"][n]
+            res = results[str(tree)]
+            res.setdefault("messaging_ms", {})[k] = statistics.median(m)
+            res.setdefault("messaging_to_raw", {})[k] = statistics.median(m) / rt["median_ms"]
+            print(
+                f"  {n:6d} | {statistics.median(m):.3f} ({', '.join(f'{x:.3f}' for x in m)}) "
+                f"| {rt['median_ms']:.3f} ({rt['p90_ms']:.3f}) | {rt['world_bytes']} / "
+                f"{rt['done_bytes']} x {n} | {statistics.median(m) / rt['median_ms']:.2f}"
+            )
+    for tree in trees:
+        res = results[str(tree)]
+        if "2" in res["overhead_ms_per_step"]:
+            over, ratio = res["overhead_ms_per_step"]["2"], res["messaging_to_raw"]["2"]
+            print(
+                f"  issue 20 targets{' (' + str(tree) + ')' if len(trees) > 1 else ''}: "
+                f"overhead per step of 2 fleets {over:.3f} ms <= 1 ms: "
+                f"{'met' if over <= 1.0 else 'not met'}; messaging / raw round trip "
+                f"{ratio:.2f} <= 2: {'met' if ratio <= 2.0 else 'not met'}"
+            )
+    common = {
+        "seconds": args.seconds,
+        "cpu_count": os.cpu_count(),
+        "run_folders": str(tmp),
+        "raw_round_trip": raw,
+        "load_average": [load0[0], load1[0]],
+    }
     if args.json:
         if len(trees) == 1:
             print(json.dumps({**results[str(trees[0])], **common}))

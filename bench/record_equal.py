@@ -5,8 +5,9 @@
 Compares ``record/vehicles``, ``record/steps`` and ``record/events`` column by column
 (floats bit for bit, NaN equal to NaN) and ``report.json`` key by key, leaving out what
 measures the machine rather than the run: the steps' wall-time columns (``wall_ms``,
-``sumo_ms``, ``wait_ms``), the vehicles' compute times (``nr_us``, ``qp_us``) and every
-report key under ``WALL_KEYS``. Prints the differences; exit 0 when there are none, 1
+``sumo_ms``, ``wait_ms``), the vehicles' compute times (``nr_us``, ``qp_us``), every
+report key under ``WALL_KEYS`` and the run's name, folder, start, commit and command
+(``RUN_KEYS``). Prints the differences; exit 0 when there are none, 1
 otherwise.
 """
 
@@ -27,7 +28,17 @@ from cosim.report.recorder import read_table  # noqa: E402
 
 WALL_COLUMNS = {"steps": {"wall_ms", "sumo_ms", "wait_ms"}, "vehicles": {"nr_us", "qp_us"}}
 # report.json keys that are wall time or compute time (at any depth)
-WALL_KEYS = {"wall_s", "rtf", "wall_ms_per_step", "nr_us", "qp_us", "compute", "timing"}
+WALL_KEYS = {
+    "wall_s",
+    "rtf",
+    "wall_ms_per_step",
+    "sumo_ms_per_step",
+    "fleet_ms_per_step",
+    "nr_us_per_vehicle_substep",
+    "qp_us_per_vehicle_substep",
+}
+# report.json keys that name the run, not what it did (at any depth)
+RUN_KEYS = {"run", "run_dir", "started_utc", "finished_utc", "git_commit", "command"}
 
 
 def table_diffs(a: Path, b: Path, name: str) -> list[str]:
@@ -43,13 +54,13 @@ def table_diffs(a: Path, b: Path, name: str) -> list[str]:
             continue
         x = ta[col].to_numpy(zero_copy_only=False)
         y = tb[col].to_numpy(zero_copy_only=False)
-        if x.dtype.kind == "f":
-            same = (x == y) | (np.isnan(x) & np.isnan(y))
-        else:
-            same = x == y
+        same = (x == y) | (np.isnan(x) & np.isnan(y)) if x.dtype.kind == "f" else x == y
         if not np.all(same):
             bad = np.flatnonzero(~same)
-            out.append(f"{name}.{col}: {bad.size} rows differ, first row {bad[0]}: {x[bad[0]]!r} against {y[bad[0]]!r}")
+            out.append(
+                f"{name}.{col}: {bad.size} rows differ, first row {bad[0]}: "
+                f"{x[bad[0]]!r} against {y[bad[0]]!r}"
+            )
     return out
 
 
@@ -57,7 +68,7 @@ def json_diffs(x: object, y: object, where: str = "") -> list[str]:
     if isinstance(x, dict) and isinstance(y, dict):
         out = []
         for k in sorted(set(x) | set(y)):
-            if k in WALL_KEYS:
+            if k in WALL_KEYS or k in RUN_KEYS:
                 continue
             if k not in x or k not in y:
                 out.append(f"report{where}.{k}: in one report only")
@@ -67,7 +78,11 @@ def json_diffs(x: object, y: object, where: str = "") -> list[str]:
     if isinstance(x, list) and isinstance(y, list):
         if len(x) != len(y):
             return [f"report{where}: {len(x)} items against {len(y)}"]
-        return [d for i, (p, q) in enumerate(zip(x, y, strict=True)) for d in json_diffs(p, q, f"{where}[{i}]")]
+        return [
+            d
+            for i, (p, q) in enumerate(zip(x, y, strict=True))
+            for d in json_diffs(p, q, f"{where}[{i}]")
+        ]
     if isinstance(x, float) and isinstance(y, float) and math.isnan(x) and math.isnan(y):
         return []
     return [] if x == y else [f"report{where}: {x!r} against {y!r}"]
@@ -78,7 +93,9 @@ def main() -> int:
     p.add_argument("a", type=Path)
     p.add_argument("b", type=Path)
     args = p.parse_args()
-    diffs = [d for name in ("vehicles", "steps", "events") for d in table_diffs(args.a, args.b, name)]
+    diffs = [
+        d for name in ("vehicles", "steps", "events") for d in table_diffs(args.a, args.b, name)
+    ]
     ra = json.loads((args.a / "report.json").read_text())
     rb = json.loads((args.b / "report.json").read_text())
     diffs += json_diffs(ra, rb)

@@ -1,6 +1,7 @@
 """The sim node's own work per SUMO step, by part, from in-process timers.
 
     python bench/sim_parts.py [--scenario four_way] [--seconds 120] [--out DIR] [--json]
+    python bench/sim_parts.py --tree BEFORE --tree AFTER [--repeat 3] [--seconds 120]
 
 Runs ``cosim run`` (embedded) in this process with a wall-clock timer around each part
 of :meth:`cosim.runtime.sim_node.SimNode.step` and of the launcher's loop, and prints
@@ -10,6 +11,11 @@ encode out of the publish; "rest of the step" is what the step spent outside eve
 timed part (its own lines: sorting ids, the expected set, the lane column). A timer
 costs about a microsecond a call, so a part called once per step is overstated by
 that much. Figures are wall time on a shared machine: compare parts within one run.
+
+With ``--tree`` (repeatable) each round runs this script once per source tree (a
+checkout or ``git archive`` export of this repository: its ``cosim`` is timed), the
+trees one after the other, for ``--repeat`` rounds; printed are the medians over the
+rounds per part and tree and the ratio of each tree to the first.
 """
 
 from __future__ import annotations
@@ -17,6 +23,8 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -25,7 +33,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(os.environ.get("SIM_PARTS_TREE") or Path(__file__).resolve().parent.parent)
 sys.path.insert(0, str(ROOT))
 
 import libsumo  # noqa: E402
@@ -58,7 +66,12 @@ PARTS: list[tuple[Any, ...]] = [
     ("zone changes applied (`_apply`)", SimNode, "_apply"),
     ("world snapshot message (`_world`)", SimNode, "_world"),
     ("planner (`PlannerNode.handle`)", PlannerNode, "handle"),
-    ("world encode (`messages.encode`)", messages, "encode", "world put and watch feed (`_publish`)"),
+    (
+        "world encode (`messages.encode`)",
+        messages,
+        "encode",
+        "world put and watch feed (`_publish`)",
+    ),
     ("world put and watch feed (`_publish`)", SimNode, "_publish"),
     ("embedded fleet (`FleetNode.pump`)", FleetNode, "pump"),
     ("done decode (`messages.decode`)", messages, "decode", "collect: gate, wait (`_collect`)"),
@@ -71,6 +84,7 @@ PARTS: list[tuple[Any, ...]] = [
     ("deadlock watchdog (`watch_for_deadlock`)", launcher, "watch_for_deadlock"),
 ]
 STEP = "the stepping loop (`SimNode.step` + watchdog)"
+SIM_OWN_LABEL = "the sim's own work (all but SUMO's `simulationStep`, the planner, the fleet)"
 SIM_OWN = (
     "SUMO: read the step (subscriptions, departures)",
     "fleet liveliness (`_fleet_events`)",
@@ -85,6 +99,7 @@ SIM_OWN = (
     "departure guard (`DepartureGuard.release`)",
     "done decode (`messages.decode`)",
     "collect: gate, wait (`_collect`)",
+    "write-back to SUMO (`_write_back`)",
     "record columns (`_record`)",
     "safety monitor (`_monitor`)",
     "recorder append (`Recorder.vehicles`)",
@@ -144,13 +159,60 @@ def install() -> None:
     launcher.watch_for_deadlock = watched
 
 
+def side_by_side(args: argparse.Namespace) -> int:
+    """Rounds of one run per tree (module docstring); the medians and ratios."""
+    trees = [t.resolve() for t in args.tree]
+    base = args.out or Path(tempfile.mkdtemp(prefix="sim_parts_"))
+    load0 = os.getloadavg()[0]
+    runs: dict[Path, list[dict]] = {t: [] for t in trees}
+    for r in range(args.repeat):
+        for i, tree in enumerate(trees):
+            out = base / f"r{r}-t{i}"
+            cmd = [sys.executable, __file__, "--scenario", args.scenario, "--seconds",
+                   str(args.seconds), "--out", str(out), "--json"]  # fmt: skip
+            env = {**os.environ, "SIM_PARTS_TREE": str(tree), "PYTHONPATH": str(tree)}
+            done = subprocess.run(
+                cmd, check=False, cwd=tree, env=env, capture_output=True, text=True
+            )
+            if done.returncode != 0:
+                raise SystemExit(f"{tree}: the run failed:\n{done.stderr[-2000:]}")
+            runs[tree].append(json.loads(done.stdout.strip().splitlines()[-1]))
+    load1 = os.getloadavg()[0]
+    labels = [STEP, *(part[0] for part in PARTS), "rest of the step", "sim_own"]
+
+    def med(tree: Path, label: str) -> float:
+        if label == "sim_own":
+            return statistics.median(x["sim_own_ms"] for x in runs[tree])
+        return statistics.median(x["ms_per_step"].get(label, 0.0) for x in runs[tree])
+
+    print(
+        f"{args.scenario} {args.seconds:g} s, {args.repeat} rounds (the trees one after the "
+        f"other), load average {load0:.1f} -> {load1:.1f}; median over rounds of the mean "
+        "ms per SUMO step"
+    )
+    print("| part | " + " | ".join(t.name for t in trees) + " | ratio to the first |")
+    print("|---|" + "---|" * len(trees) + "---|")
+    for label in labels:
+        values = [med(t, label) for t in trees]
+        ratio = ", ".join(f"{v / values[0]:.2f}" if values[0] > 0 else "-" for v in values[1:])
+        name = SIM_OWN_LABEL if label == "sim_own" else label
+        print(f"| {name} | " + " | ".join(f"{v:.3f}" for v in values) + f" | {ratio} |")
+    if args.json:
+        print(json.dumps({str(t): runs[t] for t in trees}))
+    return 0
+
+
 def main() -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("--scenario", default="four_way")
     p.add_argument("--seconds", type=float, default=120.0)
     p.add_argument("--out", type=Path, default=None, help="run folder (default: a temporary one)")
     p.add_argument("--json", action="store_true")
+    p.add_argument("--tree", action="append", type=Path, help="source tree (repeatable)")
+    p.add_argument("--repeat", type=int, default=3, help="rounds with --tree")
     args = p.parse_args()
+    if args.tree:
+        return side_by_side(args)
     out = args.out or Path(tempfile.mkdtemp(prefix="sim_parts_")) / "run"
     install()
     load0 = os.getloadavg()[0]
@@ -167,7 +229,7 @@ def main() -> int:
     print(f"| {STEP} | {ms[STEP]:.3f} |")
     for label in [part[0] for part in PARTS] + ["rest of the step"]:
         print(f"| {label} | {ms.get(label, 0.0):.3f} |")
-    print(f"| the sim's own work (all but SUMO's step, the planner, the fleet) | {own:.3f} |")
+    print(f"| {SIM_OWN_LABEL} | {own:.3f} |")
     if args.json:
         print(json.dumps({"ms_per_step": ms, "sim_own_ms": own, "steps": n, "run": str(out)}))
     return 0

@@ -10,12 +10,21 @@ Three tables, each a folder of Parquet parts under ``<run>/record/``:
 A part is written and closed every ``chunk_steps`` steps, so memory stays flat
 and a killed run leaves every completed part readable (the manifest says
 whether the run completed). Read a table with :func:`read_table`.
+
+The vehicle table, a row per vehicle and step, is buffered column by column: a step
+hands over its numeric columns as arrays (the sim node's state matrix's columns, a
+matrix of the fleets' reports), kept as given and joined into one array per column
+when a part is written (no Python object per vehicle and value, no conversion per
+step; the caller does not modify an array it handed over); string columns are lists
+of the step's existing strings.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
+import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
@@ -121,6 +130,83 @@ class _Table:
             column.clear()
 
 
+_NUMPY = {
+    pa.int16(): np.int16,
+    pa.int32(): np.int32,
+    pa.float64(): np.float64,
+    pa.bool_(): np.bool_,
+}
+
+
+class _Columns:
+    """The vehicle table's pending rows (module docstring): per numeric column the
+    steps' arrays (or sequences) as given, joined into one array of the column's type
+    when a part is written; per string column one list."""
+
+    def __init__(self, folder: Path, schema: pa.Schema) -> None:
+        self.folder = folder
+        self.schema = schema
+        self.numeric: dict[str, list[Sequence[object] | np.ndarray]] = {}
+        self.strings: dict[str, list[str]] = {}
+        for f in schema:
+            if pa.types.is_string(f.type):
+                self.strings[f.name] = []
+            elif f.type in _NUMPY:
+                self.numeric[f.name] = []
+            else:
+                raise ValueError(f"vehicle column {f.name}: type {f.type} has no numpy buffer")
+        self.n = 0
+        self.parts = 0
+        self.rows = 0
+        folder.mkdir(parents=True, exist_ok=True)
+
+    def extend(self, columns: Mapping[str, Sequence[object] | np.ndarray]) -> None:
+        m = len(columns["step"])
+        for name in (*self.numeric, *self.strings):
+            if len(columns[name]) != m:
+                raise ValueError(
+                    f"vehicle column {name} has {len(columns[name])} rows: expected {m}"
+                )
+        for name, chunks in self.numeric.items():
+            chunks.append(columns[name])
+        for name, strings in self.strings.items():
+            strings.extend(columns[name])  # type: ignore[arg-type]
+        self.n += m
+
+    def pending(self) -> int:
+        return self.n
+
+    def flush(self) -> None:
+        n = self.n
+        if n == 0:
+            return
+        arrays = []
+        for f in self.schema:
+            if f.name in self.strings:
+                arrays.append(pa.array(self.strings[f.name], type=f.type))
+            else:
+                chunks = self.numeric[f.name]
+                if any(None in c for c in chunks if not isinstance(c, np.ndarray)):
+                    # a null (None) stays a null, as Arrow makes it from Python values
+                    values = [v for c in chunks for v in c]  # type: ignore[union-attr]
+                    arrays.append(pa.array(values, type=f.type))
+                    continue
+                column = np.concatenate([np.asarray(c, dtype=_NUMPY[f.type]) for c in chunks])
+                arrays.append(pa.array(column, type=f.type))
+        table = pa.Table.from_arrays(arrays, schema=self.schema)
+        path = self.folder / f"part-{self.parts:05d}.parquet"
+        tmp = path.with_suffix(".tmp")
+        pq.write_table(table, tmp, compression="zstd")
+        tmp.replace(path)  # a part is either complete or absent
+        self.parts += 1
+        self.rows += n
+        self.n = 0
+        for chunks in self.numeric.values():
+            chunks.clear()
+        for strings in self.strings.values():
+            strings.clear()
+
+
 class Recorder:
     """Streams the three tables of a run.
 
@@ -134,23 +220,32 @@ class Recorder:
     def __init__(self, run_dir: Path, chunk_steps: int = 600) -> None:
         self.dir = Path(run_dir) / "record"
         self.chunk_steps = int(chunk_steps)
-        self.tables = {name: _Table(self.dir / name, schema) for name, schema in TABLES.items()}
+        self._vehicles = _Columns(self.dir / "vehicles", VEHICLE_SCHEMA)
+        self._steps = _Table(self.dir / "steps", STEP_SCHEMA)
+        self._events = _Table(self.dir / "events", EVENT_SCHEMA)
+        self.tables: dict[str, _Table | _Columns] = {
+            "vehicles": self._vehicles,
+            "steps": self._steps,
+            "events": self._events,
+        }
         self._steps_since_flush = 0
 
-    def vehicles(self, columns: dict[str, list]) -> None:
-        """Append vehicle rows (column lists of equal length)."""
-        self.tables["vehicles"].extend(columns)
+    def vehicles(self, columns: Mapping[str, Sequence[object] | np.ndarray]) -> None:
+        """Append vehicle rows: every column of :data:`VEHICLE_SCHEMA`, each a sequence
+        or array of the same length; numeric ones are kept until the next part is written
+        (then converted to the column's type), so they must not be modified after."""
+        self._vehicles.extend(columns)
 
     def step(self, row: dict) -> None:
         """Append the step row; flushes a part every ``chunk_steps`` steps."""
-        self.tables["steps"].append(row)
+        self._steps.append(row)
         self._steps_since_flush += 1
         if self._steps_since_flush >= self.chunk_steps:
             self.flush()
 
     def event(self, step: int, t: float, vehicle: str, kind: str, detail: str = "") -> None:
         """Append one event."""
-        self.tables["events"].append(
+        self._events.append(
             {"step": step, "t": t, "vehicle": vehicle, "kind": kind, "detail": detail}
         )
 

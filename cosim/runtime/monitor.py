@@ -5,6 +5,13 @@ selects (those involving an automated vehicle), the pairs closer than ``d_min``,
 the pairs whose footprints (rectangles ``length`` x ``width`` about the centre,
 rotated by ``psi``) overlap. Running figures of the run go into a
 :class:`SafetyTally`. No bus, no SUMO here.
+
+The same figures as :func:`cosim.safety.footprint.pair_distances` and
+:func:`~cosim.safety.footprint.overlapping` give (tests/cosim/runtime/test_monitor.py
+checks it bit for bit), at less cost per step: the pair indices are kept per vehicle
+count, and the few pairs near enough to touch are tested by the separating axes in
+plain floats (the numpy path's fixed cost of some forty array calls was most of the
+monitor's time in a queue).
 """
 
 from __future__ import annotations
@@ -15,7 +22,46 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from cosim.safety.footprint import overlapping, pair_distances
+from cosim.safety.footprint import overlapping
+
+SCALAR_PAIRS = 8  # up to this many near pairs, the separating-axis test in plain floats
+
+
+def _pairs(
+    m: int, cache: dict[int, tuple[np.ndarray, np.ndarray]]
+) -> tuple[np.ndarray, np.ndarray]:
+    found = cache.get(m)
+    if found is None:
+        found = cache[m] = np.triu_indices(m, 1)
+    return found
+
+
+def _corners(
+    x: float, y: float, psi: float, length: float, width: float
+) -> list[tuple[float, float]]:
+    """The rectangle's corners as :func:`cosim.safety.footprint.corners` computes them."""
+    c, s = math.cos(psi), math.sin(psi)
+    hl, hw = 0.5 * length, 0.5 * width
+    return [
+        (x + c * lx - s * ly, y + s * lx + c * ly)
+        for lx, ly in ((hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw))
+    ]
+
+
+def overlap_pair(
+    a: tuple[float, float, float, float, float], b: tuple[float, float, float, float, float]
+) -> bool:
+    """Whether footprints ``a`` and ``b``, each ``(x, y, psi, length, width)``, intersect:
+    :func:`cosim.safety.footprint.overlapping`'s separating-axis test for one pair."""
+    A, B = _corners(*a), _corners(*b)
+    for psi in (a[2], b[2]):
+        c, s = math.cos(psi), math.sin(psi)
+        for ax, ay in ((c, s), (-s, c)):
+            pa = [px * ax + py * ay for px, py in A]
+            pb = [px * ax + py * ay for px, py in B]
+            if max(pa) < min(pb) or max(pb) < min(pa):
+                return False
+    return True
 
 
 @dataclass
@@ -57,6 +103,7 @@ class SafetyMonitor:
 
     def __init__(self, d_min: float) -> None:
         self.tally = SafetyTally(d_min)
+        self._triu: dict[int, tuple[np.ndarray, np.ndarray]] = {}
 
     def collision(self, k: int, t: float, collider: str, victim: str, kind: str) -> None:
         """A collision SUMO reported at step ``k`` (time ``t`` [s])."""
@@ -78,7 +125,10 @@ class SafetyMonitor:
         tally = self.tally
         if len(ids) < 2:
             return StepSafety(math.inf, "", ())
-        ii, jj, d = pair_distances(X[:, :2], automated)
+        ii, jj = _pairs(len(ids), self._triu)  # pair_distances, with the indices kept
+        keep = automated[ii] | automated[jj]
+        ii, jj = ii[keep], jj[keep]
+        d = np.hypot(X[ii, 0] - X[jj, 0], X[ii, 1] - X[jj, 1])
         if d.size == 0:
             return StepSafety(math.inf, "", ())
         p = int(np.argmin(d))
@@ -103,9 +153,21 @@ class SafetyMonitor:
         half_diagonal = 0.5 * np.hypot(length, width)
         near = d < half_diagonal[ii] + half_diagonal[jj]  # farther apart, rectangles cannot touch
         hits: list[tuple[str, str]] = []
-        if near.any():
-            hit = overlapping(X[:, :2], X[:, 2], length, width, ii[near], jj[near])
-            for a, b in zip(ii[near][hit], jj[near][hit], strict=True):
-                tally.overlaps.append((k, t, ids[a], ids[b]))
-                hits.append((ids[a], ids[b]))
+        pi, pj = ii[near], jj[near]
+        if 0 < pi.size <= SCALAR_PAIRS:
+            rows = X[:, :3].tolist()
+            lw = list(zip(length.tolist(), width.tolist(), strict=True))
+            hit_pairs = [
+                (a, b)
+                for a, b in zip(pi.tolist(), pj.tolist(), strict=True)
+                if overlap_pair((*rows[a], *lw[a]), (*rows[b], *lw[b]))
+            ]
+        elif pi.size:
+            hit = overlapping(X[:, :2], X[:, 2], length, width, pi, pj)
+            hit_pairs = list(zip(pi[hit].tolist(), pj[hit].tolist(), strict=True))
+        else:
+            hit_pairs = []
+        for a, b in hit_pairs:
+            tally.overlaps.append((k, t, ids[a], ids[b]))
+            hits.append((ids[a], ids[b]))
         return StepSafety(float(d[p]), pair, tuple(hits))

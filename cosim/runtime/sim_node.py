@@ -94,6 +94,12 @@ class Tracked:
     released_from: str = ""  # junction of its release: another controlled junction may take it
     fleet: str = ""
     state: msg.VehicleState | None = None  # last state from its fleet
+    # the zone's lookups by lane, which depend only on the lane, the route and the
+    # movement (the lane the answer was for, and the answer)
+    lane_seen: str | None = None
+    lane_movement: Movement | None = None
+    next_seen: tuple[str, str] | None = None  # (lane, movement id)
+    next_movement: Movement | None = None
 
 
 class SimNode:
@@ -292,30 +298,49 @@ class SimNode:
         self, view: StepView, ids: list[str]
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[bool]]:
         """Plant states ``X`` and inputs ``U`` of the vehicles ``ids``, their automated
-        flags and their filter-fallback flags (:class:`cosim.bus.messages.World`)."""
+        flags and their filter-fallback flags (:class:`cosim.bus.messages.World`).
+
+        The SUMO-driven vehicles' poses are converted in one array call (the frame
+        functions are elementwise: the same bits as one call per vehicle)."""
         M = len(ids)
         X = np.zeros((M, 6))
         U = np.zeros((M, 2))
         automated = np.zeros(M, dtype=bool)
         fallback = [False] * M
-        for i, vid in enumerate(ids):
-            sv, tr = view.vehicles[vid], self.vehicles[vid]
+        tracked = [self.vehicles[vid] for vid in ids]
+        rows: list[int] = []  # driven by SUMO
+        for i, tr in enumerate(tracked):
             automated[i] = tr.automated
             if tr.controlled and tr.state is not None:
                 X[i] = tr.state.X
                 U[i] = tr.state.U
                 fallback[i] = tr.state.filter.infeasible > 0
             else:
-                x, y, psi = frames.sumo_pose_to_reference(
-                    sv.x_front, sv.y_front, sv.angle_deg, 0.5 * tr.length
-                )
-                omega = 0.0
-                if tr.psi_prev is not None:
-                    omega = float(frames.wrap_pi(psi - tr.psi_prev)) / self.dt
-                delta = math.atan(self.wheelbase * omega / sv.speed) if sv.speed > 0.5 else 0.0
-                X[i] = (x, y, psi, sv.speed, 0.0, omega)
-                U[i] = (sv.accel, delta)
-            tr.psi_prev = float(X[i, 2])
+                rows.append(i)
+        if rows:
+            svs = [view.vehicles[ids[i]] for i in rows]
+            x, y, psi = frames.sumo_pose_to_reference(
+                np.array([sv.x_front for sv in svs]),
+                np.array([sv.y_front for sv in svs]),
+                np.array([sv.angle_deg for sv in svs]),
+                np.array([0.5 * tracked[i].length for i in rows]),
+            )
+            prev = np.array([tracked[i].psi_prev for i in rows], dtype=float)  # None: NaN
+            seen = ~np.isnan(prev)
+            omega = np.zeros(len(rows))
+            if seen.any():
+                omega[seen] = frames.wrap_pi(np.asarray(psi)[seen] - prev[seen]) / self.dt
+            speed = [sv.speed for sv in svs]
+            delta = [
+                math.atan(self.wheelbase * w / v) if v > 0.5 else 0.0
+                for w, v in zip(omega.tolist(), speed, strict=True)
+            ]
+            X[rows, 0], X[rows, 1], X[rows, 2] = x, y, psi
+            X[rows, 3], X[rows, 5] = speed, omega
+            U[rows, 0] = [sv.accel for sv in svs]
+            U[rows, 1] = delta
+        for tr, p in zip(tracked, X[:, 2].tolist(), strict=True):
+            tr.psi_prev = p
         return X, U, automated, fallback
 
     # --- zone membership -------------------------------------------------------------
@@ -325,12 +350,24 @@ class SimNode:
         """The vehicles as zone membership sees them; keeps each one's movement (a
         controlled vehicle past its junction moves to the next junction's movement)."""
         out = []
+        zone = self.zone
         for i, vid in enumerate(ids):
             sv, tr = view.vehicles[vid], self.vehicles[vid]
-            movement = self.zone.movement(tr.route, sv.lane, tr.movement, tr.controlled)
+            lane = sv.lane
+            if tr.controlled and tr.movement is not None:
+                movement: Movement | None = tr.movement
+            else:  # ZoneLocator.movement, looked up once per lane
+                if tr.lane_seen != lane:
+                    tr.lane_seen = lane
+                    tr.lane_movement = zone.movement(tr.route, lane, None, False)
+                movement = tr.lane_movement if tr.lane_movement is not None else tr.movement
             s, in_zone = math.nan, False
             if tr.controlled and movement is not None:
-                nxt = self.zone.next_movement(tr.route, sv.lane, movement)
+                key = (lane, movement.id)
+                if tr.next_seen != key:
+                    tr.next_seen = key
+                    tr.next_movement = zone.next_movement(tr.route, lane, movement)
+                nxt = tr.next_movement
                 if nxt is not None:
                     s_next = self.zone.arc_length(nxt, sv.lane, sv.lane_pos, X[i, :2])
                     if s_next >= HANDOVER_S_M and self.zone.contains(nxt, s_next):
@@ -594,29 +631,30 @@ class SimNode:
         automated: np.ndarray,
         changes: ZoneChanges,
         previous: dict[str, msg.VehicleState | None],
-    ) -> dict[str, list[object]]:
+    ) -> dict[str, Any]:
         """Rows of step k (columns): the state at t and what its fleet reported with it
-        (step k-1)."""
+        (step k-1). Numeric columns are arrays (the recorder's buffers take them as
+        they are), one matrix of the fleets' reports for every report column."""
         n = len(ids)
         controlled = changes.controlled
         tracked = [self.vehicles[vid] for vid in ids]
-        cols: dict[str, list[object]] = {
-            "step": [k] * n,
-            "t": [t] * n,
-            "id": list(ids),
-            "automated": [bool(a) for a in automated],
-            "controlled": [bool(c) for c in controlled],
+        cols: dict[str, Any] = {
+            "step": np.full(n, k, dtype=np.int32),
+            "t": np.full(n, t),
+            "id": ids,
+            "automated": automated,
+            "controlled": controlled,
             "fleet": [tr.fleet if c else "" for tr, c in zip(tracked, controlled, strict=True)],
-            "movement": list(changes.movement),
-            "s": list(changes.s),
-            "a": U[:, 0].tolist(),
-            "delta": U[:, 1].tolist(),
+            "movement": changes.movement,
+            "s": changes.s,
+            "a": U[:, 0],
+            "delta": U[:, 1],
             "length": [tr.length for tr in tracked],
             "width": [tr.width for tr in tracked],
         }
         for j, name in enumerate(("x", "y", "psi", "vx", "vy", "omega")):
-            cols[name] = X[:, j].tolist()
-        rows: list[tuple[object, ...]] = []
+            cols[name] = X[:, j]
+        rows: list[tuple[float, ...]] = []
         for vid in ids:
             prev = previous.get(vid)
             if prev is not None and prev.step == k - 1:
@@ -633,12 +671,9 @@ class SimNode:
                 )  # fmt: skip
             else:
                 rows.append(_NO_REPORT)
-        if rows:
-            for name, column in zip(_REPORT_COLUMNS, zip(*rows, strict=True), strict=True):
-                cols[name] = list(column)
-        else:
-            for name in _REPORT_COLUMNS:
-                cols[name] = []
+        report = np.array(rows, dtype=float).reshape(n, len(_REPORT_COLUMNS))  # one conversion
+        for j, name in enumerate(_REPORT_COLUMNS):
+            cols[name] = report[:, j]
         return cols
 
     def _monitor(

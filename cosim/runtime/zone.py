@@ -90,16 +90,30 @@ class District:
         return self._movements[movement_id]
 
 
-def project_arc_length(movement: Movement, xy: np.ndarray) -> float:
-    """Raw arc length [m] of the point of ``movement``'s polyline nearest ``xy`` [m]."""
+Polyline = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+
+
+def polyline_segments(movement: Movement) -> Polyline:
+    """What :func:`project_arc_length` needs of ``movement``'s polyline: the segments'
+    starts, vectors, lengths, squared lengths (floored) and start arc lengths."""
     poly = movement.polyline()
     seg = np.diff(poly, axis=0)
     seg_len = np.hypot(seg[:, 0], seg[:, 1])
-    rel = xy - poly[:-1]
-    u = np.clip(np.einsum("ij,ij->i", rel, seg) / np.maximum(seg_len**2, 1e-12), 0, 1)
-    d = np.hypot(*(poly[:-1] + u[:, None] * seg - xy).T)
+    starts = np.concatenate(([0.0], np.cumsum(seg_len)))
+    return poly[:-1], seg, seg_len, np.maximum(seg_len**2, 1e-12), starts
+
+
+def project_arc_length(
+    movement: Movement, xy: np.ndarray, segments: Polyline | None = None
+) -> float:
+    """Raw arc length [m] of the point of ``movement``'s polyline nearest ``xy`` [m]
+    (``segments``: its :func:`polyline_segments`, when the caller keeps them)."""
+    base, seg, seg_len, seg_sq, starts = segments or polyline_segments(movement)
+    rel = xy - base
+    u = np.clip(np.einsum("ij,ij->i", rel, seg) / seg_sq, 0, 1)
+    d = np.hypot(*(base + u[:, None] * seg - xy).T)
     i = int(np.argmin(d))
-    return float(np.concatenate(([0.0], np.cumsum(seg_len)))[i] + u[i] * seg_len[i])
+    return float(starts[i] + u[i] * seg_len[i])
 
 
 class ZoneLocator:
@@ -124,6 +138,7 @@ class ZoneLocator:
         self.radius = radius
         self.release_distance = release_distance
         self.front_offset = front_offset
+        self._segments: dict[str, Polyline] = {}  # movement id -> its polyline's segments
 
     def movement(
         self, route: Sequence[str], lane: str, known: Movement | None, fixed: bool
@@ -143,7 +158,10 @@ class ZoneLocator:
         try:
             return movement.arc_length(lane, lane_pos) - self.front_offset
         except GeometryError:
-            return project_arc_length(movement, xy)
+            segments = self._segments.get(movement.id)
+            if segments is None:
+                segments = self._segments[movement.id] = polyline_segments(movement)
+            return project_arc_length(movement, xy, segments)
 
     def next_movement(self, route: Sequence[str], lane: str, known: Movement) -> Movement | None:
         """The next junction's movement of a vehicle on ``known`` that is past ``known``'s

@@ -200,3 +200,22 @@ def test_front_and_reference_are_inverse(x: float, y: float, psi: float, offset:
     x_f, y_f = reference_to_front(x, y, psi, offset)
     x2, y2 = front_to_reference(x_f, y_f, psi, offset)
     assert math.hypot(x2 - x, y2 - y) <= POSITION_TOL_M
+
+
+def test_an_array_call_gives_the_bits_of_one_call_per_vehicle() -> None:
+    """Breaks if converting many vehicles in one array call (the sim node's world
+    snapshot does, for every SUMO-driven vehicle of a step) differs in any bit from
+    one scalar call per vehicle, which is what the record was made with before: the
+    frame functions must stay elementwise (no reduction, no length-dependent path)."""
+    rng = np.random.default_rng(20)
+    n = 2000
+    xf, yf = rng.uniform(-500.0, 500.0, n), rng.uniform(-500.0, 500.0, n)
+    angle = np.concatenate([rng.uniform(-720.0, 720.0, n - 4), [0.0, 90.0, 180.0, 359.999999]])
+    offset = rng.choice([2.4, 0.5 * 4.8, 6.0], n)
+    x, y, psi = sumo_pose_to_reference(xf, yf, angle, offset)
+    prev = psi + rng.uniform(-0.3, 0.3, n)
+    wrapped = wrap_pi(psi - prev)
+    for i in range(0, n, 7):
+        one = sumo_pose_to_reference(float(xf[i]), float(yf[i]), float(angle[i]), float(offset[i]))
+        assert (x[i], y[i], psi[i]) == one  # exact
+        assert wrapped[i] == wrap_pi(one[2] - float(prev[i]))

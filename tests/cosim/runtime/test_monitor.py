@@ -8,7 +8,8 @@ import math
 import numpy as np
 import pytest
 
-from cosim.runtime.monitor import SafetyMonitor
+from cosim.runtime.monitor import SCALAR_PAIRS, SafetyMonitor, overlap_pair
+from cosim.safety.footprint import overlapping, pair_distances
 
 D_MIN_M = 5.0  # spacing bound between centres
 LENGTH_M, WIDTH_M = 4.0, 2.0  # every vehicle's footprint
@@ -93,3 +94,61 @@ def test_sumo_collisions_are_tallied() -> None:
     monitor = SafetyMonitor(D_MIN_M)
     monitor.collision(7, 0.7, "a", "b", "collision")
     assert monitor.tally.sumo_collisions == [(7, 0.7, "a", "b", "collision")]
+
+
+def reference_check(X: np.ndarray, automated: np.ndarray, length: np.ndarray, width: np.ndarray):
+    """The figures by :mod:`cosim.safety.footprint` alone (the monitor's numpy form)."""
+    ii, jj, d = pair_distances(X[:, :2], automated)
+    half = 0.5 * np.hypot(length, width)
+    near = d < half[ii] + half[jj]
+    hit = overlapping(X[:, :2], X[:, 2], length, width, ii[near], jj[near])
+    return d, list(zip(ii[near][hit].tolist(), jj[near][hit].tolist(), strict=True))
+
+
+@pytest.mark.parametrize("crowd", [4, 12, 40])
+def test_the_scalar_overlap_test_and_kept_pairs_give_the_footprint_module_s_figures(crowd) -> None:
+    """Breaks if the monitor's faster path (kept pair indices, the separating axes in
+    plain floats for a few near pairs, numpy for more) differs from
+    ``pair_distances`` + ``overlapping`` in any distance bit or any overlap, on crowds
+    packed so that many pairs touch, nearly touch or overlap (from 0 to more than
+    ``SCALAR_PAIRS`` near pairs per step)."""
+    rng = np.random.default_rng(crowd)
+    monitor = SafetyMonitor(D_MIN_M)
+    near_counts = set()
+    for k in range(300):
+        side = rng.uniform(6.0, 10.0 * crowd)
+        X = np.zeros((crowd, 6))
+        X[:, :2] = rng.uniform(0.0, side, (crowd, 2))
+        X[:, 2] = rng.uniform(-math.pi, math.pi, crowd)
+        length = rng.choice([4.0, 4.8, 12.0], crowd)
+        width = rng.choice([1.8, 2.0, 2.5], crowd)
+        automated = rng.random(crowd) < 0.5
+        automated[0] = True
+        ids = [f"v{i}" for i in range(crowd)]
+        step = monitor.check(k, 0.1 * k, ids, X, automated, length.tolist(), width.tolist())
+        d, hits = reference_check(X, automated, length, width)
+        half = 0.5 * np.hypot(length, width)
+        ii, jj, _ = pair_distances(X[:, :2], automated)
+        near_counts.add(min(int(np.sum(d < half[ii] + half[jj])), SCALAR_PAIRS + 1))
+        assert step.min_distance == float(d.min())  # bit for bit
+        assert step.overlaps == tuple((ids[a], ids[b]) for a, b in hits)
+    assert near_counts & set(range(1, SCALAR_PAIRS + 1))  # the scalar path was taken
+    assert crowd < 12 or SCALAR_PAIRS + 1 in near_counts  # and the array path
+
+
+def test_one_pair_s_overlap_matches_the_array_test_at_the_touching_limit() -> None:
+    """Breaks if ``overlap_pair`` rounds differently from ``overlapping`` where two
+    footprints just touch: side by side and nose to tail at their exact contact distance,
+    then a rounding step apart, at headings whose cosines are not exact."""
+    for psi in (0.0, 0.3, 1.0, math.pi / 2, 2.5):
+        c, s = math.cos(psi), math.sin(psi)
+        for along, gap in ((0.0, WIDTH_M), (LENGTH_M, 0.0)):
+            for nudge in (-1e-12, 0.0, 1e-12, 1e-9):
+                off = along + nudge if along else 0.0
+                lat = gap + nudge if gap else 0.0
+                b = (off * c - lat * s, off * s + lat * c)
+                X = X_of((0.0, 0.0, psi), (b[0], b[1], psi))
+                L, W = np.full(2, LENGTH_M), np.full(2, WIDTH_M)
+                want = bool(overlapping(X[:, :2], X[:, 2], L, W, np.array([0]), np.array([1]))[0])
+                got = overlap_pair((0.0, 0.0, psi, LENGTH_M, WIDTH_M), (*b, psi, LENGTH_M, WIDTH_M))
+                assert got == want, (psi, along, gap, nudge)
