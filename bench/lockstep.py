@@ -77,7 +77,7 @@ FLEETS = (0, 1, 2, 4)
 PING_KEY, PONG_KEY = "lockstep/ping", "lockstep/pong"
 PINGS = 2000  # round trips measured per pong count (after WARM_PINGS)
 WARM_PINGS = 200
-TRACE_FROM = 100  # steps before this are start-up (the first plans, numba loading)
+TRACE_FROM = 300  # steps before this are start-up (the first joins load the fleets' kernels)
 
 
 def step_payload_sizes(run_dir: Path, fleets: int) -> tuple[int, int]:

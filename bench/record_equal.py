@@ -38,7 +38,15 @@ WALL_KEYS = {
     "qp_us_per_vehicle_substep",
 }
 # report.json keys that name the run, not what it did (at any depth)
-RUN_KEYS = {"run", "run_dir", "started_utc", "finished_utc", "git_commit", "command"}
+RUN_KEYS = {
+    "run",
+    "run_dir",
+    "started_utc",
+    "finished_utc",
+    "git_commit",
+    "command",
+    "scenario_source",
+}
 
 
 def table_diffs(a: Path, b: Path, name: str) -> list[str]:
