@@ -11,12 +11,12 @@ A part is written and closed every ``chunk_steps`` steps, so memory stays flat
 and a killed run leaves every completed part readable (the manifest says
 whether the run completed). Read a table with :func:`read_table`.
 
-The vehicle table, a row per vehicle and step, is buffered column by column: a step
-hands over its numeric columns as arrays (the sim node's state matrix's columns, a
-matrix of the fleets' reports), kept as given and joined into one array per column
-when a part is written (no Python object per vehicle and value, no conversion per
-step; the caller does not modify an array it handed over); string columns are lists
-of the step's existing strings.
+The vehicle table, a row per vehicle and step, is buffered by step: the sim node
+hands over one float matrix of the step's numeric columns (:meth:`Recorder.vehicle_rows`)
+and its string columns as lists of the strings it has; the matrices are joined when
+a part is written, one array call for the part, then one Arrow array per column. A
+step thus costs a few array calls however many vehicles and columns it has, and no
+Python object per vehicle and value.
 """
 
 from __future__ import annotations
@@ -136,25 +136,29 @@ _NUMPY = {
     pa.float64(): np.float64,
     pa.bool_(): np.bool_,
 }
+# the vehicle table's numeric columns, in schema order: the columns of the matrix
+# :meth:`Recorder.vehicle_rows` takes (ints and flags as exact floats)
+VEHICLE_NUMBERS = tuple(f.name for f in VEHICLE_SCHEMA if not pa.types.is_string(f.type))
+VEHICLE_STRINGS = tuple(f.name for f in VEHICLE_SCHEMA if pa.types.is_string(f.type))
 
 
 class _Columns:
-    """The vehicle table's pending rows (module docstring): per numeric column the
-    steps' arrays (or sequences) as given, joined into one array of the column's type
-    when a part is written; per string column one list."""
+    """The vehicle table's pending rows (module docstring), as the steps handed them
+    over: a step's matrix of numbers and lists of strings, or a step's columns; joined
+    when a part is written (consecutive matrices in one array call)."""
 
     def __init__(self, folder: Path, schema: pa.Schema) -> None:
         self.folder = folder
         self.schema = schema
-        self.numeric: dict[str, list[Sequence[object] | np.ndarray]] = {}
-        self.strings: dict[str, list[str]] = {}
         for f in schema:
-            if pa.types.is_string(f.type):
-                self.strings[f.name] = []
-            elif f.type in _NUMPY:
-                self.numeric[f.name] = []
-            else:
-                raise ValueError(f"vehicle column {f.name}: type {f.type} has no numpy buffer")
+            if not pa.types.is_string(f.type) and f.type not in _NUMPY:
+                raise ValueError(f"vehicle column {f.name}: type {f.type} is not supported")
+        self.numbers = tuple(f.name for f in schema if not pa.types.is_string(f.type))
+        self.strings = tuple(f.name for f in schema if pa.types.is_string(f.type))
+        # (matrix, strings) of a step, or (None, columns)
+        self.segments: list[
+            tuple[np.ndarray | None, Mapping[str, Sequence[object] | np.ndarray]]
+        ] = []
         self.n = 0
         self.parts = 0
         self.rows = 0
@@ -162,37 +166,73 @@ class _Columns:
 
     def extend(self, columns: Mapping[str, Sequence[object] | np.ndarray]) -> None:
         m = len(columns["step"])
-        for name in (*self.numeric, *self.strings):
+        for name in self.schema.names:
             if len(columns[name]) != m:
                 raise ValueError(
                     f"vehicle column {name} has {len(columns[name])} rows: expected {m}"
                 )
-        for name, chunks in self.numeric.items():
-            chunks.append(columns[name])
-        for name, strings in self.strings.items():
-            strings.extend(columns[name])  # type: ignore[arg-type]
+        self.segments.append((None, {name: columns[name] for name in self.schema.names}))
+        self.n += m
+
+    def matrix(self, numbers: np.ndarray, strings: Mapping[str, Sequence[str]]) -> None:
+        m = numbers.shape[0]
+        if numbers.shape != (m, len(self.numbers)):
+            raise ValueError(
+                f"vehicle numbers of shape {numbers.shape}: expected ({m}, {len(self.numbers)})"
+                f" (one column per name of VEHICLE_NUMBERS)"
+            )
+        for name in self.strings:
+            if len(strings[name]) != m:
+                raise ValueError(
+                    f"vehicle column {name} has {len(strings[name])} rows: expected {m}"
+                )
+        self.segments.append((numbers, strings))
         self.n += m
 
     def pending(self) -> int:
         return self.n
 
+    def _group(self, numbers: np.ndarray | None, group: list) -> dict[str, pa.Array]:
+        """One run of consecutive segments of one kind as an Arrow array per column."""
+        types = {f.name: f.type for f in self.schema}
+        out: dict[str, pa.Array] = {}
+        for name in self.strings:
+            out[name] = pa.array([v for seg in group for v in seg[name]], type=types[name])
+        if numbers is not None:  # matrices
+            for j, name in enumerate(self.numbers):
+                out[name] = pa.array(numbers[:, j].astype(_NUMPY[types[name]]), type=types[name])
+            return out
+        for name in self.numbers:  # columns: Arrow converts them as given (None: null)
+            values = [
+                v
+                for seg in group
+                for v in (seg[name].tolist() if isinstance(seg[name], np.ndarray) else seg[name])
+            ]
+            out[name] = pa.array(values, type=types[name])
+        return out
+
     def flush(self) -> None:
         n = self.n
         if n == 0:
             return
-        arrays = []
-        for f in self.schema:
-            if f.name in self.strings:
-                arrays.append(pa.array(self.strings[f.name], type=f.type))
+        pieces: list[dict[str, pa.Array]] = []
+        i = 0
+        while i < len(self.segments):
+            j = i
+            kind = self.segments[i][0] is None
+            while j < len(self.segments) and (self.segments[j][0] is None) == kind:
+                j += 1
+            run = self.segments[i:j]
+            if kind:
+                pieces.append(self._group(None, [seg for _, seg in run]))
             else:
-                chunks = self.numeric[f.name]
-                if any(None in c for c in chunks if not isinstance(c, np.ndarray)):
-                    # a null (None) stays a null, as Arrow makes it from Python values
-                    values = [v for c in chunks for v in c]  # type: ignore[union-attr]
-                    arrays.append(pa.array(values, type=f.type))
-                    continue
-                column = np.concatenate([np.asarray(c, dtype=_NUMPY[f.type]) for c in chunks])
-                arrays.append(pa.array(column, type=f.type))
+                block = np.concatenate([m for m, _ in run])  # type: ignore[misc]
+                pieces.append(self._group(block, [seg for _, seg in run]))
+            i = j
+        arrays = [
+            pieces[0][f.name] if len(pieces) == 1 else pa.concat_arrays([p[f.name] for p in pieces])
+            for f in self.schema
+        ]
         table = pa.Table.from_arrays(arrays, schema=self.schema)
         path = self.folder / f"part-{self.parts:05d}.parquet"
         tmp = path.with_suffix(".tmp")
@@ -201,10 +241,7 @@ class _Columns:
         self.parts += 1
         self.rows += n
         self.n = 0
-        for chunks in self.numeric.values():
-            chunks.clear()
-        for strings in self.strings.values():
-            strings.clear()
+        self.segments.clear()
 
 
 class Recorder:
@@ -232,9 +269,16 @@ class Recorder:
 
     def vehicles(self, columns: Mapping[str, Sequence[object] | np.ndarray]) -> None:
         """Append vehicle rows: every column of :data:`VEHICLE_SCHEMA`, each a sequence
-        or array of the same length; numeric ones are kept until the next part is written
-        (then converted to the column's type), so they must not be modified after."""
+        or array of the same length (converted when the next part is written, as Arrow
+        converts Python values: None is a null)."""
         self._vehicles.extend(columns)
+
+    def vehicle_rows(self, numbers: np.ndarray, strings: Mapping[str, Sequence[str]]) -> None:
+        """Append one step's vehicle rows: ``numbers`` (rows x :data:`VEHICLE_NUMBERS`,
+        float64; ints and flags as exact floats) and each string column of
+        :data:`VEHICLE_STRINGS`. Kept as given until the next part is written: the
+        caller does not modify them after."""
+        self._vehicles.matrix(numbers, strings)
 
     def step(self, row: dict) -> None:
         """Append the step row; flushes a part every ``chunk_steps`` steps."""

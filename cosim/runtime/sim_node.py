@@ -45,7 +45,7 @@ from cosim.bus.rejects import RejectCounter
 from cosim.bus.security import admits_fleet
 from cosim.bus.session import Bus
 from cosim.control.fleet import extrapolate
-from cosim.report.recorder import Recorder
+from cosim.report.recorder import VEHICLE_NUMBERS, Recorder
 from cosim.runtime.gate import PLAUSIBLE_SPEED_FACTOR, StateGate, StepAnswers
 from cosim.runtime.monitor import SafetyMonitor, SafetyTally, StepSafety
 from cosim.runtime.roster import FleetEvent, FleetRoster
@@ -73,6 +73,12 @@ _REPORT_COLUMNS = (  # vehicle-table columns taken from the fleet's report of st
     "cbf_active", "cbf_hold", "cbf_infeasible", "cbf_invalid", "cbf_intervention",
     "cbf_slack", "cbf_barrier", "cbf_distance", "nr_us", "qp_us",
 )  # fmt: skip
+_COL = {name: j for j, name in enumerate(VEHICLE_NUMBERS)}  # the record's numeric columns
+_STATE_COLS = [_COL[c] for c in ("x", "y", "psi", "vx", "vy", "omega")]
+_INPUT_COLS = [_COL["a"], _COL["delta"]]
+_SIZE_COLS = [_COL["length"], _COL["width"]]
+_REPORT_COLS = [_COL[c] for c in _REPORT_COLUMNS]
+SCALAR_POSES = 8  # up to this many SUMO-driven vehicles, their poses converted one by one
 _NO_REPORT = (math.nan, math.nan, -1, *(math.nan,) * 5, 0, 0, 0, 0, *(math.nan,) * 6)
 
 __all__ = ["SafetyTally", "SimNode", "Tracked"]
@@ -249,11 +255,12 @@ class SimNode:
         w3 = time.perf_counter()
         steptrace.mark("s_got", k)
         self._write_back(states)
-        rows = self._record(k, t, ids, X, U, automated, changes, previous)
-        rows["lane"] = [view.vehicles[vid].lane for vid in ids]
+        numbers, strings = self._record(k, t, ids, X, U, automated, changes, previous)
+        strings["lane"] = [view.vehicles[vid].lane for vid in ids]
         safety = self._monitor(k, t, ids, X, automated)
         self.watch.spacing(k, t, safety.min_distance, safety.pair)
-        self.recorder.vehicles(rows)  # with the step row: an interrupted step leaves neither
+        # with the step row: an interrupted step leaves neither
+        self.recorder.vehicle_rows(numbers, strings)
         w4 = time.perf_counter()
         row: dict[str, Any] = {
             "step": k,
@@ -300,8 +307,10 @@ class SimNode:
         """Plant states ``X`` and inputs ``U`` of the vehicles ``ids``, their automated
         flags and their filter-fallback flags (:class:`cosim.bus.messages.World`).
 
-        The SUMO-driven vehicles' poses are converted in one array call (the frame
-        functions are elementwise: the same bits as one call per vehicle)."""
+        More than ``SCALAR_POSES`` SUMO-driven vehicles have their poses converted in
+        one array call (the frame functions are elementwise: the same bits as one call
+        per vehicle, tests/cosim/test_frames.py); fewer, one call each (cheaper than
+        the arrays' set-up)."""
         M = len(ids)
         X = np.zeros((M, 6))
         U = np.zeros((M, 2))
@@ -317,9 +326,21 @@ class SimNode:
                 fallback[i] = tr.state.filter.infeasible > 0
             else:
                 rows.append(i)
-        if rows:
+        if 0 < len(rows) <= SCALAR_POSES:
+            for i in rows:
+                sv, tr = view.vehicles[ids[i]], tracked[i]
+                x, y, psi = frames.sumo_pose_to_reference(
+                    sv.x_front, sv.y_front, sv.angle_deg, 0.5 * tr.length
+                )
+                omega = 0.0
+                if tr.psi_prev is not None:
+                    omega = float(frames.wrap_pi(psi - tr.psi_prev)) / self.dt
+                delta = math.atan(self.wheelbase * omega / sv.speed) if sv.speed > 0.5 else 0.0
+                X[i] = (x, y, psi, sv.speed, 0.0, omega)
+                U[i] = (sv.accel, delta)
+        elif rows:
             svs = [view.vehicles[ids[i]] for i in rows]
-            x, y, psi = frames.sumo_pose_to_reference(
+            xs, ys, psis = frames.sumo_pose_to_reference(
                 np.array([sv.x_front for sv in svs]),
                 np.array([sv.y_front for sv in svs]),
                 np.array([sv.angle_deg for sv in svs]),
@@ -327,18 +348,18 @@ class SimNode:
             )
             prev = np.array([tracked[i].psi_prev for i in rows], dtype=float)  # None: NaN
             seen = ~np.isnan(prev)
-            omega = np.zeros(len(rows))
+            omegas = np.zeros(len(rows))
             if seen.any():
-                omega[seen] = frames.wrap_pi(np.asarray(psi)[seen] - prev[seen]) / self.dt
-            speed = [sv.speed for sv in svs]
-            delta = [
+                omegas[seen] = frames.wrap_pi(np.asarray(psis)[seen] - prev[seen]) / self.dt
+            speeds = [sv.speed for sv in svs]
+            deltas = [
                 math.atan(self.wheelbase * w / v) if v > 0.5 else 0.0
-                for w, v in zip(omega.tolist(), speed, strict=True)
+                for w, v in zip(omegas.tolist(), speeds, strict=True)
             ]
-            X[rows, 0], X[rows, 1], X[rows, 2] = x, y, psi
-            X[rows, 3], X[rows, 5] = speed, omega
+            X[rows, 0], X[rows, 1], X[rows, 2] = xs, ys, psis
+            X[rows, 3], X[rows, 5] = speeds, omegas
             U[rows, 0] = [sv.accel for sv in svs]
-            U[rows, 1] = delta
+            U[rows, 1] = deltas
         for tr, p in zip(tracked, X[:, 2].tolist(), strict=True):
             tr.psi_prev = p
         return X, U, automated, fallback
@@ -631,29 +652,13 @@ class SimNode:
         automated: np.ndarray,
         changes: ZoneChanges,
         previous: dict[str, msg.VehicleState | None],
-    ) -> dict[str, Any]:
-        """Rows of step k (columns): the state at t and what its fleet reported with it
-        (step k-1). Numeric columns are arrays (the recorder's buffers take them as
-        they are), one matrix of the fleets' reports for every report column."""
+    ) -> tuple[np.ndarray, dict[str, list[str]]]:
+        """Rows of step k: the state at t and what its fleet reported with it (step
+        k-1), as one matrix of the numeric columns (:data:`VEHICLE_NUMBERS`) and the
+        string columns but ``lane`` (:meth:`cosim.report.recorder.Recorder.vehicle_rows`)."""
         n = len(ids)
         controlled = changes.controlled
         tracked = [self.vehicles[vid] for vid in ids]
-        cols: dict[str, Any] = {
-            "step": np.full(n, k, dtype=np.int32),
-            "t": np.full(n, t),
-            "id": ids,
-            "automated": automated,
-            "controlled": controlled,
-            "fleet": [tr.fleet if c else "" for tr, c in zip(tracked, controlled, strict=True)],
-            "movement": changes.movement,
-            "s": changes.s,
-            "a": U[:, 0],
-            "delta": U[:, 1],
-            "length": [tr.length for tr in tracked],
-            "width": [tr.width for tr in tracked],
-        }
-        for j, name in enumerate(("x", "y", "psi", "vx", "vy", "omega")):
-            cols[name] = X[:, j]
         rows: list[tuple[float, ...]] = []
         for vid in ids:
             prev = previous.get(vid)
@@ -671,10 +676,24 @@ class SimNode:
                 )  # fmt: skip
             else:
                 rows.append(_NO_REPORT)
-        report = np.array(rows, dtype=float).reshape(n, len(_REPORT_COLUMNS))  # one conversion
-        for j, name in enumerate(_REPORT_COLUMNS):
-            cols[name] = report[:, j]
-        return cols
+        numbers = np.empty((n, len(VEHICLE_NUMBERS)))
+        numbers[:, _COL["step"]] = k
+        numbers[:, _COL["t"]] = t
+        numbers[:, _COL["automated"]] = automated
+        numbers[:, _COL["controlled"]] = controlled
+        numbers[:, _COL["s"]] = changes.s
+        numbers[:, _STATE_COLS] = X
+        numbers[:, _INPUT_COLS] = U
+        numbers[:, _SIZE_COLS] = (
+            [(tr.length, tr.width) for tr in tracked] if n else np.empty((0, 2))
+        )
+        numbers[:, _REPORT_COLS] = np.array(rows, dtype=float).reshape(n, len(_REPORT_COLUMNS))
+        strings = {
+            "id": ids,
+            "fleet": [tr.fleet if c else "" for tr, c in zip(tracked, controlled, strict=True)],
+            "movement": list(changes.movement),
+        }
+        return numbers, strings
 
     def _monitor(
         self, k: int, t: float, ids: list[str], X: np.ndarray, automated: np.ndarray

@@ -112,6 +112,9 @@ class FakeRecorder:
     def vehicles(self, columns: dict[str, list[object]]) -> None:
         pass
 
+    def vehicle_rows(self, numbers: object, strings: object) -> None:
+        pass
+
     def step(self, row: dict[str, object]) -> None:
         self.steps.append(row)
 

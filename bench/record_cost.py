@@ -1,0 +1,177 @@
+"""The sim node's record and safety monitor per step, replayed from a recorded run.
+
+    python bench/record_cost.py RUN_DIR --tree BEFORE --tree AFTER [--repeat 5]
+
+Replays every step of ``RUN_DIR``'s vehicle table through each source tree's own
+``SimNode._record`` (the step's columns, with the fleets' reports of the step before
+as :class:`~cosim.bus.messages.VehicleState` messages), ``Recorder.vehicles`` and
+``Recorder.step`` (Parquet parts every 600 steps, and the last one at the end) and
+``SimNode._monitor`` (spacing and footprints), in a process of its own per tree and
+round, the trees one after the other for ``--repeat`` rounds. Printed: CPU
+microseconds per step of each part (the process's CPU time, far less sensitive than
+wall time to the other jobs of a shared machine), medians over the rounds, the ratio
+of each tree to the first, and whether the trees wrote the same vehicle table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from types import SimpleNamespace
+
+ROOT = Path(os.environ.get("RECORD_COST_TREE") or Path(__file__).resolve().parent.parent)
+sys.path.insert(0, str(ROOT))
+
+import numpy as np  # noqa: E402
+from record_equal import table_diffs  # noqa: E402
+
+from cosim.bus import messages as msg  # noqa: E402
+from cosim.report.recorder import Recorder, read_table  # noqa: E402
+from cosim.runtime.monitor import SafetyMonitor  # noqa: E402
+from cosim.runtime.sim_node import SimNode, Tracked  # noqa: E402
+
+D_MIN_M = 5.0
+
+
+def steps_of(run_dir: Path) -> list[dict]:
+    """Per step: what ``_record`` and ``_monitor`` are called with."""
+    v = read_table(run_dir, "vehicles").to_pydict()
+    step = np.asarray(v["step"])
+    bounds = np.flatnonzero(np.diff(step)) + 1
+    out = []
+    for rows in np.split(np.arange(step.size), bounds):
+        col = {name: [v[name][i] for i in rows] for name in v}
+        k, t = int(col["step"][0]), float(col["t"][0])
+        ids = col["id"]
+        X = np.array([col[c] for c in ("x", "y", "psi", "vx", "vy", "omega")], dtype=float).T
+        U = np.array([col["a"], col["delta"]], dtype=float).T
+        previous = {}
+        for i, vid in enumerate(ids):
+            known = (col["jerk"][i], col["steer_rate"][i], col["ref_x"][i], col["ref_y"][i])
+            if not np.isfinite(known).all():  # no report with this row
+                continue
+            previous[vid] = msg.VehicleState(
+                schema=msg.SCHEMA, run="replay", step=max(k - 1, 0), t=t, id=vid,
+                fleet=col["fleet"][i], X=X[i].tolist(), U=U[i].tolist(),
+                udot=[col["jerk"][i], col["steer_rate"][i]],
+                plan_revision=col["plan_revision"][i],
+                reference=[col["ref_x"][i], col["ref_y"][i]],
+                error=[col["err_pos"][i], col["err_lat"][i], col["err_lon"][i]],
+                filter=msg.FilterStats(
+                    active=col["cbf_active"][i], hold=col["cbf_hold"][i],
+                    infeasible=col["cbf_infeasible"][i], invalid=col["cbf_invalid"][i],
+                    intervention=col["cbf_intervention"][i], slack=col["cbf_slack"][i],
+                    barrier=col["cbf_barrier"][i], distance=col["cbf_distance"][i],
+                ),
+                nr_us=col["nr_us"][i], qp_us=col["qp_us"][i],
+            )  # fmt: skip
+        changes = SimpleNamespace(
+            controlled=tuple(col["controlled"]), movement=tuple(col["movement"]), s=tuple(col["s"])
+        )
+        tracked = {
+            vid: Tracked(vid, col["automated"][i], col["length"][i], col["width"][i], ())
+            for i, vid in enumerate(ids)
+        }
+        for i, vid in enumerate(ids):
+            tracked[vid].fleet = col["fleet"][i]
+        out.append(
+            dict(k=k, t=t, ids=ids, X=X, U=U, automated=np.array(col["automated"], dtype=bool),
+                 changes=changes, previous=previous, lane=col["lane"], tracked=tracked)
+        )  # fmt: skip
+    return out
+
+
+def replay(run_dir: Path, out: Path) -> dict:
+    steps = steps_of(run_dir)
+    recorder = Recorder(out)
+    node = SimpleNamespace(vehicles={}, recorder=recorder, monitor=SafetyMonitor(D_MIN_M))
+    record_s = monitor_s = 0.0
+    clock = time.process_time
+    for s in steps:
+        node.vehicles = s["tracked"]
+        k, t = s["k"], s["t"]
+        c0 = clock()
+        rows = SimNode._record(
+            node, k, t, s["ids"], s["X"], s["U"], s["automated"], s["changes"], s["previous"]
+        )  # type: ignore[arg-type]
+        if isinstance(rows, tuple):  # a tree with Recorder.vehicle_rows: (numbers, strings)
+            rows[1]["lane"] = s["lane"]
+        else:  # a tree whose _record gives the columns
+            rows["lane"] = s["lane"]
+        c1 = clock()
+        SimNode._monitor(node, k, t, s["ids"], s["X"], s["automated"])  # type: ignore[arg-type]
+        c2 = clock()
+        if isinstance(rows, tuple):
+            recorder.vehicle_rows(*rows)
+        else:
+            recorder.vehicles(rows)
+        recorder.step({"step": k, "t": t, "wall_ms": 0.0, "sumo_ms": 0.0, "wait_ms": 0.0,
+                       "vehicles": len(s["ids"]), "controlled": 0, "min_distance": 0.0,
+                       "min_pair": "", "overlaps": 0})  # fmt: skip
+        c3 = clock()
+        record_s += (c1 - c0) + (c3 - c2)
+        monitor_s += c2 - c1
+    c0 = clock()
+    recorder.close()
+    record_s += clock() - c0
+    n = len(steps)
+    return {"record_us": 1e6 * record_s / n, "monitor_us": 1e6 * monitor_s / n, "steps": n}
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("run_dir", type=Path)
+    p.add_argument("--tree", action="append", type=Path, help="source tree (repeatable)")
+    p.add_argument("--repeat", type=int, default=5)
+    p.add_argument("--inner", type=Path, help=argparse.SUPPRESS)
+    args = p.parse_args()
+    if args.inner:
+        print(json.dumps(replay(args.run_dir.resolve(), args.inner)))
+        return 0
+    trees = [t.resolve() for t in (args.tree or [ROOT])]
+    base = Path(tempfile.mkdtemp(prefix="record_cost_"))
+    load0 = os.getloadavg()[0]
+    res: dict[Path, list[dict]] = {t: [] for t in trees}
+    for r in range(args.repeat):
+        for i, tree in enumerate(trees):
+            env = {**os.environ, "RECORD_COST_TREE": str(tree), "PYTHONPATH": str(tree)}
+            cmd = [sys.executable, __file__, str(args.run_dir.resolve()), "--inner",
+                   str(base / f"r{r}-t{i}")]  # fmt: skip
+            done = subprocess.run(
+                cmd, check=False, cwd=tree, env=env, capture_output=True, text=True
+            )
+            if done.returncode != 0:
+                raise SystemExit(f"{tree}: the replay failed:\n{done.stderr[-2000:]}")
+            res[tree].append(json.loads(done.stdout.strip().splitlines()[-1]))
+    load1 = os.getloadavg()[0]
+    same = not any(
+        table_diffs(base / "r0-t0", base / f"r0-t{i}", "vehicles") for i in range(len(trees))
+    )  # every value, NaN equal to NaN (bench/record_equal.py)
+    print(
+        f"{args.run_dir}: {res[trees[0]][0]['steps']} steps, {args.repeat} rounds, load average "
+        f"{load0:.1f} -> {load1:.1f}; CPU us per step, median over rounds (rounds)"
+    )
+    print("| part | " + " | ".join(t.name for t in trees) + " | ratio to the first |")
+    print("|---|" + "---|" * len(trees) + "---|")
+    for part, key in (("record (`_record`, `Recorder.vehicles`, `.step`, `.close`)",
+                       "record_us"), ("safety monitor (`_monitor`)", "monitor_us")):  # fmt: skip
+        meds = [statistics.median(x[key] for x in res[t]) for t in trees]
+        cells = [
+            f"{m:.1f} ({', '.join(f'{x[key]:.0f}' for x in res[t])})"
+            for m, t in zip(meds, trees, strict=True)
+        ]
+        ratio = ", ".join(f"{m / meds[0]:.2f}" for m in meds[1:])
+        print(f"| {part} | " + " | ".join(cells) + f" | {ratio} |")
+    print(f"vehicle tables written by the trees: {'identical' if same else 'DIFFERENT'}")
+    return 0 if same else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
