@@ -8,9 +8,10 @@ as :class:`~cosim.bus.messages.VehicleState` messages), ``Recorder.vehicles`` an
 ``Recorder.step`` (Parquet parts every 600 steps, and the last one at the end) and
 ``SimNode._monitor`` (spacing and footprints), in a process of its own per tree and
 round, the trees one after the other for ``--repeat`` rounds. Printed: CPU
-microseconds per step of each part (the process's CPU time, far less sensitive than
-wall time to the other jobs of a shared machine), medians over the rounds, the ratio
-of each tree to the first, and whether the trees wrote the same vehicle table.
+microseconds per step of each part (the process's CPU time, less sensitive than wall
+time to the other jobs of a shared machine; the fastest of three passes over the
+steps in each process), medians over the rounds, the ratio of each tree to the first,
+and whether the trees wrote the same vehicle table.
 """
 
 from __future__ import annotations
@@ -88,8 +89,19 @@ def steps_of(run_dir: Path) -> list[dict]:
     return out
 
 
-def replay(run_dir: Path, out: Path) -> dict:
+def replay(run_dir: Path, out: Path, passes: int = 3) -> dict:
+    """The fastest of ``passes`` replays of every step (each into a fresh recorder; the
+    last one's record stays in ``out``): the least disturbed by other jobs."""
     steps = steps_of(run_dir)
+    best = [one_pass(steps, out / f"pass-{i}") for i in range(passes)]
+    return {
+        "record_us": min(b["record_us"] for b in best),
+        "monitor_us": min(b["monitor_us"] for b in best),
+        "steps": len(steps),
+    }
+
+
+def one_pass(steps: list[dict], out: Path) -> dict:
     recorder = Recorder(out)
     node = SimpleNamespace(vehicles={}, recorder=recorder, monitor=SafetyMonitor(D_MIN_M))
     record_s = monitor_s = 0.0
@@ -122,7 +134,7 @@ def replay(run_dir: Path, out: Path) -> dict:
     recorder.close()
     record_s += clock() - c0
     n = len(steps)
-    return {"record_us": 1e6 * record_s / n, "monitor_us": 1e6 * monitor_s / n, "steps": n}
+    return {"record_us": 1e6 * record_s / n, "monitor_us": 1e6 * monitor_s / n}
 
 
 def main() -> int:
@@ -152,7 +164,8 @@ def main() -> int:
             res[tree].append(json.loads(done.stdout.strip().splitlines()[-1]))
     load1 = os.getloadavg()[0]
     same = not any(
-        table_diffs(base / "r0-t0", base / f"r0-t{i}", "vehicles") for i in range(len(trees))
+        table_diffs(base / "r0-t0" / "pass-0", base / f"r0-t{i}" / "pass-0", "vehicles")
+        for i in range(len(trees))
     )  # every value, NaN equal to NaN (bench/record_equal.py)
     print(
         f"{args.run_dir}: {res[trees[0]][0]['steps']} steps, {args.repeat} rounds, load average "

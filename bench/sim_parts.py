@@ -80,6 +80,7 @@ PARTS: list[tuple[Any, ...]] = [
     ("record columns (`_record`)", SimNode, "_record"),
     ("safety monitor (`_monitor`)", SimNode, "_monitor"),
     ("recorder append (`Recorder.vehicles`)", Recorder, "vehicles"),
+    ("recorder append (`Recorder.vehicle_rows`, since 1ac7dcc)", Recorder, "vehicle_rows"),
     ("recorder step row and Parquet parts (`Recorder.step`)", Recorder, "step"),
     ("deadlock watchdog (`watch_for_deadlock`)", launcher, "watch_for_deadlock"),
 ]
@@ -103,6 +104,7 @@ SIM_OWN = (
     "record columns (`_record`)",
     "safety monitor (`_monitor`)",
     "recorder append (`Recorder.vehicles`)",
+    "recorder append (`Recorder.vehicle_rows`, since 1ac7dcc)",
     "recorder step row and Parquet parts (`Recorder.step`)",
     "deadlock watchdog (`watch_for_deadlock`)",
     "rest of the step",
@@ -131,6 +133,8 @@ def timed(label: str, fn: Callable[..., Any], within: str | None) -> Callable[..
 
 def install() -> None:
     for label, owner, attr, *within in PARTS:
+        if not hasattr(owner, attr):  # a tree without this part
+            continue
         setattr(owner, attr, timed(label, getattr(owner, attr), within[0] if within else None))
     step = SimNode.step
 
