@@ -12,6 +12,12 @@ microseconds per step of each part (the process's CPU time, less sensitive than 
 time to the other jobs of a shared machine; the fastest of three passes over the
 steps in each process), medians over the rounds, the ratio of each tree to the first,
 and whether the trees wrote the same vehicle table.
+
+``--alternate`` (with two trees) also replays both in this one process, the first
+tree's ``cosim/runtime/sim_node.py``, ``cosim/runtime/monitor.py`` and
+``cosim/report/recorder.py`` loaded beside this tree's under other module names, the
+trees alternating pass by pass (``--repeat`` passes each): the machine's load then
+falls on both alike. Printed: the fastest pass of each.
 """
 
 from __future__ import annotations
@@ -137,12 +143,47 @@ def one_pass(steps: list[dict], out: Path) -> dict:
     return {"record_us": 1e6 * record_s / n, "monitor_us": 1e6 * monitor_s / n}
 
 
+def load_as(name: str, path: Path):
+    """``path`` as module ``name`` (its imports of ``cosim`` resolve to this tree's)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(name, path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+def alternate(run_dir: Path, first: Path, passes: int, out: Path) -> None:
+    """Both trees in this process, pass by pass (module docstring)."""
+    global SimNode, Recorder, SafetyMonitor
+    mine = (SimNode, Recorder, SafetyMonitor)
+    old_sim = load_as("first_sim_node", first / "cosim/runtime/sim_node.py")
+    old_rec = load_as("first_recorder", first / "cosim/report/recorder.py")
+    old_mon = load_as("first_monitor", first / "cosim/runtime/monitor.py")
+    theirs = (old_sim.SimNode, old_rec.Recorder, old_mon.SafetyMonitor)
+    steps = steps_of(run_dir)
+    best: dict[str, list[dict]] = {"first": [], "this": []}
+    for i in range(passes):
+        for label, (sim, rec, mon) in (("first", theirs), ("this", mine)):
+            SimNode, Recorder, SafetyMonitor = sim, rec, mon
+            best[label].append(one_pass(steps, out / f"alt-{label}-{i}"))
+    SimNode, Recorder, SafetyMonitor = mine
+    print(f"in one process, alternating, {passes} passes each (fastest), CPU us per step:")
+    for key in ("record_us", "monitor_us"):
+        a = min(x[key] for x in best["first"])
+        b = min(x[key] for x in best["this"])
+        print(f"  {key[:-3]}: {first.name} {a:.1f}, this tree {b:.1f}, ratio {b / a:.2f}")
+
+
 def main() -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("run_dir", type=Path)
     p.add_argument("--tree", action="append", type=Path, help="source tree (repeatable)")
     p.add_argument("--repeat", type=int, default=5)
     p.add_argument("--inner", type=Path, help=argparse.SUPPRESS)
+    p.add_argument("--alternate", action="store_true", help="also both trees in one process")
     args = p.parse_args()
     if args.inner:
         print(json.dumps(replay(args.run_dir.resolve(), args.inner)))
@@ -183,6 +224,8 @@ def main() -> int:
         ratio = ", ".join(f"{m / meds[0]:.2f}" for m in meds[1:])
         print(f"| {part} | " + " | ".join(cells) + f" | {ratio} |")
     print(f"vehicle tables written by the trees: {'identical' if same else 'DIFFERENT'}")
+    if args.alternate and len(trees) == 2:
+        alternate(args.run_dir.resolve(), trees[0], args.repeat, base)
     return 0 if same else 1
 
 
