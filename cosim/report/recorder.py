@@ -10,12 +10,21 @@ Three tables, each a folder of Parquet parts under ``<run>/record/``:
 A part is written and closed every ``chunk_steps`` steps, so memory stays flat
 and a killed run leaves every completed part readable (the manifest says
 whether the run completed). Read a table with :func:`read_table`.
+
+The vehicle table, a row per vehicle and step, is buffered by step: the sim node
+hands over one float matrix of the step's numeric columns (:meth:`Recorder.vehicle_rows`)
+and its string columns as lists of the strings it has; the matrices are joined when
+a part is written, one array call for the part, then one Arrow array per column. A
+step thus costs a few array calls however many vehicles and columns it has, and no
+Python object per vehicle and value.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
+import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
@@ -121,6 +130,120 @@ class _Table:
             column.clear()
 
 
+_NUMPY = {
+    pa.int16(): np.int16,
+    pa.int32(): np.int32,
+    pa.float64(): np.float64,
+    pa.bool_(): np.bool_,
+}
+# the vehicle table's numeric columns, in schema order: the columns of the matrix
+# :meth:`Recorder.vehicle_rows` takes (ints and flags as exact floats)
+VEHICLE_NUMBERS = tuple(f.name for f in VEHICLE_SCHEMA if not pa.types.is_string(f.type))
+VEHICLE_STRINGS = tuple(f.name for f in VEHICLE_SCHEMA if pa.types.is_string(f.type))
+
+
+class _Columns:
+    """The vehicle table's pending rows (module docstring), as the steps handed them
+    over: a step's matrix of numbers and lists of strings, or a step's columns; joined
+    when a part is written (consecutive matrices in one array call)."""
+
+    def __init__(self, folder: Path, schema: pa.Schema) -> None:
+        self.folder = folder
+        self.schema = schema
+        for f in schema:
+            if not pa.types.is_string(f.type) and f.type not in _NUMPY:
+                raise ValueError(f"vehicle column {f.name}: type {f.type} is not supported")
+        self.numbers = tuple(f.name for f in schema if not pa.types.is_string(f.type))
+        self.strings = tuple(f.name for f in schema if pa.types.is_string(f.type))
+        # (matrix, strings) of a step, or (None, columns)
+        self.segments: list[
+            tuple[np.ndarray | None, Mapping[str, Sequence[object] | np.ndarray]]
+        ] = []
+        self.n = 0
+        self.parts = 0
+        self.rows = 0
+        folder.mkdir(parents=True, exist_ok=True)
+
+    def extend(self, columns: Mapping[str, Sequence[object] | np.ndarray]) -> None:
+        m = len(columns["step"])
+        for name in self.schema.names:
+            if len(columns[name]) != m:
+                raise ValueError(
+                    f"vehicle column {name} has {len(columns[name])} rows: expected {m}"
+                )
+        self.segments.append((None, {name: columns[name] for name in self.schema.names}))
+        self.n += m
+
+    def matrix(self, numbers: np.ndarray, strings: Mapping[str, Sequence[str]]) -> None:
+        m = numbers.shape[0]
+        if numbers.shape != (m, len(self.numbers)):
+            raise ValueError(
+                f"vehicle numbers of shape {numbers.shape}: expected ({m}, {len(self.numbers)})"
+                f" (one column per name of VEHICLE_NUMBERS)"
+            )
+        for name in self.strings:
+            if len(strings[name]) != m:
+                raise ValueError(
+                    f"vehicle column {name} has {len(strings[name])} rows: expected {m}"
+                )
+        self.segments.append((numbers, strings))
+        self.n += m
+
+    def pending(self) -> int:
+        return self.n
+
+    def _group(self, numbers: np.ndarray | None, group: list) -> dict[str, pa.Array]:
+        """One run of consecutive segments of one kind as an Arrow array per column."""
+        types = {f.name: f.type for f in self.schema}
+        out: dict[str, pa.Array] = {}
+        for name in self.strings:
+            out[name] = pa.array([v for seg in group for v in seg[name]], type=types[name])
+        if numbers is not None:  # matrices
+            for j, name in enumerate(self.numbers):
+                out[name] = pa.array(numbers[:, j].astype(_NUMPY[types[name]]), type=types[name])
+            return out
+        for name in self.numbers:  # columns: Arrow converts them as given (None: null)
+            values = [
+                v
+                for seg in group
+                for v in (seg[name].tolist() if isinstance(seg[name], np.ndarray) else seg[name])
+            ]
+            out[name] = pa.array(values, type=types[name])
+        return out
+
+    def flush(self) -> None:
+        n = self.n
+        if n == 0:
+            return
+        pieces: list[dict[str, pa.Array]] = []
+        i = 0
+        while i < len(self.segments):
+            j = i
+            kind = self.segments[i][0] is None
+            while j < len(self.segments) and (self.segments[j][0] is None) == kind:
+                j += 1
+            run = self.segments[i:j]
+            if kind:
+                pieces.append(self._group(None, [seg for _, seg in run]))
+            else:
+                block = np.concatenate([m for m, _ in run])  # type: ignore[misc]
+                pieces.append(self._group(block, [seg for _, seg in run]))
+            i = j
+        arrays = [
+            pieces[0][f.name] if len(pieces) == 1 else pa.concat_arrays([p[f.name] for p in pieces])
+            for f in self.schema
+        ]
+        table = pa.Table.from_arrays(arrays, schema=self.schema)
+        path = self.folder / f"part-{self.parts:05d}.parquet"
+        tmp = path.with_suffix(".tmp")
+        pq.write_table(table, tmp, compression="zstd")
+        tmp.replace(path)  # a part is either complete or absent
+        self.parts += 1
+        self.rows += n
+        self.n = 0
+        self.segments.clear()
+
+
 class Recorder:
     """Streams the three tables of a run.
 
@@ -134,23 +257,39 @@ class Recorder:
     def __init__(self, run_dir: Path, chunk_steps: int = 600) -> None:
         self.dir = Path(run_dir) / "record"
         self.chunk_steps = int(chunk_steps)
-        self.tables = {name: _Table(self.dir / name, schema) for name, schema in TABLES.items()}
+        self._vehicles = _Columns(self.dir / "vehicles", VEHICLE_SCHEMA)
+        self._steps = _Table(self.dir / "steps", STEP_SCHEMA)
+        self._events = _Table(self.dir / "events", EVENT_SCHEMA)
+        self.tables: dict[str, _Table | _Columns] = {
+            "vehicles": self._vehicles,
+            "steps": self._steps,
+            "events": self._events,
+        }
         self._steps_since_flush = 0
 
-    def vehicles(self, columns: dict[str, list]) -> None:
-        """Append vehicle rows (column lists of equal length)."""
-        self.tables["vehicles"].extend(columns)
+    def vehicles(self, columns: Mapping[str, Sequence[object] | np.ndarray]) -> None:
+        """Append vehicle rows: every column of :data:`VEHICLE_SCHEMA`, each a sequence
+        or array of the same length (converted when the next part is written, as Arrow
+        converts Python values: None is a null)."""
+        self._vehicles.extend(columns)
+
+    def vehicle_rows(self, numbers: np.ndarray, strings: Mapping[str, Sequence[str]]) -> None:
+        """Append one step's vehicle rows: ``numbers`` (rows x :data:`VEHICLE_NUMBERS`,
+        float64; ints and flags as exact floats) and each string column of
+        :data:`VEHICLE_STRINGS`. Kept as given until the next part is written: the
+        caller does not modify them after."""
+        self._vehicles.matrix(numbers, strings)
 
     def step(self, row: dict) -> None:
         """Append the step row; flushes a part every ``chunk_steps`` steps."""
-        self.tables["steps"].append(row)
+        self._steps.append(row)
         self._steps_since_flush += 1
         if self._steps_since_flush >= self.chunk_steps:
             self.flush()
 
     def event(self, step: int, t: float, vehicle: str, kind: str, detail: str = "") -> None:
         """Append one event."""
-        self.tables["events"].append(
+        self._events.append(
             {"step": step, "t": t, "vehicle": vehicle, "kind": kind, "detail": detail}
         )
 
