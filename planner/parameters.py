@@ -103,6 +103,12 @@ class PlannerParams:
     lateral_accel_max : float
         Lateral acceleration bound [m/s^2] that caps the crossing speed
         ``sqrt(lateral_accel_max / max |kappa|)``.
+    yaw_rate_max : float
+        Yaw rate bound [rad/s] that caps the crossing speed ``yaw_rate_max / max |kappa|``
+        as well (the tight turns; 0 = no cap). On the shipped four-way networks it holds
+        the right turns (radius about 9.7 m), whose heading sweeps across the opposing
+        approach, to the speed at which the safety filter's opposing-cone rows do not
+        brake them mid-turn (docs/efficiency.md, "What the delay at 1000 veh/h is made of").
     exit_accel : float
         Acceleration [m/s^2] from the crossing speed back to the exit lane's speed.
     lateral_margin : float
@@ -171,6 +177,7 @@ class PlannerParams:
     a_min: float = -3.0
     a_max: float = 2.0
     lateral_accel_max: float = 2.5
+    yaw_rate_max: float = 0.0
     exit_accel: float = 1.5
     lateral_margin: float = 0.4
     vehicle_length: float = 4.8
@@ -212,6 +219,7 @@ class PlannerParams:
             "commit_margin",
             "update_budget",
             "platoon_gap",
+            "yaw_rate_max",
         }
         for item in fields(self):
             if item.name in ("policy", "insertion_room", "barrier", "platoon_size", "phase_size"):

@@ -5,8 +5,9 @@ the smooth path's arc length, the junction entry/exit and the conflict intervals
 in smooth arc length, the crossing speed and the exit speed.
 
 Crossing speed (ours): ``v_c = min(v_max, junction lane speed limit,
-sqrt(lateral_accel_max / max |kappa|))`` with ``kappa`` taken over the junction part
-of the smooth path; the exit speed is ``min(v_max, outgoing lane speed limit)``.
+sqrt(lateral_accel_max / max |kappa|), yaw_rate_max / max |kappa|)`` with ``kappa``
+taken over the junction part of the smooth path (no yaw-rate term when
+``yaw_rate_max`` is 0); the exit speed is ``min(v_max, outgoing lane speed limit)``.
 """
 
 from __future__ import annotations
@@ -175,6 +176,8 @@ def _build_route(
     entry, exit_ = convert(movement.junction_entry), convert(movement.junction_exit)
     kappa = path.max_abs_curvature(entry - params.smoothing_length, exit_ + params.smoothing_length)
     v_curve = math.sqrt(params.lateral_accel_max / kappa) if kappa > 1e-9 else math.inf
+    if params.yaw_rate_max > 0.0 and kappa > 1e-9:
+        v_curve = min(v_curve, params.yaw_rate_max / kappa)
     v_cross = min(params.v_max, movement.junction_speed, v_curve)
     v_exit = min(params.v_max, movement.outgoing.speed)
     conflicts = {}
