@@ -41,6 +41,7 @@ from planner.errors import TrajectoryError
 from planner.validation import require_finite, require_non_negative, require_positive
 
 BOUND_TOL = 1e-6  # numerical slack on bound checks [m/s], [m/s^2]
+TIME_TOL = 1e-9  # s: a ramp-cruise-ramp this close to the requested duration meets it
 RAMP_FRACTIONS = (0.25, 0.5, 1.0)
 CRAWL_SPEED = 1.0  # m/s: below this cruise speed the stop-and-wait profile is preferred
 # m/s: a start speed at or below this counts as at rest, because a stopped plant reports
@@ -320,7 +321,12 @@ def _trapezoid(
     cruises = distance - d1s - d3s
     valid = cruises >= -1e-9
     totals = t1s + t3s + np.maximum(cruises, 0.0) / grid
+    # within TIME_TOL of the duration counts as a root: the scheduler's first candidate
+    # is the earliest arrival itself, and ``t_a - t`` recomputed from the clock can come
+    # out an ulp short of this total (no bracket, a 0.5 s retry for nobody in the way;
+    # test_speed_profile.py::test_the_earliest_arrival_is_feasible_at_any_clock)
     sign = totals - duration
+    sign[np.abs(sign) <= TIME_TOL] = 0.0
     brackets = np.flatnonzero(valid[:-1] & valid[1:] & (sign[:-1] * sign[1:] <= 0.0))
     for k in brackets:
         left = (float(totals[k]),)

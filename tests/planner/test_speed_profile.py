@@ -165,3 +165,27 @@ def test_position_at_equals_position_bit_for_bit():
             assert profile.position_at(t) == float(profile.position(t)), (t, pieces)
             checked += 1
     assert checked > 10_000
+
+
+@pytest.mark.parametrize("v1", [4.93, 6.22, 8.43])  # four_way's turn speeds, old and new
+def test_the_earliest_arrival_is_feasible_at_any_clock(v1):
+    """The scheduler's first candidate is ``t + earliest_arrival``, planned from ``t`` with
+    the duration ``t_a - t`` recomputed from the clock. That came out an ulp short of the
+    ramp-cruise-ramp's total for some clock values, no bracket was found, the candidate was
+    infeasible and the vehicle was planned 0.5 s later (the retry step) with nobody else
+    in the junction: 162 of 360 lone right turns on four_way (t in 0, 5, ..., 595 s,
+    three start positions), 64 of 360 left turns; a lone right turn in the
+    co-simulation lost 0.5 s more than another of the same movement. Fails if the
+    fallback's bracket search goes back to an exact sign change."""
+    distance = 225.0
+    duration = earliest_arrival(distance, BOUNDS.v_max, v1, BOUNDS)
+    late = 0
+    for t0 in np.arange(0.0, 600.0, 0.7):
+        t1 = float(t0) + duration
+        result = plan_profile(float(t0), 3.0, BOUNDS.v_max, t1, 3.0 + distance, v1, BOUNDS)
+        late += result.status == ProfileStatus.INFEASIBLE
+        if result.status != ProfileStatus.INFEASIBLE:
+            s, v, _ = result.profile.evaluate(np.array([t1]))
+            assert s[0] == pytest.approx(3.0 + distance, abs=POSITION_TOL_M)
+            assert v[0] == pytest.approx(v1, abs=SPEED_TOL_MPS)
+    assert late == 0
