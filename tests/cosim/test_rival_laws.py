@@ -39,8 +39,11 @@ from tracker.params import BicycleParams, InputLimits, Law, TrackerParams
 from tracker.rival_laws import RIVAL_LAWS, rival_law
 
 SEAM_TOL_M = 1e-9  # NR through the batch seam vs the fused step (same maths, other calls)
-RUN_S = "20"  # simulated seconds of the short four_way runs (7 automated vehicles)
-# free-flow tracking of the rivals in the first 20 s of four_way: about 2 mm RMS seen
+# simulated seconds of the short four_way runs: the first turns slow for the junction by
+# then. With the faster turns of issue 18 nobody slowed before 20 s, every vehicle drove
+# straight at constant speed and a rival law moved them exactly as the NR did
+RUN_S = "25"
+# tracking of the rivals in the first 25 s of four_way (straight, the first turns slowing)
 RIVAL_RMS_MAX_M = 0.05
 # a rival law must move the vehicles differently from the NR default (it is in use)
 DIFFERENT_FROM_NR_M = 1e-6
