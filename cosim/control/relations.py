@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from cosim.control import pair_kernel
+from cosim.control import pair_kernel, rule_kernel
 from cosim.safety.lanes import LaneRelations
 from cosim.safety.rule import Branch, RuleParams, Vehicle, paths_ahead, relate, relate_pairs
 
@@ -502,9 +502,10 @@ def beside_rows(
     ``tests/cosim/test_pair_kernel.py``).
 
     Left in Python: each row's lane and (lane, movement) index (one dictionary look-up
-    per row), the bound of a pair of keys not met before, and the pairs whose paths may
-    come within the corridor, related exactly (:func:`cosim.safety.rule.relate`: the
-    rule's geometry, in the safety room, on each vehicle's paths ahead).
+    per row) and the bound of a pair of keys not met before. The pairs whose paths may
+    come within the corridor are related exactly, in one compiled call
+    (:func:`_exact_beside`: :func:`cosim.control.rule_kernel.relate_arrays`, the rule's
+    :func:`cosim.safety.rule.relate` operation for operation).
     """
     M = X.shape[0]
     if M == 0:
@@ -552,24 +553,45 @@ def beside_rows(
     )  # fmt: skip
     keep = ~exact
     if exact.any():
-        vehicles: dict[int, Vehicle] = {}
-        paths: dict[int, list[Branch] | None] = {}
-
-        def vehicle(r: int) -> Vehicle:
-            v = vehicles.get(r)
-            if v is None:
-                v = Vehicle(
-                    lanes[r], movements[r], float(X[r, 0]), float(X[r, 1]), float(X[r, 2]),
-                    float(X[r, 3]), float(sizes[r, 0]), float(sizes[r, 1]),
-                )  # fmt: skip
-                vehicles[r] = v
-                paths[r] = paths_ahead(rule.lanes, v, p.look_ahead)
-            return v
-
-        for i in np.flatnonzero(exact).tolist():
-            e, j = int(pairs[i, 1]), int(pairs[i, 2])
-            rel = relate(rule.lanes, vehicle(e), vehicle(j), p, (paths[e], paths[j]))
-            keep[i] = rel.kind == "beside"
+        keep[exact] = _exact_beside(rule, pairs[exact, 1:3], X, lanes, movements, sizes, lane_ix)
     if not keep.any():
         return np.zeros((0, N_COLUMNS))
     return rows[keep]
+
+
+def _tables(rule: PairRule) -> rule_kernel.RuleTables:
+    found = rule._keys.get("tables")
+    if found is None:
+        found = rule._keys["tables"] = rule_kernel.RuleTables.of(rule.lanes)
+    return found
+
+
+def _exact_beside(
+    rule: PairRule,
+    pairs: np.ndarray,
+    X: np.ndarray,
+    lanes: list[str],
+    movements: list[str],
+    sizes: np.ndarray,
+    lane_ix: np.ndarray,
+) -> np.ndarray:
+    """Whether the rule relates each snapshot pair ``(e, j)`` of ``pairs`` (n, 2) beside,
+    all in one compiled call (each row's paths ahead once)."""
+    rows, inverse = np.unique(pairs, return_inverse=True)
+    tables = _tables(rule)
+    route, rlen = rule_kernel.routes_of(tables, [(lanes[r], movements[r]) for r in rows.tolist()])
+    X4 = np.empty((rows.shape[0], 4))
+    X4[:, :3] = X[rows, :3]
+    X4[:, 3] = sizes[rows, 1]
+
+    def vehicle(i: int) -> Vehicle:
+        r = int(rows[i])
+        return Vehicle(
+            lanes[r], movements[r], float(X[r, 0]), float(X[r, 1]), float(X[r, 2]),
+            float(X[r, 3]), float(sizes[r, 0]), float(sizes[r, 1]),
+        )  # fmt: skip
+
+    kinds, _, _ = rule_kernel.relate_arrays(
+        tables, X4, lane_ix[rows], route, rlen, inverse.reshape(-1, 2), rule.params, vehicle
+    )
+    return kinds == rule_kernel.BESIDE

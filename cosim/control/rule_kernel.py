@@ -64,7 +64,7 @@ class RuleTables:
         infos = list(lanes.lanes.values())
         L = len(infos)
         N = max(info.shape.shape[0] for info in infos)
-        K = max(1, max(len(info.next) for info in infos))
+        K = max([1] + [len(info.next) for info in infos])
         shape = np.empty((L, N, 2))
         cum = np.empty((L, N))
         npts = np.empty(L, dtype=np.int64)
@@ -399,7 +399,7 @@ def _near(qx, qy, x, y, threshold):
     n = x.shape[0]
     k = qx.shape[0]
     if n < 2:
-        for i in range(k):
+        for i in range(k):  # noqa: SIM110 (no generators in numba)
             if np.hypot(qx[i] - x[0], qy[i] - y[0]) < threshold:
                 return True
         return False
