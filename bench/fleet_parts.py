@@ -15,7 +15,9 @@ about a microsecond per call):
 * ``rest_heading``: path headings of references at rest (``Fleet._rest_heading``);
 * ``hold_ahead``: :func:`cosim.control.fleet.hold_reference_ahead`;
 * ``pair_rows``: the relation rule's beside table (``beside_rows`` as the fleet calls it),
-  and inside it ``relate`` (the pairs related exactly, in Python), ``lane_offsets``;
+  and inside it ``relate`` (the pairs related exactly: on a tree with
+  ``relations._exact_beside`` that one compiled call, the pairs' paths ahead included;
+  before it each pair's ``relate`` in Python, the paths not counted), ``lane_offsets``;
 * ``compiled``: the fused step's compiled call (every substep's NR, filter, plant);
 * ``error``: the tracking error (:func:`cosim.control.fleet.tracking_error`);
 * ``other``: the rest of ``Fleet.step`` (sorting ids, stacking states into arrays, the
@@ -103,7 +105,10 @@ def profile(path: Path, passes: int, clock_name: str = "cpu") -> dict:
     fleet_mod.hold_reference_ahead = timed("hold_ahead", fleet_mod.hold_reference_ahead)
     fleet_mod.tracking_error = timed("error", fleet_mod.tracking_error)
     fleet_mod.beside_rows = timed("pair_rows", fleet_mod.beside_rows)
-    relations.relate = timed("relate", relations.relate)
+    if hasattr(relations, "_exact_beside"):  # one compiled call, paths ahead included
+        relations._exact_beside = timed("relate", relations._exact_beside)
+    else:
+        relations.relate = timed("relate", relations.relate)
     relations._lane_offsets = timed("lane_offsets", relations._lane_offsets)
     fused = fleet_mod.fused_substeps
     fleet_mod.fused_substeps = lambda: timed("compiled", fused())

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cosim.control import relations
+from cosim.control import rule_kernel
 from cosim.control.relations import PairRule, beside_rows, beside_rows_reference
 from cosim.safety.rule import RuleParams
 from cosim.sumo.junction import lane_relations
@@ -87,14 +87,14 @@ def fleet(rng: np.random.Generator, n: int):
 
 def test_the_fast_table_equals_the_reference_bit_for_bit_on_random_fleets(monkeypatch):
     rule = PairRule(LANES, RuleParams(), margin=MARGIN_M, braking_decel=4.0)
-    calls = {"exact": 0}
-    exact = relations.relate
+    calls = {"exact": 0}  # pairs related exactly (compiled: rule_kernel.relate_arrays)
+    exact = rule_kernel.relate_arrays
 
     def counted(*args, **kwargs):
-        calls["exact"] += 1
+        calls["exact"] += int(args[5].shape[0])
         return exact(*args, **kwargs)
 
-    monkeypatch.setattr(relations, "relate", counted)
+    monkeypatch.setattr(rule_kernel, "relate_arrays", counted)
     rng = np.random.default_rng(16)
     rows = skipped = 0
     for _ in range(FLEETS):
