@@ -36,6 +36,11 @@ __all__ = ["KINDS", "RuleTables", "relate_arrays", "relate_many", "relations_of"
 FOLLOWING, CROSSING, BESIDE, UNCLASSIFIED = 0, 1, 2, 3
 KINDS = ("following", "crossing", "beside", "unclassified")
 TAU = 2.0 * math.pi  # math.tau
+# m: _near skips a (point, segment) whose boxes are farther apart than the threshold plus
+# this; the distances it would compute are within 1e-12 m of the true ones at the
+# network's coordinates, so no verdict of the reference is skipped
+PRUNE_SLACK = 1e-6
+CHUNK = 8  # points per box in _near
 
 
 @dataclass(frozen=True)
@@ -410,18 +415,42 @@ def _near(qx, qy, x, y, threshold):
         loy = y[i] if y[i] < loy else loy
         hiy = y[i] if y[i] > hiy else hiy
     lox, hix, loy, hiy = lox - threshold, hix + threshold, loy - threshold, hiy + threshold
+    inside = np.empty(k, dtype=np.bool_)
     for p in range(k):
         px, py = qx[p], qy[p]
-        if not (px >= lox and px <= hix and py >= loy and py <= hiy):
-            continue
-        for i in range(n - 1):
-            gx = x[i + 1] - x[i]
-            gy = y[i + 1] - y[i]
-            sq = gx * gx + gy * gy
-            sq = sq if sq >= 1e-12 else 1e-12
-            u = _clip01(((px - x[i]) * gx + (py - y[i]) * gy) / sq)
-            if np.hypot(x[i] + u * gx - px, y[i] + u * gy - py) < threshold:
-                return True
+        inside[p] = px >= lox and px <= hix and py >= loy and py <= hiy
+    # the points in runs of CHUNK, each run's box: a segment's box is tested against the
+    # runs' first
+    nc = (k + CHUNK - 1) // CHUNK
+    box = np.empty((nc, 4))
+    for c in range(nc):
+        bx0, bx1, by0, by1 = np.inf, -np.inf, np.inf, -np.inf
+        for p in range(c * CHUNK, min(k, (c + 1) * CHUNK)):
+            if inside[p]:
+                bx0, bx1 = min(bx0, qx[p]), max(bx1, qx[p])
+                by0, by1 = min(by0, qy[p]), max(by1, qy[p])
+        box[c, 0], box[c, 1], box[c, 2], box[c, 3] = bx0, bx1, by0, by1
+    reach = threshold + PRUNE_SLACK
+    for i in range(n - 1):
+        # a point outside the segment's box grown by threshold + PRUNE_SLACK is farther
+        # than that from it: its computed distance is not below the threshold
+        x0, x1 = (x[i], x[i + 1]) if x[i] <= x[i + 1] else (x[i + 1], x[i])
+        y0, y1 = (y[i], y[i + 1]) if y[i] <= y[i + 1] else (y[i + 1], y[i])
+        x0, x1, y0, y1 = x0 - reach, x1 + reach, y0 - reach, y1 + reach
+        gx = x[i + 1] - x[i]
+        gy = y[i + 1] - y[i]
+        sq = gx * gx + gy * gy
+        sq = sq if sq >= 1e-12 else 1e-12
+        for c in range(nc):
+            if box[c, 1] < x0 or box[c, 0] > x1 or box[c, 3] < y0 or box[c, 2] > y1:
+                continue
+            for p in range(c * CHUNK, min(k, (c + 1) * CHUNK)):
+                px, py = qx[p], qy[p]
+                if not inside[p] or px < x0 or px > x1 or py < y0 or py > y1:
+                    continue
+                u = _clip01(((px - x[i]) * gx + (py - y[i]) * gy) / sq)
+                if np.hypot(x[i] + u * gx - px, y[i] + u * gy - py) < threshold:
+                    return True
     return False
 
 

@@ -128,32 +128,36 @@ def _moves(a: Vehicle, b: Vehicle) -> dict:
     }
 
 
-def _boundary_pairs(rng: np.random.Generator, want: int):
+def _boundary_pairs(rng: np.random.Generator, each: int):
     """Pairs exactly at a threshold of the reference: one vehicle moved sideways (the
     corridor and crossing distances), turned (the heading tolerance), moved along (the
     look-ahead, the projections), or widened (the corridor's width), by bisection to
-    adjacent floats of the parameter."""
+    adjacent floats of the parameter; at least ``each`` pairs of every move."""
     found: list[tuple[str, Vehicle, Vehicle]] = []
-    tries = 0
-    while len(found) < want and tries < 40 * want:
-        tries += 1
-        vs = vehicles_of(*fleet(rng, 2))
-        a, b = vs
+    by_move: Counter[str] = Counter()
+    for _ in range(400):
+        if len(by_move) == 4 and min(by_move.values()) >= each:
+            break
+        a, b = vehicles_of(*fleet(rng, 2))
         if a.lane == b.lane:
             continue
-        moves = _moves(a, b)
-        for name, (make, lo, hi) in moves.items():
+        if rng.random() < 0.7:  # b near a: the corridor and crossing tests decide
+            b = b._replace(x=a.x + rng.uniform(-5.0, 5.0), y=a.y + rng.uniform(-5.0, 5.0))
+        for name, (make, lo, hi) in _moves(a, b).items():
+            if by_move[name] >= each:
+                continue
             hit = _bisect(make, lo, hi)
             if hit is not None:
                 for t in (*hit, np.nextafter(hit[0], -np.inf), np.nextafter(hit[1], np.inf)):
                     found.append((name, *make(float(t))))
+                    by_move[name] += 1
     return found
 
 
 def test_pairs_at_each_threshold_relate_as_the_reference():
-    cases = _boundary_pairs(np.random.default_rng(11), 60)
+    cases = _boundary_pairs(np.random.default_rng(11), 12)
     by_move = Counter(name for name, _, _ in cases)
-    assert min(by_move[m] for m in ("sideways", "turned", "along", "wider")) >= 8, by_move
+    assert min(by_move[m] for m in ("sideways", "turned", "along", "wider")) >= 12, by_move
     vs = [u for _, a, b in cases for u in (a, b)]
     pairs = [(2 * i, 2 * i + 1) for i in range(len(cases))]
     ref, got = reference(vs, pairs), compiled(vs, pairs)
