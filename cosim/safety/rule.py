@@ -27,6 +27,14 @@ Responsibility for an episode: :mod:`cosim.safety.responsibility`. The safety fi
 relates each fleet's pairs with the same functions (:func:`relate_pairs`, called by
 :mod:`cosim.control.relations`): following and crossing pairs get its spacing row,
 beside pairs its lateral-clearance row (docs/safety_filter.md).
+
+The fleet relates the pairs its lane bound cannot settle with a compiled copy of
+:func:`relate` and :func:`paths_ahead` (:mod:`cosim.control.rule_kernel`, one call per
+step; numba belongs to the control room): a change to the geometry here must be made
+there too, and ``tests/cosim/test_rule_kernel.py`` fails until it is. Its only
+trigonometry is ``math.atan2`` of segment directions, which numba's ``math.atan2`` gives
+bit for bit (numpy's vectorised ``np.arctan2`` would not: it differs in the last bit on
+about 3 % of arguments on this machine).
 """
 
 from __future__ import annotations
