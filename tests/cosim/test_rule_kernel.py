@@ -12,6 +12,7 @@ fleet step by part"); a cache keyed on both vehicles' exact state had no hits.
 from __future__ import annotations
 
 import math
+import re
 import subprocess
 import sys
 from collections import Counter
@@ -28,6 +29,7 @@ PARAMS = RuleParams()
 TABLES = RuleTables.of(LANES)
 FLEETS = 40
 MIN_OF_EACH = 200  # the random pairs must give every kind this often
+MIN_RUN_PAIRS = 10_000  # 60 s of mixed or dense traffic: 14830 and 34241 pairs measured
 
 
 def vehicles_of(X: np.ndarray, lanes: list[str], moves: list[str], sizes: np.ndarray):
@@ -181,4 +183,7 @@ def test_every_pair_of_a_recorded_run_relates_as_the_reference(scenario, tmp_pat
         cwd=ROOT, capture_output=True, text=True, timeout=3600, check=False,
     )  # fmt: skip
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
-    assert "mismatches 0" in proc.stdout
+    found = re.search(r"(\d+) pairs \((.*)\), mismatches (\d+)", proc.stdout)
+    assert found is not None, proc.stdout
+    assert int(found.group(1)) >= MIN_RUN_PAIRS and int(found.group(3)) == 0, proc.stdout
+    assert "'following'" in found.group(2) and "'crossing'" in found.group(2)
