@@ -88,6 +88,11 @@ class PlannerParams:
     phase_window : float
         ``phase`` only: longest time [s] from a group's first expected entry to a
         member's expected entry (a group joined later is closed: no starvation).
+    phase_margin : float
+        ``phase`` only: distance [m] on top of the braking distance ``v^2 / (2 |a_min|)``
+        within which a vehicle is no longer passed by a newcomer placed ahead of it: when
+        that close to the entry or to its plan's first stop (behind its leader), a
+        re-plan would ask more braking than it has.
     clearance_time : float
         Time margin [s] between one vehicle leaving a conflict area and a conflicting
         vehicle entering it.
@@ -164,6 +169,7 @@ class PlannerParams:
     platoon_gap: float = 2.0
     phase_size: int = 8
     phase_window: float = 10.0
+    phase_margin: float = 20.0
     clearance_time: float = 0.6
     headway_time: float = 1.5
     standstill_gap: float = 2.5
@@ -212,6 +218,7 @@ class PlannerParams:
             "commit_margin",
             "update_budget",
             "platoon_gap",
+            "phase_margin",
         }
         for item in fields(self):
             if item.name in ("policy", "insertion_room", "barrier", "platoon_size", "phase_size"):

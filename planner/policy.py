@@ -44,8 +44,13 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Protocol
 
+import numpy as np
+
 from planner.errors import ParameterError
 from planner.parameters import POLICIES
+
+STOP_SAMPLE = 0.5  # s: grid on which a plan's first stop is looked for (phase)
+STOP_SPEED = 0.5  # m/s: a planned speed this low is a stop (as the scheduler's stop limit)
 
 if TYPE_CHECKING:
     from planner.parameters import PlannerParams
@@ -58,12 +63,16 @@ class Arrangement:
     """The serving order of one update.
 
     ``items``: open plans (to be re-checked) and newcomers' states (to be scheduled), in
-    the order the scheduler handles them; ``replan``: ids of open plans to schedule again
-    whatever their check says (a vehicle was placed ahead of them).
+    the order the scheduler handles them; ``replan``: ids of open plans that get every
+    check of a new candidate (spacing and barrier too), a vehicle was placed ahead of them;
+    ``recheck_behind``: every open plan handled after a plan (re-)scheduled in this update
+    gets those checks too (an order that is not the arrival order lets a vehicle be
+    re-planned ahead of plans that were made against its old plan).
     """
 
     items: tuple[Plan | VehicleState, ...]
     replan: frozenset[str] = field(default_factory=frozenset)
+    recheck_behind: bool = False
 
 
 @dataclass(frozen=True)
@@ -241,6 +250,7 @@ class PhasePolicy:
     def __init__(self, params: PlannerParams) -> None:
         self.size = params.phase_size
         self.window = params.phase_window
+        self.margin = params.phase_margin
         self._phases: list[_Phase] = []
         self._phase_of: dict[str, _Phase] = {}
         self._next = 0
@@ -279,6 +289,12 @@ class PhasePolicy:
         for vid, plan in context.plans.items():
             lane = context.routes[plan.movement_id].movement.incoming.id
             lanes.setdefault(lane, []).append((known[vid], vid))
+        # nobody is placed ahead of a vehicle that can no longer give up its slot within
+        # its braking limits: re-planned, it would get a best effort the filter must brake
+        protected = max(
+            (rank(p.vehicle_id) for p in open_plans if newcomers and self._protected(context, p)),
+            default=-1,
+        )
         for state in newcomers:
             vid = state.vehicle_id
             route = context.routes[state.movement_id]
@@ -288,8 +304,9 @@ class PhasePolicy:
             # against leaders only
             floor = max(
                 (rank(v) for lane in approach for sv, v in lanes.get(lane, ()) if sv > s),
-                default=-1,
+                default=protected,
             )
+            floor = max(floor, protected)
             expected = (
                 context.t
                 + max(route.entry - context.params.reference_to_front - s, 0.0) / route.v_cross
@@ -322,7 +339,29 @@ class PhasePolicy:
                     replan.add(item.vehicle_id)
             sequence.insert(position, state)
             lanes.setdefault(route.movement.incoming.id, []).append((s, vid))
-        return Arrangement(items=tuple(sequence), replan=frozenset(replan))
+        return Arrangement(items=tuple(sequence), replan=frozenset(replan), recheck_behind=True)
+
+    def _protected(self, context: Context, plan: Plan) -> bool:
+        """Whether ``plan``'s vehicle is within braking distance + ``phase_margin`` of the
+        point its plan stops at or enters the junction, whichever comes first."""
+        params = context.params
+        route = context.routes[plan.movement_id]
+        s = context.smooth[plan.vehicle_id]
+        end = route.entry - params.reference_to_front
+        profile = plan.trajectory.profile
+        t = context.t
+        _, speed, _ = profile.evaluate(np.array([t]))
+        v = max(float(speed[0]), 0.0)
+        reach = v * v / (2.0 * -params.a_min) + self.margin
+        if end - s <= reach:
+            return True
+        if plan.arrival_time > t:
+            times = np.arange(t, plan.arrival_time, STOP_SAMPLE)
+            positions, speeds, _ = profile.evaluate(times)
+            stopped = np.flatnonzero(speeds <= STOP_SPEED)
+            if stopped.size and positions[stopped[0]] - s <= reach:
+                return True
+        return False
 
 
 def make_policy(params: PlannerParams) -> Policy:

@@ -535,7 +535,7 @@ class CrossingPlanner:
                 )
                 red = self._red(plan.movement_id, t, plan.arrival_time)
                 due = not is_allowed(plan.arrival_time, lower, intervals + red)
-            if not due and vid in arrangement.replan:
+            if not due and (vid in arrangement.replan or (arrangement.recheck_behind and changed)):
                 due = not self._still_clear(t, plan, smooth[vid], reservations)
             if due and out_of_budget():
                 hold = self._hold(
