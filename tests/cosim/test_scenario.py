@@ -175,6 +175,7 @@ def test_resolved_covers_every_key_of_the_file() -> None:
         "planner.update_budget",
         "planner.phase_size",
         "planner.phase_window",
+        "planner.phase_margin",
         "cbf.lateral_kappa",
         *(f"safety.{k}" for k in SAFETY_DEFAULTS),
     }

@@ -36,6 +36,8 @@ from tests.planner.test_policy import (  # noqa: F401  (fixtures)
     geometry,
 )
 
+CHECK_LEAD_S = 0.5  # s: plans this close to their entry are left out of the audit
+
 THROUGH_E = "E2C_0>C2W_0"
 RIGHT_W = "W2C_0>C2S_0"
 LEFT_W = "W2C_1>C2N_1"
@@ -156,3 +158,56 @@ def test_phase_is_selectable_in_scenario_toml():
     scenario = load_scenario("four_way_dense", {"planner.policy": "phase", "planner.phase_size": 5})
     assert scenario.planner.policy == "phase"
     assert scenario.planner.phase_size == 5
+
+
+def test_phase_does_not_pass_a_vehicle_that_cannot_give_up_its_slot(phase):
+    """With B within its braking distance + ``phase_margin`` of its entry when O0 is seen
+    (a margin of 100 m: B is ~90 m out at 13.89 m/s), O0 is not placed ahead of B and B
+    keeps its first plan: a re-plan there would need more braking than it has (the
+    co-simulation's story: docs/efficiency.md, "The phase policy")."""
+    planner = _fresh(phase, phase_margin=100.0)
+    route = planner.routes[THROUGH_N]
+    assert route.entry - planner.params.reference_to_front - 140.0 < 100.0 + V_MAX**2 / 6.0
+    arrival = _case(planner)
+    assert arrival["L"] < arrival["B"] < arrival["O0"], arrival
+    assert planner.plans["B"].revision == 0
+
+
+def _inconsistent(planner: CrossingPlanner, t: float) -> list[str]:
+    """Plans with an approach left that fail the spacing or barrier check against every
+    other current plan (as perfect tracking has them at ``t``)."""
+    plans = planner.plans
+    smooth = {vid: float(p.trajectory.arc_length(t)) for vid, p in plans.items()}
+    slots = {vid: planner._slot(p, smooth[vid]) for vid, p in plans.items()}
+    bad = []
+    for vid, plan in plans.items():
+        if plan.arrival_time <= t + CHECK_LEAD_S:
+            continue
+        others = [slot for other, slot in slots.items() if other != vid]
+        if not planner._still_clear(t, plan, smooth[vid], others):
+            bad.append(vid)
+    return bad
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(arrivals=arrivals)
+def test_phase_plans_agree_with_each_other_after_every_update(phase, arrivals):
+    """After every update each plan passes the spacing and barrier checks against every
+    other plan, not only against those it was scheduled after: a vehicle re-planned ahead
+    of open plans made against its old plan has them re-checked (``recheck_behind``).
+    Without it the shipped four_way_dense's planner-alone replay had 17 such plans in
+    300 s, and the co-simulation's filter met them as infeasible steps."""
+    planner = _fresh(phase)
+    found: list[tuple[float, list[str]]] = []
+    update = planner.update
+
+    def audited(t, automated, human=()):
+        result = update(t, automated, human)
+        bad = _inconsistent(planner, t)
+        if bad:
+            found.append((t, bad))
+        return result
+
+    planner.update = audited  # type: ignore[method-assign]
+    _simulate(planner, arrivals)
+    assert not found, found
