@@ -36,6 +36,14 @@ commit rule): a committed plan is never moved.
     of groups opened before its own (new groups go to the end), each at most
     ``phase_size`` vehicles, joined within ``phase_window`` s of the group's first entry.
     Open plans a newcomer is placed ahead of are scheduled again, as with ``platoon``.
+    Two rules keep the re-ordering inside what the vehicles and the safety filter can do:
+    no newcomer is placed ahead of an open plan whose vehicle is within its braking
+    distance + ``phase_margin`` of its entry or of its plan's first stop (re-planned there
+    it would need more braking than ``a_min``: a best effort the filter must brake), and
+    every open plan served after a plan (re-)scheduled in the same update gets the full
+    check of a new candidate (``Arrangement.recheck_behind``: it was made against the old
+    plan, and the conflict areas alone let a crossing pair closer than the filter's
+    barrier).
 """
 
 from __future__ import annotations

@@ -9,6 +9,8 @@ O; the phase policy serves O with L, then B.
 
 from __future__ import annotations
 
+import logging
+
 import pytest
 from hypothesis import HealthCheck, given, settings
 
@@ -17,6 +19,7 @@ from planner.errors import ParameterError
 from planner.parameters import PlannerParams
 from planner.policy import PhasePolicy
 from planner.scheduler import CrossingPlanner, VehicleState
+from planner.scheduler import logger as scheduler_logger
 from tests.planner.test_planned_spacing import (
     D_MIN_M,
     SPACING_TOL_M,
@@ -195,19 +198,42 @@ def test_phase_plans_agree_with_each_other_after_every_update(phase, arrivals):
     """After every update each plan passes the spacing and barrier checks against every
     other plan, not only against those it was scheduled after: a vehicle re-planned ahead
     of open plans made against its old plan has them re-checked (``recheck_behind``).
-    Without it the shipped four_way_dense's planner-alone replay had 17 such plans in
-    300 s, and the co-simulation's filter met them as infeasible steps."""
+    Best efforts (no feasible slot: they ignore the checks by design, and are logged) are
+    left out."""
     planner = _fresh(phase)
     found: list[tuple[float, list[str]]] = []
     update = planner.update
+    best_effort: set[tuple[str, int]] = set()  # plans that ignore the checks by design
+    logged: list[str] = []
+
+    class _Log(logging.Handler):
+        def emit(self, record: logging.LogRecord) -> None:
+            if "best effort" in record.getMessage():
+                logged.append(str(record.args[0]))  # type: ignore[index]
 
     def audited(t, automated, human=()):
+        logged.clear()
         result = update(t, automated, human)
-        bad = _inconsistent(planner, t)
+        best_effort.update(
+            (p.vehicle_id, p.revision) for p in result.plans if p.vehicle_id in logged
+        )
+        bad = [
+            v
+            for v in _inconsistent(planner, t)
+            if (v, planner.plans[v].revision) not in best_effort
+        ]
         if bad:
             found.append((t, bad))
         return result
 
+    handler = _Log()
+    scheduler_logger.addHandler(handler)
+    level = scheduler_logger.level
+    scheduler_logger.setLevel(logging.INFO)
     planner.update = audited  # type: ignore[method-assign]
-    _simulate(planner, arrivals)
+    try:
+        _simulate(planner, arrivals)
+    finally:
+        scheduler_logger.removeHandler(handler)
+        scheduler_logger.setLevel(level)
     assert not found, found
