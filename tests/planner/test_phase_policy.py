@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import logging
 
+import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 
@@ -18,8 +19,9 @@ from cosim.scenario.loader import load_scenario
 from planner.errors import ParameterError
 from planner.parameters import PlannerParams
 from planner.policy import PhasePolicy
-from planner.scheduler import CrossingPlanner, VehicleState
+from planner.scheduler import SPACING_SAMPLE, CrossingPlanner, VehicleState, _Crossers
 from planner.scheduler import logger as scheduler_logger
+from planner.speed_profile import SpeedProfile
 from tests.planner.test_planned_spacing import (
     D_MIN_M,
     SPACING_TOL_M,
@@ -176,10 +178,11 @@ def test_phase_does_not_pass_a_vehicle_that_cannot_give_up_its_slot(phase):
     assert planner.plans["B"].revision == 0
 
 
-def _inconsistent(planner: CrossingPlanner, t: float) -> list[str]:
+def _inconsistent(planner: CrossingPlanner, t: float, skip: set[str]) -> list[str]:
     """Plans with an approach left that fail the spacing or barrier check against every
-    other current plan (as perfect tracking has them at ``t``)."""
-    plans = planner.plans
+    other current plan (as perfect tracking has them at ``t``); the plans of ``skip`` are
+    neither checked nor checked against."""
+    plans = {vid: plan for vid, plan in planner.plans.items() if vid not in skip}
     smooth = {vid: float(p.trajectory.arc_length(t)) for vid, p in plans.items()}
     slots = {vid: planner._slot(p, smooth[vid]) for vid, p in plans.items()}
     bad = []
@@ -187,7 +190,21 @@ def _inconsistent(planner: CrossingPlanner, t: float) -> list[str]:
         if plan.arrival_time <= t + CHECK_LEAD_S:
             continue
         others = [slot for other, slot in slots.items() if other != vid]
-        if not planner._still_clear(t, plan, smooth[vid], others):
+        profile = plan.trajectory.profile
+        k = int(np.searchsorted(profile.breaks, plan.arrival_time - 1e-9))
+        approach = SpeedProfile(profile.breaks[: k + 1], profile.coefficients[:, :k])
+        route = planner.routes[plan.movement_id]
+        # the spacing grid t + k SPACING_SAMPLE ends one sample past the arrival, where the
+        # approach is extrapolated and the leader may be on another movement: kept short of
+        # it, since this grid is not the one the plan was checked on
+        spacing = planner._spacing_ok(
+            route, smooth[vid], approach, others, t, plan.arrival_time - SPACING_SAMPLE
+        )
+        crossers = _Crossers(planner, route, others, t)
+        barrier = planner._barrier_ok(
+            t, route, plan.arrival_time, plan.crossing_speed, approach, crossers
+        )
+        if not (spacing and barrier):
             bad.append(vid)
     return bad
 
@@ -199,7 +216,7 @@ def test_phase_plans_agree_with_each_other_after_every_update(phase, arrivals):
     other plan, not only against those it was scheduled after: a vehicle re-planned ahead
     of open plans made against its old plan has them re-checked (``recheck_behind``).
     Best efforts (no feasible slot: they ignore the checks by design, and are logged) are
-    left out."""
+    left out, and so are the checks against them."""
     planner = _fresh(phase)
     found: list[tuple[float, list[str]]] = []
     update = planner.update
@@ -217,11 +234,8 @@ def test_phase_plans_agree_with_each_other_after_every_update(phase, arrivals):
         best_effort.update(
             (p.vehicle_id, p.revision) for p in result.plans if p.vehicle_id in logged
         )
-        bad = [
-            v
-            for v in _inconsistent(planner, t)
-            if (v, planner.plans[v].revision) not in best_effort
-        ]
+        skip = {v for v, p in planner.plans.items() if (v, p.revision) in best_effort}
+        bad = _inconsistent(planner, t, skip)
         if bad:
             found.append((t, bad))
         return result
