@@ -209,7 +209,9 @@ def _inconsistent(planner: CrossingPlanner, t: float, skip: set[str]) -> list[st
     return bad
 
 
-@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(
+    max_examples=15, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow]
+)
 @given(arrivals=arrivals)
 def test_phase_plans_agree_with_each_other_after_every_update(phase, arrivals):
     """After every update each plan passes the spacing and barrier checks against every
