@@ -573,7 +573,7 @@ class CrossingPlanner:
                 due = not self._recheck(
                     t, plan, smooth[vid], checks, sources, windows, verdicts, counts
                 )
-            if not due and vid in arrangement.replan:
+            if not due and (vid in arrangement.replan or (arrangement.recheck_behind and changed)):
                 due = not self._still_clear(t, plan, smooth[vid], reservations)
             if due and out_of_budget():
                 hold = self._hold(

@@ -9,6 +9,9 @@ O; the phase policy serves O with L, then B.
 
 from __future__ import annotations
 
+import logging
+
+import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 
@@ -16,7 +19,9 @@ from cosim.scenario.loader import load_scenario
 from planner.errors import ParameterError
 from planner.parameters import PlannerParams
 from planner.policy import PhasePolicy
-from planner.scheduler import CrossingPlanner, VehicleState
+from planner.scheduler import SPACING_SAMPLE, CrossingPlanner, VehicleState, _Crossers
+from planner.scheduler import logger as scheduler_logger
+from planner.speed_profile import SpeedProfile
 from tests.planner.test_planned_spacing import (
     D_MIN_M,
     SPACING_TOL_M,
@@ -35,6 +40,8 @@ from tests.planner.test_policy import (  # noqa: F401  (fixtures)
     built,
     geometry,
 )
+
+CHECK_LEAD_S = 0.5  # s: plans this close to their entry are left out of the audit
 
 THROUGH_E = "E2C_0>C2W_0"
 RIGHT_W = "W2C_0>C2S_0"
@@ -156,3 +163,93 @@ def test_phase_is_selectable_in_scenario_toml():
     scenario = load_scenario("four_way_dense", {"planner.policy": "phase", "planner.phase_size": 5})
     assert scenario.planner.policy == "phase"
     assert scenario.planner.phase_size == 5
+
+
+def test_phase_does_not_pass_a_vehicle_that_cannot_give_up_its_slot(phase):
+    """With B within its braking distance + ``phase_margin`` of its entry when O0 is seen
+    (a margin of 100 m: B is ~90 m out at 13.89 m/s), O0 is not placed ahead of B and B
+    keeps its first plan: a re-plan there would need more braking than it has (the
+    co-simulation's story: docs/efficiency.md, "The phase policy")."""
+    planner = _fresh(phase, phase_margin=100.0)
+    route = planner.routes[THROUGH_N]
+    assert route.entry - planner.params.reference_to_front - 140.0 < 100.0 + V_MAX**2 / 6.0
+    arrival = _case(planner)
+    assert arrival["L"] < arrival["B"] < arrival["O0"], arrival
+    assert planner.plans["B"].revision == 0
+
+
+def _inconsistent(planner: CrossingPlanner, t: float, skip: set[str]) -> list[str]:
+    """Plans with an approach left that fail the spacing or barrier check against every
+    other current plan (as perfect tracking has them at ``t``); the plans of ``skip`` are
+    neither checked nor checked against."""
+    plans = {vid: plan for vid, plan in planner.plans.items() if vid not in skip}
+    smooth = {vid: float(p.trajectory.arc_length(t)) for vid, p in plans.items()}
+    slots = {vid: planner._slot(p, smooth[vid]) for vid, p in plans.items()}
+    bad = []
+    for vid, plan in plans.items():
+        if plan.arrival_time <= t + CHECK_LEAD_S:
+            continue
+        others = [slot for other, slot in slots.items() if other != vid]
+        profile = plan.trajectory.profile
+        k = int(np.searchsorted(profile.breaks, plan.arrival_time - 1e-9))
+        approach = SpeedProfile(profile.breaks[: k + 1], profile.coefficients[:, :k])
+        route = planner.routes[plan.movement_id]
+        # the spacing grid t + k SPACING_SAMPLE ends one sample past the arrival, where the
+        # approach is extrapolated and the leader may be on another movement: kept short of
+        # it, since this grid is not the one the plan was checked on
+        spacing = planner._spacing_ok(
+            route, smooth[vid], approach, others, t, plan.arrival_time - SPACING_SAMPLE
+        )
+        crossers = _Crossers(planner, route, others, t)
+        barrier = planner._barrier_ok(
+            t, route, plan.arrival_time, plan.crossing_speed, approach, crossers
+        )
+        if not (spacing and barrier):
+            bad.append(vid)
+    return bad
+
+
+@settings(
+    max_examples=15, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow]
+)
+@given(arrivals=arrivals)
+def test_phase_plans_agree_with_each_other_after_every_update(phase, arrivals):
+    """After every update each plan passes the spacing and barrier checks against every
+    other plan, not only against those it was scheduled after: a vehicle re-planned ahead
+    of open plans made against its old plan has them re-checked (``recheck_behind``).
+    Best efforts (no feasible slot: they ignore the checks by design, and are logged) are
+    left out, and so are the checks against them."""
+    planner = _fresh(phase)
+    found: list[tuple[float, list[str]]] = []
+    update = planner.update
+    best_effort: set[tuple[str, int]] = set()  # plans that ignore the checks by design
+    logged: list[str] = []
+
+    class _Log(logging.Handler):
+        def emit(self, record: logging.LogRecord) -> None:
+            if "best effort" in record.getMessage():
+                logged.append(str(record.args[0]))  # type: ignore[index]
+
+    def audited(t, automated, human=()):
+        logged.clear()
+        result = update(t, automated, human)
+        best_effort.update(
+            (p.vehicle_id, p.revision) for p in result.plans if p.vehicle_id in logged
+        )
+        skip = {v for v, p in planner.plans.items() if (v, p.revision) in best_effort}
+        bad = _inconsistent(planner, t, skip)
+        if bad:
+            found.append((t, bad))
+        return result
+
+    handler = _Log()
+    scheduler_logger.addHandler(handler)
+    level = scheduler_logger.level
+    scheduler_logger.setLevel(logging.INFO)
+    planner.update = audited  # type: ignore[method-assign]
+    try:
+        _simulate(planner, arrivals)
+    finally:
+        scheduler_logger.removeHandler(handler)
+        scheduler_logger.setLevel(level)
+    assert not found, found
