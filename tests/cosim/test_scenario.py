@@ -7,7 +7,7 @@ import json
 import re
 import shutil
 import tomllib
-from dataclasses import fields
+from dataclasses import fields, replace
 from pathlib import Path
 
 import pytest
@@ -182,15 +182,29 @@ def test_resolved_covers_every_key_of_the_file() -> None:
     assert scenario.resolved()["safety"] == SAFETY_DEFAULTS
 
 
+# The four_way family's faster turns, measured on that network only (docs/efficiency.md,
+# "What the delay at 1000 veh/h is made of"); a user's network keeps the slower defaults:
+# on the skewed four-way they made vehicles that cannot steer its corners run wide into
+# SUMO collisions (tests/cosim/test_your_network.py).
+FOUR_WAY_TUNED = {
+    "planner.lateral_accel_max": (2.5, 5.5),
+    "planner.yaw_rate_max": (0.0, 0.64),
+    "planner.exit_accel": (1.5, 2.0),
+}
+
+
 def test_defaults_are_the_shipped_values() -> None:
-    """defaults.toml holds four_way's values: a file with only the folder's keys equals it."""
+    """defaults.toml holds four_way's values but for its tuned turns: a file with only the
+    folder's keys and those equals it."""
     with (SCENARIO_ROOT / "four_way" / "scenario.toml").open("rb") as handle:
         document = tomllib.load(handle)
     minimal = {k: document[k] for k in ("name", "description")}
     shipped = load_scenario("four_way").resolved()
     defaults = flatten(default_document())
     for key, value in flatten(shipped).items():
-        if key in defaults:
+        if key in FOUR_WAY_TUNED:
+            assert (defaults[key], value) == FOUR_WAY_TUNED[key], key
+        elif key in defaults:
             assert defaults[key] == value, key
     assert minimal  # name and description are not defaulted to the shipped ones
 
@@ -264,7 +278,9 @@ def test_missing_scenario_toml_takes_every_default(tmp_path: Path) -> None:
     assert scenario.name == "four_way"  # the folder's name
     assert scenario.files.sumocfg == folder.resolve() / "four_way.sumocfg"
     assert scenario.control_zone == shipped.control_zone  # junction C found in the network
-    assert scenario.cbf == shipped.cbf and scenario.planner == shipped.planner
+    tuned = {key.split(".")[1]: pair[1] for key, pair in FOUR_WAY_TUNED.items()}
+    assert scenario.cbf == shipped.cbf
+    assert replace(scenario.planner, **tuned) == shipped.planner
     assert "files.net" in scenario.defaulted and "control_zone.junction" in scenario.defaulted
 
 
