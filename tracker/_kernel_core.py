@@ -17,6 +17,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from tracker import _numba_cache
 from tracker.params import (
     L_AMAX,
     L_AMIN,
@@ -44,6 +45,8 @@ from tracker.params import (
     T_STEER_TAU,
     T_STEP,
 )
+
+_numba_cache.install()  # before any kernel loads: cached loads skip numba's full set-up
 
 LAW_BASIC, LAW_COMPENSATED, LAW_STATIC = 0, 1, 2
 # Structural non-zeros of A (16) and B (3), in the order written by _fj.
