@@ -15,6 +15,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.lib.stride_tricks import sliding_window_view
 
 from planner.geometry import JunctionGeometry, Movement, point_segment_distances, polyline_lengths
 from planner.parameters import PlannerParams
@@ -71,22 +72,55 @@ class MovementRoute:
         return float(np.interp(s_raw, self.raw_s, self.smooth_s))
 
 
+RAW_STEP_M = 0.5  # spacing of the raw arc lengths of the table
+DENSE_STEP_M = 0.05  # sampling of the smooth path the nearest point is taken from
+WINDOW_M = 10.0  # the nearest point is looked for this far either side along the path
+# a candidate's squared distance is within this factor of the row's smallest: far more
+# than the rounding of the squares, so the nearest point by np.hypot is among them
+CANDIDATE_FACTOR = 1.0 + 1e-9
+
+
 def _raw_to_smooth(movement: Movement, path: SmoothPath) -> tuple[np.ndarray, np.ndarray]:
+    """Matching arc lengths (raw lane shape every 0.5 m, smooth path): each raw point's
+    nearest dense sample of the path within +-10 m of its own arc length, by ``np.hypot``,
+    the first of equals; made non-decreasing.
+
+    All raw points at once: the squared distances to their windows select the candidates
+    (sample indices outside the path count as infinitely far), and ``np.hypot`` decides
+    among those, so the table is the per-point loop's bit for bit
+    (``tests/planner/test_routes_table.py``) at a fraction of its ``np.hypot`` calls.
+    """
     polyline = movement.polyline()
     cumulative = polyline_lengths(polyline)
-    raw = np.arange(0.0, cumulative[-1], 0.5)
+    raw = np.arange(0.0, cumulative[-1], RAW_STEP_M)
     raw = np.append(raw, cumulative[-1])
     points = np.column_stack([np.interp(raw, cumulative, polyline[:, k]) for k in range(2)])
-    dense = np.arange(0.0, path.length + 0.05, 0.05)
+    dense = np.arange(0.0, path.length + DENSE_STEP_M, DENSE_STEP_M)
     dense_points = path.point(dense)
-    smooth = np.empty_like(raw)
-    window = round(10.0 / 0.05)
-    for k, (s_raw, point) in enumerate(zip(raw, points, strict=True)):
-        centre = round(s_raw / 0.05)
-        low, high = max(0, centre - window), min(dense.size, centre + window + 1)
-        distance = np.hypot(*(dense_points[low:high] - point).T)
-        smooth[k] = dense[low + int(np.argmin(distance))]
-    return raw, np.maximum.accumulate(smooth)
+    window = round(WINDOW_M / DENSE_STEP_M)
+    width = 2 * window + 1
+    centre = np.rint(raw / DENSE_STEP_M).astype(np.int64)  # round(): half to even, as rint
+    if centre[-1] - window >= dense.size:
+        raise ValueError(
+            f"movement {movement.id}: its lane shape ({cumulative[-1]:.1f} m) is longer than "
+            f"its smooth path ({path.length:.1f} m) by more than {WINDOW_M:g} m"
+        )
+    left = np.full(window, np.inf)
+    right = np.full(window + max(0, int(centre[-1]) - dense.size + 1), np.inf)
+    squared = np.zeros((raw.size, width))
+    for k in range(2):
+        padded = np.concatenate([left, dense_points[:, k], right])
+        rows = sliding_window_view(padded, width)[centre]  # a copy: rows of the windows
+        rows -= points[:, k, None]
+        rows *= rows
+        squared += rows
+    bound = squared.min(axis=1) * CANDIDATE_FACTOR
+    row, column = np.nonzero(squared <= bound[:, None])
+    index = centre[row] - window + column
+    distance = np.hypot(*(dense_points[index] - points[row]).T)
+    order = np.lexsort((column, distance, row))  # per row: nearest, then the first of equals
+    first = order[np.r_[True, row[order][1:] != row[order][:-1]]]
+    return raw, np.maximum.accumulate(dense[index[first]])
 
 
 def _separation(lane_a, lane_b) -> float:
