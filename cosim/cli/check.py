@@ -45,9 +45,10 @@ def run(args: argparse.Namespace) -> ExitCode:
         for line in str(exc).splitlines():
             print(f"cosim check: error: {line}", file=sys.stderr)
         return ExitCode.BAD_INPUT
-    from cosim.runtime.preflight import errors_of, preflight  # SUMO's tools: only to check
+    from cosim.cli.preflight_cache import fresh_preflight  # SUMO's tools: only to check
+    from cosim.runtime.preflight import errors_of
 
-    findings = preflight(scenario)
+    findings = fresh_preflight(scenario)  # always checked afresh; a clean result kept for run
     for finding in findings:
         print(f"cosim check: {finding}", file=sys.stderr)
     files = scenario.files

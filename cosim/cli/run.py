@@ -202,12 +202,13 @@ def run(args: argparse.Namespace) -> ExitCode:
     demand = parse_demand(args.demand) if args.demand is not None else None
     if demand is not None:
         check_demand(scenario, demand)
-    from cosim.runtime.preflight import errors_of, preflight  # SUMO's tools: only to run
+    from cosim.cli.preflight_cache import cached_preflight  # SUMO's tools: only to run
+    from cosim.sumo.checks import ERROR
 
-    findings = preflight(scenario)  # before anything is written (cosim check)
+    findings = cached_preflight(scenario)  # before anything is written (cosim check)
     for finding in findings:
         print(f"cosim run: {finding}", file=sys.stderr)
-    if errors_of(findings):
+    if any(f.severity == ERROR for f in findings):
         return ExitCode.BAD_INPUT
     name = args.run_name or run_name()
     out = args.out or DEFAULT_OUT / f"{scenario.name}-{name}"
