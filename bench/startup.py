@@ -1,7 +1,11 @@
 """Start-up of ``cosim run``: wall seconds from the process's spawn to its first SUMO step.
 
 Measured in one run of this script, each start in its own process, warm caches (an
-untimed start of each tree first: Python's bytecode and numba's kernels on disk):
+untimed start of each tree first: Python's bytecode, numba's kernels and, where the tree
+has one, the preflight's cache on disk). ``PYTHONDONTWRITEBYTECODE`` is removed from the
+starts' environment: with it set, every start compiles the tree's sources again, which
+is not a warm cache (about 100 modules of the tree compiled again). The preflight's cache is a
+folder of this run (``COSIM_CACHE_DIR``), not the user's:
 
 * ``to first step``: from just before the spawn to the sim's ``s_start`` mark of step 0
   (``COSIM_TRACE``, :mod:`cosim.bus.steptrace`: ``CLOCK_MONOTONIC``, the clock of this
@@ -11,9 +15,12 @@ untimed start of each tree first: Python's bytecode and numba's kernels on disk)
   steps (the CLI with the ``run`` parser, the launcher, the preflight), wall seconds.
 
 ``--baseline DIR|COMMIT`` runs another tree side by side (each repeat: baseline, then
-this tree), medians and ratios printed.
+this tree), medians and ratios printed; ``--parts`` adds this tree with its preflight
+cache off, and with numba's cache loads as numba does them (its full refresh), in the
+same repeats.
 
-    python bench/startup.py [--scenario four_way] [--repeat 5] [--baseline COMMIT] [--json]
+    python bench/startup.py [--scenario four_way] [--repeat 5] [--baseline COMMIT] [--parts]
+        [--json]
 """
 
 from __future__ import annotations
@@ -41,15 +48,31 @@ try:
     build("run")
 except TypeError:  # a tree whose parser takes no argument builds every subcommand
     build()
-import cosim.runtime.launcher, cosim.runtime.preflight
+import cosim.runtime.launcher
+try:  # what cosim run imports for its checks: the cache's module, else the preflight
+    import cosim.cli.preflight_cache, cosim.sumo.checks
+except ImportError:
+    import cosim.runtime.preflight
 print(time.perf_counter() - t0)
 """
 
 
-def first_step(root: Path, scenario: str, out: Path) -> float:
+PART_PREFLIGHT = "preflight cache off"  # COSIM_PREFLIGHT_CACHE=0
+PART_NUMBA = "numba's full refresh"  # TRACKER_NUMBA_FULL_REFRESH=1: its load as before
+
+
+def environment(root: Path, **extra: str) -> dict[str, str]:
+    """The starts' environment: ``root`` on the path, bytecode written (module docstring)."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    return dict(env, PYTHONPATH=str(root), **extra)
+
+
+def first_step(
+    root: Path, scenario: str, out: Path, cache: Path, extra: dict[str, str] | None = None
+) -> float:
     """Seconds from the spawn of ``cosim run`` (tree ``root``) to its first SUMO step."""
     trace = out / "trace"
-    env = dict(os.environ, PYTHONPATH=str(root), COSIM_TRACE=str(trace))
+    env = environment(root, COSIM_TRACE=str(trace), COSIM_CACHE_DIR=str(cache), **(extra or {}))
     t0 = time.monotonic_ns()
     subprocess.run(
         [sys.executable, "-m", "cosim", "run", scenario, "--until", "0.5", "--out",
@@ -65,7 +88,7 @@ def first_step(root: Path, scenario: str, out: Path) -> float:
 
 
 def imports(root: Path) -> float:
-    env = dict(os.environ, PYTHONPATH=str(root))
+    env = environment(root)
     out = subprocess.run(
         [sys.executable, "-c", IMPORTS], cwd=root, env=env, check=True, capture_output=True,
         text=True,
@@ -79,20 +102,29 @@ def main() -> int:
     p.add_argument("--repeat", type=int, default=5)
     p.add_argument("--baseline", default=None, help="a folder, or a commit of this repository")
     p.add_argument("--json", action="store_true")
+    p.add_argument(
+        "--parts",
+        action="store_true",
+        help=f"also this tree with one start-up change undone: {PART_PREFLIGHT}; {PART_NUMBA}",
+    )
     args = p.parse_args()
-    trees = {"this tree": ROOT}
+    trees: dict[str, tuple[Path, dict[str, str]]] = {"this tree": (ROOT, {})}
     if args.baseline is not None:
-        trees = {"baseline": baseline_tree(args.baseline), "this tree": ROOT}
+        trees = {"baseline": (baseline_tree(args.baseline), {}), **trees}
+    if args.parts:
+        trees[f"this tree, {PART_PREFLIGHT}"] = (ROOT, {"COSIM_PREFLIGHT_CACHE": "0"})
+        trees[f"this tree, {PART_NUMBA}"] = (ROOT, {"TRACKER_NUMBA_FULL_REFRESH": "1"})
     tmp = Path(tempfile.mkdtemp(prefix="cosim_startup_"))
     print(f"load average at start: {os.getloadavg()}")
-    for t, root in enumerate(trees.values()):  # untimed: bytecode and kernel caches
-        first_step(root, args.scenario, tmp / f"warm-{t}")
+    cache = tmp / "cache"
+    for t, (root, extra) in enumerate(trees.values()):  # untimed: bytecode, kernels, preflight
+        first_step(root, args.scenario, tmp / f"warm-{t}", cache, extra)
         imports(root)
     steps: dict[str, list[float]] = {k: [] for k in trees}
     imp: dict[str, list[float]] = {k: [] for k in trees}
     for r in range(args.repeat):
-        for t, (label, root) in enumerate(trees.items()):
-            steps[label].append(first_step(root, args.scenario, tmp / f"{t}-{r}"))
+        for t, (label, (root, extra)) in enumerate(trees.items()):
+            steps[label].append(first_step(root, args.scenario, tmp / f"{t}-{r}", cache, extra))
             imp[label].append(imports(root))
     result = {}
     for label in trees:
