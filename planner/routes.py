@@ -15,7 +15,6 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from numpy.lib.stride_tricks import sliding_window_view
 
 from planner.geometry import JunctionGeometry, Movement, point_segment_distances, polyline_lengths
 from planner.parameters import PlannerParams
@@ -75,6 +74,9 @@ class MovementRoute:
 RAW_STEP_M = 0.5  # spacing of the raw arc lengths of the table
 DENSE_STEP_M = 0.05  # sampling of the smooth path the nearest point is taken from
 WINDOW_M = 10.0  # the nearest point is looked for this far either side along the path
+BLOCK = 20  # samples per block of the pruning (1 m of path)
+# slack of the pruning's bounds [m]: far more than the rounding of a few hypot calls
+PRUNE_SLACK_M = 1e-6
 # a candidate's squared distance is within this factor of the row's smallest: far more
 # than the rounding of the squares, so the nearest point by np.hypot is among them
 CANDIDATE_FACTOR = 1.0 + 1e-9
@@ -85,10 +87,13 @@ def _raw_to_smooth(movement: Movement, path: SmoothPath) -> tuple[np.ndarray, np
     nearest dense sample of the path within +-10 m of its own arc length, by ``np.hypot``,
     the first of equals; made non-decreasing.
 
-    All raw points at once: the squared distances to their windows select the candidates
-    (sample indices outside the path count as infinitely far), and ``np.hypot`` decides
-    among those, so the table is the per-point loop's bit for bit
-    (``tests/planner/test_routes_table.py``) at a fraction of its ``np.hypot`` calls.
+    All raw points at once, exactly: the samples are grouped in blocks of ``BLOCK``, each
+    with a centre and a radius; a block whose nearest possible sample (centre distance
+    minus radius) is farther than the farthest possible sample of some block wholly in
+    the window cannot hold the nearest sample and is skipped. In the blocks kept, the
+    squared distances select the candidates and ``np.hypot`` decides among those, so the
+    table is the per-point loop's bit for bit (``tests/planner/test_routes_table.py``)
+    with a few percent of its distance evaluations.
     """
     polyline = movement.polyline()
     cumulative = polyline_lengths(polyline)
@@ -97,30 +102,52 @@ def _raw_to_smooth(movement: Movement, path: SmoothPath) -> tuple[np.ndarray, np
     points = np.column_stack([np.interp(raw, cumulative, polyline[:, k]) for k in range(2)])
     dense = np.arange(0.0, path.length + DENSE_STEP_M, DENSE_STEP_M)
     dense_points = path.point(dense)
+    n = dense.size
     window = round(WINDOW_M / DENSE_STEP_M)
-    width = 2 * window + 1
     centre = np.rint(raw / DENSE_STEP_M).astype(np.int64)  # round(): half to even, as rint
-    if centre[-1] - window >= dense.size:
+    if centre[-1] - window >= n:
         raise ValueError(
             f"movement {movement.id}: its lane shape ({cumulative[-1]:.1f} m) is longer than "
             f"its smooth path ({path.length:.1f} m) by more than {WINDOW_M:g} m"
         )
-    left = np.full(window, np.inf)
-    right = np.full(window + max(0, int(centre[-1]) - dense.size + 1), np.inf)
-    squared = np.zeros((raw.size, width))
-    for k in range(2):
-        padded = np.concatenate([left, dense_points[:, k], right])
-        rows = sliding_window_view(padded, width)[centre]  # a copy: rows of the windows
-        rows -= points[:, k, None]
-        rows *= rows
-        squared += rows
-    bound = squared.min(axis=1) * CANDIDATE_FACTOR
-    row, column = np.nonzero(squared <= bound[:, None])
-    index = centre[row] - window + column
-    distance = np.hypot(*(dense_points[index] - points[row]).T)
-    order = np.lexsort((column, distance, row))  # per row: nearest, then the first of equals
-    first = order[np.r_[True, row[order][1:] != row[order][:-1]]]
-    return raw, np.maximum.accumulate(dense[index[first]])
+    low = np.maximum(centre - window, 0)  # each raw point's window of samples [low, high)
+    high = np.minimum(centre + window + 1, n)
+
+    blocks = -(-n // BLOCK)
+    padded = np.full((blocks * BLOCK, 2), np.nan)
+    padded[:n] = dense_points
+    grouped = padded.reshape(blocks, BLOCK, 2)
+    block_centre = 0.5 * (np.nanmin(grouped, axis=1) + np.nanmax(grouped, axis=1))
+    spread = grouped - block_centre[:, None, :]
+    radius = np.nanmax(np.hypot(spread[..., 0], spread[..., 1]), axis=1) + PRUNE_SLACK_M
+
+    span = 2 * window // BLOCK + 2  # blocks a window touches, at most
+    block = low[:, None] // BLOCK + np.arange(span)
+    first = block * BLOCK
+    touches = first < high[:, None]
+    block = np.minimum(block, blocks - 1)
+    gap = np.hypot(*(block_centre[block] - points[:, None, :]).transpose(2, 0, 1))
+    whole = touches & (first >= low[:, None]) & (first + BLOCK <= high[:, None])
+    farthest = np.min(np.where(whole, gap + radius[block], np.inf), axis=1)
+    keep = touches & (gap - radius[block] <= farthest[:, None] + PRUNE_SLACK_M)
+
+    row, slot = np.nonzero(keep)  # rows ascending
+    sample = (block[row, slot] * BLOCK)[:, None] + np.arange(BLOCK)
+    inside = (sample >= low[row, None]) & (sample < high[row, None])
+    sample = np.minimum(sample, n - 1)
+    delta = dense_points[sample] - points[row][:, None, :]
+    squared = np.where(inside, delta[..., 0] ** 2 + delta[..., 1] ** 2, np.inf)
+    starts = np.flatnonzero(np.r_[True, row[1:] != row[:-1]])
+    smallest = np.minimum.reduceat(squared.min(axis=1), starts)
+    bound = np.repeat(smallest, np.diff(np.r_[starts, row.size])) * CANDIDATE_FACTOR
+    pick, column = np.nonzero(squared <= bound[:, None])
+    owner, index = row[pick], sample[pick, column]
+    distance = np.hypot(*(dense_points[index] - points[owner]).T)
+    order = np.lexsort((index, distance, owner))  # per row: nearest, then the first of equals
+    first_of_row = order[np.r_[True, owner[order][1:] != owner[order][:-1]]]
+    if first_of_row.size != raw.size:  # every row keeps the block its bound came from
+        raise AssertionError(f"movement {movement.id}: a raw point without a candidate")
+    return raw, np.maximum.accumulate(dense[index[first_of_row]])
 
 
 def _separation(lane_a, lane_b) -> float:
