@@ -11,6 +11,8 @@ folder of this run (``COSIM_CACHE_DIR``), not the user's:
   (``COSIM_TRACE``, :mod:`cosim.bus.steptrace`: ``CLOCK_MONOTONIC``, the clock of this
   script's ``time.monotonic_ns``), so interpreter start, imports, scenario, SUMO's
   start, the junction and planner set-up and the Zenoh session are all in it;
+* ``CPU of the run``: user + system seconds of that whole process (its 5 steps, report
+  and exit included; less moved by the machine's load than the wall figures);
 * ``imports``: a fresh interpreter importing what ``cosim run`` imports before it
   steps (the CLI with the ``run`` parser, the launcher, the preflight), wall seconds.
 
@@ -28,6 +30,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -69,21 +72,25 @@ def environment(root: Path, **extra: str) -> dict[str, str]:
 
 def first_step(
     root: Path, scenario: str, out: Path, cache: Path, extra: dict[str, str] | None = None
-) -> float:
-    """Seconds from the spawn of ``cosim run`` (tree ``root``) to its first SUMO step."""
+) -> tuple[float, float]:
+    """Seconds from the spawn of ``cosim run`` (tree ``root``) to its first SUMO step, and
+    the CPU seconds (user + system) of the whole run, its report and exit included."""
     trace = out / "trace"
     env = environment(root, COSIM_TRACE=str(trace), COSIM_CACHE_DIR=str(cache), **(extra or {}))
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.monotonic_ns()
     subprocess.run(
         [sys.executable, "-m", "cosim", "run", scenario, "--until", "0.5", "--out",
          str(out / "run"), "--quiet"],
         cwd=root, env=env, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
     )  # fmt: skip
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     for f in trace.glob("*.txt"):
         for line in f.read_text().splitlines():
             ns, kind, step, *_ = line.split(" ", 3)
             if kind == "s_start" and int(step) == 0:
-                return (int(ns) - t0) / 1e9
+                return (int(ns) - t0) / 1e9, cpu
     raise SystemExit(f"{trace}: no s_start of step 0 (did the run step?)")
 
 
@@ -121,31 +128,38 @@ def main() -> int:
         first_step(root, args.scenario, tmp / f"warm-{t}", cache, extra)
         imports(root)
     steps: dict[str, list[float]] = {k: [] for k in trees}
+    cpus: dict[str, list[float]] = {k: [] for k in trees}
     imp: dict[str, list[float]] = {k: [] for k in trees}
     for r in range(args.repeat):
         for t, (label, (root, extra)) in enumerate(trees.items()):
-            steps[label].append(first_step(root, args.scenario, tmp / f"{t}-{r}", cache, extra))
+            wall, cpu = first_step(root, args.scenario, tmp / f"{t}-{r}", cache, extra)
+            steps[label].append(wall)
+            cpus[label].append(cpu)
             imp[label].append(imports(root))
     result = {}
     for label in trees:
         result[label] = {
             "to_first_step_s": statistics.median(steps[label]),
             "to_first_step_runs": steps[label],
+            "run_cpu_s": statistics.median(cpus[label]),
+            "run_cpu_runs": cpus[label],
             "imports_s": statistics.median(imp[label]),
             "imports_runs": imp[label],
         }
         r = result[label]
         print(
             f"{label}: {args.scenario} to the first SUMO step {r['to_first_step_s']:.2f} s "
-            f"(runs {[round(x, 2) for x in steps[label]]}), imports {r['imports_s']:.2f} s "
+            f"(runs {[round(x, 2) for x in steps[label]]}), CPU of the run "
+            f"{r['run_cpu_s']:.2f} s (runs {[round(x, 2) for x in cpus[label]]}), "
+            f"imports {r['imports_s']:.2f} s "
             f"(runs {[round(x, 2) for x in imp[label]]})"
         )
     if args.baseline is not None:
         b, n = result["baseline"], result["this tree"]
         ratio = n["to_first_step_s"] / b["to_first_step_s"]
         print(
-            f"this tree / baseline: to the first step {ratio:.2f}"
-            f", imports {n['imports_s'] / b['imports_s']:.2f}"
+            f"this tree / baseline: to the first step {ratio:.2f}, CPU of the run "
+            f"{n['run_cpu_s'] / b['run_cpu_s']:.2f}, imports {n['imports_s'] / b['imports_s']:.2f}"
         )
     print(f"load average at end: {os.getloadavg()}")
     if args.json:
