@@ -2,8 +2,9 @@
 
 ``cosim run`` checks its scenario before anything is written
 (:func:`cosim.runtime.preflight.preflight`: the network, the turns, the signals and
-duarouter's expansion of the demand), 0.5-0.8 s of its start-up, and a scenario run
-again checks the same inputs again. A check that found no error is stored under a
+duarouter's expansion of the demand), and a scenario run again checks the same inputs
+again: on a folder with flows, duarouter's expansion for the check is most of 1.46 s
+(0.01 s from the cache, load 15). A check that found no error is stored under a
 SHA-256 of:
 
 * the resolved scenario (``repr``: every parameter, file path, seed and duration);
