@@ -140,6 +140,20 @@ def _motion(trajectory: Trajectory, times: np.ndarray):
     return trajectory.path.point(s), heading * np.asarray(v)[:, None], heading
 
 
+def _point_and_tangent(path, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(path.point(s), path.tangent(s))`` for a 1-d ``s`` inside the path's breaks.
+
+    The operations of ``planner.path._evaluate`` (orders 0 and 1) in their order, so the
+    same values bit for bit, with the piece search and coefficient gathers done once for
+    both (clipping is the identity inside the breaks, where no continuation is added).
+    """
+    breaks, coefficients = path.breaks, path.coefficients
+    index = np.minimum(np.maximum(np.searchsorted(breaks, s, side="right") - 1, 0), breaks.size - 2)
+    h = (s - breaks[index])[:, None]
+    c3, c2, c1, c0 = (coefficients[k, index] for k in range(4))
+    return ((c3 * h + c2) * h + c1) * h + c0, (3.0 * c3 * h + 2.0 * c2) * h + c1
+
+
 def reachable_crossing_speed(v_cross: float, v: float, distance: float, params) -> float:
     """Crossing speed [m/s] a vehicle at ``v`` [m/s], ``distance`` [m] before the entry, can reach.
 
@@ -359,6 +373,32 @@ class _Crossers:
             t_in = min(other.occupancies[cid][0] for cid in shared)
             t_out = max(other.occupancies[cid][1] for cid in shared)
             self.others.append((plan.trajectory, shared, t_in, t_out))
+        self._windows: dict[float, list[tuple[Trajectory, float, float, float, float]]] = {}
+
+    def windows(self, route, params, v_cross: float):
+        """Per crosser ``(trajectory, first in, last out, t_in, t_out)``: the candidate's
+        earliest entry and latest exit offsets [s] after its arrival over the shared areas
+        at ``v_cross``, and the other's window.
+
+        The same for every candidate arrival ``t_a`` of a crossing speed, so computed once
+        per speed: ``min_k (t_a + in_k) == t_a + min_k in_k`` bit for bit (rounding to
+        nearest is monotone in the addend), and likewise for the max.
+        """
+        hit = self._windows.get(v_cross)
+        if hit is None:
+            offsets, _ = crossing_offsets(route, params, v_cross)
+            hit = [
+                (
+                    theirs,
+                    min(offsets[cid][0] for cid in shared),
+                    max(offsets[cid][1] for cid in shared),
+                    t_in,
+                    t_out,
+                )
+                for theirs, shared, t_in, t_out in self.others
+            ]
+            self._windows[v_cross] = hit
+        return hit
 
 
 class CrossingPlanner:
@@ -402,6 +442,8 @@ class CrossingPlanner:
         # the others' sampled motions of the barrier check (_their_motion)
         self._motions: dict[tuple[int, float], tuple] = {}
         self._motions_t = math.nan
+        # per plan object: (plan, incoming, outgoing, occupancy table) of its slot (_slot)
+        self._slot_parts: dict[int, tuple[Plan, str, str, dict[str, tuple[float, float]]]] = {}
         # pair verdicts of the open plans' re-check, those of the latest update (_recheck)
         self._verdicts: dict[tuple[int, int, bool, bool], tuple[bool, Plan, Plan]] = {}
         self._verdicts_params = self.params
@@ -764,16 +806,32 @@ class CrossingPlanner:
         return s >= start - braking
 
     def _slot(self, plan: Plan, s: float) -> Slot:
-        route = self.routes[plan.movement_id]
+        # every committed and open plan's slot is rebuilt at every update with only ``s``
+        # new: its lanes and occupancy table are kept per plan object (the entry holds the
+        # plan, so its id is not reused; nothing writes to a slot's occupancies)
+        parts = self._slot_parts.get(id(plan))
+        if parts is None:
+            if len(self._slot_parts) > 2 * len(self._plans) + 64:
+                current = {id(p) for p in self._plans.values()}
+                self._slot_parts = {k: v for k, v in self._slot_parts.items() if k in current}
+            route = self.routes[plan.movement_id]
+            parts = (
+                plan,
+                route.movement.incoming.id,
+                route.movement.outgoing.id,
+                {o.conflict_id: (o.t_in, o.t_out) for o in plan.occupancies},
+            )
+            self._slot_parts[id(plan)] = parts
+        _, incoming, outgoing, occupancies = parts
         return Slot(
             vehicle_id=plan.vehicle_id,
-            incoming=route.movement.incoming.id,
-            outgoing=route.movement.outgoing.id,
+            incoming=incoming,
+            outgoing=outgoing,
             s=s,
             v_cross=plan.crossing_speed,
             arrival=(plan.arrival_time, plan.arrival_time),
             exit_time=(plan.exit_time, plan.exit_time),
-            occupancies={o.conflict_id: (o.t_in, o.t_out) for o in plan.occupancies},
+            occupancies=occupancies,
             profile=plan.trajectory.profile,
         )
 
@@ -1087,17 +1145,13 @@ class CrossingPlanner:
         """
         if not crossers.others:
             return True
-        start = route.entry - self.params.reference_to_front
-        offsets, _ = crossing_offsets(route, self.params, v_cross)
-        profile = approach.then(
-            pieces_to_profile(t_a, start, self._crossing_tail(route, t_a, v_cross))
-        )
-        mine = Trajectory(route.path, profile)
         grids: list[np.ndarray] = []
         theirs_at: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
-        for theirs, shared, t_in, t_out in crossers.others:
-            c_in = min(t_a + offsets[cid][0] for cid in shared)
-            c_out = max(t_a + offsets[cid][1] for cid in shared)
+        for theirs, first_in, last_out, t_in, t_out in crossers.windows(
+            route, self.params, v_cross
+        ):
+            c_in = t_a + first_in
+            c_out = t_a + last_out
             lo = max(t, min(c_in, t_in) - BARRIER_LEAD)
             # the pair crosses while the area is ahead of both: once the first is out of
             # it the two are beside (or apart) and the filter drops the 5 m row
@@ -1109,6 +1163,11 @@ class CrossingPlanner:
             theirs_at.append(self._their_motion(t, theirs, lo, n))
         if not grids:
             return True
+        start = route.entry - self.params.reference_to_front
+        profile = approach.then(
+            pieces_to_profile(t_a, start, self._crossing_tail(route, t_a, v_cross))
+        )
+        mine = Trajectory(route.path, profile)
         # every pair's samples in one evaluation: the barrier and the motions are per
         # sample, so a pair is rejected here exactly when its own evaluation rejects it
         # (the candidate's motion is split per pair when some sample lies past its path's
@@ -1120,9 +1179,9 @@ class CrossingPlanner:
             parts = [_motion(mine, g) for g in grids]
             p_a, v_a, e_a = (np.concatenate([m[k] for m in parts]) for k in range(3))
         else:
-            tangent = route.path.tangent(s_mine)
+            point, tangent = _point_and_tangent(route.path, s_mine)
             e_a = tangent / np.maximum(np.hypot(tangent[:, :1], tangent[:, 1:]), 1e-12)
-            p_a, v_a = route.path.point(s_mine), e_a * np.asarray(speed)[:, None]
+            p_a, v_a = point, e_a * np.asarray(speed)[:, None]
         p_b, v_b, e_b = (np.concatenate([m[k] for m in theirs_at]) for k in range(3))
         return not np.any(barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, self.params.barrier))
 
