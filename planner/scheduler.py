@@ -374,6 +374,8 @@ class _Crossers:
             t_out = max(other.occupancies[cid][1] for cid in shared)
             self.others.append((plan.trajectory, shared, t_in, t_out))
         self._windows: dict[float, list[tuple[Trajectory, float, float, float, float]]] = {}
+        # per candidate (t_a, v_cross): CrossingPlanner._their_samples
+        self.samples: dict[tuple[float, float], tuple] = {}
 
     def windows(self, route, params, v_cross: float):
         """Per crosser ``(trajectory, first in, last out, t_in, t_out)``: the candidate's
@@ -1145,6 +1147,44 @@ class CrossingPlanner:
         """
         if not crossers.others:
             return True
+        samples = crossers.samples.get((t_a, v_cross))
+        if samples is None:
+            samples = self._their_samples(t, route, t_a, v_cross, crossers)
+            crossers.samples[(t_a, v_cross)] = samples
+        grids, times, p_b, v_b, e_b = samples
+        if not grids:
+            return True
+        start = route.entry - self.params.reference_to_front
+        profile = approach.then(
+            pieces_to_profile(t_a, start, self._crossing_tail(route, t_a, v_cross))
+        )
+        mine = Trajectory(route.path, profile)
+        # every pair's samples in one evaluation: the barrier and the motions are per
+        # sample, so a pair is rejected here exactly when its own evaluation rejects it
+        # (the candidate's motion is split per pair when some sample lies past its path's
+        # ends, where the path adds its continuation only if one sample needs it)
+        s_mine, speed, _ = profile.evaluate(times)  # _motion's operations, and s kept
+        breaks = route.path.breaks
+        if np.any((s_mine < breaks[0]) | (s_mine > breaks[-1])):
+            parts = [_motion(mine, g) for g in grids]
+            p_a, v_a, e_a = (np.concatenate([m[k] for m in parts]) for k in range(3))
+        else:
+            point, tangent = _point_and_tangent(route.path, s_mine)
+            e_a = tangent / np.maximum(np.hypot(tangent[:, :1], tangent[:, 1:]), 1e-12)
+            p_a, v_a = point, e_a * np.asarray(speed)[:, None]
+        return not np.any(barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, self.params.barrier))
+
+    def _their_samples(
+        self, t: float, route: MovementRoute, t_a: float, v_cross: float, crossers: _Crossers
+    ):
+        """The barrier check's grids of a candidate arrival ``t_a`` at ``v_cross``: per
+        crosser whose window overlaps the candidate's the grid, then all grids' times and
+        the crossers' motions on them, concatenated (empty grids: no pair to check).
+
+        They depend on ``(t, crossers, t_a, v_cross)`` only, not on the approach, so the
+        stop-and-wait alternatives of one arrival (most of a search's barrier checks) share
+        them (``_Crossers.samples``).
+        """
         grids: list[np.ndarray] = []
         theirs_at: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
         for theirs, first_in, last_out, t_in, t_out in crossers.windows(
@@ -1162,28 +1202,9 @@ class CrossingPlanner:
             grids.append(lo + BARRIER_SAMPLE * np.arange(n))
             theirs_at.append(self._their_motion(t, theirs, lo, n))
         if not grids:
-            return True
-        start = route.entry - self.params.reference_to_front
-        profile = approach.then(
-            pieces_to_profile(t_a, start, self._crossing_tail(route, t_a, v_cross))
-        )
-        mine = Trajectory(route.path, profile)
-        # every pair's samples in one evaluation: the barrier and the motions are per
-        # sample, so a pair is rejected here exactly when its own evaluation rejects it
-        # (the candidate's motion is split per pair when some sample lies past its path's
-        # ends, where the path adds its continuation only if one sample needs it)
-        times = np.concatenate(grids)
-        s_mine, speed, _ = profile.evaluate(times)  # _motion's operations, and s kept
-        breaks = route.path.breaks
-        if np.any((s_mine < breaks[0]) | (s_mine > breaks[-1])):
-            parts = [_motion(mine, g) for g in grids]
-            p_a, v_a, e_a = (np.concatenate([m[k] for m in parts]) for k in range(3))
-        else:
-            point, tangent = _point_and_tangent(route.path, s_mine)
-            e_a = tangent / np.maximum(np.hypot(tangent[:, :1], tangent[:, 1:]), 1e-12)
-            p_a, v_a = point, e_a * np.asarray(speed)[:, None]
+            return grids, None, None, None, None
         p_b, v_b, e_b = (np.concatenate([m[k] for m in theirs_at]) for k in range(3))
-        return not np.any(barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, self.params.barrier))
+        return grids, np.concatenate(grids), p_b, v_b, e_b
 
     def _their_motion(self, t: float, theirs: Trajectory, lo: float, n: int):
         """``_motion(theirs, lo + BARRIER_SAMPLE * arange(n))``, from a cache.
