@@ -11,7 +11,8 @@ candidate arrivals per search (mean, p99, max: every ``plan_profile`` call of a 
 the checks per search, the CPU time per search (mean, p99, max) and per part, and each
 part's share of the searches' time; and the share of the updates' time in ``_schedule``.
 The timers add a few microseconds per call: compare parts with each other, not with the
-untimed bench. The load average at the start and the end.
+untimed bench. The load average at the start and the end. ``PLANNER_BENCH_TREE=DIR`` times
+the planner of source tree DIR instead (a baseline).
 """
 
 from __future__ import annotations
@@ -26,7 +27,8 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
+# PLANNER_BENCH_TREE: time another source tree's planner (a baseline) with this script
+sys.path.insert(0, os.environ.get("PLANNER_BENCH_TREE", str(ROOT)))
 
 from bench.planner_incremental import replay  # noqa: E402
 from cosim.scenario.loader import load_scenario  # noqa: E402
