@@ -1151,13 +1151,10 @@ class CrossingPlanner:
         if samples is None:
             samples = self._their_samples(t, route, t_a, v_cross, crossers)
             crossers.samples[(t_a, v_cross)] = samples
-        grids, times, p_b, v_b, e_b = samples
+        grids, tail, times, p_b, v_b, e_b = samples
         if not grids:
             return True
-        start = route.entry - self.params.reference_to_front
-        profile = approach.then(
-            pieces_to_profile(t_a, start, self._crossing_tail(route, t_a, v_cross))
-        )
+        profile = approach.then(tail)
         mine = Trajectory(route.path, profile)
         # every pair's samples in one evaluation: the barrier and the motions are per
         # sample, so a pair is rejected here exactly when its own evaluation rejects it
@@ -1178,8 +1175,9 @@ class CrossingPlanner:
         self, t: float, route: MovementRoute, t_a: float, v_cross: float, crossers: _Crossers
     ):
         """The barrier check's grids of a candidate arrival ``t_a`` at ``v_cross``: per
-        crosser whose window overlaps the candidate's the grid, then all grids' times and
-        the crossers' motions on them, concatenated (empty grids: no pair to check).
+        crosser whose window overlaps the candidate's the grid, then the candidate's
+        crossing tail (the profile after ``t_a``), all grids' times and the crossers'
+        motions on them, concatenated (empty grids: no pair to check).
 
         They depend on ``(t, crossers, t_a, v_cross)`` only, not on the approach, so the
         stop-and-wait alternatives of one arrival (most of a search's barrier checks) share
@@ -1202,9 +1200,11 @@ class CrossingPlanner:
             grids.append(lo + BARRIER_SAMPLE * np.arange(n))
             theirs_at.append(self._their_motion(t, theirs, lo, n))
         if not grids:
-            return grids, None, None, None, None
+            return grids, None, None, None, None, None
+        start = route.entry - self.params.reference_to_front
+        tail = pieces_to_profile(t_a, start, self._crossing_tail(route, t_a, v_cross))
         p_b, v_b, e_b = (np.concatenate([m[k] for m in theirs_at]) for k in range(3))
-        return grids, np.concatenate(grids), p_b, v_b, e_b
+        return grids, tail, np.concatenate(grids), p_b, v_b, e_b
 
     def _their_motion(self, t: float, theirs: Trajectory, lo: float, n: int):
         """``_motion(theirs, lo + BARRIER_SAMPLE * arange(n))``, from a cache.
