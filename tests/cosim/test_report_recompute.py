@@ -29,9 +29,18 @@ from cosim.cli.main import main
 from cosim.report.recorder import read_table
 
 # (scenario, simulated seconds, whether the filter must have been active)
+# four_way_dense's own turns (planner.lateral_accel_max 5.5 ...) gave no infeasible substep in
+# 150 s (2026-12-21), so a wrong infeasible count could agree by accident: the dense run takes
+# the default, slower turns, which give some (2 in 90 s) beside active and held substeps
+SLOW_TURNS = (
+    "--set", "planner.lateral_accel_max=2.5", "--set", "planner.yaw_rate_max=0",
+    "--set", "planner.exit_accel=1.5",
+)  # fmt: skip
 RUNS = [
-    pytest.param(("four_way", "40", False), id="four_way_40s"),
-    pytest.param(("four_way_dense", "90", True), id="four_way_dense_90s", marks=pytest.mark.slow),
+    pytest.param(("four_way", "40", False, ()), id="four_way_40s"),
+    pytest.param(
+        ("four_way_dense", "90", True, SLOW_TURNS), id="four_way_dense_90s", marks=pytest.mark.slow
+    ),
 ]
 EXIT_OK, EXIT_FAILED = 0, 1
 DIST_TOL_M = 1e-9
@@ -42,9 +51,9 @@ TIME_TOL_S = 1e-9
 
 @pytest.fixture(scope="module", params=RUNS)
 def run(request, tmp_path_factory):
-    scenario, run_s, active_expected = request.param
+    scenario, run_s, active_expected, settings = request.param
     out = tmp_path_factory.mktemp("recompute") / scenario
-    code = main(["run", scenario, "--until", run_s, "--out", str(out), "--quiet"])
+    code = main(["run", scenario, "--until", run_s, "--out", str(out), "--quiet", *settings])
     assert code in (EXIT_OK, EXIT_FAILED)
     assert main(["report", str(out), "--quiet", "--no-html"]) == EXIT_OK
     report = json.loads((out / "report.json").read_text())
