@@ -22,6 +22,13 @@ from tests.cosim.test_fleet_speedpath import drive, make_fleet, scene
 EQUAL_TOL = 0.0  # same compiled cores, same flags: bit for bit
 REPLAY_SCENARIO = "four_way_dense"  # queues and crossings: active, hold and infeasible substeps
 REPLAY_S = 120.0
+# the scenario's own faster turns gave no infeasible substep in 150 s (2026-12-21): the
+# replay takes the default turns, so the filter's infeasible branch is compared too
+REPLAY_OVERRIDES = {
+    "planner.lateral_accel_max": 2.5,
+    "planner.yaw_rate_max": 0.0,
+    "planner.exit_accel": 1.5,
+}
 REST_SPEED_MPS = 1e-6  # Fleet.step's "reference at rest"
 ARRAYS = ("X", "U", "udot", "reference", "error")
 SCALARS = (
@@ -62,7 +69,7 @@ def test_fused_equals_per_substep_on_states_replayed_from_a_dense_run() -> None:
     19.3 vehicles on average; vehicle-substeps 3733 active, 743 hold, 77 infeasible;
     1876 vehicle-steps with the reference at rest; largest difference 0.0.
     """
-    rec = record(REPLAY_SCENARIO, REPLAY_S)
+    rec = record(REPLAY_SCENARIO, REPLAY_S, REPLAY_OVERRIDES)
     fused, reference = make_replay_fleet(rec, fused=True), make_replay_fleet(rec, fused=False)
     assert fused.fused and not reference.fused
     plans_a: dict = {}
