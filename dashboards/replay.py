@@ -13,6 +13,7 @@ import json
 import math
 import threading
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -156,6 +157,16 @@ class ReplaySource(Source):
             self.feed(i)
         self.cursor = target + 1
         self._clock = (time.monotonic(), float(self.times[target]))
+
+    def frame(self, board_frame: Callable[[], dict]) -> dict:
+        """``board_frame()`` with this replay's status as ``frame["replay"]``, both taken
+        between two steps of a seek or of play: a frame made mid-seek carried the new seek
+        count with the poses of the window's first steps, and the page joined them to the
+        poses after the seek with a straight trail (CI: trails 20 s long over the verge)."""
+        with self._lock:
+            frame = board_frame()
+            frame["replay"] = self.status()
+        return frame
 
     def status(self) -> dict:
         return {

@@ -148,10 +148,9 @@ class _Handler(BaseHTTPRequestHandler):
         self._send(HTTPStatus.OK, _json_bytes(status))
 
     def _frame(self, trail_since: int | None = None) -> dict:
-        frame = self.server.board.frame(trail_since)
         if self.server.replay is not None:
-            frame["replay"] = self.server.replay.status()
-        return frame
+            return self.server.replay.frame(lambda: self.server.board.frame(trail_since))
+        return self.server.board.frame(trail_since)
 
     def _stream(self) -> None:
         self.send_response(HTTPStatus.OK)

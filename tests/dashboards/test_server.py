@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import threading
+import time
 import urllib.error
 import urllib.request
 
@@ -18,6 +19,7 @@ from dashboards.server import DashboardServer
 
 POS_TOL_M = 1e-3  # the page gets positions rounded to mm
 HTTP_TIMEOUT_S = 10.0
+SLOW_FEED_S = 0.005  # per re-fed step of a seek: a window to make frames in
 
 
 def get(url: str):
@@ -169,3 +171,35 @@ def test_replay_is_labelled_with_the_runs_name(recorded_run):
         assert json.loads(server.meta_bytes)["run"] == manifest["run"]
     finally:
         server.server_close()
+
+
+def test_a_frame_is_never_made_in_the_middle_of_a_seek(recorded_run):
+    """Regression (CI, 2026-12-21): the page clears its trails when the replay's seek count
+    changes. The server took the board's frame and the replay's status apart, so a frame
+    made while a seek re-fed its window carried the new count with the poses of the
+    window's first steps, and the next frame's poses were joined to them by trails 20 s
+    long across the verge. A frame is now made between two steps of a seek."""
+    board = Board(mode="replay")
+    replay = ReplaySource(recorded_run, board)
+    replay.playing = False
+    feed = replay.feed
+    fed = []
+
+    def slow_feed(index: int) -> None:
+        feed(index)
+        fed.append(index)
+        time.sleep(SLOW_FEED_S)
+
+    replay.feed = slow_feed
+    target = len(replay.steps) - 1
+    seeking = threading.Thread(target=replay.control, args=("seek",), kwargs={"t": 1e9})
+    frames = []
+    seeking.start()
+    while seeking.is_alive():
+        frames.append(replay.frame(board.frame))
+    seeking.join()
+    frames.append(replay.frame(board.frame))
+    after = [f for f in frames if f["replay"]["seeks"] == 1]
+    assert after, "no frame after the seek"
+    assert {f["step"] for f in after} == {int(replay.steps[target])}
+    assert len(fed) > 1  # the seek re-fed a window of steps: frames were asked meanwhile
