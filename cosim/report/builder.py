@@ -26,18 +26,20 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.compute as pc
 
-from cosim.report.episodes import relation_episodes
+from cosim.report.episodes import COLUMNS as EPISODE_COLUMNS
+from cosim.report.episodes import relation_episodes_chunks
 from cosim.report.junctions import junction_figures, read_junctions
 from cosim.report.metrics import (
-    REPORT_COLUMNS,
-    controlled_rows,
+    FILTER_COLUMNS,
+    SPACING_COLUMNS,
+    TRACKING_COLUMNS,
     filter_from_record,
     percentiles,
     tracking_from_record,
 )
-from cosim.report.recorder import read_table, table_columns
+from cosim.report.recorder import iter_parts, iter_steps, read_table, table_columns, table_rows
 from cosim.report.run_folder import DEMAND_FILE, DEPARTURES_FILE, OUTPUT_FILES, open_run, read_json
-from cosim.report.spacing import spacing_from_record
+from cosim.report.spacing import spacing_from_chunks, step_dt
 from cosim.report.sumo_outputs import ssm_from_file, sumo_collisions, traffic_from_tripinfo
 from cosim.report.traffic import (
     cohort_traffic,
@@ -104,7 +106,7 @@ def _relation_reasons(relation: dict) -> list[str]:
     ]
 
 
-def _cohort(run_dir: Path, scenario: Any, vehicles: pa.Table, simulated: float) -> dict | None:
+def _cohort(run_dir: Path, scenario: Any, has_lanes: bool, simulated: float) -> dict | None:
     """Traffic of the run's cohort (:mod:`cosim.report.traffic`): delay with the wait before
     insertion, throughput into the junction (into any of the controlled junctions, as
     ``cosim baseline`` counts a SUMO-alone column), stops, energy; None for an empty record."""
@@ -112,14 +114,41 @@ def _cohort(run_dir: Path, scenario: Any, vehicles: pa.Table, simulated: float) 
         return None
     expanded = run_dir / DEMAND_FILE
     routes = expanded if expanded.is_file() else Path(scenario.files.routes)
-    lanes = vehicles["lane"].to_pylist() if "lane" in vehicles.column_names else []
-    ids = vehicles["id"].to_pylist() if lanes else []
+    entered: set[str] = set()
+    # only rows on an internal lane (":<junction>_...") can enter a junction
+    for part in iter_parts(run_dir, "vehicles", ["id", "lane"]) if has_lanes else ():
+        inner = part.filter(pc.starts_with(part["lane"], ":"))
+        ids, lanes = inner["id"].to_pylist(), inner["lane"].to_pylist()
+        for j in scenario.control_zone.ids:
+            entered |= entered_junction(ids, lanes, j)
     return cohort_traffic(
         read_tripinfo(run_dir / OUTPUT_FILES["tripinfo"]),
         scheduled_departures(routes),
         simulated,
-        set().union(*(entered_junction(ids, lanes, j) for j in scenario.control_zone.ids)),
+        entered,
     )
+
+
+def _controlled(run_dir: Path, columns: list[str]) -> pa.Table:
+    """The controlled rows of the vehicle table, only ``columns`` (and ``controlled``),
+    filtered part by part: the tracking, filter and compute-time figures' input."""
+    names = list(dict.fromkeys([*columns, "controlled"]))
+    parts = [p.filter(p["controlled"]) for p in iter_parts(run_dir, "vehicles", names)]
+    if not parts:
+        return read_table(run_dir, "vehicles", names)
+    return pa.concat_tables(parts)
+
+
+def _on_movements(run_dir: Path, recorded: list[str]) -> pa.Table:
+    """The vehicle rows on a movement (``movement`` not empty), the columns
+    :func:`junction_figures` reads, filtered part by part."""
+    if not {"movement", "s"} <= set(recorded):
+        return read_table(run_dir, "vehicles", ["id"]).slice(0, 0)
+    names = ["id", "t", "s", "movement", "automated"]
+    parts = [
+        p.filter(pc.not_equal(p["movement"], "")) for p in iter_parts(run_dir, "vehicles", names)
+    ]
+    return pa.concat_tables(parts) if parts else read_table(run_dir, "vehicles", names)
 
 
 def build_report(
@@ -159,35 +188,47 @@ def build_report(
         raise ValueError(f"rule = {rule!r}: expected one of {', '.join(RULES)}")
     run_dir = Path(run_dir)
     recorded = table_columns(run_dir, "vehicles")
-    extra = [c for c in ("a", "movement", "lane", "s") if c in recorded and c not in REPORT_COLUMNS]
-    vehicles = read_table(run_dir, "vehicles", [*REPORT_COLUMNS, *extra])
+    # The vehicle table (a row per vehicle and step) is never read whole: each figure
+    # reads its columns part by part (docs/reports.md, "Memory").
+    strings = [c for c in ("movement", "lane") if c in recorded]
     steps = read_table(run_dir, "steps")
     events = read_table(run_dir, "events")
     manifest = read_json(run_dir / "manifest.json")
     if complete is None:
         complete = bool(manifest and manifest.get("complete"))
     d_min = scenario.envelope.d_min
-    spacing = spacing_from_record(vehicles, d_min)
+    spacing = spacing_from_chunks(
+        iter_steps(run_dir, list(SPACING_COLUMNS)),
+        d_min,
+        step_dt(read_table(run_dir, "vehicles", ["t"])["t"].to_numpy()),
+    )
     lanes, lanes_note = _lanes(run_dir, recorded)
     params = scenario.envelope.rule_params()
     relation = {
         "lanes": lanes is not None,
         "note": lanes_note,
         "parameters": params.as_dict(),
-        **relation_episodes(vehicles, lanes, params),
+        **relation_episodes_chunks(
+            lambda: iter_steps(run_dir, [*EPISODE_COLUMNS, *strings]), lanes, params
+        ),
     }
     automated = set(scenario.automated_types)
     collisions = sumo_collisions(run_dir / OUTPUT_FILES["collision"])
-    auto_ids = set(
-        pc.unique(vehicles.select(["id"]).filter(vehicles["automated"])["id"]).to_pylist()
-    )
+    auto_ids: set[str] = set()
+    all_ids: set[str] = set()
+    for part in iter_parts(run_dir, "vehicles", ["id", "automated"]):
+        auto_ids.update(pc.unique(part.filter(part["automated"])["id"]).to_pylist())
+        all_ids.update(pc.unique(part["id"]).to_pylist())
+    vehicle_rows = table_rows(run_dir, "vehicles")
     coll_auto = [c for c in collisions if c["collider"] in auto_ids or c["victim"] in auto_ids]
     sim_t = steps["t"].to_numpy()
     wall_ms = steps["wall_ms"].to_numpy()
     simulated = float(sim_t[-1] - sim_t[0] + scenario.run.dt_sumo) if sim_t.size else 0.0
     wall = float(wall_s) if wall_s is not None else float(wall_ms.sum() / 1e3)
     rtf = simulated / wall if wall > 0 else None
-    ctrl = controlled_rows(vehicles, ("nr_us", "qp_us"))
+    ctrl = _controlled(
+        run_dir, [*TRACKING_COLUMNS, "plan_revision", *FILTER_COLUMNS, "nr_us", "qp_us"]
+    )
     traffic = traffic_from_tripinfo(
         run_dir / OUTPUT_FILES["tripinfo"], tuple(automated), simulated or None
     )
@@ -200,16 +241,16 @@ def build_report(
             "held_max_s": float(np.max(held)) if held else None,
             "not_inserted": len(entry.get("not_inserted", [])),
         }
-    traffic["cohort"] = _cohort(run_dir, scenario, vehicles, simulated)
+    traffic["cohort"] = _cohort(run_dir, scenario, "lane" in recorded, simulated)
     n_auto = len(auto_ids)
-    n_human = len(set(pc.unique(vehicles["id"]).to_pylist()) - auto_ids)
+    n_human = len(all_ids - auto_ids)
     reasons = []
     if manifest and manifest.get("deadlock"):
         reasons.append(f"ended by the deadlock watchdog: {manifest['deadlock']}")
     if not complete:
         reasons.append("run incomplete (manifest complete = false): partial record")
     expected_rows = (manifest or {}).get("record_rows") or {}
-    for table, got in (("vehicles", vehicles.num_rows), ("steps", steps.num_rows)):
+    for table, got in (("vehicles", vehicle_rows), ("steps", steps.num_rows)):
         want = expected_rows.get(table)
         if want is not None and want != got:
             reasons.append(
@@ -239,7 +280,7 @@ def build_report(
     junctions = read_junctions(run_dir)
     per_junction = (
         junction_figures(
-            vehicles,
+            _on_movements(run_dir, recorded),
             events,
             junctions,
             scenario.run.dt_sumo,
@@ -249,7 +290,7 @@ def build_report(
         if junctions is not None
         else {}
     )
-    filt = filter_from_record(vehicles, scenario.run.substeps) if cbf_enabled else None
+    filt = filter_from_record(ctrl, scenario.run.substeps) if cbf_enabled else None
     fleet_events = _event_counts(events)
     # a rebuild without a previous report counts the recorded events
     misses = fleet_events["deadline_miss"] if deadline_misses is None else deadline_misses
@@ -279,7 +320,7 @@ def build_report(
         "spacing_violations_by_pair": spacing["spacing_violations_by_pair"],
         "spacing_episodes": spacing["spacing_episodes"],
         "time_below_d_min_s": spacing["time_below_d_min_s"],
-        "tracking": tracking_from_record(vehicles),
+        "tracking": tracking_from_record(ctrl),
         "cbf": filt,
         "cbf_active_fraction": filt["active_fraction"] if filt else 0.0,
         "cbf_infeasible": filt["infeasible"] if filt else 0,

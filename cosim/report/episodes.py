@@ -15,9 +15,11 @@ the automated vehicle is responsible for every episode: today's any-pair rule.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Iterable
 
 import numpy as np
 import pyarrow as pa
+import pyarrow.compute as pc
 
 from cosim.safety.footprint import footprint_gaps, pair_distances
 from cosim.safety.lanes import LaneRelations
@@ -66,17 +68,48 @@ def _track(cols: dict[str, np.ndarray], rows: np.ndarray) -> Track:
 def relation_episodes(vehicles: pa.Table, lanes: LaneRelations | None, params: RuleParams) -> dict:
     """The relation rule's figures of a vehicle table (``report.json``'s ``relation``
     without ``pass``, ``reasons`` and ``note``)."""
-    cols = _columns(vehicles)
-    step = cols["step"]
-    n = step.size
-    bounds = np.flatnonzero(np.diff(step)) + 1
-    starts = np.concatenate(([0], bounds)).astype(int)
-    ends = np.concatenate((bounds, [n])).astype(int)
+    return relation_episodes_chunks(lambda: [vehicles], lanes, params)
+
+
+def relation_episodes_chunks(
+    chunks: Callable[[], Iterable[pa.Table]], lanes: LaneRelations | None, params: RuleParams
+) -> dict:
+    """:func:`relation_episodes` of the vehicle table given in chunks of whole steps, in
+    step order (:func:`cosim.report.recorder.iter_steps`); ``chunks()`` is called twice:
+    once for the episodes, one chunk's columns held at a time, once for the rows of the
+    vehicles in an episode, which the responsibility is judged on."""
     near_steps = dict.fromkeys(KINDS, 0)
     below_steps = dict.fromkeys(KINDS, 0)
     steps_below = 0
     open_eps: dict[tuple[str, str], dict] = {}
     found: list[dict] = []
+    for chunk in chunks():
+        steps_below += _chunk_episodes(
+            _columns(chunk), lanes, params, near_steps, below_steps, open_eps, found
+        )
+    if found:
+        involved = pa.array(sorted({v for e in found for v in e["vehicles"]}), pa.string())
+        rows = [c.filter(pc.is_in(c["id"], value_set=involved)) for c in chunks()]
+        _judge(found, _columns(pa.concat_tables(rows)), lanes, params)
+    return _summarise(found, near_steps, below_steps, steps_below)
+
+
+def _chunk_episodes(
+    cols: dict[str, np.ndarray],
+    lanes: LaneRelations | None,
+    params: RuleParams,
+    near_steps: dict[str, int],
+    below_steps: dict[str, int],
+    open_eps: dict[tuple[str, str], dict],
+    found: list[dict],
+) -> int:
+    """The steps of one chunk: updates the counts and episodes, returns its steps below."""
+    steps_below = 0
+    step = cols["step"]
+    n = step.size
+    bounds = np.flatnonzero(np.diff(step)) + 1
+    starts = np.concatenate(([0], bounds)).astype(int)
+    ends = np.concatenate((bounds, [n])).astype(int)
     for a, b in zip(starts, ends, strict=True):
         if b - a < 2:
             continue
@@ -145,8 +178,7 @@ def relation_episodes(vehicles: pa.Table, lanes: LaneRelations | None, params: R
                 e["min_distance_m"], e["min_t"] = float(d[q]), float(cols["t"][a])
             e["min_gap_m"] = min(e["min_gap_m"], float(gap))
         steps_below += int(any_below)
-    _judge(found, cols, lanes, params)
-    return _summarise(found, near_steps, below_steps, steps_below)
+    return steps_below
 
 
 def _around(rows: np.ndarray, t: np.ndarray, t0: float, t1: float) -> np.ndarray:

@@ -21,7 +21,7 @@ Python object per vehicle and value.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -323,3 +323,47 @@ def table_columns(run_dir: Path, name: str) -> list[str]:
     none): an older record may lack a column added since (``lane``)."""
     parts = sorted((Path(run_dir) / "record" / name).glob("part-*.parquet"))
     return pq.read_schema(parts[0]).names if parts else list(TABLES[name].names)
+
+
+def _parts(run_dir: Path, name: str) -> list[Path]:
+    return sorted((Path(run_dir) / "record" / name).glob("part-*.parquet"))
+
+
+def table_rows(run_dir: Path, name: str) -> int:
+    """Rows of table ``name`` (from the parts' footers, nothing read)."""
+    return sum(pq.ParquetFile(p).metadata.num_rows for p in _parts(run_dir, name))
+
+
+def iter_parts(run_dir: Path, name: str, columns: list[str] | None = None) -> Iterator[pa.Table]:
+    """The parts of table ``name``, in order, one table each (only ``columns``): what a
+    running reduction reads instead of :func:`read_table`'s whole table."""
+    for p in _parts(run_dir, name):
+        yield pq.read_table(p, columns=columns)
+
+
+def iter_steps(run_dir: Path, columns: list[str]) -> Iterator[pa.Table]:
+    """The vehicle table in chunks of whole steps, together in the order of a stable
+    sort of the whole table by ``step`` (``columns`` must hold ``step``).
+
+    A part holds whole steps in step order (the recorder flushes at a step boundary),
+    so the chunks are the parts, a part merged with the next when a step continues
+    across them. A record not in step order (none the recorder writes) is yielded
+    whole, sorted, as the whole-table figures sort it."""
+    parts = _parts(run_dir, "vehicles")
+    steps = [pq.read_table(p, columns=["step"])["step"].to_numpy() for p in parts]
+    flat = np.concatenate(steps) if steps else np.zeros(0, np.int32)
+    if flat.size and bool((np.diff(flat) < 0).any()):
+        whole = read_table(run_dir, "vehicles", columns)
+        order = np.argsort(whole["step"].to_numpy(), kind="stable")
+        yield whole.take(pa.array(order))
+        return
+    group: list[pa.Table] = []
+    for i, p in enumerate(parts):
+        if steps[i].size == 0:
+            continue
+        group.append(pq.read_table(p, columns=columns))
+        nxt = next((s for s in steps[i + 1 :] if s.size), None)
+        if nxt is not None and nxt[0] == steps[i][-1]:
+            continue  # the step goes on in the next part
+        yield group[0] if len(group) == 1 else pa.concat_tables(group)
+        group = []

@@ -4,6 +4,7 @@ episodes with their onset, footprint overlaps (docs/reports.md, "Spacing episode
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 
 import numpy as np
 import pyarrow as pa
@@ -60,26 +61,76 @@ def _episodes(found: list[dict]) -> dict:
     return {"count": len(found), "listed": listed, "sumo_driven_steps_by_onset": by_onset}
 
 
+def step_dt(t: np.ndarray) -> float:
+    """The step [s] of a record's ``t`` column: the median gap between its times."""
+    return float(np.median(np.diff(np.unique(t)))) if t.size > 1 else 0.0
+
+
 def spacing_from_record(vehicles: pa.Table, d_min: float) -> dict:
     """Minimum distance, violation steps and overlaps recomputed from the vehicle table."""
-    step = vehicles["step"].to_numpy()
-    order = np.argsort(step, kind="stable")
-    step = step[order]
-    cols = {
-        n: vehicles[n].to_numpy(zero_copy_only=False)[order]
-        for n in ("x", "y", "psi", "vx", "length", "width", "automated", "id", "t")
-    }
-    bounds = np.flatnonzero(np.diff(step)) + 1
+    return spacing_from_chunks([vehicles], d_min, step_dt(vehicles["t"].to_numpy()))
+
+
+def spacing_from_chunks(chunks: Iterable[pa.Table], d_min: float, dt: float) -> dict:
+    """:func:`spacing_from_record` of the vehicle table given in chunks of whole steps
+    (:func:`cosim.report.recorder.iter_steps`), in step order; ``dt``: :func:`step_dt`
+    of the whole table's ``t``. Only one chunk's columns are held at a time."""
     best: tuple[float, tuple[int, float, str, str, float, float] | None] = (math.inf, None)
     violation_steps = 0
     by_kind = {"automated_pairs": 0, "with_sumo_driven": 0}
     below_s = 0.0
-    overlaps = []
+    overlaps: list[dict] = []
     episodes: dict[tuple[str, str], dict] = {}  # the latest episode of each pair
     episode_list: list[dict] = []
-    starts = np.concatenate(([0], bounds))
-    ends = np.concatenate((bounds, [step.size]))
-    dt = float(np.median(np.diff(np.unique(cols["t"])))) if step.size > 1 else 0.0
+    for chunk in chunks:
+        step = chunk["step"].to_numpy()
+        order = np.argsort(step, kind="stable")
+        step = step[order]
+        cols = {
+            n: chunk[n].to_numpy(zero_copy_only=False)[order]
+            for n in ("x", "y", "psi", "vx", "length", "width", "automated", "id", "t")
+        }
+        bounds = np.flatnonzero(np.diff(step)) + 1
+        starts = np.concatenate(([0], bounds))
+        ends = np.concatenate((bounds, [step.size]))
+        best, violation_steps, below_s = _spacing_steps(
+            step, cols, starts, ends, d_min, dt, best, violation_steps, below_s,
+            by_kind, overlaps, episodes, episode_list,
+        )  # fmt: skip
+    where = None
+    if best[1] is not None:
+        k, t, va, vb, x, y = best[1]
+        where = {"step": k, "t": t, "vehicles": [va, vb], "x": x, "y": y}
+    return {
+        "min_distance_m": finite(best[0]),
+        "min_distance_where": where,
+        "spacing_violations": violation_steps,
+        "spacing_violations_by_pair": by_kind,
+        "spacing_episodes": _episodes(episode_list),
+        "time_below_d_min_s": below_s,
+        "overlaps": overlaps,
+    }
+
+
+_Best = tuple[float, tuple[int, float, str, str, float, float] | None]
+
+
+def _spacing_steps(
+    step: np.ndarray,
+    cols: dict[str, np.ndarray],
+    starts: np.ndarray,
+    ends: np.ndarray,
+    d_min: float,
+    dt: float,
+    best: _Best,
+    violation_steps: int,
+    below_s: float,
+    by_kind: dict[str, int],
+    overlaps: list[dict],
+    episodes: dict[tuple[str, str], dict],
+    episode_list: list[dict],
+) -> tuple[_Best, int, float]:
+    """The steps of one chunk: updates the lists and dicts, returns the running scalars."""
     for a, b in zip(starts, ends, strict=True):
         if b - a < 2:
             continue
@@ -157,16 +208,4 @@ def spacing_from_record(vehicles: pa.Table, d_min: float) -> dict:
                         "vehicles": [str(cols["id"][a + i]), str(cols["id"][a + j])],
                     }
                 )
-    where = None
-    if best[1] is not None:
-        k, t, va, vb, x, y = best[1]
-        where = {"step": k, "t": t, "vehicles": [va, vb], "x": x, "y": y}
-    return {
-        "min_distance_m": finite(best[0]),
-        "min_distance_where": where,
-        "spacing_violations": violation_steps,
-        "spacing_violations_by_pair": by_kind,
-        "spacing_episodes": _episodes(episode_list),
-        "time_below_d_min_s": below_s,
-        "overlaps": overlaps,
-    }
+    return best, violation_steps, below_s
