@@ -38,7 +38,14 @@ def same_json(a: Path, b: Path) -> list[str]:
         return []
     fa, fb = (_flat(json.loads(t)) for t in texts)
     keys = [k for k in sorted(fa.keys() | fb.keys()) if fa.get(k) != fb.get(k)]
-    return keys or ["(same values, different text: key order or float formatting)"]
+    out = []
+    for k in keys:
+        va, vb = fa.get(k), fb.get(k)
+        if isinstance(va, float) and isinstance(vb, float) and va and vb:
+            out.append(f"{k} ({va!r} vs {vb!r}, relative {abs(va - vb) / abs(va):.1e})")
+        else:
+            out.append(k)
+    return out or ["(same values, different text: key order or float formatting)"]
 
 
 def same_html(a: Path, b: Path) -> int | None:

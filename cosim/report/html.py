@@ -17,6 +17,8 @@ against the report.
 from __future__ import annotations
 
 import base64
+import ctypes
+import ctypes.util
 import html
 import io
 import json
@@ -56,15 +58,19 @@ def _col(table: pa.Table, name: str) -> np.ndarray:
 
 
 def _per_vehicle(
-    vehicles: pa.Table, automated_only: bool = True
+    vehicles: pa.Table, automated_only: bool = True, columns: Sequence[str] | None = None
 ) -> dict[str, dict[str, np.ndarray]]:
-    """Columns of each vehicle's rows, in record (step) order; vehicles in order of entry."""
+    """Columns of each vehicle's rows, in record (step) order; vehicles in order of entry.
+
+    ``columns``: only these (and ``step``; default all of ``_PER_VEHICLE_COLUMNS``): a
+    long record's per-vehicle copy of every column is a few hundred MB."""
     if vehicles.num_rows == 0:
         return {}
-    table = vehicles.select([*_PER_VEHICLE_COLUMNS, "id"])
+    names = list(dict.fromkeys([*(columns or _PER_VEHICLE_COLUMNS), "step"]))
+    table = vehicles.select([*names, "id"])
     if automated_only:
         table = table.filter(vehicles["automated"])
-    cols = {n: _col(table, n) for n in _PER_VEHICLE_COLUMNS}
+    cols = {n: _col(table, n) for n in names}
     groups = vehicle_groups(table["id"])  # rows of each vehicle, in record order
     groups.sort(key=lambda g: cols["step"][g[1][0]])
     return {vid: {n: c[rows] for n, c in cols.items()} for vid, rows in groups}
@@ -77,6 +83,22 @@ _PER_VEHICLE_COLUMNS = (
 
 
 HTML_COLUMNS = sorted({*_PER_VEHICLE_COLUMNS, "id", "automated", "nr_us", "qp_us"})
+
+
+def release_memory() -> None:
+    """Give the memory of what is done back to the system: Arrow's pool and the C heap
+    (freed numpy arrays of a figure's per-vehicle columns stay in the process's heap
+    otherwise, and the next figure's drawing peaks on top of them)."""
+    import gc
+
+    gc.collect()
+    pa.default_memory_pool().release_unused()
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
+        trim = libc.malloc_trim
+    except (OSError, AttributeError):  # not glibc: nothing to trim
+        return
+    trim(0)
 
 
 def _stride(rows: int, budget: int) -> int:
@@ -127,7 +149,7 @@ def map_figure(
 
     geom = read_net_geometry(net_file)
     lanes, internal, junctions = geom.lanes, geom.internal, geom.junctions
-    per = _per_vehicle(vehicles)
+    per = _per_vehicle(vehicles, columns=("t", "controlled", "ref_x", "ref_y", "x", "y"))
     every = _stride(sum(c["t"].size for c in per.values()), MAX_LINE_POINTS)
     fig = _figure(13, 6.5)
     axes = fig.subplots(1, 2)
@@ -192,7 +214,7 @@ def spacing_figure(steps: pa.Table, report: dict) -> Figure:
 
 
 def tracking_figure(vehicles: pa.Table) -> Figure:
-    per = _per_vehicle(vehicles)
+    per = _per_vehicle(vehicles, columns=("controlled", "err_pos", "err_lat"))
     errs = {}
     for vid, c in per.items():
         ctrl = c["controlled"].astype(bool)
@@ -238,7 +260,7 @@ def raster_figure(vehicles: pa.Table, report: dict) -> Figure:
     """Filter activity per vehicle and step: active-substep fraction, hold in orange."""
     from matplotlib.colors import LinearSegmentedColormap, ListedColormap
 
-    per = _per_vehicle(vehicles)
+    per = _per_vehicle(vehicles, columns=("controlled", "cbf_active", "cbf_hold"))
     ids = list(per)
     steps_all = _col(vehicles, "step")
     n_steps = int(steps_all.max()) + 1 if steps_all.size else 1
@@ -296,8 +318,8 @@ def raster_figure(vehicles: pa.Table, report: dict) -> Figure:
 def speed_figure(vehicles: pa.Table) -> Figure:
     fig = _figure(12, 3.5)
     ax = fig.subplots()
-    per = _per_vehicle(vehicles, automated_only=False)
-    automated = set(_per_vehicle(vehicles))
+    per = _per_vehicle(vehicles, automated_only=False, columns=("t", "vx"))
+    automated = set(_per_vehicle(vehicles, columns=()))
     every = _stride(vehicles.num_rows, MAX_LINE_POINTS)
     for vid, c in per.items():
         auto = vid in automated
@@ -511,6 +533,7 @@ def _img(b64: str, alt: str) -> str:
 def render_html(run_dir: Path, report: dict, net_file: Path | None = None) -> str:
     """The page of ``report`` for the run folder ``run_dir`` (a string of HTML)."""
     run_dir = Path(run_dir)
+    release_memory()  # of the report's build before, in the same process
     vehicles = read_table(run_dir, "vehicles", HTML_COLUMNS)
     steps = read_table(run_dir, "steps")
     if net_file is None:
@@ -525,7 +548,10 @@ def render_html(run_dir: Path, report: dict, net_file: Path | None = None) -> st
             log.warning("report.html: %s not drawn: %s", title, exc)
             sections.append((title, f"not drawn: {exc}", None))
             return
+        release_memory()  # the figure's data, before drawing it peaks
         sections.append((title, note, _png(fig)))
+        del fig
+        release_memory()
 
     add(
         "Intersection map",

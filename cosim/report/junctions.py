@@ -94,7 +94,9 @@ def junction_figures(
         rows = vehicles.select(["id", "t", "s", "movement", "automated"]).filter(
             pc.not_equal(vehicles["movement"], "")
         )
-        grouped = rows.group_by(["id", "movement"]).aggregate(
+        # one thread: the groups in the order the rows come, so the delay means add up
+        # in one order (threaded, their last bit changed from one build to the next)
+        grouped = rows.group_by(["id", "movement"], use_threads=False).aggregate(
             [("t", "min"), ("t", "max"), ("s", "min"), ("s", "max"), ("automated", "max")]
         )
         delays: dict[str, list[float]] = {j: [] for j in junctions}
