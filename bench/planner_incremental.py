@@ -43,7 +43,7 @@ ROOT = Path(__file__).resolve().parent.parent
 # script again in a fresh process with PLANNER_BENCH_TREE set)
 sys.path.insert(0, os.environ.get("PLANNER_BENCH_TREE", str(ROOT)))
 
-from bench.policy_cost import GUARD_GAP, INSERTION_S, _demand  # noqa: E402
+from bench.policy_cost import INSERTION_S, _demand, insertion_clear  # noqa: E402
 from cosim.scenario.loader import load_scenario  # noqa: E402
 from cosim.sumo.junction import read_junction  # noqa: E402
 from planner import CrossingPlanner, VehicleState  # noqa: E402
@@ -121,15 +121,7 @@ def replay(scenario, geometry, seconds: float) -> dict[str, object]:
             if due > t + 1e-9:
                 waiting.append(item)
                 continue
-            route = lead.routes[movement_id]
-            lanes = {route.movement.incoming.id, *route.parallel}
-            need = params.vehicle_length + GUARD_GAP + params.v_max**2 / (2.0 * brake)
-            clear = all(
-                lead.routes[o.movement_id].movement.incoming.id not in lanes
-                or o.s - INSERTION_S >= need
-                for o in states
-            )
-            if clear:
+            if insertion_clear(lead.routes, movement_id, states, params, brake):
                 states.append(VehicleState(vid, movement_id, INSERTION_S, params.v_max))
             else:
                 waiting.append(item)

@@ -37,6 +37,18 @@ INSERTION_S = 2.5  # m: raw arc length of the reference point at the edge start
 GUARD_GAP = 2.5  # m: standstill gap of the departure guard
 
 
+def insertion_clear(routes, movement_id: str, states, params, brake: float) -> bool:
+    """The departure guard of a replay: no vehicle on the entry's lane (or a parallel one)
+    within a vehicle, the guard's gap and a braking distance from v_max of the insertion."""
+    route = routes[movement_id]
+    lanes = {route.movement.incoming.id, *route.parallel}
+    need = params.vehicle_length + GUARD_GAP + params.v_max**2 / (2.0 * brake)
+    return all(
+        routes[o.movement_id].movement.incoming.id not in lanes or o.s - INSERTION_S >= need
+        for o in states
+    )
+
+
 def _demand(scenario, seconds: float):
     root = ET.parse(scenario.files.routes).getroot()
     routes = {r.get("id"): r.get("edges").split() for r in root.iter("route")}
@@ -80,15 +92,7 @@ def replay(scenario, geometry, policy: str, seconds: float) -> dict[str, float]:
             if due > t + 1e-9:
                 waiting.append(item)
                 continue
-            route = planner.routes[movement_id]
-            lanes = {route.movement.incoming.id, *route.parallel}
-            need = params.vehicle_length + GUARD_GAP + params.v_max**2 / (2.0 * brake)
-            clear = all(
-                planner.routes[o.movement_id].movement.incoming.id not in lanes
-                or o.s - INSERTION_S >= need
-                for o in states
-            )
-            if clear:
+            if insertion_clear(planner.routes, movement_id, states, params, brake):
                 states.append(VehicleState(vid, movement_id, INSERTION_S, params.v_max))
                 entered[vid] = t - due
             else:

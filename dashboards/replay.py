@@ -160,9 +160,9 @@ class ReplaySource(Source):
 
     def frame(self, board_frame: Callable[[], dict]) -> dict:
         """``board_frame()`` with this replay's status as ``frame["replay"]``, both taken
-        between two steps of a seek or of play: a frame made mid-seek carried the new seek
-        count with the poses of the window's first steps, and the page joined them to the
-        poses after the seek with a straight trail (CI: trails 20 s long over the verge)."""
+        between two steps of a seek or of play, so that a frame's seek count always goes with
+        its poses (the page restarts its trails on a new count;
+        tests/dashboards/test_server.py::test_a_frame_is_never_made_in_the_middle_of_a_seek)."""
         with self._lock:
             frame = board_frame()
             frame["replay"] = self.status()
