@@ -28,6 +28,7 @@ import pyarrow.compute as pc
 
 from cosim.report.episodes import COLUMNS as EPISODE_COLUMNS
 from cosim.report.episodes import relation_episodes_chunks
+from cosim.report.handovers import handover_figures
 from cosim.report.junctions import junction_figures, read_junctions
 from cosim.report.metrics import (
     FILTER_COLUMNS,
@@ -349,6 +350,7 @@ def build_report(
         },
         "rejected_messages": rejected or {},
         "junctions": per_junction,
+        "handovers": handover_figures(events, run_dir),
         "manifest": manifest,
         "rule": rule,
         "relation": relation,

@@ -7,6 +7,10 @@ def _m(value: float | None, unit: str = "m", digits: int = 2) -> str:
     return "n/a" if value is None else f"{value:.{digits}f} {unit}"
 
 
+def _g(value: float | None, unit: str = "m") -> str:
+    return "n/a" if value is None else f"{value:.2g} {unit}"
+
+
 def _cm(value: float | None) -> str:
     return "n/a" if value is None else f"{100 * value:.1f} cm"
 
@@ -92,6 +96,16 @@ def summary_text(report: dict) -> str:
                 f"{_m(j['delay']['max_s'], 's', 1)}, handovers in / out "
                 f"{j['handovers_in']} / {j['handovers_out']}"
             )
+    handovers = report.get("handovers")
+    if handovers and (handovers["junctions"]["count"] or handovers["fleets"]["count"]):
+        hj, hf = handovers["junctions"], handovers["fleets"]
+        reasons = ", ".join(f"{k} {n}" for k, n in sorted(hf["by_reason"].items())) or "-"
+        lines.append(
+            f"handovers between junction planners: {hj['count']} ({len(hj['pairs'])} pairs), "
+            f"reference gap at most {_g(hj['max_reference_gap_m'])}, recorded reference "
+            f"jump at most {_g(hj['max_reference_jump_m'])}; between fleets: "
+            f"{hf['count']} ({reasons})"
+        )
     return "\n".join(lines)
 
 
