@@ -207,8 +207,10 @@ def main() -> int:
     code = cosim_main(["run", args.scenario, "--until", f"{args.until:g}", "--out", out, "--quiet"])
     cpu, wall = time.process_time() - c0, time.perf_counter() - w0
     f = figures(timers.rows)
-    print(f"cosim run {args.scenario} --until {args.until:g}: exit {code}, {len(timers.rows)} steps,"
-          f" most active {f['max_active']}, process CPU {cpu:.0f} s over {wall:.0f} s wall")  # fmt: skip
+    print(
+        f"cosim run {args.scenario} --until {args.until:g}: exit {code}, {len(timers.rows)} "
+        f"steps, most active {f['max_active']}, process CPU {cpu:.0f} s over {wall:.0f} s wall"
+    )
     print_table(f)
     load1 = os.getloadavg()
     print(f"load average before {load0}, after {load1}, {os.cpu_count()} cores")

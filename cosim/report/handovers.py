@@ -107,9 +107,8 @@ def handover_figures(events: pa.Table, run_dir: Path | None = None) -> dict:
                 continue
             # a planner process names the plan left "-" (another process's): the pair is
             # the junction event's of the same vehicle and step
-            pair = pending.get((vid, int(step)) if step is not None else ("", -1))
-            if pair is None:
-                pair = f"{match.group(1)} -> {match.group(2)}"
+            known = pending.get((vid, int(step)) if step is not None else ("", -1))
+            pair = known if known is not None else f"{match.group(1)} -> {match.group(2)}"
             gap, dv = abs(float(match.group(3))), abs(float(match.group(4)))
             junction["plan_handoffs"] += 1
             junction["max_reference_gap_m"] = _max(junction["max_reference_gap_m"], gap)
@@ -154,9 +153,7 @@ def _pair() -> dict:
     }
 
 
-def reference_jumps(
-    run_dir: Path, handovers: Iterable[tuple[str, int, str]]
-) -> list[float | None]:
+def reference_jumps(run_dir: Path, handovers: Iterable[tuple[str, int, str]]) -> list[float | None]:
     """Per handover ``(vehicle, step, pair)``: the largest second difference [m] of the
     recorded reference position over the rows of steps ``step + WINDOW`` (module
     docstring); None when fewer than three of those rows have a reference."""

@@ -11,7 +11,10 @@ The same figures as :func:`cosim.safety.footprint.pair_distances` and
 checks it bit for bit), at less cost per step: the pair indices are kept per vehicle
 count, and the few pairs near enough to touch are tested by the separating axes in
 plain floats (the numpy path's fixed cost of some forty array calls was most of the
-monitor's time in a queue).
+monitor's time in a queue). From :data:`BAND_VEHICLES` vehicles on (a district), only the
+pairs within a reach along both axes are computed (:func:`band_pairs`; every pair when
+none is that close): the pairs left out are farther apart than anything the step's
+figures look at.
 """
 
 from __future__ import annotations
@@ -25,6 +28,11 @@ import numpy as np
 from cosim.safety.footprint import overlapping
 
 SCALAR_PAIRS = 8  # up to this many near pairs, the separating-axis test in plain floats
+# from this many vehicles on, only the pairs within BAND_MIN_M (or farther, for long
+# footprints) along both axes are computed (a district has hundreds of vehicles: every pair
+# of 400 is 80 000 distances a step, the band's a few thousand); below it every pair
+BAND_VEHICLES = 96
+BAND_MIN_M = 10.0  # m: at least d_min, and the widest reach of two footprints' half diagonals
 
 
 def _pairs(
@@ -34,6 +42,31 @@ def _pairs(
     if found is None:
         found = cache[m] = np.triu_indices(m, 1)
     return found
+
+
+def band_pairs(X: np.ndarray, reach: float) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs ``(i, j)``, ``i < j``, of rows of ``X`` (centres in its first two columns [m])
+    with ``|x_i - x_j| <= reach`` and ``|y_i - y_j| <= reach``, in the order of
+    :func:`numpy.triu_indices` (by ``i``, then ``j``): a superset of the pairs closer than
+    ``reach``, found from the rows sorted by ``x``."""
+    m = X.shape[0]
+    order = np.argsort(X[:, 0], kind="stable")
+    xs = X[order, 0]
+    hi = np.searchsorted(xs, xs + reach, side="right")  # rows order[k+1:hi[k]] within reach
+    counts = hi - np.arange(m) - 1
+    total = int(counts.sum())
+    if total == 0:
+        empty = np.zeros(0, dtype=np.intp)
+        return empty, empty
+    first = np.repeat(np.arange(m), counts)
+    starts = np.cumsum(counts) - counts
+    second = np.arange(total) - np.repeat(starts, counts) + first + 1
+    a, b = order[first], order[second]
+    i, j = np.minimum(a, b), np.maximum(a, b)
+    keep = np.abs(X[i, 1] - X[j, 1]) <= reach
+    i, j = i[keep], j[keep]
+    by = np.argsort(i * m + j, kind="stable")
+    return i[by], j[by]
 
 
 def _corners(
@@ -125,13 +158,22 @@ class SafetyMonitor:
         tally = self.tally
         if len(ids) < 2:
             return StepSafety(math.inf, "", ())
-        ii, jj = _pairs(len(ids), self._triu)  # pair_distances, with the indices kept
-        keep = automated[ii] | automated[jj]
-        ii, jj = ii[keep], jj[keep]
-        d = np.hypot(X[ii, 0] - X[jj, 0], X[ii, 1] - X[jj, 1])
-        if d.size == 0:
-            return StepSafety(math.inf, "", ())
-        p = int(np.argmin(d))
+        length = np.array(lengths)
+        width = np.array(widths)
+        half_diagonal = 0.5 * np.hypot(length, width)
+        found = None
+        if len(ids) >= BAND_VEHICLES:
+            found = self._band(X, automated, max(BAND_MIN_M, tally.d_min, 2 * half_diagonal.max()))
+        if found is None:
+            ii, jj = _pairs(len(ids), self._triu)  # pair_distances, with the indices kept
+            keep = automated[ii] | automated[jj]
+            ii, jj = ii[keep], jj[keep]
+            d = np.hypot(X[ii, 0] - X[jj, 0], X[ii, 1] - X[jj, 1])
+            if d.size == 0:
+                return StepSafety(math.inf, "", ())
+            p = int(np.argmin(d))
+        else:
+            ii, jj, d, p = found
         pair = f"{ids[ii[p]]}|{ids[jj[p]]}"
         if d[p] < tally.min_distance:
             tally.min_distance = float(d[p])
@@ -148,9 +190,6 @@ class SafetyMonitor:
             tally.violation_steps += 1
             for q in np.flatnonzero(close):
                 tally.violation_pairs.add((ids[ii[q]], ids[jj[q]]))
-        length = np.array(lengths)
-        width = np.array(widths)
-        half_diagonal = 0.5 * np.hypot(length, width)
         near = d < half_diagonal[ii] + half_diagonal[jj]  # farther apart, rectangles cannot touch
         hits: list[tuple[str, str]] = []
         pi, pj = ii[near], jj[near]
@@ -171,3 +210,26 @@ class SafetyMonitor:
             tally.overlaps.append((k, t, ids[a], ids[b]))
             hits.append((ids[a], ids[b]))
         return StepSafety(float(d[p]), pair, tuple(hits))
+
+    @staticmethod
+    def _band(
+        X: np.ndarray, automated: np.ndarray, reach: float
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, int] | None:
+        """The pairs with an automated vehicle within ``reach`` [m] along both axes
+        (:func:`band_pairs`), their distances and the index of the closest, or None when
+        none is within ``reach`` (then every pair is computed).
+
+        The same figures as every pair: a pair left out is farther than ``reach``, so the
+        closest pair (within ``reach``), the pairs below ``d_min`` and the pairs whose
+        footprints may touch (``reach`` covers both) are among the band's, in the same
+        order, with the same distances (the same ``hypot`` of the same differences)."""
+        ii, jj = band_pairs(X, reach)
+        keep = automated[ii] | automated[jj]
+        ii, jj = ii[keep], jj[keep]
+        if ii.size == 0:
+            return None
+        d = np.hypot(X[ii, 0] - X[jj, 0], X[ii, 1] - X[jj, 1])
+        p = int(np.argmin(d))
+        if not d[p] <= reach:
+            return None
+        return ii, jj, d, p

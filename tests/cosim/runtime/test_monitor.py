@@ -152,3 +152,63 @@ def test_one_pair_s_overlap_matches_the_array_test_at_the_touching_limit() -> No
                 want = bool(overlapping(X[:, :2], X[:, 2], L, W, np.array([0]), np.array([1]))[0])
                 got = overlap_pair((0.0, 0.0, psi, LENGTH_M, WIDTH_M), (*b, psi, LENGTH_M, WIDTH_M))
                 assert got == want, (psi, along, gap, nudge)
+
+
+def _district(rng: np.random.Generator, m: int, spread: float) -> tuple[np.ndarray, np.ndarray]:
+    """``m`` vehicles on the lanes of a grid ``spread`` [m] wide, some queued closer than
+    d_min and some overlapping; about a fifth SUMO-driven."""
+    X = np.zeros((m, 6))
+    lane = rng.integers(0, 12, m)
+    pos = rng.uniform(0.0, spread, m)
+    X[:, 0] = np.where(lane < 6, pos, lane * spread / 12)
+    X[:, 1] = np.where(lane < 6, lane * spread / 6 + 3.2 * (lane % 2), pos)
+    X[:, 2] = rng.uniform(-math.pi, math.pi, m)
+    return X, rng.random(m) < 0.8
+
+
+@pytest.mark.parametrize(("m", "spread", "long_m"), [(150, 600.0, 0.0), (300, 400.0, 18.0)])
+def test_a_district_of_vehicles_gives_the_figures_of_every_pair(monkeypatch, m, spread, long_m):
+    """From BAND_VEHICLES vehicles on, only the pairs within reach along both axes are
+    computed: the same closest pair, distance (bit for bit), violations, overlaps (in the
+    same order) and tally as every pair's, over steps of a random district; with a few
+    18 m vehicles the reach grows past their footprints. Breaks if the band drops a pair
+    that counts, or orders the pairs differently (another closest pair on a tie)."""
+    from cosim.runtime import monitor as mon
+
+    rng = np.random.default_rng(19)
+    lengths = np.full(m, LENGTH_M)
+    if long_m:
+        lengths[:10] = long_m
+    ids = [f"v{i}" for i in range(m)]
+    band, full = SafetyMonitor(D_MIN_M), SafetyMonitor(D_MIN_M)
+    steps = []
+    for k in range(12):
+        X, automated = _district(rng, m, spread)
+        X[1] = X[0] + (0.0, 7.0, 0.0, 0.0, 0.0, 0.0)  # a tie of the closest distance below
+        X[3] = X[2] + (0.0, 7.0, 0.0, 0.0, 0.0, 0.0)
+        automated[:4] = True
+        args = (k, 0.1 * k, ids, X, automated, list(lengths), [WIDTH_M] * m)
+        monkeypatch.setattr(mon, "BAND_VEHICLES", 2)
+        got = band.check(*args)
+        monkeypatch.setattr(mon, "BAND_VEHICLES", 10**9)
+        want = full.check(*args)
+        assert got == want
+        assert repr(got.min_distance) == repr(want.min_distance)
+        _, _, d = pair_distances(X[:, :2], automated)
+        assert got.min_distance == d.min()
+        steps.append(got)
+    assert band.tally == full.tally
+    assert sum(len(s.overlaps) for s in steps) > 0 and band.tally.violation_steps > 0
+
+
+def test_vehicles_all_farther_apart_than_the_reach_fall_back_to_every_pair(monkeypatch) -> None:
+    """No pair within the band's reach: the closest pair is still found (every pair is
+    computed), not infinity."""
+    from cosim.runtime import monitor as mon
+
+    monkeypatch.setattr(mon, "BAND_VEHICLES", 2)
+    m = 120
+    X = X_of(*[(100.0 * i, 50.0 * (i % 3), 0.0) for i in range(m)])
+    step = check(SafetyMonitor(D_MIN_M), 0, X, [True] * m)
+    assert step.min_distance == pytest.approx(math.hypot(100.0, 50.0), abs=DIST_TOL_M)
+    assert step.pair == "v0|v1"
