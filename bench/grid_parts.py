@@ -11,7 +11,8 @@ embedded run does SUMO, the planners, the in-process fleet and the record in tha
 thread). Each planner's update is timed under its junction's id.
 
 Prints, per bin of active automated vehicles (the step's ``controlled``, within 10 %
-of 50 / 100 / 150 / 200), the median CPU ms of each part, and each part's
+of 50 / 100 / 150 / 200), the median and the mean CPU ms of each part (a part that runs
+in few steps, a slot search, has median 0), and each part's
 least-squares slope in ms per active vehicle over the steps with 1 to 200 of them
 (how it grows). Parts nest: an indented row is inside the row above it; "step" is
 the whole of ``SimNode.step``. A function a part names that is imported by name into
@@ -69,7 +70,7 @@ PARTS: list[tuple[str, str, str, str]] = [
     ("      fleet step_columns", "cosim.control.fleet", "Fleet", "step_columns"),
     ("        references", "cosim.control.fleet", "Fleet", "_references_and_arc_lengths"),
     ("        beside rows", "cosim.control.relations", "", "beside_rows"),
-    ("        fused substeps", "cosim.control.fused_step", "", "fused_substeps"),
+    ("        fused substeps", "cosim.control.fleet", "Fleet", "_fused_substeps"),
     ("      done message", "cosim.runtime.fleet_node", "", "done_message"),
     ("    gate admit", "cosim.runtime.gate", "StateGate", "admit"),
     ("  write back (moveToXY)", "cosim.runtime.sim_node", "SimNode", "_write_back"),
@@ -151,13 +152,21 @@ def figures(rows: list[tuple[int, float, dict[str, float]]]) -> dict:
     extra = sorted({k for _, _, acc in rows for k in acc if k.strip().startswith("junction")})
     labels = labels[:15] + extra + labels[15:]
     active = np.array([r[0] for r in rows], dtype=float)
-    out: dict[str, dict] = {"bins": {}, "slope_ms_per_vehicle": {}, "steps": {}}
+    out: dict[str, dict] = {"bins": {}, "means": {}, "slope_ms_per_vehicle": {}, "steps": {}}
     for n in BINS:
         sel = np.flatnonzero(np.abs(active - n) <= BIN_HALF_WIDTH * n)
         out["steps"][str(n)] = int(sel.size)
         out["bins"][str(n)] = {
             label: (
                 float(statistics.median(1e3 * rows[i][2].get(label, 0.0) for i in sel))
+                if sel.size
+                else None
+            )
+            for label in [*labels, "wall"]
+        }
+        out["means"][str(n)] = {
+            label: (
+                float(statistics.fmean(1e3 * rows[i][2].get(label, 0.0) for i in sel))
                 if sel.size
                 else None
             )
@@ -175,13 +184,15 @@ def figures(rows: list[tuple[int, float, dict[str, float]]]) -> dict:
 
 def print_table(f: dict) -> None:
     head = " | ".join(f"{n} ({f['steps'][str(n)]} steps)" for n in BINS)
-    print(f"| CPU ms per SUMO step, medians | {head} | slope ms/vehicle up to {SLOPE_UP_TO} |")
+    print(
+        f"| CPU ms per SUMO step, median / mean | {head} | slope ms/vehicle up to {SLOPE_UP_TO} |"
+    )
     print("| --- " * (len(BINS) + 2) + "|")
     for label in [*f["labels"], "wall"]:
         cells = []
         for n in BINS:
-            v = f["bins"][str(n)][label]
-            cells.append("-" if v is None else f"{v:.2f}")
+            v, mean = f["bins"][str(n)][label], f["means"][str(n)][label]
+            cells.append("-" if v is None or mean is None else f"{v:.2f} / {mean:.2f}")
         s = f["slope_ms_per_vehicle"][label]
         name = "wall ms of the step (not CPU)" if label == "wall" else label
         shown = name.replace("  ", "&nbsp;&nbsp;")
@@ -204,7 +215,9 @@ def main() -> int:
 
     load0 = os.getloadavg()
     c0, w0 = time.process_time(), time.perf_counter()
-    code = cosim_main(["run", args.scenario, "--until", f"{args.until:g}", "--out", out, "--quiet"])
+    code = cosim_main(
+        ["run", args.scenario, "--until", f"{args.until:g}", "--out", out, "--quiet", "--no-html"]
+    )
     cpu, wall = time.process_time() - c0, time.perf_counter() - w0
     f = figures(timers.rows)
     print(
