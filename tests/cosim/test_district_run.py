@@ -17,6 +17,9 @@ DT = 0.1  # s
 # step; a plan entered at a different position would jump by metres
 STEP_TOL_M = 0.05  # m
 GAP_TOL_M = 1e-6  # m, reference gap at a handover (the plans' own record)
+# m: the recorded reference's second difference around a handover, a dt^2 of smooth motion
+# (at most 0.03 m on the heavy grid: docs/measured.md); a plan entered elsewhere, metres
+JUMP_TOL_M = 0.1
 
 
 def test_corridor3_hands_vehicles_between_junction_planners_without_a_jump(tmp_path):
@@ -32,6 +35,14 @@ def test_corridor3_hands_vehicles_between_junction_planners_without_a_jump(tmp_p
     for j in junctions.values():
         if j["plan_handoffs"]:
             assert j["max_reference_gap_m"] < GAP_TOL_M
+    kinds = report["handovers"]  # the report's two kinds, apart
+    assert kinds["junctions"]["count"] == handovers
+    assert kinds["junctions"]["plan_handoffs"] == handovers
+    assert sum(p["count"] for p in kinds["junctions"]["pairs"].values()) == handovers
+    assert set(kinds["junctions"]["pairs"]) <= {"J0 -> J1", "J1 -> J2", "J1 -> J0", "J2 -> J1"}
+    assert kinds["junctions"]["max_reference_gap_m"] < GAP_TOL_M
+    assert kinds["junctions"]["max_reference_jump_m"] < JUMP_TOL_M
+    assert kinds["fleets"]["count"] == 0  # embedded: one fleet, no fleet handovers
     events = read_table(out, "events")
     handed = {
         (v, s)
