@@ -221,6 +221,22 @@ _ROUTES: dict[tuple, tuple[Movement, JunctionGeometry, MovementRoute]] = {}
 _ROUTES_SIZE = 512
 
 
+def remember_route(
+    movement: Movement, geometry: JunctionGeometry, params: PlannerParams, route: MovementRoute
+) -> None:
+    """Make :func:`build_route` of these objects and equal parameters return ``route`` (one
+    built from equal inputs elsewhere, e.g. kept on disk by the caller)."""
+    if route.movement is not movement or not any(m is movement for m in geometry.movements):
+        raise ValueError(
+            f"remember_route: route of {route.movement.id!r} given for movement "
+            f"{movement.id!r}: expected the route whose movement is that movement object, "
+            "one of the geometry's"
+        )
+    if len(_ROUTES) >= _ROUTES_SIZE:
+        _ROUTES.clear()
+    _ROUTES[(id(movement), id(geometry), params)] = (movement, geometry, route)
+
+
 def _build_route(
     movement: Movement, geometry: JunctionGeometry, params: PlannerParams
 ) -> MovementRoute:

@@ -202,9 +202,13 @@ def run(args: argparse.Namespace) -> ExitCode:
     demand = parse_demand(args.demand) if args.demand is not None else None
     if demand is not None:
         check_demand(scenario, demand)
+    from cosim.cli import setup_cache
     from cosim.cli.preflight_cache import cached_preflight  # SUMO's tools: only to run
     from cosim.sumo.checks import ERROR
 
+    # the junctions, lane relations and routes of an earlier run of the same inputs, for
+    # the checks (whose findings may not be stored) and the launcher
+    stored = setup_cache.install(scenario)
     findings = cached_preflight(scenario)  # before anything is written (cosim check)
     for finding in findings:
         print(f"cosim run: {finding}", file=sys.stderr)
@@ -255,6 +259,8 @@ def run(args: argparse.Namespace) -> ExitCode:
         )
         return ExitCode.FAILED
     progress.close()
+    if not stored:  # from the memos the run filled: nothing is built again
+        setup_cache.store(scenario)
     print(summary_text(outcome.report))
     if not args.no_html:  # after the summary: report.json is written whatever the page does
         from cosim.report.html import write_html

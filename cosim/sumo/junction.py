@@ -14,13 +14,16 @@ from __future__ import annotations
 import logging
 import os
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import sumolib
 
 from cosim.safety.lanes import LaneRelations
 from planner.conflicts import find_conflict_areas
 from planner.geometry import JunctionGeometry, Lane, Movement
+
+if TYPE_CHECKING:
+    import sumolib
 
 logger = logging.getLogger(__name__)
 
@@ -113,10 +116,9 @@ def read_junction(
     # the preflight, the network check and the launcher each read the run's junction with
     # the same arguments: one read per process (keyed by the file's identity and content
     # stamp, so a rebuilt network is read again); the geometry is immutable
-    stat = path.stat()
-    key = (
-        str(path.resolve()), stat.st_mtime_ns, stat.st_size, junction_id, vehicle_width,
-        lateral_margin, lateral_clearance, vehicle_length, reference_to_front,
+    key = _read_key(
+        path, junction_id, vehicle_width, lateral_margin, lateral_clearance, vehicle_length,
+        reference_to_front,
     )  # fmt: skip
     hit = _READ.get(key)
     if hit is None:
@@ -133,6 +135,53 @@ _READ: dict[tuple, JunctionGeometry] = {}
 _READ_SIZE = 64
 
 
+def _file_key(path: Path) -> tuple[str, int, int]:
+    stat = path.stat()
+    return str(path.resolve()), stat.st_mtime_ns, stat.st_size
+
+
+def _read_key(
+    path: Path,
+    junction_id: str,
+    vehicle_width: float = 1.8,
+    lateral_margin: float = 0.4,
+    lateral_clearance: float | None = None,
+    vehicle_length: float | None = None,
+    reference_to_front: float | None = None,
+) -> tuple:
+    return (
+        *_file_key(path), junction_id, vehicle_width, lateral_margin, lateral_clearance,
+        vehicle_length, reference_to_front,
+    )  # fmt: skip
+
+
+def remember_junction(
+    geometry: JunctionGeometry,
+    net_file: str | os.PathLike[str],
+    junction_id: str,
+    vehicle_width: float = 1.8,
+    lateral_margin: float = 0.4,
+    lateral_clearance: float | None = None,
+    vehicle_length: float | None = None,
+    reference_to_front: float | None = None,
+) -> None:
+    """Make :func:`read_junction` with these arguments return ``geometry`` in this process
+    (``geometry`` read from the same network bytes with the same arguments, kept on disk:
+    :mod:`cosim.cli.setup_cache`)."""
+    if geometry.junction_id != junction_id:
+        raise ValueError(
+            f"remember_junction: geometry of junction {geometry.junction_id!r} given for "
+            f"{junction_id!r}: expected the geometry of that junction"
+        )
+    key = _read_key(
+        Path(net_file), junction_id, vehicle_width, lateral_margin, lateral_clearance,
+        vehicle_length, reference_to_front,
+    )  # fmt: skip
+    if len(_READ) >= _READ_SIZE:
+        _READ.clear()
+    _READ[key] = geometry
+
+
 def _read_junction(
     path: Path,
     junction_id: str,
@@ -143,6 +192,8 @@ def _read_junction(
     reference_to_front: float | None,
 ) -> JunctionGeometry:
     """:func:`read_junction` without its cache."""
+    import sumolib  # only to read: a run whose junction comes from the disk cache never does
+
     net = sumolib.net.readNet(str(path), withInternal=True)
     if not net.hasNode(junction_id):
         raise NetworkError(f"{path}: no junction {junction_id!r}")
@@ -212,10 +263,38 @@ def lane_relations(net_file: str | os.PathLike[str]) -> LaneRelations:
     net_file : path
         SUMO network (with internal links, netconvert's default; without them the
         successors are the outgoing lanes and no right of way is recorded).
+
+    One read per process for the same file (its path and content stamp, as
+    :func:`read_junction`): the launcher asks twice (the fleet's rule and ``lanes.json``).
     """
     path = Path(net_file)
     if not path.is_file():
         raise NetworkError(f"{path}: network file not found")
+    key = _file_key(path)
+    hit = _RELATIONS.get(key)
+    if hit is None:
+        if len(_RELATIONS) >= _READ_SIZE:
+            _RELATIONS.clear()
+        hit = _RELATIONS[key] = _lane_relations(path)
+    return hit
+
+
+_RELATIONS: dict[tuple, LaneRelations] = {}
+
+
+def remember_lane_relations(relations: LaneRelations, net_file: str | os.PathLike[str]) -> None:
+    """Make :func:`lane_relations` of ``net_file`` return ``relations`` in this process
+    (built from the same network bytes, kept on disk: :mod:`cosim.cli.setup_cache`)."""
+    key = _file_key(Path(net_file))
+    if len(_RELATIONS) >= _READ_SIZE:
+        _RELATIONS.clear()
+    _RELATIONS[key] = relations
+
+
+def _lane_relations(path: Path) -> LaneRelations:
+    """:func:`lane_relations` without its cache."""
+    import sumolib
+
     net = sumolib.net.readNet(str(path), withInternal=True)
     lanes: dict[str, tuple] = {}
     for edge in net.getEdges(withInternal=True):
