@@ -19,7 +19,8 @@ folder of this run (``COSIM_CACHE_DIR``), not the user's:
 ``--baseline DIR|COMMIT`` runs another tree side by side (each repeat: baseline, then
 this tree), medians and ratios printed; ``--parts`` adds this tree with its preflight
 cache off, and with numba's cache loads as numba does them (its full refresh), in the
-same repeats.
+same repeats, and with the junction, lane relations and routes built rather than read
+from their cache (:mod:`cosim.cli.setup_cache`).
 
     python bench/startup.py [--scenario four_way] [--repeat 5] [--baseline COMMIT] [--parts]
         [--json]
@@ -62,6 +63,7 @@ print(time.perf_counter() - t0)
 
 PART_PREFLIGHT = "preflight cache off"  # COSIM_PREFLIGHT_CACHE=0
 PART_NUMBA = "numba's full refresh"  # TRACKER_NUMBA_FULL_REFRESH=1: its load as before
+PART_SETUP = "set-up cache off"  # COSIM_SETUP_CACHE=0: junction, lanes and routes built
 
 
 def environment(root: Path, **extra: str) -> dict[str, str]:
@@ -112,7 +114,8 @@ def main() -> int:
     p.add_argument(
         "--parts",
         action="store_true",
-        help=f"also this tree with one start-up change undone: {PART_PREFLIGHT}; {PART_NUMBA}",
+        help=f"also this tree with one start-up change undone: {PART_PREFLIGHT}; {PART_NUMBA}; "
+        f"{PART_SETUP}",
     )
     args = p.parse_args()
     trees: dict[str, tuple[Path, dict[str, str]]] = {"this tree": (ROOT, {})}
@@ -121,6 +124,7 @@ def main() -> int:
     if args.parts:
         trees[f"this tree, {PART_PREFLIGHT}"] = (ROOT, {"COSIM_PREFLIGHT_CACHE": "0"})
         trees[f"this tree, {PART_NUMBA}"] = (ROOT, {"TRACKER_NUMBA_FULL_REFRESH": "1"})
+        trees[f"this tree, {PART_SETUP}"] = (ROOT, {"COSIM_SETUP_CACHE": "0"})
     tmp = Path(tempfile.mkdtemp(prefix="cosim_startup_"))
     print(f"load average at start: {os.getloadavg()}")
     cache = tmp / "cache"

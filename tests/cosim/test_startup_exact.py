@@ -1,10 +1,11 @@
 """Issue 20's start-up changes leave a run's record as it was, bit for bit.
 
 Two ``cosim run four_way`` of the same seed side by side: one as shipped (numba's cache
-loads without its full refresh, the preflight's findings from its cache, which the
-first run fills), one with both undone (``TRACKER_NUMBA_FULL_REFRESH=1``,
-``COSIM_PREFLIGHT_CACHE=0``). Every recorded column but the wall timings is compared as
-bytes (NaN equal to NaN). Done by hand for 60 s on 2026-12-21 (equal); slow: two runs.
+loads without its full refresh, the preflight's findings, the junction, lane relations
+and routes from their caches, which the first run fills), one with all three undone
+(``TRACKER_NUMBA_FULL_REFRESH=1``, ``COSIM_PREFLIGHT_CACHE=0``, ``COSIM_SETUP_CACHE=0``).
+Every recorded column but the wall timings is compared as bytes (NaN equal to NaN).
+Done by hand for 60 s on 2026-12-21 (equal); slow: three runs (46 s at load 35).
 """
 
 from __future__ import annotations
@@ -39,9 +40,13 @@ def run(out: Path, cache: Path, **env: str) -> None:
 
 def test_the_record_is_the_same_with_the_start_up_changes_undone(tmp_path):
     cache = tmp_path / "cache"
-    run(tmp_path / "warm", cache)  # fills the preflight's cache
+    run(tmp_path / "warm", cache)  # fills the preflight's and the set-up's caches
     run(tmp_path / "shipped", cache)
-    run(tmp_path / "undone", cache, TRACKER_NUMBA_FULL_REFRESH="1", COSIM_PREFLIGHT_CACHE="0")
+    assert list((cache / "setup").glob("*.pickle")), "the warm run stored no set-up"
+    run(
+        tmp_path / "undone", cache, TRACKER_NUMBA_FULL_REFRESH="1", COSIM_PREFLIGHT_CACHE="0",
+        COSIM_SETUP_CACHE="0",
+    )  # fmt: skip
     vehicles = 0
     for name in ("steps", "vehicles", "events"):
         a, b = read_table(tmp_path / "shipped", name), read_table(tmp_path / "undone", name)
