@@ -2,7 +2,7 @@
 
 Measured in one run of this script, each start in its own process, warm caches (an
 untimed start of each tree first: Python's bytecode, numba's kernels and, where the tree
-has one, the preflight's cache on disk). ``PYTHONDONTWRITEBYTECODE`` is removed from the
+has them, the preflight's and the set-up's caches on disk). ``PYTHONDONTWRITEBYTECODE`` is removed from the
 starts' environment: with it set, every start compiles the tree's sources again, which
 is not a warm cache (about 100 modules of the tree compiled again). The preflight's cache is a
 folder of this run (``COSIM_CACHE_DIR``), not the user's:
@@ -11,8 +11,12 @@ folder of this run (``COSIM_CACHE_DIR``), not the user's:
   (``COSIM_TRACE``, :mod:`cosim.bus.steptrace`: ``CLOCK_MONOTONIC``, the clock of this
   script's ``time.monotonic_ns``), so interpreter start, imports, scenario, SUMO's
   start, the junction and planner set-up and the Zenoh session are all in it;
+* ``CPU to first step``: user + system seconds of the process (all its threads) at that
+  mark (``time.process_time`` taken by a wrapper around ``cosim.bus.steptrace.mark``,
+  :data:`FIRST_STEP_CPU`: the start's own work, which the machine's load moves far less
+  than the wall seconds, which at load 30 are mostly waiting for a core);
 * ``CPU of the run``: user + system seconds of that whole process (its 5 steps, report
-  and exit included; less moved by the machine's load than the wall figures);
+  and exit included);
 * ``imports``: a fresh interpreter importing what ``cosim run`` imports before it
   steps (the CLI with the ``run`` parser, the launcher, the preflight), wall seconds.
 
@@ -61,6 +65,21 @@ print(time.perf_counter() - t0)
 """
 
 
+# `python -m cosim ARGS` with the process's CPU seconds written at step 0's s_start mark
+FIRST_STEP_CPU = """
+import os, runpy, sys, time
+from cosim.bus import steptrace
+traced = steptrace.mark
+def mark(kind, step=-1, key=""):
+    if kind == "s_start" and step == 0:
+        with open(os.environ["STARTUP_CPU_FILE"], "w") as f:
+            f.write(repr(time.process_time()))
+    traced(kind, step, key)
+steptrace.mark = mark
+sys.argv = ["cosim", *sys.argv[1:]]
+runpy.run_module("cosim", run_name="__main__", alter_sys=True)
+"""
+
 PART_PREFLIGHT = "preflight cache off"  # COSIM_PREFLIGHT_CACHE=0
 PART_NUMBA = "numba's full refresh"  # TRACKER_NUMBA_FULL_REFRESH=1: its load as before
 PART_SETUP = "set-up cache off"  # COSIM_SETUP_CACHE=0: junction, lanes and routes built
@@ -74,25 +93,32 @@ def environment(root: Path, **extra: str) -> dict[str, str]:
 
 def first_step(
     root: Path, scenario: str, out: Path, cache: Path, extra: dict[str, str] | None = None
-) -> tuple[float, float]:
-    """Seconds from the spawn of ``cosim run`` (tree ``root``) to its first SUMO step, and
-    the CPU seconds (user + system) of the whole run, its report and exit included."""
+) -> tuple[float, float, float]:
+    """Seconds from the spawn of ``cosim run`` (tree ``root``) to its first SUMO step, the
+    process's CPU seconds then, and the CPU seconds (user + system) of the whole run, its
+    report and exit included."""
     trace = out / "trace"
-    env = environment(root, COSIM_TRACE=str(trace), COSIM_CACHE_DIR=str(cache), **(extra or {}))
+    out.mkdir(parents=True, exist_ok=True)
+    cpu_file = out / "first_step_cpu"
+    env = environment(
+        root, COSIM_TRACE=str(trace), COSIM_CACHE_DIR=str(cache), STARTUP_CPU_FILE=str(cpu_file),
+        **(extra or {}),
+    )  # fmt: skip
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.monotonic_ns()
     subprocess.run(
-        [sys.executable, "-m", "cosim", "run", scenario, "--until", "0.5", "--out",
+        [sys.executable, "-c", FIRST_STEP_CPU, "run", scenario, "--until", "0.5", "--out",
          str(out / "run"), "--quiet"],
         cwd=root, env=env, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
     )  # fmt: skip
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    first_cpu = float(cpu_file.read_text())
     for f in trace.glob("*.txt"):
         for line in f.read_text().splitlines():
             ns, kind, step, *_ = line.split(" ", 3)
             if kind == "s_start" and int(step) == 0:
-                return (int(ns) - t0) / 1e9, cpu
+                return (int(ns) - t0) / 1e9, first_cpu, cpu
     raise SystemExit(f"{trace}: no s_start of step 0 (did the run step?)")
 
 
@@ -132,12 +158,14 @@ def main() -> int:
         first_step(root, args.scenario, tmp / f"warm-{t}", cache, extra)
         imports(root)
     steps: dict[str, list[float]] = {k: [] for k in trees}
+    firsts: dict[str, list[float]] = {k: [] for k in trees}
     cpus: dict[str, list[float]] = {k: [] for k in trees}
     imp: dict[str, list[float]] = {k: [] for k in trees}
     for r in range(args.repeat):
         for t, (label, (root, extra)) in enumerate(trees.items()):
-            wall, cpu = first_step(root, args.scenario, tmp / f"{t}-{r}", cache, extra)
+            wall, first, cpu = first_step(root, args.scenario, tmp / f"{t}-{r}", cache, extra)
             steps[label].append(wall)
+            firsts[label].append(first)
             cpus[label].append(cpu)
             imp[label].append(imports(root))
     result = {}
@@ -145,6 +173,8 @@ def main() -> int:
         result[label] = {
             "to_first_step_s": statistics.median(steps[label]),
             "to_first_step_runs": steps[label],
+            "cpu_to_first_step_s": statistics.median(firsts[label]),
+            "cpu_to_first_step_runs": firsts[label],
             "run_cpu_s": statistics.median(cpus[label]),
             "run_cpu_runs": cpus[label],
             "imports_s": statistics.median(imp[label]),
@@ -153,7 +183,9 @@ def main() -> int:
         r = result[label]
         print(
             f"{label}: {args.scenario} to the first SUMO step {r['to_first_step_s']:.2f} s "
-            f"(runs {[round(x, 2) for x in steps[label]]}), CPU of the run "
+            f"(runs {[round(x, 2) for x in steps[label]]}), CPU to the first step "
+            f"{r['cpu_to_first_step_s']:.2f} s (runs {[round(x, 2) for x in firsts[label]]}), "
+            "CPU of the run "
             f"{r['run_cpu_s']:.2f} s (runs {[round(x, 2) for x in cpus[label]]}), "
             f"imports {r['imports_s']:.2f} s "
             f"(runs {[round(x, 2) for x in imp[label]]})"
@@ -162,7 +194,8 @@ def main() -> int:
         b, n = result["baseline"], result["this tree"]
         ratio = n["to_first_step_s"] / b["to_first_step_s"]
         print(
-            f"this tree / baseline: to the first step {ratio:.2f}, CPU of the run "
+            f"this tree / baseline: to the first step {ratio:.2f}, CPU to the first step "
+            f"{n['cpu_to_first_step_s'] / b['cpu_to_first_step_s']:.2f}, CPU of the run "
             f"{n['run_cpu_s'] / b['run_cpu_s']:.2f}, imports {n['imports_s'] / b['imports_s']:.2f}"
         )
     print(f"load average at end: {os.getloadavg()}")
