@@ -2,10 +2,10 @@
 
 Measured in one run of this script, each start in its own process, warm caches (an
 untimed start of each tree first: Python's bytecode, numba's kernels and, where the tree
-has them, the preflight's and the set-up's caches on disk). ``PYTHONDONTWRITEBYTECODE`` is removed from the
-starts' environment: with it set, every start compiles the tree's sources again, which
-is not a warm cache (about 100 modules of the tree compiled again). The preflight's cache is a
-folder of this run (``COSIM_CACHE_DIR``), not the user's:
+has them, the preflight's and the set-up's caches on disk). ``PYTHONDONTWRITEBYTECODE``
+is removed from the starts' environment: with it set, every start compiles the tree's
+sources again, which is not a warm cache (about 100 modules of the tree compiled again).
+The caches are a folder of this run (``COSIM_CACHE_DIR``), not the user's:
 
 * ``to first step``: from just before the spawn to the sim's ``s_start`` mark of step 0
   (``COSIM_TRACE``, :mod:`cosim.bus.steptrace`: ``CLOCK_MONOTONIC``, the clock of this
