@@ -14,16 +14,13 @@ from __future__ import annotations
 import logging
 import os
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
+import sumolib
 
 from cosim.safety.lanes import LaneRelations
 from planner.conflicts import find_conflict_areas
 from planner.geometry import JunctionGeometry, Lane, Movement
-
-if TYPE_CHECKING:
-    import sumolib
 
 logger = logging.getLogger(__name__)
 
@@ -192,8 +189,6 @@ def _read_junction(
     reference_to_front: float | None,
 ) -> JunctionGeometry:
     """:func:`read_junction` without its cache."""
-    import sumolib  # only to read: a run whose junction comes from the disk cache never does
-
     net = sumolib.net.readNet(str(path), withInternal=True)
     if not net.hasNode(junction_id):
         raise NetworkError(f"{path}: no junction {junction_id!r}")
@@ -293,8 +288,6 @@ def remember_lane_relations(relations: LaneRelations, net_file: str | os.PathLik
 
 def _lane_relations(path: Path) -> LaneRelations:
     """:func:`lane_relations` without its cache."""
-    import sumolib
-
     net = sumolib.net.readNet(str(path), withInternal=True)
     lanes: dict[str, tuple] = {}
     for edge in net.getEdges(withInternal=True):
