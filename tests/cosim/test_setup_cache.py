@@ -12,6 +12,7 @@ real ``cosim run`` with the builders replaced by ones that raise).
 from __future__ import annotations
 
 import dataclasses
+import pickle
 import shutil
 from pathlib import Path
 
@@ -172,3 +173,23 @@ def test_a_run_from_the_cache_builds_nothing(scenario, tmp_path, monkeypatch):
                  "--out", str(tmp_path / "run")])  # fmt: skip
     assert code == 0
     assert (tmp_path / "run" / "report.json").is_file()
+
+
+@pytest.mark.parametrize(
+    "payload",
+    [
+        pytest.param(b"\x80\x05not a pickle", id="bytes that do not unpickle"),
+        pytest.param(pickle.dumps({"geometries": ()}), id="another object"),
+    ],
+)
+def test_an_entry_whose_digest_matches_but_holds_no_products_is_ignored(scenario, payload):
+    """The header's digest is right (written by another layout of this module, say):
+    what it holds is still checked."""
+    fresh = setup_cache.built(scenario)
+    key = setup_cache.cache_key(scenario)
+    path = entry_of(scenario)
+    path.parent.mkdir(parents=True)
+    path.write_bytes(setup_cache._header(key, payload) + b"\n" + payload)
+    forget()
+    assert not setup_cache.install(scenario)
+    same(fresh, setup_cache.built(scenario), "products")
