@@ -42,7 +42,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from cosim.cli.preflight_cache import KEEP, ROOT
+from cosim.cli.preflight_cache import ROOT
 from cosim.safety.lanes import LaneRelations
 from cosim.scenario.loader import Scenario
 from planner.geometry import JunctionGeometry
@@ -54,6 +54,7 @@ FORMAT = 1  # bump when an entry's layout or the key's recipe changes
 MAGIC = b"cosim-setup"
 CODE = ("cosim/sumo/junction.py", "cosim/safety", "planner", "cosim/cli/setup_cache.py")
 ENABLE = "COSIM_SETUP_CACHE"
+KEEP = 64  # entries kept (the newest): four_way's is 0.36 MB; the key holds no file path
 
 
 @dataclass(frozen=True)
