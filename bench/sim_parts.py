@@ -111,8 +111,13 @@ SIM_OWN = (
 )
 
 
+# wall time by default; ``--clock cpu``: the main thread's CPU time, which other jobs on
+# a loaded machine inflate far less (Zenoh's own threads are not in it)
+CLOCK: Callable[[], float] = time.perf_counter
+
+
 def timed(label: str, fn: Callable[..., Any], within: str | None) -> Callable[..., Any]:
-    clock = time.perf_counter
+    clock = CLOCK
 
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         if within is not None and (not _stack or _stack[-1] != within):
@@ -139,13 +144,13 @@ def install() -> None:
     step = SimNode.step
 
     def whole(self: SimNode) -> dict:
-        t0 = time.perf_counter()
+        t0 = CLOCK()
         _stack.append("rest of the step")
         try:
             return step(self)
         finally:
             _stack.pop()
-            dt = time.perf_counter() - t0
+            dt = CLOCK() - t0
             TOTAL[STEP] += dt
             TOTAL["rest of the step"] += dt
             TOTAL["steps"] += 1
@@ -154,11 +159,11 @@ def install() -> None:
     watch = launcher.watch_for_deadlock
 
     def watched(sim: SimNode, dog: Any) -> Any:
-        t0 = time.perf_counter()
+        t0 = CLOCK()
         try:
             return watch(sim, dog)
         finally:
-            TOTAL[STEP] += time.perf_counter() - t0
+            TOTAL[STEP] += CLOCK() - t0
 
     launcher.watch_for_deadlock = watched
 
@@ -173,7 +178,8 @@ def side_by_side(args: argparse.Namespace) -> int:
         for i, tree in enumerate(trees):
             out = base / f"r{r}-t{i}"
             cmd = [sys.executable, __file__, "--scenario", args.scenario, "--seconds",
-                   str(args.seconds), "--out", str(out), "--json"]  # fmt: skip
+                   str(args.seconds), "--out", str(out), "--json",
+                   "--clock", args.clock]  # fmt: skip
             env = {**os.environ, "SIM_PARTS_TREE": str(tree), "PYTHONPATH": str(tree)}
             done = subprocess.run(
                 cmd, check=False, cwd=tree, env=env, capture_output=True, text=True
@@ -214,7 +220,10 @@ def main() -> int:
     p.add_argument("--json", action="store_true")
     p.add_argument("--tree", action="append", type=Path, help="source tree (repeatable)")
     p.add_argument("--repeat", type=int, default=3, help="rounds with --tree")
+    p.add_argument("--clock", choices=("wall", "cpu"), default="wall", help="what a part's time is")
     args = p.parse_args()
+    if args.clock == "cpu":
+        globals()["CLOCK"] = time.thread_time
     if args.tree:
         return side_by_side(args)
     out = args.out or Path(tempfile.mkdtemp(prefix="sim_parts_")) / "run"

@@ -12,6 +12,7 @@ taken over the junction part of the smooth path (no yaw-rate term when
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass, field
 
@@ -64,12 +65,32 @@ class MovementRoute:
     parallel_exits: frozenset[str] = frozenset()
 
     def to_smooth(self, s_raw: float) -> float:
-        """Smooth-path arc length [m] of raw arc length ``s_raw`` [m] (linear beyond the table)."""
+        """Smooth-path arc length [m] of raw arc length ``s_raw`` [m] (linear beyond the table).
+
+        Inside the table, ``np.interp``'s arithmetic on Python floats (the scheduler maps
+        every vehicle at every update; one numpy call on one value costs several times
+        more): the piece ``j`` with ``raw[j] <= s_raw < raw[j + 1]``, its slope, then
+        ``slope * (s_raw - raw[j]) + smooth[j]``, so the same bits
+        (tests/planner/test_routes.py)."""
         if s_raw <= self.raw_s[0]:
             return float(self.smooth_s[0] + (s_raw - self.raw_s[0]))
         if s_raw >= self.raw_s[-1]:
             return float(self.smooth_s[-1] + (s_raw - self.raw_s[-1]))
-        return float(np.interp(s_raw, self.raw_s, self.smooth_s))
+        table = self.__dict__.get("_scalar")
+        if table is None:
+            table = (self.raw_s.tolist(), self.smooth_s.tolist())
+            object.__setattr__(self, "_scalar", table)
+        raw, smooth = table
+        if math.isnan(s_raw):  # as np.interp
+            return float(np.interp(s_raw, self.raw_s, self.smooth_s))
+        j = bisect.bisect_right(raw, s_raw) - 1
+        if raw[j] == s_raw:
+            return float(smooth[j])
+        slope = (smooth[j + 1] - smooth[j]) / (raw[j + 1] - raw[j])
+        value = slope * (s_raw - raw[j]) + smooth[j]
+        if math.isnan(value):  # np.interp's second try
+            return float(np.interp(s_raw, self.raw_s, self.smooth_s))
+        return float(value)
 
 
 RAW_STEP_M = 0.5  # spacing of the raw arc lengths of the table

@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import logging
 import math
+import sys
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -79,6 +80,7 @@ MIN_CROSSING_SPEED = 1.0  # m/s: floor of the reachable crossing speed
 FOLLOW_LOOKAHEAD = (16.0, 8.0, 4.0, 2.0, 0.0)
 # s: after this, a plan keeps room for an insertion beside it (see _spacing_ok)
 INSERTION_GRACE = 1.0
+_FLOAT_MAX = sys.float_info.max
 HUMAN_REPLAN_PAD = 1.0  # s: SUMO-driven windows are this much longer when (re-)planning
 # crossing speed as a share of the movement's v_cross, tried in turn when no feasible slot is found
 SLOWDOWN_FACTORS = (1.0, 0.75, 0.5, 0.35)
@@ -190,6 +192,18 @@ class VehicleState:
     v: float
 
     def __post_init__(self) -> None:
+        s, v = self.s, self.v
+        if (
+            type(s) is float
+            and type(v) is float
+            and math.isfinite(s)
+            and 0.0 <= v <= _FLOAT_MAX
+            and type(self.vehicle_id) is str
+            and type(self.movement_id) is str
+            and self.vehicle_id
+            and self.movement_id
+        ):
+            return  # what the checks below accept unchanged (the planner node's every state)
         require_text(self, "vehicle_id", self.vehicle_id, ScheduleError)
         require_text(self, "movement_id", self.movement_id, ScheduleError)
         object.__setattr__(self, "s", require_finite(self, "s", self.s, ScheduleError))
@@ -695,8 +709,10 @@ class CrossingPlanner:
         red = self._red(plan.movement_id, t, t_a)
         if red and not is_allowed(t_a, -math.inf, red):
             return False
-        offsets = crossing_offsets(route, self.params, plan.crossing_speed)
+        # made when a pair is evaluated: an update where nothing changed reuses every verdict
+        offsets = None
         if windows:
+            offsets = crossing_offsets(route, self.params, plan.crossing_speed)
             counts[1] += windows
             counts[2] += windows
             lower, intervals = forbidden_arrivals(
@@ -718,6 +734,8 @@ class CrossingPlanner:
                     return False
                 continue
             counts[2] += 1
+            if offsets is None:
+                offsets = crossing_offsets(route, self.params, plan.crossing_speed)
             lower, intervals = forbidden_arrivals(
                 route, self.params, plan.crossing_speed, s, [other], offsets
             )

@@ -17,6 +17,7 @@ from __future__ import annotations
 import json
 import logging
 
+import msgspec
 import numpy as np
 
 from cbf import FilterStatus
@@ -116,6 +117,72 @@ def done_message(run: str, step: int, t: float, fleet: str, c: StepColumns) -> m
         )
     ]
     return msg.FleetDone(schema=msg.SCHEMA, run=run, step=step, t=t, fleet=fleet, states=states)
+
+
+_ENCODER = msgspec.msgpack.Encoder()
+
+
+def done_payload(run: str, step: int, t: float, fleet: str, c: StepColumns) -> bytes:
+    """``msg.encode(done_message(run, step, t, fleet, c))``, byte for byte, without a
+    :class:`~cosim.bus.messages.VehicleState` per vehicle.
+
+    A struct encodes as the map of its fields in their declared order, so plain dicts
+    with those keys in that order are the same bytes
+    (tests/cosim/test_fleet_boundary.py). What the structs' construction checked
+    (lengths, finite numbers) the sim's decode checks: a fleet's non-finite state
+    is a rejected answer there (its vehicles carried over), not an exception here."""
+    intervention, slack, barrier, distance = c.summary.tolist()
+    counts = c.counts
+    nr_us, qp_us = float(c.nr_us), float(c.qp_us)
+    schema = msg.SCHEMA
+    states = [
+        {
+            "schema": schema,
+            "run": run,
+            "step": step,
+            "t": t,
+            "id": vid,
+            "fleet": fleet,
+            "X": x,
+            "U": u,
+            "udot": ud,
+            "plan_revision": rev,
+            "reference": ref,
+            "error": err,
+            "filter": {
+                "active": n_act,
+                "hold": n_hold,
+                "infeasible": n_inf,
+                "invalid": n_inv,
+                "intervention": iv,
+                "slack": sl,
+                "barrier": h1,
+                "distance": d,
+            },
+            "nr_us": nr_us,
+            "qp_us": qp_us,
+        }
+        for vid, x, u, ud, rev, ref, err, n_act, n_hold, n_inf, n_inv, iv, sl, h1, d in zip(
+            c.ids,
+            c.X.tolist(),
+            c.U.tolist(),
+            c.udot.tolist(),
+            c.revision,
+            c.reference.tolist(),
+            c.error.tolist(),
+            counts[FilterStatus.ACTIVE].tolist(),
+            counts[FilterStatus.HOLD].tolist(),
+            counts[FilterStatus.INFEASIBLE].tolist(),
+            counts[FilterStatus.INVALID_INPUT].tolist(),
+            intervention,
+            slack,
+            barrier,
+            distance,
+            strict=True,
+        )
+    ]
+    done = {"schema": schema, "run": run, "step": step, "t": t, "fleet": fleet, "states": states}
+    return _ENCODER.encode(done)
 
 
 def world_snapshot(
@@ -279,15 +346,15 @@ class FleetNode:
         snapshot = world_snapshot(world, X, U, rows)
         t1 = world.t + self.dt_sumo
         run, name = self.keys.run, self.name
-        done = done_message(run, world.step, t1, name, self.fleet.step_columns(world.t, snapshot))
-        states = done.states
+        columns = self.fleet.step_columns(world.t, snapshot)
+        payload = done_payload(run, world.step, t1, name, columns)
         steptrace.mark("f_enc", world.step)
-        self.done_pub.put(msg.encode(done))
+        self.done_pub.put(payload)
         steptrace.mark("f_put", world.step)
         self.steps += 1
         if not self.state_listeners.any:  # other listeners only; the sim does not listen
             return
-        for state in states:  # after the sim has its answer
+        for state in done_message(run, world.step, t1, name, columns).states:  # after the sim
             pub = self.bus.publisher(self.keys.state(state.id))
             if pub.matched:
                 pub.put(msg.encode(state))

@@ -29,7 +29,7 @@ import math
 from collections import Counter
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Protocol
+from typing import NamedTuple, Protocol
 
 import numpy as np
 
@@ -139,6 +139,11 @@ class ZoneLocator:
         self.release_distance = release_distance
         self.front_offset = front_offset
         self._segments: dict[str, Polyline] = {}  # movement id -> its polyline's segments
+        # (movement id, lane) -> (lane offset, geometric length, SUMO length) of that lane
+        # on the movement, None off it: :meth:`planner.Movement.arc_length`'s terms, looked
+        # up once (the sim asks for every vehicle at every step)
+        self._lane_terms: dict[tuple[str, str], tuple[float, float, float] | None] = {}
+        self._bounds: dict[str, tuple[float, float]] = {}  # movement id -> zone's s bounds
 
     def movement(
         self, route: Sequence[str], lane: str, known: Movement | None, fixed: bool
@@ -155,6 +160,15 @@ class ZoneLocator:
     def arc_length(self, movement: Movement, lane: str, lane_pos: float, xy: np.ndarray) -> float:
         """Arc length [m] of the reference point; the projection of ``xy`` (the centre
         [m]) when SUMO's lane (front bumper at ``lane_pos`` [m]) is off the path."""
+        key = (movement.id, lane)
+        try:
+            terms = self._lane_terms[key]
+        except KeyError:
+            terms = self._lane_terms[key] = _lane_terms(movement, lane)
+        if terms is not None and math.isfinite(lane_pos):
+            offset, geometric, length = terms
+            # Movement.arc_length's expression, in its order (the same bits)
+            return float(offset + lane_pos * geometric / length) - self.front_offset
         try:
             return movement.arc_length(lane, lane_pos) - self.front_offset
         except GeometryError:
@@ -176,18 +190,30 @@ class ZoneLocator:
 
     def contains(self, movement: Movement, s: float) -> bool:
         """Whether arc length ``s`` [m] of the reference point is inside the zone."""
+        bounds = self._bounds.get(movement.id)
+        if bounds is None:
+            release = min(
+                movement.junction_exit + self.release_distance,
+                movement.length - self.front_offset - END_MARGIN_M,
+            )
+            bounds = self._bounds[movement.id] = (movement.junction_entry - self.radius, release)
         s_front = s + self.front_offset
-        release = min(
-            movement.junction_exit + self.release_distance,
-            movement.length - self.front_offset - END_MARGIN_M,
-        )
-        return (s_front >= movement.junction_entry - self.radius) and s <= release
+        return (s_front >= bounds[0]) and s <= bounds[1]
 
 
-@dataclass(frozen=True)
-class ZoneVehicle:
+def _lane_terms(movement: Movement, lane: str) -> tuple[float, float, float] | None:
+    """``lane``'s offset on ``movement`` and its geometric and SUMO lengths [m], None when
+    the movement does not take that lane."""
+    for index, x in enumerate(movement.lanes):
+        if x.id == lane:
+            return movement.offsets[index], x.geometric_length, x.length
+    return None
+
+
+class ZoneVehicle(NamedTuple):
     """One vehicle of the step as the membership rule sees it (flags before the step's
-    changes; ``s`` [m] is NaN without a movement)."""
+    changes; ``s`` [m] is NaN without a movement). A named tuple: the sim makes one per
+    vehicle and step (a quarter of a frozen dataclass's construction time)."""
 
     id: str
     automated: bool

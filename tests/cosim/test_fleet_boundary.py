@@ -2,7 +2,8 @@
 done_message`, one list conversion per column) is the message of one
 :func:`cosim.runtime.fleet_node.state_message` per :class:`VehicleStep`, byte for byte,
 and :meth:`Fleet.step_columns` and :meth:`Fleet.step` agree row for row (but for the wall
-times ``nr_us``, ``qp_us``)."""
+times ``nr_us``, ``qp_us``); :func:`cosim.runtime.fleet_node.done_payload` (plain dicts,
+no message struct per vehicle) is the same bytes."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import numpy as np
 
 from cosim.bus import messages as msg
 from cosim.control.fleet import Fleet, StepColumns, Vehicle, extrapolate
-from cosim.runtime.fleet_node import done_message, state_message
+from cosim.runtime.fleet_node import done_message, done_payload, state_message
 from tests.cosim.test_fleet_speedpath import (
     DT_SUMO_S,
     STEPS,
@@ -49,6 +50,7 @@ def test_done_message_from_columns_equals_one_state_message_per_vehicle() -> Non
             )
         )
         assert by_columns == one_by_one, k
+        assert done_payload("run", k, t + DT_SUMO_S, "f", cols) == by_columns, k
         for a, b in zip(cols.records(), records, strict=True):  # all but the wall times
             assert (a.id, a.revision) == (b.id, b.revision)
             for field in ("X", "U", "udot", "reference", "error"):
@@ -69,3 +71,5 @@ def test_an_empty_fleet_answers_with_no_states() -> None:
     assert cols.ids == ()
     assert cols.records() == []
     assert done_message("run", 0, 0.1, "f", cols).states == []
+    empty = msg.encode(done_message("run", 0, 0.1, "f", cols))
+    assert done_payload("run", 0, 0.1, "f", cols) == empty

@@ -11,6 +11,7 @@ lane shape longer than its smooth path, a straight line where samples tie).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -19,7 +20,7 @@ from cosim.scenario.loader import available_scenarios, load_scenario
 from cosim.sumo.junction import read_junction
 from planner.geometry import polyline_lengths
 from planner.path import SmoothPath, smooth_path
-from planner.routes import _raw_to_smooth
+from planner.routes import MovementRoute, _raw_to_smooth
 
 
 def reference(movement, path: SmoothPath) -> tuple[np.ndarray, np.ndarray]:
@@ -123,3 +124,53 @@ def test_a_lane_shape_beyond_the_window_of_its_path_is_refused():
     short = smooth_path(np.array([[0.0, 0.0], [20.0, 0.0]]), smoothing_length=2.0)
     with pytest.raises(ValueError, match="longer than its smooth path"):
         _raw_to_smooth(Shape("too long", points), short)
+
+
+def interp_reference(raw: np.ndarray, smooth: np.ndarray, s: float) -> float:
+    """``MovementRoute.to_smooth`` as it was (planner/routes.py before issue 20's loop)."""
+    if s <= raw[0]:
+        return float(smooth[0] + (s - raw[0]))
+    if s >= raw[-1]:
+        return float(smooth[-1] + (s - raw[-1]))
+    return float(np.interp(s, raw, smooth))
+
+
+@pytest.mark.parametrize(("scenario", "junction"), list(junctions()))
+def test_to_smooth_in_python_floats_is_np_interp_bit_for_bit(scenario, junction):
+    """Issue 20, the stepping loop: ``to_smooth`` maps every planned vehicle at every
+    update, and one ``np.interp`` call on one value cost about 3 us of the planner's
+    per-step work; the Python version must give np.interp's bits at every point of the
+    shipped tables: the knots, one ulp either side of them, midpoints and random
+    points (and beyond the ends)."""
+    p = scenario.planner
+    geometry = read_junction(
+        scenario.files.net,
+        junction,
+        vehicle_width=p.vehicle_width,
+        lateral_margin=p.lateral_margin,
+        lateral_clearance=scenario.envelope.lateral_clearance,
+        vehicle_length=p.vehicle_length,
+        reference_to_front=p.reference_to_front,
+    )
+    rng = np.random.default_rng(20)
+    for movement in geometry.movements:
+        path = smooth_path(
+            movement.polyline(),
+            smoothing_length=p.smoothing_length,
+            sample_spacing=p.sample_spacing,
+        )
+        raw, smooth = _raw_to_smooth(movement, path)
+        route = SimpleNamespace(raw_s=raw, smooth_s=smooth)
+        points = np.concatenate(
+            [
+                raw,
+                np.nextafter(raw, np.inf),
+                np.nextafter(raw, -np.inf),
+                0.5 * (raw[1:] + raw[:-1]),
+                rng.uniform(raw[0] - 5.0, raw[-1] + 5.0, 2000),
+            ]
+        )
+        for s in points.tolist():
+            got = MovementRoute.to_smooth(route, s)  # type: ignore[arg-type]
+            want = interp_reference(raw, smooth, s)
+            assert type(got) is float and got == want, (movement.id, s, got, want)

@@ -5,7 +5,6 @@ Plain values only: a synthetic junction (runtime_testlib), no SUMO, no bus.
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from typing import Any
 
@@ -52,7 +51,7 @@ def roster(*fleets: str, unresponsive: tuple[str, ...] = ()) -> FleetRoster:
 def vehicle(vid: str, **changes: Any) -> ZoneVehicle:
     """An automated, uncontrolled vehicle inside the zone on the straight movement."""
     inside = ZoneVehicle(vid, True, False, False, "", STRAIGHT, ZONE_START_S + 10.0, True)
-    return dataclasses.replace(inside, **changes)
+    return inside._replace(**changes)
 
 
 # --- where: movement, arc length, zone ------------------------------------------------
