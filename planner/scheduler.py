@@ -764,6 +764,8 @@ class CrossingPlanner:
         its own window's arrival. An automated vehicle not planned yet releases nothing
         (the follower keeps the windows of "full acceleration from now").
         """
+        if not human:  # the planned vehicles only release SUMO-driven followers
+            return []
         params = self.params
         # per incoming lane: (smooth s, the plan or None, the state or None, route)
         lanes: dict[str, list[tuple]] = {}
