@@ -21,10 +21,8 @@ the inbox and hands the ``(key, payload)`` pairs in.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
-
-import numpy as np
 
 from cosim.bus import messages as msg
 from cosim.bus.rejects import RejectCounter
@@ -45,7 +43,7 @@ class StepAnswers:
 
     step: int
     owners: Mapping[str, str]
-    poses: Mapping[str, np.ndarray]
+    poses: Mapping[str, Sequence[float]]
     done: set[str] = field(default_factory=set)
     states: dict[str, msg.VehicleState] = field(default_factory=dict)
 
@@ -139,7 +137,7 @@ class StateGate:
             else:
                 answers.states[m.id] = m
 
-    def implausible(self, m: msg.VehicleState, prev: np.ndarray | None) -> str:
+    def implausible(self, m: msg.VehicleState, prev: Sequence[float] | None) -> str:
         """Why a well-formed state cannot follow ``prev`` (the vehicle's ``X`` at this
         step, if known) physically; "" if it can."""
         speed = math.hypot(m.X[3], m.X[4])

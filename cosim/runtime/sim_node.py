@@ -256,7 +256,7 @@ class SimNode:
         steptrace.mark("s_got", k)
         self._write_back(states)
         numbers, strings = self._record(k, t, ids, X, U, automated, changes, previous)
-        strings["lane"] = [view.vehicles[vid].lane for vid in ids]
+        strings["lane"] = world.lane  # the snapshot's, read once (nothing writes to either)
         safety = self._monitor(k, t, ids, X, automated)
         self.watch.spacing(k, t, safety.min_distance, safety.pair)
         # with the step row: an interrupted step leaves neither
@@ -554,7 +554,7 @@ class SimNode:
         live fleet that owns a vehicle or may take one has answered (or the deadline),
         and for each vehicle still without one its state carried over the step."""
         owners = {vid: self.vehicles[vid].fleet for vid in expected}
-        poses = {vid: X[i] for i, vid in enumerate(ids) if vid in expected}
+        poses = {vid: x for vid, x in zip(ids, X.tolist(), strict=True) if vid in expected}
         answers = StepAnswers(k, owners, poses)
         waiting = set(self.roster.usable()) | set(owners.values())
         end = time.perf_counter() + self.deadline
