@@ -20,7 +20,9 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -38,19 +40,71 @@ from planner import scheduler  # noqa: E402
 PARTS = ("plan_profile", "stop_and_go_profiles", "_spacing_ok", "_barrier_ok")
 
 
-def timed(scenario_name: str, seconds: float) -> dict[str, object]:
+def relevant(route, reservations) -> int:
+    """Reservations that share a conflict area or a lane relation with ``route``'s movement."""
+    incoming, outgoing = route.movement.incoming.id, route.movement.outgoing.id
+    n = 0
+    for other in reservations:
+        if (
+            other.incoming in (incoming, *route.parallel)
+            or other.outgoing in (outgoing, *route.parallel_exits)
+            or any(cid in route.conflicts for cid in other.occupancies)
+        ):
+            n += 1
+    return n
+
+
+# the cost model's terms: per search, the count and its name
+TERMS = (
+    ("_barrier_ok calls", "barrier checks"),
+    ("barrier samples", "barrier samples"),
+    ("_spacing_ok calls", "spacing checks"),
+    ("stop_and_go_profiles calls", "stop-and-go calls"),
+    ("plan_profile calls", "candidate arrivals"),
+    ("relevant", "relevant reservations"),
+)
+
+
+def cost_model(searches: list[dict[str, float]]) -> dict[str, object]:
+    """Least squares of a search's CPU time [ms] on the counts of ``TERMS`` (and a constant).
+
+    Per term: its coefficient [ms per unit], the share of the searches' summed time it
+    accounts for (coefficient x summed count / summed time), its mean and max per search.
+    """
+    if len(searches) < len(TERMS) + 2:
+        return {}
+    y = np.array([1e3 * s["total"] for s in searches])
+    x = np.array([[1.0] + [s[key] for key, _ in TERMS] for s in searches])
+    coef, *_ = np.linalg.lstsq(x, y, rcond=None)
+    fit = x @ coef
+    r2 = 1.0 - float(((y - fit) ** 2).sum() / max(((y - y.mean()) ** 2).sum(), 1e-30))
+    terms = {"constant": {"ms": float(coef[0]), "share": float(coef[0] * len(y) / y.sum())}}
+    for k, (_, name) in enumerate(TERMS, start=1):
+        col = x[:, k]
+        terms[name] = {
+            "ms": float(coef[k]),
+            "share": float(coef[k] * col.sum() / y.sum()),
+            "mean": float(col.mean()),
+            "max": float(col.max()),
+        }
+    return {"r2": r2, "terms": terms}
+
+
+def timed(scenario_name: str, seconds: float, cosim: bool = False) -> dict[str, object]:
     cls = scheduler.CrossingPlanner
     saved = {
         "update": cls.update,
         "_schedule": cls._schedule,
         "_spacing_ok": cls._spacing_ok,
         "_barrier_ok": cls._barrier_ok,
+        "_search": cls._search,
         "plan_profile": scheduler.plan_profile,
         "stop_and_go_profiles": scheduler.stop_and_go_profiles,
     }
     searches: list[dict[str, float]] = []
     active: list[dict[str, float] | None] = [None]
     update_time = [0.0]
+    updates: list[tuple[float, int]] = []  # per update: CPU time [s], searches in it
 
     def timed_generator(name, fn):
         # a generator: its work is done at each next(), timed one by one
@@ -87,10 +141,39 @@ def timed(scenario_name: str, seconds: float) -> dict[str, object]:
 
         return wrapper
 
+    def search(self, t, state, s, route, v_cross, earliest, reservations, *rest):
+        current = active[0]
+        if current is not None and self.incremental:
+            # what a search could touch: every reservation, those sharing a conflict area
+            # or a lane relation with the candidate's movement (the only ones that add a
+            # forbidden interval, a lower bound, a leader or a crosser)
+            current["reservations"] = max(current["reservations"], len(reservations))
+            current["relevant"] = max(current["relevant"], relevant(route, reservations))
+            current["speeds"] += 1
+        return saved["_search"](self, t, state, s, route, v_cross, earliest, reservations, *rest)
+
+    def barrier(self, t, route, t_a, v_cross, approach, crossers):
+        current = active[0]
+        if current is None or not self.incremental:
+            return saved["_barrier_ok"](self, t, route, t_a, v_cross, approach, crossers)
+        start = time.process_time()
+        try:
+            return saved["_barrier_ok"](self, t, route, t_a, v_cross, approach, crossers)
+        finally:
+            current["_barrier_ok"] += time.process_time() - start
+            current["_barrier_ok calls"] += 1
+            current["crossers"] = max(current["crossers"], len(crossers.others))
+            hit = crossers.samples.get((t_a, v_cross))
+            if hit is not None and hit[2] is not None:
+                current["barrier samples"] += len(hit[2])
+
     def schedule(self, *args, **kwargs):
         if not self.incremental:
             return saved["_schedule"](self, *args, **kwargs)
         current = {k: 0.0 for name in PARTS for k in (name, name + " calls")}
+        current.update(
+            {k: 0.0 for k in ("reservations", "relevant", "crossers", "barrier samples", "speeds")}
+        )
         active[0] = current
         start = time.process_time()
         try:
@@ -103,15 +186,19 @@ def timed(scenario_name: str, seconds: float) -> dict[str, object]:
     def update(self, *args, **kwargs):
         if not self.incremental:
             return saved["update"](self, *args, **kwargs)
+        before = len(searches)
         start = time.process_time()
         try:
             return saved["update"](self, *args, **kwargs)
         finally:
-            update_time[0] += time.process_time() - start
+            spent = time.process_time() - start
+            update_time[0] += spent
+            updates.append((spent, len(searches) - before))
 
     cls.update, cls._schedule = update, schedule
     cls._spacing_ok = part("_spacing_ok", saved["_spacing_ok"], True)
-    cls._barrier_ok = part("_barrier_ok", saved["_barrier_ok"], True)
+    cls._barrier_ok = barrier
+    cls._search = search
     scheduler.plan_profile = part("plan_profile", saved["plan_profile"], False)
     scheduler.stop_and_go_profiles = timed_generator(
         "stop_and_go_profiles", saved["stop_and_go_profiles"]
@@ -126,10 +213,18 @@ def timed(scenario_name: str, seconds: float) -> dict[str, object]:
             p.lateral_margin,
             lateral_clearance=scenario.envelope.lateral_clearance,
         )
-        replay(scenario, geometry, seconds)
+        if cosim:
+            from cosim.cli.main import main as cosim_main
+
+            out_dir = Path(tempfile.mkdtemp(prefix="slotbound_search_"))
+            run = ("run", scenario_name, "--until", f"{seconds:g}", "--quiet", "--no-html")
+            cosim_main([*run, "--out", str(out_dir / "run")])
+        else:
+            replay(scenario, geometry, seconds)
     finally:
         cls.update, cls._schedule = saved["update"], saved["_schedule"]
         cls._spacing_ok, cls._barrier_ok = saved["_spacing_ok"], saved["_barrier_ok"]
+        cls._search = saved["_search"]
         scheduler.plan_profile = saved["plan_profile"]
         scheduler.stop_and_go_profiles = saved["stop_and_go_profiles"]
 
@@ -155,31 +250,140 @@ def timed(scenario_name: str, seconds: float) -> dict[str, object]:
             "us_per_call": 1e6 * spent / max(1.0, sum(s[name + " calls"] for s in searches)),
             "share": spent / total if total else 0.0,
         }
+    out["model"] = cost_model(searches)
+    # the slowest updates: how many searches they held
+    spent = np.array([u[0] for u in updates]) * 1e3
+    count = np.array([u[1] for u in updates])
+    if spent.size:
+        cut = float(np.percentile(spent, 99))
+        slow = spent >= cut
+        out["updates"] = {
+            "n": int(spent.size),
+            "ms": stats(spent),
+            "median_ms": float(np.median(spent)),
+            "searches_per_update": stats(count),
+            "slow_searches_mean": float(count[slow].mean()),
+            "slow_searches_max": int(count[slow].max()),
+            "slow_without_search": int((count[slow] == 0).sum()),
+            "slow_n": int(slow.sum()),
+        }
     return out
+
+
+def show(r: dict) -> None:
+    c, m = r["candidates"], r["search_ms"]
+    print(
+        f"{r['scenario']} {r['seconds']:g} s ({r['driver']}): {r['searches']} searches "
+        f"(_schedule), {100 * r['schedule_share_of_updates']:.0f} % of the updates' CPU time; "
+        f"candidate arrivals per search mean {c['mean']:.1f}, p99 {c['p99']:.0f}, max "
+        f"{c['max']:.0f}; CPU per search mean {m['mean']:.2f} ms, p99 {m['p99']:.1f}, max "
+        f"{m['max']:.1f}"
+    )
+    for name in PARTS:
+        f = r[name]
+        k = f["calls_per_search"]
+        print(
+            f"  {name}: {k['mean']:.1f} calls per search (max {k['max']:.0f}), "
+            f"{f['us_per_call']:.0f} us per call, {100 * f['share']:.0f} % of the searches"
+        )
+    model = r.get("model")
+    if model:
+        print(f"  cost model, search CPU [ms] by least squares (R^2 {model['r2']:.2f}):")
+        for name, term in model["terms"].items():
+            extra = (
+                f", per search mean {term['mean']:.1f}, max {term['max']:.0f}"
+                if "mean" in term
+                else ""
+            )
+            print(
+                f"    {name}: {term['ms']:.4f} ms each, {100 * term['share']:.0f} % of the "
+                f"searches' time{extra}"
+            )
+    u = r.get("updates")
+    if u:
+        print(
+            f"  updates: {u['n']}, CPU median {u['median_ms']:.2f} ms, p99 {u['ms']['p99']:.1f}, "
+            f"max {u['ms']['max']:.1f}; searches per update mean "
+            f"{u['searches_per_update']['mean']:.2f}, max {u['searches_per_update']['max']:.0f}; "
+            f"the {u['slow_n']} updates at or above the p99 held {u['slow_searches_mean']:.1f} "
+            f"searches on average (max {u['slow_searches_max']}), {u['slow_without_search']} "
+            "none"
+        )
+
+
+def side_by_side(args) -> int:
+    """Each tree in turn in a fresh process, ``--repeat`` times; medians and ratios."""
+    trees = {"baseline": str(Path(args.baseline).resolve()), "this tree": str(ROOT)}
+    runs: dict[str, list[dict]] = {name: [] for name in trees}
+    command = [sys.executable, str(Path(__file__).resolve()), "--json"]
+    command += ["--scenario", args.scenario, "--seconds", f"{args.seconds:g}"]
+    if args.cosim:
+        command.append("--cosim")
+    for _ in range(args.repeat):
+        for name, tree in trees.items():
+            env = dict(os.environ, PLANNER_BENCH_TREE=tree, PYTHONPATH=tree)
+            done = subprocess.run(command, env=env, capture_output=True, text=True, check=True)
+            runs[name].append(json.loads(done.stdout.strip().splitlines()[-1]))
+    figures = {
+        "CPU per search, mean [ms]": lambda r: r["search_ms"]["mean"],
+        "CPU per search, p99 [ms]": lambda r: r["search_ms"]["p99"],
+        "CPU per search, max [ms]": lambda r: r["search_ms"]["max"],
+        "_barrier_ok calls per search": lambda r: r["_barrier_ok"]["calls_per_search"]["mean"],
+        "_barrier_ok per call [us]": lambda r: r["_barrier_ok"]["us_per_call"],
+        "_spacing_ok calls per search": lambda r: r["_spacing_ok"]["calls_per_search"]["mean"],
+        "update CPU, mean over updates with a search [ms]": lambda r: (
+            r["schedule_share_of_updates"] and r["search_ms"]["mean"]
+        ),
+        "update CPU p99 [ms]": lambda r: r["updates"]["ms"]["p99"],
+        "update CPU max [ms]": lambda r: r["updates"]["ms"]["max"],
+    }
+    same = all(
+        a["searches"] == b["searches"]
+        and a["candidates"] == b["candidates"]
+        and a["plan_profile"]["calls_per_search"] == b["plan_profile"]["calls_per_search"]
+        for a, b in zip(runs["baseline"], runs["this tree"], strict=True)
+    )
+    print(
+        f"{args.scenario} {args.seconds:g} s, {args.repeat} repeat(s) per tree, in turn; "
+        f"searches and candidates per search the same in both: {'yes' if same else 'NO'}"
+    )
+    out = {}
+    for label, figure in figures.items():
+        a = [figure(r) for r in runs["baseline"]]
+        b = [figure(r) for r in runs["this tree"]]
+        ma, mb = float(np.median(a)), float(np.median(b))
+        ratios = ", ".join(f"{x / y:.2f}" for x, y in zip(a, b, strict=True) if y)
+        out[label] = (ma, mb)
+        print(
+            f"  {label}: baseline {ma:.3f}, this tree {mb:.3f}, ratio "
+            f"{ma / mb if mb else float('nan'):.2f} (repeats {ratios})"
+        )
+    print(f"load average at end: {os.getloadavg()}")
+    if args.json:
+        print(json.dumps({"same": same, "figures": out, "runs": runs}))
+    return 0 if same else 1
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--scenario", default="four_way_dense")
     parser.add_argument("--seconds", type=float, default=150.0)
+    parser.add_argument(
+        "--cosim",
+        action="store_true",
+        help="time the searches of a real `cosim run` (SUMO, tracker, filter) instead of "
+        "the planner-alone replay",
+    )
+    parser.add_argument("--baseline", help="a source tree to time side by side with this one")
+    parser.add_argument("--repeat", type=int, default=3, help="with --baseline: runs per tree")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     print(f"load average at start: {os.getloadavg()}", flush=True)
-    r = timed(args.scenario, args.seconds)
-    c, m = r["candidates"], r["search_ms"]
-    print(
-        f"{r['scenario']} {r['seconds']:g} s: {r['searches']} searches (_schedule), "
-        f"{100 * r['schedule_share_of_updates']:.0f} % of the updates' CPU time; candidate "  # type: ignore[operator]
-        f"arrivals per search mean {c['mean']:.1f}, p99 {c['p99']:.0f}, max {c['max']:.0f}; "  # type: ignore[index]
-        f"CPU per search mean {m['mean']:.2f} ms, p99 {m['p99']:.1f}, max {m['max']:.1f}"  # type: ignore[index]
-    )
-    for name in PARTS:
-        f = r[name]
-        k = f["calls_per_search"]  # type: ignore[index]
-        print(
-            f"  {name}: {k['mean']:.1f} calls per search (max {k['max']:.0f}), "
-            f"{f['us_per_call']:.0f} us per call, {100 * f['share']:.0f} % of the searches"  # type: ignore[index]
-        )
+    if args.baseline:
+        return side_by_side(args)
+    r = timed(args.scenario, args.seconds, cosim=args.cosim)
+    r["driver"] = "cosim run" if args.cosim else "planner-alone replay"
+    show(r)
     print(f"load average at end: {os.getloadavg()}")
     if args.json:
         print(json.dumps(r))
