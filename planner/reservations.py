@@ -26,6 +26,7 @@ recomputed at every observation.
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass, field, replace
 
@@ -267,6 +268,51 @@ def earliest_allowed(lower: float, intervals: list[tuple[float, float]]) -> floa
                 candidate = high
                 moved = True
     return candidate
+
+
+class ForbiddenSet:
+    """The union of forbidden open intervals, merged and sorted once, for many look-ups.
+
+    :func:`earliest_allowed` sorts the intervals and sweeps them until the candidate stops
+    moving, at every call: the slot search calls it once per candidate arrival with the
+    same intervals, and in queues (dozens of intervals, up to ``MAX_RETRIES`` candidates
+    per crossing speed) that sweep was the cost of a candidate beside its checks
+    (``bench/slot_search.py``'s cost model). Here the intervals are merged once into
+    disjoint open components ``(low, high)`` (two intervals that overlap, ``low_2 <
+    high_1``, are one component; touching ones, ``low_2 == high_1``, leave their common
+    end allowed), and :meth:`earliest` is a bisection.
+
+    Same value as :func:`earliest_allowed` bit for bit: both return the smallest
+    ``x >= lower`` outside every interval. The sweep only jumps from a forbidden
+    candidate to the ``high`` of an interval containing it, so it skips no allowed time,
+    and it stops on an allowed one; a component's ``high`` is the largest ``high`` of its
+    intervals and is allowed (the next component starts at or after it). So both land on
+    the same input float, or return ``lower`` itself when it is allowed
+    (``tests/planner/test_slot_bound.py`` compares the two on random interval sets).
+    """
+
+    __slots__ = ("highs", "lows")
+
+    def __init__(self, intervals: list[tuple[float, float]]) -> None:
+        lows: list[float] = []
+        highs: list[float] = []
+        for low, high in sorted(intervals):
+            if not low < high:
+                continue  # empty: contains no time
+            if highs and low < highs[-1]:
+                highs[-1] = max(highs[-1], high)
+                continue
+            lows.append(low)
+            highs.append(high)
+        self.lows = lows
+        self.highs = highs
+
+    def earliest(self, lower: float) -> float:
+        """Smallest time >= ``lower`` outside every interval (``earliest_allowed``)."""
+        k = bisect.bisect_left(self.lows, lower) - 1  # the last component with low < lower
+        if k >= 0 and lower < self.highs[k]:
+            return self.highs[k]
+        return lower
 
 
 def is_allowed(

@@ -44,9 +44,9 @@ from planner.parameters import FilterBarrier, PlannerParams
 from planner.policy import Context, make_policy
 from planner.reservations import (
     HUMAN_SPEED_FRACTION,
+    ForbiddenSet,
     Slot,
     crossing_offsets,
-    earliest_allowed,
     forbidden_arrivals,
     human_slot,
     is_allowed,
@@ -1083,8 +1083,9 @@ class CrossingPlanner:
         waits = [x for x in (stop_limit, *follow_limit) if math.isfinite(x)]
         leaders = _Leaders(self, route, s, reservations, t)
         crossers = _Crossers(self, route, reservations, t)
+        forbidden = ForbiddenSet(intervals)  # merged once: every candidate is a bisection
         for _ in range(MAX_RETRIES):
-            t_a = earliest_allowed(floor, intervals)
+            t_a = forbidden.earliest(floor)
             if t_a > earliest + params.max_delay:
                 break
             result = plan_profile(t, s, state.v, t_a, start, v_cross, self.bounds, stop_limit)
@@ -1108,7 +1109,7 @@ class CrossingPlanner:
             floor = t_a + RETRY_STEP
         if first is None:
             # every allowed slot lies beyond max_delay: take the first allowed one anyway
-            t_a = earliest_allowed(floor, intervals)
+            t_a = forbidden.earliest(floor)
             first = (t_a, plan_profile(t, s, state.v, t_a, start, v_cross, self.bounds, stop_limit))
         return first, None
 
