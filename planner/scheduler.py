@@ -30,6 +30,7 @@ vehicle's *reference point* (``reference_to_front`` behind the front bumper).
 
 from __future__ import annotations
 
+import bisect
 import logging
 import math
 import time
@@ -152,6 +153,26 @@ def _point_and_tangent(path, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     h = (s - breaks[index])[:, None]
     c3, c2, c1, c0 = (coefficients[k, index] for k in range(4))
     return ((c3 * h + c2) * h + c1) * h + c0, (3.0 * c3 * h + 2.0 * c2) * h + c1
+
+
+def _candidate_motion(route, mine: Trajectory, profile, times: np.ndarray, grids):
+    """Positions, velocities and unit headings of the candidate ``mine`` at ``times``, the
+    concatenation of ``grids`` (``CrossingPlanner._barrier_ok``).
+
+    One evaluation of all the samples; split per grid when some sample lies past the
+    path's ends, where the path adds its linear continuation (``planner.path._evaluate``).
+    Either way each sample's values are its own evaluation's (every operation is per
+    sample, and the continuation adds exactly zero inside the breaks), so the samples of
+    any subset of the grids are the same bit for bit as in the evaluation of all of them.
+    """
+    s_mine, speed, _ = profile.evaluate(times)  # _motion's operations, and s kept
+    breaks = route.path.breaks
+    if np.any((s_mine < breaks[0]) | (s_mine > breaks[-1])):
+        parts = [_motion(mine, g) for g in grids]
+        return tuple(np.concatenate([m[k] for m in parts]) for k in range(3))
+    point, tangent = _point_and_tangent(route.path, s_mine)
+    e_a = tangent / np.maximum(np.hypot(tangent[:, :1], tangent[:, 1:]), 1e-12)
+    return point, e_a * np.asarray(speed)[:, None], e_a
 
 
 def reachable_crossing_speed(v_cross: float, v: float, distance: float, params) -> float:
@@ -376,6 +397,9 @@ class _Crossers:
         self._windows: dict[float, list[tuple[Trajectory, float, float, float, float]]] = {}
         # per candidate (t_a, v_cross): CrossingPlanner._their_samples
         self.samples: dict[tuple[float, float], tuple] = {}
+        # the index in ``others`` of the crosser whose samples last rejected a candidate: its
+        # samples are checked first (CrossingPlanner._barrier_ok)
+        self.rejecting: int | None = None
 
     def windows(self, route, params, v_cross: float):
         """Per crosser ``(trajectory, first in, last out, t_in, t_out)``: the candidate's
@@ -1152,25 +1176,33 @@ class CrossingPlanner:
         if samples is None:
             samples = self._their_samples(t, route, t_a, v_cross, crossers)
             crossers.samples[(t_a, v_cross)] = samples
-        grids, tail, times, p_b, v_b, e_b = samples
+        grids, tail, times, p_b, v_b, e_b, owners, edges = samples
         if not grids:
             return True
         profile = approach.then(tail)
         mine = Trajectory(route.path, profile)
-        # every pair's samples in one evaluation: the barrier and the motions are per
-        # sample, so a pair is rejected here exactly when its own evaluation rejects it
-        # (the candidate's motion is split per pair when some sample lies past its path's
-        # ends, where the path adds its continuation only if one sample needs it)
-        s_mine, speed, _ = profile.evaluate(times)  # _motion's operations, and s kept
-        breaks = route.path.breaks
-        if np.any((s_mine < breaks[0]) | (s_mine > breaks[-1])):
-            parts = [_motion(mine, g) for g in grids]
-            p_a, v_a, e_a = (np.concatenate([m[k] for m in parts]) for k in range(3))
-        else:
-            point, tangent = _point_and_tangent(route.path, s_mine)
-            e_a = tangent / np.maximum(np.hypot(tangent[:, :1], tangent[:, 1:]), 1e-12)
-            p_a, v_a = point, e_a * np.asarray(speed)[:, None]
-        return not np.any(barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, self.params.barrier))
+        barrier = self.params.barrier
+        # Every value below is per sample (profile, path and barrier alike), so the verdict
+        # is the AND of one verdict per sample and any split of the samples gives it. The
+        # crosser that rejected the last candidate of this search is checked first: in
+        # queues it rejects the next one too (the stop-and-wait alternatives of one
+        # arrival, the next arrivals), and its grid is a fraction of all the samples
+        # (docs/planner.md, "The slot search's bound").
+        first = crossers.rejecting
+        if first is not None and first in owners:
+            k = owners.index(first)
+            lo, hi = edges[k], edges[k + 1]
+            p_a, v_a, e_a = _candidate_motion(route, mine, profile, times[lo:hi], grids[k : k + 1])
+            if np.any(
+                barrier_violations(p_a, v_a, e_a, p_b[lo:hi], v_b[lo:hi], e_b[lo:hi], barrier)
+            ):
+                return False
+        p_a, v_a, e_a = _candidate_motion(route, mine, profile, times, grids)
+        bad = barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, barrier)
+        if not np.any(bad):
+            return True
+        crossers.rejecting = owners[bisect.bisect_right(edges, int(np.argmax(bad))) - 1]
+        return False
 
     def _their_samples(
         self, t: float, route: MovementRoute, t_a: float, v_cross: float, crossers: _Crossers
@@ -1186,8 +1218,10 @@ class CrossingPlanner:
         """
         grids: list[np.ndarray] = []
         theirs_at: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
-        for theirs, first_in, last_out, t_in, t_out in crossers.windows(
-            route, self.params, v_cross
+        owners: list[int] = []  # per grid, the crosser's index in ``crossers.others``
+        edges = [0]  # grid k's samples are [edges[k], edges[k + 1]) of the concatenation
+        for owner, (theirs, first_in, last_out, t_in, t_out) in enumerate(
+            crossers.windows(route, self.params, v_cross)
         ):
             c_in = t_a + first_in
             c_out = t_a + last_out
@@ -1200,12 +1234,14 @@ class CrossingPlanner:
             n = math.ceil((hi - lo) / BARRIER_SAMPLE) + 1
             grids.append(lo + BARRIER_SAMPLE * np.arange(n))
             theirs_at.append(self._their_motion(t, theirs, lo, n))
+            owners.append(owner)
+            edges.append(edges[-1] + n)
         if not grids:
-            return grids, None, None, None, None, None
+            return grids, None, None, None, None, None, owners, edges
         start = route.entry - self.params.reference_to_front
         tail = pieces_to_profile(t_a, start, self._crossing_tail(route, t_a, v_cross))
         p_b, v_b, e_b = (np.concatenate([m[k] for m in theirs_at]) for k in range(3))
-        return grids, tail, np.concatenate(grids), p_b, v_b, e_b
+        return grids, tail, np.concatenate(grids), p_b, v_b, e_b, owners, edges
 
     def _their_motion(self, t: float, theirs: Trajectory, lo: float, n: int):
         """``_motion(theirs, lo + BARRIER_SAMPLE * arange(n))``, from a cache.

@@ -112,3 +112,62 @@ def test_merged_forbidden_set_plans_equal_the_sweep(geometry, seed, count, span,
         assert a == b, (a[:8], b[:8])
     # queues: searches over many intervals (the look-up the change is about)
     assert built and max(built) >= 20
+
+
+class _AllSamples(CrossingPlanner):
+    """The barrier check without its first look at the last rejecting crosser."""
+
+    def _barrier_ok(self, t, route, t_a, v_cross, approach, crossers) -> bool:
+        crossers.rejecting = None
+        return super()._barrier_ok(t, route, t_a, v_cross, approach, crossers)
+
+
+class _FirstLook(CrossingPlanner):
+    """The planner under test, counting the checks the first look alone rejected (one
+    evaluation of the barrier, ``evaluations`` counted by the test's wrapper)."""
+
+    decided = 0
+    evaluations = 0
+
+    def _barrier_ok(self, t, route, t_a, v_cross, approach, crossers) -> bool:
+        before = type(self).evaluations
+        ok = super()._barrier_ok(t, route, t_a, v_cross, approach, crossers)
+        type(self).decided += (
+            (not ok)
+            and crossers.rejecting is not None
+            and (type(self).evaluations - before == 1)
+            and len(crossers.samples[(t_a, v_cross)][0]) > 1
+        )
+        return ok
+
+
+@pytest.mark.parametrize(("seed", "count", "span"), [(3, 40, 20.0), (18, 40, 30.0)])
+def test_the_last_rejecting_crosser_first_gives_the_same_plans(
+    geometry, seed, count, span, monkeypatch
+):
+    """The barrier check looks at the samples of the crosser that rejected the search's
+    last candidate before all of them: on the planner-alone replay of ``four_way_dense``
+    (300 s) that crosser rejected 2426 of 2649 rejected candidates again, and its grid
+    held about a fifth of their samples. The verdict is the AND over per-sample values,
+    so the plans must be the same bit for bit."""
+    params = PlannerParams(
+        lateral_margin=SCENARIO_LATERAL_MARGIN_M,
+        lateral_clearance=LATERAL_CLEARANCE_M,
+        insertion_room=False,
+    )
+    arrivals = _dense_arrivals(seed, count, span=span)
+    _FirstLook.decided = _FirstLook.evaluations = 0
+    violations = scheduler.barrier_violations
+
+    def counted(*args):
+        _FirstLook.evaluations += 1
+        return violations(*args)
+
+    monkeypatch.setattr(scheduler, "barrier_violations", counted)
+    fast = _revisions(_simulate(_FirstLook(geometry, params), arrivals))
+    reference = _revisions(_simulate(_AllSamples(geometry, replace(params)), arrivals))
+    assert len(fast) == len(reference)
+    for a, b in zip(fast, reference, strict=True):
+        assert a == b, (a[:8], b[:8])
+    # the first look alone rejected candidates that had more than one crosser to check
+    assert _FirstLook.decided > 0
