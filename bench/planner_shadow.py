@@ -13,6 +13,14 @@ calls of an update in turn one first, the other first), and the
 (open plan, check) pairs evaluated per update by each (``CrossingPlanner.counts``: mean,
 p99, max). The load average at the start and the end; the last line with ``--json`` is
 one JSON object. The run folder is a temporary one.
+
+``--baseline DIR`` runs the same in a fresh process for the source tree DIR and then for
+this tree (``--repeat`` times, in turn), each tree first on ``sys.path``
+(``PLANNER_BENCH_TREE``), and prints both trees' figures side by side with the ratio
+baseline / this tree of the incremental planner's mean and p99 CPU time per update. The
+two runs are separate co-simulations (their updates differ once a wall-time column or
+the machine's load changes a run, not its plans: both trees' plans are compared with
+their own reference in their own run).
 """
 
 from __future__ import annotations
@@ -21,6 +29,7 @@ import argparse
 import dataclasses
 import json
 import os
+import subprocess
 import sys
 import tempfile
 import time
@@ -29,7 +38,8 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
+# PLANNER_BENCH_TREE: run another source tree (a baseline) with this script
+sys.path.insert(0, os.environ.get("PLANNER_BENCH_TREE", str(ROOT)))
 
 from cosim.cli.main import main as cosim_main  # noqa: E402
 from planner import scheduler  # noqa: E402
@@ -118,13 +128,44 @@ def shadowed(scenario: str, seconds: float) -> dict[str, object]:
     return result
 
 
+def side_by_side(args) -> int:
+    trees = {"baseline": str(Path(args.baseline).resolve()), "this tree": str(ROOT)}
+    runs: dict[str, list[dict]] = {name: [] for name in trees}
+    command = [sys.executable, str(Path(__file__).resolve()), "--json"]
+    command += ["--scenario", args.scenario, "--seconds", f"{args.seconds:g}"]
+    for _ in range(args.repeat):
+        for name, tree in trees.items():
+            env = dict(os.environ, PLANNER_BENCH_TREE=tree, PYTHONPATH=tree)
+            done = subprocess.run(command, env=env, capture_output=True, text=True, check=False)
+            runs[name].append(json.loads(done.stdout.strip().splitlines()[-1]))
+    identical = all(r["identical"] for rs in runs.values() for r in rs)
+    print(
+        f"{args.scenario} {args.seconds:g} s, {args.repeat} run(s) per tree in turn; every "
+        f"update identical to its reference in every run: {'yes' if identical else 'NO'}"
+    )
+    for key in ("update_ms_mean", "update_ms_p99", "evaluated_mean"):
+        a = float(np.median([r["incremental"][key] for r in runs["baseline"]]))
+        b = float(np.median([r["incremental"][key] for r in runs["this tree"]]))
+        print(f"  incremental {key}: baseline {a:.3f}, this tree {b:.3f}, ratio {a / b:.2f}")
+    for name in trees:
+        print(f"  {name}: updates per run {[r['updates'] for r in runs[name]]}")
+    print(f"load average at end: {os.getloadavg()}")
+    if args.json:
+        print(json.dumps({"identical": identical, "runs": runs}))
+    return 0 if identical else 1
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--scenario", default="four_way_dense")
     parser.add_argument("--seconds", type=float, default=150.0)
     parser.add_argument("--json", action="store_true")
+    parser.add_argument("--baseline", help="a source tree to run side by side with this one")
+    parser.add_argument("--repeat", type=int, default=1, help="with --baseline: runs per tree")
     args = parser.parse_args(argv)
     print(f"load average at start: {os.getloadavg()}", flush=True)
+    if args.baseline:
+        return side_by_side(args)
     r = shadowed(args.scenario, args.seconds)
     print(
         f"{r['scenario']} {r['seconds']:g} s (exit {r['exit']}), {r['updates']} updates, "
