@@ -276,8 +276,8 @@ class ForbiddenSet:
     :func:`earliest_allowed` sorts the intervals and sweeps them until the candidate stops
     moving, at every call: the slot search calls it once per candidate arrival with the
     same intervals, and in queues (dozens of intervals, up to ``MAX_RETRIES`` candidates
-    per crossing speed) that sweep was the cost of a candidate beside its checks
-    (``bench/slot_search.py``'s cost model). Here the intervals are merged once into
+    per crossing speed) the sweep is quadratic in the intervals at every candidate. Here
+    the intervals are merged once into
     disjoint open components ``(low, high)`` (two intervals that overlap, ``low_2 <
     high_1``, are one component; touching ones, ``low_2 == high_1``, leave their common
     end allowed), and :meth:`earliest` is a bisection.

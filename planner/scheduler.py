@@ -1212,6 +1212,8 @@ class CrossingPlanner:
         crossing tail (the profile after ``t_a``), all grids' times and the crossers'
         motions on them, concatenated (empty grids: no pair to check).
 
+        Last, per grid the index of its crosser in ``crossers.others`` and the grids'
+        bounds in the concatenation (``edges``: grid k is ``[edges[k], edges[k + 1])``).
         They depend on ``(t, crossers, t_a, v_cross)`` only, not on the approach, so the
         stop-and-wait alternatives of one arrival (most of a search's barrier checks) share
         them (``_Crossers.samples``).

@@ -4,8 +4,9 @@ In queues a slot search tries up to ``MAX_RETRIES`` candidate arrivals per cross
 speed, and each looked its arrival up with :func:`planner.reservations.earliest_allowed`,
 which sorts every forbidden interval of the search (several per relevant reservation) and
 sweeps them until the candidate stops moving: quadratic in the intervals at every
-candidate. ``bench/slot_search.py``'s cost model put about 0.8 ms on each candidate
-arrival of the planner-alone replay of ``four_way_dense`` beside its checks. The search
+candidate (``bench/slot_search.py``'s least-squares fit on the planner-alone replay of
+``four_way_dense`` gave each candidate arrival 0.8-3.4 ms beside its checks, depending on
+the run: the fit's split is unstable, the term never small). The search
 now merges the intervals once (:class:`planner.reservations.ForbiddenSet`) and bisects per
 candidate; these tests hold it to the sweep: the same arrival for random interval sets,
 and the same plan revisions on dense seeded bursts as a planner whose search sweeps.
