@@ -331,9 +331,6 @@ def side_by_side(args) -> int:
         "_barrier_ok calls per search": lambda r: r["_barrier_ok"]["calls_per_search"]["mean"],
         "_barrier_ok per call [us]": lambda r: r["_barrier_ok"]["us_per_call"],
         "_spacing_ok calls per search": lambda r: r["_spacing_ok"]["calls_per_search"]["mean"],
-        "update CPU, mean over updates with a search [ms]": lambda r: (
-            r["schedule_share_of_updates"] and r["search_ms"]["mean"]
-        ),
         "update CPU p99 [ms]": lambda r: r["updates"]["ms"]["p99"],
         "update CPU max [ms]": lambda r: r["updates"]["ms"]["max"],
     }
