@@ -20,14 +20,28 @@ other processes (a dashboard, junk on the bus) still go through the callback
 thread: each key has a session-local inline subscriber and a remote one.
 Liveliness and matching callbacks (rare) always use the callback thread.
 Distributed nodes keep the default callback thread (docs/cosim.md, History: taking the
-GIL from Zenoh's own thread cost more than the hand-over).
+GIL from Zenoh's own thread cost more than the hand-over), but for the one key each
+waits on every step (a fleet's ``world``, the sim's ``fleet/*/done``) a distributed
+node's loop can block in a Zenoh FIFO channel instead (``subscribe(..., channel=True)``,
+:class:`ChannelInbox`): Zenoh's ``recv`` releases the GIL while it blocks, and a sample
+wakes the loop's thread directly, without zenoh-python's callback thread taking the
+GIL and handing the sample over (``bench/zenoh_handover.py`` measures both). ``recv``
+has no timeout in zenoh-python 1.10: a timeout, and any other reason to look again
+(a liveliness change, a sample in a callback inbox of the same bus), is a wake-up: a
+session-local sample on the channel's key carrying this process's secret attachment,
+which the inbox drops (:class:`_Waker` puts it when a timeout is due).
 """
 
 from __future__ import annotations
 
 import logging
+import math
+import os
 import queue
 import threading
+import time
+from collections import deque
+from typing import Literal, overload
 
 import zenoh
 
@@ -75,6 +89,167 @@ class Inbox:
             if item is None:
                 return out
             out.append(item)
+
+    def pending(self) -> bool:
+        """Whether a pair waits."""
+        return not self._queue.empty()
+
+    def wait(self, timeout: float | None = None) -> bool:
+        """Block until a sample arrived on any inbox of this inbox's bus since the caller
+        last cleared its ``activity`` (or ``timeout`` seconds); whether one did."""
+        if self.activity is None:
+            raise BusError("an inbox without an activity event cannot wait")
+        return self.activity.wait(timeout)
+
+
+CHANNEL_CAPACITY = 1024  # samples a FIFO channel holds before Zenoh's receiving thread waits
+WAKE_CHUNK = "_wake"  # key chunk that stands for a wildcard in a channel's wake-up key
+
+
+class _Waker:
+    """One thread per bus that wakes channel inboxes whose wait timed out.
+
+    It sleeps until the earliest armed end; arming a later end than the one it sleeps
+    to does not wake it (a lockstep re-arms its deadline every step), disarming never
+    does: so it runs about once per timeout, not once per wait.
+    """
+
+    def __init__(self) -> None:
+        self._cond = threading.Condition()
+        self._armed: dict[int, tuple[float, ChannelInbox]] = {}
+        self._scheduled = math.inf  # when the thread wakes next (monotonic s)
+        self._closed = False
+        self._thread: threading.Thread | None = None
+
+    def arm(self, inbox: ChannelInbox, end: float) -> None:
+        with self._cond:
+            self._armed[id(inbox)] = (end, inbox)
+            if self._thread is None:
+                self._thread = threading.Thread(target=self._run, name="bus-waker", daemon=True)
+                self._thread.start()
+            elif end < self._scheduled:
+                self._cond.notify()
+
+    def disarm(self, inbox: ChannelInbox) -> None:
+        with self._cond:
+            self._armed.pop(id(inbox), None)
+
+    def close(self) -> None:
+        with self._cond:
+            self._closed = True
+            self._armed.clear()
+            self._cond.notify()
+
+    def _run(self) -> None:
+        with self._cond:
+            while not self._closed:
+                now = time.monotonic()
+                for key, (end, inbox) in list(self._armed.items()):
+                    if end <= now:
+                        del self._armed[key]
+                        inbox.wake()
+                self._scheduled = min((end for end, _ in self._armed.values()), default=math.inf)
+                wait = self._scheduled - now
+                self._cond.wait(None if math.isinf(wait) else max(wait, 0.0))
+            self._scheduled = math.inf
+
+
+class ChannelInbox:
+    """An :class:`Inbox` on a Zenoh FIFO channel (module docstring): ``get``, ``get_nowait``,
+    ``drain`` and ``wait`` as there; :meth:`wake` makes a waiting ``get`` return None and a
+    waiting ``wait`` return False, from any thread."""
+
+    def __init__(
+        self, session: zenoh.Session, key: str, waker: _Waker, secret: bytes, declared: list
+    ) -> None:
+        self.key = key
+        self._sub = session.declare_subscriber(key, zenoh.handlers.FifoChannel(CHANNEL_CAPACITY))
+        declared.append(self._sub)
+        wake_key = "/".join(WAKE_CHUNK if c in ("*", "**") else c for c in key.split("/"))
+        self._wake_pub = session.declare_publisher(
+            wake_key, allowed_destination=zenoh.Locality.SESSION_LOCAL
+        )
+        declared.append(self._wake_pub)
+        self._waker, self._secret = waker, secret
+        self._pending: deque[tuple[str, bytes]] = deque()
+
+    def wake(self) -> None:
+        """Make the thread waiting on this inbox look again."""
+        try:
+            self._wake_pub.put(b"", attachment=self._secret)
+        except Exception as exc:  # the session closing under a late wake-up
+            log.debug("wake-up not sent: %s", exc)
+
+    def _take(self, sample: zenoh.Sample) -> bool:
+        """Keep ``sample`` unless it is one of this process's wake-ups; whether kept."""
+        att = sample.attachment
+        if att is not None and att.to_bytes() == self._secret and not sample.payload:
+            return False
+        key = str(sample.key_expr)
+        if steptrace.enabled:
+            steptrace.mark("cb", -1, "/".join(key.rsplit("/", 2)[-2:]))
+        self._pending.append((key, sample.payload.to_bytes()))
+        return True
+
+    def _poll(self) -> bool:
+        """Move what the channel holds to the pending pairs; whether any is pending."""
+        while (sample := self._sub.try_recv()) is not None:
+            self._take(sample)
+        return bool(self._pending)
+
+    def wait(self, timeout: float | None = None) -> bool:
+        """Block until a sample is pending (True), a wake-up or ``timeout`` seconds (False)."""
+        if self._pending or self._poll():
+            return True
+        if timeout is not None:
+            if timeout <= 0:
+                return False
+            self._waker.arm(self, time.monotonic() + timeout)
+        try:
+            sample = self._sub.recv()  # the GIL is released while it blocks
+        finally:
+            if timeout is not None:
+                self._waker.disarm(self)
+        return self._take(sample) or self._poll()
+
+    def pending(self) -> bool:
+        """Whether a pair waits."""
+        return bool(self._pending) or self._poll()
+
+    def get(self, timeout: float | None = None) -> tuple[str, bytes] | None:
+        """Next pair, waiting up to ``timeout`` seconds (None: until a sample or a wake-up)."""
+        deadline = None if timeout is None else time.monotonic() + timeout
+        while not self._pending:
+            left = None if deadline is None else deadline - time.monotonic()
+            if not self.wait(left):
+                return None
+        return self._pending.popleft()
+
+    def get_nowait(self) -> tuple[str, bytes] | None:
+        """Next pair if one is waiting, else None."""
+        if self._pending or self._poll():
+            return self._pending.popleft()
+        return None
+
+    def drain(self) -> list[tuple[str, bytes]]:
+        """Every waiting pair, in arrival order."""
+        self._poll()
+        out = list(self._pending)
+        self._pending.clear()
+        return out
+
+
+class _Activity(threading.Event):
+    """The bus's "anything new" event; setting it also wakes the channel inboxes."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.channels: list[ChannelInbox] = []
+
+    def set(self) -> None:
+        super().set()
+        for inbox in self.channels:
+            inbox.wake()
 
 
 class LivelinessInbox(Inbox):
@@ -157,7 +332,9 @@ class Bus:
         self._publishers: dict[str, Publisher] = {}
         # set by every inbox of this session when a sample arrives: lets one thread
         # wait for "anything new" across several inboxes without spinning
-        self.activity = threading.Event()
+        self.activity = _Activity()
+        self._waker = _Waker()
+        self._secret = os.urandom(16)  # marks this process's own wake-up samples
 
     def __enter__(self) -> Bus:
         self.open()
@@ -196,6 +373,8 @@ class Bus:
                 log.debug("undeclare failed: %s", exc)
         self._declared.clear()
         self._publishers.clear()
+        self._waker.close()
+        self.activity.channels.clear()
         self._session.close()
         self._session = None
 
@@ -218,8 +397,30 @@ class Bus:
         """Publish ``payload`` on ``key`` through its declared publisher."""
         self.publisher(key).put(payload)
 
-    def subscribe(self, key: str, inbox: Inbox | None = None) -> Inbox:
-        """Subscribe to ``key`` (may contain wildcards); samples go to ``inbox``."""
+    @overload
+    def subscribe(
+        self, key: str, inbox: Inbox | None = None, channel: Literal[False] = False
+    ) -> Inbox: ...
+
+    @overload
+    def subscribe(
+        self, key: str, inbox: None = None, channel: bool = True
+    ) -> Inbox | ChannelInbox: ...
+
+    def subscribe(
+        self, key: str, inbox: Inbox | None = None, channel: bool = False
+    ) -> Inbox | ChannelInbox:
+        """Subscribe to ``key`` (may contain wildcards); samples go to ``inbox``.
+
+        ``channel``: a :class:`ChannelInbox` of its own (not on an inline bus, whose
+        session-local samples are handed over inline already): other inboxes' samples
+        and liveliness changes of this bus wake a thread waiting on it."""
+        if channel and not self.inline:
+            if inbox is not None:
+                raise BusError(f"subscribe({key!r}): a channel inbox is not shared")
+            chan = ChannelInbox(self.session, key, self._waker, self._secret, self._declared)
+            self.activity.channels.append(chan)
+            return chan
         inbox = inbox or Inbox(self.activity)
         if self.inline:  # this session's samples inline, other processes' through the thread
             for origin, indirect in (

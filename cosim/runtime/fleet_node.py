@@ -1,8 +1,9 @@
 """Fleet node: hosts automated vehicles, answers every world step with their states.
 
-Inputs (one inbox, arrival order kept): ``world`` (snapshot k, joins, leaves and
-the plan revision of every vehicle) and ``vehicle/*/plan`` (references, published
-before the world that lists them). The fleet advances its vehicles from ``t_k`` to
+Inputs: ``world`` (snapshot k, joins, leaves and the plan revision of every vehicle;
+distributed, on a Zenoh FIFO channel the loop blocks in, :class:`cosim.bus.session.ChannelInbox`)
+and ``vehicle/*/plan`` (references, published before the world that lists them) and
+``end`` (in the callback inbox). The fleet advances its vehicles from ``t_k`` to
 ``t_k + dt_sumo`` once it has the snapshot of step k and every plan revision the
 snapshot lists for its vehicles, so the result never depends on the order messages
 arrive in. The complete states of all its vehicles go to the sim in one message,
@@ -154,8 +155,11 @@ class FleetNode:
     def __init__(self, bus: Bus, keys: Keys, name: str, fleet: Fleet, dt_sumo: float) -> None:
         self.bus, self.keys, self.name, self.fleet = bus, keys, name, fleet
         self.dt_sumo = dt_sumo
-        self.inbox = bus.subscribe(keys.world)
-        bus.subscribe(keys.all_plans, self.inbox)
+        # the world, every step, on a channel inbox (distributed: the loop's thread blocks in
+        # Zenoh and wakes on it directly); plans and the end, rare, through the callback
+        # inbox, whose samples wake a wait on the world's
+        self.worlds = bus.subscribe(keys.world, channel=True)
+        self.inbox = bus.subscribe(keys.all_plans)
         bus.subscribe(keys.end, self.inbox)
         self.done_pub = bus.publisher(keys.fleet_done(name))
         self.state_listeners = bus.interest(keys.all_states)  # anyone on vehicle/*/state?
@@ -169,13 +173,23 @@ class FleetNode:
         self.steps = 0
 
     def pump(self, timeout: float | None = 0.0) -> int:
-        """Handle waiting messages; returns the number of steps answered."""
+        """Handle waiting messages, first waiting up to ``timeout`` wall seconds when none
+        waits (0 or None: no wait); returns the number of steps answered.
+
+        Plans and the end before worlds: a world's plans were published before it (and
+        the answer does not depend on the order, :meth:`_ready`)."""
         answered = 0
-        item = self.inbox.get(timeout) if timeout else self.inbox.get_nowait()
-        while item is not None:
-            answered += self._handle(*item)
-            item = self.inbox.get_nowait()
-        return answered
+        if timeout:
+            self.bus.activity.clear()  # before looking: a sample after this sets it again
+            if not (self.inbox.pending() or self.worlds.pending()):
+                self.worlds.wait(timeout)
+        while True:
+            items = self.inbox.drain()
+            items += self.worlds.drain()
+            if not items:
+                return answered
+            for key, payload in items:
+                answered += self._handle(key, payload)
 
     def _handle(self, key: str, payload: bytes) -> int:
         if key == self.keys.end:  # checked like any message (its sender: the ACL, sim only)

@@ -165,7 +165,9 @@ class SimNode:
         self.scenario = scenario
         self.recorder = recorder
         self.alive_events = bus.watch_liveliness(keys.all_alive)
-        self.fleet_done = bus.subscribe(keys.all_fleet_done)
+        # a channel inbox (distributed): the wait below blocks in Zenoh, woken by an answer
+        # itself, or by a liveliness change, or by its deadline
+        self.fleet_done = bus.subscribe(keys.all_fleet_done, channel=True)
         self.handovers: list[tuple[int, float, str, str, str]] = []  # step, t, vehicle, from, to
         self.fallbacks = 0
         self.local_nodes = list(local_nodes)
@@ -579,7 +581,7 @@ class SimNode:
                         self.deadline,
                     )
                 break
-            activity.wait(remaining)
+            self.fleet_done.wait(remaining)
         missing = {vid: owners[vid] for vid in expected - answers.states.keys()}
         self.roster.unanswered(k, missing, answers.done)
         states = answers.states

@@ -123,3 +123,78 @@ def test_an_inline_bus_delivers_in_process_samples_before_put_returns() -> None:
             other.put(keys.world, b"remote")
             got = wait_for_once(inbox)
         assert got == [(keys.world, b"remote")]
+
+
+TIMEOUT_S = 0.3  # a channel wait's timeout below
+LATE_S = 1.0  # a timed-out wait returning later than its timeout by more than this: a defect
+
+
+def test_a_channel_inbox_waits_in_zenoh_and_wakes_on_samples_timeouts_and_activity() -> None:
+    """The distributed nodes' wait (a fleet's world, the sim's done): Zenoh's recv has no
+    timeout, so the inbox's timeout, a callback inbox's sample and a liveliness change
+    reach it as wake-ups that it drops; samples keep their order; another process's
+    sample on the wake-up key without this process's secret is data, not a wake-up."""
+    port = free_port()
+    keys = Keys("bus-channel")
+    listen = BusConfig(listen=(f"tcp/127.0.0.1:{port}",))
+    connect = BusConfig(listen=(), connect=(f"tcp/127.0.0.1:{port}",))
+    with Bus(listen) as a, Bus(connect) as b:
+        done = a.subscribe(keys.all_fleet_done, channel=True)
+        plans = a.subscribe(keys.all_plans)
+        assert type(done).__name__ == "ChannelInbox"
+        t0 = time.monotonic()
+        assert done.wait(TIMEOUT_S) is False and done.get(TIMEOUT_S) is None
+        waited = time.monotonic() - t0
+        assert 2 * TIMEOUT_S <= waited < 2 * TIMEOUT_S + LATE_S
+        end = time.monotonic() + WAIT_S
+        while not done.pending() and time.monotonic() < end:  # the route is set up
+            b.put(keys.fleet_done("fleet-1"), b"first")
+            done.wait(0.1)
+        first = done.get_nowait()
+        assert first == (keys.fleet_done("fleet-1"), b"first")
+        time.sleep(0.2)
+        done.drain()  # the puts of the route's set-up
+        for i in range(20):
+            b.put(keys.fleet_done(f"fleet-{i % 2}"), bytes([i]))
+        got = wait_for(done, 20)
+        assert [p[0] for _, p in got] == list(range(20))
+        b.put(keys.fleet_done("_wake"), b"")  # not this process's wake-up: a sample
+        assert done.get(WAIT_S) == (keys.fleet_done("_wake"), b"")
+        # a sample in a callback inbox of the bus wakes the channel's wait, long before
+        # its timeout, and leaves nothing in it
+        end = time.monotonic() + WAIT_S
+        while not plans.pending() and time.monotonic() < end:  # the route is set up
+            b.put(keys.plan("v0"), b"plan")
+            time.sleep(0.05)
+        time.sleep(0.2)
+        plans.drain()
+        done.drain()
+        t0 = time.monotonic()
+        b.put(keys.plan("v1"), b"plan")
+        assert done.wait(WAIT_S) is False
+        assert time.monotonic() - t0 < WAIT_S / 2
+        assert wait_for(plans, 1) == [(keys.plan("v1"), b"plan")]
+        assert done.drain() == []
+        alive = a.watch_liveliness(keys.all_alive)
+        token = b.token(keys.alive("fleet-3"))
+        assert wait_for(alive, 1) == [(keys.alive("fleet-3"), True)]
+        time.sleep(0.2)
+        done.drain()  # the wake-up of the token's arrival
+        t0 = time.monotonic()
+        token.undeclare()  # the token gone: the wait wakes
+        assert done.wait(WAIT_S) is False
+        assert time.monotonic() - t0 < WAIT_S / 2
+        assert alive.drain() == [(keys.alive("fleet-3"), False)]
+
+
+def test_a_channel_is_not_shared_and_an_inline_bus_keeps_callback_inboxes() -> None:
+    keys = Keys("bus-channel-inline")
+    with Bus(inline=True) as bus:
+        inbox = bus.subscribe(keys.world, channel=True)
+        assert type(inbox).__name__ == "Inbox"
+        bus.put(keys.world, b"w")
+        assert inbox.get_nowait() == (keys.world, b"w")
+    with Bus() as bus:
+        shared = bus.subscribe(keys.world)
+        with pytest.raises(BusError, match="not shared"):
+            bus.subscribe(keys.end, shared, channel=True)

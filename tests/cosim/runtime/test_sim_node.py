@@ -42,6 +42,9 @@ class Inbox:
         out, self.items = self.items, []
         return out
 
+    def wait(self, timeout: float | None = None) -> bool:
+        return self.activity.wait(timeout)
+
 
 class Publisher:
     def __init__(self) -> None:
@@ -62,7 +65,7 @@ class FakeBus:
     def watch_liveliness(self, key: str) -> Inbox:
         return self.alive
 
-    def subscribe(self, key: str) -> Inbox:
+    def subscribe(self, key: str, channel: bool = False) -> Inbox:
         return self.done
 
     def publisher(self, key: str) -> Publisher:
