@@ -41,7 +41,14 @@ fleets, and their ratio.
 
 ``--tree`` runs each given source tree (a checkout of this repository, run with
 this interpreter) in the same interleaved rounds, so two versions are compared
-side by side on the same (shared, noisy) machine state.
+side by side on the same (shared, noisy) machine state; ``--tree DIR::FILE`` runs the
+tree with the Zenoh configuration file FILE (e.g. ``transport/unicast/lowlatency``).
+
+Distributed runs get ``--deadline`` (60 s unless told): on a loaded machine a fleet's
+first steps with vehicles can take seconds, a missed deadline hands its vehicles to
+SUMO, and such a run is another co-simulation (fewer controlled vehicles, cheaper
+steps; seen at load 20-30 with the default 5 s). Every run's deadline misses and SUMO
+fallbacks are counted, and runs with any are printed as not comparable.
 
 With ``--json`` the last line is one JSON object with ``overhead_ms_per_step``
 and ``rtf`` mapping the fleet count as a string ("0" = embedded) to medians over
@@ -216,10 +223,23 @@ def messaging_ms(trace_dir: Path) -> float:
     return statistics.median(out)
 
 
-def one_run(tree: Path, fleets: int, seconds: float, out: Path, certs: Path | None = None) -> dict:
+def one_run(
+    tree: Path,
+    fleets: int,
+    seconds: float,
+    out: Path,
+    certs: Path | None = None,
+    deadline: float = 60.0,
+    zenoh_config: Path | None = None,
+) -> dict:
     """Per-step wall and wait ms and the stepping loop's simulated/wall ratio of one run
-    (traced into ``out``/trace)."""
+    (traced into ``out``/trace), and its deadline misses and SUMO fallbacks (a run with
+    any is not the embedded run's co-simulation: its figures are not comparable)."""
     secure = ["--secure", str(certs)] if certs is not None else []
+    if fleets:
+        secure += ["--deadline", str(deadline)]
+    if zenoh_config is not None:
+        secure += ["-c", str(zenoh_config)]
     env = {**os.environ, "COSIM_TRACE": str(out.parent / f"{out.name}-trace")}
     subprocess.run(
         [
@@ -245,7 +265,9 @@ def one_run(tree: Path, fleets: int, seconds: float, out: Path, certs: Path | No
     )
     steps = read_table(out, "steps")
     wall_ms = steps["wall_ms"].to_numpy()
+    kinds = read_table(out, "events")["kind"].to_pylist()
     return {
+        "faults": sum(k in ("deadline_miss", "fallback_sumo") for k in kinds),
         "wall_ms": wall_ms,
         "wait_ms": steps["wait_ms"].to_numpy(),
         "rtf": seconds / (wall_ms.sum() / 1e3),
@@ -281,10 +303,19 @@ def main() -> int:
     p.add_argument(
         "--tree",
         action="append",
-        type=Path,
-        help="source tree to run (repeatable; default: this checkout)",
+        help="source tree to run (repeatable; default: this checkout); TREE::FILE runs it "
+        "with the Zenoh configuration FILE (cosim run -c FILE, which the sim passes to the "
+        "fleets it spawns): the same tree with and without a setting, side by side",
     )
     p.add_argument("--secure", action="store_true", help="also run each fleet count over TLS")
+    p.add_argument(
+        "--deadline",
+        type=float,
+        default=60.0,
+        help="wall s a fleet has to answer a step (cosim run --deadline): on a loaded "
+        "machine a fleet's first steps with vehicles may take seconds, and a miss hands "
+        "its vehicles to SUMO, which makes the run another co-simulation",
+    )
     p.add_argument("--json", action="store_true")
     p.add_argument(
         "--pong", nargs=3, metavar=("ENDPOINT", "INDEX", "BYTES"), help=argparse.SUPPRESS
@@ -294,7 +325,11 @@ def main() -> int:
         return pong(args.pong[0], int(args.pong[1]), int(args.pong[2]))
     load0 = os.getloadavg()
     fleets = tuple(sorted({0, *(int(n) for n in args.fleets.split(","))}))
-    trees = [t.resolve() for t in (args.tree or [ROOT])]
+    trees = args.tree or [str(ROOT)]
+    where: dict[str, tuple[Path, Path | None]] = {}  # label -> (source tree, zenoh config)
+    for t in trees:
+        path, _, conf = t.partition("::")
+        where[t] = (Path(path).resolve(), Path(conf).resolve() if conf else None)
     tmp = Path(tempfile.mkdtemp(prefix="lockstep_"))
     certs = None
     tls: dict = {}  # (tree, fleets) -> {"overhead": [...], "rtf": [...], "wait": [...]}
@@ -302,7 +337,7 @@ def main() -> int:
         certs = tmp / "certs"
         subprocess.run(
             [sys.executable, "-m", "cosim", "certs", str(certs), "--fleets", str(max(fleets))],
-            cwd=trees[0],
+            cwd=where[trees[0]][0],
             check=True,
             stdout=subprocess.DEVNULL,
         )
@@ -311,12 +346,17 @@ def main() -> int:
         for t in trees
     }
     first_embedded: Path | None = None
+    faults: list[str] = []  # runs with deadline misses or SUMO fallbacks
     for r in range(args.repeat):
         for ti, tree in enumerate(trees):
             d = data[tree]
             base = None
             for n in fleets:
-                res = one_run(tree, n, args.seconds, tmp / f"t{ti}-r{r}-f{n}")
+                src, zconf = where[tree]
+                out = tmp / f"t{ti}-r{r}-f{n}"
+                res = one_run(src, n, args.seconds, out, None, args.deadline, zconf)
+                if res["faults"]:
+                    faults.append(f"{tree} round {r + 1}, {n} fleets: {res['faults']}")
                 wall_ms = res["wall_ms"]
                 d["rtf"][n].append(res["rtf"])
                 d["wait"][n].append(float(np.median(res["wait_ms"])))
@@ -330,7 +370,11 @@ def main() -> int:
                 d["overhead"][n].append(float(np.median(wall_ms[:m] - base[:m])))
                 if certs is None or n == 0:
                     continue
-                sec = one_run(tree, n, args.seconds, tmp / f"t{ti}-r{r}-f{n}-tls", certs)
+                sec = one_run(
+                    src, n, args.seconds, tmp / f"t{ti}-r{r}-f{n}-tls", certs, args.deadline, zconf
+                )
+                if sec["faults"]:
+                    faults.append(f"{tree} round {r + 1}, {n} fleets tls: {sec['faults']}")
                 t = tls.setdefault((tree, n), {"overhead": [], "rtf": [], "wait": [], "tls": []})
                 m = min(len(base), len(sec["wall_ms"]))
                 t["overhead"].append(float(np.median(sec["wall_ms"][:m] - base[:m])))
@@ -424,7 +468,11 @@ def main() -> int:
                 f"{'met' if over <= 1.0 else 'not met'}; messaging / raw round trip "
                 f"{ratio:.2f} <= 2: {'met' if ratio <= 2.0 else 'not met'}"
             )
+    for f in faults:
+        print(f"  NOT COMPARABLE: deadline misses or SUMO fallbacks in {f}")
     common = {
+        "faults": faults,
+        "deadline_s": args.deadline,
         "seconds": args.seconds,
         "cpu_count": os.cpu_count(),
         "run_folders": str(tmp),

@@ -9,7 +9,10 @@ for all processes of a machine, so hops between processes can be measured.
 Kinds: ``s_start`` / ``s_put0`` / ``s_put1`` / ``s_got`` / ``s_end`` (sim: step start,
 before and after the world put, all answers in, step end), ``f_start`` / ``f_enc`` /
 ``f_put`` (fleet: step start, states computed, done published), ``cb`` (a subscriber
-callback received a sample; its key's last two chunks).
+callback received a sample, or, for a channel inbox (the distributed fleets' ``world``,
+the sim's ``fleet/*/done``), the node's own thread took it from Zenoh's channel; its
+key's last two chunks). So with a channel inbox the hop to ``cb`` includes the wake-up
+of the node's thread, and ``cb`` to the next step mark is the decode and the checks.
 
 Without the variable :func:`mark` is a function that does nothing.
 """

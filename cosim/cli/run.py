@@ -164,6 +164,8 @@ def watchable(config: BusConfig, name: str) -> tuple[BusConfig, str]:
     """
     proto = "tls" if config.security is not None else "tcp"
     secure = f" --secure {config.security.folder}" if config.security is not None else ""
+    if config.config_file is not None:  # the same Zenoh settings as the sim's
+        secure += f" -c {config.config_file}"
     if config.mode == "peer":
         if config.listen is None:
             config = replace(config, listen=(f"{proto}/127.0.0.1:{free_port()}",))
