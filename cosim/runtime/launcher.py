@@ -125,8 +125,8 @@ def fleet_process_command(name: str, config: BusConfig, fleet: str) -> list[str]
 
     Peer mode: the fleet connects to the sim's listening endpoint. Client mode: it
     connects, as a client too, to the same router(s) as the sim. The sim's ``-c FILE``
-    goes along (its endpoints overridden by these flags): settings such as
-    ``transport/unicast/lowlatency`` must be the same on every node.
+    goes along (its endpoints overridden by these flags): the spawned nodes run with the
+    sim's Zenoh settings (``transport/unicast/lowlatency`` helps only on both ends).
     """
     cmd = [sys.executable, "-m", "cosim", "fleet", "--run", name, "--name", fleet]
     if config.mode == "client":
@@ -136,7 +136,7 @@ def fleet_process_command(name: str, config: BusConfig, fleet: str) -> list[str]
     else:
         proto = "tls" if config.security is not None else "tcp"
         cmd += ["-e", (config.listen or config.connect)[0], "-l", f"{proto}/127.0.0.1:0"]
-    if config.config_file is not None:  # the same Zenoh settings (lowlatency: all alike)
+    if config.config_file is not None:  # the sim's Zenoh settings
         cmd += ["-c", str(Path(config.config_file).resolve())]
     if config.security is not None:  # its own certificate, <folder>/<fleet>.crt
         cmd += ["--secure", str(Path(config.security.folder).resolve())]
@@ -231,7 +231,7 @@ def planner_process_command(name: str, config: BusConfig, junction: str) -> list
     else:
         proto = "tls" if config.security is not None else "tcp"
         cmd += ["-e", (config.listen or config.connect)[0], "-l", f"{proto}/127.0.0.1:0"]
-    if config.config_file is not None:  # the same Zenoh settings (lowlatency: all alike)
+    if config.config_file is not None:  # the sim's Zenoh settings
         cmd += ["-c", str(Path(config.config_file).resolve())]
     if config.security is not None:  # its own certificate, <folder>/planner-<junction>.crt
         cmd += ["--secure", str(Path(config.security.folder).resolve())]
