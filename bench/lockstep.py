@@ -249,6 +249,7 @@ def one_run(
             "run",
             "four_way",
             "--quiet",
+            "--no-html",  # the page is drawn after the stepping loop: minutes at load 50
             "--until",
             str(seconds),
             "--out",
