@@ -104,8 +104,13 @@ def kinematics(psi, V, a, delta, adot, deltadot, L, v_still):
     [m/s^2], world jerk [m/s^3] under the given rate, ``B = d jerk / d udot`` and
     1.0 if the vehicle stands (or is stopping) on its brakes, else 0.0.
     """
-    c = math.cos(psi)
-    s = math.sin(psi)
+    return kinematics_cs(math.cos(psi), math.sin(psi), V, a, delta, adot, deltadot, L, v_still)
+
+
+@njit(cache=True)
+def kinematics_cs(c, s, V, a, delta, adot, deltadot, L, v_still):
+    """:func:`kinematics` given ``c, s`` = cos, sin of the heading (a caller that has
+    them already: :func:`_fleet_kinematics`)."""
     if V <= v_still and a < 0.0:  # noqa: SIM300 (V is the speed, not a constant)
         # standing (or in the last v_still of a stop) on the brakes: the plant
         # clips vx >= 0, so braking cannot move the car backwards, and at this
@@ -344,8 +349,8 @@ def _fleet_kinematics(X, U, Udot, valid, L, v_still, kin):
             continue
         c = math.cos(X[m, 2])
         s = math.sin(X[m, 2])
-        ax, ay, jx, jy, B00, B10, B01, B11, still = kinematics(
-            X[m, 2], X[m, 3], U[m, 0], U[m, 1], Udot[m, 0], Udot[m, 1], L, v_still
+        ax, ay, jx, jy, B00, B10, B01, B11, still = kinematics_cs(
+            c, s, X[m, 3], U[m, 0], U[m, 1], Udot[m, 0], Udot[m, 1], L, v_still
         )
         kin[m, KX] = X[m, 0]
         kin[m, KY] = X[m, 1]
@@ -556,6 +561,13 @@ def assemble_rows(
     dropped = np.zeros(N, dtype=np.int64)
     kin = np.empty((M, N_KIN))
     _fleet_kinematics(X, U, Udot, valid, prm[F_WHEELBASE], prm[F_VSTILL], kin)
+    # the rows of the egos' copies (the share both vehicles of a pair see), by the two
+    # rows and the kind asked for: a pair of this fleet's vehicles asks for the same
+    # row once from each side (copy_typ 0: not computed yet)
+    copy_typ = np.zeros((M, M), dtype=np.int8)
+    copy_h2 = np.empty((M, M))
+    copy_h2dot = np.empty((M, M))
+    copy_ok = np.empty((M, M), dtype=np.int64)
     for q in range(N):
         i = ctrl[q]
         hold[q] = False
@@ -645,10 +657,21 @@ def assemble_rows(
                 if typ == KIND_LATERAL:
                     _, _, h2s, h2ds = lateral(kin, seen, j, mx, my, dlat, alat, k1)
                     ok_s = 1
+                elif copy_typ[seen, j] == typ:
+                    h2s, h2ds, ok_s = copy_h2[seen, j], copy_h2dot[seen, j], copy_ok[seen, j]
                 else:
                     _, _, _, _, h2s, h2ds, _, _, ok_s = pair_row(
                         kin, X, seen, j, d_min, A, k1, k2, z0, zf, ctol, typ
                     )
+                    # the same row for the other order of the two snapshot rows (the
+                    # neighbour's ego, seen as `j`, against this ego's copy): every term
+                    # of h2 and h2dot is a product of two differences of the rows, whose
+                    # signs both flip (IEEE: a - b = -(b - a)), so it is the same bits
+                    for a_, b_ in ((seen, j), (j, seen)):
+                        copy_typ[a_, b_] = typ
+                        copy_h2[a_, b_] = h2s
+                        copy_h2dot[a_, b_] = h2ds
+                        copy_ok[a_, b_] = ok_s
                 if ok_s > 0:
                     rhs = -(h2dot + k2 * h2) + (1.0 - rho) * (h2ds + k2 * h2s)
             replaced = False
@@ -720,6 +743,19 @@ def assemble_rows(
 # ---------------------------------------------------------------------------
 # Exact planar QP: min |z|^2 s.t. g z >= b (see cbf.planar_qp for the method)
 # ---------------------------------------------------------------------------
+
+
+@njit(cache=True)
+def row_norm(x, y):
+    """``math.hypot(x, y)``, bit for bit, without the libm call where one side is zero
+    (C99 Annex F.10.4.3: ``hypot(x, +-0)`` is ``fabs(x)``; also for a NaN or an
+    infinity): the box rows (+-1, 0), (0, +-1) and the unused rows (0, 0) of every QP,
+    about half of its norms (``tests/cbf/test_row_norm.py``)."""
+    if y == 0.0:
+        return abs(x)
+    if x == 0.0:
+        return abs(y)
+    return math.hypot(x, y)
 
 
 @njit(cache=True)
@@ -798,7 +834,7 @@ def solve_scaled(g, b, warm, z, lam, gn, bn, used):
     for k in range(m):
         lam[k] = 0.0
     for k in range(m):
-        nrm = math.hypot(g[k, 0], g[k, 1])
+        nrm = row_norm(g[k, 0], g[k, 1])
         if nrm > ZERO_ROW:
             gn[k, 0] = g[k, 0] / nrm
             gn[k, 1] = g[k, 1] / nrm
@@ -880,10 +916,14 @@ def solve_one(Gq, bq, loq, hiq, sw, warm, v, lam, g, bb, gn, bn, used, z):
     g[K + 3, 1] = -1.0
     bb[K + 3] = -sw[1] * hiq[1]
     status = solve_scaled(g, bb, warm, z, lam, gn, bn, used)
-    # multipliers of the unit-normal rows -> of min v^T W v s.t. G v >= b (as cvxpy)
+    # multipliers of the unit-normal rows -> of min v^T W v s.t. G v >= b (as cvxpy);
+    # a zero multiplier stays as it is (2 lam / nrm of a used row is lam's own signed
+    # zero, and an unused row's is the +0 solve_scaled wrote): the norm only of the
+    # active rows, the same value solve_scaled divided by
     for k in range(K):
-        nrm = math.hypot(g[k, 0], g[k, 1])
-        lam[k] = 2.0 * lam[k] / nrm if nrm > ZERO_ROW else 0.0
+        if lam[k] != 0.0:
+            nrm = row_norm(g[k, 0], g[k, 1])
+            lam[k] = 2.0 * lam[k] / nrm if nrm > ZERO_ROW else 0.0
     lam[K] *= 2.0 * sw[0]
     lam[K + 1] *= 2.0 * sw[0]
     lam[K + 2] *= 2.0 * sw[1]
