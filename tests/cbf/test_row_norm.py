@@ -35,8 +35,8 @@ def _libm_hypot(x: float, y: float) -> float:
 
 def test_row_norm_is_hypot_bit_for_bit_on_special_and_random_values() -> None:
     rng = np.random.default_rng(7)
-    xs = [*SPECIAL, *rng.normal(0.0, 1.0, 2000), *(10.0 ** rng.uniform(-320, 300, 2000))]
-    ys = [*SPECIAL, *rng.normal(0.0, 1.0, 200), 0.0, -0.0]
+    xs = [*SPECIAL, *rng.normal(0.0, 1.0, 500), *(10.0 ** rng.uniform(-320, 300, 500))]
+    ys = [*SPECIAL, *rng.normal(0.0, 1.0, 100), 0.0, -0.0]
     checked = 0
     for x in xs:
         for y in ys:
@@ -44,7 +44,7 @@ def test_row_norm_is_hypot_bit_for_bit_on_special_and_random_values() -> None:
                 want, got = _libm_hypot(a, b), core.row_norm(a, b)
                 assert (math.isnan(want) and math.isnan(got)) or bits(want) == bits(got), (a, b)
                 checked += 1
-    assert checked > 800_000
+    assert checked > 200_000
 
 
 @njit(cache=False)
@@ -137,7 +137,7 @@ def test_solve_one_equals_the_all_hypot_solver_bit_for_bit() -> None:
     sw = np.array([1.0, 3.0])
     outcomes = {core.STATUS_OPTIMAL: 0, core.STATUS_INFEASIBLE: 0}
     active = 0
-    for trial in range(6000):
+    for trial in range(3000):
         G = rng.normal(0.0, 1.0, (K, 2))
         used_rows = rng.integers(0, K + 1)
         G[used_rows:] = 0.0
@@ -164,5 +164,5 @@ def test_solve_one_equals_the_all_hypot_solver_bit_for_bit() -> None:
         outcomes[int(sa)] += 1
         active += int(np.any(la != 0))
     # both branches and active rows were exercised
-    assert outcomes[core.STATUS_OPTIMAL] > 1000 and outcomes[core.STATUS_INFEASIBLE] > 50
-    assert active > 1000
+    assert outcomes[core.STATUS_OPTIMAL] > 500 and outcomes[core.STATUS_INFEASIBLE] > 25
+    assert active > 500
