@@ -1,7 +1,8 @@
 """Which rule sets each vehicle's crossing slot: the planner alone, every first slot tagged.
 
     python bench/slot_causes.py [--scenario four_way_dense] [--seconds 300]
-                                [--policy fcfs] [--demand-seed N] [--json]
+                                [--policy fcfs] [--demand-seed N] [--set KEY=VALUE]
+                                [--json]
 
 Replays the scenario's demand into the planner with perfect tracking (the replay of
 ``bench/policy_cost.py``: every vehicle where its plan says, the departure guard at the
@@ -42,7 +43,7 @@ from cosim.scenario.demand import with_demand
 from cosim.scenario.loader import load_scenario
 from cosim.sumo.junction import read_junction
 from planner import scheduler
-from planner.reservations import catch_up_time, crossing_offsets, gap_time
+from planner.reservations import catch_up_time, crossing_offsets, gap_time, same_path_leader
 from sumo_scenarios.demand import CONFIGS
 
 TOL = 1e-6  # s: a slot "sits on" an interval end or bound this close
@@ -57,7 +58,8 @@ def tagged_intervals(route, params, v_cross, s, others):
     for o in others:
         if o.human and o.incoming == incoming and o.s < s:
             continue
-        for cid, (e, x) in offsets.items():
+        areas = params.follower_areas or not same_path_leader(route, o, s)
+        for cid, (e, x) in offsets.items() if areas else ():
             w = o.occupancies.get(cid)
             if w is not None:
                 items.append((w[0] - c - x, w[1] + c - e, f"area:{cid}"))
@@ -135,9 +137,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seconds", type=float, default=300.0)
     parser.add_argument("--policy", default="fcfs")
     parser.add_argument("--demand-seed", type=int, help="another draw of the scenario's demand")
+    parser.add_argument(
+        "--set", action="append", default=[], metavar="KEY=VALUE", help="a scenario setting"
+    )
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
-    scenario = load_scenario(args.scenario)
+    overrides = {}
+    for item in args.set:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise SystemExit(f"--set {item!r}: expected KEY=VALUE")
+        overrides[key] = value  # converted to the key's type by load_scenario
+    scenario = load_scenario(args.scenario, overrides)
     if args.demand_seed is not None:
         flow = CONFIGS[scenario.name].veh_per_hour  # the scenario's own flow, another draw
         folder = Path(mkdtemp(prefix="slot_causes_"))

@@ -165,6 +165,15 @@ class PlannerParams:
         its entry is safe (docs/cosim.md, "Departures"), so the scenarios set it false:
         with it on, a vehicle behind a queue near the boundary finds no plan and drives
         up beside the queue on its best effort.
+    follower_areas : bool
+        True (main's rule): a vehicle is kept out of every conflict area a vehicle ahead
+        of it on the same movement (same incoming and outgoing lane) occupies, plus
+        ``clearance_time``, on top of the headway. False: such a follower gets the
+        headway at the entry and the exit gap only (``planner.reservations``: on one path
+        a time gap ``g`` at both ends is at least ``g`` at every point between, a centre
+        distance of at least ``headway_time * v + vehicle_length + standstill_gap``);
+        diverging, merging and crossing pairs keep the areas (docs/efficiency.md, "Same-
+        movement followers and the conflict areas").
     barrier : FilterBarrier
         The safety filter's set the crossing plans are checked against (not a TOML key).
     """
@@ -201,6 +210,7 @@ class PlannerParams:
     tail_time: float = 5.0
     update_budget: float = 0.0
     insertion_room: bool = False
+    follower_areas: bool = True
     lateral_clearance: float = 0.5
     barrier: FilterBarrier = field(default_factory=FilterBarrier)
 
@@ -229,7 +239,14 @@ class PlannerParams:
             "phase_margin",
         }
         for item in fields(self):
-            if item.name in ("policy", "insertion_room", "barrier", "platoon_size", "phase_size"):
+            if item.name in (
+                "policy",
+                "insertion_room",
+                "follower_areas",
+                "barrier",
+                "platoon_size",
+                "phase_size",
+            ):
                 continue
             value = getattr(self, item.name)
             if item.name in negative:

@@ -224,6 +224,8 @@ def forbidden_arrivals(
             # queued behind it: a circular wait (tests/planner/test_humans.py)
             continue
         occupied = other.occupancies
+        if occupied and not params.follower_areas and same_path_leader(route, other, s):
+            occupied = {}  # the headway and the exit gap below separate the pair
         if occupied:  # in the offsets' order (the scheduler's hot loop in queues)
             for cid, (e_k, x_k) in offset_items:
                 window = occupied.get(cid)
@@ -253,6 +255,25 @@ def forbidden_arrivals(
                 )
             )
     return lower, intervals
+
+
+def same_path_leader(route: MovementRoute, other: Slot, s: float) -> bool:
+    """Whether ``other`` is an automated vehicle ahead of the candidate (arc length ``s``)
+    on the candidate's own movement: the same incoming and outgoing lane, so one path.
+
+    Such a pair is kept apart by the headway lower bound at the entry and the exit gap
+    (:func:`forbidden_arrivals`), both ``gap_time`` or more: through the junction both
+    cross at constant speed, so the time between their passages of a point of the path is
+    linear along it and at least the smaller of the two end gaps at every point, a centre
+    distance of at least ``headway_time * v + vehicle_length + standstill_gap`` (7.3 m at
+    the scenarios' settings, above the filter's 5.1 m).
+    """
+    return (
+        not other.human
+        and other.s > s
+        and other.incoming == route.movement.incoming.id
+        and other.outgoing == route.movement.outgoing.id
+    )
 
 
 def earliest_allowed(lower: float, intervals: list[tuple[float, float]]) -> float:
