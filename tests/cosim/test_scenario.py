@@ -176,6 +176,7 @@ def test_resolved_covers_every_key_of_the_file() -> None:
         "planner.phase_size",
         "planner.phase_window",
         "planner.phase_margin",
+        "planner.follower_areas",
         "cbf.lateral_kappa",
         *(f"safety.{k}" for k in SAFETY_DEFAULTS),
     }
