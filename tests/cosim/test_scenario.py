@@ -191,6 +191,9 @@ FOUR_WAY_TUNED = {
     "planner.lateral_accel_max": (2.5, 5.5),
     "planner.yaw_rate_max": (0.0, 0.64),
     "planner.exit_accel": (1.5, 2.0),
+    # measured on four_way and four_way_dense only (docs/efficiency.md, "2000 veh/h on four
+    # draws"); four_way_mixed keeps 1.5 s
+    "planner.headway_time": (1.5, 1.0),
 }
 
 
