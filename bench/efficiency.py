@@ -10,17 +10,27 @@ under ``CAPACITY_DELAY_S``) and the targets of issue #18 checked.
 
     python bench/efficiency.py [--duration 600] [--seed 42] [--demands 500,1000,2000,3000]
                                [--scenario four_way] [--out DIR] [--from SWEEP_DIR] [--json]
+                               [--plot FILE.png]
 
 ``--from SWEEP_DIR`` reads an earlier sweep's ``sweep.json`` instead of running one.
+``--plot`` writes the delay-demand figure (``sweep.html``'s) to a PNG file.
 
 With ``--json`` the last line is one JSON object: ``rows`` (per demand: ``controllers``
 -> ``throughput_veh_per_h``, ``mean_total_delay_s``; ``ratios_cosim_to_actuated``),
-``capacity_veh_per_h``, ``targets`` and ``sweep_dir``.
+``capacity_veh_per_h`` (per controller, the highest swept demand under 30 s),
+``capacity`` (per controller, what the sweep bounds: :func:`capacity_bounds`),
+``targets`` (with the capacity ratio co-simulation / actuated, its bounds and the 1.25
+target met, not met or undecided: :func:`capacity_verdict`) and ``sweep_dir``.
+Capacity is only ever read off swept demands: the true capacity of a controller lies
+between its highest demand under 30 s and its next swept demand (none: not bounded
+above by this sweep); the interpolated figure is a labelled estimate, not the verdict.
 """
 
 from __future__ import annotations
 
 import argparse
+import base64
+import itertools
 import json
 import subprocess
 import sys
@@ -35,15 +45,83 @@ DELAY_TARGET_1000 = 0.5  # of the actuated signal's mean total delay, at 1000 ve
 CAPACITY_TARGET = 1.25  # of the actuated signal's capacity
 
 
-def capacity(rows: list[dict], controller: str) -> float | None:
-    """Highest demand of the sweep whose mean total delay is under CAPACITY_DELAY_S."""
-    served = [
-        r["demand_veh_per_hour"]
+def _delays(rows: list[dict], controller: str) -> list[tuple[float, float]]:
+    """(demand, mean total delay) of ``controller``, by demand, where the sweep has it."""
+    out = [
+        (r["demand_veh_per_hour"], d)
         for r in rows
         if (d := r["controllers"].get(controller, {}).get("mean_total_delay_s")) is not None
-        and d < CAPACITY_DELAY_S
     ]
+    return sorted(out)
+
+
+def capacity(rows: list[dict], controller: str) -> float | None:
+    """Highest demand of the sweep whose mean total delay is under CAPACITY_DELAY_S."""
+    served = [demand for demand, d in _delays(rows, controller) if d < CAPACITY_DELAY_S]
     return max(served) if served else None
+
+
+def capacity_bounds(rows: list[dict], controller: str) -> dict:
+    """What the sweep says of ``controller``'s capacity, from its swept demands only.
+
+    ``served``: :func:`capacity`; ``first_over``: the lowest swept demand above it whose
+    mean total delay is at least ``CAPACITY_DELAY_S`` (None: the sweep never reached it,
+    so the capacity is *at least* ``served``); the true capacity lies in ``[served,
+    first_over)``. ``interpolated``: the demand where the straight line between the two
+    swept points reaches ``CAPACITY_DELAY_S``, an estimate only (the delay-demand curve
+    is convex near saturation, so its chord is above it and the estimate errs low);
+    None without ``first_over``. ``monotone``: whether the delay rises with demand over
+    the sweep (if not, "highest demand under 30 s" may skip a failing demand below it).
+    """
+    points = _delays(rows, controller)
+    served = capacity(rows, controller)
+    over = [(q, d) for q, d in points if d >= CAPACITY_DELAY_S and (served is None or q > served)]
+    first_over = min(over) if over else None
+    interpolated = None
+    if served is not None and first_over is not None:
+        d_lo = dict(points)[served]
+        q_hi, d_hi = first_over
+        interpolated = served + (CAPACITY_DELAY_S - d_lo) / (d_hi - d_lo) * (q_hi - served)
+    delays = [d for _, d in points]
+    return {
+        "served_veh_per_h": served,
+        "first_over_veh_per_h": first_over[0] if first_over else None,
+        "interpolated_veh_per_h": interpolated,
+        "censored": served is not None and first_over is None,
+        "monotone": all(b >= a for a, b in itertools.pairwise(delays)),
+    }
+
+
+def capacity_verdict(cosim: dict, actuated: dict) -> dict:
+    """The capacity ratio co-simulation / actuated signal and the 1.25 target on it.
+
+    ``ratio``: served / served. The sweep bounds the true ratio: at least ``ratio_low``
+    = cosim served / actuated first_over (0 where the actuated signal was never seen to
+    fail: no finite upper bound of its capacity), at most ``ratio_high`` = cosim
+    first_over / actuated served (None where the co-simulation never failed). ``met``:
+    True when even ``ratio_low`` reaches ``CAPACITY_TARGET``, False when even
+    ``ratio_high`` stays below it, None when the sweep cannot tell (add demands).
+    """
+    c_lo, c_hi = cosim["served_veh_per_h"], cosim["first_over_veh_per_h"]
+    a_lo, a_hi = actuated["served_veh_per_h"], actuated["first_over_veh_per_h"]
+    ratio = c_lo / a_lo if c_lo and a_lo else None
+    low = c_lo / a_hi if c_lo and a_hi else 0.0
+    high = c_hi / a_lo if c_hi and a_lo else None
+    met: bool | None
+    if low >= CAPACITY_TARGET:
+        met = True
+    elif high is not None and high < CAPACITY_TARGET:
+        met = False
+    else:
+        met = None
+    ci, ai = cosim["interpolated_veh_per_h"], actuated["interpolated_veh_per_h"]
+    return {
+        "ratio": ratio,
+        "ratio_low": low,
+        "ratio_high": high,
+        "ratio_interpolated": ci / ai if ci and ai else None,
+        "met": met,
+    }
 
 
 def targets(rows: list[dict]) -> dict:
@@ -63,12 +141,23 @@ def targets(rows: list[dict]) -> dict:
         out["delay_1000_at_most_half_actuated"] = (
             c["mean_total_delay_s"] <= DELAY_TARGET_1000 * a["mean_total_delay_s"]
         )
-    cap_c, cap_a = capacity(rows, "cosim"), capacity(rows, "actuated")
-    out["capacity_ratio_cosim_to_actuated"] = cap_c / cap_a if cap_c and cap_a else None
-    out["capacity_at_least_1.25_actuated"] = (
-        cap_c is not None and cap_a is not None and cap_c >= CAPACITY_TARGET * cap_a
-    )
+    verdict = capacity_verdict(capacity_bounds(rows, "cosim"), capacity_bounds(rows, "actuated"))
+    out["capacity_ratio_cosim_to_actuated"] = verdict["ratio"]
+    out["capacity_ratio_bounds"] = [verdict["ratio_low"], verdict["ratio_high"]]
+    out["capacity_ratio_interpolated"] = verdict["ratio_interpolated"]
+    # True / False when the sweep decides it, None when its demands cannot (see capacity_verdict)
+    out["capacity_at_least_1.25_actuated"] = verdict["met"]
     return out
+
+
+def write_plot(sweep: dict, path: Path) -> None:
+    """The sweep's delay-demand figure (``sweep.html``'s) as a PNG file."""
+    if str(ROOT) not in sys.path:  # run as a script: the project is not on the path
+        sys.path.insert(0, str(ROOT))
+    from cosim.report.baseline_page import delay_demand_figure
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_bytes(base64.b64decode(delay_demand_figure(sweep)))
 
 
 def run_sweep(args: argparse.Namespace, out: Path) -> int:
@@ -100,6 +189,12 @@ def main(argv: list[str] | None = None) -> int:
         "DIR --rebuild) instead of running one",
     )
     parser.add_argument("--json", action="store_true", help="last line: one JSON object")
+    parser.add_argument(
+        "--plot",
+        type=Path,
+        help="also write the delay-demand figure (mean total delay and throughput against "
+        "demand, every controller) to this PNG file",
+    )
     args = parser.parse_args(argv)
     t0 = time.perf_counter()
     if args.sweep_dir is not None:
@@ -118,10 +213,14 @@ def main(argv: list[str] | None = None) -> int:
         "wall_s": time.perf_counter() - t0,
         "rows": rows,
         "capacity_veh_per_h": {c: capacity(rows, c) for c in sweep["controllers"]},
+        "capacity": {c: capacity_bounds(rows, c) for c in sweep["controllers"]},
         "capacity_delay_s": CAPACITY_DELAY_S,
         "targets": targets(rows),
         "sweep_dir": str(out),
     }
+    if args.plot is not None:
+        write_plot(sweep, args.plot)
+        result["plot"] = str(args.plot)
     if args.json:
         print(json.dumps(result))
     else:

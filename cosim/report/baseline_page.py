@@ -9,6 +9,8 @@ from collections.abc import Callable
 
 from cosim.report.html import STYLE, _figure, _img, _png
 
+CAPACITY_DELAY_S = 30.0  # s: issue 18's capacity threshold (bench/efficiency.py's, tested equal)
+
 COLUMNS = {
     "cosim": "co-simulation",
     "priority": "SUMO priority junction",
@@ -284,6 +286,8 @@ def delay_demand_figure(doc: dict) -> str:
         ax1.plot(demands, delay, marker="o", label=COLUMNS.get(n, n))
         ax2.plot(demands, flow, marker="o", label=COLUMNS.get(n, n))
     ax2.plot(demands, demands, color="0.6", ls=":", label="demand")
+    # issue 18's capacity: the highest demand served with a mean total delay under it
+    ax1.axhline(CAPACITY_DELAY_S, color="0.6", ls=":", label=f"{CAPACITY_DELAY_S:g} s (capacity)")
     ax1.set_ylabel("mean total delay [s]")
     ax2.set_ylabel("into the junction [veh/h]")
     for ax in (ax1, ax2):
