@@ -150,6 +150,51 @@ def targets(rows: list[dict]) -> dict:
     return out
 
 
+def limits(sweep: dict, sweep_dir: Path) -> list[dict]:
+    """Per demand and controller, what the junction and the network's edge did (the
+    figures docs/efficiency.md reads for what limits a controller at its capacity).
+
+    From each comparison's ``baseline.json`` column: throughput, vehicles due / inserted
+    / never inserted, mean total delay and its part waiting before insertion, the
+    junction's entries (median gap over the second half of the run) and vehicles inside
+    at once (mean while occupied, max); for the co-simulation also its departure guard's
+    holds (``cosim/departures.json``: vehicles held, mean and longest hold [s]) and the
+    safety filter's infeasible substeps (``cosim/report.json``), where the folder has them.
+    """
+    out = []
+    for run in sweep.get("runs", []):
+        demand = run["demand_veh_per_hour"]
+        row: dict = {"demand_veh_per_hour": demand, "controllers": {}}
+        for name, col in run["columns"].items():
+            t, use = col["traffic"], col.get("junction_use") or {}
+            c = {
+                "throughput_veh_per_h": t["throughput_veh_per_h"],
+                "due": t["due"],
+                "inserted": t["inserted"],
+                "not_inserted": t["not_inserted"],
+                "mean_total_delay_s": t["total_delay_s"]["mean"],
+                "mean_wait_before_insertion_s": t["wait_before_insertion_s"]["mean"],
+                "entry_gap_median_second_half_s": use.get("entry_gap_median_second_half_s"),
+                "inside_mean_while_occupied": use.get("inside_mean_while_occupied"),
+                "inside_max": use.get("inside_max"),
+            }
+            folder = sweep_dir / f"{demand:g}" / name
+            held_file = folder / "departures.json"
+            if held_file.is_file():
+                held = list(json.loads(held_file.read_text())["held_s"].values())
+                c["guard_held_vehicles"] = len(held)
+                c["guard_hold_mean_s"] = sum(held) / len(held) if held else 0.0
+                c["guard_hold_max_s"] = max(held, default=0.0)
+            report = folder / "report.json"
+            if report.is_file():
+                c["filter_infeasible_substeps"] = json.loads(report.read_text())["cbf"].get(
+                    "infeasible"
+                )
+            row["controllers"][name] = c
+        out.append(row)
+    return out
+
+
 def write_plot(sweep: dict, path: Path) -> None:
     """The sweep's delay-demand figure (``sweep.html``'s) as a PNG file."""
     if str(ROOT) not in sys.path:  # run as a script: the project is not on the path
@@ -216,6 +261,7 @@ def main(argv: list[str] | None = None) -> int:
         "capacity": {c: capacity_bounds(rows, c) for c in sweep["controllers"]},
         "capacity_delay_s": CAPACITY_DELAY_S,
         "targets": targets(rows),
+        "limits": limits(sweep, out),
         "sweep_dir": str(out),
     }
     if args.plot is not None:

@@ -1,7 +1,7 @@
 """Which rule sets each vehicle's crossing slot: the planner alone, every first slot tagged.
 
     python bench/slot_causes.py [--scenario four_way_dense] [--seconds 300]
-                                [--policy fcfs] [--demand-seed N] [--json]
+                                [--policy fcfs] [--demand VEH_PER_H] [--demand-seed N] [--json]
 
 Replays the scenario's demand into the planner with perfect tracking (the replay of
 ``bench/policy_cost.py``: every vehicle where its plan says, the departure guard at the
@@ -134,12 +134,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--scenario", default="four_way_dense")
     parser.add_argument("--seconds", type=float, default=300.0)
     parser.add_argument("--policy", default="fcfs")
+    parser.add_argument(
+        "--demand", type=float, help="total demand [veh/h]: the route file regenerated at it"
+    )
     parser.add_argument("--demand-seed", type=int, help="another draw of the scenario's demand")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     scenario = load_scenario(args.scenario)
-    if args.demand_seed is not None:
-        flow = CONFIGS[scenario.name].veh_per_hour  # the scenario's own flow, another draw
+    if args.demand_seed is not None or args.demand is not None:
+        # the scenario's own flow unless --demand; its own draw unless --demand-seed
+        flow = CONFIGS[scenario.name].veh_per_hour if args.demand is None else args.demand
         folder = Path(mkdtemp(prefix="slot_causes_"))
         scenario = with_demand(scenario, flow, folder, args.demand_seed)
     p = scenario.planner
@@ -169,6 +173,7 @@ def main(argv: list[str] | None = None) -> int:
     total = [r["t_a"] - r["earliest"] + (r["t"] - due[v]) for v, r in first.items()]
     result = {
         "scenario": scenario.name,
+        "demand_veh_per_h": args.demand,
         "demand_seed": args.demand_seed,
         "seconds": args.seconds,
         "policy": args.policy,

@@ -105,3 +105,42 @@ def test_the_json_line_and_the_plot_from_an_earlier_sweep(tmp_path, capsys) -> N
 
 def test_the_bench_and_the_sweep_page_use_one_threshold() -> None:
     assert efficiency.CAPACITY_DELAY_S == baseline_page.CAPACITY_DELAY_S
+
+
+def test_the_limits_read_each_column_and_the_cosim_folders(tmp_path) -> None:
+    traffic = {
+        "throughput_veh_per_h": 1800.0,
+        "due": 300,
+        "inserted": 290,
+        "not_inserted": 10,
+        "total_delay_s": {"mean": 40.0},
+        "wait_before_insertion_s": {"mean": 25.0},
+    }
+    use = {
+        "entry_gap_median_second_half_s": 1.6,
+        "inside_mean_while_occupied": 2.0,
+        "inside_max": 5,
+    }
+    sweep = {
+        "runs": [
+            {
+                "demand_veh_per_hour": 3000.0,
+                "columns": {
+                    "cosim": {"traffic": traffic, "junction_use": use},
+                    "actuated": {"traffic": traffic, "junction_use": None},
+                },
+            }
+        ]
+    }
+    folder = tmp_path / "3000" / "cosim"
+    folder.mkdir(parents=True)
+    held = {"a": 10.0, "b": 30.0}
+    (folder / "departures.json").write_text(json.dumps({"held_s": held, "not_inserted": []}))
+    (folder / "report.json").write_text(json.dumps({"cbf": {"infeasible": 7}}))
+    (row,) = efficiency.limits(sweep, tmp_path)
+    c, a = row["controllers"]["cosim"], row["controllers"]["actuated"]
+    assert c["guard_held_vehicles"] == 2
+    assert c["guard_hold_mean_s"] == pytest.approx(20.0) and c["guard_hold_max_s"] == 30.0
+    assert c["filter_infeasible_substeps"] == 7
+    assert c["mean_wait_before_insertion_s"] == 25.0 and c["inside_max"] == 5
+    assert "guard_held_vehicles" not in a and a["inside_max"] is None
