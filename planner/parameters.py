@@ -42,6 +42,13 @@ class FilterBarrier:
         Heading gate [rad] in [0, pi/2] of the cone for parallel and antiparallel pairs.
     cone_opposing_tol : float
         Heading gate [rad] in [0, pi/2] of the cone for opposing pairs (``cos dpsi < 0``).
+    sideslip_length, sideslip_understeer : float
+        The vehicle's steady-state sideslip at its reference point (the centre of gravity),
+        ``beta = kappa (sideslip_length - sideslip_understeer v^2)`` [rad] on a path of
+        curvature ``kappa`` at speed ``v``: the filter gates the cone on the body heading,
+        which is the path tangent turned by ``-beta`` (``lr`` [m] and ``m lf / (Cr L)``
+        [s^2/m] of a linear-tyre bicycle; the co-simulation takes them from ``[predictor]``).
+        0 and 0: the heading is the tangent.
     """
 
     distance: float = 5.1
@@ -50,10 +57,14 @@ class FilterBarrier:
     distance_floor: float = 1.0e-3
     cone_heading_tol: float = 0.15
     cone_opposing_tol: float = 1.0
+    sideslip_length: float = 0.0
+    sideslip_understeer: float = 0.0
 
     def __post_init__(self) -> None:
         for name in ("distance", "braking_decel", "offset", "distance_floor"):
             require_positive(self, name, getattr(self, name), ParameterError)
+        for name in ("sideslip_length", "sideslip_understeer"):
+            require_non_negative(self, name, getattr(self, name), ParameterError)
         for name in ("cone_heading_tol", "cone_opposing_tol"):
             value = getattr(self, name)
             if not 0.0 <= require_finite(self, name, value, ParameterError) <= 0.5 * math.pi:

@@ -131,13 +131,37 @@ def barrier_violations(
     return bad & ~cone_ok
 
 
-def _motion(trajectory: Trajectory, times: np.ndarray):
-    """Positions [m], velocities [m/s] and unit headings of ``trajectory`` at ``times``
-    (``CrossingPlanner._barrier_ok`` and ``_their_motion`` repeat these operations)."""
+def body_headings(
+    path, s: np.ndarray, tangent: np.ndarray, speed, barrier: FilterBarrier
+) -> np.ndarray:
+    """Unit body headings of a vehicle whose reference point follows ``path`` at arc
+    lengths ``s`` with unit tangents ``tangent`` and speeds ``speed``: the tangent turned
+    by minus the steady-state sideslip ``beta = kappa (sideslip_length -
+    sideslip_understeer v^2)`` of ``barrier`` (``tangent`` itself when both are 0).
+
+    The filter gates its cone on the body heading; on a left turn at 8.4 m/s the body
+    trails the tangent by about 4 degrees, so a gate the tangent had opened was still
+    shut for the filter (four_way, demand seed 3, t = 53.1 s: ``test_filter_barrier``).
+    """
+    if barrier.sideslip_length == 0.0 and barrier.sideslip_understeer == 0.0:
+        return tangent
+    v = np.asarray(speed)
+    beta = path.curvature(s) * (barrier.sideslip_length - barrier.sideslip_understeer * v * v)
+    c, n = np.cos(beta), np.sin(beta)
+    return np.stack(
+        (c * tangent[:, 0] + n * tangent[:, 1], c * tangent[:, 1] - n * tangent[:, 0]), 1
+    )
+
+
+def _motion(trajectory: Trajectory, times: np.ndarray, barrier: FilterBarrier = _DEFAULT_BARRIER):
+    """Positions [m], velocities [m/s] and unit body headings (:func:`body_headings`) of
+    ``trajectory`` at ``times`` (``CrossingPlanner._barrier_ok`` and ``_their_motion``
+    repeat these operations). The velocities are along the path tangent."""
     s, v, _ = trajectory.profile.evaluate(times)
     tangent = trajectory.path.tangent(s)
     heading = tangent / np.maximum(np.hypot(tangent[:, :1], tangent[:, 1:]), 1e-12)
-    return trajectory.path.point(s), heading * np.asarray(v)[:, None], heading
+    body = body_headings(trajectory.path, s, heading, v, barrier)
+    return trajectory.path.point(s), heading * np.asarray(v)[:, None], body
 
 
 def _point_and_tangent(path, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -1162,14 +1186,16 @@ class CrossingPlanner:
         # ends, where the path adds its continuation only if one sample needs it)
         s_mine, speed, _ = profile.evaluate(times)  # _motion's operations, and s kept
         breaks = route.path.breaks
+        barrier = self.params.barrier
         if np.any((s_mine < breaks[0]) | (s_mine > breaks[-1])):
-            parts = [_motion(mine, g) for g in grids]
+            parts = [_motion(mine, g, barrier) for g in grids]
             p_a, v_a, e_a = (np.concatenate([m[k] for m in parts]) for k in range(3))
         else:
             point, tangent = _point_and_tangent(route.path, s_mine)
             e_a = tangent / np.maximum(np.hypot(tangent[:, :1], tangent[:, 1:]), 1e-12)
             p_a, v_a = point, e_a * np.asarray(speed)[:, None]
-        return not np.any(barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, self.params.barrier))
+            e_a = body_headings(route.path, s_mine, e_a, speed, barrier)
+        return not np.any(barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, barrier))
 
     def _their_samples(
         self, t: float, route: MovementRoute, t_a: float, v_cross: float, crossers: _Crossers
@@ -1243,6 +1269,7 @@ class CrossingPlanner:
         tangent = theirs.path.tangent(s)
         e = tangent / np.maximum(np.hypot(tangent[:, :1], tangent[:, 1:]), 1e-12)
         p, v = theirs.path.point(s), e * np.asarray(speed)[:, None]
+        e = body_headings(theirs.path, s, e, speed, self.params.barrier)
         breaks = theirs.path.breaks
         inside = not np.any((s < breaks[0]) | (s > breaks[-1]))
         if hit is None or n > hit[1]:

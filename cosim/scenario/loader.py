@@ -729,7 +729,7 @@ def _build(
         control_zone=zone,
         planner=replace(
             planner,
-            barrier=envelope.planner_barrier(),
+            barrier=replace(envelope.planner_barrier(), **sideslip_of(predictor)),
             lateral_clearance=envelope.lateral_clearance,
         ),
         tracker=tracker,
@@ -745,6 +745,17 @@ def _build(
     _check_across_tables(problems, scenario, touched)
     problems.raise_if_any()
     return scenario
+
+
+def sideslip_of(vehicle: BicycleParams) -> dict[str, float]:
+    """The planner's model of the body heading (``FilterBarrier.sideslip_*``) of a
+    linear-tyre bicycle: steady-state sideslip at the centre of gravity ``beta = kappa
+    (lr - m lf v^2 / (Cr L))``, the sign the filter's heading trails the path tangent by."""
+    wheelbase = vehicle.lf + vehicle.lr
+    return {
+        "sideslip_length": vehicle.lr,
+        "sideslip_understeer": vehicle.m * vehicle.lf / (vehicle.Cr * wheelbase),
+    }
 
 
 def _check_across_tables(problems: _Problems, s: Scenario, touched: set[str]) -> None:

@@ -4,7 +4,7 @@ guard, and tables that disagree refused at load time."""
 from __future__ import annotations
 
 import math
-from dataclasses import fields
+from dataclasses import fields, replace
 from pathlib import Path
 
 import pytest
@@ -16,7 +16,7 @@ from cbf.errors import FilterParameterError
 from cbf.params import FilterParams, InputBounds
 from cosim.errors import ScenarioError
 from cosim.safety.envelope import SOURCE_KEYS, SafetyEnvelope
-from cosim.scenario.loader import load_scenario
+from cosim.scenario.loader import load_scenario, sideslip_of
 from cosim.sumo.departures import DepartureGuard
 from planner.parameters import FilterBarrier, PlannerParams
 from tests.cosim.test_scenario import SHIPPED, assert_names, copy_scenario, load_error, set_key
@@ -39,7 +39,8 @@ def test_the_envelope_is_read_from_one_key_each():
         assert (e.d_min, e.margin, e.braking_decel) == (s.cbf.d_min, s.cbf.margin, 4.0)
         assert e.stop_decel == -s.planner.a_min
         assert e.conflict_distance == s.planner.vehicle_width + s.planner.lateral_margin
-        assert s.planner.barrier == e.planner_barrier()
+        # the envelope's set, with the body-heading model of the scenario's vehicle
+        assert s.planner.barrier == replace(e.planner_barrier(), **sideslip_of(s.predictor))
         v = s.cbf.vector()
         assert v[F_DMIN] == s.planner.barrier.distance == e.barrier_distance
         assert v[F_BRAKE] == s.planner.barrier.braking_decel

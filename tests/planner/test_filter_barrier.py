@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import re
 
 import numpy as np
@@ -95,3 +96,81 @@ def test_planner_params_refuse_a_barrier_of_another_type():
     """Fails if PlannerParams.barrier accepts anything (a dict would fail deep in a run)."""
     with pytest.raises(ParameterError, match=re.escape("PlannerParams.barrier")):
         PlannerParams(barrier={"distance": 5.1})  # type: ignore[arg-type]
+
+
+PLANT_DT_S = 1e-3  # s: integration step of the plant to its steady turn
+STEADY_S = 8.0  # s: the lateral transients (time constant about 0.1 s) are over long before
+SIDESLIP_TOL_RAD = 2e-3  # the steady state's model against the plant: a few percent of beta
+
+
+@pytest.mark.parametrize(("speed", "steer"), [(8.43, 0.18), (6.2, 0.28), (13.89, 0.04)])
+def test_the_sideslip_model_is_the_plants_steady_turn(speed, steer) -> None:
+    """The body heading the planner gates on trails the path tangent by the plant's own
+    steady-state sideslip: the shipped four_way plant (tracker.bicycle, linear tyres)
+    held at a constant steering angle settles into a turn whose velocity direction at the
+    centre of gravity leads the heading by ``kappa (lr - m lf v^2 / (Cr L))``. Fails if
+    the model's sign or its speed term is wrong (at 8.43 m/s the speed term is a third
+    of beta)."""
+    from cosim.scenario.loader import load_scenario, sideslip_of
+    from tracker.bicycle import dynamics
+
+    plant = load_scenario("four_way").plant
+    barrier = FilterBarrier(**sideslip_of(plant))
+    x = np.array([0.0, 0.0, 0.0, speed, 0.0, 0.0])
+    u = np.array([0.0, steer])
+    for _ in range(round(STEADY_S / PLANT_DT_S)):  # RK4, a = 0 holds vx up to omega vy
+        k1 = dynamics(x, u, plant)
+        k2 = dynamics(x + 0.5 * PLANT_DT_S * k1, u, plant)
+        k3 = dynamics(x + 0.5 * PLANT_DT_S * k2, u, plant)
+        k4 = dynamics(x + PLANT_DT_S * k3, u, plant)
+        x = x + PLANT_DT_S / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    vx, vy, omega = x[3], x[4], x[5]
+    v = math.hypot(vx, vy)
+    kappa = omega / v  # the velocity direction turns at omega in a steady turn
+    beta = math.atan2(vy, vx)
+    model = kappa * (barrier.sideslip_length - barrier.sideslip_understeer * v * v)
+    assert beta > 0.0  # a left turn: the velocity points left of the body
+    assert model == pytest.approx(beta, abs=SIDESLIP_TOL_RAD)
+
+
+# four_way, demand seed 3 (1000 veh/h), t = 53.1 s, from the run's record: the plans of
+# the left turn S_W_1.0 and of W_E_0.0 approaching eastbound on W2C_0 beside the left
+# turn's exit lane (reference positions; velocities by central differences over 0.2 s).
+LEFT_MOVEMENT = "S2C_1>C2W_1"
+LEFT_S_M = 245.115  # raw arc length of the reference point on its movement
+LEFT_REF_M = (-1.8149, -5.4099)
+LEFT_REF_V = (-4.8192, 6.9067)  # 8.42 m/s, tangent at 124.9 degrees
+THROUGH_REF_M = (-41.8214, -4.8)
+THROUGH_REF_V = (10.4329, 0.0)
+RECORDED_LAG_DEG = 4.1  # the recorded body heading 120.8 degrees against the tangent
+LAG_TOL_DEG = 1.0  # the steady-state model against a turn still tightening
+
+
+def test_a_turning_vehicle_is_gated_on_its_body_heading(geometry) -> None:
+    """four_way, demand seed 3 (``cosim baseline four_way --demand 1000 --demand-seed 3``,
+    main 3280767): the safety filter braked the left turn S_W_1.0 mid-turn at 8.43 m/s
+    (10 of 10 substeps infeasible at t = 53.0 s, -4.5 m/s^2) and W_E_0.0 behind it. On
+    the two plans the braking-aware barrier h1 fell below 0 at t = 53.1 s (-0.5 m/s),
+    the sample at which the left turn's path tangent (124.9 degrees against the other's 0)
+    had just entered the opposing cone's 1.0 rad gate, so the planner took the cone there
+    and accepted the pair. The filter gates on the body heading, which trails the tangent
+    by the sideslip (120.8 degrees recorded): for the filter the gate was still shut and
+    the braking row acted. With the body heading the planner's check rejects that sample.
+    Fails if the gate is taken on the tangent again, or the sideslip's sign is turned."""
+    from cosim.scenario.loader import load_scenario, sideslip_of
+    from planner.scheduler import body_headings
+
+    vehicle = load_scenario("four_way").predictor
+    barrier = FilterBarrier(distance=5.1, **sideslip_of(vehicle))
+    route = CrossingPlanner(geometry, PlannerParams(lateral_margin=3.7)).route(LEFT_MOVEMENT)
+    p_a, v_a = np.array([LEFT_REF_M]), np.array([LEFT_REF_V])
+    p_b, v_b = np.array([THROUGH_REF_M]), np.array([THROUGH_REF_V])
+    speed = np.hypot(v_a[:, 0], v_a[:, 1])
+    e_a = v_a / speed[:, None]
+    e_b = v_b / np.hypot(v_b[:, 0], v_b[:, 1])[:, None]
+    s = np.array([route.to_smooth(LEFT_S_M)])
+    body = body_headings(route.path, s, e_a, speed, barrier)
+    lag = math.degrees(math.atan2(e_a[0, 1], e_a[0, 0]) - math.atan2(body[0, 1], body[0, 0]))
+    assert lag == pytest.approx(RECORDED_LAG_DEG, abs=LAG_TOL_DEG)
+    assert not barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, barrier)[0]
+    assert barrier_violations(p_a, v_a, body, p_b, v_b, e_b, barrier)[0]
