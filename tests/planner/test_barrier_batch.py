@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from cosim.sumo.junction import read_junction
-from planner.parameters import PlannerParams
+from planner.parameters import FilterBarrier, PlannerParams
 from planner.reservations import crossing_offsets
 from planner.scheduler import (
     BARRIER_LEAD,
@@ -54,8 +54,8 @@ class _PairByPair(CrossingPlanner):
             if hi <= lo:
                 continue
             times = lo + BARRIER_SAMPLE * np.arange(math.ceil((hi - lo) / BARRIER_SAMPLE) + 1)
-            p_a, v_a, e_a = _motion(mine, times)
-            p_b, v_b, e_b = _motion(theirs, times)
+            p_a, v_a, e_a = _motion(mine, times, self.params.barrier)
+            p_b, v_b, e_b = _motion(theirs, times, self.params.barrier)
             if np.any(barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, self.params.barrier)):
                 return False
         return True
@@ -109,10 +109,15 @@ def _revisions(run) -> list[tuple]:
 
 @pytest.mark.parametrize(("seed", "count", "span"), [(3, 40, 20.0), (18, 40, 30.0)])
 def test_batched_barrier_check_plans_equal_the_pair_by_pair_check(geometry, seed, count, span):
+    from cosim.scenario.loader import sideslip_of
+    from tracker.params import BicycleParams
+
+    # the shipped vehicle's body-heading model: the turns' gates on the curvature too
     params = PlannerParams(
         lateral_margin=SCENARIO_LATERAL_MARGIN_M,
         lateral_clearance=LATERAL_CLEARANCE_M,
         insertion_room=False,
+        barrier=FilterBarrier(**sideslip_of(BicycleParams())),
     )
     arrivals = _dense_arrivals(seed, count, span=span)
     reference = _revisions(_simulate(_PairByPair(geometry, params), arrivals))

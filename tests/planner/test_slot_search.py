@@ -69,7 +69,7 @@ class _PerCandidate(CrossingPlanner):
         s_mine, speed, _ = profile.evaluate(times)
         breaks = route.path.breaks
         if np.any((s_mine < breaks[0]) | (s_mine > breaks[-1])):
-            parts = [_motion(mine, g) for g in grids]
+            parts = [_motion(mine, g, self.params.barrier) for g in grids]
             p_a, v_a, e_a = (np.concatenate([m[k] for m in parts]) for k in range(3))
         else:
             tangent = route.path.tangent(s_mine)
