@@ -251,14 +251,20 @@ def main(argv: list[str] | None = None) -> int:
             return code
     sweep = json.loads((out / "sweep.json").read_text())
     rows = sweep["summary"]
+    # every controller of any demand: a folder put together from separate runs (cosim
+    # baseline DIR --rebuild) lists only its first demand's
+    names = list(
+        dict.fromkeys([*sweep["controllers"], *(c for r in rows for c in r["controllers"])])
+    )
+    sweep["controllers"] = names
     result = {
         "scenario": sweep["scenario"],
         "seed": sweep["seed"],
         "duration_s": sweep["duration_s"],
         "wall_s": time.perf_counter() - t0,
         "rows": rows,
-        "capacity_veh_per_h": {c: capacity(rows, c) for c in sweep["controllers"]},
-        "capacity": {c: capacity_bounds(rows, c) for c in sweep["controllers"]},
+        "capacity_veh_per_h": {c: capacity(rows, c) for c in names},
+        "capacity": {c: capacity_bounds(rows, c) for c in names},
         "capacity_delay_s": CAPACITY_DELAY_S,
         "targets": targets(rows),
         "limits": limits(sweep, out),

@@ -283,8 +283,12 @@ def delay_demand_figure(doc: dict) -> str:
     for n in doc["controllers"]:
         delay = [r["controllers"].get(n, {}).get("mean_total_delay_s") for r in doc["summary"]]
         flow = [r["controllers"].get(n, {}).get("throughput_veh_per_h") for r in doc["summary"]]
-        ax1.plot(demands, delay, marker="o", label=COLUMNS.get(n, n))
-        ax2.plot(demands, flow, marker="o", label=COLUMNS.get(n, n))
+        # a controller missing at some demands (a sweep put together from separate
+        # runs) is drawn through the demands it has
+        have = [i for i, d in enumerate(delay) if d is not None]
+        q = [demands[i] for i in have]
+        ax1.plot(q, [delay[i] for i in have], marker="o", label=COLUMNS.get(n, n))
+        ax2.plot(q, [flow[i] for i in have], marker="o", label=COLUMNS.get(n, n))
     ax2.plot(demands, demands, color="0.6", ls=":", label="demand")
     # issue 18's capacity: the highest demand served with a mean total delay under it
     ax1.axhline(CAPACITY_DELAY_S, color="0.6", ls=":", label=f"{CAPACITY_DELAY_S:g} s (capacity)")

@@ -90,7 +90,8 @@ def test_the_json_line_and_the_plot_from_an_earlier_sweep(tmp_path, capsys) -> N
         "scenario": "four_way",
         "seed": 42,
         "duration_s": 600.0,
-        "controllers": ["cosim", "actuated"],
+        # as a folder put together from separate runs lists them: its first demand's only
+        "controllers": ["actuated"],
         "summary": rows,
     }
     (tmp_path / "sweep.json").write_text(json.dumps(sweep))
