@@ -102,7 +102,8 @@ def barrier_violations(
     """Samples where the filter's barriers reject a pair of planned motions (bool array).
 
     ``p_*``, ``v_*``: (n, 2) positions [m] and velocities [m/s] on a common time grid;
-    ``e_*``: (n, 2) unit heading vectors (path tangents); ``barrier``: the filter's set.
+    ``e_*``: (n, 2) unit body headings (:func:`body_headings`; the path tangents when
+    the barrier has no sideslip model); ``barrier``: the filter's set.
     A sample is accepted if the braking-aware barrier h1 >= 0, or if the headings are
     within the filter's cone gate and the constant-velocity closest approach is >= d. The
     gate is on the headings, as in the filter (``cbf._kernel_core``: ``X[:, 2]``), not on
