@@ -1,8 +1,8 @@
 """Which rule sets each vehicle's crossing slot: the planner alone, every first slot tagged.
 
     python bench/slot_causes.py [--scenario four_way_dense] [--seconds 300]
-                                [--policy fcfs] [--demand-seed N] [--set KEY=VALUE]
-                                [--json]
+                                [--policy fcfs] [--demand VEH_PER_H] [--demand-seed N]
+                                [--set KEY=VALUE] [--json]
 
 Replays the scenario's demand into the planner with perfect tracking (the replay of
 ``bench/policy_cost.py``: every vehicle where its plan says, the departure guard at the
@@ -136,6 +136,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--scenario", default="four_way_dense")
     parser.add_argument("--seconds", type=float, default=300.0)
     parser.add_argument("--policy", default="fcfs")
+    parser.add_argument(
+        "--demand", type=float, help="total demand [veh/h]: the route file regenerated at it"
+    )
     parser.add_argument("--demand-seed", type=int, help="another draw of the scenario's demand")
     parser.add_argument(
         "--set", action="append", default=[], metavar="KEY=VALUE", help="a scenario setting"
@@ -149,8 +152,9 @@ def main(argv: list[str] | None = None) -> int:
             raise SystemExit(f"--set {item!r}: expected KEY=VALUE")
         overrides[key] = value  # converted to the key's type by load_scenario
     scenario = load_scenario(args.scenario, overrides)
-    if args.demand_seed is not None:
-        flow = CONFIGS[scenario.name].veh_per_hour  # the scenario's own flow, another draw
+    if args.demand_seed is not None or args.demand is not None:
+        # the scenario's own flow unless --demand; its own draw unless --demand-seed
+        flow = CONFIGS[scenario.name].veh_per_hour if args.demand is None else args.demand
         folder = Path(mkdtemp(prefix="slot_causes_"))
         scenario = with_demand(scenario, flow, folder, args.demand_seed)
     p = scenario.planner
@@ -180,6 +184,7 @@ def main(argv: list[str] | None = None) -> int:
     total = [r["t_a"] - r["earliest"] + (r["t"] - due[v]) for v, r in first.items()]
     result = {
         "scenario": scenario.name,
+        "demand_veh_per_h": args.demand,
         "demand_seed": args.demand_seed,
         "seconds": args.seconds,
         "policy": args.policy,

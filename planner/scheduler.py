@@ -105,7 +105,8 @@ def barrier_violations(
     """Samples where the filter's barriers reject a pair of planned motions (bool array).
 
     ``p_*``, ``v_*``: (n, 2) positions [m] and velocities [m/s] on a common time grid;
-    ``e_*``: (n, 2) unit heading vectors (path tangents); ``barrier``: the filter's set.
+    ``e_*``: (n, 2) unit body headings (:func:`body_headings`; the path tangents when
+    the barrier has no sideslip model); ``barrier``: the filter's set.
     A sample is accepted if the braking-aware barrier h1 >= 0, or if the headings are
     within the filter's cone gate and the constant-velocity closest approach is >= d. The
     gate is on the headings, as in the filter (``cbf._kernel_core``: ``X[:, 2]``), not on
@@ -134,13 +135,37 @@ def barrier_violations(
     return bad & ~cone_ok
 
 
-def _motion(trajectory: Trajectory, times: np.ndarray):
-    """Positions [m], velocities [m/s] and unit headings of ``trajectory`` at ``times``
-    (``CrossingPlanner._barrier_ok`` and ``_their_motion`` repeat these operations)."""
+def body_headings(
+    path, s: np.ndarray, tangent: np.ndarray, speed, barrier: FilterBarrier
+) -> np.ndarray:
+    """Unit body headings of a vehicle whose reference point follows ``path`` at arc
+    lengths ``s`` with unit tangents ``tangent`` and speeds ``speed``: the tangent turned
+    by minus the steady-state sideslip ``beta = kappa (sideslip_length -
+    sideslip_understeer v^2)`` of ``barrier`` (``tangent`` itself when both are 0).
+
+    The filter gates its cone on the body heading; on a left turn at 8.4 m/s the body
+    trails the tangent by about 4 degrees, so a gate the tangent had opened was still
+    shut for the filter (four_way, demand seed 3, t = 53.1 s: ``test_filter_barrier``).
+    """
+    if barrier.sideslip_length == 0.0 and barrier.sideslip_understeer == 0.0:
+        return tangent
+    v = np.asarray(speed)
+    beta = path.curvature(s) * (barrier.sideslip_length - barrier.sideslip_understeer * v * v)
+    c, n = np.cos(beta), np.sin(beta)
+    return np.stack(
+        (c * tangent[:, 0] + n * tangent[:, 1], c * tangent[:, 1] - n * tangent[:, 0]), 1
+    )
+
+
+def _motion(trajectory: Trajectory, times: np.ndarray, barrier: FilterBarrier = _DEFAULT_BARRIER):
+    """Positions [m], velocities [m/s] and unit body headings (:func:`body_headings`) of
+    ``trajectory`` at ``times`` (``CrossingPlanner._barrier_ok`` and ``_their_motion``
+    repeat these operations). The velocities are along the path tangent."""
     s, v, _ = trajectory.profile.evaluate(times)
     tangent = trajectory.path.tangent(s)
     heading = tangent / np.maximum(np.hypot(tangent[:, :1], tangent[:, 1:]), 1e-12)
-    return trajectory.path.point(s), heading * np.asarray(v)[:, None], heading
+    body = body_headings(trajectory.path, s, heading, v, barrier)
+    return trajectory.path.point(s), heading * np.asarray(v)[:, None], body
 
 
 def _point_and_tangent(path, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -157,9 +182,12 @@ def _point_and_tangent(path, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return ((c3 * h + c2) * h + c1) * h + c0, (3.0 * c3 * h + 2.0 * c2) * h + c1
 
 
-def _candidate_motion(route, mine: Trajectory, profile, times: np.ndarray, grids):
-    """Positions, velocities and unit headings of the candidate ``mine`` at ``times``, the
-    concatenation of ``grids`` (``CrossingPlanner._barrier_ok``).
+def _candidate_motion(
+    route, mine: Trajectory, profile, times: np.ndarray, grids, barrier: FilterBarrier
+):
+    """Positions, velocities and unit body headings (:func:`body_headings`) of the
+    candidate ``mine`` at ``times``, the concatenation of ``grids``
+    (``CrossingPlanner._barrier_ok``).
 
     One evaluation of all the samples; split per grid when some sample lies past the
     path's ends, where the path adds its linear continuation (``planner.path._evaluate``).
@@ -170,11 +198,12 @@ def _candidate_motion(route, mine: Trajectory, profile, times: np.ndarray, grids
     s_mine, speed, _ = profile.evaluate(times)  # _motion's operations, and s kept
     breaks = route.path.breaks
     if np.any((s_mine < breaks[0]) | (s_mine > breaks[-1])):
-        parts = [_motion(mine, g) for g in grids]
+        parts = [_motion(mine, g, barrier) for g in grids]
         return tuple(np.concatenate([m[k] for m in parts]) for k in range(3))
     point, tangent = _point_and_tangent(route.path, s_mine)
     e_a = tangent / np.maximum(np.hypot(tangent[:, :1], tangent[:, 1:]), 1e-12)
-    return point, e_a * np.asarray(speed)[:, None], e_a
+    body = body_headings(route.path, s_mine, e_a, speed, barrier)
+    return point, e_a * np.asarray(speed)[:, None], body
 
 
 def reachable_crossing_speed(v_cross: float, v: float, distance: float, params) -> float:
@@ -1212,12 +1241,14 @@ class CrossingPlanner:
         if first is not None and first in owners:
             k = owners.index(first)
             lo, hi = edges[k], edges[k + 1]
-            p_a, v_a, e_a = _candidate_motion(route, mine, profile, times[lo:hi], grids[k : k + 1])
+            p_a, v_a, e_a = _candidate_motion(
+                route, mine, profile, times[lo:hi], grids[k : k + 1], barrier
+            )
             if np.any(
                 barrier_violations(p_a, v_a, e_a, p_b[lo:hi], v_b[lo:hi], e_b[lo:hi], barrier)
             ):
                 return False
-        p_a, v_a, e_a = _candidate_motion(route, mine, profile, times, grids)
+        p_a, v_a, e_a = _candidate_motion(route, mine, profile, times, grids, barrier)
         bad = barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, barrier)
         if not np.any(bad):
             return True
@@ -1302,6 +1333,7 @@ class CrossingPlanner:
         tangent = theirs.path.tangent(s)
         e = tangent / np.maximum(np.hypot(tangent[:, :1], tangent[:, 1:]), 1e-12)
         p, v = theirs.path.point(s), e * np.asarray(speed)[:, None]
+        e = body_headings(theirs.path, s, e, speed, self.params.barrier)
         breaks = theirs.path.breaks
         inside = not np.any((s < breaks[0]) | (s > breaks[-1]))
         if hit is None or n > hit[1]:
