@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import json
 import logging
+from collections.abc import Iterator
+from typing import Any
 
 import msgspec
 import numpy as np
@@ -65,11 +67,35 @@ def state_message(run: str, step: int, t: float, fleet: str, s: VehicleStep) -> 
     )
 
 
+def _rows(c: StepColumns) -> Iterator[tuple[Any, ...]]:
+    """Per vehicle of ``c``: id, X, U, udot, plan revision, reference, error, the filter's
+    active / hold / infeasible / invalid substep counts, intervention, slack, barrier and
+    distance, each array column converted to lists once for all vehicles."""
+    intervention, slack, barrier, distance = c.summary.tolist()
+    counts = c.counts
+    return zip(
+        c.ids,
+        c.X.tolist(),
+        c.U.tolist(),
+        c.udot.tolist(),
+        c.revision,
+        c.reference.tolist(),
+        c.error.tolist(),
+        counts[FilterStatus.ACTIVE].tolist(),
+        counts[FilterStatus.HOLD].tolist(),
+        counts[FilterStatus.INFEASIBLE].tolist(),
+        counts[FilterStatus.INVALID_INPUT].tolist(),
+        intervention,
+        slack,
+        barrier,
+        distance,
+        strict=True,
+    )
+
+
 def done_message(run: str, step: int, t: float, fleet: str, c: StepColumns) -> msg.FleetDone:
     """The fleet's answer to step ``step``: :func:`state_message` of every row of ``c``,
     each array column converted to lists once for all vehicles."""
-    intervention, slack, barrier, distance = c.summary.tolist()
-    counts = c.counts
     nr_us, qp_us = c.nr_us, c.qp_us
     states = [
         msg.VehicleState(
@@ -98,24 +124,7 @@ def done_message(run: str, step: int, t: float, fleet: str, c: StepColumns) -> m
             nr_us=nr_us,
             qp_us=qp_us,
         )
-        for vid, x, u, ud, rev, ref, err, n_act, n_hold, n_inf, n_inv, iv, sl, h1, d in zip(
-            c.ids,
-            c.X.tolist(),
-            c.U.tolist(),
-            c.udot.tolist(),
-            c.revision,
-            c.reference.tolist(),
-            c.error.tolist(),
-            counts[FilterStatus.ACTIVE].tolist(),
-            counts[FilterStatus.HOLD].tolist(),
-            counts[FilterStatus.INFEASIBLE].tolist(),
-            counts[FilterStatus.INVALID_INPUT].tolist(),
-            intervention,
-            slack,
-            barrier,
-            distance,
-            strict=True,
-        )
+        for vid, x, u, ud, rev, ref, err, n_act, n_hold, n_inf, n_inv, iv, sl, h1, d in _rows(c)
     ]
     return msg.FleetDone(schema=msg.SCHEMA, run=run, step=step, t=t, fleet=fleet, states=states)
 
@@ -132,8 +141,6 @@ def done_payload(run: str, step: int, t: float, fleet: str, c: StepColumns) -> b
     (tests/cosim/test_fleet_boundary.py). What the structs' construction checked
     (lengths, finite numbers) the sim's decode checks: a fleet's non-finite state
     is a rejected answer there (its vehicles carried over), not an exception here."""
-    intervention, slack, barrier, distance = c.summary.tolist()
-    counts = c.counts
     nr_us, qp_us = float(c.nr_us), float(c.qp_us)
     schema = msg.SCHEMA
     states = [
@@ -163,24 +170,7 @@ def done_payload(run: str, step: int, t: float, fleet: str, c: StepColumns) -> b
             "nr_us": nr_us,
             "qp_us": qp_us,
         }
-        for vid, x, u, ud, rev, ref, err, n_act, n_hold, n_inf, n_inv, iv, sl, h1, d in zip(
-            c.ids,
-            c.X.tolist(),
-            c.U.tolist(),
-            c.udot.tolist(),
-            c.revision,
-            c.reference.tolist(),
-            c.error.tolist(),
-            counts[FilterStatus.ACTIVE].tolist(),
-            counts[FilterStatus.HOLD].tolist(),
-            counts[FilterStatus.INFEASIBLE].tolist(),
-            counts[FilterStatus.INVALID_INPUT].tolist(),
-            intervention,
-            slack,
-            barrier,
-            distance,
-            strict=True,
-        )
+        for vid, x, u, ud, rev, ref, err, n_act, n_hold, n_inf, n_inv, iv, sl, h1, d in _rows(c)
     ]
     done = {"schema": schema, "run": run, "step": step, "t": t, "fleet": fleet, "states": states}
     return _ENCODER.encode(done)
