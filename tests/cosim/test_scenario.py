@@ -176,7 +176,6 @@ def test_resolved_covers_every_key_of_the_file() -> None:
         "planner.phase_size",
         "planner.phase_window",
         "planner.phase_margin",
-        "planner.follower_areas",
         "cbf.lateral_kappa",
         *(f"safety.{k}" for k in SAFETY_DEFAULTS),
     }
@@ -194,6 +193,7 @@ FOUR_WAY_TUNED = {
     # measured on four_way and four_way_dense only (docs/efficiency.md, "2000 veh/h on four
     # draws"); four_way_mixed keeps 1.5 s
     "planner.headway_time": (1.5, 1.0),
+    "planner.follower_areas": (True, False),
 }
 
 

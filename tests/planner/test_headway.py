@@ -1,6 +1,7 @@
 """Same-movement followers without the conflict areas (``follower_areas = false``).
 
-Main's rule keeps a vehicle out of every conflict area its leader on the same movement
+The default rule (defaults.toml; four_way and four_way_dense ship ``false``) keeps a
+vehicle out of every conflict area its leader on the same movement
 occupies, plus ``clearance_time``, on top of the headway: in four_way_dense at 13.89 m/s
 followers on W2C_0>C2E_0 enter 2.09 s apart whatever ``headway_time`` is (1.5 s + 7.3 m / v
 would be 2.03 s, 1.0 s would be 1.53 s): the longest area (E2C_1>C2S_1's, 1.49 s of
@@ -115,7 +116,7 @@ def _audit(planner: CrossingPlanner, case=_platoon):
 
 def test_main_rule_spaces_same_movement_followers_by_the_areas_not_the_headway():
     for headway in (1.0, 1.5):
-        bad, gaps = _audit(_planner(headway_time=headway))
+        bad, gaps = _audit(_planner(headway_time=headway, follower_areas=True))
         assert not bad, bad
         assert all(abs(g - AREA_GAP_S) <= ENTRY_GAP_TOL_S for g, _ in gaps), (headway, gaps)
 
