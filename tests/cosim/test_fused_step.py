@@ -22,12 +22,15 @@ from tests.cosim.test_fleet_speedpath import drive, make_fleet, scene
 EQUAL_TOL = 0.0  # same compiled cores, same flags: bit for bit
 REPLAY_SCENARIO = "four_way_dense"  # queues and crossings: active, hold and infeasible substeps
 REPLAY_S = 120.0
-# the scenario's own faster turns gave no infeasible substep in 150 s (2026-12-21): the
-# replay takes the default turns, so the filter's infeasible branch is compared too
+# the scenario's own faster turns and closer followers gave no infeasible substep in 120 s
+# (2026-12-21): the replay takes the defaults' turns and followers, so the filter's
+# infeasible branch is compared too
 REPLAY_OVERRIDES = {
     "planner.lateral_accel_max": 2.5,
     "planner.yaw_rate_max": 0.0,
     "planner.exit_accel": 1.5,
+    "planner.headway_time": 1.5,
+    "planner.follower_areas": True,
 }
 REST_SPEED_MPS = 1e-6  # Fleet.step's "reference at rest"
 ARRAYS = ("X", "U", "udot", "reference", "error")

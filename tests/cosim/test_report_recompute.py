@@ -29,12 +29,14 @@ from cosim.cli.main import main
 from cosim.report.recorder import read_table
 
 # (scenario, simulated seconds, whether the filter must have been active)
-# four_way_dense's own turns (planner.lateral_accel_max 5.5 ...) gave no infeasible substep in
-# 150 s (2026-12-21), so a wrong infeasible count could agree by accident: the dense run takes
-# the default, slower turns, which give some (2 in 90 s) beside active and held substeps
+# four_way_dense's own turns and followers (planner.lateral_accel_max 5.5, headway_time 1.0
+# ...) gave no infeasible substep in 90-150 s (2026-12-21), so a wrong infeasible count could
+# agree by accident: the dense run takes the defaults' slower turns and followers, which give
+# some beside active and held substeps
 SLOW_TURNS = (
     "--set", "planner.lateral_accel_max=2.5", "--set", "planner.yaw_rate_max=0",
-    "--set", "planner.exit_accel=1.5",
+    "--set", "planner.exit_accel=1.5", "--set", "planner.headway_time=1.5",
+    "--set", "planner.follower_areas=true",
 )  # fmt: skip
 RUNS = [
     pytest.param(("four_way", "40", False, ()), id="four_way_40s"),
