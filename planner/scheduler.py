@@ -143,9 +143,9 @@ def body_headings(
     by minus the steady-state sideslip ``beta = kappa (sideslip_length -
     sideslip_understeer v^2)`` of ``barrier`` (``tangent`` itself when both are 0).
 
-    The filter gates its cone on the body heading; on a left turn at 8.4 m/s the body
-    trails the tangent by about 4 degrees, so a gate the tangent had opened was still
-    shut for the filter (four_way, demand seed 3, t = 53.1 s: ``test_filter_barrier``).
+    The filter gates its cone on the body heading, which trails the tangent in a turn:
+    judged on the tangent, a gate could be open for the planner and still shut for the
+    filter (regression: ``tests/planner/test_filter_barrier.py``).
     """
     if barrier.sideslip_length == 0.0 and barrier.sideslip_understeer == 0.0:
         return tangent
