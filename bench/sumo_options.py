@@ -15,12 +15,13 @@ The variants start from the co-simulation's own command line
 statistic and emissions outputs) and its SSM device (the bridge's vType parameters, on
 every type the scenario lists as automated), and take one thing away at a time:
 
-* ``co-simulation``: all of it, vehicles read by the bridge's subscription of six
-  variables (``getAllSubscriptionResults``);
+* ``co-simulation``: all of it, every vehicle's six values read by one getter each,
+  as :meth:`cosim.sumo.bridge.SumoBridge.step` reads them;
 * ``without the SSM device``;
 * ``without collision checks on junctions``;
 * ``without the emissions device``;
-* ``getters instead of subscriptions``: the same six values read by one call each;
+* ``subscriptions instead of getters``: the same six values by a subscription per
+  vehicle (``getAllSubscriptionResults``), as the bridge read them before 2026-12-21;
 * ``SUMO alone``: no placing, no read, no outputs (the traffic's own cost).
 
 Printed per variant: medians over ``--repeat`` rounds (the variants interleaved in each
@@ -41,6 +42,7 @@ import time
 from pathlib import Path
 
 import libsumo
+from libsumo import constants as tc
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
@@ -49,12 +51,20 @@ from cosim.report.run_folder import OUTPUT_FILES  # noqa: E402
 from cosim.scenario.loader import load_scenario  # noqa: E402
 from cosim.sumo import bridge as sumo_bridge  # noqa: E402
 
+SUBSCRIBED = (
+    tc.VAR_POSITION,
+    tc.VAR_ANGLE,
+    tc.VAR_SPEED,
+    tc.VAR_ACCELERATION,
+    tc.VAR_LANE_ID,
+    tc.VAR_LANEPOSITION,
+)
 VARIANTS = (
     "co-simulation",
     "without the SSM device",
     "without collision checks on junctions",
     "without the emissions device",
-    "getters instead of subscriptions",
+    "subscriptions instead of getters",
     "SUMO alone",
 )
 
@@ -117,17 +127,17 @@ def run_variant(
                 if variant == "SUMO alone":
                     continue
                 ids = libsumo.vehicle.getIDList()
-                if variant == "getters instead of subscriptions":
+                if variant == "subscriptions instead of getters":
+                    for vid in ids:
+                        if vid not in subscribed:
+                            libsumo.vehicle.subscribe(vid, SUBSCRIBED)
+                            subscribed.add(vid)
+                    libsumo.vehicle.getAllSubscriptionResults()
+                else:
                     v = libsumo.vehicle
                     for vid in ids:
                         v.getPosition(vid), v.getAngle(vid), v.getSpeed(vid)
                         v.getAcceleration(vid), v.getLaneID(vid), v.getLanePosition(vid)
-                else:
-                    for vid in ids:
-                        if vid not in subscribed:
-                            libsumo.vehicle.subscribe(vid, sumo_bridge._SUBSCRIBED)
-                            subscribed.add(vid)
-                    libsumo.vehicle.getAllSubscriptionResults()
                 nxt = poses[k + 1]
                 for vid in ids:
                     p = nxt.get(vid)

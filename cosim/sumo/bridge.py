@@ -48,14 +48,6 @@ SPEED_MODE_DEFAULT = 31
 LANE_CHANGE_MODE_DEFAULT = 1621
 KEEP_ROUTE = 1  # moveToXY: map onto the vehicle's route
 SSM_MEASURES = "TTC DRAC PET"
-_SUBSCRIBED = (
-    tc.VAR_POSITION,
-    tc.VAR_ANGLE,
-    tc.VAR_SPEED,
-    tc.VAR_ACCELERATION,
-    tc.VAR_LANE_ID,
-    tc.VAR_LANEPOSITION,
-)
 _SSM_TYPE_PARAMS = {
     "has.ssm.device": "true",
     "device.ssm.measures": SSM_MEASURES,
@@ -320,27 +312,31 @@ class SumoBridge:
         except Exception as exc:
             raise SumoError(f"SUMO step at t = {self.time:.2f} s failed: {exc}") from None
         self._moved = False
+        v = libsumo.vehicle
         departed = list(libsumo.simulation.getDepartedIDList())
         for vid in departed:
-            libsumo.vehicle.subscribe(vid, _SUBSCRIBED)
-            self._types[vid] = libsumo.vehicle.getTypeID(vid)
-            self._routes[vid] = tuple(libsumo.vehicle.getRoute(vid))
-            self._dims[vid] = (libsumo.vehicle.getLength(vid), libsumo.vehicle.getWidth(vid))
+            self._types[vid] = v.getTypeID(vid)
+            self._routes[vid] = tuple(v.getRoute(vid))
+            self._dims[vid] = (v.getLength(vid), v.getWidth(vid))
         arrived = list(libsumo.simulation.getArrivedIDList())
         collisions = [(c.collider, c.victim, c.type) for c in libsumo.simulation.getCollisions()]
+        # One getter per value, not a subscription: libsumo computes every subscription's
+        # results inside simulationStep, which costs more than the getters
+        # (bench/sumo_options.py); the values and the vehicles' order are the same.
+        types = self._types
         vehicles = {}
-        for vid, r in libsumo.vehicle.getAllSubscriptionResults().items():
-            x, y = r[tc.VAR_POSITION]
+        for vid in v.getIDList():
+            x, y = v.getPosition(vid)
             vehicles[vid] = SumoVehicle(
                 vid,
-                self._types[vid],
+                types[vid],
                 x,
                 y,
-                r[tc.VAR_ANGLE],
-                r[tc.VAR_SPEED],
-                r[tc.VAR_ACCELERATION],
-                r[tc.VAR_LANE_ID],
-                r[tc.VAR_LANEPOSITION],
+                v.getAngle(vid),
+                v.getSpeed(vid),
+                v.getAcceleration(vid),
+                v.getLaneID(vid),
+                v.getLanePosition(vid),
             )
         for vid in arrived:
             self._types.pop(vid, None)
