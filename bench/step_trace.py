@@ -6,10 +6,13 @@
 (:mod:`cosim.bus.steptrace`: every process of the run writes its events; the clock is
 the machine's ``CLOCK_MONOTONIC``, shared by the processes.) Per step in the range,
 in microseconds, median / mean / p90: the sim's work before the world put (SUMO step,
-snapshot, planner, encode), the put, each fleet's world hop (sim's put to the fleet's
-callback), hand-over to the fleet's loop, compute, done put, the done hop back (the
-last fleet's put to the sim's callback), the sim's hand-over, its wait, its work
-after the answers (write-back, record, spacing check) and the whole step. An
+snapshot, planner, encode), the put, its work after the put until it blocks (the
+watch), each fleet's world hop (sim's put to the fleet's callback; also on the steps
+where the fleet was blocked in its wait before the put, and the share of such steps
+in per cent), hand-over to the fleet's loop, compute, done put, the call of its done
+put to the sim's taking that done, the done hop back (the last fleet's put returned to
+the sim's callback), the sim's hand-over, its wait, its work after the answers
+(write-back, record, spacing check) and the whole step. An
 embedded run (no fleet process) has only the sim's lines.
 """
 
@@ -42,19 +45,28 @@ def breakdown(procs, lo: int, hi: int) -> dict[str, list[float]]:
     fleets = [p for p in procs if p is not sim and any(r[1] == "f_start" for r in p)]
     S: dict[int, dict[str, int]] = defaultdict(dict)
     done_cb: list[int] = []
+    done_by: dict[str, list[int]] = defaultdict(list)  # fleet name -> the sim's takes
+    waits: list[int] = []  # the sim about to block
     for ns, kind, step, key in sim:
         if kind == "cb":
             if key.endswith("/done"):
                 done_cb.append(ns)
+                done_by[key.rsplit("/", 1)[0]].append(ns)
+        elif kind == "s_wait":
+            waits.append(ns)
         else:
             S[step][kind] = ns
     F = []
     for p in fleets:
         fs: dict[int, dict[str, int]] = defaultdict(dict)
         world_cb = [ns for ns, kind, _, key in p if kind == "cb" and key.endswith("/world")]
-        for ns, kind, step, _ in p:
-            if kind != "cb":
+        for ns, kind, step, key in p:
+            if kind == "f_wait":  # the wait after answering ``step``: the last one counts
+                fs[step + 1]["wait"] = ns
+            elif kind != "cb":
                 fs[step][kind] = ns
+                if kind == "f_put" and key:
+                    fs[step]["name"] = key  # type: ignore[assignment]
         for f in fs.values():  # the world this step handled: the last one received before it
             if "f_start" in f:
                 i = bisect.bisect_right(world_cb, f["f_start"]) - 1
@@ -67,17 +79,43 @@ def breakdown(procs, lo: int, hi: int) -> dict[str, list[float]]:
         s = S.get(k, {})
         if not {"s_start", "s_put0", "s_put1", "s_got", "s_end"} <= s.keys():
             continue
-        cols["sim: SUMO, snapshot, planner, encode"].append((s["s_put0"] - s["s_start"]) * us)
+        if "s_enc" in s:
+            cols["sim: SUMO, snapshot, planner"].append((s["s_enc"] - s["s_start"]) * us)
+            cols["sim: world encode"].append((s["s_put0"] - s["s_enc"]) * us)
+        else:
+            cols["sim: SUMO, snapshot, planner, encode"].append((s["s_put0"] - s["s_start"]) * us)
         cols["sim: world put"].append((s["s_put1"] - s["s_put0"]) * us)
         puts = []
         for i, fs in enumerate(F):
             f = fs.get(k, {})
             if {"cb", "f_start", "f_enc", "f_put"} <= f.keys():
-                cols[f"fleet {i + 1}: world hop"].append((f["cb"] - s["s_put0"]) * us)
-                cols[f"fleet {i + 1}: hand-over to its loop"].append((f["f_start"] - f["cb"]) * us)
-                cols[f"fleet {i + 1}: compute"].append((f["f_enc"] - f["f_start"]) * us)
-                cols[f"fleet {i + 1}: done put"].append((f["f_put"] - f["f_enc"]) * us)
+                name = f"fleet {i + 1}"
+                hop = (f["cb"] - s["s_put0"]) * us
+                cols[f"{name}: world hop"].append(hop)
+                if "wait" in f:  # blocked before the put: the hop is Zenoh's and a wake-up
+                    idle = f["wait"] < s["s_put0"]
+                    cols[f"{name}: blocked when the world was put [%]"].append(100.0 * idle)
+                    if idle:
+                        cols[f"{name}: world hop, when blocked before the put"].append(hop)
+                cols[f"{name}: hand-over to its loop"].append((f["f_start"] - f["cb"]) * us)
+                if "f_dec" in f:
+                    cols[f"{name}: of which: to the world decoded"].append(
+                        (f["f_dec"] - f["cb"]) * us
+                    )
+                cols[f"{name}: compute"].append((f["f_enc"] - f["f_start"]) * us)
+                if "f_cols" in f:
+                    cols[f"{name}: of which: done encode"].append((f["f_enc"] - f["f_cols"]) * us)
+                cols[f"{name}: done put"].append((f["f_put"] - f["f_enc"]) * us)
+                takes = done_by.get(str(f.get("name", "")), [])
+                j = bisect.bisect_right(takes, f["f_enc"])
+                if j < len(takes) and takes[j] <= s["s_got"]:
+                    cols[f"{name}: done put called to the sim's take"].append(
+                        (takes[j] - f["f_enc"]) * us
+                    )
                 puts.append(f["f_put"])
+        w = bisect.bisect_left(waits, s["s_put1"])
+        if w < len(waits) and waits[w] < s["s_got"]:
+            cols["sim: after its put, until it blocks"].append((waits[w] - s["s_put1"]) * us)
         a = bisect.bisect_left(done_cb, s["s_put1"])
         b = bisect.bisect_right(done_cb, s["s_got"])
         if F and puts and b > a:

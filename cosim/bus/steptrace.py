@@ -6,9 +6,12 @@ it) and every process writes ``DIR/<pid>.txt`` at exit: one line per event,
 for all processes of a machine, so hops between processes can be measured.
 ``python bench/step_trace.py DIR`` turns the files into a per-step breakdown.
 
-Kinds: ``s_start`` / ``s_put0`` / ``s_put1`` / ``s_got`` / ``s_end`` (sim: step start,
-before and after the world put, all answers in, step end), ``f_start`` / ``f_enc`` /
-``f_put`` (fleet: step start, states computed, done published), ``cb`` (a subscriber
+Kinds: ``s_start`` / ``s_enc`` / ``s_put0`` / ``s_put1`` / ``s_got`` / ``s_end`` (sim:
+step start, before the world's encode, before and after its put, all answers in, step
+end), ``f_dec`` / ``f_start`` / ``f_cols`` / ``f_enc`` / ``f_put`` (fleet: a world
+decoded, step start, states computed, done encoded, done published), ``s_wait`` / ``f_wait``
+(the sim's / a fleet's thread about to block for the next sample; a fleet's carries
+the last step it answered; ``f_put`` carries the fleet's name), ``cb`` (a subscriber
 callback received a sample, or, for a channel inbox (the distributed fleets' ``world``,
 the sim's ``fleet/*/done``), the node's own thread took it from Zenoh's channel; its
 key's last two chunks). So with a channel inbox the hop to ``cb`` includes the wake-up

@@ -239,6 +239,7 @@ class FleetNode:
         if timeout:
             self.bus.activity.clear()  # before looking: a sample after this sets it again
             if not (self.inbox.pending() or self.worlds.pending()):
+                steptrace.mark("f_wait", self.last_step)
                 self.worlds.wait(timeout)
         while True:
             items = self.inbox.drain()
@@ -272,6 +273,8 @@ class FleetNode:
         except MessageError as exc:
             self.rejected.count(key, msg.reason(exc), exc)
             return 0
+        if steptrace.enabled and kind is msg.World:
+            steptrace.mark("f_dec", m.step)
         if m.run != self.keys.run:
             self.rejected.count(key, "foreign_run")
             return 0
@@ -351,10 +354,11 @@ class FleetNode:
         t1 = world.t + self.dt_sumo
         run, name = self.keys.run, self.name
         columns = self.fleet.step_columns(world.t, snapshot)
+        steptrace.mark("f_cols", world.step)
         payload = done_payload(run, world.step, t1, name, columns)
         steptrace.mark("f_enc", world.step)
         self.done_pub.put(payload)
-        steptrace.mark("f_put", world.step)
+        steptrace.mark("f_put", world.step, name)
         self.steps += 1
         if not self.state_listeners.any:  # other listeners only; the sim does not listen
             return

@@ -519,6 +519,7 @@ class SimNode:
         X: np.ndarray,
         automated: np.ndarray,
     ) -> None:
+        steptrace.mark("s_enc", k)
         payload = msg.encode(world)
         steptrace.mark("s_put0", k)
         self.world_pub.put(payload)
@@ -581,6 +582,7 @@ class SimNode:
                         self.deadline,
                     )
                 break
+            steptrace.mark("s_wait", k)
             self.fleet_done.wait(remaining)
         missing = {vid: owners[vid] for vid in expected - answers.states.keys()}
         self.roster.unanswered(k, missing, answers.done)
