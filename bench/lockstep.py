@@ -39,6 +39,18 @@ Sizes are those of the median step of the embedded run (its World and FleetDone
 encoded from its record). Printed: messaging, the raw round trip with as many pongs as
 fleets, and their ratio.
 
+Beside the target, as evidence of what the floor is when the receivers work as fleets
+do: the same round trip to busy pongs, each taking the ping in its main thread from a
+Zenoh FIFO channel (as a fleet takes its world), computing for as long as the first
+tree's fleets did (median over its runs of a fleet's step) and then answering; its
+messaging is the round trip less the compute of the pong that answered last. And the
+stages of one round trip, medians [us], of the runs (``bench/step_trace.py``'s hops,
+pooled over the fleets, median of the rounds) and of both raw round trips, all timed
+with ``CLOCK_MONOTONIC`` across processes: the put call, the hop to the receiver's
+thread (a run's: to the fleet's thread taking the world from its channel), the
+receiver's decode (runs only), its compute, its put call, the put's call to the
+sender's taking the answer, and the sender's last take to its having all answers.
+
 ``--tree`` runs each given source tree (a checkout of this repository, run with
 this interpreter) in the same interleaved rounds, so two versions are compared
 side by side on the same (shared, noisy) machine state; ``--tree DIR::FILE`` runs the
@@ -59,6 +71,7 @@ per tree under ``trees``.
 from __future__ import annotations
 
 import argparse
+import bisect
 import json
 import os
 import statistics
@@ -74,7 +87,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from step_trace import load  # noqa: E402
+from step_trace import breakdown, load  # noqa: E402
 
 from cosim.bus import messages as msg  # noqa: E402
 from cosim.bus.config import BusConfig, free_port  # noqa: E402
@@ -123,47 +136,89 @@ def step_payload_sizes(run_dir: Path, fleets: int) -> tuple[int, int]:
     return len(msg.encode(world)), len(msg.encode(done))
 
 
-def pong(endpoint: str, index: int, reply_bytes: int) -> int:
-    """A pong process: answer every ping at once from the subscriber callback."""
+def pong(endpoint: str, index: int, reply_bytes: int, busy_us: float, marks_file: str) -> int:
+    """A pong process: answer every ping. Idle (``busy_us`` 0, the floor): at once, from
+    the subscriber callback. Busy: as a fleet does, its main thread blocked in a Zenoh FIFO
+    channel takes the ping, computes for ``busy_us`` (a Python spin, holding the GIL as
+    the fleet's kernels do) and puts the answer. Writes per ping ``CLOCK_MONOTONIC`` ns:
+    had the ping, put called, put returned."""
     import zenoh
 
     session = zenoh.open(BusConfig(connect=(endpoint,), listen=()).to_zenoh())
     pub = session.declare_publisher(f"{PONG_KEY}/{index}")
     reply = bytes(reply_bytes)
-    session.declare_subscriber(PING_KEY, lambda _sample: pub.put(reply))
-    sys.stdin.read()  # until the parent closes the pipe
+    marks: list[tuple[int, int, int]] = []
+    now = time.monotonic_ns
+    if busy_us <= 0:
+
+        def answer(sample) -> None:
+            t0 = now()
+            if sample.payload:  # empty: the parent is done
+                pub.put(reply)
+                marks.append((t0, t0, now()))
+
+        session.declare_subscriber(PING_KEY, answer)
+        sys.stdin.read()  # until the parent closes the pipe
+    else:
+        sub = session.declare_subscriber(PING_KEY, zenoh.handlers.FifoChannel(64))
+        spin = busy_us * 1e-6
+        while sub.recv().payload:  # empty: the parent is done
+            t0 = now()
+            end = time.perf_counter() + spin
+            while time.perf_counter() < end:
+                pass
+            t1 = now()
+            pub.put(reply)
+            marks.append((t0, t1, now()))
+        sys.stdin.read()
+    Path(marks_file).write_text("".join(f"{a} {b} {c}\n" for a, b, c in marks))
     session.close()
     return 0
 
 
-def zenoh_round_trip(pongs: int, ping_bytes: int, reply_bytes: int) -> dict:
-    """Median and p90 [ms] of a raw Zenoh round trip to ``pongs`` pong processes."""
+def zenoh_round_trip(pongs: int, ping_bytes: int, reply_bytes: int, busy_us: float = 0.0) -> dict:
+    """A raw Zenoh round trip to ``pongs`` pong processes (idle, or each computing
+    ``busy_us`` per ping: :func:`pong`): median and p90 of the round trip [ms], of the
+    round trip less the compute of the pong that answered last (the messaging part, as
+    :func:`messaging_ms` counts it in a run), and the stages' medians [us] (:data:`STAGES`)."""
     import zenoh
 
     endpoint = f"tcp/127.0.0.1:{free_port()}"
     session = zenoh.open(BusConfig(listen=(endpoint,)).to_zenoh())
-    got: set[str] = set()
+    now = time.monotonic_ns
+    got: dict[int, int] = {}  # pong index -> when its reply callback ran
     lock = threading.Lock()
     all_in = threading.Event()
 
     def on_reply(sample) -> None:
+        t = now()
         with lock:
-            got.add(str(sample.key_expr))
+            got[int(str(sample.key_expr).rsplit("/", 1)[1])] = t
             if len(got) == pongs:
                 all_in.set()
 
     session.declare_subscriber(f"{PONG_KEY}/*", on_reply)
     pub = session.declare_publisher(PING_KEY)
+    tmp = Path(tempfile.mkdtemp(prefix="lockstep_pong_"))
     procs = [
         subprocess.Popen(
-            [sys.executable, __file__, "--pong", endpoint, str(i), str(reply_bytes)],
+            [
+                sys.executable,
+                __file__,
+                "--pong",
+                endpoint,
+                str(i),
+                str(reply_bytes),
+                str(busy_us),
+                str(tmp / f"{i}.txt"),
+            ],
             stdin=subprocess.PIPE,
             cwd=ROOT,
         )
         for i in range(pongs)
     ]
     payload = bytes(ping_bytes)
-    times = []
+    pings: list[tuple[int, int, int, dict[int, int]]] = []  # put called, returned, all in
     try:
         end = time.monotonic() + 60.0
         while True:  # until every pong is connected and answers
@@ -171,27 +226,99 @@ def zenoh_round_trip(pongs: int, ping_bytes: int, reply_bytes: int) -> dict:
                 got.clear()
             all_in.clear()
             pub.put(payload)
-            if all_in.wait(0.2):
+            if all_in.wait(0.2 + 2 * busy_us * 1e-6):
                 break
             if time.monotonic() > end:
                 raise SystemExit(f"the {pongs} pong process(es) did not answer within 60 s")
+        time.sleep(0.2)  # the late answers of the pings above
         for i in range(WARM_PINGS + PINGS):
             with lock:
                 got.clear()
             all_in.clear()
-            t0 = time.perf_counter()
+            t0 = now()
             pub.put(payload)
+            t1 = now()
             if not all_in.wait(5.0):
                 raise SystemExit(f"ping {i}: no answer from every pong within 5 s")
+            t2 = now()
             if i >= WARM_PINGS:
-                times.append((time.perf_counter() - t0) * 1e3)
+                with lock:
+                    pings.append((t0, t1, t2, dict(got)))
     finally:
+        pub.put(b"")  # the busy pongs' end
         for p in procs:
             p.stdin.close()  # type: ignore[union-attr]
             p.wait(timeout=30)
         session.close()
-    xs = sorted(times)
-    return {"median_ms": statistics.median(xs), "p90_ms": xs[int(0.9 * (len(xs) - 1))]}
+    marks = []
+    for i in range(pongs):
+        rows = [
+            tuple(map(int, line.split()))
+            for line in (tmp / f"{i}.txt").read_text().split("\n")
+            if line
+        ]
+        marks.append(rows)
+    cols: dict[str, list[float]] = {k: [] for k in STAGES}
+    rt, msg_part = [], []
+    for t0, t1, t2, replies in pings:
+        cols["out: put call"].append((t1 - t0) * 1e-3)
+        last, last_spin = -1, 0
+        for i, rows in enumerate(marks):
+            j = bisect.bisect_left(rows, (t0, 0, 0))  # the pong's first ping at or after t0
+            if j == len(rows):
+                continue
+            had, called, returned = rows[j]
+            cols["out: hop to the receiver's thread"].append((had - t0) * 1e-3)
+            cols["receiver: compute"].append((called - had) * 1e-3)
+            cols["back: put call"].append((returned - called) * 1e-3)
+            cols["back: put called to the sender's take"].append((replies[i] - called) * 1e-3)
+            if called > last:
+                last, last_spin = called, called - had
+        cols["sender: last take to having all"].append((t2 - max(replies.values())) * 1e-3)
+        rt.append((t2 - t0) * 1e-6)
+        msg_part.append((t2 - t0 - last_spin) * 1e-6)
+    xs, ms = sorted(rt), sorted(msg_part)
+    return {
+        "median_ms": statistics.median(xs),
+        "p90_ms": xs[int(0.9 * (len(xs) - 1))],
+        "messaging_ms": statistics.median(ms),
+        "messaging_p90_ms": ms[int(0.9 * (len(ms) - 1))],
+        "busy_us": busy_us,
+        "stages_us": {k: statistics.median(v) for k, v in cols.items() if v},
+    }
+
+
+# the stages of one round trip, a run's (step_trace's names, per fleet) and the raw ping's
+STAGES = (
+    "out: put call",
+    "out: hop to the receiver's thread",
+    "receiver: to decoded",
+    "receiver: compute",
+    "back: put call",
+    "back: put called to the sender's take",
+    "sender: last take to having all",
+)
+RUN_STAGES = {
+    "sim: world put": "out: put call",
+    "world hop": "out: hop to the receiver's thread",
+    "of which: to the world decoded": "receiver: to decoded",
+    "compute": "receiver: compute",
+    "done put": "back: put call",
+    "done put called to the sim's take": "back: put called to the sender's take",
+    "sim: hand-over to its loop": "sender: last take to having all",
+}
+
+
+def run_stages(trace_dir: Path) -> dict[str, float]:
+    """Medians over steps (from :data:`TRACE_FROM`) of a traced run's stages, named as
+    :data:`STAGES` (a fleet's stages pooled over the fleets) [us]."""
+    cols = breakdown(load(trace_dir), TRACE_FROM, 10**9)
+    out: dict[str, list[float]] = {k: [] for k in STAGES}
+    for name, values in cols.items():
+        tail = name.split(": ", 1)[1] if name.startswith("fleet ") else name
+        if tail in RUN_STAGES:
+            out[RUN_STAGES[tail]] += values
+    return {k: statistics.median(v) for k, v in out.items() if v}
 
 
 def messaging_ms(trace_dir: Path) -> float:
@@ -273,6 +400,7 @@ def one_run(
         "wait_ms": steps["wait_ms"].to_numpy(),
         "rtf": seconds / (wall_ms.sum() / 1e3),
         "messaging_ms": messaging_ms(Path(env["COSIM_TRACE"])) if fleets else None,
+        "stages_us": run_stages(Path(env["COSIM_TRACE"])) if fleets else None,
     }
 
 
@@ -319,11 +447,15 @@ def main() -> int:
     )
     p.add_argument("--json", action="store_true")
     p.add_argument(
-        "--pong", nargs=3, metavar=("ENDPOINT", "INDEX", "BYTES"), help=argparse.SUPPRESS
+        "--pong",
+        nargs=5,
+        metavar=("ENDPOINT", "INDEX", "BYTES", "BUSY_US", "MARKS"),
+        help=argparse.SUPPRESS,
     )
     args = p.parse_args()
     if args.pong:
-        return pong(args.pong[0], int(args.pong[1]), int(args.pong[2]))
+        a = args.pong
+        return pong(a[0], int(a[1]), int(a[2]), float(a[3]), a[4])
     load0 = os.getloadavg()
     fleets = tuple(sorted({0, *(int(n) for n in args.fleets.split(","))}))
     trees = args.tree or [str(ROOT)]
@@ -343,7 +475,10 @@ def main() -> int:
             stdout=subprocess.DEVNULL,
         )
     data = {
-        t: {k: {n: [] for n in fleets} for k in ("overhead", "rtf", "wait", "own", "messaging")}
+        t: {
+            k: {n: [] for n in fleets}
+            for k in ("overhead", "rtf", "wait", "own", "messaging", "stages")
+        }
         for t in trees
     }
     first_embedded: Path | None = None
@@ -364,6 +499,7 @@ def main() -> int:
                 d["own"][n].append(float(np.median(wall_ms - res["wait_ms"])))
                 if res["messaging_ms"] is not None:
                     d["messaging"][n].append(res["messaging_ms"])
+                    d["stages"][n].append(res["stages_us"])
                 if n == 0:
                     base = wall_ms
                     first_embedded = first_embedded or tmp / f"t{ti}-r{r}-f{n}"
@@ -434,10 +570,13 @@ def main() -> int:
         if n == 0:
             continue
         world_b, done_b = step_payload_sizes(first_embedded, n)
+        # the busy pongs compute as long as the first tree's fleets did (median of rounds)
+        busy = statistics.median(r["receiver: compute"] for r in data[trees[0]]["stages"][n])
         raw[str(n)] = {
             **zenoh_round_trip(n, world_b, done_b),
             "world_bytes": world_b,
             "done_bytes": done_b,
+            "busy": zenoh_round_trip(n, world_b, done_b, busy),
         }
     load1 = os.getloadavg()
     print(
@@ -459,6 +598,46 @@ def main() -> int:
                 f"| {rt['median_ms']:.3f} ({rt['p90_ms']:.3f}) | {rt['world_bytes']} / "
                 f"{rt['done_bytes']} x {n} | {statistics.median(m) / rt['median_ms']:.2f}"
             )
+    print(
+        "  (busy pongs: each computes as long as a fleet's median step before it answers, "
+        "from its main thread blocked in a FIFO channel; messaging there is the round trip "
+        "less the last answer's compute: not the target's floor, evidence beside it)"
+    )
+    for n in fleets:
+        if n == 0:
+            continue
+        b = raw[str(n)]["busy"]
+        print(
+            f"  {n:6d} busy pongs ({b['busy_us']:.0f} us): round trip {b['median_ms']:.3f} ms "
+            f"(p90 {b['p90_ms']:.3f}), less the compute {b['messaging_ms']:.3f} ms "
+            f"(p90 {b['messaging_p90_ms']:.3f})"
+        )
+    print("the stages of one round trip, medians [us] (a run's: median of its rounds; "
+          "a fleet's stages pooled over the fleets)")  # fmt: skip
+    for n in fleets:
+        if n == 0:
+            continue
+        cols = [(f"{str(t)[-12:]} run", None, t) for t in trees] + [
+            ("raw idle", raw[str(n)]["stages_us"], None),
+            ("raw busy", raw[str(n)]["busy"]["stages_us"], None),
+        ]
+        print(f"  {n} fleet(s) / pong(s) | " + " | ".join(f"{c[0]:>16s}" for c in cols))
+        for stage in STAGES:
+            cells = []
+            for _, st, t in cols:
+                if t is not None:
+                    vals = [r[stage] for r in data[t]["stages"][n] if stage in r]
+                    v = statistics.median(vals) if vals else None
+                else:
+                    v = st.get(stage)
+                cells.append(f"{v:16.0f}" if v is not None else f"{'-':>16s}")
+            print(f"  {stage:38s} | " + " | ".join(cells))
+        for t in trees:
+            results[str(t)].setdefault("stages_us", {})[str(n)] = {
+                stage: statistics.median(r[stage] for r in data[t]["stages"][n] if stage in r)
+                for stage in STAGES
+                if any(stage in r for r in data[t]["stages"][n])
+            }
     for tree in trees:
         res = results[str(tree)]
         if "2" in res["overhead_ms_per_step"]:
