@@ -54,7 +54,9 @@ sender's taking the answer, and the sender's last take to its having all answers
 ``--tree`` runs each given source tree (a checkout of this repository, run with
 this interpreter) in the same interleaved rounds, so two versions are compared
 side by side on the same (shared, noisy) machine state; ``--tree DIR::FILE`` runs the
-tree with the Zenoh configuration file FILE (e.g. ``transport/unicast/lowlatency``).
+tree with the Zenoh configuration file FILE (e.g. ``transport/unicast/lowlatency``),
+``--tree DIR::FILE::NAME=VALUE`` (FILE may be empty) with the environment variable NAME
+set to VALUE in its runs (e.g. ``ZENOH_RUNTIME``, which every process of the run inherits).
 
 Distributed runs get ``--deadline`` (60 s unless told): on a loaded machine a fleet's
 first steps with vehicles can take seconds, a missed deadline hands its vehicles to
@@ -312,7 +314,9 @@ RUN_STAGES = {
 def run_stages(trace_dir: Path) -> dict[str, float]:
     """Medians over steps (from :data:`TRACE_FROM`) of a traced run's stages, named as
     :data:`STAGES` (a fleet's stages pooled over the fleets) [us]."""
-    cols = breakdown(load(trace_dir), TRACE_FROM, 10**9)
+    procs = load(trace_dir)
+    last = max(step for p in procs for _, _, step, _ in p)
+    cols = breakdown(procs, TRACE_FROM, last + 1)
     out: dict[str, list[float]] = {k: [] for k in STAGES}
     for name, values in cols.items():
         tail = name.split(": ", 1)[1] if name.startswith("fleet ") else name
@@ -358,6 +362,7 @@ def one_run(
     certs: Path | None = None,
     deadline: float = 60.0,
     zenoh_config: Path | None = None,
+    extra_env: dict[str, str] | None = None,
 ) -> dict:
     """Per-step wall and wait ms and the stepping loop's simulated/wall ratio of one run
     (traced into ``out``/trace), and its deadline misses and SUMO fallbacks (a run with
@@ -367,7 +372,7 @@ def one_run(
         secure += ["--deadline", str(deadline)]
     if zenoh_config is not None:
         secure += ["-c", str(zenoh_config)]
-    env = {**os.environ, "COSIM_TRACE": str(out.parent / f"{out.name}-trace")}
+    env = {**os.environ, **(extra_env or {}), "COSIM_TRACE": str(out.parent / f"{out.name}-trace")}
     subprocess.run(
         [
             sys.executable,
@@ -460,9 +465,15 @@ def main() -> int:
     fleets = tuple(sorted({0, *(int(n) for n in args.fleets.split(","))}))
     trees = args.tree or [str(ROOT)]
     where: dict[str, tuple[Path, Path | None]] = {}  # label -> (source tree, zenoh config)
+    envs: dict[str, dict[str, str]] = {}  # label -> environment variables of its runs
     for t in trees:
-        path, _, conf = t.partition("::")
+        path, _, rest = t.partition("::")
+        conf, _, var = rest.partition("::")
         where[t] = (Path(path).resolve(), Path(conf).resolve() if conf else None)
+        name, eq, value = var.partition("=")
+        if var and not (eq and name):
+            raise SystemExit(f"--tree {t!r}: expected DIR[::FILE[::NAME=VALUE]]")
+        envs[t] = {name: value} if var else {}
     tmp = Path(tempfile.mkdtemp(prefix="lockstep_"))
     certs = None
     tls: dict = {}  # (tree, fleets) -> {"overhead": [...], "rtf": [...], "wait": [...]}
@@ -490,7 +501,7 @@ def main() -> int:
             for n in fleets:
                 src, zconf = where[tree]
                 out = tmp / f"t{ti}-r{r}-f{n}"
-                res = one_run(src, n, args.seconds, out, None, args.deadline, zconf)
+                res = one_run(src, n, args.seconds, out, None, args.deadline, zconf, envs[tree])
                 if res["faults"]:
                     faults.append(f"{tree} round {r + 1}, {n} fleets: {res['faults']}")
                 wall_ms = res["wall_ms"]
@@ -508,7 +519,14 @@ def main() -> int:
                 if certs is None or n == 0:
                     continue
                 sec = one_run(
-                    src, n, args.seconds, tmp / f"t{ti}-r{r}-f{n}-tls", certs, args.deadline, zconf
+                    src,
+                    n,
+                    args.seconds,
+                    tmp / f"t{ti}-r{r}-f{n}-tls",
+                    certs,
+                    args.deadline,
+                    zconf,
+                    envs[tree],
                 )
                 if sec["faults"]:
                     faults.append(f"{tree} round {r + 1}, {n} fleets tls: {sec['faults']}")
