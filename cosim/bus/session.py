@@ -43,11 +43,23 @@ import time
 from collections import deque
 from typing import Literal, overload
 
-import zenoh
+# One Zenoh runtime thread per process instead of six (rx 2, tx, app, acc, net: zenoh's
+# default): a sample then crosses no thread inside Zenoh between the socket and the
+# channel or callback, so each hop of the lockstep wakes one thread less, on 2 cores
+# shared with the sim and the fleets' compute (bench/lockstep.py, docs/measured.md).
+# Read by Zenoh when it starts its runtime (the first session): a ZENOH_RUNTIME in the
+# environment wins ("()" is Zenoh's default).
+ZENOH_RUNTIME = (
+    "(app: (worker_threads: 1), rx: (handover: app), tx: (handover: app), "
+    "acc: (handover: app), net: (handover: app))"
+)
+os.environ.setdefault("ZENOH_RUNTIME", ZENOH_RUNTIME)
 
-from cosim.bus import steptrace
-from cosim.bus.config import BusConfig
-from cosim.errors import BusError
+import zenoh  # noqa: E402
+
+from cosim.bus import steptrace  # noqa: E402
+from cosim.bus.config import BusConfig  # noqa: E402
+from cosim.errors import BusError  # noqa: E402
 
 log = logging.getLogger(__name__)
 
@@ -262,14 +274,16 @@ class LivelinessInbox(Inbox):
 
 
 class Publisher:
-    """A declared publisher (reliable, blocking congestion control)."""
+    """A declared publisher (reliable, blocking congestion control; ``express``: each
+    message sent at once, never held to be batched with others)."""
 
-    def __init__(self, session: zenoh.Session, key: str) -> None:
+    def __init__(self, session: zenoh.Session, key: str, express: bool = False) -> None:
         self.key = key
         self._pub = session.declare_publisher(
             key,
             congestion_control=zenoh.CongestionControl.BLOCK,
             reliability=zenoh.Reliability.RELIABLE,
+            express=express,
         )
 
     def put(self, payload: bytes) -> None:
@@ -378,11 +392,12 @@ class Bus:
         self._session.close()
         self._session = None
 
-    def publisher(self, key: str) -> Publisher:
-        """The publisher of ``key`` (declared once, reused)."""
+    def publisher(self, key: str, express: bool = False) -> Publisher:
+        """The publisher of ``key`` (declared once, reused; ``express`` as
+        :class:`Publisher`'s, on the first call)."""
         pub = self._publishers.get(key)
         if pub is None:
-            pub = self._publishers[key] = Publisher(self.session, key)
+            pub = self._publishers[key] = Publisher(self.session, key, express)
             self._declared.append(pub)
         return pub
 
