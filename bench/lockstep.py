@@ -675,6 +675,7 @@ def main() -> int:
         "cpu_count": os.cpu_count(),
         "run_folders": str(tmp),
         "raw_round_trip": raw,
+        "raw_zenoh_runtime": os.environ.get("ZENOH_RUNTIME", "zenoh's default"),
         "load_average": [load0[0], load1[0]],
     }
     if args.json:
