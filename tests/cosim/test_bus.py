@@ -198,3 +198,43 @@ def test_a_channel_is_not_shared_and_an_inline_bus_keeps_callback_inboxes() -> N
         shared = bus.subscribe(keys.world)
         with pytest.raises(BusError, match="not shared"):
             bus.subscribe(keys.end, shared, channel=True)
+
+
+_THREADS = """
+import os, sys, time
+from cosim.bus.session import Bus, BusConfig
+port = int(sys.argv[1])
+with Bus(BusConfig(listen=(f"tcp/127.0.0.1:{port}",))) as a, \\
+        Bus(BusConfig(listen=(), connect=(f"tcp/127.0.0.1:{port}",))) as b:
+    inbox = a.subscribe("threads/x")
+    end = time.monotonic() + 5.0
+    while inbox.get(timeout=0.1) is None and time.monotonic() < end:
+        b.put("threads/x", b"1")  # a sample over the link: its rx and tx tasks run
+    tasks = os.listdir(f"/proc/{os.getpid()}/task")
+    names = {open(f"/proc/{os.getpid()}/task/{t}/comm").read().strip() for t in tasks}
+    print(" ".join(sorted(n.split("-")[0] for n in names if "-" in n)))
+"""
+
+
+@pytest.mark.parametrize(
+    ("runtime", "expected"),
+    [(None, {"app"}), ("()", {"app", "acc", "net", "rx", "tx"})],
+    ids=["default", "zenoh-default"],
+)
+def test_a_bus_process_runs_zenoh_on_one_thread_unless_zenoh_runtime_says(
+    runtime, expected
+) -> None:
+    """One Zenoh runtime thread per process (a lockstep hop wakes one thread less,
+    docs/measured.md); a ZENOH_RUNTIME in the environment wins ("()": Zenoh's six)."""
+    import os
+    import subprocess
+    import sys
+
+    env = {k: v for k, v in os.environ.items() if k != "ZENOH_RUNTIME"}
+    if runtime is not None:
+        env["ZENOH_RUNTIME"] = runtime
+    out = subprocess.run(
+        [sys.executable, "-c", _THREADS, str(free_port())],
+        env=env, capture_output=True, text=True, timeout=60, check=True,
+    )  # fmt: skip
+    assert set(out.stdout.split()) == expected, out.stdout

@@ -49,3 +49,14 @@ def test_a_traced_run_orders_every_steps_events_across_processes(tmp_path: Path)
         h + c for h, c in zip(cols["fleet 1: world hop"], cols["fleet 1: compute"], strict=True)
     ]
     assert all(w >= f for w, f in zip(since_put, floor, strict=True))
+    # the stages inside the hops: the world's decode within the fleet's hand-over, the
+    # done's encode within its compute, the done's put called before the sim takes it
+    for inner, outer in (
+        ("fleet 1: of which: to the world decoded", "fleet 1: hand-over to its loop"),
+        ("fleet 1: of which: done encode", "fleet 1: compute"),
+    ):
+        assert len(cols[inner]) == steps, inner
+        assert all(0 < i <= o for i, o in zip(cols[inner], cols[outer], strict=True)), inner
+    assert len(cols["fleet 1: done put called to the sim's take"]) == steps
+    assert min(cols["fleet 1: done put called to the sim's take"]) > 0
+    assert min(cols["sim: world encode"]) > 0
