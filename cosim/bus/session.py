@@ -43,23 +43,11 @@ import time
 from collections import deque
 from typing import Literal, overload
 
-# One Zenoh runtime thread per process instead of six (rx 2, tx, app, acc, net: zenoh's
-# default): a sample then crosses no thread inside Zenoh between the socket and the
-# channel or callback, so each hop of the lockstep wakes one thread less, on 2 cores
-# shared with the sim and the fleets' compute (bench/lockstep.py, docs/measured.md).
-# Read by Zenoh when it starts its runtime (the first session): a ZENOH_RUNTIME in the
-# environment wins ("()" is Zenoh's default).
-ZENOH_RUNTIME = (
-    "(app: (worker_threads: 1), rx: (handover: app), tx: (handover: app), "
-    "acc: (handover: app), net: (handover: app))"
-)
-os.environ.setdefault("ZENOH_RUNTIME", ZENOH_RUNTIME)
+import zenoh
 
-import zenoh  # noqa: E402
-
-from cosim.bus import steptrace  # noqa: E402
-from cosim.bus.config import BusConfig  # noqa: E402
-from cosim.errors import BusError  # noqa: E402
+from cosim.bus import steptrace
+from cosim.bus.config import BusConfig
+from cosim.errors import BusError
 
 log = logging.getLogger(__name__)
 
