@@ -262,16 +262,14 @@ class LivelinessInbox(Inbox):
 
 
 class Publisher:
-    """A declared publisher (reliable, blocking congestion control; ``express``: each
-    message sent at once, never held to be batched with others)."""
+    """A declared publisher (reliable, blocking congestion control)."""
 
-    def __init__(self, session: zenoh.Session, key: str, express: bool = False) -> None:
+    def __init__(self, session: zenoh.Session, key: str) -> None:
         self.key = key
         self._pub = session.declare_publisher(
             key,
             congestion_control=zenoh.CongestionControl.BLOCK,
             reliability=zenoh.Reliability.RELIABLE,
-            express=express,
         )
 
     def put(self, payload: bytes) -> None:
@@ -380,12 +378,11 @@ class Bus:
         self._session.close()
         self._session = None
 
-    def publisher(self, key: str, express: bool = False) -> Publisher:
-        """The publisher of ``key`` (declared once, reused; ``express`` as
-        :class:`Publisher`'s, on the first call)."""
+    def publisher(self, key: str) -> Publisher:
+        """The publisher of ``key`` (declared once, reused)."""
         pub = self._publishers.get(key)
         if pub is None:
-            pub = self._publishers[key] = Publisher(self.session, key, express)
+            pub = self._publishers[key] = Publisher(self.session, key)
             self._declared.append(pub)
         return pub
 

@@ -218,8 +218,7 @@ class FleetNode:
         self.worlds = bus.subscribe(keys.world, channel=True)
         self.inbox = bus.subscribe(keys.all_plans)
         bus.subscribe(keys.end, self.inbox)
-        # the lockstep's answer: one message per step that the sim waits for, never batched
-        self.done_pub = bus.publisher(keys.fleet_done(name), express=True)
+        self.done_pub = bus.publisher(keys.fleet_done(name))
         self.state_listeners = bus.interest(keys.all_states)  # anyone on vehicle/*/state?
         fleet.warm_up()  # load every compiled kernel before announcing itself
         self.token = bus.token(keys.alive(name))

@@ -176,7 +176,7 @@ class SimNode:
         self.wheelbase = scenario.plant.lf + scenario.plant.lr
         self.automated_types = set(scenario.automated_types)
         self.dt = scenario.run.dt_sumo
-        self.world_pub = bus.publisher(keys.world, express=True)  # the fleets wait for it
+        self.world_pub = bus.publisher(keys.world)
         self.watch = WatchFeed(bus, keys)  # the dashboards' low-rate key
         self.rejected = RejectCounter("sim")
         self.roster = FleetRoster(regions)
