@@ -149,8 +149,8 @@ class SafetyMonitor:
         ids: Sequence[str],
         X: np.ndarray,
         automated: np.ndarray,
-        lengths: Sequence[float],
-        widths: Sequence[float],
+        lengths: Sequence[float] | np.ndarray,
+        widths: Sequence[float] | np.ndarray,
     ) -> StepSafety:
         """Step ``k``'s figures for the vehicles ``ids`` with states ``X`` (rows
         ``(x, y, psi, ...)``, centre [m], heading [rad]) and footprints ``lengths`` x

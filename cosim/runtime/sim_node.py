@@ -243,12 +243,18 @@ class SimNode:
         self._fleet_events(k, t)
         left = self._track(k, t, view)
         ids = sorted(view.vehicles)
-        X, U, automated, fallback = self._observe(view, ids)
+        # the step's vehicles in row order, and their (M, 2) lengths and widths, looked
+        # up once for every part below (a vehicle's Tracked outlives the step's changes)
+        tracked = [self.vehicles[vid] for vid in ids]
+        sizes = np.array([(tr.length, tr.width) for tr in tracked]).reshape(-1, 2)
+        X, U, automated, fallback = self._observe(view, ids, tracked)
         changes = self.membership.decide(
             self._zone_view(k, t, view, ids, X), self._load(), self.roster.pending
         )
         joined = self._apply(k, t, view, changes, left)
-        world = self._world(k, t, view, ids, X, U, automated, changes, joined, left, fallback)
+        world = self._world(
+            k, t, view, ids, X, U, automated, changes, joined, left, fallback, sizes
+        )
         self._publish(k, t, world, ids, X, automated)
         expected = {vid for vid, c in zip(ids, changes.controlled, strict=True) if c}
         previous = {vid: self.vehicles[vid].state for vid in expected}
@@ -257,9 +263,11 @@ class SimNode:
         w3 = time.perf_counter()
         steptrace.mark("s_got", k)
         self._write_back(states)
-        numbers, strings = self._record(k, t, ids, X, U, automated, changes, previous)
+        numbers, strings = self._record(
+            k, t, ids, X, U, automated, changes, previous, tracked, sizes
+        )
         strings["lane"] = world.lane  # the snapshot's, read once (nothing writes to either)
-        safety = self._monitor(k, t, ids, X, automated)
+        safety = self._monitor(k, t, ids, X, automated, sizes)
         self.watch.spacing(k, t, safety.min_distance, safety.pair)
         # with the step row: an interrupted step leaves neither
         self.recorder.vehicle_rows(numbers, strings)
@@ -304,7 +312,7 @@ class SimNode:
         return left
 
     def _observe(
-        self, view: StepView, ids: list[str]
+        self, view: StepView, ids: list[str], tracked: list[Tracked]
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[bool]]:
         """Plant states ``X`` and inputs ``U`` of the vehicles ``ids``, their automated
         flags and their filter-fallback flags (:class:`cosim.bus.messages.World`).
@@ -316,18 +324,23 @@ class SimNode:
         M = len(ids)
         X = np.zeros((M, 6))
         U = np.zeros((M, 2))
-        automated = np.zeros(M, dtype=bool)
+        automated = np.array([tr.automated for tr in tracked], dtype=bool).reshape(M)
         fallback = [False] * M
-        tracked = [self.vehicles[vid] for vid in ids]
         rows: list[int] = []  # driven by SUMO
+        fleet_rows: list[int] = []  # with the state their fleet published
+        states: list[msg.VehicleState] = []
         for i, tr in enumerate(tracked):
-            automated[i] = tr.automated
-            if tr.controlled and tr.state is not None:
-                X[i] = tr.state.X
-                U[i] = tr.state.U
-                fallback[i] = tr.state.filter.infeasible > 0
+            state = tr.state
+            if tr.controlled and state is not None:
+                fleet_rows.append(i)
+                states.append(state)
+                if state.filter.infeasible > 0:
+                    fallback[i] = True
             else:
                 rows.append(i)
+        if fleet_rows:  # one assignment per array: the rows' floats as the fleet sent them
+            X[fleet_rows] = [state.X for state in states]
+            U[fleet_rows] = [state.U for state in states]
         if 0 < len(rows) <= SCALAR_POSES:
             for i in rows:
                 sv, tr = view.vehicles[ids[i]], tracked[i]
@@ -485,6 +498,7 @@ class SimNode:
         joined: list[msg.Join],
         left: list[str],
         fallback: list[bool],
+        sizes: np.ndarray,
     ) -> msg.World:
         """Step k's snapshot, with the planner's revisions (and each vehicle's lane and
         footprint, which fleets relate pairs by)."""
@@ -504,7 +518,7 @@ class SimNode:
             left=left,
             fallback=fallback if any(fallback) else [],
             lane=[view.vehicles[vid].lane for vid in ids],
-            size=[d for vid in ids for d in (self.vehicles[vid].length, self.vehicles[vid].width)],
+            size=sizes.ravel().tolist(),
         )
         if self.planner is not None:
             world.revisions = self.planner(world)
@@ -654,13 +668,14 @@ class SimNode:
         automated: np.ndarray,
         changes: ZoneChanges,
         previous: dict[str, msg.VehicleState | None],
+        tracked: list[Tracked],
+        sizes: np.ndarray,
     ) -> tuple[np.ndarray, dict[str, list[str]]]:
         """Rows of step k: the state at t and what its fleet reported with it (step
         k-1), as one matrix of the numeric columns (:data:`VEHICLE_NUMBERS`) and the
         string columns but ``lane`` (:meth:`cosim.report.recorder.Recorder.vehicle_rows`)."""
         n = len(ids)
         controlled = changes.controlled
-        tracked = [self.vehicles[vid] for vid in ids]
         rows: list[tuple[float, ...]] = []
         for vid in ids:
             prev = previous.get(vid)
@@ -686,9 +701,7 @@ class SimNode:
         numbers[:, _COL["s"]] = changes.s
         numbers[:, _STATE_COLS] = X
         numbers[:, _INPUT_COLS] = U
-        numbers[:, _SIZE_COLS] = (
-            [(tr.length, tr.width) for tr in tracked] if n else np.empty((0, 2))
-        )
+        numbers[:, _SIZE_COLS] = sizes
         numbers[:, _REPORT_COLS] = np.array(rows, dtype=float).reshape(n, len(_REPORT_COLUMNS))
         strings = {
             "id": ids,
@@ -698,13 +711,11 @@ class SimNode:
         return numbers, strings
 
     def _monitor(
-        self, k: int, t: float, ids: list[str], X: np.ndarray, automated: np.ndarray
-    ) -> StepSafety:
+        self, k: int, t: float, ids: list[str], X: np.ndarray, automated: np.ndarray,
+        sizes: np.ndarray,
+    ) -> StepSafety:  # fmt: skip
         """Step k's spacing and overlaps; each overlap is recorded."""
-        tracked = [self.vehicles[vid] for vid in ids]
-        safety = self.monitor.check(
-            k, t, ids, X, automated, [tr.length for tr in tracked], [tr.width for tr in tracked]
-        )
+        safety = self.monitor.check(k, t, ids, X, automated, sizes[:, 0], sizes[:, 1])
         for a, b in safety.overlaps:
             self.recorder.event(k, t, a, "overlap", b)
         return safety
