@@ -48,7 +48,7 @@ sys.path.insert(0, str(ROOT))
 import libsumo  # noqa: E402
 import numpy as np  # noqa: E402
 
-from cosim.bus import messages  # noqa: E402
+from cosim.bus import messages, session  # noqa: E402
 from cosim.cli import main as cosim_main  # noqa: E402
 from cosim.control import fleet as fleet_mod  # noqa: E402
 from cosim.control.fleet import Fleet  # noqa: E402
@@ -91,6 +91,12 @@ PARTS: list[tuple[Any, ...]] = [
         "encode",
         "world put and watch feed (`_publish`)",
     ),
+    (
+        "world put (`Publisher.put`)",
+        session.Publisher,
+        "put",
+        "world put and watch feed (`_publish`)",
+    ),
     ("world put and watch feed (`_publish`)", SimNode, "_publish"),
     ("embedded fleet (`FleetNode.pump`)", FleetNode, "pump"),
     # inside the pump (each taken out of it): what the fleet's node does around Fleet.step
@@ -99,6 +105,9 @@ PARTS: list[tuple[Any, ...]] = [
     ("fleet: plan to trajectory (`FleetNode._trajectory`)", FleetNode, "_trajectory"),
     ("fleet: snapshot (`world_snapshot`)", fleet_node, "world_snapshot"),
     ("fleet: answer encode (`done_payload`)", fleet_node, "done_payload"),
+    ("fleet: answer put (`Publisher.put`)", session.Publisher, "put", PUMP),
+    ("fleet: inbox drains (`ChannelInbox.drain`)", session.ChannelInbox, "drain", PUMP),
+    ("fleet: inbox drains (`Inbox.drain`)", session.Inbox, "drain", PUMP),
     ("fleet: `Fleet.step_columns` (the rows below taken out)", Fleet, "step_columns"),
     ("fleet: references (`_references_and_arc_lengths`)", Fleet, "_references_and_arc_lengths"),
     ("fleet: hold ahead (`hold_reference_ahead`)", fleet_mod, "hold_reference_ahead"),
@@ -131,6 +140,7 @@ SIM_OWN = (
     "zone changes applied (`_apply`)",
     "world snapshot message (`_world`)",
     "world encode (`messages.encode`)",
+    "world put (`Publisher.put`)",
     "world put and watch feed (`_publish`)",
     "departure guard (`DepartureGuard.release`)",
     "done decode (`messages.decode`)",
