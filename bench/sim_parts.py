@@ -13,7 +13,10 @@ timed part (its own lines: sorting ids, the expected set, the lane column). A ti
 costs about a microsecond a call, so a part called once per step is overstated by
 that much. Figures are wall time on a shared machine: compare parts within one run.
 
-Then, per part, the marginal cost: over the steps with ``--lo`` to ``--hi`` (10-40)
+Then, per part, the marginal cost (each step's times also divided by a load factor, the
+rolling median of a fixed piece of work timed before each step: on a shared machine the
+load drifts over a run, and in ``four_way_dense`` the vehicles accumulate with time, so
+an uncorrected slope takes the drift for growth): over the steps with ``--lo`` to ``--hi`` (10-40)
 active automated vehicles, the least-squares line of the part's ms per step against
 the active vehicles (its fixed part, the intercept, and its slope per vehicle), and a
 joint fit on the vehicles, their pairs and the planner's re-plans of the step, which
@@ -183,6 +186,33 @@ def timed(label: str, fn: Callable[..., Any], within: str | None) -> Callable[..
     return wrapper
 
 
+SLOPES = "slopes_corrected"  # what the side-by-side table shows
+CALIBRATION = "_calibration"  # a step row's seconds of the fixed work below
+CALIBRATION_WINDOW = 101  # steps: the load factor is the rolling median over this many
+
+
+def calibration() -> float:
+    """Seconds (on CLOCK) of a fixed piece of Python work, about 20 us on a quiet core,
+    timed before each step: on a loaded machine the CPU time of the same work grows with
+    the load (a shared core's caches and issue slots), and the load drifts over a run."""
+    t0 = CLOCK()
+    acc = 0.0
+    for i in range(400):
+        acc += i * 0.5
+    return CLOCK() - t0 + 0.0 * acc
+
+
+def load_factors(rows: list[tuple[int, int, dict[str, float]]]) -> np.ndarray:
+    """Per step, the rolling median of the calibration's time over the run's median: the
+    factor by which the machine's load inflated that step's CPU times (1 without drift)."""
+    cal = np.array([parts.get(CALIBRATION, math.nan) for _, _, parts in rows])
+    if cal.size == 0 or np.isnan(cal).all():
+        return np.ones(len(rows))
+    half = CALIBRATION_WINDOW // 2
+    rolled = np.array([np.nanmedian(cal[max(0, i - half) : i + half + 1]) for i in range(cal.size)])
+    return rolled / np.nanmedian(cal)
+
+
 def install() -> None:
     handle = PlannerNode.handle
 
@@ -204,6 +234,7 @@ def install() -> None:
 
     def whole(self: SimNode) -> dict:
         STEP_TOTAL.clear()  # what ran between steps (start-up waits) is no step's
+        STEP_TOTAL[CALIBRATION] = calibration()
         _replans[0] = 0
         t0 = CLOCK()
         _stack.append("rest of the step")
@@ -245,7 +276,10 @@ NAMES = {"sim_own": SIM_OWN_LABEL, "fleet_all": FLEET_LABEL, "fleet_step": FLEET
 
 
 def slopes(
-    rows: list[tuple[int, int, dict[str, float]]], lo: int, hi: int
+    rows: list[tuple[int, int, dict[str, float]]],
+    lo: int,
+    hi: int,
+    factors: np.ndarray | None = None,
 ) -> dict[str, dict[str, float]]:
     """Per part, over the steps with ``lo`` to ``hi`` active automated vehicles: the
     least-squares line of CPU ms per step against the active vehicles ``n`` (intercept
@@ -253,10 +287,14 @@ def slopes(
     ``n (n - 1) / 2`` and the step's re-plans (vehicles whose plan revision changed),
     whose terms say what the part grows with: ``grows`` names the term with the largest
     share of the fitted change from ``lo`` to ``hi`` vehicles (``fixed`` when the line
-    changes by less than 0.01 ms over the range)."""
-    sel = [(n, r, parts) for n, r, parts in rows if lo <= n <= hi]
+    changes by less than 0.01 ms over the range). With ``factors`` (one per row,
+    :func:`load_factors`) each step's times are divided by its factor first."""
+    f_all = np.ones(len(rows)) if factors is None else np.asarray(factors, dtype=float)
+    keep = [q for q, (n, _, _) in enumerate(rows) if lo <= n <= hi]
+    sel = [rows[q] for q in keep]
     if len(sel) < 10:
         return {}
+    scale = f_all[keep]
     n = np.array([x[0] for x in sel], dtype=float)
     r = np.array([x[1] for x in sel], dtype=float)
     line = np.column_stack([np.ones_like(n), n])
@@ -266,10 +304,10 @@ def slopes(
     span = (hi - lo) / 5
     r_lo = float(r[n <= lo + span].mean()) if (n <= lo + span).any() else 0.0
     r_hi = float(r[n >= hi - span].mean()) if (n >= hi - span).any() else r_lo
-    labels = sorted({k for _, _, parts in sel for k in parts})
+    labels = sorted({k for _, _, parts in sel for k in parts} - {CALIBRATION})
     out: dict[str, dict[str, float]] = {}
     for label in labels:
-        y = 1e3 * np.array([parts.get(label, 0.0) for _, _, parts in sel])
+        y = 1e3 * np.array([parts.get(label, 0.0) for _, _, parts in sel]) / scale
         (a, b), *_ = np.linalg.lstsq(line, y, rcond=None)
         resid = y - line @ (a, b)
         ss = float(((y - y.mean()) ** 2).sum())
@@ -291,19 +329,26 @@ def slopes(
             "joint_us_per_replan": 1e3 * float(br),
             "grows": grows,  # type: ignore[dict-item]
         }
-    out["_steps"] = {"steps": float(len(sel)), "replans_lo": r_lo, "replans_hi": r_hi}
+    out["_steps"] = {
+        "steps": float(len(sel)),
+        "replans_lo": r_lo,
+        "replans_hi": r_hi,
+        "load_factor_min": float(scale.min()),
+        "load_factor_max": float(scale.max()),
+    }
     return out
 
 
-def print_slopes(fits: dict[str, dict[str, float]], lo: int, hi: int) -> None:
+def print_slopes(fits: dict[str, dict[str, float]], lo: int, hi: int, what: str) -> None:
     if not fits:
         print(f"(fewer than 10 steps with {lo}-{hi} active automated vehicles: no slopes)")
         return
     meta = fits["_steps"]
     print(
-        f"\nCPU ms per step against active automated vehicles n, {meta['steps']:.0f} steps "
-        f"with {lo} <= n <= {hi} (re-plans per step {meta['replans_lo']:.2f} at the low "
-        f"end, {meta['replans_hi']:.2f} at the high end)"
+        f"\n{what} ms per step against active automated vehicles n, {meta['steps']:.0f} "
+        f"steps with {lo} <= n <= {hi} (re-plans per step {meta['replans_lo']:.2f} at the "
+        f"low end, {meta['replans_hi']:.2f} at the high end; load factor "
+        f"{meta['load_factor_min']:.2f}-{meta['load_factor_max']:.2f})"
     )
     print(
         "| part | mean [ms] | fixed [ms] | slope [us/vehicle] | R^2 | joint: us/vehicle, "
@@ -375,18 +420,18 @@ def side_by_side(args: argparse.Namespace) -> int:
         ratio = ", ".join(f"{v / values[0]:.2f}" if values[0] > 0 else "-" for v in values[1:])
         name = NAMES.get(label, label)
         print(f"| {name} | " + " | ".join(f"{v:.3f}" for v in values) + f" | {ratio} |")
-    if any(x.get("slopes") for t in trees for x in runs[t]):
+    if any(x.get(SLOPES) for t in trees for x in runs[t]):
         print(
-            f"\nslope of CPU ms per step against active automated vehicles "
-            f"({args.lo}-{args.hi}), us per vehicle, median over rounds; fixed part [ms] in "
-            "brackets"
+            f"\nslope of {args.clock} ms per step (load-corrected) against active automated "
+            f"vehicles ({args.lo}-{args.hi}), us per vehicle, median over rounds; fixed part "
+            "[ms] in brackets"
         )
         print("| part | " + " | ".join(t.name for t in trees) + " | ratio to the first |")
         print("|---|" + "---|" * len(trees) + "---|")
         for label in labels:
 
             def fit(tree: Path, key: str, label: str = label) -> float:
-                got = [x["slopes"][label][key] for x in runs[tree] if label in x.get("slopes", {})]
+                got = [x[SLOPES][label][key] for x in runs[tree] if label in x.get(SLOPES, {})]
                 return statistics.median(got) if got else math.nan
 
             b = [fit(t, "us_per_vehicle") for t in trees]
@@ -438,11 +483,21 @@ def main() -> int:
     for _, _, parts in STEP_ROWS:
         with_sums(parts)
     fits = slopes(STEP_ROWS, args.lo, args.hi)
-    print_slopes(fits, args.lo, args.hi)
+    print_slopes(fits, args.lo, args.hi, args.clock)
+    factors = load_factors(STEP_ROWS)
+    corrected = slopes(STEP_ROWS, args.lo, args.hi, factors)
+    print_slopes(corrected, args.lo, args.hi, f"{args.clock}, load-corrected,")
     if args.json:
         print(
             json.dumps(
-                {"ms_per_step": ms, "sim_own_ms": own, "steps": n, "run": str(out), "slopes": fits}
+                {
+                    "ms_per_step": ms,
+                    "sim_own_ms": own,
+                    "steps": n,
+                    "run": str(out),
+                    "slopes": fits,
+                    "slopes_corrected": corrected,
+                }
             )
         )
     return 0

@@ -58,3 +58,22 @@ def test_slopes_recover_lines_and_name_growth(sim_parts):
 def test_slopes_want_enough_steps_in_range(sim_parts):
     rows = _rows(range(0, 10), lambda n: 0)  # none with 10-40 active
     assert sim_parts.slopes(rows, 10, 40) == {}
+
+
+def test_load_correction_takes_out_a_drift_that_grows_with_the_vehicles(sim_parts):
+    """four_way_dense fills up over the run while the shared machine's load drifts: a part
+    that does not grow looks as if it did, until each step is divided by its load factor
+    (the calibration's rolling median over the run's median)."""
+    rows = []
+    for q in range(600):
+        n = 10 + q // 20  # 10 -> 39 active over the run
+        load = 1.0 + q / 600  # the machine twice as slow at the end
+        parts = {"flat": 0.3e-3 * load, sim_parts.CALIBRATION: 20e-6 * load}
+        rows.append((n, 0, parts))
+    raw = sim_parts.slopes(rows, 10, 40)["flat"]
+    assert raw["us_per_vehicle"] > 3.0  # the drift, taken for growth
+    factors = sim_parts.load_factors(rows)
+    fixed = sim_parts.slopes(rows, 10, 40, factors)["flat"]
+    # the rolling window lags the drift by at most half a window at the run's ends
+    assert abs(fixed["us_per_vehicle"]) < 0.1 * raw["us_per_vehicle"]
+    assert fixed["grows"] == "fixed"
