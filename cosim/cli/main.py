@@ -8,6 +8,7 @@ they raise to an exit code (:mod:`cosim.cli.exit_codes`): 0 success, 1 failed ru
 from __future__ import annotations
 
 import argparse
+import gc
 import importlib
 import logging
 import sys
@@ -92,5 +93,16 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def entry() -> None:
-    """Console-script entry point."""
-    sys.exit(main())
+    """Console-script entry point.
+
+    The objects alive when the command returns are frozen out of the garbage collector
+    (:func:`gc.freeze`) before the interpreter exits: its teardown then frees them by
+    reference count as before but no longer walks the whole heap in each of its
+    collections (a ``cosim run``'s heap holds numba's, Zenoh's and matplotlib's
+    objects: 0.5 s of CPU, docs/measured.md "The run's tail"). Everything the command
+    writes is closed by then; what is left in reference cycles at exit has no
+    finaliser the interpreter promises to run.
+    """
+    code = main()
+    gc.freeze()
+    sys.exit(code)

@@ -19,12 +19,14 @@ from __future__ import annotations
 import base64
 import ctypes
 import ctypes.util
+import gc
 import html
 import io
 import json
 import logging
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -89,8 +91,6 @@ def release_memory() -> None:
     """Give the memory of what is done back to the system: Arrow's pool and the C heap
     (freed numpy arrays of a figure's per-vehicle columns stay in the process's heap
     otherwise, and the next figure's drawing peaks on top of them)."""
-    import gc
-
     gc.collect()
     pa.default_memory_pool().release_unused()
     try:
@@ -99,6 +99,23 @@ def release_memory() -> None:
     except (OSError, AttributeError):  # not glibc: nothing to trim
         return
     trim(0)
+
+
+@contextmanager
+def _heap_frozen() -> Iterator[None]:
+    """Collections inside skip what is alive on entry (:func:`gc.freeze`): the page's
+    :func:`release_memory` calls collect the figures' garbage without walking the whole
+    heap each time (in ``cosim run``: every module, numba's and Zenoh's objects, a
+    quarter of a second per full collection). What was garbage on entry is collected
+    by the caller's full collection first; what is frozen inside (after a figure is
+    freed) and on entry is unfrozen on the way out, unless something was frozen before."""
+    unfreeze = gc.get_freeze_count() == 0
+    gc.freeze()
+    try:
+        yield
+    finally:
+        if unfreeze:
+            gc.unfreeze()
 
 
 def _stride(rows: int, budget: int) -> int:
@@ -532,8 +549,12 @@ def _img(b64: str, alt: str) -> str:
 
 def render_html(run_dir: Path, report: dict, net_file: Path | None = None) -> str:
     """The page of ``report`` for the run folder ``run_dir`` (a string of HTML)."""
-    run_dir = Path(run_dir)
     release_memory()  # of the report's build before, in the same process
+    with _heap_frozen():
+        return _render(Path(run_dir), report, net_file)
+
+
+def _render(run_dir: Path, report: dict, net_file: Path | None) -> str:
     vehicles = read_table(run_dir, "vehicles", HTML_COLUMNS)
     steps = read_table(run_dir, "steps")
     if net_file is None:
@@ -552,6 +573,7 @@ def render_html(run_dir: Path, report: dict, net_file: Path | None = None) -> st
         sections.append((title, note, _png(fig)))
         del fig
         release_memory()
+        gc.freeze()  # what outlives a figure (matplotlib's modules and caches): not walked again
 
     add(
         "Intersection map",

@@ -68,3 +68,22 @@ def test_an_unknown_subcommand_is_a_usage_error_naming_the_choices(capsys):
 def test_a_single_subcommand_parser_parses_like_the_full_one():
     argv = ["run", "four_way", "--until", "3", "--quiet"]
     assert vars(build_parser("run").parse_args(argv)) == vars(build_parser().parse_args(argv))
+
+
+def test_the_entry_point_freezes_the_heap_before_the_interpreter_exits(monkeypatch):
+    """``cosim`` exits with the command's code and the live objects frozen out of the
+    collector, so the interpreter's teardown does not walk them (issue 20: the run's
+    tail, docs/measured.md)."""
+    import gc
+    import importlib
+
+    main_module = importlib.import_module("cosim.cli.main")  # the package re-exports main()
+    monkeypatch.setattr(main_module, "main", lambda: 3)
+    assert gc.get_freeze_count() == 0
+    try:
+        with pytest.raises(SystemExit) as exit_:
+            main_module.entry()
+        assert exit_.value.code == 3
+        assert gc.get_freeze_count() > 0
+    finally:
+        gc.unfreeze()

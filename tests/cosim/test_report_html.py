@@ -79,3 +79,50 @@ def test_headline_numbers_equal_report_json(run) -> None:
     assert f">{verdict}</span>" in text
     for reason in report["reasons"]:
         assert reason in text or reason.replace(">", "&gt;") in text
+
+
+def test_the_frozen_heap_changes_no_byte_and_is_undone(run, monkeypatch) -> None:
+    """The page's collections skip the heap alive before it (``_heap_frozen``, issue 20:
+    the run's tail): each collection after the first full one runs with objects
+    frozen, the page is the one drawn without the freeze byte for byte, and nothing
+    is left frozen."""
+    import gc
+    from contextlib import nullcontext
+
+    from cosim.report import html
+
+    out, _, _, report = run
+    frozen_at: list[int] = []
+
+    def seen(phase: str, info: dict) -> None:
+        if phase == "start" and info["generation"] == 2:
+            frozen_at.append(gc.get_freeze_count())
+
+    gc.callbacks.append(seen)
+    try:
+        page = html.render_html(out, report)
+    finally:
+        gc.callbacks.remove(seen)
+    assert gc.get_freeze_count() == 0
+    assert frozen_at[0] == 0 and len(frozen_at) > PLOTS  # the full one, then the figures'
+    assert all(n > 0 for n in frozen_at[1:]), frozen_at
+    monkeypatch.setattr(html, "_heap_frozen", nullcontext)
+    monkeypatch.setattr(html.gc, "freeze", lambda: None)
+    assert html.render_html(out, report) == page
+
+
+def test_an_earlier_freeze_is_left_in_place(run) -> None:
+    """A caller that froze the heap before keeps it frozen (the page does not unfreeze
+    what it did not freeze)."""
+    import gc
+
+    from cosim.report import html
+
+    out, _, _, report = run
+    gc.freeze()
+    try:
+        before = gc.get_freeze_count()
+        html.render_html(out, report)
+        assert gc.get_freeze_count() >= before > 0
+    finally:
+        gc.unfreeze()
