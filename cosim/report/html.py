@@ -19,6 +19,7 @@ from __future__ import annotations
 import base64
 import ctypes
 import ctypes.util
+import functools
 import gc
 import html
 import io
@@ -93,12 +94,21 @@ def release_memory() -> None:
     otherwise, and the next figure's drawing peaks on top of them)."""
     gc.collect()
     pa.default_memory_pool().release_unused()
+    trim = _malloc_trim()
+    if trim is not None:
+        trim(0)
+
+
+@functools.cache
+def _malloc_trim() -> Callable[[int], int] | None:
+    """glibc's ``malloc_trim``, looked up once (``find_library`` runs ``ldconfig`` in a
+    child process: a fork of the whole run's process per call), None when not glibc."""
     try:
         libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
-        trim = libc.malloc_trim
+        trim: Callable[[int], int] = libc.malloc_trim
     except (OSError, AttributeError):  # not glibc: nothing to trim
-        return
-    trim(0)
+        return None
+    return trim
 
 
 @contextmanager

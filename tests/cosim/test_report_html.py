@@ -126,3 +126,24 @@ def test_an_earlier_freeze_is_left_in_place(run) -> None:
         assert gc.get_freeze_count() >= before > 0
     finally:
         gc.unfreeze()
+
+
+def test_the_c_librarys_trim_is_looked_up_once(monkeypatch) -> None:
+    """``find_library`` forks ``ldconfig``; the page trims 13 times (issue 20: the run's
+    tail): one look-up per process."""
+    import ctypes.util
+
+    from cosim.report import html
+
+    looked_up: list[str] = []
+    find = ctypes.util.find_library
+
+    def counted(name: str) -> str | None:
+        looked_up.append(name)
+        return find(name)
+
+    monkeypatch.setattr(ctypes.util, "find_library", counted)
+    html._malloc_trim.cache_clear()
+    for _ in range(3):
+        html.release_memory()
+    assert looked_up == ["c"]
