@@ -3,6 +3,7 @@ by the filter's outcome, on the fused calls of a recorded run.
 
     python bench/fleet_replay.py four_way_dense 150 /tmp/dense150.pkl
     python bench/fused_parts.py /tmp/dense150.pkl [--steps 400] [--reps 5]
+    python bench/fused_parts.py /tmp/dense150.pkl --variants 0.01,0.02,0.03,0.02f
 
 Every recorded step is put back into a fleet of its scenario (``bench/fleet_replay.py``)
 and stepped once; the arguments of its fused call (``cosim.control.fused_step``) are
@@ -29,6 +30,15 @@ By outcome: the QP of each vehicle (``solve_one``, the fallback when infeasible)
 NR rate (``rate_one`` + ``limit_one``), timed per vehicle with the CPU's cycle counter and
 converted to ns by the driver's own cycles per second, grouped by the filter's status
 of that vehicle-substep (inactive / active / hold / infeasible).
+
+``--variants`` times predictor settings side by side in one process instead: each
+variant is a predictor step in seconds (``f`` appended: the frozen Jacobian), put into
+every captured call (its ``TP`` step slot and its number of Euler steps,
+``round(horizon / step)``, as ``TrackerParams.vector`` does); per repeat, the variants in
+turn (the order rotated each repeat), the whole fused call and its NR rate
+(``nominal``) and predictor on the variant's own traced substeps; the outcome mix of
+each variant's traced substeps beside them (a variant changes the rates, so the
+substeps it sees differ within a step; every step starts from the recorded state).
 """
 
 from __future__ import annotations
@@ -586,6 +596,104 @@ def profile(path: Path, steps: int, reps: int) -> dict:
     }
 
 
+def variant(call: tuple, spec: str) -> tuple:
+    """``call`` with the predictor of ``spec`` ("0.02": step 0.02 s; "0.02f": frozen too)."""
+    frozen = spec.endswith("f")
+    step = float(spec.rstrip("f"))
+    a = list(call)
+    TP = a[12].copy()
+    n = max(1, round(TP[trk.T_HORIZON] / step))
+    TP[trk.T_STEP] = TP[trk.T_HORIZON] / n
+    a[12], a[15], a[16] = TP, n, frozen
+    return tuple(a)
+
+
+def profile_variants(path: Path, steps: int, reps: int, specs: list[str]) -> dict:
+    """Per predictor variant: the fused call, its NR rate and predictor, CPU us per
+    vehicle-substep (median of ``reps``), and the outcome mix (module docstring)."""
+    base, meta = capture(path, steps)
+    base = [c for c in base if c[19] > 0]
+    vsub = sum(c[0].shape[0] * c[19] for c in base)
+    fused = fleet_mod.fused_substeps()
+    per = {}
+    for spec in specs:
+        calls = [variant(c, spec) for c in base]
+        traces = [traced(c) for c in calls]
+        per[spec] = (calls, traces)
+
+    def call_all(calls: list[tuple]) -> float:
+        fresh_args = []
+        for c in calls:
+            a = list(c)
+            for i in MUTABLE:
+                a[i] = a[i].copy()
+            fresh_args.append(a)
+        t0 = time.process_time()
+        for a in fresh_args:
+            fused(*a)
+        return time.process_time() - t0
+
+    def timed(fn, args: list[tuple]) -> float:  # type: ignore[no-untyped-def]
+        fn(*args[0], 1)  # compile
+        t0 = time.process_time()
+        for a in args:
+            fn(*a, 1)
+        return time.process_time() - t0
+
+    def nominal_args(calls, traces):  # type: ignore[no-untyped-def]
+        return [
+            (t["tX"], t["tU"], c[2], c[3], c[10], c[12], c[13], c[14], c[15], c[16], c[17], c[18])
+            for c, t in zip(calls, traces, strict=True)
+        ]
+
+    def predict_args(calls, traces):  # type: ignore[no-untyped-def]
+        return [
+            (t["tX"], t["tU"], c[10], c[12], c[15], c[16], c[14])
+            for c, t in zip(calls, traces, strict=True)
+        ]
+
+    samples = {s: {"call": [], "nominal": [], "predict": []} for s in specs}
+    for spec in specs:
+        call_all(per[spec][0])
+    for r in range(reps):
+        order = specs[r % len(specs) :] + specs[: r % len(specs)]
+        for spec in order:
+            calls, traces = per[spec]
+            samples[spec]["call"].append(call_all(calls))
+            samples[spec]["nominal"].append(timed(run_nominal, nominal_args(calls, traces)))
+            samples[spec]["predict"].append(timed(run_predict, predict_args(calls, traces)))
+    out = {}
+    for spec in specs:
+        st = np.concatenate([t["tstatus"].ravel() for t in per[spec][1]])
+        out[spec] = {
+            "n_euler": per[spec][0][0][15],
+            "frozen": bool(per[spec][0][0][16]),
+            "us": {k: statistics.median(v) / vsub * 1e6 for k, v in samples[spec].items()},
+            "outcomes": {name: int(np.sum(st == code)) for code, name in STATUS_NAMES.items()},
+        }
+    return {"variants": out, "vehicle_substeps": vsub, "calls": len(base), "reps": reps, **meta}
+
+
+def print_variants(res: dict) -> None:
+    print(
+        f"{res['calls']} fused calls of {res['seconds']:g} s of {res['scenario']}: "
+        f"{res['vehicle_substeps']} vehicle-substeps; CPU us per vehicle-substep, median of "
+        f"{res['reps']} repeats, variants alternated"
+    )
+    first = next(iter(res["variants"].values()))
+    print(
+        f"{'variant':>9s}{'euler':>6s}{'call':>8s}{'nominal':>9s}{'predict':>9s}{'call/1st':>9s}"
+        "  outcomes " + " ".join(first["outcomes"])
+    )
+    for spec, v in res["variants"].items():
+        u = v["us"]
+        print(
+            f"{spec:>9s}{v['n_euler']:6d}{u['call']:8.3f}{u['nominal']:9.3f}{u['predict']:9.3f}"
+            f"{u['call'] / first['us']['call']:9.3f}  "
+            + " ".join(f"{n:>{len(k)}d}" for k, n in v["outcomes"].items())
+        )
+
+
 def start_in_tree(tree: Path, args: argparse.Namespace) -> subprocess.Popen:
     """:func:`profile` in a fresh process whose ``cosim``, ``tracker`` and ``cbf`` are
     ``tree``'s (this file's drivers and recording helpers either way)."""
@@ -629,7 +737,20 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--baseline", help="a folder or a commit (bench/source_tree.py)")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    ap.add_argument(
+        "--variants",
+        help="comma-separated predictor steps [s], 'f' appended for the frozen Jacobian "
+        "(e.g. 0.01,0.02,0.02f): those side by side in this process instead",
+    )
     args = ap.parse_args(argv)
+    if args.variants:
+        print(f"load average at start: {os.getloadavg()}")
+        res = profile_variants(args.recording, args.steps, args.reps, args.variants.split(","))
+        print_variants(res)
+        print(f"load average at end: {os.getloadavg()}")
+        if args.json:
+            print(json.dumps(res))
+        return 0
     if args.child:
         print(json.dumps(profile(args.recording, args.steps, args.reps)))
         return 0

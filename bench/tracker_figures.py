@@ -3,7 +3,7 @@
 Usage::
 
     python bench/tracker_figures.py [--json] [--law L --alpha A --horizon T]
-                                    [--sensitivity full|frozen]
+                                    [--sensitivity full|frozen] [--predictor-step H]
 
 Every row uses the same tracker tuning (the package default unless overridden);
 the geometry of each case is defined in ``bench/tracker_cases.py`` and printed
@@ -220,6 +220,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--alpha", type=float, default=None)
     ap.add_argument("--horizon", type=float, default=None)
     ap.add_argument("--sensitivity", choices=("full", "frozen"), default=None)
+    ap.add_argument("--predictor-step", type=float, default=None, help="Euler step [s]")
     args = ap.parse_args(argv)
     tp = TrackerParams()
     over = {
@@ -229,6 +230,7 @@ def main(argv: list[str] | None = None) -> int:
             ("alpha", args.alpha),
             ("horizon", args.horizon),
             ("sensitivity", args.sensitivity),
+            ("predictor_step", args.predictor_step),
         )
         if v is not None
     }
@@ -275,6 +277,8 @@ def main(argv: list[str] | None = None) -> int:
                             "law": tp.law.name.lower(),
                             "alpha": tp.alpha,
                             "horizon_s": tp.horizon,
+                            "predictor_step_s": tp.predictor_step,
+                            "sensitivity": tp.sensitivity.name.lower(),
                         },
                         "rows": table,
                         "columns": list(COLUMNS),

@@ -3,6 +3,7 @@
 Usage::
 
     python bench/tracker_robust_sweep.py [--json] [--horizons 0.3,0.5] [--alphas 5,10]
+                                         [--predictor-step 0.025]
 
 For each (T, alpha): the robustness family (``tracker.trial``: from rest, 2 m
 lateral offset, 0.5 rad heading error, 50 % speed error) on every bench case
@@ -109,12 +110,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--horizons", default="0.08,0.2,0.3,0.5,0.7,1.0")
     ap.add_argument("--alphas", default="2,5,10,20,100")
     ap.add_argument("--law", default="compensated")
+    ap.add_argument("--predictor-step", type=float, default=0.01, help="Euler step [s]")
     args = ap.parse_args(argv)
     refs = bench_cases()
     out = []
     print(
         f"robustness family x {len(refs)} cases; pass: position error after {SETTLE_S:g} s "
-        f"<= {PASS_M * 100:g} cm, <= {MAX_SWITCHES} bound-to-bound switches of a"
+        f"<= {PASS_M * 100:g} cm, <= {MAX_SWITCHES} bound-to-bound switches of a; "
+        f"predictor step {args.predictor_step:g} s"
     )
     print(
         f"{'T [s]':>6s} {'alpha':>6s} {'passed':>8s} {'worst after [m]':>16s} "
@@ -122,7 +125,10 @@ def main(argv: list[str] | None = None) -> int:
     )
     for T in map(float, args.horizons.split(",")):
         for alpha in map(float, args.alphas.split(",")):
-            c = cell(TrackerParams(law=args.law, horizon=T, alpha=alpha), refs)
+            tp = TrackerParams(
+                law=args.law, horizon=T, alpha=alpha, predictor_step=args.predictor_step
+            )
+            c = cell(tp, refs)
             out.append(c)
             print(
                 f"{T:6g} {alpha:6g} {c['passed']:>4d}/{c['runs']:<3d} "
@@ -138,6 +144,7 @@ def main(argv: list[str] | None = None) -> int:
                     "pass_m": PASS_M,
                     "max_switches": MAX_SWITCHES,
                     "law": args.law,
+                    "predictor_step_s": args.predictor_step,
                     "cells": out,
                 }
             )

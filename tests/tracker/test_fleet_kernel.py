@@ -58,11 +58,15 @@ def fleet(seed: int, n_per_speed: int = 3):
     return np.array(X), np.array(U), np.array(R), np.array(Rd)
 
 
-@pytest.mark.parametrize("T", [0.08, 1.0])
+@pytest.mark.parametrize(("T", "h"), [(0.08, 0.01), (1.0, 0.01), (0.3, 0.025)])
 @pytest.mark.parametrize("sensitivity", SENSITIVITIES, ids=enum_id)
 @pytest.mark.parametrize("law", LAWS, ids=enum_id)
-def test_rates_equal_the_reference_law(law: Law, sensitivity: Sensitivity, T: float) -> None:
-    tp = TrackerParams(law=law, sensitivity=sensitivity, horizon=T, newton_iterations=3)
+def test_rates_equal_the_reference_law(
+    law: Law, sensitivity: Sensitivity, T: float, h: float
+) -> None:
+    tp = TrackerParams(
+        law=law, sensitivity=sensitivity, horizon=T, predictor_step=h, newton_iterations=3
+    )
     kernel = FleetKernel(PLANT, PRED, tp, LIM)
     X, U, R, Rd = fleet(seed=int(law) * 10 + int(sensitivity))
     out = kernel.rates(X, U, R, Rd, DT_S)

@@ -38,6 +38,9 @@ STATES = {
 # a central difference in vx at vx = 0 would straddle the no-reversing clip
 MOVING = [name for name, (x, _) in STATES.items() if x[IVX] > 0.0]
 HORIZONS_S = (0.08, 0.5)
+# (horizon, predictor step): the published-figure default and the four_way family's
+# horizon at coarser steps (fewer Euler steps: the sensitivities stay exact derivatives)
+COARSE_S = ((0.3, 0.02), (0.3, 0.025))
 
 
 def tracker(T: float, h: float = 0.01, sensitivity: Sensitivity = Sensitivity.FULL):
@@ -48,21 +51,21 @@ def rel_err(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.max(np.abs(a - b)) / np.max(np.abs(b)))
 
 
-@pytest.mark.parametrize("T", HORIZONS_S)
+@pytest.mark.parametrize(("T", "h"), [(T, 0.01) for T in HORIZONS_S] + list(COARSE_S))
 @pytest.mark.parametrize("state", STATES)
-def test_full_dg_du_is_the_derivative_of_g(state: str, T: float) -> None:
+def test_full_dg_du_is_the_derivative_of_g(state: str, T: float, h: float) -> None:
     x, u = STATES[state]
-    tp = tracker(T)
+    tp = tracker(T, h)
     J = predictor.predict(x, u, P, tp).dg_du
     J_fd = central_jacobian(lambda v: predictor.predict(x, v, P, tp).g, u, FD_REL_STEP)
     assert rel_err(J, J_fd) < SENS_REL_TOL
 
 
-@pytest.mark.parametrize("T", HORIZONS_S)
+@pytest.mark.parametrize(("T", "h"), [(T, 0.01) for T in HORIZONS_S] + list(COARSE_S))
 @pytest.mark.parametrize("state", MOVING)
-def test_dg_dx_is_the_derivative_of_g(state: str, T: float) -> None:
+def test_dg_dx_is_the_derivative_of_g(state: str, T: float, h: float) -> None:
     x, u = STATES[state]
-    tp = tracker(T)
+    tp = tracker(T, h)
     D = predictor.predict(x, u, P, tp, with_dg_dx=True).dg_dx
     D_fd = central_jacobian(lambda z: predictor.predict(z, u, P, tp).g, x, FD_REL_STEP)
     assert D.shape == (2, 6)
