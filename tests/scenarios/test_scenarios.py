@@ -12,10 +12,13 @@ import tomllib
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import numpy as np
 import pytest
 
+from cosim.scenario.loader import load_scenario
 from cosim.sumo.junction import read_junction
 from planner.parameters import PlannerParams
+from tracker.bicycle import jacobians
 
 ROOT = Path(__file__).resolve().parents[2] / "sumo_scenarios"
 SCENARIOS = ["four_way", "four_way_mixed", "four_way_dense"]
@@ -31,6 +34,8 @@ TABLES = {
     "predictor",
     "limits",
 }
+EULER_SPEEDS_MPS = np.linspace(0.05, 30.0, 600)  # standstill to motorway, the blend inside
+EULER_RADIUS_TOL = 1e-12  # the integrator modes have a spectral radius of exactly 1
 DEMAND_REL_TOL = 0.15  # inserted vehicles vs nominal demand over 300 s
 H_MIN = 1.5  # s, minimum time between two insertions on one lane (none across lanes)
 INSERT_TOL = 1e-6  # s, float parsing of the tripinfo depart attribute
@@ -111,6 +116,24 @@ def test_all_scenarios_share_one_key_set():
     reference = keys(_config(SCENARIOS[0]))
     for name in SCENARIOS[1:]:
         assert keys(_config(name)) == reference
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_predictor_step_is_inside_the_euler_stability_bound(name):
+    """The shipped predictor step (0.02 s in the four_way family, docs/tracker.md
+    "Predictor step") keeps the predictor's Euler map stable at every speed: a step past
+    the bound (about 0.03 s for the default car, tests/tracker/test_predictor_step.py)
+    would amplify the stiff lateral modes just above the low-speed blend."""
+    sc = load_scenario(name)
+    h = sc.tracker.horizon / sc.tracker.n_predictor_steps
+    worst = 0.0
+    for vx in EULER_SPEEDS_MPS:
+        for delta in (0.0, 0.3):
+            A, _ = jacobians(
+                np.array([0.0, 0.0, 0.0, vx, 0.0, 0.0]), np.array([0.0, delta]), sc.predictor
+            )
+            worst = max(worst, float(np.max(np.abs(np.linalg.eigvals(np.eye(6) + h * A)))))
+    assert worst <= 1.0 + EULER_RADIUS_TOL, (name, h, worst)
 
 
 @pytest.mark.parametrize("name", SCENARIOS)
