@@ -194,6 +194,8 @@ FOUR_WAY_TUNED = {
     # draws"); four_way_mixed keeps 1.5 s
     "planner.headway_time": (1.5, 1.0),
     "planner.follower_areas": (True, False),
+    # 15 Euler steps over the horizon, measured on the four_way family only (docs/tracker.md)
+    "tracker.predictor_step": (0.01, 0.02),
 }
 
 
