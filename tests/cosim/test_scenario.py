@@ -284,9 +284,13 @@ def test_missing_scenario_toml_takes_every_default(tmp_path: Path) -> None:
     assert scenario.name == "four_way"  # the folder's name
     assert scenario.files.sumocfg == folder.resolve() / "four_way.sumocfg"
     assert scenario.control_zone == shipped.control_zone  # junction C found in the network
-    tuned = {key.split(".")[1]: pair[1] for key, pair in FOUR_WAY_TUNED.items()}
+    tuned = {
+        table: {k.split(".")[1]: v[1] for k, v in FOUR_WAY_TUNED.items() if k.startswith(table)}
+        for table in ("planner", "tracker")
+    }
     assert scenario.cbf == shipped.cbf
-    assert replace(scenario.planner, **tuned) == shipped.planner
+    assert replace(scenario.planner, **tuned["planner"]) == shipped.planner
+    assert replace(scenario.tracker, **tuned["tracker"]) == shipped.tracker
     assert "files.net" in scenario.defaulted and "control_zone.junction" in scenario.defaulted
 
 
