@@ -169,6 +169,13 @@ class PlannerParams:
         plan (stop before the junction entry, :data:`~planner.ProfileStatus.HOLD`) and the
         update reports the overrun (docs/planner.md, "Update budget"). The one input of the
         planner that is wall time: a run whose updates stay inside it is unchanged.
+    search_checks : int
+        Spacing and barrier checks the slot searches of one update may spend together; 0
+        (the default) = no cap. A search that reaches it stops and its vehicle, if it can
+        stop before the junction entry within ``a_min``, gets the safe plan
+        (:data:`~planner.ProfileStatus.HOLD`) and is searched at the next update with
+        twice the allowance per update held (docs/planner.md, "The slot search's bound").
+        Counts, not wall time: a run is the same on any machine.
     insertion_room : bool
         Keep room in every plan for a vehicle inserted at ``v_max`` at the start of the
         parallel lane (no stop closer than about 39 m to the edge start). Needed only
@@ -220,6 +227,7 @@ class PlannerParams:
     sample_spacing: float = 0.5
     tail_time: float = 5.0
     update_budget: float = 0.0
+    search_checks: int = 0
     insertion_room: bool = False
     follower_areas: bool = True
     lateral_clearance: float = 0.5
@@ -229,6 +237,12 @@ class PlannerParams:
         if self.policy not in POLICIES:
             raise ParameterError(
                 f"PlannerParams.policy = {self.policy!r}: expected one of {', '.join(POLICIES)}"
+            )
+        checks = self.search_checks
+        if isinstance(checks, bool) or not isinstance(checks, int) or checks < 0:
+            raise ParameterError(
+                f"PlannerParams.search_checks = {checks!r}: expected an integer >= 0 "
+                "(checks per update, 0 = no cap)"
             )
         for name in ("platoon_size", "phase_size"):
             size = getattr(self, name)
@@ -257,6 +271,7 @@ class PlannerParams:
                 "barrier",
                 "platoon_size",
                 "phase_size",
+                "search_checks",
             ):
                 continue
             value = getattr(self, item.name)

@@ -58,6 +58,7 @@ from planner.reservations import (
 from planner.routes import MovementRoute, build_route
 from planner.signals import SignalTimes
 from planner.speed_profile import (
+    RAMP_FRACTIONS,
     REST_SPEED,
     Bounds,
     ProfileStatus,
@@ -96,6 +97,11 @@ HOLD_STAND = 1.0  # s: the stand piece of a safe plan (the profile extrapolates 
 BARRIER_SAMPLE = 0.1  # s: sampling step of the barrier check
 BARRIER_LEAD = 6.0  # s: the check starts this long before the first shared conflict area
 _DEFAULT_BARRIER = FilterBarrier()
+# most spacing + barrier checks of one candidate arrival: its optimal approach and the
+# stop-and-wait alternatives (a stop limit and one per look-ahead, two ramp fractions each;
+# speed_profile.stop_and_go_profiles). The held vehicle the check cap serves first gets
+# at least this many, so its resumed search passes at least one candidate per update.
+CANDIDATE_CHECKS = 2 * (1 + (len(RAMP_FRACTIONS) - 1) * (1 + len(FOLLOW_LOOKAHEAD)))
 BARRIER_DISTANCE = _DEFAULT_BARRIER.distance  # m: the default barrier's d (callers, tests)
 
 
@@ -349,13 +355,16 @@ class UpdateCounts:
     exit gaps, the light); ``pairs``: (open plan, check) pairs those re-checks needed
     (with ``incremental``, up to the first that rejects the plan); ``evaluated``: pairs
     of them computed (the others were cached verdicts of unchanged pairs; all of them
-    without ``incremental``); ``scheduled``: vehicles (re-)planned (``_schedule``).
+    without ``incremental``); ``scheduled``: vehicles (re-)planned (``_schedule``);
+    ``checks``: spacing and barrier checks of the update's slot searches (what
+    ``PlannerParams.search_checks`` counts, searches cut by it included).
     """
 
     rechecked: int = 0
     pairs: int = 0
     evaluated: int = 0
     scheduled: int = 0
+    checks: int = 0
 
 
 @dataclass(frozen=True)
@@ -363,12 +372,28 @@ class PlannerUpdate:
     """Result of one :meth:`CrossingPlanner.update`: new or changed plans and releases.
 
     ``overrun``: set when the update ran over its budget (:class:`Overrun`), else None.
+    ``capped``: vehicles whose slot search reached the update's allowance of checks
+    (``PlannerParams.search_checks``) and that got the safe plan instead, in FCFS order.
     """
 
     t: float
     plans: tuple[Plan, ...]
     released: tuple[str, ...]
     overrun: Overrun | None = None
+    capped: tuple[str, ...] = ()
+
+
+class _CapReachedError(Exception):
+    """A slot search spent its allowance of checks (``PlannerParams.search_checks``).
+
+    ``resume``: where the search stood, ``(index in SLOWDOWN_FACTORS, the candidate
+    arrival [s] it was checking, candidates tried before it at that speed)``; the
+    vehicle's next search starts there (``CrossingPlanner._schedule``).
+    """
+
+    def __init__(self) -> None:
+        super().__init__("slot search over its allowance of checks")
+        self.resume: tuple[int, float, int] = (0, -math.inf, 0)
 
 
 class _Leaders:
@@ -504,6 +529,17 @@ class CrossingPlanner:
         }
         self._plans: dict[str, Plan] = {}
         self._held: set[str] = set()  # vehicles whose plan is the safe plan of an overrun
+        # vehicles the check cap held: consecutive updates whose search it cut, and where
+        # that search stood (_CapReachedError.resume; docs/planner.md, "The slot search's bound")
+        self._capped: dict[str, int] = {}
+        self._resume: dict[str, tuple[int, float, int]] = {}
+        self._checks_left: float = math.inf  # of the running search (_spend)
+        self._checks_spent = 0  # by the running update's searches
+        # per leader's profile and arrival, at the update's time: _leader_stop
+        self._leader_stops: dict[
+            tuple[int, float], tuple[SpeedProfile, np.ndarray, float | None]
+        ] = {}
+        self._leader_stops_t = math.nan
         self._signals: dict[str, SignalTimes] = {}
         self._next_order = 0
         self._policy = make_policy(self.params)
@@ -577,6 +613,8 @@ class CrossingPlanner:
         for vid in released:
             del self._plans[vid]
             self._held.discard(vid)
+            self._capped.pop(vid, None)
+            self._resume.pop(vid, None)
         # reservations: what new and re-planned vehicles are scheduled against (SUMO-driven
         # windows padded by HUMAN_REPLAN_PAD); checks: what open plans are re-checked against
         reservations: list[Slot] = []
@@ -612,6 +650,57 @@ class CrossingPlanner:
         over: float | None = None  # elapsed wall time [s] when the budget ran out
         held: list[str] = []
         kept: list[str] = []
+        # the check cap: ``pool`` checks per update spent across the searches; the vehicle
+        # it has held longest (ties: FCFS) searches with at least C of its own, on from
+        # where its last search stood, so it is planned within a bounded number of
+        # updates, and then the next one (docs/planner.md, "The slot search's bound")
+        cap = self.params.search_checks
+        pool = cap
+        capped: list[str] = []
+        favored = None
+        if cap and self._capped:
+            favored = max(self._capped, key=lambda v: (self._capped[v], -self._plans[v].order, v))
+        self._checks_spent = 0
+
+        def schedule(state: VehicleState, order: int, revision: int) -> Plan:
+            """``_schedule``, or with the cap on the safe plan when the search reaches
+            its allowance (only for a vehicle that can stop before the entry)."""
+            nonlocal pool, scheduled
+            vid = state.vehicle_id
+            allowance: float = math.inf
+            if cap:
+                allowance = max(pool, cap, CANDIDATE_CHECKS) if vid == favored else pool
+            resume = self._resume.get(vid)
+            if allowance <= 0 and resume is not None and vid in self._plans:
+                # held, and nothing left to search with: it keeps its safe plan (as an
+                # already held vehicle does under the update budget)
+                self._capped[vid] += 1
+                capped.append(vid)
+                return self._plans[vid]
+            self._checks_left = allowance
+            before = self._checks_spent
+            try:
+                plan = self._schedule(t, state, smooth[vid], order, revision, reservations, resume)
+            except _CapReachedError as cut:
+                pool = 0
+                hold = self._hold(t, state, smooth[vid], order, revision, reservations)
+                if hold is not None:
+                    self._capped[vid] = self._capped.get(vid, 0) + 1
+                    self._resume[vid] = cut.resume
+                    self._held.add(vid)
+                    capped.append(vid)
+                    return hold
+                # it cannot stop before the entry within a_min: searched to the end (the
+                # search is deterministic, so this is the search the cap cut, whole)
+                self._checks_left = math.inf
+                plan = self._schedule(t, state, smooth[vid], order, revision, reservations, resume)
+            finally:
+                self._checks_left = math.inf
+            pool = max(pool - (self._checks_spent - before), 0)
+            scheduled += 1
+            self._capped.pop(vid, None)
+            self._resume.pop(vid, None)
+            return plan
 
         def out_of_budget() -> bool:
             nonlocal over
@@ -664,11 +753,7 @@ class CrossingPlanner:
                     else:
                         held.append(vid)
                         self._held.add(vid)
-                if hold is None:
-                    plan = self._schedule(t, state, smooth[vid], self._next_order, 0, reservations)
-                    scheduled += 1
-                else:
-                    plan = hold
+                plan = schedule(state, self._next_order, 0) if hold is None else hold
                 self._next_order += 1
                 self._plans[vid] = plan
                 changed.append(plan)
@@ -702,22 +787,23 @@ class CrossingPlanner:
                         changed.append(current)
                         self._held.add(vid)
             elif due:
-                current = self._schedule(
-                    t, states[vid], smooth[vid], plan.order, plan.revision + 1, reservations
-                )
-                scheduled += 1
-                self._held.discard(vid)
-                self._plans[vid] = current
-                changed.append(current)
+                current = schedule(states[vid], plan.order, plan.revision + 1)
+                if vid not in capped:
+                    self._held.discard(vid)
+                if current is not plan:  # a held vehicle may keep its safe plan
+                    self._plans[vid] = current
+                    changed.append(current)
             reservations.append(self._any_slot(current, smooth[vid]))
             checks.append(reservations[-1])
             sources.append((current, current.status == ProfileStatus.HOLD))
         self._verdicts = verdicts  # the pairs of this update: the others cannot recur
-        self.counts = UpdateCounts(counts[0], counts[1], counts[2], scheduled)
+        self.counts = UpdateCounts(counts[0], counts[1], counts[2], scheduled, self._checks_spent)
         overrun = None
         if over is not None:
             overrun = Overrun(over, budget, scheduled, tuple(held), tuple(kept))
-        return PlannerUpdate(t=t, plans=tuple(changed), released=released, overrun=overrun)
+        return PlannerUpdate(
+            t=t, plans=tuple(changed), released=released, overrun=overrun, capped=tuple(capped)
+        )
 
     # -- internals ---------------------------------------------------------------------
 
@@ -1050,13 +1136,39 @@ class CrossingPlanner:
             minimum = self._leader_gap(route, other)
             if minimum is None:
                 continue
-            follow = np.minimum(follow, other.profile.position(ahead) - minimum)
-            times = np.linspace(t, max(other.arrival[0], t + 1.0), 200)
-            positions, speeds, _ = other.profile.evaluate(times)
-            stopped = speeds < 0.5
-            if np.any(stopped):
-                limit = min(limit, float(np.min(positions[stopped])) - minimum)
+            position, first_stop = self._leader_stop(t, ahead, other)
+            follow = np.minimum(follow, position - minimum)
+            if first_stop is not None:
+                limit = min(limit, first_stop - minimum)
         return limit, sorted({float(x) for x in follow if math.isfinite(x)}, reverse=True)
+
+    def _leader_stop(
+        self, t: float, ahead: np.ndarray, other: Slot
+    ) -> tuple[np.ndarray, float | None]:
+        """A leader's positions at ``ahead`` and its first planned stop [m] from ``t`` to its
+        arrival (None if it does not stop), for :meth:`_stop_limit`.
+
+        The same for every vehicle behind it in one update (the leader's profile and arrival
+        are its plan's), so kept per update: every search and safe plan of a queue asked for
+        them again (200 samples per leader, the largest part of a held vehicle's cost).
+        """
+        if self._leader_stops_t != t:
+            self._leader_stops.clear()
+            self._leader_stops_t = t
+        profile = other.profile
+        assert profile is not None
+        key = (id(profile), other.arrival[0])
+        hit = self._leader_stops.get(key)
+        if hit is not None:
+            return hit[1], hit[2]
+        position = profile.position(ahead)
+        times = np.linspace(t, max(other.arrival[0], t + 1.0), 200)
+        positions, speeds, _ = profile.evaluate(times)
+        stopped = speeds < 0.5
+        first_stop = float(np.min(positions[stopped])) if np.any(stopped) else None
+        # the profile is held so that its id is not reused while the entry exists
+        self._leader_stops[key] = (profile, position, first_stop)
+        return position, first_stop
 
     def _schedule(
         self,
@@ -1066,7 +1178,15 @@ class CrossingPlanner:
         order: int,
         revision: int,
         reservations: list[Slot],
+        resume: tuple[int, float, int] | None = None,
     ) -> Plan:
+        """The plan of the earliest feasible slot (best effort if none).
+
+        ``resume``: where a search the check cap cut stood (``_CapReachedError.resume``): the
+        speeds before its index are skipped and, at its speed, the candidates before its
+        arrival, with its count of candidates tried (their verdicts were those of an
+        earlier update; docs/planner.md, "The slot search's bound").
+        """
         route = self.routes[state.movement_id]
         params = self.params
         start = route.entry - params.reference_to_front
@@ -1094,7 +1214,12 @@ class CrossingPlanner:
         stop_limit, follow_limit = self._stop_limit(route, s, reservations, t)
         first = None
         found = None
-        for factor in SLOWDOWN_FACTORS:
+        skip, resume_floor, resume_tried = resume or (0, -math.inf, 0)
+        for index, factor in enumerate(SLOWDOWN_FACTORS):
+            if index < skip:
+                continue
+            if index > skip:
+                resume_floor, resume_tried = -math.inf, 0
             v_try = v_cross if factor == 1.0 else max(factor * v_cross, MIN_CROSSING_SPEED)
             if factor != 1.0 and v_try >= v_cross - 1e-9:
                 continue
@@ -1105,9 +1230,23 @@ class CrossingPlanner:
             )
             if not math.isfinite(earliest_try):
                 continue
-            attempt, candidate = self._search(
-                t, state, s, route, v_try, earliest_try, reservations, stop_limit, follow_limit
-            )
+            try:
+                attempt, candidate = self._search(
+                    t,
+                    state,
+                    s,
+                    route,
+                    v_try,
+                    earliest_try,
+                    reservations,
+                    stop_limit,
+                    follow_limit,
+                    resume_floor,
+                    resume_tried,
+                )
+            except _CapReachedError as cut:
+                cut.resume = (index, *cut.resume[1:])
+                raise
             if first is None:
                 first = (attempt, v_try)
             if candidate is not None:
@@ -1137,17 +1276,21 @@ class CrossingPlanner:
         reservations: list[Slot],
         stop_limit: float,
         follow_limit: Sequence[float] = (),
+        resume_floor: float = -math.inf,
+        resume_tried: int = 0,
     ):
         """Earliest allowed arrival with a feasible, well-spaced approach at ``v_cross``.
 
         Returns ``(first, feasible)``: the first allowed candidate ``(t_a, result)`` (best
         effort) and the first feasible one, or None when none is found within ``max_delay``
-        and ``MAX_RETRIES``.
+        and ``MAX_RETRIES``. ``resume_floor`` / ``resume_tried``: the candidates start
+        there, ``resume_tried`` of the ``MAX_RETRIES`` already spent (a search the check cap
+        cut; :class:`_CapReachedError` carries where it stood).
         """
         params = self.params
         start = route.entry - params.reference_to_front
         lower, intervals = forbidden_arrivals(route, params, v_cross, s, reservations)
-        floor = max(lower, earliest)
+        floor = max(lower, earliest, resume_floor)
         if self._signals:
             # the light's red as forbidden arrivals, over the search's reach
             reach = max(floor, earliest + params.max_delay) + RETRY_STEP * MAX_RETRIES
@@ -1157,26 +1300,31 @@ class CrossingPlanner:
         leaders = _Leaders(self, route, s, reservations, t)
         crossers = _Crossers(self, route, reservations, t)
         forbidden = ForbiddenSet(intervals)  # merged once: every candidate is a bisection
-        for _ in range(MAX_RETRIES):
+        for tried in range(resume_tried, MAX_RETRIES):
             t_a = forbidden.earliest(floor)
             if t_a > earliest + params.max_delay:
                 break
             result = plan_profile(t, s, state.v, t_a, start, v_cross, self.bounds, stop_limit)
             if result.status != ProfileStatus.INFEASIBLE:
-                if self._spacing_ok(
-                    route, s, result.profile, reservations, t, t_a, leaders
-                ) and self._barrier_ok(t, route, t_a, v_cross, result.profile, crossers):
-                    return (first or (t_a, result)), (t_a, result)
-                # it runs into a leader: wait behind the leader's stop, or behind where
-                # the leader is now, instead
-                for limit in waits:
-                    for waiting in stop_and_go_profiles(
-                        t, s, state.v, t_a, start, v_cross, self.bounds, limit
-                    ):
-                        if self._spacing_ok(
-                            route, s, waiting.profile, reservations, t, t_a, leaders
-                        ) and self._barrier_ok(t, route, t_a, v_cross, waiting.profile, crossers):
-                            return (first or (t_a, waiting)), (t_a, waiting)
+                try:
+                    found = self._candidate(
+                        t,
+                        s,
+                        state,
+                        route,
+                        t_a,
+                        v_cross,
+                        result,
+                        reservations,
+                        waits,
+                        leaders,
+                        crossers,
+                    )
+                except _CapReachedError as cut:
+                    cut.resume = (0, t_a, tried)  # this candidate again, from its start
+                    raise
+                if found is not None:
+                    return (first or (t_a, found)), (t_a, found)
             if first is None:
                 first = (t_a, result)
             floor = t_a + RETRY_STEP
@@ -1185,6 +1333,53 @@ class CrossingPlanner:
             t_a = forbidden.earliest(floor)
             first = (t_a, plan_profile(t, s, state.v, t_a, start, v_cross, self.bounds, stop_limit))
         return first, None
+
+    def _candidate(
+        self,
+        t: float,
+        s: float,
+        state: VehicleState,
+        route: MovementRoute,
+        t_a: float,
+        v_cross: float,
+        result,
+        reservations: list[Slot],
+        waits: list[float],
+        leaders: _Leaders,
+        crossers: _Crossers,
+    ):
+        """The first approach to arrival ``t_a`` that passes the spacing and barrier checks:
+        ``result`` (the optimal one), else a stop-and-wait alternative; None if none does."""
+        start = route.entry - self.params.reference_to_front
+        if (
+            self._spend()
+            and self._spacing_ok(route, s, result.profile, reservations, t, t_a, leaders)
+            and self._spend()
+            and self._barrier_ok(t, route, t_a, v_cross, result.profile, crossers)
+        ):
+            return result
+        # it runs into a leader: wait behind the leader's stop, or behind where the leader
+        # is now, instead
+        for limit in waits:
+            for waiting in stop_and_go_profiles(
+                t, s, state.v, t_a, start, v_cross, self.bounds, limit
+            ):
+                if (
+                    self._spend()
+                    and self._spacing_ok(route, s, waiting.profile, reservations, t, t_a, leaders)
+                    and self._spend()
+                    and self._barrier_ok(t, route, t_a, v_cross, waiting.profile, crossers)
+                ):
+                    return waiting
+        return None
+
+    def _spend(self) -> bool:
+        """Count one check of a slot search (True); raise once its allowance is spent."""
+        if self._checks_left <= 0:
+            raise _CapReachedError
+        self._checks_left -= 1
+        self._checks_spent += 1
+        return True
 
     def _crossing_tail(self, route: MovementRoute, t_a: float, v_cross: float):
         """Crossing, exit ramp and tail pieces after the junction entry at ``t_a``."""
