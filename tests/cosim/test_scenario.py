@@ -194,6 +194,9 @@ FOUR_WAY_TUNED = {
     # draws"); four_way_mixed keeps 1.5 s
     "planner.headway_time": (1.5, 1.0),
     "planner.follower_areas": (True, False),
+    # the slot search's check cap, measured on the four_way scenarios only (docs/measured.md,
+    # "The slot search's check cap"); a user's network keeps it off
+    "planner.search_checks": (0, 30),
 }
 
 

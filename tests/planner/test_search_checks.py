@@ -1,0 +1,209 @@
+"""The slot search's check cap (``PlannerParams.search_checks``).
+
+Per update the searches spend at most ``C`` spacing + barrier checks together, plus at
+most ``max(C, CANDIDATE_CHECKS)`` of the vehicle the cap has held longest; a search that
+reaches its allowance stops and its vehicle, if it can stop before the entry within
+``a_min``, gets the safe plan (status ``HOLD``) and resumes its search at the next update
+where it stood. One that cannot stop is searched to the end.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from planner import CrossingPlanner, ProfileStatus, VehicleState
+from planner.errors import ParameterError
+from planner.parameters import PlannerParams
+from planner.scheduler import CANDIDATE_CHECKS, HOLD_MARGIN
+
+DT_S = 0.1  # the planner's step (dt_sumo)
+SAMPLE_S = 0.05  # sampling step of the profile checks
+STOP_TOL_M = 1e-9  # slack on "stops before the entry"
+ACCEL_TOL = 1e-9  # m/s^2, slack on the braking bound
+NEVER_REACHED = 10**9  # a cap no search of these tests comes near
+TINY_CAP = 4  # checks per update: most searches of the queue below reach it
+# one vehicle per approach lane, 60-100 m before the entry at 10-13 m/s: every one can stop
+ARRIVALS = (
+    ("a", "S2C_1>C2W_1", 90.0, 13.0),
+    ("b", "N2C_0>C2S_0", 95.0, 12.0),
+    ("c", "E2C_0>C2N_0", 80.0, 11.0),
+    ("d", "W2C_1>C2N_1", 70.0, 10.0),
+    ("e", "N2C_1>C2E_1", 100.0, 13.0),
+)
+# the long queue: a vehicle every STREAM_GAP_S s on each of these lanes (crossing and
+# turning streams, about 8 600 veh/h in all) for STREAM_S s, then nothing until END_S
+STREAM = (
+    "N2C_0>C2S_0",
+    "E2C_0>C2W_0",
+    "S2C_1>C2W_1",
+    "W2C_1>C2N_1",
+    "W2C_0>C2E_0",
+    "S2C_0>C2N_0",
+)
+STREAM_GAP_S = 2.5
+STREAM_S = 15.0
+END_S = 100.0
+INSERT_S_M = 100.0  # raw arc length of an arrival (131 m before the entry)
+INSERT_ROOM_M = 40.0  # an arrival waits while a vehicle of its lane is closer (it can stop behind)
+RELEASE_M = 20.0  # past the exit: leaves the planner's zone
+
+
+def _planner(shared_planner: CrossingPlanner, cap: int) -> CrossingPlanner:
+    params = dataclasses.replace(shared_planner.params, search_checks=cap)
+    return CrossingPlanner(shared_planner.geometry, params)
+
+
+def _followed(planner: CrossingPlanner, t: float) -> list[VehicleState]:
+    """Every planned vehicle where its plan puts it at ``t`` (perfect tracking), those
+    past the exit by RELEASE_M left out."""
+    states = []
+    for vid, plan in planner.plans.items():
+        s = float(plan.trajectory.arc_length(t))
+        if s > planner.routes[plan.movement_id].exit + RELEASE_M:
+            continue
+        states.append(VehicleState(vid, plan.movement_id, s, float(plan.trajectory.speed(t))))
+    return states
+
+
+def _queue(planner: CrossingPlanner):
+    """The long queue of STREAM, every update's result and counts."""
+    due = [
+        (round(k * STREAM_GAP_S, 6), f"{lane}#{k}", lane)
+        for k in range(int(STREAM_S / STREAM_GAP_S) + 1)
+        for lane in STREAM
+    ]
+    out = []
+    for k in range(round(END_S / DT_S) + 1):
+        t = round(k * DT_S, 6)
+        states = _followed(planner, t)
+        waiting = []
+        for item in due:
+            at, vid, lane = item
+            clear = all(
+                s.movement_id.split(">")[0] != lane.split(">")[0]
+                or s.s > INSERT_S_M + INSERT_ROOM_M
+                for s in states
+            )
+            if at <= t + 1e-9 and clear:
+                states.append(VehicleState(vid, lane, INSERT_S_M, 13.0))
+            else:
+                waiting.append(item)
+        due = waiting
+        update = planner.update(t, states)
+        out.append((t, update, planner.counts, {v: p.status for v, p in planner.plans.items()}))
+    assert not due, "every arrival of the stream joined"
+    return out
+
+
+@pytest.fixture(scope="module")
+def capped_queue(shared_planner):
+    planner = _planner(shared_planner, TINY_CAP)
+    return planner, _queue(planner)
+
+
+@pytest.mark.parametrize("value", [-1, 2.5, True, "10"])
+def test_a_cap_that_is_not_a_count_is_refused_by_name(value):
+    with pytest.raises(ParameterError, match=r"search_checks = .*expected an integer >= 0"):
+        PlannerParams(search_checks=value)
+
+
+def test_a_cap_never_reached_gives_the_same_plans_bit_for_bit(shared_planner):
+    def run(cap: int):
+        planner = _planner(shared_planner, cap)
+        updates = []
+        for k in range(30):
+            t = k * DT_S
+            states = [VehicleState(*a) for a in ARRIVALS] if k == 0 else _followed(planner, t)
+            updates.append((planner.update(t, states), planner.counts.checks))
+        return updates
+
+    free, capped = run(0), run(NEVER_REACHED)
+    assert sum(checks for _, checks in capped) > 0  # the searches were counted
+    for (a, _), (b, _) in zip(free, capped, strict=True):
+        assert b.capped == ()
+        assert [p.vehicle_id for p in a.plans] == [p.vehicle_id for p in b.plans]
+        for pa, pb in zip(a.plans, b.plans, strict=True):
+            assert (pa.arrival_time, pa.revision, pa.status) == (
+                pb.arrival_time,
+                pb.revision,
+                pb.status,
+            )
+            ta, tb = pa.trajectory.to_arrays(), pb.trajectory.to_arrays()
+            for key in ta:
+                assert np.array_equal(ta[key], tb[key]), key
+
+
+def test_every_update_of_a_long_queue_spends_at_most_the_bound(capped_queue):
+    planner, updates = capped_queue
+    bound = TINY_CAP + max(TINY_CAP, CANDIDATE_CHECKS)
+    checks = [counts.checks for _, _, counts, _ in updates]
+    assert max(checks) <= bound
+    assert sum(len(u.capped) for _, u, _, _ in updates) > 0  # the cap did cut searches
+    # and without it the same queue has updates far above the bound
+    free = _queue(_planner(planner, 0))
+    assert max(counts.checks for _, _, counts, _ in free) > 4 * bound
+
+
+def test_no_vehicle_of_a_long_queue_is_held_for_ever(capped_queue):
+    """Every vehicle the cap held gets a plan with a slot later, within a bounded number of
+    updates, and at the end no plan is a safe plan."""
+    planner, updates = capped_queue
+    streak: dict[str, int] = {}
+    longest = 0
+    ever = set()
+    for _, update, _, statuses in updates:
+        for vid in update.capped:
+            streak[vid] = streak.get(vid, 0) + 1
+            ever.add(vid)
+        for vid, status in statuses.items():
+            if status != ProfileStatus.HOLD:
+                longest = max(longest, streak.pop(vid, 0))
+    assert len(ever) > 5
+    assert not streak, f"still held at the end: {sorted(streak)}"
+    assert all(p.status != ProfileStatus.HOLD for p in planner.plans.values())
+    # each held vehicle passes at least one candidate per update it is served first in;
+    # a held vehicle waits at most for the ones held before it (about one per lane)
+    assert longest < 10 * len(STREAM) * 4
+
+
+def test_a_held_vehicle_stops_before_the_entry_within_its_braking_limit(capped_queue):
+    planner, updates = capped_queue
+    a_min = planner.params.a_min
+    checked = 0
+    for t, update, _, _ in updates:
+        for plan in update.plans:
+            if plan.status != ProfileStatus.HOLD:
+                continue
+            assert plan.vehicle_id in update.capped
+            assert plan.occupancies == () and plan.arrival_time == np.inf
+            route = planner.routes[plan.movement_id]
+            stop = route.entry - planner.params.reference_to_front - HOLD_MARGIN
+            times = np.arange(t, t + 60.0, SAMPLE_S)
+            s, v, a = plan.trajectory.profile.evaluate(times)
+            assert np.all(s <= stop + STOP_TOL_M), plan.vehicle_id
+            assert np.all(a >= a_min - ACCEL_TOL), plan.vehicle_id
+            assert np.all(v >= 0.0) and v[-1] == 0.0, plan.vehicle_id
+            checked += 1
+    assert checked > 5
+
+
+def test_a_vehicle_that_cannot_stop_before_the_entry_is_searched_to_the_end(shared_planner):
+    """Cap 1: every search reaches it; "far" can stop and is held, "close" (13 m/s, 20 m
+    to go: 4.2 m/s^2 > |a_min| = 3 to stop) is planned."""
+    planner = _planner(shared_planner, 1)
+    start = planner.routes["E2C_0>C2N_0"].entry - planner.params.reference_to_front
+    update = planner.update(
+        0.0,
+        [
+            VehicleState("close", "E2C_0>C2N_0", start - 20.0, 13.0),
+            VehicleState("far", "S2C_1>C2W_1", 30.0, 13.0),
+        ],
+    )
+    assert update.capped == ("far",)
+    statuses = {p.vehicle_id: p.status for p in update.plans}
+    assert statuses["close"] != ProfileStatus.HOLD
+    assert statuses["far"] == ProfileStatus.HOLD
+    assert planner.counts.checks > 1  # the search of "close" ran past the cap
