@@ -12,7 +12,10 @@ the checks per search, the CPU time per search (mean, p99, max) and per part, an
 part's share of the searches' time; and the share of the updates' time in ``_schedule``.
 The timers add a few microseconds per call: compare parts with each other, not with the
 untimed bench. The load average at the start and the end. ``PLANNER_BENCH_TREE=DIR`` times
-the planner of source tree DIR instead (a baseline).
+the planner of source tree DIR instead (a baseline). ``--set planner.KEY=VALUE`` (repeated)
+overrides the scenario's planner settings, e.g. ``--set planner.search_checks=0`` (the
+check cap off); the spacing + barrier checks per update (``CrossingPlanner.counts``) and
+the vehicles the cap held are printed with the updates.
 """
 
 from __future__ import annotations
@@ -90,7 +93,9 @@ def cost_model(searches: list[dict[str, float]]) -> dict[str, object]:
     return {"r2": r2, "terms": terms}
 
 
-def timed(scenario_name: str, seconds: float, cosim: bool = False) -> dict[str, object]:
+def timed(
+    scenario_name: str, seconds: float, cosim: bool = False, overrides: tuple[str, ...] = ()
+) -> dict[str, object]:
     cls = scheduler.CrossingPlanner
     saved = {
         "update": cls.update,
@@ -105,6 +110,7 @@ def timed(scenario_name: str, seconds: float, cosim: bool = False) -> dict[str, 
     active: list[dict[str, float] | None] = [None]
     update_time = [0.0]
     updates: list[tuple[float, int]] = []  # per update: CPU time [s], searches in it
+    checks: list[tuple[int, int]] = []  # per update: its searches' checks, vehicles capped
 
     def timed_generator(name, fn):
         # a generator: its work is done at each next(), timed one by one
@@ -188,12 +194,16 @@ def timed(scenario_name: str, seconds: float, cosim: bool = False) -> dict[str, 
             return saved["update"](self, *args, **kwargs)
         before = len(searches)
         start = time.process_time()
+        result = None
         try:
-            return saved["update"](self, *args, **kwargs)
+            result = saved["update"](self, *args, **kwargs)
+            return result
         finally:
             spent = time.process_time() - start
             update_time[0] += spent
             updates.append((spent, len(searches) - before))
+            # a baseline tree may have neither
+            checks.append((getattr(self.counts, "checks", 0), len(getattr(result, "capped", ()))))
 
     cls.update, cls._schedule = update, schedule
     cls._spacing_ok = part("_spacing_ok", saved["_spacing_ok"], True)
@@ -204,7 +214,8 @@ def timed(scenario_name: str, seconds: float, cosim: bool = False) -> dict[str, 
         "stop_and_go_profiles", saved["stop_and_go_profiles"]
     )
     try:
-        scenario = load_scenario(scenario_name)
+        pairs = dict(item.split("=", 1) for item in overrides)
+        scenario = load_scenario(scenario_name, pairs)
         p = scenario.planner
         geometry = read_junction(
             scenario.files.net,
@@ -217,7 +228,9 @@ def timed(scenario_name: str, seconds: float, cosim: bool = False) -> dict[str, 
             from cosim.cli.main import main as cosim_main
 
             out_dir = Path(tempfile.mkdtemp(prefix="slotbound_search_"))
-            run = ("run", scenario_name, "--until", f"{seconds:g}", "--quiet", "--no-html")
+            run = ["run", scenario_name, "--until", f"{seconds:g}", "--quiet", "--no-html"]
+            for item in overrides:
+                run += ["--set", item]
             cosim_main([*run, "--out", str(out_dir / "run")])
         else:
             replay(scenario, geometry, seconds)
@@ -267,6 +280,14 @@ def timed(scenario_name: str, seconds: float, cosim: bool = False) -> dict[str, 
             "slow_without_search": int((count[slow] == 0).sum()),
             "slow_n": int(slow.sum()),
         }
+        k = np.array([c[0] for c in checks], dtype=float)
+        out["checks"] = {
+            "per_update": stats(k),
+            "slow_mean": float(k[slow].mean()),
+            "capped": int(sum(c[1] for c in checks)),
+            "updates_capping": int(sum(1 for c in checks if c[1])),
+        }
+    out["overrides"] = list(overrides)
     return out
 
 
@@ -309,6 +330,15 @@ def show(r: dict) -> None:
             f"searches on average (max {u['slow_searches_max']}), {u['slow_without_search']} "
             "none"
         )
+    c = r.get("checks")
+    if c:
+        k = c["per_update"]
+        print(
+            f"  checks per update mean {k['mean']:.2f}, p99 {k['p99']:.0f}, max {k['max']:.0f} "
+            f"(the slow updates' mean {c['slow_mean']:.1f}); the cap held {c['capped']} "
+            f"vehicle-updates in {c['updates_capping']} updates"
+            + (f" ({', '.join(r['overrides'])})" if r.get("overrides") else "")
+        )
 
 
 def side_by_side(args) -> int:
@@ -319,6 +349,8 @@ def side_by_side(args) -> int:
     command += ["--scenario", args.scenario, "--seconds", f"{args.seconds:g}"]
     if args.cosim:
         command.append("--cosim")
+    for item in args.set:
+        command += ["--set", item]
     for _ in range(args.repeat):
         for name, tree in trees.items():
             env = dict(os.environ, PLANNER_BENCH_TREE=tree, PYTHONPATH=tree)
@@ -373,12 +405,22 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--baseline", help="a source tree to time side by side with this one")
     parser.add_argument("--repeat", type=int, default=3, help="with --baseline: runs per tree")
+    parser.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="planner.KEY=VALUE",
+        help="override a planner setting of the scenario (repeatable)",
+    )
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
+    bad = [item for item in args.set if not item.startswith("planner.") or "=" not in item]
+    if bad:
+        parser.error(f"--set {bad[0]!r}: expected planner.KEY=VALUE")
     print(f"load average at start: {os.getloadavg()}", flush=True)
     if args.baseline:
         return side_by_side(args)
-    r = timed(args.scenario, args.seconds, cosim=args.cosim)
+    r = timed(args.scenario, args.seconds, cosim=args.cosim, overrides=tuple(args.set))
     r["driver"] = "cosim run" if args.cosim else "planner-alone replay"
     show(r)
     print(f"load average at end: {os.getloadavg()}")
