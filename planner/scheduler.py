@@ -1321,7 +1321,7 @@ class CrossingPlanner:
                         crossers,
                     )
                 except _CapReachedError as cut:
-                    cut.resume = (0, t_a, tried)  # this candidate again, from its start
+                    cut.resume = (0, float(t_a), tried)  # this candidate again, from its start
                     raise
                 if found is not None:
                     return (first or (t_a, found)), (t_a, found)
@@ -1568,7 +1568,7 @@ class CrossingPlanner:
             order=order,
             revision=revision,
             planned_at=t,
-            arrival_time=t_a,
+            arrival_time=float(t_a),  # a numpy scalar does not encode on the bus
             crossing_speed=v_cross,
             exit_time=t_a + exit_offset,
             earliest_arrival=earliest,

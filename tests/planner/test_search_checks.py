@@ -163,6 +163,9 @@ def test_no_vehicle_of_a_long_queue_is_held_for_ever(capped_queue):
                 longest = max(longest, streak.pop(vid, 0))
     assert len(ever) > 5
     assert not streak, f"still held at the end: {sorted(streak)}"
+    # a resumed search's arrival is a Python float: the bus encodes no numpy scalar (the
+    # first four_way_mixed run with the cap stopped on one)
+    assert all(type(p.arrival_time) is float for _, u, _, _ in updates for p in u.plans)
     assert all(p.status != ProfileStatus.HOLD for p in planner.plans.values())
     # each held vehicle passes at least one candidate per update it is served first in;
     # a held vehicle waits at most for the ones held before it (about one per lane)
