@@ -363,8 +363,10 @@ class PhasePolicy:
         reach = v * v / (2.0 * -params.a_min) + self.margin
         if end - s <= reach:
             return True
-        if plan.arrival_time > t:
-            times = np.arange(t, plan.arrival_time, STOP_SAMPLE)
+        # a safe plan (HOLD: no arrival) is sampled to its stand: it stops before the entry
+        until = min(plan.arrival_time, float(profile.breaks[-1]))
+        if until > t:
+            times = np.arange(t, until, STOP_SAMPLE)
             positions, speeds, _ = profile.evaluate(times)
             stopped = np.flatnonzero(speeds <= STOP_SPEED)
             if stopped.size and positions[stopped[0]] - s <= reach:
