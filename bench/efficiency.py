@@ -10,9 +10,13 @@ under ``CAPACITY_DELAY_S``) and the targets of issue #18 checked.
 
     python bench/efficiency.py [--duration 600] [--seed 42] [--demands 500,1000,2000,3000]
                                [--scenario four_way] [--out DIR] [--from SWEEP_DIR] [--json]
-                               [--plot FILE.png]
+                               [--plot FILE.png] [--jobs N] [--set KEY=VALUE ...]
 
 ``--from SWEEP_DIR`` reads an earlier sweep's ``sweep.json`` instead of running one.
+``--jobs N`` runs the demands as separate ``cosim baseline --demand Q --out DIR/Q``
+processes, at most N at a time, and puts them together with ``cosim baseline DIR
+--rebuild`` (the same folders and figures as one sweep: each demand's runs are
+independent). ``--set`` is passed to every ``cosim baseline`` (a scenario setting).
 ``--plot`` writes the delay-demand figure (``sweep.html``'s) to a PNG file.
 
 With ``--json`` the last line is one JSON object: ``rows`` (per demand: ``controllers``
@@ -205,17 +209,47 @@ def write_plot(sweep: dict, path: Path) -> None:
     path.write_bytes(base64.b64decode(delay_demand_figure(sweep)))
 
 
-def run_sweep(args: argparse.Namespace, out: Path) -> int:
-    """``cosim baseline --demand ...`` in its own process; its exit code."""
+def _baseline_cmd(args: argparse.Namespace, demands: str, out: Path) -> list[str]:
     cmd = [
         sys.executable, "-m", "cosim", "baseline", args.scenario,
-        "--demand", args.demands, "--duration", repr(args.duration), "--seed", str(args.seed),
+        "--demand", demands, "--duration", repr(args.duration), "--seed", str(args.seed),
         "--controllers", args.controllers, "--out", str(out),
     ]  # fmt: skip
-    done = subprocess.run(cmd, cwd=ROOT, check=False)
-    if done.returncode != 0:
-        print(f"efficiency: {' '.join(cmd)} exited {done.returncode}", file=sys.stderr)
-    return done.returncode
+    for item in args.set:
+        cmd += ["--set", item]
+    return cmd
+
+
+def run_sweep(args: argparse.Namespace, out: Path) -> int:
+    """``cosim baseline --demand ...`` in its own process (``--jobs N``: one process per
+    demand, at most N at a time, then ``cosim baseline OUT --rebuild``); its exit code."""
+    if args.jobs <= 1:
+        cmd = _baseline_cmd(args, args.demands, out)
+        done = subprocess.run(cmd, cwd=ROOT, check=False)
+        if done.returncode != 0:
+            print(f"efficiency: {' '.join(cmd)} exited {done.returncode}", file=sys.stderr)
+        return done.returncode
+    demands = [q.strip() for q in args.demands.split(",") if q.strip()]
+    out.mkdir(parents=True, exist_ok=True)
+    pending = [_baseline_cmd(args, q, out / f"{float(q):g}") for q in demands]
+    running: list[tuple[list[str], subprocess.Popen]] = []
+    code = 0
+    while pending or running:
+        while pending and len(running) < args.jobs:
+            cmd = pending.pop(0)
+            running.append((cmd, subprocess.Popen(cmd, cwd=ROOT)))
+        time.sleep(1.0)
+        for item in [r for r in running if r[1].poll() is not None]:
+            running.remove(item)
+            if item[1].returncode != 0:
+                print(
+                    f"efficiency: {' '.join(item[0])} exited {item[1].returncode}", file=sys.stderr
+                )
+                code = code or item[1].returncode
+    if code != 0:
+        return code
+    cmd = [sys.executable, "-m", "cosim", "baseline", str(out), "--rebuild"]
+    return subprocess.run(cmd, cwd=ROOT, check=False, stdout=subprocess.DEVNULL).returncode
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -234,6 +268,16 @@ def main(argv: list[str] | None = None) -> int:
         "DIR --rebuild) instead of running one",
     )
     parser.add_argument("--json", action="store_true", help="last line: one JSON object")
+    parser.add_argument(
+        "--jobs", type=int, default=1, help="demands run side by side (separate processes)"
+    )
+    parser.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="scenario setting passed to every cosim baseline (repeatable)",
+    )
     parser.add_argument(
         "--plot",
         type=Path,

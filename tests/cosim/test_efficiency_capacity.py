@@ -145,3 +145,31 @@ def test_the_limits_read_each_column_and_the_cosim_folders(tmp_path) -> None:
     assert c["filter_infeasible_substeps"] == 7
     assert c["mean_wait_before_insertion_s"] == 25.0 and c["inside_max"] == 5
     assert "guard_held_vehicles" not in a and a["inside_max"] is None
+
+
+@pytest.mark.slow
+def test_jobs_side_by_side_give_the_serial_sweeps_figures(tmp_path, capsys) -> None:
+    """``--jobs 2`` (one ``cosim baseline`` per demand, then ``--rebuild``) against the
+    serial sweep, on SUMO alone (deterministic): the same rows to the digit."""
+    common = ["--demands", "500,1000", "--duration", "60", "--controllers", "actuated", "--json"]
+    results = []
+    for name, extra in (("serial", []), ("jobs", ["--jobs", "2"])):
+        assert efficiency.main([*common, *extra, "--out", str(tmp_path / name)]) == 0
+        results.append(json.loads(capsys.readouterr().out.strip().splitlines()[-1]))
+    serial, jobs = results
+    assert [r["demand_veh_per_hour"] for r in jobs["rows"]] == [500, 1000]
+    assert jobs["rows"] == serial["rows"]
+    assert sorted(p.name for p in (tmp_path / "jobs").iterdir() if p.is_dir()) == ["1000", "500"]
+
+
+def test_a_setting_reaches_every_baseline_command() -> None:
+    args = efficiency.argparse.Namespace(
+        scenario="four_way",
+        duration=60.0,
+        seed=42,
+        controllers="cosim",
+        set=["planner.policy=phase", "planner.headway_time=1.0"],
+    )
+    cmd = efficiency._baseline_cmd(args, "3000", efficiency.Path("/tmp/x"))
+    assert cmd[cmd.index("--demand") + 1] == "3000"
+    assert [cmd[k + 1] for k, c in enumerate(cmd) if c == "--set"] == args.set
