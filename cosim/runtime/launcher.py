@@ -215,7 +215,9 @@ def make_bridge(scenario: Scenario, out_dir: Path) -> SumoBridge:
         scenario.run.seed,
         scenario.automated_types,
         output_files=OUTPUT_FILES,
-        departures=DepartureGuard.from_envelope(routes, out_dir, scenario.envelope),
+        departures=DepartureGuard.from_envelope(
+            routes, out_dir, scenario.envelope, scenario.run.insertion_speed
+        ),
         net=scenario.files.net,
     )
 
