@@ -9,6 +9,7 @@ from __future__ import annotations
 import contextlib
 import math
 import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -141,6 +142,7 @@ class DepartureGuard:
         self._widths: dict[str, float] = {}  # vType id -> width
         self._released: dict[str, tuple[str, ...]] = {}  # vehicle -> entry lanes, once added
         self._waiting_since: dict[str, float] = {}
+        self._capped: dict[str, float] = {}  # vehicle -> its top speed, while capped to insert
 
     @classmethod
     def from_envelope(
@@ -251,6 +253,8 @@ class DepartureGuard:
             self._due.append(self.order[self._next])
             self._next += 1
         if not self._due:  # most steps: nothing due, no call into SUMO
+            if self._capped:
+                self._restore(libsumo.simulation.getPendingVehicles())
             return []
         added: list[str] = []
         blocked: set[str] = set()
@@ -259,6 +263,7 @@ class DepartureGuard:
         # inside its corridor: the lane's vehicle list does not show that vehicle yet.
         # A lane beside it does (two insertions side by side, as SUMO makes them)
         waiting = libsumo.simulation.getPendingVehicles()
+        self._restore(waiting)
         busy = {lane for v in waiting if v in self._released for lane in self._released[v]}
         held = []
         for d in self._due:
@@ -283,11 +288,15 @@ class DepartureGuard:
                 continue
             a = d.attrs
             depart_speed = a.get("departSpeed", "0")
+            cap = None
             if self.insertion_speed == "safe":
-                v_in = min(v for v in speeds if v is not None)
-                with contextlib.suppress(ValueError):  # "max", "desired", ...: v_in
-                    v_in = min(v_in, float(depart_speed))
-                depart_speed = f"{v_in:.3f}"
+                cap = min(v for v in speeds if v is not None)
+                with contextlib.suppress(ValueError):  # "max", "desired", ...: the cap
+                    cap = min(cap, float(depart_speed))
+                # SUMO's own "max" (its drivers' safe speed) under the vehicle's top
+                # speed capped for the insertion: a numeric speed above SUMO's own
+                # safe one would leave the vehicle pending
+                depart_speed = "max"
             libsumo.vehicle.add(
                 d.id,
                 a["route"],
@@ -297,6 +306,9 @@ class DepartureGuard:
                 departPos=a.get("departPos", "base"),
                 departSpeed=depart_speed,
             )
+            if cap is not None:
+                self._capped[d.id] = libsumo.vehicle.getMaxSpeed(d.id)
+                libsumo.vehicle.setMaxSpeed(d.id, cap)
             self._released[d.id] = tuple(lanes)
             busy.update(lanes)
             since = self._waiting_since.pop(d.id, None)
@@ -305,6 +317,13 @@ class DepartureGuard:
             added.append(d.id)
         self._due = held
         return added
+
+    def _restore(self, pending: Sequence[str]) -> None:
+        """Give every vehicle inserted since the last call its own top speed back."""
+        for vid in [v for v in self._capped if v not in pending]:
+            top = self._capped.pop(vid)
+            with contextlib.suppress(libsumo.TraCIException):  # already gone again
+                libsumo.vehicle.setMaxSpeed(vid, top)
 
     def _type_width(self, d: Departure) -> float:
         type_id = d.attrs.get("type", "DEFAULT_VEHTYPE")

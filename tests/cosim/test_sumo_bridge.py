@@ -323,3 +323,82 @@ def test_leaders_are_the_cars_ahead_on_the_route_across_the_junction(tmp_path) -
         assert bridge.leaders(["follow", "lead"], SHORT_REACH_M) == {"follow": "", "lead": ""}
     finally:
         bridge.close()
+
+
+QUEUE_TAIL_ROUTES = """<routes>
+    <vType id="automated" vClass="passenger" length="4.8" width="1.8" minGap="2.5"
+           accel="3.0" decel="6.0" emergencyDecel="9.0" maxSpeed="20.0" sigma="0.0"/>
+    <route id="S_N" edges="S2C C2N"/>
+    <vehicle id="tail" type="automated" route="S_N" depart="0" departLane="1"
+             departPos="{tail}" departSpeed="0"/>
+    <vehicle id="next" type="automated" route="S_N" depart="0.5" departLane="1"
+             departPos="base" departSpeed="max"/>
+</routes>
+"""
+TAIL_FRONT_M = 30.0  # a queue's last vehicle standing 30 m into the lane (front bumper)
+INSERT_STEPS = 30  # 3 s
+SPEED_TOL_MPS = 1e-6
+SUMO_OWN_SHARE = 0.9  # SUMO's own safe speed (its drivers' 6 m/s^2, tau 1 s) is near the cap
+TOP_SPEED_MPS = 20.0  # the vType's maxSpeed, given back after the insertion
+
+
+def _insert_behind_a_standing_tail(tmp_path: Path, insertion_speed: str):
+    """``next`` due 0.5 s in behind ``tail``, kept standing 30 m into the lane; returns
+    ``next``'s first speed in the network (None: never inserted), its top speed at the
+    end and the guard."""
+    import libsumo
+
+    from cosim.sumo.departures import DepartureGuard
+
+    folder = tmp_path / insertion_speed
+    folder.mkdir()
+    (folder / "r.rou.xml").write_text(QUEUE_TAIL_ROUTES.format(tail=TAIL_FRONT_M))
+    cfg = folder / "r.sumocfg"
+    cfg.write_text(
+        f"""<configuration><input><net-file value="{NET}"/>
+        <route-files value="{folder / "r.rou.xml"}"/></input></configuration>"""
+    )
+    guard = DepartureGuard(folder / "r.rou.xml", folder / "out", insertion_speed=insertion_speed)
+    bridge = SumoBridge(
+        cfg, folder / "out", DT_S, 1, ("automated",), output_files=OUTPUT_FILES, departures=guard
+    )
+    bridge.start()
+    speed, top = None, None
+    try:
+        for _ in range(INSERT_STEPS):
+            view = bridge.step()
+            if "tail" in view.vehicles:
+                libsumo.vehicle.setSpeed("tail", 0.0)
+            if "next" in view.vehicles and speed is None:
+                speed = view.vehicles["next"].speed
+        if speed is not None:
+            top = libsumo.vehicle.getMaxSpeed("next")
+    finally:
+        bridge.close()
+    return speed, top, guard
+
+
+def test_the_safe_insertion_speed_adds_a_vehicle_behind_a_standing_queue(tmp_path) -> None:
+    """A queue's last vehicle 30 m into the lane: at the lane's limit a new vehicle could
+    not stop behind it (``"lane"`` holds it), at the speed that can it is added at once."""
+    held_speed, _, held = _insert_behind_a_standing_tail(tmp_path, "lane")
+    assert held_speed is None and "next" not in held.held_s
+    speed, top, guard = _insert_behind_a_standing_tail(tmp_path, "safe")
+    # its front at its length (departPos base), the tail's back 4.8 m behind its front:
+    # v^2 = 2 brake (have - gap - margin), braking at the guard's default 3 m/s^2
+    have = TAIL_FRONT_M - 4.8 - 4.8
+    cap = math.sqrt(2.0 * guard.brake * (have - guard.gap - 1.0))
+    assert speed is not None and SUMO_OWN_SHARE * cap <= speed <= cap + SPEED_TOL_MPS
+    assert top == TOP_SPEED_MPS  # the cap is lifted once it is in
+    assert guard.held_s == {}
+
+
+def test_an_unknown_insertion_speed_is_refused(tmp_path) -> None:
+    from cosim.errors import ScenarioError
+    from cosim.scenario import loader
+    from cosim.sumo.departures import INSERTION_SPEEDS, DepartureGuard
+
+    assert loader.INSERTION_SPEEDS == INSERTION_SPEEDS
+    (tmp_path / "r.rou.xml").write_text(QUEUE_TAIL_ROUTES.format(tail=TAIL_FRONT_M))
+    with pytest.raises(ScenarioError, match="insertion_speed = 'fast'"):
+        DepartureGuard(tmp_path / "r.rou.xml", tmp_path / "out", insertion_speed="fast")
