@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import argparse
 import collections
+import itertools
 import json
 import sys
 import xml.etree.ElementTree as ET
@@ -94,7 +95,7 @@ def lane_service(run: Path) -> dict:
     rows, gaps = {}, collections.defaultdict(list)
     for key in sorted(set(delays) | set(by_lane)):
         second = sorted(e for e in by_lane.get(key, []) if e[0] > end / 2)
-        for (t0, k0), (t1, k1) in zip(second, second[1:]):
+        for (t0, k0), (t1, k1) in itertools.pairwise(second):
             gaps[f"{key[1:]}:{k0}->{k1}"].append(t1 - t0)
         rows[key] = {
             "due": len(delays.get(key, [])),
