@@ -9,7 +9,6 @@ from __future__ import annotations
 import contextlib
 import math
 import xml.etree.ElementTree as ET
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -140,9 +139,9 @@ class DepartureGuard:
         self._parallel: dict[str, list[tuple[str, float, float]]] = {}
         self._lengths: dict[str, float] = {}  # vType id -> length
         self._widths: dict[str, float] = {}  # vType id -> width
+        self._taus: dict[str, float] = {}  # vType id -> tau (reaction time)
         self._released: dict[str, tuple[str, ...]] = {}  # vehicle -> entry lanes, once added
         self._waiting_since: dict[str, float] = {}
-        self._capped: dict[str, float] = {}  # vehicle -> its top speed, while capped to insert
 
     @classmethod
     def from_envelope(
@@ -210,9 +209,10 @@ class DepartureGuard:
             self._parallel[lane] = out
         return self._parallel[lane]
 
-    def _clear(self, lane: str, length: float, width: float) -> float | None:
+    def _clear(self, lane: str, length: float, width: float, tau: float = 1.0) -> float | None:
         """The highest speed [m/s] a vehicle may be added at on ``lane`` (``"lane"``: the
-        lane's limit or nothing), None when the entry is not clear."""
+        lane's limit or nothing), None when the entry is not clear; ``tau``: the
+        vehicle's reaction time [s] (its vType's), counted by ``"safe"``."""
         v_max = libsumo.lane.getMaxSpeed(lane)
         v_in = v_max
         for other, lateral, offset in ((lane, 0.0, None), *self._parallel_lanes(lane)):
@@ -239,7 +239,12 @@ class DepartureGuard:
                 room = have - base - MARGIN_M
                 if room < 0.0:
                     return None
-                v_in = min(v_in, math.sqrt(v * v + 2.0 * self.brake * room))
+                # the largest v_in with v_in tau + v_in^2 / (2 b) <= room + v^2 / (2 b):
+                # stopping behind after a reaction time tau, which also passes SUMO's
+                # own insertion check (Krauss: the same with tau, its decel >= b and its
+                # gap >= room), so SUMO inserts it at once instead of leaving it pending
+                b_tau = self.brake * tau
+                v_in = min(v_in, -b_tau + math.sqrt(b_tau**2 + v * v + 2.0 * self.brake * room))
         return v_in
 
     @property
@@ -253,8 +258,6 @@ class DepartureGuard:
             self._due.append(self.order[self._next])
             self._next += 1
         if not self._due:  # most steps: nothing due, no call into SUMO
-            if self._capped:
-                self._restore(libsumo.simulation.getPendingVehicles())
             return []
         added: list[str] = []
         blocked: set[str] = set()
@@ -263,7 +266,6 @@ class DepartureGuard:
         # inside its corridor: the lane's vehicle list does not show that vehicle yet.
         # A lane beside it does (two insertions side by side, as SUMO makes them)
         waiting = libsumo.simulation.getPendingVehicles()
-        self._restore(waiting)
         busy = {lane for v in waiting if v in self._released for lane in self._released[v]}
         held = []
         for d in self._due:
@@ -279,7 +281,7 @@ class DepartureGuard:
             speeds = (
                 []
                 if blocked.intersection(lanes) or busy.intersection(reach)
-                else [self._clear(lane, length, width) for lane in lanes]
+                else [self._clear(lane, length, width, self._type_tau(d)) for lane in lanes]
             )
             if not speeds or any(v is None for v in speeds):
                 blocked.update(lanes)
@@ -288,15 +290,11 @@ class DepartureGuard:
                 continue
             a = d.attrs
             depart_speed = a.get("departSpeed", "0")
-            cap = None
             if self.insertion_speed == "safe":
-                cap = min(v for v in speeds if v is not None)
-                with contextlib.suppress(ValueError):  # "max", "desired", ...: the cap
-                    cap = min(cap, float(depart_speed))
-                # SUMO's own "max" (its drivers' safe speed) under the vehicle's top
-                # speed capped for the insertion: a numeric speed above SUMO's own
-                # safe one would leave the vehicle pending
-                depart_speed = "max"
+                v_in = min(v for v in speeds if v is not None)
+                with contextlib.suppress(ValueError):  # "max", "desired", ...: v_in
+                    v_in = min(v_in, float(depart_speed))
+                depart_speed = f"{math.floor(v_in * 1000.0) / 1000.0:.3f}"
             libsumo.vehicle.add(
                 d.id,
                 a["route"],
@@ -306,9 +304,6 @@ class DepartureGuard:
                 departPos=a.get("departPos", "base"),
                 departSpeed=depart_speed,
             )
-            if cap is not None:
-                self._capped[d.id] = libsumo.vehicle.getMaxSpeed(d.id)
-                libsumo.vehicle.setMaxSpeed(d.id, cap)
             self._released[d.id] = tuple(lanes)
             busy.update(lanes)
             since = self._waiting_since.pop(d.id, None)
@@ -318,12 +313,14 @@ class DepartureGuard:
         self._due = held
         return added
 
-    def _restore(self, pending: Sequence[str]) -> None:
-        """Give every vehicle inserted since the last call its own top speed back."""
-        for vid in [v for v in self._capped if v not in pending]:
-            top = self._capped.pop(vid)
-            with contextlib.suppress(libsumo.TraCIException):  # already gone again
-                libsumo.vehicle.setMaxSpeed(vid, top)
+    def _type_tau(self, d: Departure) -> float:
+        type_id = d.attrs.get("type", "DEFAULT_VEHTYPE")
+        if type_id not in self._taus:
+            try:
+                self._taus[type_id] = float(libsumo.vehicletype.getTau(type_id))
+            except libsumo.TraCIException:  # a distribution: SUMO's default
+                self._taus[type_id] = 1.0
+        return self._taus[type_id]
 
     def _type_width(self, d: Departure) -> float:
         type_id = d.attrs.get("type", "DEFAULT_VEHTYPE")

@@ -337,15 +337,12 @@ QUEUE_TAIL_ROUTES = """<routes>
 """
 TAIL_FRONT_M = 30.0  # a queue's last vehicle standing 30 m into the lane (front bumper)
 INSERT_STEPS = 30  # 3 s
-SPEED_TOL_MPS = 1e-6
-SUMO_OWN_SHARE = 0.9  # SUMO's own safe speed (its drivers' 6 m/s^2, tau 1 s) is near the cap
-TOP_SPEED_MPS = 20.0  # the vType's maxSpeed, given back after the insertion
+SPEED_TOL_MPS = 1e-3  # the guard asks for the speed rounded down to the mm/s
 
 
 def _insert_behind_a_standing_tail(tmp_path: Path, insertion_speed: str):
     """``next`` due 0.5 s in behind ``tail``, kept standing 30 m into the lane; returns
-    ``next``'s first speed in the network (None: never inserted), its top speed at the
-    end and the guard."""
+    ``next``'s first speed in the network (None: never inserted) and the guard."""
     import libsumo
 
     from cosim.sumo.departures import DepartureGuard
@@ -363,7 +360,7 @@ def _insert_behind_a_standing_tail(tmp_path: Path, insertion_speed: str):
         cfg, folder / "out", DT_S, 1, ("automated",), output_files=OUTPUT_FILES, departures=guard
     )
     bridge.start()
-    speed, top = None, None
+    speed = None
     try:
         for _ in range(INSERT_STEPS):
             view = bridge.step()
@@ -371,25 +368,24 @@ def _insert_behind_a_standing_tail(tmp_path: Path, insertion_speed: str):
                 libsumo.vehicle.setSpeed("tail", 0.0)
             if "next" in view.vehicles and speed is None:
                 speed = view.vehicles["next"].speed
-        if speed is not None:
-            top = libsumo.vehicle.getMaxSpeed("next")
     finally:
         bridge.close()
-    return speed, top, guard
+    return speed, guard
 
 
 def test_the_safe_insertion_speed_adds_a_vehicle_behind_a_standing_queue(tmp_path) -> None:
     """A queue's last vehicle 30 m into the lane: at the lane's limit a new vehicle could
     not stop behind it (``"lane"`` holds it), at the speed that can it is added at once."""
-    held_speed, _, held = _insert_behind_a_standing_tail(tmp_path, "lane")
+    held_speed, held = _insert_behind_a_standing_tail(tmp_path, "lane")
     assert held_speed is None and "next" not in held.held_s
-    speed, top, guard = _insert_behind_a_standing_tail(tmp_path, "safe")
-    # its front at its length (departPos base), the tail's back 4.8 m behind its front:
-    # v^2 = 2 brake (have - gap - margin), braking at the guard's default 3 m/s^2
-    have = TAIL_FRONT_M - 4.8 - 4.8
-    cap = math.sqrt(2.0 * guard.brake * (have - guard.gap - 1.0))
-    assert speed is not None and SUMO_OWN_SHARE * cap <= speed <= cap + SPEED_TOL_MPS
-    assert top == TOP_SPEED_MPS  # the cap is lifted once it is in
+    speed, guard = _insert_behind_a_standing_tail(tmp_path, "safe")
+    # its front at its length (departPos base), the tail's back 4.8 m behind its front;
+    # stopping behind after the vType's tau (SUMO's default 1 s) at the guard's 3 m/s^2:
+    # v tau + v^2 / (2 b) = have - gap - margin
+    room = TAIL_FRONT_M - 4.8 - 4.8 - guard.gap - 1.0
+    b, tau = guard.brake, 1.0
+    expected = -b * tau + math.sqrt((b * tau) ** 2 + 2.0 * b * room)
+    assert speed == pytest.approx(expected, abs=SPEED_TOL_MPS)
     assert guard.held_s == {}
 
 
