@@ -16,6 +16,10 @@ from the four-way routes' approach and exit):
 * ``gaps``: the time between consecutive junction entries from one lane (second half),
   by lane index and the leader's and the follower's kind (``1:T->L``: on a lane 1, a
   left-turner behind a through vehicle): count, mean, median;
+* ``late``: per lane index, of the consecutive entries of the second half, the followers
+  inserted too late to enter within ``LATE_S`` of their leader even at free flow (their
+  insertion + the approach's length / its speed limit after the leader's entry + 2 s): a
+  follower that was there in time waited for the schedule, not for the departure guard;
 * ``guard``: while the departure guard holds a vehicle for a lane, the held
   vehicle-seconds, the vehicles on that lane (mean) and its last vehicle's distance
   from the lane's start (mean; the lane empty counts its length).
@@ -39,6 +43,9 @@ import pyarrow.dataset as ds
 OPPOSITE = {"N": "S", "S": "N", "E": "W", "W": "E"}
 LEFT_OF = {"S": "W", "N": "E", "E": "S", "W": "N"}  # right-hand traffic: S->W turns left
 HOLD_STEP = 0.1  # s: a vehicle inserted later than this after its depart was held
+LATE_S = 2.0  # s: a follower that could not enter this soon after its leader was late
+APPROACH_M = 230.4  # m: the four-way approach edges' length
+V_LIMIT_MPS = 13.89  # m/s: their speed limit
 
 
 def kind(vehicle: str) -> str:
@@ -93,10 +100,17 @@ def lane_service(run: Path) -> dict:
     for vid, tt in entry.items():
         by_lane[lane_of(vid)].append((tt, kind(vid)))
     rows, gaps = {}, collections.defaultdict(list)
+    late: dict[str, list[int]] = collections.defaultdict(lambda: [0, 0])
+    free = APPROACH_M / V_LIMIT_MPS
     for key in sorted(set(delays) | set(by_lane)):
         second = sorted(e for e in by_lane.get(key, []) if e[0] > end / 2)
         for (t0, k0), (t1, k1) in itertools.pairwise(second):
             gaps[f"{key[1:]}:{k0}->{k1}"].append(t1 - t0)
+        ids_second = sorted((tt, vid) for vid, tt in entry.items() if lane_of(vid) == key)
+        ids_second = [x for x in ids_second if x[0] > end / 2]
+        for (t0, _), (_, follower) in itertools.pairwise(ids_second):
+            late[key[1:]][1] += 1
+            late[key[1:]][0] += inserted[follower] + free > t0 + LATE_S
         rows[key] = {
             "due": len(delays.get(key, [])),
             "mean_total_delay_s": float(np.mean(delays[key])) if delays.get(key) else None,
@@ -138,6 +152,7 @@ def lane_service(run: Path) -> dict:
             k: {"n": len(v), "mean_s": float(np.mean(v)), "median_s": float(np.median(v))}
             for k, v in sorted(gaps.items())
         },
+        "late": {k: {"late": v[0], "followers": v[1]} for k, v in sorted(late.items())},
         "guard": guard,
     }
 
@@ -160,6 +175,12 @@ def main(argv: list[str] | None = None) -> int:
                 f"{g['held_vehicle_s']:6.0f} veh s, lane then holds "
                 f"{g['vehicles_on_lane_while_holding'] or 0:.1f} vehicles, its last "
                 f"{g['tail_from_start_while_holding_m'] or 0:.0f} m from the start",
+                file=sys.stderr,
+            )
+        for k, v in r["late"].items():
+            print(
+                f"  lane {k}: {v['late']} of {v['followers']} followers inserted too late to "
+                f"enter within {LATE_S:g} s of their leader",
                 file=sys.stderr,
             )
         for k, v in r["gaps"].items():
