@@ -61,9 +61,10 @@ class DepartureGuard:
 
     With ``insertion_speed = "safe"`` the speed a vehicle is added at is not the lane's
     limit but the highest speed up to it from which it can stop behind every vehicle the
-    checks above look at, braking at ``brake`` with the same gap, offset and margin (what
-    SUMO's own ``departSpeed="max"`` does with its drivers' deceleration): a vehicle is held
-    only while not even a standing start leaves the gap. A queue that reaches back to the
+    checks above look at, after its vType's reaction time ``tau`` and braking at ``brake``,
+    with the same gap, offset and margin (what SUMO's own ``departSpeed="max"`` does with
+    its drivers' deceleration): a vehicle is held only while not even a standing start
+    leaves the gap. A queue that reaches back to the
     lane's start then takes the next vehicle at a crawl, as SUMO inserts into a signal's
     queue, instead of holding it outside until the last vehicle in has driven about 40 m
     on (docs/efficiency.md, "The departure guard paces the left-turn lanes").
