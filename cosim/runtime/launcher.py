@@ -13,6 +13,7 @@ The run folder's layout is :mod:`cosim.report.run_folder`'s.
 from __future__ import annotations
 
 import datetime as dt
+import gc
 import json
 import logging
 import signal
@@ -215,9 +216,7 @@ def make_bridge(scenario: Scenario, out_dir: Path) -> SumoBridge:
         scenario.run.seed,
         scenario.automated_types,
         output_files=OUTPUT_FILES,
-        departures=DepartureGuard.from_envelope(
-            routes, out_dir, scenario.envelope, scenario.run.insertion_speed
-        ),
+        departures=DepartureGuard.from_envelope(routes, out_dir, scenario.envelope),
         net=scenario.files.net,
     )
 
@@ -312,6 +311,12 @@ def step_until(
     """Step the sim ``steps`` times; True if SIGINT broke the loop off first (or the
     watchdog found a deadlock: ``watchdog.fired``)."""
     stop = _StopOnSigint()
+    # what exists before the first step (the network, the scenario's tables, the loaded
+    # kernels: about 10^5 objects) lives the whole run: frozen, the collector's full
+    # passes during the loop skip it (each pass over it took about 70 ms of one step,
+    # measured in a four_way_dense run; docs/measured.md, marg20). Collection does not
+    # change any result, only when memory is reclaimed.
+    gc.freeze()
     try:
         with stop:
             for _ in range(steps):
@@ -327,6 +332,8 @@ def step_until(
             "interrupted at t = %.1f s; the record and report are partial", sim.step_index * sim.dt
         )
         return True
+    finally:
+        gc.unfreeze()
     return False
 
 

@@ -74,7 +74,6 @@ SCENARIO_FILE = "scenario.toml"
 RATIO_TOL = 1e-9  # relative tolerance of the integer check on dt_sumo / dt_ctrl
 STEP_TOL_S = 1e-9  # |run.dt_sumo - sumocfg step-length| accepted as equal [s]
 MAX_SEED = 2**31 - 1  # SUMO's --seed is a C int
-INSERTION_SPEEDS = ("lane", "safe")  # run.insertion_speed: cosim.sumo.departures' own
 DEFAULTS_FILE = "defaults.toml"  # package data of cosim.scenario
 # junction types the planner can take over (docs/your_network.md); traffic lights are
 # switched off for the run (control_zone.traffic_light = "off") or obeyed ("obey")
@@ -142,12 +141,6 @@ class RunSettings:
         Simulated seconds [s] without a vehicle leaving the network while some vehicle
         stands still, after which the run ends as a deadlock (:mod:`cosim.runtime.watchdog`);
         0 disables the watchdog.
-    insertion_speed : str
-        Speed the sim's departure guard adds a vehicle at (:class:`cosim.sumo.departures.
-        DepartureGuard`): ``"lane"``, the route file's once a vehicle at the lane's limit
-        could stop behind the vehicles ahead (the default); ``"safe"``, the highest speed
-        up to the lane's limit that can stop behind them, so a queue reaching back to
-        the lane's start takes vehicles at a crawl instead of holding them outside.
     """
 
     duration: float
@@ -155,7 +148,6 @@ class RunSettings:
     dt_ctrl: float
     seed: int
     deadlock_timeout: float = 60.0
-    insertion_speed: str = "lane"
 
     def __post_init__(self) -> None:
         for name in ("duration", "dt_sumo", "dt_ctrl"):
@@ -173,11 +165,6 @@ class RunSettings:
             raise ScenarioError(
                 f"RunSettings.deadlock_timeout = {timeout!r}: expected a number >= 0 [s] "
                 "(0: no watchdog)"
-            )
-        if self.insertion_speed not in INSERTION_SPEEDS:
-            raise ScenarioError(
-                f"RunSettings.insertion_speed = {self.insertion_speed!r}: expected one of "
-                f"{', '.join(map(repr, INSERTION_SPEEDS))}"
             )
         ratio = self.dt_sumo / self.dt_ctrl
         if round(ratio) < 1 or abs(ratio - round(ratio)) > RATIO_TOL * ratio:

@@ -6,7 +6,6 @@ lane and the lanes beside it are clear (docs/cosim.md, "Departures").
 
 from __future__ import annotations
 
-import contextlib
 import math
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
@@ -18,7 +17,6 @@ from cosim.errors import ScenarioError
 from cosim.safety.envelope import SafetyEnvelope
 
 MARGIN_M = 1.0  # added to every required distance
-INSERTION_SPEEDS = ("lane", "safe")  # DepartureGuard.insertion_speed
 
 
 @dataclass
@@ -59,16 +57,6 @@ class DepartureGuard:
       departure (SUMO inserts side by side on an ordinary road, footprints 1.4 m apart on
       3.2 m lanes).
 
-    With ``insertion_speed = "safe"`` the speed a vehicle is added at is not the lane's
-    limit but the highest speed up to it from which it can stop behind every vehicle the
-    checks above look at, after its vType's reaction time ``tau`` and braking at ``brake``,
-    with the same gap, offset and margin (what SUMO's own ``departSpeed="max"`` does with
-    its drivers' deceleration): a vehicle is held only while not even a standing start
-    leaves the gap. A queue that reaches back to the
-    lane's start then takes the next vehicle at a crawl, as SUMO inserts into a signal's
-    queue, instead of holding it outside until the last vehicle in has driven about 40 m
-    on (docs/efficiency.md, "The departure guard paces the left-turn lanes").
-
     A held vehicle waits outside the network, as it would upstream; vehicles of one lane
     keep their order (a held one holds the ones behind it on that lane). Every hold is
     counted (:attr:`DepartureGuard.held_s`) for the report; SUMO's ``tripinfo``
@@ -91,13 +79,8 @@ class DepartureGuard:
         planner.lateral_margin``, the one its parallel-lane offsets use.
     clearance : float
         The relation rule's footprint gap beside (``[safety].lateral_clearance``).
-    insertion_speed : str
-        ``"lane"``: added at the route file's ``departSpeed`` once a vehicle at the lane's
-        limit could stop behind (the default); ``"safe"``: added at the highest speed up
-        to the lane's limit (and the file's speed, if a number) that can stop behind
-        (``run.insertion_speed``).
 
-    :meth:`from_envelope` takes the first four from the scenario's safety envelope.
+    :meth:`from_envelope` takes the four from the scenario's safety envelope.
     """
 
     routes: Path
@@ -106,16 +89,10 @@ class DepartureGuard:
     gap: float = 2.5
     spacing: float = 5.5
     clearance: float = 0.5
-    insertion_speed: str = "lane"
     order: list[Departure] = field(default_factory=list)  # every departure, by depart time
     held_s: dict[str, float] = field(default_factory=dict)  # vehicle -> seconds held
 
     def __post_init__(self) -> None:
-        if self.insertion_speed not in INSERTION_SPEEDS:
-            raise ScenarioError(
-                f"run.insertion_speed = {self.insertion_speed!r}: expected one of "
-                f"{', '.join(map(repr, INSERTION_SPEEDS))}"
-            )
         tree = ET.parse(self.routes)
         root = tree.getroot()
         self._route_edges = {
@@ -140,14 +117,11 @@ class DepartureGuard:
         self._parallel: dict[str, list[tuple[str, float, float]]] = {}
         self._lengths: dict[str, float] = {}  # vType id -> length
         self._widths: dict[str, float] = {}  # vType id -> width
-        self._taus: dict[str, float] = {}  # vType id -> tau (reaction time)
         self._released: dict[str, tuple[str, ...]] = {}  # vehicle -> entry lanes, once added
         self._waiting_since: dict[str, float] = {}
 
     @classmethod
-    def from_envelope(
-        cls, routes: Path, out_dir: Path, envelope: SafetyEnvelope, insertion_speed: str = "lane"
-    ) -> DepartureGuard:
+    def from_envelope(cls, routes: Path, out_dir: Path, envelope: SafetyEnvelope) -> DepartureGuard:
         """The guard of a scenario: brake, gap and spacing from its safety envelope."""
         return cls(
             routes,
@@ -156,7 +130,6 @@ class DepartureGuard:
             gap=envelope.standstill_gap,
             spacing=envelope.conflict_distance,
             clearance=envelope.lateral_clearance,
-            insertion_speed=insertion_speed,
         )
 
     def corridor(self, width_a: float, width_b: float) -> float:
@@ -210,12 +183,8 @@ class DepartureGuard:
             self._parallel[lane] = out
         return self._parallel[lane]
 
-    def _clear(self, lane: str, length: float, width: float, tau: float = 1.0) -> float | None:
-        """The highest speed [m/s] a vehicle may be added at on ``lane`` (``"lane"``: the
-        lane's limit or nothing), None when the entry is not clear; ``tau``: the
-        vehicle's reaction time [s] (its vType's), counted by ``"safe"``."""
-        v_max = libsumo.lane.getMaxSpeed(lane)
-        v_in = v_max
+    def _clear(self, lane: str, length: float, width: float) -> bool:
+        v_in = libsumo.lane.getMaxSpeed(lane)
         for other, lateral, offset in ((lane, 0.0, None), *self._parallel_lanes(lane)):
             for vid in libsumo.lane.getLastStepVehicleIDs(other):
                 if offset is not None and lateral >= self.corridor(
@@ -224,29 +193,16 @@ class DepartureGuard:
                     continue  # beside each other: the rule's lateral gap holds abreast
                 front = libsumo.vehicle.getLanePosition(vid)
                 v = libsumo.vehicle.getSpeed(vid)
-                # stopping from v_in behind a leader braking from v at the same rate
-                # takes (v_in^2 - v^2) / (2 brake) more than the leader's own stop
-                brake = max(0.0, v_max**2 - v**2) / (2.0 * self.brake)
+                brake = max(0.0, v_in**2 - v**2) / (2.0 * self.brake)
                 if offset is None:  # same lane: its back against the new vehicle's front
                     have = front - libsumo.vehicle.getLength(vid) - length
-                    base = self.gap
+                    need = self.gap + brake + MARGIN_M
                 else:  # parallel lane: centre against centre, along the lanes
                     have = (front - 0.5 * libsumo.vehicle.getLength(vid)) - 0.5 * length
-                    base = offset
-                if self.insertion_speed == "lane":
-                    if have < base + brake + MARGIN_M:
-                        return None
-                    continue
-                room = have - base - MARGIN_M
-                if room < 0.0:
-                    return None
-                # the largest v_in with v_in tau + v_in^2 / (2 b) <= room + v^2 / (2 b):
-                # stopping behind after a reaction time tau, which also passes SUMO's
-                # own insertion check (Krauss: the same with tau, its decel >= b and its
-                # gap >= room), so SUMO inserts it at once instead of leaving it pending
-                b_tau = self.brake * tau
-                v_in = min(v_in, -b_tau + math.sqrt(b_tau**2 + v * v + 2.0 * self.brake * room))
-        return v_in
+                    need = offset + brake + MARGIN_M
+                if have < need:
+                    return False
+        return True
 
     @property
     def pending(self) -> list[Departure]:
@@ -279,23 +235,16 @@ class DepartureGuard:
                 for other, lateral, _ in self._parallel_lanes(lane)
                 if lateral < self.corridor(width, width)
             }
-            speeds = (
-                []
-                if blocked.intersection(lanes) or busy.intersection(reach)
-                else [self._clear(lane, length, width, self._type_tau(d)) for lane in lanes]
-            )
-            if not speeds or any(v is None for v in speeds):
+            if (
+                blocked.intersection(lanes)
+                or busy.intersection(reach)
+                or not all(self._clear(lane, length, width) for lane in lanes)
+            ):
                 blocked.update(lanes)
                 self._waiting_since.setdefault(d.id, d.depart)
                 held.append(d)
                 continue
             a = d.attrs
-            depart_speed = a.get("departSpeed", "0")
-            if self.insertion_speed == "safe":
-                v_in = min(v for v in speeds if v is not None)
-                with contextlib.suppress(ValueError):  # "max", "desired", ...: v_in
-                    v_in = min(v_in, float(depart_speed))
-                depart_speed = f"{math.floor(v_in * 1000.0) / 1000.0:.3f}"
             libsumo.vehicle.add(
                 d.id,
                 a["route"],
@@ -303,7 +252,7 @@ class DepartureGuard:
                 depart="now",
                 departLane=a.get("departLane", "first"),
                 departPos=a.get("departPos", "base"),
-                departSpeed=depart_speed,
+                departSpeed=a.get("departSpeed", "0"),
             )
             self._released[d.id] = tuple(lanes)
             busy.update(lanes)
@@ -313,15 +262,6 @@ class DepartureGuard:
             added.append(d.id)
         self._due = held
         return added
-
-    def _type_tau(self, d: Departure) -> float:
-        type_id = d.attrs.get("type", "DEFAULT_VEHTYPE")
-        if type_id not in self._taus:
-            try:
-                self._taus[type_id] = float(libsumo.vehicletype.getTau(type_id))
-            except libsumo.TraCIException:  # a distribution: SUMO's default
-                self._taus[type_id] = 1.0
-        return self._taus[type_id]
 
     def _type_width(self, d: Departure) -> float:
         type_id = d.attrs.get("type", "DEFAULT_VEHTYPE")
