@@ -13,7 +13,6 @@ The run folder's layout is :mod:`cosim.report.run_folder`'s.
 from __future__ import annotations
 
 import datetime as dt
-import gc
 import json
 import logging
 import signal
@@ -311,12 +310,6 @@ def step_until(
     """Step the sim ``steps`` times; True if SIGINT broke the loop off first (or the
     watchdog found a deadlock: ``watchdog.fired``)."""
     stop = _StopOnSigint()
-    # what exists before the first step (the network, the scenario's tables, the loaded
-    # kernels: about 10^5 objects) lives the whole run: frozen, the collector's full
-    # passes during the loop skip it (each pass over it took about 70 ms of one step,
-    # measured in a four_way_dense run; docs/measured.md, marg20). Collection does not
-    # change any result, only when memory is reclaimed.
-    gc.freeze()
     try:
         with stop:
             for _ in range(steps):
@@ -332,8 +325,6 @@ def step_until(
             "interrupted at t = %.1f s; the record and report are partial", sim.step_index * sim.dt
         )
         return True
-    finally:
-        gc.unfreeze()
     return False
 
 
