@@ -18,6 +18,7 @@ from planner import CrossingPlanner, ProfileStatus, VehicleState
 from planner.errors import ParameterError
 from planner.parameters import PlannerParams
 from planner.scheduler import CANDIDATE_CHECKS, HOLD_MARGIN
+from tests.planner.plans_testlib import assert_same_plans
 
 DT_S = 0.1  # the planner's step (dt_sumo)
 SAMPLE_S = 0.05  # sampling step of the profile checks
@@ -122,18 +123,8 @@ def test_a_cap_never_reached_gives_the_same_plans_bit_for_bit(shared_planner):
 
     free, capped = run(0), run(NEVER_REACHED)
     assert sum(checks for _, checks in capped) > 0  # the searches were counted
-    for (a, _), (b, _) in zip(free, capped, strict=True):
-        assert b.capped == ()
-        assert [p.vehicle_id for p in a.plans] == [p.vehicle_id for p in b.plans]
-        for pa, pb in zip(a.plans, b.plans, strict=True):
-            assert (pa.arrival_time, pa.revision, pa.status) == (
-                pb.arrival_time,
-                pb.revision,
-                pb.status,
-            )
-            ta, tb = pa.trajectory.to_arrays(), pb.trajectory.to_arrays()
-            for key in ta:
-                assert np.array_equal(ta[key], tb[key]), key
+    assert all(b.capped == () for b, _ in capped)
+    assert_same_plans([a for a, _ in free], [b for b, _ in capped])
 
 
 def test_every_update_of_a_long_queue_spends_at_most_the_bound(capped_queue):

@@ -15,6 +15,7 @@ import pytest
 
 from planner import CrossingPlanner, ProfileStatus, VehicleState
 from planner.scheduler import HOLD_MARGIN
+from tests.planner.plans_testlib import assert_same_plans
 
 TINY_BUDGET_S = 1e-12  # any update that plans one vehicle is past it
 GENEROUS_BUDGET_S = 1e3  # no update of these tests comes near it
@@ -98,17 +99,7 @@ def test_a_generous_budget_gives_the_same_plans_bit_for_bit(shared_planner):
     free = _run(_planner(shared_planner, 0.0), 30)
     budgeted = _run(_planner(shared_planner, GENEROUS_BUDGET_S), 30)
     assert all(u.overrun is None for u in budgeted)
-    for a, b in zip(free, budgeted, strict=True):
-        assert [p.vehicle_id for p in a.plans] == [p.vehicle_id for p in b.plans]
-        for pa, pb in zip(a.plans, b.plans, strict=True):
-            assert (pa.arrival_time, pa.revision, pa.status) == (
-                pb.arrival_time,
-                pb.revision,
-                pb.status,
-            )
-            ta, tb = pa.trajectory.to_arrays(), pb.trajectory.to_arrays()
-            for key in ta:
-                assert np.array_equal(ta[key], tb[key]), key
+    assert_same_plans(free, budgeted)
 
 
 def test_the_budget_is_measured_on_the_clock_between_vehicles(shared_planner):
