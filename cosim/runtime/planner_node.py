@@ -155,7 +155,7 @@ class PlannerNode:
             if update.overrun is not None:
                 self._overrun(world, junction, update.overrun)
             for plan in update.plans:
-                self._publish(world, plan, junction, entering)
+                self._publish(world, plan, junction, entering, plan.vehicle_id in update.capped)
         return {
             vid: self._base.get(vid, 0) + p.revision
             for planner in self.planners.values()
@@ -203,7 +203,12 @@ class PlannerNode:
         return VehicleState(state.vehicle_id, state.movement_id, s_raw, v)
 
     def _publish(
-        self, world: msg.World, plan: Plan, junction: str, entering: dict[str, Previous]
+        self,
+        world: msg.World,
+        plan: Plan,
+        junction: str,
+        entering: dict[str, Previous],
+        capped: bool = False,
     ) -> None:
         vid = plan.vehicle_id
         revision = self._base.get(vid, 0) + plan.revision
@@ -220,7 +225,8 @@ class PlannerNode:
                 world.t,
                 vid,
                 "plan",
-                f"revision {plan.revision} hold: stop before the entry (update over budget)",
+                f"revision {plan.revision} hold: stop before the entry "
+                f"({'slot search over its check cap' if capped else 'update over budget'})",
             )
         elif self.on_event is not None:
             self.on_event(

@@ -57,3 +57,27 @@ def test_an_update_over_its_budget_is_recorded_and_holds_vehicles_before_the_ent
             if r["id"] == vid and holds[0] <= r["t"] < released[0] and r["lane"].startswith(":")
         ]  # fmt: skip
         assert not inside, (vid, inside[:3])
+
+
+TINY_CAP_CHECKS = 1
+
+
+def test_a_hold_of_the_check_cap_names_the_cap_not_the_budget(tmp_path: Path) -> None:
+    """The same junction with ``planner.search_checks = 1``: the safe plans the cap makes
+    are recorded as the cap's (the planner node named the update budget for every safe
+    plan, cap's included, until 2026-12-21)."""
+    folder = netlib.four_way(tmp_path / "x", "priority")
+    out = tmp_path / "run"
+    code = main(
+        ["run", str(folder), "--until", f"{RUN_S:g}", "--out", str(out), "--quiet",
+         "--set", f"planner.search_checks={TINY_CAP_CHECKS}"]
+    )  # fmt: skip
+    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    assert code == EXIT_OK and report["pass"], report["reasons"]
+    holds = [
+        e["detail"]
+        for e in read_table(out, "events").to_pylist()
+        if e["kind"] == "plan" and "hold" in e["detail"]
+    ]
+    assert holds, "the cap held no vehicle"
+    assert all("check cap" in d and "budget" not in d for d in holds), holds
