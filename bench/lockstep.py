@@ -34,7 +34,8 @@ The floor is a raw Zenoh round trip measured after the runs: this script's sessi
 (listening on loopback TCP, as the sim does) puts a payload of the world's size, and
 one or more pong processes (sessions of their own, connected to it, as fleets are)
 each answer with a payload of a done's size from their subscriber callback; the
-putting thread waits on an event the reply callback sets (as the sim's inbox does).
+putting thread waits on an event the reply callback sets (the sim itself has waited in
+a Zenoh FIFO channel since 2026-12-21; the floor's wait was kept as it was defined).
 Sizes are those of the median step of the embedded run (its World and FleetDone
 encoded from its record). Printed: messaging, the raw round trip with as many pongs as
 fleets, and their ratio.
