@@ -79,28 +79,40 @@ def _tools() -> str:
     from cosim.sumo.demand import duarouter_binary
 
     spec = importlib.util.find_spec("sumolib")  # its files: only cosim/sumo imports it
-    sumolib = "none" if spec is None or spec.origin is None else _stamp(Path(spec.origin))
+    sumolib = "none" if spec is None or spec.origin is None else stamp(Path(spec.origin))
 
     try:
-        duarouter = _stamp(duarouter_binary())
+        duarouter = stamp(duarouter_binary())
     except (OSError, ValueError) as exc:  # no duarouter: the check itself reports it
         duarouter = f"none: {exc}"
     return f"{sys.version} numpy {numpy.__version__} sumolib {sumolib} duarouter {duarouter}"
 
 
-def _stamp(path: Path) -> str:
+def stamp(path: Path) -> str:
+    """A file named by its path, size and modification time (a tool outside this tree)."""
     stat = path.stat()
     return f"{path} {stat.st_size} {stat.st_mtime_ns}"
 
 
+class KeyHash:
+    """SHA-256 over labelled parts, each ``"<label> <length>\\n"`` then its bytes (so no
+    two sequences of parts hash alike); the key of this cache and of the set-up cache."""
+
+    def __init__(self) -> None:
+        self._h = hashlib.sha256()
+
+    def part(self, label: str, data: bytes) -> None:
+        self._h.update(f"{label} {len(data)}\n".encode())
+        self._h.update(data)
+
+    def hexdigest(self) -> str:
+        return self._h.hexdigest()
+
+
 def cache_key(scenario: Scenario) -> str:
     """SHA-256 (hex) of the preflight's inputs (module docstring)."""
-    h = hashlib.sha256()
-
-    def part(label: str, data: bytes) -> None:
-        h.update(f"{label} {len(data)}\n".encode())
-        h.update(data)
-
+    h = KeyHash()
+    part = h.part
     part("format", str(FORMAT).encode())
     part("scenario", repr(scenario).encode())
     files = scenario.files

@@ -42,7 +42,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from cosim.cli.preflight_cache import ROOT
+from cosim.cli.preflight_cache import ROOT, KeyHash, stamp
 from cosim.safety.lanes import LaneRelations
 from cosim.scenario.loader import Scenario
 from planner.geometry import JunctionGeometry
@@ -104,22 +104,14 @@ def _tools() -> str:
     import numpy
 
     spec = importlib.util.find_spec("sumolib")  # found, not imported: a hit never parses
-    if spec is None or spec.origin is None:
-        sumolib = "none"
-    else:
-        stat = Path(spec.origin).stat()
-        sumolib = f"{spec.origin} {stat.st_size} {stat.st_mtime_ns}"
+    sumolib = "none" if spec is None or spec.origin is None else stamp(Path(spec.origin))
     return f"{sys.version} numpy {numpy.__version__} sumolib {sumolib}"
 
 
 def cache_key(scenario: Scenario) -> str:
     """SHA-256 (hex) of the set-up's inputs (module docstring)."""
-    h = hashlib.sha256()
-
-    def part(label: str, data: bytes) -> None:
-        h.update(f"{label} {len(data)}\n".encode())
-        h.update(data)
-
+    h = KeyHash()
+    part = h.part
     part("format", str(FORMAT).encode())
     part("net", Path(scenario.files.net).read_bytes())
     part("junctions", repr(tuple(scenario.control_zone.ids)).encode())
