@@ -312,10 +312,9 @@ def step_until(
     watchdog found a deadlock: ``watchdog.fired``)."""
     stop = _StopOnSigint()
     # what exists before the first step (the network, the scenario's tables, the loaded
-    # kernels: about 10^5 objects) lives the whole run: frozen, the collector's full
-    # passes during the loop skip it (each pass over it took about 70 ms of one step,
-    # measured in a four_way_dense run; docs/measured.md, marg20). Collection does not
-    # change any result, only when memory is reclaimed.
+    # kernels) lives the whole run: frozen, the collector's full passes during the loop
+    # skip it (their cost: docs/measured.md, marg20). Collection does not change any
+    # result, only when memory is reclaimed.
     gc.freeze()
     try:
         with stop:
