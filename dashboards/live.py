@@ -8,6 +8,12 @@ wall second, not two per SUMO step), the plans and the end. Zenoh callbacks
 only append the payload to an inbox; one worker thread decodes and validates
 with the run's own message schema (:mod:`cosim.bus.messages`) and feeds the board.
 A message that does not decode is counted (``Board.rejected``) and dropped.
+
+The end is one put: one the sim makes before it knows the dashboard's subscriber (a
+dashboard that joins as the run ends) reaches nobody. The board also follows the sim's
+liveliness token: the sim gone, or not there when the source starts, without a
+:class:`~cosim.bus.messages.RunEnd` received, ends the board with :data:`SIM_GONE`
+(a RunEnd that arrives later replaces it; the token's return takes it back).
 """
 
 from __future__ import annotations
@@ -25,6 +31,8 @@ from cosim.errors import CosimError
 from dashboards.model import Board, Source, sample_path
 
 log = logging.getLogger(__name__)
+
+SIM_GONE = "the sim left (its end did not reach the dashboard)"
 
 
 class RunNotFoundError(CosimError, RuntimeError):
@@ -53,7 +61,8 @@ def fetch_config(bus: Bus, keys: Keys, wait_s: float) -> dict:
 
 
 class LiveSource(Source):
-    """Subscribes to ``keys``'s watch, plans and end; feeds ``board``.
+    """Subscribes to ``keys``'s watch, plans and end, and follows the sim's token; feeds
+    ``board``.
 
     The run's per-step keys (``world``, ``fleet/*/done``) are not subscribed to:
     a subscriber in another process costs the run two messages per SUMO step. The
@@ -72,14 +81,30 @@ class LiveSource(Source):
         self.inbox = Inbox()
         for key in (keys.watch, keys.all_plans, keys.end):
             bus.subscribe(key, self.inbox)
+        self.sim = bus.watch_liveliness(keys.alive("sim"))  # history: reported if alive now
+        self.end_received = False
         self._init_thread()
 
     def _loop(self) -> None:
+        if not self.bus.alive(self.keys.alive("sim")):  # the run gone before we looked
+            self.on_sim(False)
         while not self._stop.is_set():
             first = self.inbox.get(timeout=self.period)
             batch = ([first] if first is not None else []) + self.inbox.drain()
             for key, payload in batch:
                 self.handle(key, payload)
+            for _, alive in self.sim.drain():
+                self.on_sim(bool(alive))
+
+    def on_sim(self, alive: bool) -> None:
+        """The sim's token came (``alive``) or went: without a RunEnd received, the board
+        ends with :data:`SIM_GONE` when it goes, and no longer when it comes back."""
+        if self.end_received:
+            return
+        if not alive:
+            self.board.on_end(SIM_GONE)
+        elif self.board.ended == SIM_GONE:
+            self.board.on_end(None)
 
     def apply_state(self, s: msg.VehicleState) -> None:
         err = s.error if len(s.error) == 3 else [float("nan")] * 3
@@ -101,6 +126,7 @@ class LiveSource(Source):
                 self.apply_watch(msg.decode(msg.Watch, payload))
             elif key == self.keys.end:
                 self.board.on_end(msg.decode(msg.RunEnd, payload).reason)
+                self.end_received = True
             elif key.endswith("/plan"):
                 p = msg.decode(msg.Plan, payload)
                 self.board.on_path(

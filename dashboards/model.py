@@ -365,7 +365,8 @@ class Board:
             self.paths[vid] = {"revision": revision, "points": points}
             self.paths_version += 1
 
-    def on_end(self, reason: str) -> None:
+    def on_end(self, reason: str | None) -> None:
+        """The run ended for ``reason`` (None: it has not, after all)."""
         with self._lock:
             self.ended = reason
 

@@ -13,10 +13,11 @@ from cosim.bus import messages as msg
 from cosim.bus.keys import Keys
 from cosim.bus.session import Bus, BusConfig
 from cosim.runtime.watch import TRAIL_EVERY_STEPS, WatchFeed
-from dashboards.live import LiveSource, RunNotFoundError, fetch_config
+from dashboards.live import SIM_GONE, LiveSource, RunNotFoundError, fetch_config
 from dashboards.model import Board
 
 WAIT_S = 10.0  # hard bound on every wait below (wall time)
+SIM_GONE_WITHIN_S = 5.0  # the sim's token gone -> the board ended (wall time)
 
 
 def free_port() -> int:
@@ -87,6 +88,16 @@ def wait_until(cond, what: str) -> None:
     pytest.fail(f"timed out after {WAIT_S} s waiting for {what}")
 
 
+def seen_by_the_sim(sim: Bus, *keys: str) -> None:
+    """Wait until the sim's session knows a subscriber of each of ``keys``: a put on a key
+    whose subscriber it does not know yet reaches nobody. Waiting for the watch's
+    subscriber (the feed's interest) alone once let the end be put before its subscriber,
+    declared after the watch's, reached the sim (a CI machine under load; 4 of 40 loops
+    beside two CPU hogs)."""
+    interests = [sim.interest(k) for k in keys]
+    wait_until(lambda: all(i.any for i in interests), f"the sim to see subscribers of {keys}")
+
+
 @pytest.fixture
 def buses():
     port = free_port()
@@ -127,10 +138,12 @@ def test_every_steps_spacing_reaches_the_board_through_a_few_watches(buses):
     dash, sim = buses
     keys, other = Keys("live-1"), Keys("someone-else")
     board = Board(run=keys.run, d_min=5.0)
+    sim.token(keys.alive("sim"))
     source = LiveSource(dash, keys, board).start()
     feed = WatchFeed(sim, keys, period=3600.0)  # one watch when due, then only the flush
     try:
         wait_until(lambda: feed.interest.any, "the sim to see the dashboard's subscriber")
+        seen_by_the_sim(sim, keys.all_plans, keys.end)  # the keys put on besides the watch
         gaps = [30.0 - k for k in range(30)]  # 30 .. 1 m: the last 25 steps are below 5 m
         gaps[12] = 4.0  # and one early dip
         for k, gap in enumerate(gaps):
@@ -142,7 +155,7 @@ def test_every_steps_spacing_reaches_the_board_through_a_few_watches(buses):
         sim.put(other.watch, msg.encode(bad))  # another run's key: not even received
         feed.flush()
         sim.put(keys.end, msg.encode(msg.RunEnd(**header(keys.run, 29), reason="complete")))
-        wait_until(lambda: board.ended is not None, "the end of the run")
+        wait_until(lambda: board.ended == "complete", "the end of the run")
     finally:
         source.stop()
     f = board.frame()
@@ -169,6 +182,7 @@ def test_the_drawn_snapshot_carries_the_states_of_its_step(buses):
     dash, sim = buses
     keys = Keys("live-3")
     board = Board(run=keys.run)
+    sim.token(keys.alive("sim"))
     source = LiveSource(dash, keys, board).start()
     feed = WatchFeed(sim, keys, period=0.0)
     try:
@@ -197,6 +211,7 @@ def test_trail_samples_reach_the_page_between_watches(buses):
     dash, sim = buses
     keys = Keys("live-4")
     board = Board(run=keys.run)
+    sim.token(keys.alive("sim"))
     source = LiveSource(dash, keys, board).start()
     feed = WatchFeed(sim, keys, period=3600.0)  # the first watch, then only the flush
     steps = 2 * TRAIL_EVERY_STEPS + 1  # samples at steps 0, E and 2E
@@ -221,3 +236,54 @@ def test_trail_samples_reach_the_page_between_watches(buses):
     ]
     later = board.frame(trail_since=3)
     assert later["trail"] == points[4:] and later["trail_seq"] == 5
+
+
+def test_a_dashboard_that_missed_the_end_shows_the_run_ended_when_the_sim_leaves(buses):
+    """The end put before the sim knew the dashboard's subscriber (a dashboard started as
+    the run ends) reaches nobody; before the board followed the sim's token, the page said
+    "live" from then on. The sim's token going ends the board, a token back takes it back."""
+    dash, sim = buses
+    keys = Keys("live-5")
+    board = Board(run=keys.run)
+    token = sim.token(keys.alive("sim"))
+    wait_until(lambda: dash.alive(keys.alive("sim")), "the dashboard's session to see the sim")
+    sim.put(keys.end, msg.encode(msg.RunEnd(**header(keys.run, 9), reason="complete")))  # lost
+    source = LiveSource(dash, keys, board).start()
+    try:
+        seen_by_the_sim(sim, keys.end)
+        time.sleep(0.2)  # several loops of the source: the token is there, nothing ends
+        assert board.ended is None
+        token.undeclare()  # the run's session closes
+        gone = time.monotonic() + SIM_GONE_WITHIN_S
+        while board.ended is None and time.monotonic() < gone:
+            time.sleep(0.02)
+        assert board.ended == SIM_GONE
+        back = sim.token(keys.alive("sim"))  # a sim of that name after all
+        wait_until(lambda: board.ended is None, "the board to take the end back")
+        back.undeclare()
+        wait_until(lambda: board.ended == SIM_GONE, "the board to end again")
+    finally:
+        source.stop()
+
+
+def test_a_dashboard_of_a_run_already_gone_says_so_and_a_real_end_wins(buses):
+    """No sim token when the source starts: ended at once; a RunEnd that arrives (the sim's
+    token was late, say) replaces the guess with the run's own reason."""
+    dash, sim = buses
+    keys = Keys("live-6")
+    board = Board(run=keys.run)
+    source = LiveSource(dash, keys, board).start()
+    try:
+        gone = time.monotonic() + SIM_GONE_WITHIN_S
+        while board.ended is None and time.monotonic() < gone:
+            time.sleep(0.02)
+        assert board.ended == SIM_GONE
+        seen_by_the_sim(sim, keys.end)
+        sim.put(keys.end, msg.encode(msg.RunEnd(**header(keys.run, 9), reason="complete")))
+        wait_until(lambda: board.ended == "complete", "the run's own end")
+        token = sim.token(keys.alive("sim"))
+        token.undeclare()  # the token's coming and going after the end change nothing
+        time.sleep(0.2)
+        assert board.ended == "complete"
+    finally:
+        source.stop()
