@@ -262,6 +262,8 @@ def test_a_dashboard_certificate_cannot_publish_answers_world_or_end(sim_side, c
     seen.serve_marker(sim, keys.scenario)
     with other(certs, "dashboard", endpoint, mode) as dash:
         readable = Seen()
+        # the sim's subscribers, before the dashboard's own on world would match its puts
+        assert subscribed(dash, keys.fleet_done("fleet-1"), keys.world, keys.end)
         readable.subscribe(dash, keys.world, marker=keys.world)
         dash.put(keys.fleet_done("fleet-1"), done(keys, "fleet-1", 3))
         dash.put(keys.world, world(keys, 3))
@@ -282,6 +284,9 @@ def test_a_fleet_certificate_cannot_speak_for_another_fleet(sim_side, certs) -> 
     seen.subscribe(sim, keys.world)
     tokens = sim.watch_liveliness(keys.all_alive)
     with other(certs, "fleet-2", endpoint, mode) as impostor:
+        assert subscribed(
+            impostor, keys.fleet_done("fleet-1"), keys.world, keys.fleet_done("fleet-2")
+        )
         impostor.put(keys.fleet_done("fleet-1"), done(keys, "fleet-1", 3))
         impostor.put(keys.world, world(keys, 3))
         impostor.token(keys.alive("fleet-1"))  # announce itself as fleet-1
@@ -363,6 +368,18 @@ def plain_run(tmp_path_factory) -> Path:
     report = finished(cosim_run(out), out)
     assert report["vehicles"]["automated"] > 0
     return out
+
+
+def subscribed(bus: Bus, *keys: str) -> bool:
+    """Whether ``bus`` knows, within ``WAIT_S``, a subscriber of each of ``keys``: a put
+    before it does reaches nobody, so a put the ACL must drop would be dropped anyway (the
+    test could not fail) and one it must let through would be lost (it would fail)."""
+    deadline = time.monotonic() + WAIT_S
+    while time.monotonic() < deadline:
+        if all(bus.publisher(k).matched for k in keys):
+            return True
+        time.sleep(0.02)
+    return False
 
 
 def routed(bus: Bus, key: str) -> bool:
