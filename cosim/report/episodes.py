@@ -21,7 +21,7 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.compute as pc
 
-from cosim.safety.footprint import footprint_gaps, pair_distances
+from cosim.safety.footprint import footprint_gaps
 from cosim.safety.lanes import LaneRelations
 from cosim.safety.responsibility import CAUSES, RESPONSIBLE, Track, responsibility
 from cosim.safety.rule import (
@@ -46,8 +46,8 @@ def _columns(vehicles: pa.Table) -> dict[str, np.ndarray]:
     cols = {n: vehicles[n].to_numpy(zero_copy_only=False)[order] for n in COLUMNS}
     for name in ("lane", "movement"):
         if name in vehicles.column_names:
-            raw = vehicles[name].to_pylist()
-            cols[name] = np.array([raw[i] or "" for i in order], dtype=object)
+            raw = pc.fill_null(vehicles[name], "").to_numpy(zero_copy_only=False)
+            cols[name] = raw[order]
         else:
             cols[name] = np.full(len(order), "", dtype=object)
     return cols
@@ -94,6 +94,30 @@ def relation_episodes_chunks(
     return _summarise(found, near_steps, below_steps, steps_below)
 
 
+def step_pairs(step: np.ndarray, automated: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Row pairs ``(i, j)`` of rows sorted by ``step``: within each step ``i < j`` with an
+    automated vehicle in the pair, in step order and, within a step, in
+    :func:`~cosim.safety.footprint.pair_distances`'s order (``np.triu_indices``). One
+    index array per step size instead of one call per step."""
+    n = step.size
+    bounds = np.flatnonzero(np.diff(step)) + 1
+    starts = np.concatenate(([0], bounds)).astype(np.int64)
+    sizes = np.diff(np.concatenate((starts, [n])))
+    ii, jj, group = [], [], []
+    for size in np.unique(sizes[sizes >= 2]):
+        which = np.flatnonzero(sizes == size)
+        ti, tj = np.triu_indices(int(size), 1)
+        ii.append((starts[which, None] + ti).ravel())
+        jj.append((starts[which, None] + tj).ravel())
+        group.append(np.repeat(which, ti.size))
+    if not ii:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    order = np.argsort(np.concatenate(group), kind="stable")  # each step's block kept whole
+    i, j = np.concatenate(ii)[order], np.concatenate(jj)[order]
+    keep = automated[i] | automated[j]
+    return i[keep], j[keep]
+
+
 def _chunk_episodes(
     cols: dict[str, np.ndarray],
     lanes: LaneRelations | None,
@@ -103,82 +127,83 @@ def _chunk_episodes(
     open_eps: dict[tuple[str, str], dict],
     found: list[dict],
 ) -> int:
-    """The steps of one chunk: updates the counts and episodes, returns its steps below."""
-    steps_below = 0
+    """The steps of one chunk: updates the counts and episodes, returns its steps below.
+
+    Distances, bounds and footprint gaps are computed for the whole chunk at once (each
+    pair's figures are elementwise, so they equal a step's own bit for bit); only the near
+    pairs are related one by one, in step order."""
     step = cols["step"]
-    n = step.size
-    bounds = np.flatnonzero(np.diff(step)) + 1
-    starts = np.concatenate(([0], bounds)).astype(int)
-    ends = np.concatenate((bounds, [n])).astype(int)
-    for a, b in zip(starts, ends, strict=True):
-        if b - a < 2:
+    if step.size < 2:
+        return 0
+    auto = cols["automated"].astype(bool)
+    ii, jj = step_pairs(step, auto)
+    if ii.size == 0:
+        return 0
+    xy = np.stack([cols["x"], cols["y"]], -1).astype(float)
+    d = np.hypot(xy[ii, 0] - xy[jj, 0], xy[ii, 1] - xy[jj, 1])
+    L = cols["length"].astype(float)
+    W = cols["width"].astype(float)
+    hd = 0.5 * np.hypot(L, W)
+    reach = np.maximum(params.d_min, hd[ii] + hd[jj] + params.lateral_clearance)
+    near = np.flatnonzero(d < reach)
+    if near.size == 0:
+        return 0
+    gaps = footprint_gaps(xy, cols["psi"].astype(float), L, W, ii[near], jj[near])
+    # the first row of each pair's step: its t is the step's
+    first = np.searchsorted(step, step[ii[near]], side="left")
+    paths: dict[int, list[Branch] | None] = {}  # by row: a row is one vehicle in one step
+    vehicles_here: dict[int, Vehicle] = {}
+    below: set[int] = set()
+    for q, gap, a in zip(near.tolist(), gaps.tolist(), first.tolist(), strict=True):
+        i, j = int(ii[q]), int(jj[q])
+        if not auto[i]:  # the automated vehicle first: A
+            i, j = j, i
+        for g in (i, j):
+            if g not in vehicles_here:
+                vehicles_here[g] = Vehicle(
+                    cols["lane"][g], cols["movement"][g], float(cols["x"][g]),
+                    float(cols["y"][g]), float(cols["psi"][g]), float(cols["vx"][g]),
+                    float(L[g]), float(W[g]),
+                )  # fmt: skip
+                paths[g] = (
+                    paths_ahead(lanes, vehicles_here[g], params.look_ahead)
+                    if lanes is not None
+                    else None
+                )
+        rel = relate(lanes, vehicles_here[i], vehicles_here[j], params, (paths[i], paths[j]))
+        near_steps[rel.kind] += 1
+        dq = float(d[q])
+        if not violates(rel.kind, dq, gap, params):
             continue
-        xy = np.stack([cols["x"][a:b], cols["y"][a:b]], -1).astype(float)
-        auto = cols["automated"][a:b].astype(bool)
-        ii, jj, d = pair_distances(xy, auto)
-        if d.size == 0:
-            continue
-        L = cols["length"][a:b].astype(float)
-        W = cols["width"][a:b].astype(float)
-        hd = 0.5 * np.hypot(L, W)
-        reach = np.maximum(params.d_min, hd[ii] + hd[jj] + params.lateral_clearance)
-        near = np.flatnonzero(d < reach)
-        if near.size == 0:
-            continue
-        gaps = footprint_gaps(xy, cols["psi"][a:b].astype(float), L, W, ii[near], jj[near])
-        paths: dict[int, list[Branch] | None] = {}
-        vehicles_here: dict[int, Vehicle] = {}
         k = int(step[a])
-        any_below = False
-        for q, gap in zip(near, gaps, strict=True):
-            i, j = int(ii[q]), int(jj[q])
-            if not auto[i]:  # the automated vehicle first: A
-                i, j = j, i
-            for r in (i, j):
-                if r not in vehicles_here:
-                    g = a + r
-                    vehicles_here[r] = Vehicle(
-                        cols["lane"][g], cols["movement"][g], float(cols["x"][g]),
-                        float(cols["y"][g]), float(cols["psi"][g]), float(cols["vx"][g]),
-                        float(L[r]), float(W[r]),
-                    )  # fmt: skip
-                    paths[r] = (
-                        paths_ahead(lanes, vehicles_here[r], params.look_ahead)
-                        if lanes is not None
-                        else None
-                    )
-            rel = relate(lanes, vehicles_here[i], vehicles_here[j], params, (paths[i], paths[j]))
-            near_steps[rel.kind] += 1
-            if not violates(rel.kind, float(d[q]), float(gap), params):
-                continue
-            any_below = True
-            below_steps[rel.kind] += 1
-            ida, ids = str(cols["id"][a + i]), str(cols["id"][a + j])
-            pair = (ida, ids)
-            e = open_eps.get(pair)
-            if e is None or e["last_step"] != k - 1:
-                e = {
-                    "vehicles": [ida, ids],
-                    "two_automated": bool(auto[j]),
-                    "relation": rel.kind,
-                    "_relation": rel,
-                    "start_step": k,
-                    "start_t": float(cols["t"][a]),
-                    "last_step": k,
-                    "duration_steps": 0,
-                    "min_distance_m": math.inf,
-                    "min_gap_m": math.inf,
-                    "min_t": float(cols["t"][a]),
-                }
-                open_eps[pair] = e
-                found.append(e)
-            e["last_step"] = k
-            e["duration_steps"] += 1
-            if d[q] < e["min_distance_m"]:
-                e["min_distance_m"], e["min_t"] = float(d[q]), float(cols["t"][a])
-            e["min_gap_m"] = min(e["min_gap_m"], float(gap))
-        steps_below += int(any_below)
-    return steps_below
+        below.add(k)
+        below_steps[rel.kind] += 1
+        ida, ids = str(cols["id"][i]), str(cols["id"][j])
+        pair = (ida, ids)
+        e = open_eps.get(pair)
+        t = float(cols["t"][a])
+        if e is None or e["last_step"] != k - 1:
+            e = {
+                "vehicles": [ida, ids],
+                "two_automated": bool(auto[j]),
+                "relation": rel.kind,
+                "_relation": rel,
+                "start_step": k,
+                "start_t": t,
+                "last_step": k,
+                "duration_steps": 0,
+                "min_distance_m": math.inf,
+                "min_gap_m": math.inf,
+                "min_t": t,
+            }
+            open_eps[pair] = e
+            found.append(e)
+        e["last_step"] = k
+        e["duration_steps"] += 1
+        if dq < e["min_distance_m"]:
+            e["min_distance_m"], e["min_t"] = dq, t
+        e["min_gap_m"] = min(e["min_gap_m"], gap)
+    return len(below)
 
 
 def _around(rows: np.ndarray, t: np.ndarray, t0: float, t1: float) -> np.ndarray:
