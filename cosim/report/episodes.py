@@ -21,6 +21,7 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.compute as pc
 
+from cosim.report.spacing import step_pairs
 from cosim.safety.footprint import footprint_gaps
 from cosim.safety.lanes import LaneRelations
 from cosim.safety.responsibility import CAUSES, RESPONSIBLE, Track, responsibility
@@ -92,30 +93,6 @@ def relation_episodes_chunks(
         rows = [c.filter(pc.is_in(c["id"], value_set=involved)) for c in chunks()]
         _judge(found, _columns(pa.concat_tables(rows)), lanes, params)
     return _summarise(found, near_steps, below_steps, steps_below)
-
-
-def step_pairs(step: np.ndarray, automated: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Row pairs ``(i, j)`` of rows sorted by ``step``: within each step ``i < j`` with an
-    automated vehicle in the pair, in step order and, within a step, in
-    :func:`~cosim.safety.footprint.pair_distances`'s order (``np.triu_indices``). One
-    index array per step size instead of one call per step."""
-    n = step.size
-    bounds = np.flatnonzero(np.diff(step)) + 1
-    starts = np.concatenate(([0], bounds)).astype(np.int64)
-    sizes = np.diff(np.concatenate((starts, [n])))
-    ii, jj, group = [], [], []
-    for size in np.unique(sizes[sizes >= 2]):
-        which = np.flatnonzero(sizes == size)
-        ti, tj = np.triu_indices(int(size), 1)
-        ii.append((starts[which, None] + ti).ravel())
-        jj.append((starts[which, None] + tj).ravel())
-        group.append(np.repeat(which, ti.size))
-    if not ii:
-        return np.zeros(0, np.int64), np.zeros(0, np.int64)
-    order = np.argsort(np.concatenate(group), kind="stable")  # each step's block kept whole
-    i, j = np.concatenate(ii)[order], np.concatenate(jj)[order]
-    keep = automated[i] | automated[j]
-    return i[keep], j[keep]
 
 
 def _chunk_episodes(

@@ -10,7 +10,7 @@ import numpy as np
 import pyarrow as pa
 
 from cosim.report.metrics import finite
-from cosim.safety.footprint import overlapping, pair_distances
+from cosim.safety.footprint import overlapping
 
 MAX_EPISODES = 100  # spacing episodes listed in report.json (the longest; all are counted)
 
@@ -61,6 +61,30 @@ def _episodes(found: list[dict]) -> dict:
     return {"count": len(found), "listed": listed, "sumo_driven_steps_by_onset": by_onset}
 
 
+def step_pairs(step: np.ndarray, automated: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Row pairs ``(i, j)`` of rows sorted by ``step``: within each step ``i < j`` with an
+    automated vehicle in the pair, in step order and, within a step, in
+    :func:`~cosim.safety.footprint.pair_distances`'s order (``np.triu_indices``). One
+    index array per step size instead of one call per step."""
+    n = step.size
+    bounds = np.flatnonzero(np.diff(step)) + 1
+    starts = np.concatenate(([0], bounds)).astype(np.int64)
+    sizes = np.diff(np.concatenate((starts, [n])))
+    ii, jj, group = [], [], []
+    for size in np.unique(sizes[sizes >= 2]):
+        which = np.flatnonzero(sizes == size)
+        ti, tj = np.triu_indices(int(size), 1)
+        ii.append((starts[which, None] + ti).ravel())
+        jj.append((starts[which, None] + tj).ravel())
+        group.append(np.repeat(which, ti.size))
+    if not ii:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    order = np.argsort(np.concatenate(group), kind="stable")  # each step's block kept whole
+    i, j = np.concatenate(ii)[order], np.concatenate(jj)[order]
+    keep = automated[i] | automated[j]
+    return i[keep], j[keep]
+
+
 def step_dt(t: np.ndarray) -> float:
     """The step [s] of a record's ``t`` column: the median gap between its times."""
     return float(np.median(np.diff(np.unique(t)))) if t.size > 1 else 0.0
@@ -90,11 +114,8 @@ def spacing_from_chunks(chunks: Iterable[pa.Table], d_min: float, dt: float) -> 
             n: chunk[n].to_numpy(zero_copy_only=False)[order]
             for n in ("x", "y", "psi", "vx", "length", "width", "automated", "id", "t")
         }
-        bounds = np.flatnonzero(np.diff(step)) + 1
-        starts = np.concatenate(([0], bounds))
-        ends = np.concatenate((bounds, [step.size]))
         best, violation_steps, below_s = _spacing_steps(
-            step, cols, starts, ends, d_min, dt, best, violation_steps, below_s,
+            step, cols, d_min, dt, best, violation_steps, below_s,
             by_kind, overlaps, episodes, episode_list,
         )  # fmt: skip
     where = None
@@ -118,8 +139,6 @@ _Best = tuple[float, tuple[int, float, str, str, float, float] | None]
 def _spacing_steps(
     step: np.ndarray,
     cols: dict[str, np.ndarray],
-    starts: np.ndarray,
-    ends: np.ndarray,
     d_min: float,
     dt: float,
     best: _Best,
@@ -130,44 +149,53 @@ def _spacing_steps(
     episodes: dict[tuple[str, str], dict],
     episode_list: list[dict],
 ) -> tuple[_Best, int, float]:
-    """The steps of one chunk: updates the lists and dicts, returns the running scalars."""
-    for a, b in zip(starts, ends, strict=True):
-        if b - a < 2:
-            continue
-        xy = np.stack([cols["x"][a:b], cols["y"][a:b]], -1)
-        ii, jj, d = pair_distances(xy, cols["automated"][a:b].astype(bool))
-        if d.size == 0:
-            continue
-        p = int(np.argmin(d))
-        if d[p] < best[0]:
-            best = (
-                float(d[p]),
-                (
-                    int(step[a]),
-                    float(cols["t"][a]),
-                    str(cols["id"][a + ii[p]]),
-                    str(cols["id"][a + jj[p]]),
-                    float(xy[ii[p], 0]),
-                    float(xy[ii[p], 1]),
-                ),
-            )
-        close = d < d_min
-        if close.any():
+    """The steps of one chunk (rows sorted by step): updates the lists and dicts, returns
+    the running scalars. Every pair's distance and overlap test is computed for the whole
+    chunk at once (elementwise: a step's own figures bit for bit); the steps below
+    ``d_min`` and their pairs are then taken in step order."""
+    auto = cols["automated"].astype(bool)
+    ii, jj = step_pairs(step, auto)
+    if ii.size == 0:
+        return best, violation_steps, below_s
+    xy = np.stack([cols["x"], cols["y"]], -1)
+    d = np.hypot(xy[ii, 0] - xy[jj, 0], xy[ii, 1] - xy[jj, 1])
+    low = d
+    if np.isnan(d).any():  # a step-by-step scan's argmin stops at a NaN: the step is skipped
+        low = np.where(np.isin(step[ii], step[ii[np.isnan(d)]]), np.inf, d)
+    p = int(np.argmin(low))  # the first lowest in step order, as a step-by-step scan keeps
+    if low[p] < best[0]:
+        a = int(np.searchsorted(step, step[ii[p]], side="left"))
+        best = (
+            float(d[p]),
+            (
+                int(step[a]),
+                float(cols["t"][a]),
+                str(cols["id"][ii[p]]),
+                str(cols["id"][jj[p]]),
+                float(xy[ii[p], 0]),
+                float(xy[ii[p], 1]),
+            ),
+        )
+    close = np.flatnonzero(d < d_min)
+    if close.size:
+        both = auto[ii[close]] & auto[jj[close]]
+        first = np.searchsorted(step, step[ii[close]], side="left")  # each pair's step's row
+        cuts = np.flatnonzero(np.diff(first)) + 1
+        for sl in np.split(np.arange(close.size), cuts):  # one step below d_min at a time
             violation_steps += 1
             below_s += dt
-            auto = cols["automated"][a:b].astype(bool)
-            both = auto[ii[close]] & auto[jj[close]]
-            by_kind["automated_pairs"] += int(both.any())
-            by_kind["with_sumo_driven"] += int((~both).any())
-            for q, two_automated in zip(np.flatnonzero(close), both, strict=True):
-                first, second = sorted((str(cols["id"][a + ii[q]]), str(cols["id"][a + jj[q]])))
-                pair = (first, second)
-                k = int(step[a])
+            by_kind["automated_pairs"] += int(both[sl].any())
+            by_kind["with_sumo_driven"] += int((~both[sl]).any())
+            a = int(first[sl[0]])
+            k = int(step[a])
+            for q, two_automated in zip(close[sl], both[sl], strict=True):
+                first_id, second_id = sorted((str(cols["id"][ii[q]]), str(cols["id"][jj[q]])))
+                pair = (first_id, second_id)
                 e = episodes.get(pair)
                 if e is None or e["last_step"] != k - 1:  # a new episode of this pair
                     kind = None
                     if not two_automated:
-                        qa, qs = a + ii[q], a + jj[q]
+                        qa, qs = ii[q], jj[q]
                         if not cols["automated"][qa]:
                             qa, qs = qs, qa
                         kind = onset(
@@ -195,17 +223,18 @@ def _spacing_steps(
                 e["steps"] += 1
                 if d[q] < e["min_distance_m"]:
                     e["min_distance_m"], e["min_t"] = float(d[q]), float(cols["t"][a])
-        L, W = cols["length"][a:b], cols["width"][a:b]
-        hd = 0.5 * np.hypot(L, W)
-        near = d < hd[ii] + hd[jj]
-        if near.any():
-            hit = overlapping(xy, cols["psi"][a:b], L, W, ii[near], jj[near])
-            for i, j in zip(ii[near][hit], jj[near][hit], strict=True):
-                overlaps.append(
-                    {
-                        "step": int(step[a]),
-                        "t": float(cols["t"][a]),
-                        "vehicles": [str(cols["id"][a + i]), str(cols["id"][a + j])],
-                    }
-                )
+    L, W = cols["length"], cols["width"]
+    hd = 0.5 * np.hypot(L, W)
+    near = d < hd[ii] + hd[jj]
+    if near.any():
+        hit = overlapping(xy, cols["psi"], L, W, ii[near], jj[near])
+        for i, j in zip(ii[near][hit], jj[near][hit], strict=True):
+            a = int(np.searchsorted(step, step[i], side="left"))
+            overlaps.append(
+                {
+                    "step": int(step[a]),
+                    "t": float(cols["t"][a]),
+                    "vehicles": [str(cols["id"][i]), str(cols["id"][j])],
+                }
+            )
     return best, violation_steps, below_s
