@@ -33,8 +33,13 @@ background threads count in whichever part runs), medians of ``--repeat`` runs o
 ``--seconds`` simulated seconds of ``--scenario``. ``--baseline DIR|COMMIT`` runs
 another tree side by side (each repeat: baseline, then this tree).
 
+``--report RUN_DIR``: the report.json build alone, on a recorded run folder (nothing is
+written to it): each repeat one process per tree (baseline, then this tree) that builds
+the report once untimed (imports, the file cache), then once timed, with the relation
+rule (``relation_episodes_chunks``) and spacing (``spacing_from_chunks``) inside it.
+
     python bench/run_tail.py [--scenario four_way] [--seconds 120] [--repeat 3]
-        [--baseline DIR|COMMIT] [--no-html] [--json]
+        [--baseline DIR|COMMIT] [--no-html] [--json] [--report RUN_DIR]
 """
 
 from __future__ import annotations
@@ -200,6 +205,41 @@ finally:
     atexit.register(at_first_exit)
 '''
 
+# `python -c REPORT_WRAPPER RUN_DIR`: the report.json build's parts, (wall, CPU) s as JSON
+REPORT_WRAPPER = r"""
+import json, sys, time
+from pathlib import Path
+import cosim.report.builder as builder
+
+parts = {}
+
+
+def timed(name, label):
+    fn = getattr(builder, name)
+
+    def wrapper(*a, **k):
+        w0, c0 = time.perf_counter(), time.process_time()
+        try:
+            return fn(*a, **k)
+        finally:
+            w, c = parts.get(label, (0.0, 0.0))
+            parts[label] = (w + time.perf_counter() - w0, c + time.process_time() - c0)
+
+    setattr(builder, name, wrapper)
+
+
+timed("relation_episodes_chunks", "relation rule")
+timed("spacing_from_chunks", "spacing")
+run_dir = Path(sys.argv[1])
+builder.rebuild_report(run_dir)  # untimed: imports, the file cache
+parts.clear()
+w0, c0 = time.perf_counter(), time.process_time()
+builder.rebuild_report(run_dir)
+parts["report.json build"] = (time.perf_counter() - w0, time.process_time() - c0)
+print(json.dumps(parts))
+"""
+REPORT_PARTS = ("report.json build", "relation rule", "spacing")
+
 # simulated seconds of the untimed first run of each tree: long enough that vehicles are
 # controlled, so numba compiles (or loads) every kernel there and not in a timed run
 WARMUP_S = 20.0
@@ -280,6 +320,52 @@ def has_no_html(root: Path) -> bool:
     return "--no-html" in (root / "cosim" / "cli" / "run.py").read_text(encoding="utf-8")
 
 
+def report_build(root: Path, run_dir: Path) -> dict[str, tuple[float, float]]:
+    """One process of tree ``root`` building ``run_dir``'s report: its parts' (wall, CPU) s."""
+    proc = subprocess.run(
+        [sys.executable, "-c", REPORT_WRAPPER, str(run_dir)],
+        cwd=root, env=environment(root), capture_output=True, text=True, check=False,
+    )  # fmt: skip
+    if proc.returncode != 0:
+        raise SystemExit(f"{root}: the report build failed: {proc.stderr[-2000:]}")
+    return {k: tuple(v) for k, v in json.loads(proc.stdout.splitlines()[-1]).items()}
+
+
+def report_only(trees: dict[str, Path], run_dir: Path, repeat: int, as_json: bool) -> int:
+    """``--report``: medians of ``repeat`` builds per tree, alternated, and the ratios."""
+    if not (run_dir / "config.json").is_file():
+        raise SystemExit(f"--report {run_dir}: not a run folder (no config.json in it)")
+    print(f"load average at start: {os.getloadavg()}", flush=True)
+    runs: dict[str, list[dict]] = {k: [] for k in trees}
+    for _ in range(repeat):
+        for label, root in trees.items():
+            runs[label].append(report_build(root, run_dir))
+    med = {
+        lab: {
+            k: (
+                statistics.median(r[k][0] for r in v),
+                statistics.median(r[k][1] for r in v),
+            )
+            for k in REPORT_PARTS
+        }
+        for lab, v in runs.items()
+    }
+    labels = list(trees)
+    print(f"report.json build of {run_dir}, medians of {repeat}; seconds wall / CPU")
+    print(f"{'part':24s}" + "".join(f" | {lab:>17s}" for lab in labels))
+    for k in REPORT_PARTS:
+        cells = "".join(f" | {med[lab][k][0]:8.3f} / {med[lab][k][1]:6.3f}" for lab in labels)
+        print(f"{k:24s}{cells}")
+    if "baseline" in med:
+        for k in REPORT_PARTS:
+            b, n = med["baseline"][k], med["this tree"][k]
+            print(f"this tree / baseline, {k}: wall {n[0] / b[0]:.2f}, CPU {n[1] / b[1]:.2f}")
+    print(f"load average at end: {os.getloadavg()}")
+    if as_json:
+        print(json.dumps({lab: {"parts": med[lab], "runs": runs[lab]} for lab in labels}))
+    return 0
+
+
 def median_parts(runs: list[dict]) -> dict[str, tuple[float, float]]:
     labels = sorted({k for r in runs for k in r["parts"]})
     return {
@@ -299,10 +385,15 @@ def main() -> int:
     p.add_argument("--baseline", default=None, help="a folder, or a commit of this repository")
     p.add_argument("--no-html", action="store_true", help="runs without report.html")
     p.add_argument("--json", action="store_true")
+    p.add_argument(
+        "--report", type=Path, metavar="RUN_DIR", help="time the report.json build alone"
+    )
     args = p.parse_args()
     trees: dict[str, Path] = {"this tree": ROOT}
     if args.baseline is not None:
         trees = {"baseline": baseline_tree(args.baseline), **trees}
+    if args.report is not None:
+        return report_only(trees, args.report.resolve(), args.repeat, args.json)
     tmp = Path(tempfile.mkdtemp(prefix="cosim_tail_"))
     cache = tmp / "cache"
     print(f"load average at start: {os.getloadavg()}", flush=True)
