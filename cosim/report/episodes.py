@@ -21,7 +21,7 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.compute as pc
 
-from cosim.report.spacing import step_pairs
+from cosim.report.spacing import step_blocks, step_pairs
 from cosim.safety.footprint import footprint_gaps
 from cosim.safety.lanes import LaneRelations
 from cosim.safety.responsibility import CAUSES, RESPONSIBLE, Track, responsibility
@@ -85,9 +85,12 @@ def relation_episodes_chunks(
     open_eps: dict[tuple[str, str], dict] = {}
     found: list[dict] = []
     for chunk in chunks():
-        steps_below += _chunk_episodes(
-            _columns(chunk), lanes, params, near_steps, below_steps, open_eps, found
-        )
+        cols = _columns(chunk)
+        for lo, hi in step_blocks(cols["step"]):
+            steps_below += _block_episodes(
+                {k: v[lo:hi] for k, v in cols.items()},
+                lanes, params, near_steps, below_steps, open_eps, found,
+            )  # fmt: skip
     if found:
         involved = pa.array(sorted({v for e in found for v in e["vehicles"]}), pa.string())
         rows = [c.filter(pc.is_in(c["id"], value_set=involved)) for c in chunks()]
@@ -95,7 +98,7 @@ def relation_episodes_chunks(
     return _summarise(found, near_steps, below_steps, steps_below)
 
 
-def _chunk_episodes(
+def _block_episodes(
     cols: dict[str, np.ndarray],
     lanes: LaneRelations | None,
     params: RuleParams,
@@ -104,9 +107,10 @@ def _chunk_episodes(
     open_eps: dict[tuple[str, str], dict],
     found: list[dict],
 ) -> int:
-    """The steps of one chunk: updates the counts and episodes, returns its steps below.
+    """The steps of one block of whole steps (:func:`~cosim.report.spacing.step_blocks`):
+    updates the counts and episodes, returns its steps below.
 
-    Distances, bounds and footprint gaps are computed for the whole chunk at once (each
+    Distances, bounds and footprint gaps are computed for the whole block at once (each
     pair's figures are elementwise, so they equal a step's own bit for bit); only the near
     pairs are related one by one, in step order."""
     step = cols["step"]

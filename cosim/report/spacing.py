@@ -13,6 +13,7 @@ from cosim.report.metrics import finite
 from cosim.safety.footprint import overlapping
 
 MAX_EPISODES = 100  # spacing episodes listed in report.json (the longest; all are counted)
+MAX_BLOCK_PAIRS = 500_000  # row pairs held at once (about 4 MB per index or value array)
 
 # Onset of a spacing episode with a SUMO-driven vehicle S, seen from the automated
 # vehicle A at the episode's first step (docs/reports.md, "Spacing episodes"). It
@@ -85,6 +86,26 @@ def step_pairs(step: np.ndarray, automated: np.ndarray) -> tuple[np.ndarray, np.
     return i[keep], j[keep]
 
 
+def step_blocks(step: np.ndarray, max_pairs: int | None = None) -> list[tuple[int, int]]:
+    """Row ranges ``[lo, hi)`` of whole steps of rows sorted by ``step``, in order, each
+    with at most ``max_pairs`` row pairs beyond its last step's (a chunk of a big network's
+    record would otherwise hold hundreds of millions of pairs at once); ``max_pairs``:
+    :data:`MAX_BLOCK_PAIRS` unless given."""
+    limit = MAX_BLOCK_PAIRS if max_pairs is None else max_pairs
+    n = step.size
+    if n == 0:
+        return []
+    bounds = np.flatnonzero(np.diff(step)) + 1
+    starts = np.concatenate(([0], bounds)).astype(np.int64)
+    sizes = np.diff(np.concatenate((starts, [n])))
+    before = np.cumsum(sizes * (sizes - 1) // 2) - sizes * (sizes - 1) // 2
+    block = before // max(int(limit), 1)  # the pairs before a step start its block
+    first = np.flatnonzero(np.diff(block)) + 1
+    los = starts[np.concatenate(([0], first))]
+    his = np.concatenate((los[1:], [n]))
+    return [(int(lo), int(hi)) for lo, hi in zip(los, his, strict=True)]
+
+
 def step_dt(t: np.ndarray) -> float:
     """The step [s] of a record's ``t`` column: the median gap between its times."""
     return float(np.median(np.diff(np.unique(t)))) if t.size > 1 else 0.0
@@ -114,10 +135,11 @@ def spacing_from_chunks(chunks: Iterable[pa.Table], d_min: float, dt: float) -> 
             n: chunk[n].to_numpy(zero_copy_only=False)[order]
             for n in ("x", "y", "psi", "vx", "length", "width", "automated", "id", "t")
         }
-        best, violation_steps, below_s = _spacing_steps(
-            step, cols, d_min, dt, best, violation_steps, below_s,
-            by_kind, overlaps, episodes, episode_list,
-        )  # fmt: skip
+        for lo, hi in step_blocks(step):
+            best, violation_steps, below_s = _block_spacing(
+                step[lo:hi], {k: v[lo:hi] for k, v in cols.items()}, d_min, dt, best,
+                violation_steps, below_s, by_kind, overlaps, episodes, episode_list,
+            )  # fmt: skip
     where = None
     if best[1] is not None:
         k, t, va, vb, x, y = best[1]
@@ -136,7 +158,7 @@ def spacing_from_chunks(chunks: Iterable[pa.Table], d_min: float, dt: float) -> 
 _Best = tuple[float, tuple[int, float, str, str, float, float] | None]
 
 
-def _spacing_steps(
+def _block_spacing(
     step: np.ndarray,
     cols: dict[str, np.ndarray],
     d_min: float,
@@ -149,10 +171,11 @@ def _spacing_steps(
     episodes: dict[tuple[str, str], dict],
     episode_list: list[dict],
 ) -> tuple[_Best, int, float]:
-    """The steps of one chunk (rows sorted by step): updates the lists and dicts, returns
-    the running scalars. Every pair's distance and overlap test is computed for the whole
-    chunk at once (elementwise: a step's own figures bit for bit); the steps below
-    ``d_min`` and their pairs are then taken in step order."""
+    """The steps of one block of whole steps (rows sorted by step, :func:`step_blocks`):
+    updates the lists and dicts, returns the running scalars. Every pair's distance and
+    overlap test is computed for the whole block at once (elementwise: a step's own
+    figures bit for bit); the steps below ``d_min`` and their pairs are then taken in step
+    order."""
     auto = cols["automated"].astype(bool)
     ii, jj = step_pairs(step, auto)
     if ii.size == 0:

@@ -7,13 +7,15 @@ rule (no lanes) of a table given whole against the same table given one step per
 
 from __future__ import annotations
 
+import itertools
 import json
 
 import numpy as np
 import pyarrow as pa
 
+from cosim.report import spacing
 from cosim.report.episodes import relation_episodes_chunks
-from cosim.report.spacing import spacing_from_chunks, step_pairs
+from cosim.report.spacing import spacing_from_chunks, step_blocks, step_pairs
 from cosim.safety.footprint import pair_distances
 from cosim.safety.rule import RuleParams
 
@@ -65,7 +67,24 @@ def test_step_pairs_are_each_steps_pairs_in_order() -> None:
     assert step_pairs(np.array([3]), np.array([True]))[0].size == 0
 
 
-def test_chunk_figures_equal_the_step_by_step_figures() -> None:
+def test_step_blocks_cover_whole_steps_in_order_within_the_pair_bound() -> None:
+    step = table(4)["step"].to_numpy()
+    for limit in (1, 40, 10**9):
+        blocks = step_blocks(step, limit)
+        assert blocks[0][0] == 0 and blocks[-1][1] == step.size
+        assert all(hi == lo for (_, hi), (lo, _) in itertools.pairwise(blocks))
+        for lo, hi in blocks:
+            assert lo == 0 or step[lo - 1] != step[lo]  # whole steps
+            sizes = np.unique(step[lo:hi], return_counts=True)[1]
+            pairs = sizes * (sizes - 1) // 2
+            assert pairs[:-1].sum() <= limit or len(sizes) == 1
+    assert len(step_blocks(step, 10**9)) == 1
+    assert step_blocks(np.zeros(0, np.int32)) == []
+
+
+def test_chunk_figures_equal_the_step_by_step_figures(monkeypatch) -> None:
+    """Given whole, in blocks of a few steps (a small pair bound), and one step a chunk."""
+    monkeypatch.setattr(spacing, "MAX_BLOCK_PAIRS", 500)
     for seed in (2, 3):
         t = table(seed)
         for d_min in (3.0, 6.0):
