@@ -475,8 +475,9 @@ def run_scenario(
     # embedded: sim and fleet share the session; a put hands the sample to the
     # other node's inbox before it returns (cosim/bus/session.py)
     with Bus(config, inline=fleets == 0) as bus:
-        bus.serve(keys.scenario, json.dumps(scenario.resolved()).encode())
+        # the token before the scenario: whoever could fetch the scenario then sees a live sim
         bus.token(keys.alive("sim"))
+        bus.serve(keys.scenario, json.dumps(scenario.resolved()).encode())
         planner_node = PlannerNode(
             bus,
             keys,
