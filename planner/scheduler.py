@@ -31,6 +31,7 @@ vehicle's *reference point* (``reference_to_front`` behind the front bumper).
 from __future__ import annotations
 
 import bisect
+import importlib
 import logging
 import math
 import sys
@@ -78,6 +79,7 @@ MAX_RETRIES = 80
 SPACING_SAMPLE = 0.2  # s: sampling step of the same-lane spacing check
 GO_FRACTION = 0.5  # share of a_max a slow vehicle is assumed to use to reach its crossing speed
 MIN_CROSSING_SPEED = 1.0  # m/s: floor of the reachable crossing speed
+LEADER_STOP_SPEED = 0.5  # m/s: a leader's planned speed below this is its stop (_leader_stop)
 # s: look-ahead of the stop limits behind a slow leader on the same or the parallel lane
 FOLLOW_LOOKAHEAD = (16.0, 8.0, 4.0, 2.0, 0.0)
 # s: after this, a plan keeps room for an insertion beside it (see _spacing_ok)
@@ -407,6 +409,7 @@ class _Leaders:
 
     def __init__(self, planner, route, s, reservations, t) -> None:
         self.t = t
+        self.kernels = planner._kernels  # the compiled SpeedProfile.evaluate, or None
         self.minimum: list[float] = []
         self.profiles: list[SpeedProfile] = []
         for other in reservations:
@@ -420,6 +423,9 @@ class _Leaders:
         self.grid = np.empty(0)
         self.positions: list[np.ndarray] = []
         self.speeds: list[np.ndarray] = []
+        self.position_table = np.empty((0, 0))
+        self.speed_table = np.empty((0, 0))
+        self.minimum_array = np.empty(0)
 
     def ensure(self, n: int) -> None:
         """Extend the grid (and the leaders' samples) to at least ``n`` points."""
@@ -427,9 +433,19 @@ class _Leaders:
             return
         size = max(n, 2 * self.size, 64)
         self.grid = self.t + SPACING_SAMPLE * np.arange(size)
-        evaluated = [profile.evaluate(self.grid) for profile in self.profiles]
+        kernels = self.kernels
+        if kernels is not None:
+            evaluated = [
+                kernels.profile_samples(self.grid, p.breaks, p.coefficients) for p in self.profiles
+            ]
+        else:
+            evaluated = [profile.evaluate(self.grid) for profile in self.profiles]
         self.positions = [e[0] for e in evaluated]
         self.speeds = [e[1] for e in evaluated]
+        # the same samples as one (leaders, size) table each, for the compiled check
+        self.position_table = np.array(self.positions).reshape(len(self.profiles), size)
+        self.speed_table = np.array(self.speeds).reshape(len(self.profiles), size)
+        self.minimum_array = np.array(self.minimum, dtype=np.float64)
         self.size = size
 
 
@@ -510,6 +526,10 @@ class CrossingPlanner:
         motions of the barrier check are kept across updates; False: every pair is
         computed at every update (the reference; the plans are the same bit for bit,
         docs/planner.md, "Incremental updates").
+    compiled : bool, optional
+        True (default): the sample loops of the slot search's spacing and barrier checks
+        run compiled (:mod:`planner.check_kernels`, numba); False: in numpy (the reference;
+        the same verdicts bit for bit, docs/planner.md, "The compiled checks").
     """
 
     def __init__(
@@ -518,10 +538,15 @@ class CrossingPlanner:
         params: PlannerParams | None = None,
         clock: Callable[[], float] = time.perf_counter,
         incremental: bool = True,
+        compiled: bool = True,
     ) -> None:
         self.geometry = geometry
         self.clock = clock
         self.incremental = incremental
+        self.compiled = compiled
+        # imported here, not with the module: numba only for a planner that uses it
+        self._kernels = importlib.import_module("planner.check_kernels") if compiled else None
+        self._barrier_key: tuple[FilterBarrier | None, tuple, tuple] = (None, (), ())
         self.params = params or PlannerParams()
         self.bounds = Bounds(self.params.v_max, self.params.a_min, self.params.a_max)
         self.routes: dict[str, MovementRoute] = {
@@ -1082,6 +1107,18 @@ class CrossingPlanner:
         n = math.ceil((t_a - t) / SPACING_SAMPLE - 1e-9) + 1
         leaders.ensure(n)
         times = leaders.grid[:n]
+        if self._kernels is not None and not room:
+            return bool(
+                self._kernels.spacing_clear(
+                    times,
+                    profile.breaks,
+                    profile.coefficients,
+                    leaders.minimum_array,
+                    leaders.position_table,
+                    leaders.speed_table,
+                    self._closing_scale,
+                )
+            )
         mine, speed, _ = profile.evaluate(times)
         if room:
             # room for an insertion beside: SUMO inserts at the start of the parallel lane
@@ -1161,11 +1198,19 @@ class CrossingPlanner:
         hit = self._leader_stops.get(key)
         if hit is not None:
             return hit[1], hit[2]
-        position = profile.position(ahead)
         times = np.linspace(t, max(other.arrival[0], t + 1.0), 200)
-        positions, speeds, _ = profile.evaluate(times)
-        stopped = speeds < 0.5
-        first_stop = float(np.min(positions[stopped])) if np.any(stopped) else None
+        first_stop: float | None
+        if self._kernels is not None:
+            position, _ = self._kernels.profile_samples(ahead, profile.breaks, profile.coefficients)
+            found, least = self._kernels.first_stop(
+                times, profile.breaks, profile.coefficients, LEADER_STOP_SPEED
+            )
+            first_stop = float(least) if found else None
+        else:
+            position = profile.position(ahead)
+            positions, speeds, _ = profile.evaluate(times)
+            stopped = speeds < LEADER_STOP_SPEED
+            first_stop = float(np.min(positions[stopped])) if np.any(stopped) else None
         # the profile is held so that its id is not reused while the entry exists
         self._leader_stops[key] = (profile, position, first_stop)
         return position, first_stop
@@ -1423,6 +1468,10 @@ class CrossingPlanner:
         grids, tail, times, p_b, v_b, e_b, owners, edges = samples
         if not grids:
             return True
+        if self._kernels is not None:
+            verdict = self._barrier_compiled(route, approach, samples, crossers)
+            if verdict is not None:
+                return verdict
         profile = approach.then(tail)
         mine = Trajectory(route.path, profile)
         barrier = self.params.barrier
@@ -1448,6 +1497,72 @@ class CrossingPlanner:
         if not np.any(bad):
             return True
         crossers.rejecting = owners[bisect.bisect_right(edges, int(np.argmax(bad))) - 1]
+        return False
+
+    def _barrier_constants(self) -> tuple[tuple, tuple]:
+        """The barrier's constants for :func:`planner.check_kernels.first_violation` and
+        its ``sideslip`` triple, kept while ``params.barrier`` is the same object."""
+        barrier = self.params.barrier
+        if self._barrier_key[0] is not barrier:
+            z0, a = barrier.offset, barrier.braking_decel
+            d = barrier.distance
+            on = barrier.sideslip_length != 0.0 or barrier.sideslip_understeer != 0.0
+            self._barrier_key = (
+                barrier,
+                (
+                    d,
+                    d**2,
+                    2.0 * a,
+                    math.sqrt(2.0 * a * z0),
+                    z0,
+                    barrier.distance_floor,
+                    math.sin(barrier.cone_heading_tol),
+                    math.sin(barrier.cone_opposing_tol),
+                ),
+                (barrier.sideslip_length, barrier.sideslip_understeer, on),
+            )
+        return self._barrier_key[1], self._barrier_key[2]
+
+    def _barrier_compiled(
+        self, route: MovementRoute, approach: SpeedProfile, samples: tuple, crossers: _Crossers
+    ) -> bool | None:
+        """:meth:`_barrier_ok`'s verdict from the compiled loops (:mod:`planner.check_kernels`),
+        None where they leave it to the numpy reference (a sample past the path's ends,
+        where the path adds its linear continuation).
+
+        The same order as the reference: the samples of ``crossers.rejecting`` first (a
+        rejection there leaves it), then the others, and the crosser of the first sample
+        rejected over all becomes ``crossers.rejecting``.
+        """
+        _, tail, times, p_b, v_b, e_b, owners, edges = samples
+        kernels = self._kernels
+        assert kernels is not None
+        if abs(tail.start - approach.end) > 1e-9:
+            return None  # SpeedProfile.then refuses it: the reference raises
+        constants, sideslip = self._barrier_constants()
+        inside, point, tangent, speed, cross, norm = kernels.candidate_motion(
+            times,
+            np.concatenate((approach.breaks, tail.breaks[1:])),
+            np.concatenate((approach.coefficients, tail.coefficients), axis=1),
+            route.path.breaks,
+            route.path.coefficients,
+        )
+        if not inside:
+            return None
+        # numpy's vectorised pow, as in SmoothPath.curvature (check_kernels' docstring)
+        cube = norm**3 if sideslip[2] else norm
+        lo = hi = 0
+        first = crossers.rejecting
+        if first is not None and first in owners:
+            k = owners.index(first)
+            lo, hi = edges[k], edges[k + 1]
+        bad = kernels.first_violation(
+            point, tangent, speed, cross, cube, sideslip, p_b, v_b, e_b, constants, lo, hi
+        )
+        if bad < 0:
+            return True
+        if not lo <= bad < hi:
+            crossers.rejecting = owners[bisect.bisect_right(edges, bad) - 1]
         return False
 
     def _their_samples(
@@ -1524,13 +1639,25 @@ class CrossingPlanner:
             _, _, _, p, v, e = hit
             return p[:n], v[:n], e[:n]
         times = lo + BARRIER_SAMPLE * np.arange(n)
-        s, speed, _ = theirs.profile.evaluate(times)  # _motion's operations, and s kept
-        tangent = theirs.path.tangent(s)
-        e = tangent / np.maximum(np.hypot(tangent[:, :1], tangent[:, 1:]), 1e-12)
-        p, v = theirs.path.point(s), e * np.asarray(speed)[:, None]
-        e = body_headings(theirs.path, s, e, speed, self.params.barrier)
-        breaks = theirs.path.breaks
-        inside = not np.any((s < breaks[0]) | (s > breaks[-1]))
+        inside = False
+        if self._kernels is not None:
+            # the same operations compiled (planner.check_kernels), inside the path's ends
+            _, sideslip = self._barrier_constants()
+            path, profile = theirs.path, theirs.profile
+            inside, p, e, speed, cross, norm = self._kernels.candidate_motion(
+                times, profile.breaks, profile.coefficients, path.breaks, path.coefficients
+            )
+            if inside:
+                cube = norm**3 if sideslip[2] else norm  # numpy's pow, as in the reference
+                v, e = self._kernels.velocity_and_body(e, speed, cross, cube, sideslip)
+        if not inside:
+            s, speed, _ = theirs.profile.evaluate(times)  # _motion's operations, and s kept
+            tangent = theirs.path.tangent(s)
+            e = tangent / np.maximum(np.hypot(tangent[:, :1], tangent[:, 1:]), 1e-12)
+            p, v = theirs.path.point(s), e * np.asarray(speed)[:, None]
+            e = body_headings(theirs.path, s, e, speed, self.params.barrier)
+            breaks = theirs.path.breaks
+            inside = not np.any((s < breaks[0]) | (s > breaks[-1]))
         if hit is None or n > hit[1]:
             # the trajectory is held so that its id is not reused while the entry exists
             self._motions[key] = (theirs, n, inside, p, v, e)

@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import bisect
 import enum
+import functools
 import math
 from dataclasses import dataclass
 
@@ -290,11 +291,19 @@ def _ramp(v_from: float, v_to: float, up: float, down: float) -> tuple[float, fl
     return duration, 0.5 * (v_from + v_to) * duration, a
 
 
+@functools.lru_cache(maxsize=16)
+def _cruise_grid(v_max: float) -> np.ndarray:
+    """The cruise speeds [m/s] :func:`_trapezoid` scans (read-only: kept per ``v_max``)."""
+    grid = np.linspace(CRAWL_SPEED, v_max, 400)
+    grid.setflags(write=False)
+    return grid
+
+
 def _trapezoid(
     distance: float, duration: float, v0: float, v1: float, up: float, down: float, v_max: float
 ) -> list[tuple[float, float, float]] | None:
     """Ramp-cruise-ramp meeting (distance, duration) with the cheapest cruise speed, or None."""
-    grid = np.linspace(CRAWL_SPEED, v_max, 400)
+    grid = _cruise_grid(v_max)
     best: tuple[float, list[tuple[float, float, float]]] | None = None
 
     def total_time(vm: float) -> tuple[float, list[tuple[float, float, float]]] | None:
@@ -349,6 +358,10 @@ def _trapezoid(
     return None if best is None else best[1]
 
 
+# a pure function of its five floats, and the same for every candidate arrival of a search
+# (the stop-and-wait alternatives differ in their wait only): its 60-step bisection was a
+# tenth of a slot search, so its results are kept (immutable tuples)
+@functools.lru_cache(maxsize=4096)
 def _fastest_go(distance: float, v1: float, up: float, down: float, v_max: float):
     """From standstill, the quickest ramp-cruise-ramp to (distance, v1): (duration, pieces)."""
     low, high = 0.0, v_max
@@ -371,7 +384,7 @@ def _fastest_go(distance: float, v1: float, up: float, down: float, v_max: float
     if d1 + d3 > distance + 1e-6:
         return None
     cruise = max(distance - d1 - d3, 0.0)
-    return t1 + cruise / vm + t3, [(t1, 0.0, a1), (cruise / vm, vm, 0.0), (t3, vm, a3)]
+    return t1 + cruise / vm + t3, ((t1, 0.0, a1), (cruise / vm, vm, 0.0), (t3, vm, a3))
 
 
 def _stop_and_go(

@@ -16,12 +16,21 @@ A broken rule fails with a message naming the file, the import and the rule.
 from __future__ import annotations
 
 import ast
+import sys
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 PURE = ("tracker", "cbf", "planner")
+# the third-party packages each pure package may import (docs/architecture.md's table);
+# planner/ has numba for the slot search's compiled spacing and barrier loops
+# (planner/check_kernels.py: numpy's per-call cost on short arrays was most of a search)
+THIRD_PARTY: dict[str, set[str]] = {
+    "tracker": {"numpy", "scipy", "numba", "osqp"},
+    "cbf": {"numpy", "scipy", "cvxpy", "clarabel", "numba"},
+    "planner": {"numpy", "numba"},
+}
 OUTSIDE = {"cosim", "dashboards", "zenoh", "libsumo", "traci", "sumolib"}
 SUMO_MODULES = {"libsumo", "traci", "sumolib"}
 
@@ -84,9 +93,17 @@ def violations(root: Path) -> list[str]:
     problems: list[str] = []
     for pkg in PURE:
         for f in sorted((root / pkg).rglob("*.py")):
-            bad = imported_roots(f) & (OUTSIDE | (set(PURE) - {pkg}))
+            roots = imported_roots(f)
+            bad = roots & (OUTSIDE | (set(PURE) - {pkg}))
             if bad:
                 problems.append(f"{f.relative_to(root)} imports {sorted(bad)}: {pkg}/ is pure")
+            others = roots - set(sys.stdlib_module_names) - {"__future__", pkg} - set(PURE)
+            extra = others - OUTSIDE - THIRD_PARTY[pkg]
+            if extra:
+                problems.append(
+                    f"{f.relative_to(root)} imports {sorted(extra)}: {pkg}/ may import only "
+                    f"{sorted(THIRD_PARTY[pkg])} beside the standard library"
+                )
     graph: dict[str, set[str]] = {}
     files: dict[str, Path] = {}
     for f in sorted((root / "cosim").rglob("*.py")) + sorted((root / "dashboards").rglob("*.py")):
@@ -169,6 +186,7 @@ def test_every_cosim_subpackage_is_a_listed_room() -> None:
         ("dashboards/x.py", "from cosim.runtime import watch\n", "dashboards/ may import"),
         ("dashboards/x.py", "import planner\n", "dashboards/ may import"),
         ("planner/x.py", "import cbf\n", "planner/ is pure"),
+        ("planner/x.py", "import scipy.linalg\n", "planner/ may import only"),
     ],
 )
 def test_a_wrong_import_is_reported(tmp_path: Path, path: str, source: str, message: str) -> None:
