@@ -101,7 +101,10 @@ class SpeedProfile:
     def __post_init__(self) -> None:
         breaks = np.array(self.breaks, dtype=np.float64)
         coefficients = np.array(self.coefficients, dtype=np.float64)
-        if breaks.ndim != 1 or breaks.size < 2 or np.any(np.diff(breaks) <= 0.0):
+        # the array methods and ``breaks[1:] - breaks[:-1]`` (np.diff's operation) instead
+        # of np.any / np.all / np.diff: the same tests without their wrappers' cost (a
+        # slot search builds some ten profiles per candidate arrival)
+        if breaks.ndim != 1 or breaks.size < 2 or (breaks[1:] - breaks[:-1] <= 0.0).any():
             raise TrajectoryError(
                 f"SpeedProfile.breaks: shape {breaks.shape}: expected >= 2 increasing times"
             )
@@ -110,7 +113,7 @@ class SpeedProfile:
                 f"SpeedProfile.coefficients: shape {coefficients.shape}: "
                 f"expected (4, {breaks.size - 1})"
             )
-        if not (np.all(np.isfinite(breaks)) and np.all(np.isfinite(coefficients))):
+        if not (np.isfinite(breaks).all() and np.isfinite(coefficients).all()):
             raise TrajectoryError("SpeedProfile: expected finite breaks and coefficients")
         breaks.setflags(write=False)
         coefficients.setflags(write=False)
