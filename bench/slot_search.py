@@ -11,7 +11,9 @@ candidate arrivals per search (mean, p99, max: every ``plan_profile`` call of a 
 the checks per search, the CPU time per search (mean, p99, max) and per part, and each
 part's share of the searches' time; and the share of the updates' time in ``_schedule``.
 The timers add a few microseconds per call: compare parts with each other, not with the
-untimed bench. The load average at the start and the end. ``PLANNER_BENCH_TREE=DIR`` times
+untimed bench. The compiled checks (``planner/check_kernels.py``) are loaded before the
+run and their one-off load printed apart (a tree without them skips it). The load average
+at the start and the end. ``PLANNER_BENCH_TREE=DIR`` times
 the planner of source tree DIR instead (a baseline). ``--set planner.KEY=VALUE`` (repeated)
 overrides the scenario's planner settings, e.g. ``--set planner.search_checks=0`` (the
 check cap off); the spacing + barrier checks per update (``CrossingPlanner.counts``) and
@@ -213,6 +215,17 @@ def timed(
     scheduler.stop_and_go_profiles = timed_generator(
         "stop_and_go_profiles", saved["stop_and_go_profiles"]
     )
+    warm_s = None
+    try:
+        # untimed: numba's one-off load of the planner's compiled checks (a tree that has
+        # them), which the first search of a process pays (printed apart)
+        from planner import check_kernels
+
+        start = time.perf_counter()
+        check_kernels.warm()
+        warm_s = time.perf_counter() - start
+    except ImportError:
+        pass
     try:
         pairs = dict(item.split("=", 1) for item in overrides)
         scenario = load_scenario(scenario_name, pairs)
@@ -288,6 +301,7 @@ def timed(
             "updates_capping": int(sum(1 for c in checks if c[1])),
         }
     out["overrides"] = list(overrides)
+    out["kernel_load_s"] = warm_s
     return out
 
 
@@ -306,6 +320,11 @@ def show(r: dict) -> None:
         print(
             f"  {name}: {k['mean']:.1f} calls per search (max {k['max']:.0f}), "
             f"{f['us_per_call']:.0f} us per call, {100 * f['share']:.0f} % of the searches"
+        )
+    if r.get("kernel_load_s") is not None:
+        print(
+            f"  the compiled checks' one-off load before the run (untimed above): "
+            f"{r['kernel_load_s']:.2f} s wall"
         )
     model = r.get("model")
     if model:

@@ -240,3 +240,31 @@ def first_stop(times, breaks, coefficients, below):
             found = True
             least = s
     return found, least
+
+
+def warm() -> None:
+    """Load (or compile) every kernel for the argument types the scheduler passes.
+
+    Numba loads a kernel from its on-disk cache at its first call for a set of argument
+    types (read-only profile and path arrays, writable sample arrays), some tens of
+    milliseconds each; a benchmark calls this first so that its timings are the
+    steady state (the planner itself loads them at its first slot search).
+    """
+    read_only = []
+    for array in (np.array([0.0, 1.0]), np.zeros((4, 1)), np.zeros((4, 1, 2))):
+        array.setflags(write=False)
+        read_only.append(array)
+    breaks, coefficients, path_coefficients = read_only
+    times = np.zeros(1)
+    for profile in ((breaks.copy(), coefficients.copy()), (breaks, coefficients)):
+        motion = candidate_motion(times, *profile, breaks, path_coefficients)
+        _, point, tangent, speed, cross, norm = motion
+    sideslip = (0.0, 0.0, False)
+    velocity_and_body(tangent, speed, cross, norm, sideslip)
+    constants = (5.0, 25.0, 6.0, 1.0, 0.25, 0.1, 0.1, 0.8)
+    first_violation(
+        point, tangent, speed, cross, norm, sideslip, point, point, point, constants, 0, 0
+    )
+    spacing_clear(times, breaks, coefficients, np.zeros(1), np.zeros((1, 1)), np.zeros((1, 1)), 1.0)
+    profile_samples(times, breaks, coefficients)
+    first_stop(times, breaks, coefficients, 0.5)
