@@ -246,25 +246,31 @@ def warm() -> None:
     """Load (or compile) every kernel for the argument types the scheduler passes.
 
     Numba loads a kernel from its on-disk cache at its first call for a set of argument
-    types (read-only profile and path arrays, writable sample arrays), some tens of
-    milliseconds each; a benchmark calls this first so that its timings are the
-    steady state (the planner itself loads them at its first slot search).
+    types (profile arrays read-only or not, their coefficients C- or Fortran-ordered as
+    ``SpeedProfile`` keeps what it is given), some tens of milliseconds each; a benchmark
+    calls this first so that its timings are the steady state (the planner itself loads
+    them at its first slot search).
     """
-    read_only = []
-    for array in (np.array([0.0, 1.0]), np.zeros((4, 1)), np.zeros((4, 1, 2))):
-        array.setflags(write=False)
-        read_only.append(array)
-    breaks, coefficients, path_coefficients = read_only
+    path_breaks = np.array([0.0, 1.0])
+    path_coefficients = np.zeros((4, 1, 2))
+    path_breaks.setflags(write=False)
+    path_coefficients.setflags(write=False)
     times = np.zeros(1)
-    for profile in ((breaks.copy(), coefficients.copy()), (breaks, coefficients)):
-        motion = candidate_motion(times, *profile, breaks, path_coefficients)
-        _, point, tangent, speed, cross, norm = motion
+    for order in ("C", "F"):
+        for writable in (True, False):
+            breaks = np.array([0.0, 1.0, 2.0])
+            coefficients = np.zeros((4, 2), order=order)
+            breaks.setflags(write=writable)
+            coefficients.setflags(write=writable)
+            motion = candidate_motion(times, breaks, coefficients, path_breaks, path_coefficients)
+            leaders = (np.zeros(1), np.zeros((1, 1)), np.zeros((1, 1)))
+            spacing_clear(times, breaks, coefficients, *leaders, 1.0)
+            profile_samples(times, breaks, coefficients)
+            first_stop(times, breaks, coefficients, 0.5)
+    _, point, tangent, speed, cross, norm = motion
     sideslip = (0.0, 0.0, False)
     velocity_and_body(tangent, speed, cross, norm, sideslip)
     constants = (5.0, 25.0, 6.0, 1.0, 0.25, 0.1, 0.1, 0.8)
     first_violation(
         point, tangent, speed, cross, norm, sideslip, point, point, point, constants, 0, 0
     )
-    spacing_clear(times, breaks, coefficients, np.zeros(1), np.zeros((1, 1)), np.zeros((1, 1)), 1.0)
-    profile_samples(times, breaks, coefficients)
-    first_stop(times, breaks, coefficients, 0.5)
