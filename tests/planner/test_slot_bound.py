@@ -150,7 +150,9 @@ def test_the_last_rejecting_crosser_first_gives_the_same_plans(
     last candidate before all of them: on the planner-alone replay of ``four_way_dense``
     (300 s) that crosser rejected 2426 of 2649 rejected candidates again, and its grid
     held about a fifth of their samples. The verdict is the AND over per-sample values,
-    so the plans must be the same bit for bit."""
+    so the plans must be the same bit for bit. On the numpy path (``compiled=False``),
+    whose evaluations the test counts; the compiled loops' order of the samples is
+    ``tests/planner/test_check_kernels.py``'s."""
     params = PlannerParams(
         lateral_margin=SCENARIO_LATERAL_MARGIN_M,
         lateral_clearance=LATERAL_CLEARANCE_M,
@@ -165,8 +167,10 @@ def test_the_last_rejecting_crosser_first_gives_the_same_plans(
         return violations(*args)
 
     monkeypatch.setattr(scheduler, "barrier_violations", counted)
-    fast = _revisions(_simulate(_FirstLook(geometry, params), arrivals))
-    reference = _revisions(_simulate(_AllSamples(geometry, replace(params)), arrivals))
+    fast = _revisions(_simulate(_FirstLook(geometry, params, compiled=False), arrivals))
+    reference = _revisions(
+        _simulate(_AllSamples(geometry, replace(params), compiled=False), arrivals)
+    )
     assert len(fast) == len(reference)
     for a, b in zip(fast, reference, strict=True):
         assert a == b, (a[:8], b[:8])
