@@ -47,7 +47,7 @@ from cosim.bus.security import admits_planner
 from cosim.bus.session import Bus
 from cosim.errors import FleetError, MessageError
 from cosim.runtime.planner_node import PlannerNode
-from planner import Trajectory, TrajectoryError
+from planner import Trajectory, TrajectoryError, check_kernels
 
 log = logging.getLogger(__name__)
 
@@ -290,6 +290,9 @@ class PlannerProcess:
         bus.subscribe(keys.end, self.inbox)
         self.done_pub = bus.publisher(keys.planner_done(self.junction))
         self.rejected = RejectCounter(f"{PLANNER_PREFIX}{self.junction}")
+        # the slot search's compiled checks load at their first call (a second or more on
+        # a loaded machine): before the token, so the first search cannot miss the deadline
+        check_kernels.warm()
         self.token = bus.token(keys.alive(f"{PLANNER_PREFIX}{self.junction}"))
         self.ended: str | None = None
         self.steps = 0
