@@ -66,6 +66,17 @@ RANGE = (10, 40)  # vehicles over which the marginal cost is fitted
 CLOCKS = {"cpu": time.process_time, "wall": time.perf_counter}
 
 
+def one_by_one(run: str, step: int, t: float, fleet: str, states: list):  # type: ignore[no-untyped-def]
+    """A FleetDone of per-vehicle states in the imported tree's schema (2: binary rows)."""
+    from cosim.bus import messages as msg
+
+    try:
+        from cosim.bus.codecs import done_of_states  # type: ignore[attr-defined,unused-ignore]
+    except ImportError:  # schema 1: a list of VehicleState
+        return msg.FleetDone(schema=msg.SCHEMA, run=run, step=step, t=t, fleet=fleet, states=states)
+    return done_of_states(run, step, t, fleet, states)
+
+
 def profile(path: Path, passes: int, clock_name: str = "cpu") -> dict:
     """The per-part figures of this process's tree on the recording ``path``."""
     clock = CLOCKS[clock_name]
@@ -136,9 +147,7 @@ def profile(path: Path, passes: int, clock_name: str = "cpu") -> dict:
             out = f.step(s.t0, s.world)
             t1 = clock()
             states = [fleet_node.state_message("run", k, s.t0 + 0.1, "fleet", v) for v in out]
-            done = msg.FleetDone(
-                schema=msg.SCHEMA, run="run", step=k, t=s.t0 + 0.1, fleet="fleet", states=states
-            )
+            done = one_by_one("run", k, s.t0 + 0.1, "fleet", states)
         msg.encode(done)
         t2 = clock()
         parts = dict(acc)
@@ -202,9 +211,7 @@ def side_by_side(path: Path, passes: int) -> dict:
 
     def old_message(c) -> bytes:  # type: ignore[no-untyped-def]
         states = [state_message("run", 0, 0.1, "f", v) for v in c.records()]
-        return msg.encode(
-            msg.FleetDone(schema=msg.SCHEMA, run="run", step=0, t=0.1, fleet="f", states=states)
-        )
+        return msg.encode(one_by_one("run", 0, 0.1, "f", states))
 
     def new_message(c) -> bytes:  # type: ignore[no-untyped-def]
         return msg.encode(done_message("run", 0, 0.1, "f", c))

@@ -15,6 +15,7 @@ seconds and read each run's per-step record:
 
     python bench/lockstep.py [--seconds 120] [--repeat 3] [--fleets 0,1,2,4] [--json]
     python bench/lockstep.py --tree /path/to/checkout-a --tree /path/to/checkout-b
+    python bench/lockstep.py --baseline COMMIT  # that commit's export, then this checkout
 
 ``--secure`` adds, for each distributed fleet count, the same run over TLS with
 mutual authentication and the generated ACL (``--secure DIR`` with certificates
@@ -90,9 +91,11 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from source_tree import baseline_tree  # noqa: E402
 from step_trace import breakdown, load  # noqa: E402
 
 from cosim.bus import messages as msg  # noqa: E402
+from cosim.bus.codecs import done_of_states  # noqa: E402
 from cosim.bus.config import BusConfig, free_port  # noqa: E402
 from cosim.report.recorder import read_table  # noqa: E402
 
@@ -118,9 +121,10 @@ def step_payload_sizes(run_dir: Path, fleets: int) -> tuple[int, int]:
     ctrl = [i for i in range(n) if col["controlled"][i]]
     world = msg.World(
         schema=msg.SCHEMA, run="lockstep-bench", step=k, t=float(col["t"][0]), ids=col["id"],
-        automated=col["automated"], controlled=col["controlled"], X=X, U=U,
-        movement=col["movement"], s=[float(x) for x in col["s"]], lane=col["lane"],
-        size=[float(col[c][i]) for i in range(n) for c in ("length", "width")],
+        automated=msg.pack(col["automated"], msg.FLAG),
+        controlled=msg.pack(col["controlled"], msg.FLAG), X=msg.pack(X), U=msg.pack(U),
+        movement=col["movement"], s=msg.pack([float(x) for x in col["s"]]), lane=col["lane"],
+        size=msg.pack([float(col[c][i]) for i in range(n) for c in ("length", "width")]),
         revisions={col["id"][i]: 1 for i in ctrl},
     )  # fmt: skip
     mine = ctrl[: max(1, -(-len(ctrl) // max(fleets, 1)))]
@@ -133,9 +137,7 @@ def step_payload_sizes(run_dir: Path, fleets: int) -> tuple[int, int]:
         )
         for i in mine
     ]  # fmt: skip
-    done = msg.FleetDone(
-        schema=msg.SCHEMA, run="lockstep-bench", step=k, t=0.0, fleet="fleet-1", states=states
-    )
+    done = done_of_states("lockstep-bench", k, 0.0, "fleet-1", states)
     return len(msg.encode(world)), len(msg.encode(done))
 
 
@@ -442,6 +444,11 @@ def main() -> int:
         "with the Zenoh configuration FILE (cosim run -c FILE, which the sim passes to the "
         "fleets it spawns): the same tree with and without a setting, side by side",
     )
+    p.add_argument(
+        "--baseline",
+        help="a commit or folder (bench/source_tree.py) run before this checkout in the same "
+        "rounds: --baseline B is --tree <B's tree> --tree <this checkout> (and any --tree after)",
+    )
     p.add_argument("--secure", action="store_true", help="also run each fleet count over TLS")
     p.add_argument(
         "--deadline",
@@ -465,6 +472,8 @@ def main() -> int:
     load0 = os.getloadavg()
     fleets = tuple(sorted({0, *(int(n) for n in args.fleets.split(","))}))
     trees = args.tree or [str(ROOT)]
+    if args.baseline:
+        trees = [str(baseline_tree(args.baseline)), str(ROOT), *(args.tree or [])]
     where: dict[str, tuple[Path, Path | None]] = {}  # label -> (source tree, zenoh config)
     envs: dict[str, dict[str, str]] = {}  # label -> environment variables of its runs
     for t in trees:

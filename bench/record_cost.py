@@ -4,7 +4,8 @@
 
 Replays every step of ``RUN_DIR``'s vehicle table through each source tree's own
 ``SimNode._record`` (the step's columns, with the fleets' reports of the step before
-as :class:`~cosim.bus.messages.VehicleState` messages), ``Recorder.vehicles`` and
+as :class:`~cosim.bus.messages.VehicleState` messages, or as the sim's state rows of
+:data:`cosim.bus.codecs.STATE_COLUMNS` in a tree that has them), ``Recorder.vehicles`` and
 ``Recorder.step`` (Parquet parts every 600 steps, and the last one at the end) and
 ``SimNode._monitor`` (spacing and footprints), in a process of its own per tree and
 round, the trees one after the other for ``--repeat`` rounds. Printed: CPU
@@ -24,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import statistics
 import subprocess
@@ -40,6 +42,11 @@ import numpy as np  # noqa: E402
 from record_equal import table_diffs  # noqa: E402
 
 from cosim.bus import messages as msg  # noqa: E402
+
+try:  # a tree of schema 2 (binary columns): the sim's state rows
+    from cosim.bus.codecs import STATE_COLUMNS  # type: ignore[attr-defined,unused-ignore]
+except ImportError:
+    STATE_COLUMNS = None  # type: ignore[assignment,unused-ignore]
 from cosim.report.recorder import Recorder, read_table  # noqa: E402
 from cosim.runtime.monitor import SafetyMonitor  # noqa: E402
 from cosim.runtime.sim_node import SimNode, Tracked  # noqa: E402
@@ -63,6 +70,12 @@ def steps_of(run_dir: Path) -> list[dict]:
         for i, vid in enumerate(ids):
             known = (col["jerk"][i], col["steer_rate"][i], col["ref_x"][i], col["ref_y"][i])
             if not np.isfinite(known).all():  # no report with this row
+                continue
+            if STATE_COLUMNS is not None:  # schema 2: the sim keeps one float row per state
+                row = {c: col[c][i] for c in STATE_COLUMNS if c in col}
+                previous[vid] = np.array(
+                    [row.get(c, math.nan) for c in STATE_COLUMNS[:-1]] + [max(k - 1, 0)]
+                )
                 continue
             previous[vid] = msg.VehicleState(
                 schema=msg.SCHEMA, run="replay", step=max(k - 1, 0), t=t, id=vid,

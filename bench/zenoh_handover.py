@@ -200,12 +200,14 @@ def codec_us(n_world: int, n_done: int) -> dict[str, float]:
     """Median us of decode/encode of a World of ``n_world`` vehicles and a FleetDone of
     ``n_done`` (synthetic but complete messages)."""
     from cosim.bus import messages as msg
+    from cosim.bus.codecs import done_of_states
 
     world = msg.World(
         schema=msg.SCHEMA, run="r", step=1, t=0.1, ids=[f"v{i}" for i in range(n_world)],
-        automated=[True] * n_world, controlled=[True] * n_world, X=[0.5] * (6 * n_world),
-        U=[0.1] * (2 * n_world), movement=["N_S"] * n_world, s=[1.0] * n_world,
-        lane=["e_0"] * n_world, size=[4.5, 1.8] * n_world,
+        automated=msg.pack([True] * n_world, msg.FLAG),
+        controlled=msg.pack([True] * n_world, msg.FLAG), X=msg.pack([0.5] * (6 * n_world)),
+        U=msg.pack([0.1] * (2 * n_world)), movement=["N_S"] * n_world,
+        s=msg.pack([1.0] * n_world), lane=["e_0"] * n_world, size=msg.pack([4.5, 1.8] * n_world),
         revisions={f"v{i}": 1 for i in range(n_world)},
     )  # fmt: skip
     state = msg.VehicleState(
@@ -213,8 +215,7 @@ def codec_us(n_world: int, n_done: int) -> dict[str, float]:
         U=[0.1] * 2, udot=[0.0] * 2, plan_revision=1, reference=[0.0, 0.0],
         error=[0.0] * 3, filter=msg.FilterStats(), nr_us=3.0, qp_us=2.0,
     )  # fmt: skip
-    done = msg.FleetDone(schema=msg.SCHEMA, run="r", step=1, t=0.1, fleet="fleet-1",
-                         states=[state] * n_done)  # fmt: skip
+    done = done_of_states("r", 1, 0.1, "fleet-1", [state] * n_done)
     out = {}
     for name, m, kind in (("world", world, msg.World), ("done", done, msg.FleetDone)):
         b = msg.encode(m)

@@ -16,8 +16,6 @@ import json
 import logging
 import time
 
-import numpy as np
-
 from cosim.bus import messages as msg
 from cosim.bus.keys import Keys
 from cosim.bus.session import Bus, Inbox
@@ -81,18 +79,24 @@ class LiveSource(Source):
             for key, payload in batch:
                 self.handle(key, payload)
 
-    def apply_state(self, s: msg.VehicleState) -> None:
-        err = s.error if len(s.error) == 3 else [float("nan")] * 3
-        self.board.on_state(  # the state after step k is the pose of snapshot k + 1
-            s.id,
-            s.step + 1,
-            err[0],
-            err[1],
-            s.filter.active > 0,
-            s.filter.hold > 0,
-            s.fleet,
-            (s.reference[0], s.reference[1]) if len(s.reference) >= 2 else None,
-        )
+    def apply_done(self, done: msg.FleetDone) -> None:
+        """Every vehicle state of one fleet's answer (its rows, each column read once)."""
+        error = msg.floats(done.error, 3).tolist()
+        counts = msg.ints(done.filter_counts, 4)
+        active = (counts[:, 0] > 0).tolist()
+        hold = (counts[:, 1] > 0).tolist()
+        reference = msg.floats(done.reference, 2).tolist()
+        for i, vid in enumerate(done.ids):
+            self.board.on_state(  # the state after step k is the pose of snapshot k + 1
+                vid,
+                done.step + 1,
+                error[i][0],
+                error[i][1],
+                active[i],
+                hold[i],
+                done.fleet,
+                (reference[i][0], reference[i][1]),
+            )
 
     def handle(self, key: str, payload: bytes) -> None:
         """Decode one sample and apply it to the board (bad ones are counted)."""
@@ -124,15 +128,14 @@ class LiveSource(Source):
             w.step,
             w.t,
             w.ids,
-            np.asarray(w.X, float),
-            np.asarray(w.automated, bool),
-            np.asarray(w.controlled, bool),
+            msg.floats(w.X, msg.N_STATE),
+            msg.flags(w.automated),
+            msg.flags(w.controlled),
             count=False,
             movement=w.movement,
         )
         for done in dones:
-            for st in done.states:
-                self.apply_state(st)
+            self.apply_done(done)
         self.board.on_trail(watch.trail_ids, watch.trail_xy)
         self.board.on_spacing(
             watch.trace_t, watch.trace_min, watch.trace_low_t, watch.trace_low_pair

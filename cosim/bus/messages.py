@@ -6,6 +6,12 @@ finiteness and raises :class:`~cosim.errors.MessageError` naming the message
 type and the field; a node counts and drops such a message (it never crashes a
 node, never moves a vehicle).
 
+The numeric columns of the per-step messages (:class:`World`, :class:`FleetDone`)
+are binary: little-endian float64 (:data:`F64`), int64 (:data:`I64`) or one byte per
+flag (:data:`FLAG`, 0 or 1) in a MessagePack ``bin``, rows of a fixed width one after
+the other; :func:`pack` writes one, :func:`floats` / :func:`ints` / :func:`flags` read
+one as a (read-only) numpy array without a Python float per value.
+
 Units: positions [m], angles [rad] counter-clockwise from east, speeds [m/s],
 plant state ``X = (x, y, psi, vx, vy, omega)`` of the centre of gravity, input
 ``U = (a [m/s^2], delta [rad])``, rate ``udot = (jerk [m/s^3], steering rate [rad/s])``.
@@ -18,10 +24,11 @@ from collections.abc import Sequence, Sized
 from typing import TypeVar
 
 import msgspec
+import numpy as np
 
 from cosim.errors import MessageError
 
-SCHEMA = 1
+SCHEMA = 2  # 2: binary columns in World and FleetDone (1: lists, FleetDone a VehicleState each)
 MAX_PAYLOAD = 4 * 1024 * 1024  # bytes: larger payloads are rejected before decoding
 N_STATE = 6
 N_INPUT = 2
@@ -38,6 +45,53 @@ def _finite(name: str, values: Sequence[float]) -> None:
 def _length(name: str, values: Sized, n: int) -> None:
     if len(values) != n:
         raise ValueError(f"{name} has {len(values)} values: expected {n}")
+
+
+F64 = np.dtype("<f8")
+I64 = np.dtype("<i8")
+FLAG = np.dtype(np.bool_)
+_KIND = {F64: "float64", I64: "int64", FLAG: "flag"}
+
+
+def pack(values: object, dtype: np.dtype = F64) -> bytes:
+    """The binary column of ``values`` (any array-like; rows flattened in C order)."""
+    return np.ascontiguousarray(values, dtype=dtype).tobytes()
+
+
+def floats(data: bytes, width: int = 0) -> np.ndarray:
+    """A float64 column as a read-only array: (n,) with ``width`` 0, else (n, width)."""
+    a = np.frombuffer(data, F64)
+    return a.reshape(-1, width) if width else a
+
+
+def ints(data: bytes, width: int = 0) -> np.ndarray:
+    """An int64 column as a read-only array: (n,) with ``width`` 0, else (n, width)."""
+    a = np.frombuffer(data, I64)
+    return a.reshape(-1, width) if width else a
+
+
+def flags(data: bytes) -> np.ndarray:
+    """A flag column as a read-only (n,) bool array."""
+    return np.frombuffer(data, FLAG)
+
+
+def _column(name: str, data: bytes, count: int, dtype: np.dtype = F64) -> np.ndarray:
+    """``data`` as ``count`` values of ``dtype``, or a ValueError naming ``name``."""
+    if len(data) != count * dtype.itemsize:
+        raise ValueError(
+            f"{name} has {len(data)} bytes: expected {count} {_KIND[dtype]} values"
+            f" ({count * dtype.itemsize} bytes)"
+        )
+    a = np.frombuffer(data, dtype)
+    if dtype is FLAG and count and a.view(np.uint8).max() > 1:
+        raise ValueError(f"{name} contains a byte other than 0 and 1: expected flags")
+    return a
+
+
+def _finite_column(name: str, a: np.ndarray) -> None:
+    if not np.isfinite(a).all():
+        bad = float(a[np.flatnonzero(~np.isfinite(a))[0]])
+        raise ValueError(f"{name} contains {bad!r}: expected finite numbers")
 
 
 class Header(msgspec.Struct, kw_only=True, forbid_unknown_fields=True):
@@ -87,41 +141,45 @@ class World(Header, kw_only=True):
     """
 
     ids: list[str]
-    automated: list[bool]
-    controlled: list[bool]
-    X: list[float]
-    U: list[float]
+    automated: bytes  # flag per vehicle
+    controlled: bytes  # flag per vehicle
+    X: bytes  # float64, 6 per vehicle
+    U: bytes  # float64, 2 per vehicle
     movement: list[str]
-    s: list[float]
+    s: bytes  # float64 per vehicle
     joined: list[Join] = []
     left: list[str] = []
     revisions: dict[str, int] = {}
-    fallback: list[bool] = []
+    fallback: bytes = b""  # empty, or a flag per vehicle
     lane: list[str] = []
-    size: list[float] = []
+    size: bytes = b""  # empty, or float64 length and width per vehicle
 
     def __post_init__(self) -> None:
         super().__post_init__()
         n = len(self.ids)
-        for name, n_per in (("automated", 1), ("controlled", 1), ("movement", 1), ("s", 1)):
-            _length(name, getattr(self, name), n * n_per)
+        _column("automated", self.automated, n, FLAG)
+        _column("controlled", self.controlled, n, FLAG)
+        _length("movement", self.movement, n)
+        s = _column("s", self.s, n)
         if self.fallback:
-            _length("fallback", self.fallback, n)
+            _column("fallback", self.fallback, n, FLAG)
         if self.lane:
             _length("lane", self.lane, n)
         if self.size:
-            _length("size", self.size, 2 * n)
-            _finite("size", self.size)
-            bad = next((v for v in self.size if v <= 0.0), None)
-            if bad is not None:
+            size = _column("size", self.size, 2 * n)
+            _finite_column("size", size)
+            if n and size.min() <= 0.0:
+                bad = float(size[np.flatnonzero(size <= 0.0)[0]])
                 raise ValueError(f"size contains {bad!r}: expected lengths and widths > 0 m")
-        _length("X", self.X, N_STATE * n)
-        _length("U", self.U, N_INPUT * n)
-        _finite("X", self.X)
-        _finite("U", self.U)
-        for i, (m, s) in enumerate(zip(self.movement, self.s, strict=True)):
-            if m and not math.isfinite(s):
-                raise ValueError(f"s[{i}] = {s!r} for movement {m!r}: expected a finite arc length")
+        _finite_column("X", _column("X", self.X, N_STATE * n))
+        _finite_column("U", _column("U", self.U, N_INPUT * n))
+        bad_s = np.flatnonzero(~np.isfinite(s))
+        for i in bad_s.tolist():  # NaN only where there is no movement
+            if self.movement[i]:
+                m = self.movement[i]
+                raise ValueError(
+                    f"s[{i}] = {float(s[i])!r} for movement {m!r}: expected a finite arc length"
+                )
 
 
 class Plan(Header, kw_only=True):
@@ -184,6 +242,8 @@ class VehicleState(Header, kw_only=True):
 
     Complete, so that any fleet can resume the vehicle from it: plant ``X``,
     input ``U`` (the tracker's memory), last rate ``udot`` and the plan revision.
+    A fleet publishes it on ``vehicle/<id>/state`` while someone listens there (the
+    sim reads the same rows from the fleet's :class:`FleetDone`).
     """
 
     id: str
@@ -208,14 +268,43 @@ class VehicleState(Header, kw_only=True):
 
 
 class FleetDone(Header, kw_only=True):
-    """A fleet answered step ``step``: the states of all its vehicles after the step.
+    """A fleet answered step ``step``: the states of all its vehicles after the step
+    (time ``t``), one row per vehicle, rows aligned with ``ids``.
 
-    One message per fleet and step is what the sim waits for (the same
-    :class:`VehicleState` also goes out on each vehicle's own key for dashboards).
+    One message per fleet and step is what the sim waits for. Per vehicle: plant ``X``
+    (6), input ``U`` (2), last rate ``udot`` (2), ``plan_revision``, ``reference``
+    r(t) (2) [m], ``error`` (position, lateral, longitudinal) against r(t) [m] (NaN
+    allowed), ``filter_counts`` (active, hold, infeasible, invalid substeps of the
+    safety filter, :class:`FilterStats`) and ``filter_summary`` (intervention, slack,
+    barrier, distance: infinities allowed); ``nr_us`` / ``qp_us``: the fleet's tracker
+    and filter compute per vehicle-substep [us] this step. The same state also goes out
+    on each vehicle's own key as a :class:`VehicleState` while someone listens there.
     """
 
     fleet: str
-    states: list[VehicleState]
+    ids: list[str]
+    X: bytes  # float64, 6 per vehicle
+    U: bytes  # float64, 2 per vehicle
+    udot: bytes  # float64, 2 per vehicle
+    plan_revision: bytes  # int64 per vehicle
+    reference: bytes  # float64, 2 per vehicle
+    error: bytes  # float64, 3 per vehicle
+    filter_counts: bytes  # int64, 4 per vehicle
+    filter_summary: bytes  # float64, 4 per vehicle
+    nr_us: float
+    qp_us: float
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        n = len(self.ids)
+        for name, width in (("X", N_STATE), ("U", N_INPUT), ("udot", N_INPUT), ("reference", 2)):
+            _finite_column(name, _column(name, getattr(self, name), width * n))
+        _column("plan_revision", self.plan_revision, n, I64)
+        _column("error", self.error, 3 * n)
+        counts = _column("filter_counts", self.filter_counts, 4 * n, I64)
+        if n and counts.min() < 0:
+            raise ValueError("filter_counts contains a negative count: expected >= 0")
+        _column("filter_summary", self.filter_summary, 4 * n)
 
 
 class Watch(Header, kw_only=True):
@@ -281,7 +370,29 @@ def decode(kind: type[M], data: bytes | bytearray | memoryview) -> M:
     try:
         return decoder.decode(data)
     except (msgspec.DecodeError, msgspec.ValidationError, ValueError, TypeError) as exc:
-        raise MessageError(f"{kind.__name__}: {exc}") from None
+        raise MessageError(f"{kind.__name__}: {_schema_error(data) or exc}") from None
+
+
+class _Schema(msgspec.Struct):
+    schema: int
+
+
+_SCHEMA_DECODER = msgspec.msgpack.Decoder(_Schema)
+
+
+def _schema_error(data: bytes | bytearray | memoryview) -> str:
+    """Why a message that did not decode is of another schema ("" if it is not), so that
+    a node of another version is told so rather than of the first field that changed."""
+    try:
+        schema = _SCHEMA_DECODER.decode(data).schema
+    except (msgspec.DecodeError, msgspec.ValidationError):
+        return ""
+    if schema == SCHEMA:
+        return ""
+    return (
+        f"schema = {schema}: expected {SCHEMA} (a node of another version of cosim;"
+        " every node of a run must run the same version)"
+    )
 
 
 def reason(exc: MessageError) -> str:
@@ -294,6 +405,7 @@ def reason(exc: MessageError) -> str:
         ("non_finite", "expected finite"),
         ("non_finite", "expected a finite"),  # a header's t, a moving vehicle's s
         ("bad_length", "values: expected"),
+        ("bad_length", "bytes: expected"),
         ("malformed", "truncated"),
         ("malformed", "MessagePack"),
     ):

@@ -93,11 +93,13 @@ def _rows(c: StepColumns) -> Iterator[tuple[Any, ...]]:
     )
 
 
-def done_message(run: str, step: int, t: float, fleet: str, c: StepColumns) -> msg.FleetDone:
-    """The fleet's answer to step ``step``: :func:`state_message` of every row of ``c``,
-    each array column converted to lists once for all vehicles."""
+def state_messages(
+    run: str, step: int, t: float, fleet: str, c: StepColumns
+) -> list[msg.VehicleState]:
+    """:func:`state_message` of every row of ``c`` (each vehicle's own key), each array
+    column converted to lists once for all vehicles."""
     nr_us, qp_us = c.nr_us, c.qp_us
-    states = [
+    return [
         msg.VehicleState(
             schema=msg.SCHEMA,
             run=run,
@@ -126,53 +128,53 @@ def done_message(run: str, step: int, t: float, fleet: str, c: StepColumns) -> m
         )
         for vid, x, u, ud, rev, ref, err, n_act, n_hold, n_inf, n_inv, iv, sl, h1, d in _rows(c)
     ]
-    return msg.FleetDone(schema=msg.SCHEMA, run=run, step=step, t=t, fleet=fleet, states=states)
+
+
+_FILTER_COUNTS = [
+    FilterStatus.ACTIVE,
+    FilterStatus.HOLD,
+    FilterStatus.INFEASIBLE,
+    FilterStatus.INVALID_INPUT,
+]  # FleetDone.filter_counts' columns
+
+
+def _columns(c: StepColumns) -> dict[str, Any]:
+    """The binary columns of :class:`~cosim.bus.messages.FleetDone` from ``c``."""
+    pack = msg.pack
+    return {
+        "ids": list(c.ids),
+        "X": pack(c.X),
+        "U": pack(c.U),
+        "udot": pack(c.udot),
+        "plan_revision": pack(c.revision, msg.I64),
+        "reference": pack(c.reference),
+        "error": pack(c.error),
+        "filter_counts": pack(c.counts[_FILTER_COUNTS].T, msg.I64),
+        "filter_summary": pack(c.summary.T),
+        "nr_us": float(c.nr_us),
+        "qp_us": float(c.qp_us),
+    }
+
+
+def done_message(run: str, step: int, t: float, fleet: str, c: StepColumns) -> msg.FleetDone:
+    """The fleet's answer to step ``step``: one row per row of ``c``."""
+    return msg.FleetDone(schema=msg.SCHEMA, run=run, step=step, t=t, fleet=fleet, **_columns(c))
 
 
 _ENCODER = msgspec.msgpack.Encoder()
 
 
 def done_payload(run: str, step: int, t: float, fleet: str, c: StepColumns) -> bytes:
-    """``msg.encode(done_message(run, step, t, fleet, c))``, byte for byte, without a
-    :class:`~cosim.bus.messages.VehicleState` per vehicle.
+    """``msg.encode(done_message(run, step, t, fleet, c))``, byte for byte, without the
+    struct's checks.
 
-    A struct encodes as the map of its fields in their declared order, so plain dicts
-    with those keys in that order are the same bytes
-    (tests/cosim/test_fleet_boundary.py). What the structs' construction checked
-    (lengths, finite numbers) the sim's decode checks: a fleet's non-finite state
-    is a rejected answer there (its vehicles carried over), not an exception here."""
-    nr_us, qp_us = float(c.nr_us), float(c.qp_us)
-    schema = msg.SCHEMA
-    states = [
-        {
-            "schema": schema,
-            "run": run,
-            "step": step,
-            "t": t,
-            "id": vid,
-            "fleet": fleet,
-            "X": x,
-            "U": u,
-            "udot": ud,
-            "plan_revision": rev,
-            "reference": ref,
-            "error": err,
-            "filter": {
-                "active": n_act,
-                "hold": n_hold,
-                "infeasible": n_inf,
-                "invalid": n_inv,
-                "intervention": iv,
-                "slack": sl,
-                "barrier": h1,
-                "distance": d,
-            },
-            "nr_us": nr_us,
-            "qp_us": qp_us,
-        }
-        for vid, x, u, ud, rev, ref, err, n_act, n_hold, n_inf, n_inv, iv, sl, h1, d in _rows(c)
-    ]
-    done = {"schema": schema, "run": run, "step": step, "t": t, "fleet": fleet, "states": states}
+    A struct encodes as the map of its fields in their declared order, so a plain dict
+    with those keys in that order is the same bytes (tests/cosim/test_fleet_boundary.py).
+    What the struct's construction checks (lengths, finite numbers) the sim's decode
+    checks: a fleet's non-finite state is a rejected answer there (its vehicles carried
+    over), not an exception here."""
+    done = {"schema": msg.SCHEMA, "run": run, "step": step, "t": t, "fleet": fleet}
+    done.update(_columns(c))
     return _ENCODER.encode(done)
 
 
@@ -181,12 +183,12 @@ def world_snapshot(
 ) -> Snapshot:
     """The fleet's view of a world message: states, flags, and the lanes, movements and
     footprints the relation rule relates pairs by (None when the sim sent none)."""
-    fallback = np.asarray(world.fallback, dtype=bool) if world.fallback else None
-    sizes = np.asarray(world.size, dtype=float).reshape(-1, 2) if world.size else None
+    fallback = msg.flags(world.fallback) if world.fallback else None
+    sizes = msg.floats(world.size, 2) if world.size else None
     return Snapshot(
         X,
         U,
-        np.asarray(world.automated, dtype=bool),
+        msg.flags(world.automated),
         rows,
         fallback,
         lanes=list(world.lane) if world.lane else None,
@@ -325,8 +327,8 @@ class FleetNode:
         self.last_step = world.step
         steptrace.mark("f_start", world.step)
         rows = {vid: i for i, vid in enumerate(world.ids)}
-        X = np.asarray(world.X).reshape(-1, 6)
-        U = np.asarray(world.U).reshape(-1, 2)
+        X = msg.floats(world.X, msg.N_STATE)  # read-only views of the message's bytes
+        U = msg.floats(world.U, msg.N_INPUT)
         for vid in world.left:
             if self.fleet.remove(vid) is not None:
                 self.bus.drop_publisher(self.keys.state(vid))
@@ -362,7 +364,7 @@ class FleetNode:
         self.steps += 1
         if not self.state_listeners.any:  # other listeners only; the sim does not listen
             return
-        for state in done_message(run, world.step, t1, name, columns).states:  # after the sim
+        for state in state_messages(run, world.step, t1, name, columns):  # after the sim
             pub = self.bus.publisher(self.keys.state(state.id))
             if pub.matched:
                 pub.put(msg.encode(state))

@@ -7,12 +7,12 @@ A fleet answers step ``k`` with one :class:`~cosim.bus.messages.FleetDone` on
 - the answer: undecodable (the decoder's reason), ``foreign_run``, ``wrong_fleet``
   (the key names another fleet than the message), ``stale`` / ``future`` (another
   step), ``duplicate`` (that fleet already answered step ``k``);
-- each state in a taken answer: ``foreign_run``, ``stale`` / ``future``,
-  ``duplicate`` (that vehicle already has a state), ``not_controlled``, ``not_owner``
-  (the vehicle is another fleet's), ``implausible_speed`` (faster than
-  ``PLAUSIBLE_SPEED_FACTOR`` times the planner's ``v_max``) and ``implausible_jump``
-  (farther from the vehicle's state at step ``k`` than it can move in one step at
-  the higher of the two speeds plus ``a_bound * dt``, plus :data:`JUMP_MARGIN_M`).
+- each state (row) in a taken answer: ``duplicate`` (that vehicle already has a
+  state), ``not_controlled``, ``not_owner`` (the vehicle is another fleet's),
+  ``implausible_speed`` (faster than ``PLAUSIBLE_SPEED_FACTOR`` times the planner's
+  ``v_max``) and ``implausible_jump`` (farther from the vehicle's state at step ``k``
+  than it can move in one step at the higher of the two speeds plus ``a_bound * dt``,
+  plus :data:`JUMP_MARGIN_M`).
 
 A rejected message never moves a vehicle. No bus, no SUMO here: the caller drains
 the inbox and hands the ``(key, payload)`` pairs in.
@@ -24,7 +24,10 @@ import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from cosim.bus import messages as msg
+from cosim.bus.codecs import state_rows
 from cosim.bus.rejects import RejectCounter
 from cosim.errors import MessageError
 
@@ -38,14 +41,15 @@ class StepAnswers:
 
     ``owners`` maps each controlled vehicle to the fleet whose state is expected,
     ``poses`` each to its state ``X`` at this step (the plausibility reference);
-    ``done`` collects the fleets that answered, ``states`` the accepted states.
+    ``done`` collects the fleets that answered, ``states`` the accepted states, each a
+    row of :data:`cosim.bus.codecs.STATE_COLUMNS` (a view of its answer's rows).
     """
 
     step: int
     owners: Mapping[str, str]
     poses: Mapping[str, Sequence[float]]
     done: set[str] = field(default_factory=set)
-    states: dict[str, msg.VehicleState] = field(default_factory=dict)
+    states: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -113,38 +117,36 @@ class StateGate:
             else:
                 answers.done.add(m.fleet)
                 taken.append(Answer(m.fleet, m.t, payload))
-                for state in m.states:
-                    self._accept(key, m.fleet, state, answers)
+                self._accept(key, m, answers)
         return taken
 
-    def _accept(self, key: str, fleet: str, m: msg.VehicleState, answers: StepAnswers) -> None:
-        """Take one state of ``fleet``'s answer, or count why not."""
-        k = answers.step
-        if m.run != self.run:
-            self.rejected.count(key, "foreign_run")
-        elif m.step != k:
-            self.rejected.count(key, "stale" if m.step < k else "future")
-        elif m.id in answers.states:
-            self.rejected.count(key, "duplicate")
-        elif m.id not in answers.owners:
-            self.rejected.count(key, "not_controlled")
-        elif m.fleet != fleet or fleet != answers.owners[m.id]:
-            self.rejected.count(key, "not_owner")
-        else:
-            reason = self.implausible(m, answers.poses.get(m.id))
-            if reason:
-                self.rejected.count(key, reason, f"{m.id} at step {k}")
+    def _accept(self, key: str, m: msg.FleetDone, answers: StepAnswers) -> None:
+        """Take the states of ``m``'s rows, or count why not, row by row."""
+        k, fleet = answers.step, m.fleet
+        rows = state_rows(m)
+        states, owners = answers.states, answers.owners
+        for vid, i, X in zip(m.ids, range(len(m.ids)), rows[:, :6].tolist(), strict=True):
+            if vid in states:
+                self.rejected.count(key, "duplicate")
+            elif vid not in owners:
+                self.rejected.count(key, "not_controlled")
+            elif fleet != owners[vid]:
+                self.rejected.count(key, "not_owner")
             else:
-                answers.states[m.id] = m
+                reason = self.implausible(X, answers.poses.get(vid))
+                if reason:
+                    self.rejected.count(key, reason, f"{vid} at step {k}")
+                else:
+                    states[vid] = rows[i]
 
-    def implausible(self, m: msg.VehicleState, prev: Sequence[float] | None) -> str:
-        """Why a well-formed state cannot follow ``prev`` (the vehicle's ``X`` at this
-        step, if known) physically; "" if it can."""
-        speed = math.hypot(m.X[3], m.X[4])
+    def implausible(self, X: Sequence[float], prev: Sequence[float] | None) -> str:
+        """Why a well-formed state ``X`` cannot follow ``prev`` (the vehicle's ``X`` at
+        this step, if known) physically; "" if it can."""
+        speed = math.hypot(X[3], X[4])
         if speed > self.plausible_speed:
             return "implausible_speed"
         if prev is not None:
             reach = (max(speed, math.hypot(prev[3], prev[4])) + self.a_bound * self.dt) * self.dt
-            if math.hypot(m.X[0] - prev[0], m.X[1] - prev[1]) > reach + JUMP_MARGIN_M:
+            if math.hypot(X[0] - prev[0], X[1] - prev[1]) > reach + JUMP_MARGIN_M:
                 return "implausible_jump"
         return ""

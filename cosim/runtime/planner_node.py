@@ -120,19 +120,24 @@ class PlannerNode:
         rows: dict[str, tuple[list[VehicleState], list[VehicleState]]] = {
             j: ([], []) for j in self.planners
         }
+        # each column read once for all vehicles
+        velocity = msg.floats(world.X, msg.N_STATE)[:, 3:5].tolist()
+        arc = msg.floats(world.s).tolist()
+        is_automated = msg.flags(world.automated).tolist()
+        is_controlled = msg.flags(world.controlled).tolist()
         for i, vid in enumerate(world.ids):
             movement = world.movement[i]
             if not movement:
                 continue
-            vx, vy = world.X[6 * i + 3], world.X[6 * i + 4]
-            state = VehicleState(vid, movement, world.s[i], max(0.0, math.hypot(vx, vy)))
+            vx, vy = velocity[i]
+            state = VehicleState(vid, movement, arc[i], max(0.0, math.hypot(vx, vy)))
             junction = self._junction.get(movement)
             if junction is None:
                 continue  # another process's junction
             automated, human = rows[junction]
-            if world.automated[i] and world.controlled[i]:
+            if is_automated[i] and is_controlled[i]:
                 automated.append(state)
-            elif not world.automated[i]:
+            elif not is_automated[i]:
                 human.append(state)
         # every entry state before any planner forgets the plans its vehicles leave
         entering: dict[str, Previous] = {}

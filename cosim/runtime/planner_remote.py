@@ -352,12 +352,12 @@ class PlannerProcess:
         vehicles on its junction's movements that it does not plan yet."""
         planner = self.node.planner
         mine = set(planner.routes)
+        planned = (msg.flags(world.automated) & msg.flags(world.controlled)).tolist()
         want = {
             vid: world.revisions[vid]
             for i, vid in enumerate(world.ids)
             if world.movement[i] in mine
-            and world.automated[i]
-            and world.controlled[i]
+            and planned[i]
             and vid in world.revisions
             and vid not in planner.plans
         }

@@ -40,6 +40,7 @@ import numpy as np
 
 from cosim.bus import messages as msg
 from cosim.bus import steptrace
+from cosim.bus.codecs import STATE, STATE_WIDTH
 from cosim.bus.keys import Keys
 from cosim.bus.rejects import RejectCounter
 from cosim.bus.security import admits_fleet
@@ -80,6 +81,8 @@ _SIZE_COLS = [_COL["length"], _COL["width"]]
 _REPORT_COLS = [_COL[c] for c in _REPORT_COLUMNS]
 SCALAR_POSES = 8  # up to this many SUMO-driven vehicles, their poses converted one by one
 _NO_REPORT = (math.nan, math.nan, -1, *(math.nan,) * 5, 0, 0, 0, 0, *(math.nan,) * 6)
+_REPORT_STATE = [STATE[c] for c in _REPORT_COLUMNS]  # the same columns of a state row
+_INFEASIBLE = STATE["cbf_infeasible"]
 
 __all__ = ["SafetyTally", "SimNode", "Tracked"]
 
@@ -99,7 +102,7 @@ class Tracked:
     released: bool = False
     released_from: str = ""  # junction of its release: another controlled junction may take it
     fleet: str = ""
-    state: msg.VehicleState | None = None  # last state from its fleet
+    state: np.ndarray | None = None  # last state from its fleet (codecs.STATE_COLUMNS)
     # the zone's lookups by lane, which depend only on the lane, the route and the
     # movement (the lane the answer was for, and the answer)
     lane_seen: str | None = None
@@ -328,19 +331,20 @@ class SimNode:
         fallback = [False] * M
         rows: list[int] = []  # driven by SUMO
         fleet_rows: list[int] = []  # with the state their fleet published
-        states: list[msg.VehicleState] = []
+        states: list[np.ndarray] = []
         for i, tr in enumerate(tracked):
             state = tr.state
             if tr.controlled and state is not None:
                 fleet_rows.append(i)
                 states.append(state)
-                if state.filter.infeasible > 0:
-                    fallback[i] = True
             else:
                 rows.append(i)
         if fleet_rows:  # one assignment per array: the rows' floats as the fleet sent them
-            X[fleet_rows] = [state.X for state in states]
-            U[fleet_rows] = [state.U for state in states]
+            S = np.stack(states)
+            X[fleet_rows] = S[:, 0:6]
+            U[fleet_rows] = S[:, 6:8]
+            for i in np.asarray(fleet_rows)[S[:, _INFEASIBLE] > 0].tolist():
+                fallback[i] = True
         if 0 < len(rows) <= SCALAR_POSES:
             for i in rows:
                 sv, tr = view.vehicles[ids[i]], tracked[i]
@@ -508,17 +512,17 @@ class SimNode:
             step=k,
             t=t,
             ids=ids,
-            automated=automated.tolist(),
-            controlled=list(changes.controlled),
-            X=X.ravel().tolist(),
-            U=U.ravel().tolist(),
+            automated=msg.pack(automated, msg.FLAG),
+            controlled=msg.pack(changes.controlled, msg.FLAG),
+            X=msg.pack(X),
+            U=msg.pack(U),
             movement=list(changes.movement),
-            s=list(changes.s),
+            s=msg.pack(changes.s),
             joined=joined,
             left=left,
-            fallback=fallback if any(fallback) else [],
+            fallback=msg.pack(fallback, msg.FLAG) if any(fallback) else b"",
             lane=[view.vehicles[vid].lane for vid in ids],
-            size=sizes.ravel().tolist(),
+            size=msg.pack(sizes),
         )
         if self.planner is not None:
             world.revisions = self.planner(world)
@@ -566,7 +570,7 @@ class SimNode:
 
     def _collect(
         self, k: int, t: float, expected: set[str], ids: list[str], X: np.ndarray, U: np.ndarray
-    ) -> dict[str, msg.VehicleState]:
+    ) -> dict[str, np.ndarray]:
         """States of step k of the ``expected`` vehicles: what the gate took until every
         live fleet that owns a vehicle or may take one has answered (or the deadline),
         and for each vehicle still without one its state carried over the step."""
@@ -618,10 +622,8 @@ class SimNode:
         """At the end: decode and count whatever still waits in the inboxes (late or junk)."""
         self._admit(StepAnswers(self.step_index, {}, {}))
 
-    def _carried(
-        self, k: int, t: float, vid: str, X: np.ndarray, U: np.ndarray
-    ) -> msg.VehicleState:
-        """A stand-in state for a vehicle whose fleet did not answer step k.
+    def _carried(self, k: int, t: float, vid: str, X: np.ndarray, U: np.ndarray) -> np.ndarray:
+        """A stand-in state row for a vehicle whose fleet did not answer step k.
 
         Its last state (``X``, ``U`` at ``t``) extrapolated over one step with the
         input held (constant acceleration and yaw rate), so the vehicle moves on
@@ -629,31 +631,22 @@ class SimNode:
         """
         X1 = extrapolate(X[None], U[None], self.dt)[0]
         prev = self.vehicles[vid].state
-        nan = math.nan
-        return msg.VehicleState(
-            schema=msg.SCHEMA,
-            run=self.keys.run,
-            step=k,
-            t=t + self.dt,
-            id=vid,
-            fleet=self.vehicles[vid].fleet,
-            X=X1.tolist(),
-            U=list(U),
-            udot=[0.0, 0.0],
-            plan_revision=prev.plan_revision if prev is not None else -1,
-            reference=prev.reference if prev is not None else X1[:2].tolist(),
-            error=[nan, nan, nan],
-            filter=msg.FilterStats(),
-            nr_us=nan,
-            qp_us=nan,
-        )
+        row = np.full(STATE_WIDTH, math.nan)  # error, nr_us, qp_us: NaN
+        row[0:6], row[6:8], row[8:10] = X1, U, 0.0
+        row[10] = prev[10] if prev is not None else -1  # plan_revision
+        row[11:13] = prev[11:13] if prev is not None else X1[:2]  # reference
+        row[16:20] = 0  # filter counts
+        f = msg.FilterStats()
+        row[20:24] = (f.intervention, f.slack, f.barrier, f.distance)
+        row[STATE["step"]] = k
+        return row
 
     # --- write back, record, monitor ---------------------------------------------------
-    def _write_back(self, states: dict[str, msg.VehicleState]) -> None:
+    def _write_back(self, states: dict[str, np.ndarray]) -> None:
         if not states:
             return
         ids = list(states)
-        X = np.array([states[v].X for v in ids])
+        X = np.stack([states[v] for v in ids])[:, 0:6]
         offsets = np.array([0.5 * self.vehicles[v].length for v in ids])
         xf, yf, ang = frames.reference_pose_to_sumo(X[:, 0], X[:, 1], X[:, 2], offsets)
         self.bridge.move(ids, np.atleast_1d(xf), np.atleast_1d(yf), np.atleast_1d(ang), X[:, 3])
@@ -669,7 +662,7 @@ class SimNode:
         U: np.ndarray,
         automated: np.ndarray,
         changes: ZoneChanges,
-        previous: dict[str, msg.VehicleState | None],
+        previous: dict[str, np.ndarray | None],
         tracked: list[Tracked],
         sizes: np.ndarray,
     ) -> tuple[np.ndarray, dict[str, list[str]]]:
@@ -678,23 +671,18 @@ class SimNode:
         string columns but ``lane`` (:meth:`cosim.report.recorder.Recorder.vehicle_rows`)."""
         n = len(ids)
         controlled = changes.controlled
-        rows: list[tuple[float, ...]] = []
-        for vid in ids:
+        reported: list[int] = []  # rows with their fleet's report of step k-1
+        states: list[np.ndarray] = []
+        step = STATE["step"]
+        for i, vid in enumerate(ids):
             prev = previous.get(vid)
-            if prev is not None and prev.step == k - 1:
-                f = prev.filter
-                rows.append(
-                    (
-                        prev.udot[0], prev.udot[1], prev.plan_revision,
-                        prev.reference[0], prev.reference[1],
-                        prev.error[0], prev.error[1], prev.error[2],
-                        f.active, f.hold, f.infeasible, f.invalid,
-                        f.intervention, f.slack, f.barrier, f.distance,
-                        prev.nr_us, prev.qp_us,
-                    )
-                )  # fmt: skip
-            else:
-                rows.append(_NO_REPORT)
+            if prev is not None and prev[step] == k - 1:
+                reported.append(i)
+                states.append(prev)
+        report = np.empty((n, len(_REPORT_COLUMNS)))
+        report[:] = _NO_REPORT
+        if states:
+            report[reported] = np.stack(states)[:, _REPORT_STATE]
         numbers = np.empty((n, len(VEHICLE_NUMBERS)))
         numbers[:, _COL["step"]] = k
         numbers[:, _COL["t"]] = t
@@ -704,7 +692,7 @@ class SimNode:
         numbers[:, _STATE_COLS] = X
         numbers[:, _INPUT_COLS] = U
         numbers[:, _SIZE_COLS] = sizes
-        numbers[:, _REPORT_COLS] = np.array(rows, dtype=float).reshape(n, len(_REPORT_COLUMNS))
+        numbers[:, _REPORT_COLS] = report
         strings = {
             "id": ids,
             "fleet": [tr.fleet if c else "" for tr, c in zip(tracked, controlled, strict=True)],

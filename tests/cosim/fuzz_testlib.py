@@ -6,8 +6,10 @@ the j-th message of a kind is the same function of its template on every run.
 Imported by basename (pytest's ``prepend`` import mode puts this folder on ``sys.path``).
 
 Families: ``world``, ``plan``, ``end`` (counted by every fleet), ``done`` (a fleet's
-answer, counted by the sim) and ``state`` (one state inside an answer that passed the
-answer's own checks, counted by the sim under the answer's key).
+answer, counted by the sim) and ``state`` (one row of an answer that passed the answer's
+own checks, counted by the sim under the answer's key). A row has no header of its own
+(schema 2: the answer's run, step and fleet are its rows'), so a row cannot be stale,
+future or of a foreign run by itself.
 """
 
 from __future__ import annotations
@@ -51,9 +53,6 @@ TABLE: dict[tuple[str, str], str] = {
     ("done", "future"): "future",
     ("done", "duplicate"): "duplicate",  # a second answer to step k of the same fleet
     ("done", "wrong_fleet"): "wrong_fleet",  # fleet field differs from the key's fleet
-    ("state", "foreign_run"): "foreign_run",
-    ("state", "stale"): "stale",
-    ("state", "future"): "future",
     ("state", "duplicate"): "duplicate",  # a second state of a vehicle in one answer
     ("state", "not_controlled"): "not_controlled",
     ("state", "not_owner"): "not_owner",  # a fleet answering for another fleet's vehicle
@@ -61,13 +60,13 @@ TABLE: dict[tuple[str, str], str] = {
     ("state", "teleport_jump"): "implausible_jump",
 }
 TYPES = {"world": msg.World, "plan": msg.Plan, "end": msg.RunEnd, "done": msg.FleetDone}
-# arrays whose every value must be finite (messages._finite)
+# arrays whose every value must be finite (messages._finite, messages._finite_column)
 FINITE = {
     "world": ("X", "U"),
     "plan": ("path_breaks", "path_coefficients", "profile_breaks", "profile_coefficients"),
-    "done": ("X", "U", "udot", "reference"),  # of a state inside the answer
+    "done": ("X", "U", "udot", "reference"),  # binary columns of the answer's rows
 }
-BAD_SCHEMAS = (0, 2, 3, -1, 255, 2**31, -(2**63))
+BAD_SCHEMAS = (0, 1, 3, -1, 255, 2**31, -(2**63))
 NON_FINITE = (math.nan, math.inf, -math.inf)
 
 
@@ -83,6 +82,8 @@ def required(struct: type) -> list[str]:
 
 def _wrong(value, r: random.Random):
     """A value no field of ``value``'s type accepts (msgspec takes an int for a float)."""
+    if isinstance(value, bytes):  # a binary column
+        return r.choice(["wrong", 7, [1.0], {"not": "this"}, True])
     if isinstance(value, str):
         return r.choice([7, 2.5, [], {}, True])
     if isinstance(value, bool):
@@ -102,19 +103,12 @@ def decode_reason(family: str, payload: bytes) -> str | None:
 
 
 def malformed(family: str, kind: str, j: int, template: dict) -> bytes:
-    """The j-th payload of a decode-level ``kind`` from ``template`` (fields of one message).
-
-    ``done`` templates get half of their field-level mutations inside their first state.
-    """
+    """The j-th payload of a decode-level ``kind`` from ``template`` (fields of one message)."""
     r = rng(family, kind, j)
     encoded = msgspec.msgpack.encode(template)
     t = {**template}
-    inner = None
-    if family == "done" and t["states"] and j % 2:
-        inner = {**t["states"][0]}
-        t["states"] = [inner, *t["states"][1:]]
-    target = inner if inner is not None else t
-    struct = msg.VehicleState if inner is not None else TYPES[family]
+    target = t
+    struct = TYPES[family]
     if kind == "random_bytes":
         return r.randbytes(r.randrange(301))
     if kind == "truncated":
@@ -130,14 +124,11 @@ def malformed(family: str, kind: str, j: int, template: dict) -> bytes:
         if family == "end":
             t["t"] = r.choice(NON_FINITE)
         else:
-            if family == "done":  # always inside a state: the answer's own floats are t only
-                inner = {**t["states"][r.randrange(len(t["states"]))]}
-                t["states"] = [inner if s["id"] == inner["id"] else s for s in t["states"]]
-                target = inner
             name = r.choice(FINITE[family])
-            values = list(target[name])
+            column = isinstance(target[name], bytes)
+            values = msg.floats(target[name]).tolist() if column else list(target[name])
             values[r.randrange(len(values))] = r.choice(NON_FINITE)
-            target[name] = values
+            target[name] = msg.pack(values) if column else values
     elif kind == "oversized":  # an oversized field (any payload over MAX_PAYLOAD is refused)
         t["run"] = "x" * (msg.MAX_PAYLOAD + 1)
     elif kind == "foreign_run":

@@ -242,7 +242,7 @@ def start_and_kill(tmp_path: Path, run_name: str, victims: list[str]) -> tuple[P
                 if item is None:
                     continue
                 m = msg.decode(msg.FleetDone, item[1])
-                if m.step >= KILL_AT_STEP and m.states:
+                if m.step >= KILL_AT_STEP and m.ids:
                     for fleet in victims:
                         for pid in fleet_pids(run_name, fleet):
                             os.kill(pid, signal.SIGKILL)
@@ -396,7 +396,7 @@ def stalled_run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, int]:
                 if item is None:
                     continue
                 m = msg.decode(msg.FleetDone, item[1])
-                if m.step >= KILL_AT_STEP and m.states:
+                if m.step >= KILL_AT_STEP and m.ids:
                     pids = fleet_pids(run_name, "fleet-2")
                     for pid in pids:
                         os.kill(pid, signal.SIGSTOP)

@@ -1,6 +1,8 @@
 """The fleet node's answer built from the step's columns (:func:`cosim.runtime.fleet_node.
-done_message`, one list conversion per column) is the message of one
-:func:`cosim.runtime.fleet_node.state_message` per :class:`VehicleStep`, byte for byte,
+done_message`, one binary column per field) is the answer of one
+:func:`cosim.runtime.fleet_node.state_message` per :class:`VehicleStep`
+(:func:`cosim.bus.codecs.done_of_states`), byte for byte, and so are the per-vehicle
+messages of :func:`cosim.runtime.fleet_node.state_messages`,
 and :meth:`Fleet.step_columns` and :meth:`Fleet.step` agree row for row (but for the wall
 times ``nr_us``, ``qp_us``); :func:`cosim.runtime.fleet_node.done_payload` (plain dicts,
 no message struct per vehicle) is the same bytes."""
@@ -10,8 +12,9 @@ from __future__ import annotations
 import numpy as np
 
 from cosim.bus import messages as msg
+from cosim.bus.codecs import done_of_states
 from cosim.control.fleet import Fleet, StepColumns, Vehicle, extrapolate
-from cosim.runtime.fleet_node import done_message, done_payload, state_message
+from cosim.runtime.fleet_node import done_message, done_payload, state_message, state_messages
 from tests.cosim.test_fleet_speedpath import (
     DT_SUMO_S,
     STEPS,
@@ -39,16 +42,9 @@ def test_done_message_from_columns_equals_one_state_message_per_vehicle() -> Non
         assert isinstance(cols, StepColumns)
         assert list(cols.ids) == [s.id for s in records]
         by_columns = msg.encode(done_message("run", k, t + DT_SUMO_S, "f", cols))
-        one_by_one = msg.encode(
-            msg.FleetDone(
-                schema=msg.SCHEMA,
-                run="run",
-                step=k,
-                t=t + DT_SUMO_S,
-                fleet="f",
-                states=[state_message("run", k, t + DT_SUMO_S, "f", s) for s in cols.records()],
-            )
-        )
+        singles = [state_message("run", k, t + DT_SUMO_S, "f", s) for s in cols.records()]
+        assert state_messages("run", k, t + DT_SUMO_S, "f", cols) == singles, k
+        one_by_one = msg.encode(done_of_states("run", k, t + DT_SUMO_S, "f", singles))
         assert by_columns == one_by_one, k
         assert done_payload("run", k, t + DT_SUMO_S, "f", cols) == by_columns, k
         for a, b in zip(cols.records(), records, strict=True):  # all but the wall times
@@ -70,6 +66,7 @@ def test_an_empty_fleet_answers_with_no_states() -> None:
     cols = make_fleet().step_columns(0.0, snapshot({}, set()))
     assert cols.ids == ()
     assert cols.records() == []
-    assert done_message("run", 0, 0.1, "f", cols).states == []
+    assert done_message("run", 0, 0.1, "f", cols).ids == []
+    assert state_messages("run", 0, 0.1, "f", cols) == []
     empty = msg.encode(done_message("run", 0, 0.1, "f", cols))
     assert done_payload("run", 0, 0.1, "f", cols) == empty

@@ -115,19 +115,19 @@ def world(n: int, fallback: list[bool]) -> msg.World:
         step=3,
         t=0.3,
         ids=[f"v{i}" for i in range(n)],
-        automated=[True] * n,
-        controlled=[True] * n,
-        X=[0.0] * (6 * n),
-        U=[0.0] * (2 * n),
+        automated=msg.pack([True] * n, msg.FLAG),
+        controlled=msg.pack([True] * n, msg.FLAG),
+        X=msg.pack([0.0] * (6 * n)),
+        U=msg.pack([0.0] * (2 * n)),
         movement=[""] * n,
-        s=[math.nan] * n,
-        fallback=fallback,
+        s=msg.pack([math.nan] * n),
+        fallback=msg.pack(fallback, msg.FLAG),
     )
 
 
 def test_world_fallback_is_empty_or_one_flag_per_vehicle() -> None:
     decoded = msg.decode(msg.World, msg.encode(world(2, [False, True])))
-    assert decoded.fallback == [False, True]
-    assert msg.decode(msg.World, msg.encode(world(2, []))).fallback == []
+    assert msg.flags(decoded.fallback).tolist() == [False, True]
+    assert msg.decode(msg.World, msg.encode(world(2, []))).fallback == b""
     with pytest.raises(ValueError, match="fallback"):
         world(2, [True])

@@ -11,12 +11,12 @@ before that answer (on the same session, so in order) is judged at step k. At ea
 ``FUZZ_STEPS`` steps the test mutates that step's live messages: world k (and k - 1),
 a plan both fleets hold, fleet-1's answer to an earlier step, an end built from world
 k's header, and its own fleet's answer to k. It then sends that answer with its real
-states, preceded by states that must each be rejected (implausible speed, teleport
-jump, stale, future, foreign run, not controlled) and followed by second copies
-(duplicate); a third name, ``fleet-ghost`` (no token, no vehicle), answers for fleet-2's
-vehicles (not owner) and answers again (duplicate). ``fuzz_testlib.TABLE`` maps every
-(family, kind) to the reason the receiving node must count; ``QUOTA`` messages (or
-states) of each are sent, every one generated from a seeded ``random.Random``.
+states (rows), preceded by rows that must each be rejected (implausible speed, teleport
+jump, not controlled) and followed by second copies (duplicate); a third name,
+``fleet-ghost`` (no token, no vehicle), answers for fleet-2's vehicles (not owner) and answers
+again (duplicate). ``fuzz_testlib.TABLE`` maps every (family, kind) to the reason the
+receiving node must count; ``QUOTA`` messages (or states) of each are sent, every one
+generated from a seeded ``random.Random``.
 
 Afterwards: the run completed with no deadline missed, no handover and no fleet lost;
 fleet-1 ended on the sim's end, not on a fuzzed one; each node's counters (the sim's
@@ -143,7 +143,33 @@ def remote_inbox(bus: Bus, key: str, keep: list) -> Inbox:
 
 
 def builtins(m: msgspec.Struct) -> dict:
-    return msgspec.to_builtins(m)
+    return msgspec.to_builtins(m, builtin_types=(bytes,))  # binary columns stay bytes
+
+
+ROW_COLUMNS = (  # FleetDone's per-row columns: (name, width, dtype)
+    ("X", msg.N_STATE, msg.F64), ("U", msg.N_INPUT, msg.F64), ("udot", msg.N_INPUT, msg.F64),
+    ("plan_revision", 0, msg.I64), ("reference", 2, msg.F64), ("error", 3, msg.F64),
+    ("filter_counts", 4, msg.I64), ("filter_summary", 4, msg.F64),
+)  # fmt: skip
+
+
+def rows_of(done_t: dict) -> list[dict]:
+    """The rows of an answer (as a dict of its fields) as one dict per vehicle."""
+    cols = {
+        name: np.frombuffer(done_t[name], dtype).reshape((-1, width) if width else -1).tolist()
+        for name, width, dtype in ROW_COLUMNS
+    }
+    return [
+        {"id": vid, **{name: cols[name][i] for name in cols}} for i, vid in enumerate(done_t["ids"])
+    ]
+
+
+def with_rows(done_t: dict, rows: list[dict]) -> dict:
+    """``done_t`` with ``rows`` (:func:`rows_of`'s dicts) as its rows, in that order."""
+    out = {**done_t, "ids": [row["id"] for row in rows]}
+    for name, _, dtype in ROW_COLUMNS:
+        out[name] = msg.pack([row[name] for row in rows], dtype)
+    return out
 
 
 class Fuzzer:
@@ -216,7 +242,7 @@ class Fuzzer:
         world, prev = self.worlds.get(k), self.worlds.get(k - 1)
         old1 = [s for s in self.fleet1 if s < k]
         plan = self.plan_template(world, prev) if world and prev else None
-        if self.finished or not done.states or plan is None or not old1 or k < 5:
+        if self.finished or not done.ids or plan is None or not old1 or k < 5:
             self.done_pub.put(payload)
             return
         self.fuzzed_steps += 1
@@ -231,8 +257,8 @@ class Fuzzer:
     def plan_template(self, world: msg.World, prev: msg.World):
         """A plan every fleet holds at step k: the revision world k - 1 listed for a vehicle
         still controlled at k (the one farthest from its release), and its payload."""
-        controlled = {v for v, c in zip(world.ids, world.controlled, strict=True) if c}
-        s = dict(zip(world.ids, world.s, strict=True))
+        controlled = {v for v, c in zip(world.ids, msg.flags(world.controlled), strict=True) if c}
+        s = dict(zip(world.ids, msg.floats(world.s).tolist(), strict=True))
         held = self.node._plans  # what fleet-2 holds (fleet-1 has every plan since its start)
         candidates = [
             v
@@ -309,7 +335,7 @@ class Fuzzer:
             r = rng("done", "wrong_fleet", j)
             key, name = (other, TEST_FLEET) if j % 2 else (own, r.choice([PROCESS_FLEET, GHOST]))
             self.put("done", "wrong_fleet", key, enc({**done_t, "fleet": name}))
-        states = done_t["states"]
+        states = rows_of(done_t)
 
         # the ghost's first answer to step k passes the answer's checks: each of its
         # states is another fleet's vehicle (not owner); its further answers are duplicates
@@ -325,16 +351,15 @@ class Fuzzer:
         for _ in range(self.left("state", "not_owner")):
             r = rng("state", "not_owner", self.sent[("state", "not_owner")] + len(not_owner))
             s = r.choice(states)
-            fleet = r.choice([GHOST, TEST_FLEET, PROCESS_FLEET])
-            not_owner.append({**nudged(r, s), "fleet": fleet})
-        ghost_answer = enc({**done_t, "fleet": GHOST, "states": not_owner})
+            not_owner.append(nudged(r, s))
+        ghost_answer = enc(with_rows({**done_t, "fleet": GHOST}, not_owner))
         self.bus.put(ghost, ghost_answer)
         self.expect("state", "not_owner", ghost, n=len(not_owner))
         for _ in range(self.left("done", "duplicate")):
             self.put("done", "duplicate", ghost, ghost_answer)
         # fleet-2's answer: states to reject, its real states, then second copies
         rows = {vid: i for i, vid in enumerate(world.ids)}
-        X = np.asarray(world.X).reshape(-1, 6)
+        X = msg.floats(world.X, msg.N_STATE)
         first, after = [], []
 
         def fuzz_states(kind: str, make) -> list:
@@ -360,20 +385,13 @@ class Fuzzer:
 
         gone = sorted(set(world.left) | {"fuzz-car"})
         first += fuzz_states(
-            "foreign_run", lambda r, s: {**nudged(r, s), "run": f"{s['run']}-{r.randrange(99)}"}
-        )
-        first += fuzz_states("stale", lambda r, s: {**nudged(r, s), "step": k - 1 - r.randrange(3)})
-        first += fuzz_states(
-            "future", lambda r, s: {**nudged(r, s), "step": k + 1 + r.randrange(3)}
-        )
-        first += fuzz_states(
             "not_controlled",
             lambda r, s: {**s, "id": r.choice([*gone, f"ghost-car-{r.randrange(100)}"])},
         )
         first += fuzz_states("implausible_speed", speeding)
         first += fuzz_states("teleport_jump", jump)
         after += fuzz_states("duplicate", lambda r, s: r.choice([s, jump(r, s), speeding(r, s)]))
-        forged = {**done_t, "states": [*first, *states, *after]}
+        forged = with_rows(done_t, [*first, *states, *after])
         self.done_pub.put(enc(forged))
 
 

@@ -10,6 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from cosim.bus import messages as msg
+from cosim.bus.codecs import done_of_states
 from cosim.bus.keys import Keys, escape, unescape
 from cosim.errors import MessageError
 
@@ -66,16 +67,71 @@ def test_bad_fields_are_rejected_by_name(mutate, field, reason) -> None:
     assert msg.reason(exc.value) == reason
 
 
-def test_fleet_done_carries_states_and_rejects_a_bad_one_by_name() -> None:
-    done = msg.FleetDone(
-        schema=msg.SCHEMA, run="r1", step=3, t=0.4, fleet="fleet-0", states=[state(), state(id="b")]
-    )
-    assert msg.decode(msg.FleetDone, msg.encode(done)) == done
-    d = raw(done)
-    d["states"][1]["X"][2] = math.nan
-    with pytest.raises(MessageError, match="X") as exc:
+def done(*states: msg.VehicleState) -> msg.FleetDone:
+    return done_of_states("r1", 3, 0.4, "fleet-0", states)
+
+
+def test_fleet_done_carries_states_as_binary_columns() -> None:
+    """Breaks if a fleet answer does not give back each state's values bit for bit, in
+    row order, as arrays read from the payload's bytes (no Python float per value)."""
+    a, b = state(), state(id="b", X=[3.0, 4.0, -0.5, 9.0, 0.0, 1e308], error=[math.nan] * 3)
+    back = msg.decode(msg.FleetDone, msg.encode(done(a, b)))
+    assert back == done(a, b)
+    assert back.ids == ["S_N_1.0", "b"]
+    X = msg.floats(back.X, msg.N_STATE)
+    assert X.shape == (2, 6) and X.tolist() == [a.X, b.X]
+    assert msg.ints(back.plan_revision).tolist() == [2, 2]
+    assert msg.ints(back.filter_counts, 4).tolist() == [[3, 0, 0, 0]] * 2
+    assert math.isnan(msg.floats(back.error, 3)[1, 0])  # no reference error: allowed
+    assert msg.floats(back.filter_summary, 4)[0, 2] == math.inf  # no neighbour: allowed
+    assert raw(done(a))["X"] == msg.pack([a.X]) and isinstance(raw(done(a))["X"], bytes)
+
+
+@pytest.mark.parametrize(
+    ("mutate", "match", "reason"),
+    [
+        (lambda d: d.update(X=msg.pack([[1.0, 2.0, math.nan, 0, 0, 0]] * 2)), "X contains nan",
+         "non_finite"),
+        (lambda d: d.update(udot=msg.pack([[math.inf, 0.0]] * 2)), "udot contains inf",
+         "non_finite"),
+        (lambda d: d.update(U=d["U"][:-8]), "U has 24 bytes: expected 4 float64", "bad_length"),
+        (lambda d: d.update(X=d["X"] + b"\0"), "X has 97 bytes", "bad_length"),
+        (lambda d: d.update(plan_revision=d["plan_revision"][:8]), "plan_revision has 8 bytes",
+         "bad_length"),
+        (lambda d: d.update(filter_counts=msg.pack([[-1, 0, 0, 0]] * 2, msg.I64)),
+         "filter_counts contains a negative", "invalid"),
+        (lambda d: d.update(X=[0.0] * 12), "X", "invalid"),  # a list: schema 1's form
+        (lambda d: d.pop("error"), "error", "missing_field"),
+    ],
+)  # fmt: skip
+def test_a_bad_fleet_done_column_is_rejected_by_name(mutate, match, reason) -> None:
+    """Breaks if an answer with a non-finite state, a column of the wrong size or type,
+    or a negative substep count decodes (it would move vehicles), or if the error does
+    not name the field, or is counted under another reason."""
+    d = raw(done(state(), state(id="b")))
+    mutate(d)
+    with pytest.raises(MessageError, match=match) as exc:
         msg.decode(msg.FleetDone, msgspec.msgpack.encode(d))
-    assert msg.reason(exc.value) == "non_finite"
+    assert msg.reason(exc.value) == reason
+
+
+def test_a_node_of_the_old_schema_is_told_so() -> None:
+    """Breaks if a schema-1 message (lists where schema 2 has binary columns) is rejected
+    for its first changed field rather than for its schema: a node of another version
+    must see at once that the versions differ."""
+    old = {
+        "schema": 1, "run": "r1", "step": 3, "t": 0.4, "fleet": "fleet-0",
+        "states": [raw(state())],
+    }  # fmt: skip
+    with pytest.raises(MessageError, match=r"schema = 1: expected 2 .*same version") as exc:
+        msg.decode(msg.FleetDone, msgspec.msgpack.encode(old))
+    assert msg.reason(exc.value) == "schema"
+    world = {"schema": 1, "run": "r", "step": 0, "t": 0.1, "ids": ["a"], "automated": [True],
+             "controlled": [True], "X": [0.0] * 6, "U": [0.0] * 2, "movement": [""],
+             "s": [math.nan]}  # fmt: skip
+    with pytest.raises(MessageError, match="schema = 1") as exc:
+        msg.decode(msg.World, msgspec.msgpack.encode(world))
+    assert msg.reason(exc.value) == "schema"
 
 
 def test_world_carries_plan_revisions() -> None:
@@ -85,12 +141,12 @@ def test_world_carries_plan_revisions() -> None:
         step=0,
         t=0.1,
         ids=[],
-        automated=[],
-        controlled=[],
-        X=[],
-        U=[],
+        automated=b"",
+        controlled=b"",
+        X=b"",
+        U=b"",
         movement=[],
-        s=[],
+        s=b"",
         revisions={"a": 2},
     )
     assert msg.decode(msg.World, msg.encode(world)).revisions == {"a": 2}
@@ -116,19 +172,27 @@ def test_world_rows_must_align() -> None:
         step=0,
         t=0.1,
         ids=["a", "b"],
-        automated=[True, False],
-        controlled=[True, False],
-        X=[0.0] * 12,
-        U=[0.0] * 4,
+        automated=msg.pack([True, False], msg.FLAG),
+        controlled=msg.pack([True, False], msg.FLAG),
+        X=msg.pack([0.0] * 12),
+        U=msg.pack([0.0] * 4),
         movement=["m", ""],
-        s=[1.0, math.nan],
+        s=msg.pack([1.0, math.nan]),
     )
     world = msg.World(**good)
-    assert msg.decode(msg.World, msg.encode(world)).ids == ["a", "b"]
-    with pytest.raises(ValueError, match="X has 11 values"):
-        msg.World(**{**good, "X": [0.0] * 11})
+    back = msg.decode(msg.World, msg.encode(world))
+    assert back.ids == ["a", "b"] and msg.flags(back.automated).tolist() == [True, False]
+    assert msg.floats(back.X, msg.N_STATE).shape == (2, 6)
+    with pytest.raises(ValueError, match="X has 88 bytes: expected 12 float64 values"):
+        msg.World(**{**good, "X": msg.pack([0.0] * 11)})
     with pytest.raises(ValueError, match="s\\[0\\]"):
-        msg.World(**{**good, "s": [math.nan, math.nan]})
+        msg.World(**{**good, "s": msg.pack([math.nan, math.nan])})
+    with pytest.raises(ValueError, match="controlled has 1 bytes: expected 2 flag"):
+        msg.World(**{**good, "controlled": b"\x01"})
+    with pytest.raises(ValueError, match="automated contains a byte other than 0 and 1"):
+        msg.World(**{**good, "automated": b"\x01\x02"})
+    with pytest.raises(ValueError, match="U contains nan"):
+        msg.World(**{**good, "U": msg.pack([0.0, math.nan, 0.0, 0.0])})
 
 
 def test_world_carries_lanes_and_sizes_for_the_relation_rule() -> None:
@@ -138,24 +202,25 @@ def test_world_carries_lanes_and_sizes_for_the_relation_rule() -> None:
         step=0,
         t=0.1,
         ids=["a", "b"],
-        automated=[True, False],
-        controlled=[True, False],
-        X=[0.0] * 12,
-        U=[0.0] * 4,
+        automated=msg.pack([True, False], msg.FLAG),
+        controlled=msg.pack([True, False], msg.FLAG),
+        X=msg.pack([0.0] * 12),
+        U=msg.pack([0.0] * 4),
         movement=["E_0>X_0", ""],
-        s=[1.0, math.nan],
+        s=msg.pack([1.0, math.nan]),
         lane=["E_0", "E_1"],
-        size=[4.8, 1.8, 4.5, 1.7],
+        size=msg.pack([4.8, 1.8, 4.5, 1.7]),
     )
     back = msg.decode(msg.World, msg.encode(msg.World(**good)))
-    assert back.lane == ["E_0", "E_1"] and back.size == [4.8, 1.8, 4.5, 1.7]
-    old = msg.decode(msg.World, msg.encode(msg.World(**{**good, "lane": [], "size": []})))
-    assert old.lane == [] and old.size == []  # optional: a world without them still decodes
+    assert back.lane == ["E_0", "E_1"]
+    assert msg.floats(back.size, 2).tolist() == [[4.8, 1.8], [4.5, 1.7]]
+    old = msg.decode(msg.World, msg.encode(msg.World(**{**good, "lane": [], "size": b""})))
+    assert old.lane == [] and old.size == b""  # optional: a world without them decodes
     for field, value, reason in (
         ("lane", ["E_0"], "lane has 1 values: expected 2"),
-        ("size", [4.8, 1.8], "size has 2 values: expected 4"),
-        ("size", [4.8, 1.8, math.inf, 1.7], "size contains inf"),
-        ("size", [4.8, 0.0, 4.5, 1.7], "expected lengths and widths > 0"),
+        ("size", msg.pack([4.8, 1.8]), "size has 16 bytes: expected 4 float64"),
+        ("size", msg.pack([4.8, 1.8, math.inf, 1.7]), "size contains inf"),
+        ("size", msg.pack([4.8, 0.0, 4.5, 1.7]), "expected lengths and widths > 0"),
     ):
         d = raw(msg.World(**good))
         d[field] = value

@@ -77,16 +77,17 @@ def test_a_world_message_gives_the_fleet_what_the_rule_needs():
         ("E_0", "", 500.0, 0.0, 0.0, 10.0), ("E_1", "", 502.0, LANE_WIDTH_M, 0.0, 14.0)
     )
     w = msg.World(
-        schema=msg.SCHEMA, run="r", step=0, t=0.0, ids=["a", "s"], automated=[True, False],
-        controlled=[True, False], X=X.ravel().tolist(), U=[0.0] * 4, movement=movements,
-        s=[math.nan, math.nan], lane=lanes, size=sizes.ravel().tolist(),
+        schema=msg.SCHEMA, run="r", step=0, t=0.0, ids=["a", "s"],
+        automated=msg.pack([True, False], msg.FLAG), controlled=msg.pack([True, False], msg.FLAG),
+        X=msg.pack(X), U=msg.pack([0.0] * 4), movement=movements, s=msg.pack([math.nan] * 2),
+        lane=lanes, size=msg.pack(sizes),
     )  # fmt: skip
     w = msg.decode(msg.World, msg.encode(w))
     snap = world_snapshot(w, X, np.zeros((2, 2)), {"a": 0, "s": 1})
     assert snap.lanes == ["E_0", "E_1"] and snap.sizes is not None
     rows = beside_rows(RULE, [0], snap.X, snap.lanes, snap.movements, snap.sizes, offset=1)
     assert rows[:, :2].tolist() == [[0.0, 2.0]]
-    old = msg.World(**{**{f: getattr(w, f) for f in w.__struct_fields__}, "lane": [], "size": []})
+    old = msg.World(**{**{f: getattr(w, f) for f in w.__struct_fields__}, "lane": [], "size": b""})
     assert world_snapshot(old, X, np.zeros((2, 2)), {}).lanes is None  # spacing rows only
 
 

@@ -33,8 +33,9 @@ def world(step: int) -> msg.World:
     # v0 on J0's movement, v1 on J1's, h SUMO-driven on J0's
     return msg.World(
         schema=msg.SCHEMA, run=RUN, step=step, t=0.1 * step, ids=["h", "v0", "v1"],
-        automated=[False, True, True], controlled=[False, True, True], X=[0.0] * 18,
-        U=[0.0] * 6, movement=["a>b", "a>b", "c>d"], s=[1.0, 2.0, 3.0],
+        automated=msg.pack([False, True, True], msg.FLAG),
+        controlled=msg.pack([False, True, True], msg.FLAG), X=msg.pack([0.0] * 18),
+        U=msg.pack([0.0] * 6), movement=["a>b", "a>b", "c>d"], s=msg.pack([1.0, 2.0, 3.0]),
     )  # fmt: skip
 
 

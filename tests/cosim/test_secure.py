@@ -22,6 +22,7 @@ import pytest
 import zenoh
 
 from cosim.bus import messages as msg
+from cosim.bus.codecs import done_of_states
 from cosim.bus.keys import Keys
 from cosim.bus.security import (
     Security,
@@ -120,8 +121,8 @@ class Seen:
 def world(keys: Keys, step: int) -> bytes:
     return msg.encode(
         msg.World(
-            schema=msg.SCHEMA, run=keys.run, step=step, t=0.1 * step, ids=[], automated=[],
-            controlled=[], X=[], U=[], movement=[], s=[],
+            schema=msg.SCHEMA, run=keys.run, step=step, t=0.1 * step, ids=[], automated=b"",
+            controlled=b"", X=b"", U=b"", movement=[], s=b"",
         )
     )  # fmt: skip
 
@@ -131,9 +132,7 @@ def end(run: str, step: int) -> bytes:
 
 
 def done(keys: Keys, fleet: str, step: int) -> bytes:
-    return msg.encode(
-        msg.FleetDone(schema=msg.SCHEMA, run=keys.run, step=step, t=0.1, fleet=fleet, states=[])
-    )
+    return msg.encode(done_of_states(keys.run, step, 0.1, fleet, []))
 
 
 # --- the generated configuration ------------------------------------------------
@@ -406,10 +405,14 @@ def strike(certs: Path, endpoint: str, keys: Keys) -> None:
             assert item is not None, "the secure run published no world with controlled vehicles"
             got = msg.decode(msg.World, item[1])
             if got.step >= FORGE_AT_STEP:
-                owned = [vid for vid, c in zip(got.ids, got.controlled, strict=True) if c]
+                owned = [
+                    vid for vid, c in zip(got.ids, msg.flags(got.controlled), strict=True) if c
+                ]
         for _, payload in worlds.drain():  # the latest world: forge for the current step
             latest = msg.decode(msg.World, payload)
-            now = [vid for vid, c in zip(latest.ids, latest.controlled, strict=True) if c]
+            now = [
+                vid for vid, c in zip(latest.ids, msg.flags(latest.controlled), strict=True) if c
+            ]
             if now:
                 got, owned = latest, now
         # A reply from the sim's queryable over fleet-3's own session: its link is up and the
@@ -421,7 +424,7 @@ def strike(certs: Path, endpoint: str, keys: Keys) -> None:
         taken = []
         for vid in owned:
             i = got.ids.index(vid)
-            x, y, psi = got.X[6 * i : 6 * i + 3]
+            x, y, psi = msg.floats(got.X, msg.N_STATE)[i, :3].tolist()
             state = msg.VehicleState(
                 schema=msg.SCHEMA, run=keys.run, step=k, t=got.t + 0.1, id=vid, fleet="fleet-3",
                 X=[x, y, psi, 0.0, 0.0, 0.0], U=[0.0, 0.0], udot=[0.0, 0.0], plan_revision=0,
@@ -429,9 +432,7 @@ def strike(certs: Path, endpoint: str, keys: Keys) -> None:
                 qp_us=0.0,
             )  # fmt: skip
             taken.append(state)
-        forged = msg.FleetDone(
-            schema=msg.SCHEMA, run=keys.run, step=k, t=got.t + 0.1, fleet="fleet-3", states=taken
-        )
+        forged = done_of_states(keys.run, k, got.t + 0.1, "fleet-3", taken)
         fleet3.put(keys.fleet_done("fleet-3"), msg.encode(forged))  # vehicles it was not given
         fleet3.put(keys.fleet_done("fleet-3"), done(keys, "fleet-3", k - 10))  # a replay
         fleet3.put(keys.fleet_done("fleet-1"), done(keys, "fleet-1", k + 1))  # ACL: dropped

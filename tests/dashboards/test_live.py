@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from cosim.bus import messages as msg
+from cosim.bus.codecs import done_of_states
 from cosim.bus.keys import Keys
 from cosim.bus.session import Bus, BusConfig
 from cosim.runtime.watch import TRAIL_EVERY_STEPS, WatchFeed
@@ -37,12 +38,12 @@ def world(run: str, step: int, xs: list[float]) -> msg.World:
     return msg.World(
         **header(run, step),
         ids=[f"v{i}" for i in range(n)],
-        automated=[True] * n,
-        controlled=[True] * n,
-        X=X,
-        U=[0.0, 0.0] * n,
+        automated=msg.pack([True] * n, msg.FLAG),
+        controlled=msg.pack([True] * n, msg.FLAG),
+        X=msg.pack(X),
+        U=msg.pack([0.0, 0.0] * n),
         movement=["E_W_1"] * n,
-        s=[0.0] * n,
+        s=msg.pack([0.0] * n),
     )
 
 
@@ -101,7 +102,7 @@ def done_of(run: str, step: int, errors: list[float], active: list[int]) -> byte
     states = [
         state(run, step, f"v{i}", e, a) for i, (e, a) in enumerate(zip(errors, active, strict=True))
     ]
-    return msg.encode(msg.FleetDone(**header(run, step), fleet="fleet-1", states=states))
+    return msg.encode(done_of_states(run, step, round(step * 0.1, 3), "fleet-1", states))
 
 
 def sim_step(feed: WatchFeed, run: str, k: int, xs: list[float], done: bytes | None) -> None:

@@ -89,12 +89,12 @@ def _world(step: int, t: float, vid: str, movement: str, s: float, xy, v: float)
         step=step,
         t=t,
         ids=[vid],
-        automated=[True],
-        controlled=[True],
-        X=[float(xy[0]), float(xy[1]), 0.0, v, 0.0, 0.0],
-        U=[0.0, 0.0],
+        automated=msg.pack([True], msg.FLAG),
+        controlled=msg.pack([True], msg.FLAG),
+        X=msg.pack([float(xy[0]), float(xy[1]), 0.0, v, 0.0, 0.0]),
+        U=msg.pack([0.0, 0.0]),
         movement=[movement],
-        s=[s],
+        s=msg.pack([s]),
     )
 
 

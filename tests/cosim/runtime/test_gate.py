@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from cosim.bus import messages as msg
+from cosim.bus.codecs import STATE, done_of_states
 from cosim.bus.keys import Keys
 from cosim.bus.rejects import RejectCounter
 from cosim.runtime.gate import JUMP_MARGIN_M, Answer, StateGate, StepAnswers
@@ -27,6 +28,7 @@ EDGE_M = 1e-6  # a step across the jump bound
 
 def state(vid: str, fleet: str = "fleet-1", *, x: float = 0.0, vx: float = SPEED_MPS,
           step: int = K, run: str = RUN) -> msg.VehicleState:  # fmt: skip
+    """One row of an answer (its run, step and fleet are the answer's)."""
     nan = math.nan
     return msg.VehicleState(
         schema=msg.SCHEMA, run=run, step=step, t=K * DT_S, id=vid, fleet=fleet,
@@ -36,10 +38,7 @@ def state(vid: str, fleet: str = "fleet-1", *, x: float = 0.0, vx: float = SPEED
 
 
 def done(fleet: str, *states: msg.VehicleState, step: int = K, run: str = RUN) -> bytes:
-    answer = msg.FleetDone(
-        schema=msg.SCHEMA, run=run, step=step, t=K * DT_S, fleet=fleet, states=list(states)
-    )
-    return msg.encode(answer)
+    return msg.encode(done_of_states(run, step, K * DT_S, fleet, states))
 
 
 def gate() -> tuple[StateGate, RejectCounter]:
@@ -75,10 +74,10 @@ def test_a_valid_answer_is_taken_with_its_states() -> None:
     ("payload", "reason"),
     [
         (b"\xc1 is no MessagePack", "malformed"),
-        (done("fleet-1", state("a", run="other-run"), run="other-run"), "foreign_run"),
-        (done("fleet-2", state("a", fleet="fleet-2")), "wrong_fleet"),
-        (done("fleet-1", state("a", step=K - 1), step=K - 1), "stale"),
-        (done("fleet-1", state("a", step=K + 1), step=K + 1), "future"),
+        (done("fleet-1", state("a"), run="other-run"), "foreign_run"),
+        (done("fleet-2", state("a")), "wrong_fleet"),
+        (done("fleet-1", state("a"), step=K - 1), "stale"),
+        (done("fleet-1", state("a"), step=K + 1), "future"),
     ],
 )
 def test_a_bad_answer_is_rejected_for_its_reason(payload: bytes, reason: str) -> None:
@@ -102,19 +101,15 @@ def test_a_second_answer_of_a_fleet_is_a_duplicate() -> None:
         [(key, done("fleet-1", state("a"))), (key, done("fleet-1", state("a", x=0.2)))], a
     )
     assert len(taken) == 1
-    assert a.states["a"].X[0] == 0.0
+    assert a.states["a"][STATE["x"]] == 0.0
     assert reasons(counter) == {"duplicate": 1}
 
 
 @pytest.mark.parametrize(
     ("bad", "reason"),
     [
-        (state("a", run="other-run"), "foreign_run"),
-        (state("a", step=K - 1), "stale"),
-        (state("a", step=K + 1), "future"),
         (state("z"), "not_controlled"),
-        (state("b"), "not_owner"),  # b is fleet-2's
-        (state("a", fleet="fleet-2"), "not_owner"),  # in fleet-1's answer
+        (state("b"), "not_owner"),  # b is fleet-2's, in fleet-1's answer
         (state("a", vx=V_MAX_MPS + 0.1), "implausible_speed"),
         (state("a", x=REACH_M + JUMP_MARGIN_M + EDGE_M), "implausible_jump"),
     ],
@@ -137,7 +132,7 @@ def test_a_state_twice_in_one_answer_is_a_duplicate() -> None:
     g, counter = gate()
     a = answers({"a": "fleet-1"})
     g.admit([(KEYS.fleet_done("fleet-1"), done("fleet-1", state("a"), state("a", x=0.3)))], a)
-    assert a.states["a"].X[0] == 0.0
+    assert a.states["a"][STATE["x"]] == 0.0
     assert reasons(counter) == {"duplicate": 1}
 
 
@@ -148,9 +143,9 @@ def test_the_jump_bound_is_one_step_at_the_higher_speed_plus_the_margin() -> Non
     g, _ = gate()
     prev = np.array([0.0, 0.0, 0.0, SPEED_MPS, 0.0, 0.0])
     slow = 1.0  # the new state's speed is lower: the bound uses the previous one
-    assert g.implausible(state("a", vx=slow, x=REACH_M + JUMP_MARGIN_M - EDGE_M), prev) == ""
-    assert g.implausible(state("a", vx=slow, x=REACH_M + JUMP_MARGIN_M + EDGE_M), prev) == (
+    assert g.implausible(state("a", vx=slow, x=REACH_M + JUMP_MARGIN_M - EDGE_M).X, prev) == ""
+    assert g.implausible(state("a", vx=slow, x=REACH_M + JUMP_MARGIN_M + EDGE_M).X, prev) == (
         "implausible_jump"
     )
-    assert g.implausible(state("a", x=1e3), None) == ""
-    assert g.implausible(state("a", vx=V_MAX_MPS), None) == ""
+    assert g.implausible(state("a", x=1e3).X, None) == ""
+    assert g.implausible(state("a", vx=V_MAX_MPS).X, None) == ""

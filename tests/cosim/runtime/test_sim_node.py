@@ -14,6 +14,7 @@ import pytest
 from runtime_testlib import APPROACH_M, JUNCTION_M, junction
 
 from cosim.bus import messages as msg
+from cosim.bus.codecs import done_of_states
 from cosim.bus.keys import Keys
 from cosim.runtime.sim_node import SimNode
 from cosim.sumo.bridge import StepView, SumoVehicle
@@ -141,7 +142,7 @@ class FakeFleet:
         states = []
         for i, vid in enumerate(world.ids):
             if vid in self.owned:
-                X = world.X[6 * i : 6 * i + 6]
+                X = msg.floats(world.X, msg.N_STATE)[i].tolist()
                 X[0] += X[3] * DT_S
                 states.append(
                     msg.VehicleState(
@@ -151,9 +152,7 @@ class FakeFleet:
                         nr_us=0.0, qp_us=0.0,
                     )
                 )  # fmt: skip
-        done = msg.FleetDone(
-            schema=msg.SCHEMA, run=RUN, step=world.step, t=world.t, fleet=self.name, states=states
-        )
+        done = done_of_states(RUN, world.step, world.t, self.name, states)
         self.bus.done.put(KEYS.fleet_done(self.name), msg.encode(done))
         return 1
 
@@ -202,7 +201,7 @@ def test_a_step_joins_publishes_collects_and_writes_back() -> None:
     row = node.step()
     world = msg.decode(msg.World, bus.world.payloads[0])
     assert world.joined == [msg.Join("a", "W_0>E_0", "fleet-1")]
-    assert world.controlled == [True]
+    assert msg.flags(world.controlled).tolist() == [True]
     assert bridge.calls == [("take_control", "a"), ("move", ("a",))]
     assert recorder.events == [
         (0, "", "fleet_up", "fleet-1"),
@@ -246,7 +245,7 @@ def test_a_lost_fleets_vehicle_is_handed_over_or_falls_back_to_sumo(second: bool
         assert world.joined == [msg.Join("a", "W_0>E_0", "fleet-2")]
         assert recorder.events[-1] == (1, "a", "handover", "fleet-1 -> fleet-2 (fleet-1 gone)")
     else:
-        assert world.left == ["a"] and world.controlled == [False]
+        assert world.left == ["a"] and msg.flags(world.controlled).tolist() == [False]
         assert ("release_control", "a", None) in bridge.calls
         assert recorder.events[-1] == (1, "a", "fallback_sumo", "fleet-1 gone; no live fleet")
     assert node.roster.pending == {}
