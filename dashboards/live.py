@@ -81,21 +81,13 @@ class LiveSource(Source):
 
     def apply_done(self, done: msg.FleetDone) -> None:
         """Every vehicle state of one fleet's answer (its rows, each column read once)."""
-        error = msg.floats(done.error, 3).tolist()
-        counts = msg.ints(done.filter_counts, 4)
-        active = (counts[:, 0] > 0).tolist()
-        hold = (counts[:, 1] > 0).tolist()
-        reference = msg.floats(done.reference, 2).tolist()
-        for i, vid in enumerate(done.ids):
+        col = {name: j for j, name in enumerate(msg.DONE_COLUMNS)}
+        rows = msg.floats(done.states, msg.DONE_WIDTH)
+        some = ("err_pos", "err_lat", "ref_x", "ref_y", "cbf_active", "cbf_hold")
+        values = rows[:, [col[c] for c in some]].tolist()
+        for vid, (err, lateral, ref_x, ref_y, active, hold) in zip(done.ids, values, strict=True):
             self.board.on_state(  # the state after step k is the pose of snapshot k + 1
-                vid,
-                done.step + 1,
-                error[i][0],
-                error[i][1],
-                active[i],
-                hold[i],
-                done.fleet,
-                (reference[i][0], reference[i][1]),
+                vid, done.step + 1, err, lateral, active > 0, hold > 0, done.fleet, (ref_x, ref_y)
             )
 
     def handle(self, key: str, payload: bytes) -> None:

@@ -20,6 +20,7 @@ plant state ``X = (x, y, psi, vx, vy, omega)`` of the centre of gravity, input
 from __future__ import annotations
 
 import math
+import struct
 from collections.abc import Sequence, Sized
 from typing import TypeVar
 
@@ -51,11 +52,21 @@ F64 = np.dtype("<f8")
 I64 = np.dtype("<i8")
 FLAG = np.dtype(np.bool_)
 _KIND = {F64: "float64", I64: "int64", FLAG: "flag"}
+_STRUCT = {F64: "d", I64: "q", FLAG: "?"}
 
 
 def pack(values: object, dtype: np.dtype = F64) -> bytes:
     """The binary column of ``values`` (any array-like; rows flattened in C order)."""
-    return np.ascontiguousarray(values, dtype=dtype).tobytes()
+    if isinstance(values, np.ndarray) and values.dtype == dtype:
+        return values.tobytes()  # C order whatever the strides
+    if isinstance(values, (list, tuple)) and dtype in _STRUCT:  # flat: no array needed
+        if dtype is FLAG:
+            return bytes(map(bool, values))  # one byte 0 or 1 each
+        try:
+            return struct.pack(f"<{len(values)}{_STRUCT[dtype]}", *values)
+        except struct.error:
+            pass  # nested rows, or values struct does not take: numpy's conversion
+    return np.asarray(values, dtype=dtype).tobytes()
 
 
 def floats(data: bytes, width: int = 0) -> np.ndarray:
@@ -75,23 +86,41 @@ def flags(data: bytes) -> np.ndarray:
     return np.frombuffer(data, FLAG)
 
 
-def _column(name: str, data: bytes, count: int, dtype: np.dtype = F64) -> np.ndarray:
-    """``data`` as ``count`` values of ``dtype``, or a ValueError naming ``name``."""
+def _size(name: str, data: bytes, count: int, dtype: np.dtype = F64) -> None:
+    """A ValueError naming ``name`` unless ``data`` holds ``count`` values of ``dtype``."""
     if len(data) != count * dtype.itemsize:
         raise ValueError(
             f"{name} has {len(data)} bytes: expected {count} {_KIND[dtype]} values"
             f" ({count * dtype.itemsize} bytes)"
         )
-    a = np.frombuffer(data, dtype)
-    if dtype is FLAG and count and a.view(np.uint8).max() > 1:
+    if dtype is FLAG and data.translate(None, b"\x00\x01"):
         raise ValueError(f"{name} contains a byte other than 0 and 1: expected flags")
-    return a
 
 
-def _finite_column(name: str, a: np.ndarray) -> None:
-    if not np.isfinite(a).all():
-        bad = float(a[np.flatnonzero(~np.isfinite(a))[0]])
-        raise ValueError(f"{name} contains {bad!r}: expected finite numbers")
+_ONES = np.ones(4096)
+
+
+def _all_finite(a: np.ndarray) -> bool:
+    """Whether every value of the 1-d float64 ``a`` is finite: a NaN or an infinity makes
+    the sum non-finite (a BLAS dot with ones, a third of ``np.isfinite(a).all()``'s cost
+    on a step's few hundred values); a sum of finite values that overflowed (near 1e308)
+    is checked exactly."""
+    ones = _ONES[: a.size] if a.size <= _ONES.size else np.ones(a.size)
+    if math.isfinite(a.dot(ones)):
+        return True
+    return bool(np.isfinite(a).all())
+
+
+def _finite_columns(fields: dict[str, bytes]) -> None:
+    """A ValueError naming the first field of ``fields`` (float64 columns) with a NaN or
+    an infinity; one check for all of them when there is none."""
+    if _all_finite(np.frombuffer(b"".join(fields.values()), F64)):
+        return
+    for name, data in fields.items():
+        a = np.frombuffer(data, F64)
+        bad = np.flatnonzero(~np.isfinite(a))
+        if bad.size:
+            raise ValueError(f"{name} contains {float(a[bad[0]])!r}: expected finite numbers")
 
 
 class Header(msgspec.Struct, kw_only=True, forbid_unknown_fields=True):
@@ -157,28 +186,37 @@ class World(Header, kw_only=True):
     def __post_init__(self) -> None:
         super().__post_init__()
         n = len(self.ids)
-        _column("automated", self.automated, n, FLAG)
-        _column("controlled", self.controlled, n, FLAG)
+        _size("automated", self.automated, n, FLAG)
+        _size("controlled", self.controlled, n, FLAG)
         _length("movement", self.movement, n)
-        s = _column("s", self.s, n)
+        _size("s", self.s, n)
         if self.fallback:
-            _column("fallback", self.fallback, n, FLAG)
+            _size("fallback", self.fallback, n, FLAG)
         if self.lane:
             _length("lane", self.lane, n)
+        _size("X", self.X, N_STATE * n)
+        _size("U", self.U, N_INPUT * n)
         if self.size:
-            size = _column("size", self.size, 2 * n)
-            _finite_column("size", size)
-            if n and size.min() <= 0.0:
-                bad = float(size[np.flatnonzero(size <= 0.0)[0]])
-                raise ValueError(f"size contains {bad!r}: expected lengths and widths > 0 m")
-        _finite_column("X", _column("X", self.X, N_STATE * n))
-        _finite_column("U", _column("U", self.U, N_INPUT * n))
-        bad_s = np.flatnonzero(~np.isfinite(s))
-        for i in bad_s.tolist():  # NaN only where there is no movement
-            if self.movement[i]:
-                m = self.movement[i]
+            _size("size", self.size, 2 * n)
+        # one check for every float column when all are finite (s usually is: NaN only
+        # off the movements); else each on its own, s against its movements
+        if not _all_finite(np.frombuffer(b"".join((self.X, self.U, self.size, self.s)), F64)):
+            _finite_columns({"X": self.X, "U": self.U, "size": self.size})
+            s = np.frombuffer(self.s, F64)
+            for i in np.flatnonzero(~np.isfinite(s)).tolist():
+                if self.movement[i]:
+                    m = self.movement[i]
+                    raise ValueError(
+                        f"s[{i}] = {float(s[i])!r} for movement {m!r}: expected a finite arc length"
+                    )
+        # lengths and widths > 0 (finite here): no sign bit set (the high byte of each
+        # little-endian float64) and no +0.0 (eight zero bytes) is that without an array
+        if self.size and (max(self.size[7::8]) >= 0x80 or bytes(8) in self.size):
+            size = np.frombuffer(self.size, F64)
+            bad = np.flatnonzero(~(size > 0.0))
+            if bad.size:
                 raise ValueError(
-                    f"s[{i}] = {float(s[i])!r} for movement {m!r}: expected a finite arc length"
+                    f"size contains {float(size[bad[0]])!r}: expected lengths and widths > 0 m"
                 )
 
 
@@ -267,44 +305,49 @@ class VehicleState(Header, kw_only=True):
         _length("error", self.error, 3)
 
 
+# FleetDone.states' columns, per vehicle: plant X, input U, last rate udot, the plan
+# revision, the reference r(t) [m], the error (position, lateral, longitudinal) against it
+# [m], the safety filter's active / hold / infeasible / invalid substeps and its max
+# intervention, max slack, min barrier and min distance (FilterStats)
+DONE_COLUMNS = (
+    "x", "y", "psi", "vx", "vy", "omega", "a", "delta", "jerk", "steer_rate",
+    "plan_revision", "ref_x", "ref_y", "err_pos", "err_lat", "err_lon",
+    "cbf_active", "cbf_hold", "cbf_infeasible", "cbf_invalid",
+    "cbf_intervention", "cbf_slack", "cbf_barrier", "cbf_distance",
+)  # fmt: skip
+DONE_WIDTH = len(DONE_COLUMNS)
+DONE_FINITE = 13  # x .. ref_y must be finite; errors may be NaN, barrier and distance inf
+
+
 class FleetDone(Header, kw_only=True):
     """A fleet answered step ``step``: the states of all its vehicles after the step
-    (time ``t``), one row per vehicle, rows aligned with ``ids``.
+    (time ``t``), one row of ``states`` per vehicle of ``ids``.
 
-    One message per fleet and step is what the sim waits for. Per vehicle: plant ``X``
-    (6), input ``U`` (2), last rate ``udot`` (2), ``plan_revision``, ``reference``
-    r(t) (2) [m], ``error`` (position, lateral, longitudinal) against r(t) [m] (NaN
-    allowed), ``filter_counts`` (active, hold, infeasible, invalid substeps of the
-    safety filter, :class:`FilterStats`) and ``filter_summary`` (intervention, slack,
-    barrier, distance: infinities allowed); ``nr_us`` / ``qp_us``: the fleet's tracker
-    and filter compute per vehicle-substep [us] this step. The same state also goes out
-    on each vehicle's own key as a :class:`VehicleState` while someone listens there.
+    ``states`` is a float64 column of :data:`DONE_WIDTH` per vehicle, the columns of
+    :data:`DONE_COLUMNS` (the vehicle table's names; the plan revision and the substep
+    counts are integers, exact in float64); ``nr_us`` / ``qp_us``: the fleet's tracker and
+    filter compute per vehicle-substep [us] this step. One message per fleet and step is
+    what the sim waits for; the same state also goes out on each vehicle's own key as a
+    :class:`VehicleState` while someone listens there.
     """
 
     fleet: str
     ids: list[str]
-    X: bytes  # float64, 6 per vehicle
-    U: bytes  # float64, 2 per vehicle
-    udot: bytes  # float64, 2 per vehicle
-    plan_revision: bytes  # int64 per vehicle
-    reference: bytes  # float64, 2 per vehicle
-    error: bytes  # float64, 3 per vehicle
-    filter_counts: bytes  # int64, 4 per vehicle
-    filter_summary: bytes  # float64, 4 per vehicle
+    states: bytes  # float64, DONE_WIDTH per vehicle
     nr_us: float
     qp_us: float
 
     def __post_init__(self) -> None:
         super().__post_init__()
         n = len(self.ids)
-        for name, width in (("X", N_STATE), ("U", N_INPUT), ("udot", N_INPUT), ("reference", 2)):
-            _finite_column(name, _column(name, getattr(self, name), width * n))
-        _column("plan_revision", self.plan_revision, n, I64)
-        _column("error", self.error, 3 * n)
-        counts = _column("filter_counts", self.filter_counts, 4 * n, I64)
-        if n and counts.min() < 0:
-            raise ValueError("filter_counts contains a negative count: expected >= 0")
-        _column("filter_summary", self.filter_summary, 4 * n)
+        _size("states", self.states, DONE_WIDTH * n)
+        head = np.frombuffer(self.states, F64).reshape(n, DONE_WIDTH)[:, :DONE_FINITE]
+        if not _all_finite(head.dot(_ONES[:DONE_FINITE])) and not np.isfinite(head).all():
+            i, j = np.argwhere(~np.isfinite(head))[0].tolist()
+            raise ValueError(
+                f"states: {DONE_COLUMNS[j]} of {self.ids[i]!r} contains {float(head[i, j])!r}:"
+                " expected finite numbers"
+            )
 
 
 class Watch(Header, kw_only=True):

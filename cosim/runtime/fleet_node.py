@@ -135,22 +135,24 @@ _FILTER_COUNTS = [
     FilterStatus.HOLD,
     FilterStatus.INFEASIBLE,
     FilterStatus.INVALID_INPUT,
-]  # FleetDone.filter_counts' columns
+]  # the substep counts of FleetDone.states (cbf_active .. cbf_invalid)
 
 
 def _columns(c: StepColumns) -> dict[str, Any]:
-    """The binary columns of :class:`~cosim.bus.messages.FleetDone` from ``c``."""
-    pack = msg.pack
+    """The fields of :class:`~cosim.bus.messages.FleetDone` after its header, from ``c``
+    (its ``states`` rows in the order of :data:`~cosim.bus.messages.DONE_COLUMNS`)."""
+    rows = np.empty((len(c.ids), msg.DONE_WIDTH))
+    rows[:, 0:6] = c.X
+    rows[:, 6:8] = c.U
+    rows[:, 8:10] = c.udot
+    rows[:, 10] = c.revision
+    rows[:, 11:13] = c.reference
+    rows[:, 13:16] = c.error
+    rows[:, 16:20] = c.counts[_FILTER_COUNTS].T
+    rows[:, 20:24] = c.summary.T
     return {
         "ids": list(c.ids),
-        "X": pack(c.X),
-        "U": pack(c.U),
-        "udot": pack(c.udot),
-        "plan_revision": pack(c.revision, msg.I64),
-        "reference": pack(c.reference),
-        "error": pack(c.error),
-        "filter_counts": pack(c.counts[_FILTER_COUNTS].T, msg.I64),
-        "filter_summary": pack(c.summary.T),
+        "states": rows.tobytes(),
         "nr_us": float(c.nr_us),
         "qp_us": float(c.qp_us),
     }

@@ -64,7 +64,7 @@ TYPES = {"world": msg.World, "plan": msg.Plan, "end": msg.RunEnd, "done": msg.Fl
 FINITE = {
     "world": ("X", "U"),
     "plan": ("path_breaks", "path_coefficients", "profile_breaks", "profile_coefficients"),
-    "done": ("X", "U", "udot", "reference"),  # binary columns of the answer's rows
+    "done": ("states",),  # its first DONE_FINITE columns (x .. ref_y) of every row
 }
 BAD_SCHEMAS = (0, 1, 3, -1, 255, 2**31, -(2**63))
 NON_FINITE = (math.nan, math.inf, -math.inf)
@@ -127,7 +127,12 @@ def malformed(family: str, kind: str, j: int, template: dict) -> bytes:
             name = r.choice(FINITE[family])
             column = isinstance(target[name], bytes)
             values = msg.floats(target[name]).tolist() if column else list(target[name])
-            values[r.randrange(len(values))] = r.choice(NON_FINITE)
+            if family == "done":  # a column that must be finite, in any row
+                rows = len(values) // msg.DONE_WIDTH
+                at = r.randrange(rows) * msg.DONE_WIDTH + r.randrange(msg.DONE_FINITE)
+            else:
+                at = r.randrange(len(values))
+            values[at] = r.choice(NON_FINITE)
             target[name] = msg.pack(values) if column else values
     elif kind == "oversized":  # an oversized field (any payload over MAX_PAYLOAD is refused)
         t["run"] = "x" * (msg.MAX_PAYLOAD + 1)

@@ -146,30 +146,21 @@ def builtins(m: msgspec.Struct) -> dict:
     return msgspec.to_builtins(m, builtin_types=(bytes,))  # binary columns stay bytes
 
 
-ROW_COLUMNS = (  # FleetDone's per-row columns: (name, width, dtype)
-    ("X", msg.N_STATE, msg.F64), ("U", msg.N_INPUT, msg.F64), ("udot", msg.N_INPUT, msg.F64),
-    ("plan_revision", 0, msg.I64), ("reference", 2, msg.F64), ("error", 3, msg.F64),
-    ("filter_counts", 4, msg.I64), ("filter_summary", 4, msg.F64),
-)  # fmt: skip
-
-
 def rows_of(done_t: dict) -> list[dict]:
-    """The rows of an answer (as a dict of its fields) as one dict per vehicle."""
-    cols = {
-        name: np.frombuffer(done_t[name], dtype).reshape((-1, width) if width else -1).tolist()
-        for name, width, dtype in ROW_COLUMNS
-    }
+    """The rows of an answer (as a dict of its fields) as one dict per vehicle: its id and
+    its ``X`` and the rest of its row (messages.DONE_COLUMNS)."""
+    rows = msg.floats(done_t["states"], msg.DONE_WIDTH).tolist()
     return [
-        {"id": vid, **{name: cols[name][i] for name in cols}} for i, vid in enumerate(done_t["ids"])
+        {"id": vid, "X": row[:6], "rest": row[6:]}
+        for vid, row in zip(done_t["ids"], rows, strict=True)
     ]
 
 
 def with_rows(done_t: dict, rows: list[dict]) -> dict:
     """``done_t`` with ``rows`` (:func:`rows_of`'s dicts) as its rows, in that order."""
-    out = {**done_t, "ids": [row["id"] for row in rows]}
-    for name, _, dtype in ROW_COLUMNS:
-        out[name] = msg.pack([row[name] for row in rows], dtype)
-    return out
+    states = [[*row["X"], *row["rest"]] for row in rows]
+    packed = msg.pack(np.array(states, dtype=float).reshape(len(rows), msg.DONE_WIDTH))
+    return {**done_t, "ids": [row["id"] for row in rows], "states": packed}
 
 
 class Fuzzer:

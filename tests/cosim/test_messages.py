@@ -71,48 +71,67 @@ def done(*states: msg.VehicleState) -> msg.FleetDone:
     return done_of_states("r1", 3, 0.4, "fleet-0", states)
 
 
-def test_fleet_done_carries_states_as_binary_columns() -> None:
+def test_fleet_done_carries_states_as_binary_rows() -> None:
     """Breaks if a fleet answer does not give back each state's values bit for bit, in
-    row order, as arrays read from the payload's bytes (no Python float per value)."""
+    row order, as one array read from the payload's bytes (no Python float per value)."""
     a, b = state(), state(id="b", X=[3.0, 4.0, -0.5, 9.0, 0.0, 1e308], error=[math.nan] * 3)
     back = msg.decode(msg.FleetDone, msg.encode(done(a, b)))
     assert back == done(a, b)
     assert back.ids == ["S_N_1.0", "b"]
-    X = msg.floats(back.X, msg.N_STATE)
-    assert X.shape == (2, 6) and X.tolist() == [a.X, b.X]
-    assert msg.ints(back.plan_revision).tolist() == [2, 2]
-    assert msg.ints(back.filter_counts, 4).tolist() == [[3, 0, 0, 0]] * 2
-    assert math.isnan(msg.floats(back.error, 3)[1, 0])  # no reference error: allowed
-    assert msg.floats(back.filter_summary, 4)[0, 2] == math.inf  # no neighbour: allowed
-    assert raw(done(a))["X"] == msg.pack([a.X]) and isinstance(raw(done(a))["X"], bytes)
+    rows = msg.floats(back.states, msg.DONE_WIDTH)
+    col = {name: j for j, name in enumerate(msg.DONE_COLUMNS)}
+    assert rows.shape == (2, msg.DONE_WIDTH)
+    assert rows[:, col["x"] : col["x"] + 6].tolist() == [a.X, b.X]
+    assert rows[:, col["plan_revision"]].tolist() == [2, 2]
+    assert rows[:, col["cbf_active"]].tolist() == [3, 3]
+    assert math.isnan(rows[1, col["err_pos"]])  # no reference error: allowed
+    assert rows[0, col["cbf_barrier"]] == math.inf  # no neighbour: allowed
+    assert isinstance(raw(done(a))["states"], bytes)
+
+
+COL = {name: j for j, name in enumerate(msg.DONE_COLUMNS)}
+
+
+def with_value(d: dict, row: int, column: str, value: float) -> None:
+    rows = msg.floats(d["states"], msg.DONE_WIDTH).copy()
+    rows[row, COL[column]] = value
+    d["states"] = msg.pack(rows)
 
 
 @pytest.mark.parametrize(
     ("mutate", "match", "reason"),
     [
-        (lambda d: d.update(X=msg.pack([[1.0, 2.0, math.nan, 0, 0, 0]] * 2)), "X contains nan",
+        (lambda d: with_value(d, 1, "psi", math.nan), "states: psi of 'b' contains nan",
          "non_finite"),
-        (lambda d: d.update(udot=msg.pack([[math.inf, 0.0]] * 2)), "udot contains inf",
+        (lambda d: with_value(d, 0, "jerk", math.inf), "states: jerk of 'S_N_1.0' contains inf",
          "non_finite"),
-        (lambda d: d.update(U=d["U"][:-8]), "U has 24 bytes: expected 4 float64", "bad_length"),
-        (lambda d: d.update(X=d["X"] + b"\0"), "X has 97 bytes", "bad_length"),
-        (lambda d: d.update(plan_revision=d["plan_revision"][:8]), "plan_revision has 8 bytes",
+        (lambda d: with_value(d, 0, "ref_y", -math.inf), "ref_y .* contains -inf", "non_finite"),
+        (lambda d: d.update(states=d["states"][:-8]), "states has 376 bytes: expected 48 float64",
          "bad_length"),
-        (lambda d: d.update(filter_counts=msg.pack([[-1, 0, 0, 0]] * 2, msg.I64)),
-         "filter_counts contains a negative", "invalid"),
-        (lambda d: d.update(X=[0.0] * 12), "X", "invalid"),  # a list: schema 1's form
-        (lambda d: d.pop("error"), "error", "missing_field"),
+        (lambda d: d.update(ids=["a"]), "states has 384 bytes: expected 24", "bad_length"),
+        (lambda d: d.update(states=[0.0] * 48), "states", "invalid"),  # a list
+        (lambda d: d.pop("nr_us"), "nr_us", "missing_field"),
     ],
 )  # fmt: skip
-def test_a_bad_fleet_done_column_is_rejected_by_name(mutate, match, reason) -> None:
-    """Breaks if an answer with a non-finite state, a column of the wrong size or type,
-    or a negative substep count decodes (it would move vehicles), or if the error does
-    not name the field, or is counted under another reason."""
+def test_a_bad_fleet_done_is_rejected_by_name(mutate, match, reason) -> None:
+    """Breaks if an answer with a non-finite state or rows of the wrong size or type
+    decodes (it would move vehicles), or if the error does not name the field and column,
+    or is counted under another reason."""
     d = raw(done(state(), state(id="b")))
     mutate(d)
     with pytest.raises(MessageError, match=match) as exc:
         msg.decode(msg.FleetDone, msgspec.msgpack.encode(d))
     assert msg.reason(exc.value) == reason
+
+
+def test_an_error_and_an_infinite_barrier_are_allowed() -> None:
+    """Breaks if the columns that may be NaN (errors: no reference) or infinite (barrier
+    and distance: no neighbour) are rejected."""
+    d = raw(done(state(), state(id="b")))
+    with_value(d, 0, "err_lat", math.nan)
+    with_value(d, 1, "cbf_distance", math.inf)
+    back = msg.decode(msg.FleetDone, msgspec.msgpack.encode(d))
+    assert back.ids == ["S_N_1.0", "b"]
 
 
 def test_a_node_of_the_old_schema_is_told_so() -> None:
@@ -221,6 +240,8 @@ def test_world_carries_lanes_and_sizes_for_the_relation_rule() -> None:
         ("size", msg.pack([4.8, 1.8]), "size has 16 bytes: expected 4 float64"),
         ("size", msg.pack([4.8, 1.8, math.inf, 1.7]), "size contains inf"),
         ("size", msg.pack([4.8, 0.0, 4.5, 1.7]), "expected lengths and widths > 0"),
+        ("size", msg.pack([4.8, 1.8, -4.5, 1.7]), "size contains -4.5: expected lengths"),
+        ("size", msg.pack([4.8, 1.8, 4.5, -0.0]), "size contains -0.0: expected lengths"),
     ):
         d = raw(msg.World(**good))
         d[field] = value
