@@ -15,9 +15,10 @@ with that step's messages, the world and one fleet's answer built from the recor
 * ``done_in``: the sim's ``StateGate.admit`` of it (decode, checks, accepted states).
 
 Printed: CPU microseconds per step of each part and their sum (the process's CPU time;
-the fastest of three passes over the steps in each process), medians over the rounds,
-and each part's ratio new / baseline. The same bytes cross in both schemas' float64, so
-what differs is only the Python around them.
+the fastest of 15 passes over the steps in each process, the least disturbed by other
+jobs), medians over the rounds, each part's ratio new / baseline, and each round's sum
+(their spread is the machine's noise). The same float64 values cross in both schemas,
+so what differs is only the Python around them.
 """
 
 from __future__ import annotations
@@ -82,7 +83,7 @@ def steps_of(run_dir: Path) -> list[dict]:
     return out
 
 
-def profile(run_dir: Path, passes: int = 3) -> dict:
+def profile(run_dir: Path, passes: int = 15) -> dict:
     """This process's tree (the first ``cosim`` on ``sys.path``): CPU us per step per part."""
     import numpy as np
 
@@ -217,6 +218,9 @@ def main() -> int:
     for part in (*PARTS, "total"):
         b, n = med["baseline"][part], med["new"][part]
         print(f"{part:<10} {b:>10.1f} {n:>10.1f} {n / b:>9.2f}")
+    for name in trees:
+        totals = ", ".join(f"{sum(r['us'].values()):.1f}" for r in got[name])
+        print(f"{name} total per round: {totals}")
     if args.json:
         print(json.dumps({"us": med, "steps": steps, "load": [load0[0], load1[0]],
                           "schema": {k: v[0]["schema"] for k, v in got.items()}}))  # fmt: skip
