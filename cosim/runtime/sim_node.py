@@ -340,7 +340,7 @@ class SimNode:
             else:
                 rows.append(i)
         if fleet_rows:  # one assignment per array: the rows' floats as the fleet sent them
-            S = np.stack(states)
+            S = np.stack(states)  # codecs.STATE_COLUMNS: x .. omega, then a, delta
             X[fleet_rows] = S[:, 0:6]
             U[fleet_rows] = S[:, 6:8]
             for i in np.asarray(fleet_rows)[S[:, _INFEASIBLE] > 0].tolist():
@@ -631,14 +631,20 @@ class SimNode:
         """
         X1 = extrapolate(X[None], U[None], self.dt)[0]
         prev = self.vehicles[vid].state
-        row = np.full(STATE_WIDTH, math.nan)  # error, nr_us, qp_us: NaN
-        row[0:6], row[6:8], row[8:10] = X1, U, 0.0
-        row[10] = prev[10] if prev is not None else -1  # plan_revision
-        row[11:13] = prev[11:13] if prev is not None else X1[:2]  # reference
-        row[16:20] = 0  # filter counts
+        c = STATE
+        row = np.full(STATE_WIDTH, math.nan)  # the errors, nr_us and qp_us: NaN
+        row[c["x"] : c["omega"] + 1] = X1
+        row[c["a"] : c["delta"] + 1] = U
+        row[c["jerk"] : c["steer_rate"] + 1] = 0.0
+        revision, ref = c["plan_revision"], slice(c["ref_x"], c["ref_y"] + 1)
+        row[revision] = prev[revision] if prev is not None else -1
+        row[ref] = prev[ref] if prev is not None else X1[:2]
+        row[c["cbf_active"] : c["cbf_invalid"] + 1] = 0
         f = msg.FilterStats()
-        row[20:24] = (f.intervention, f.slack, f.barrier, f.distance)
-        row[STATE["step"]] = k
+        row[c["cbf_intervention"] : c["cbf_distance"] + 1] = (
+            f.intervention, f.slack, f.barrier, f.distance,
+        )  # fmt: skip
+        row[c["step"]] = k
         return row
 
     # --- write back, record, monitor ---------------------------------------------------

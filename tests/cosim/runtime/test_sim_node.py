@@ -6,15 +6,17 @@ runtime_testlib's.
 
 from __future__ import annotations
 
+import math
 import threading
 from types import SimpleNamespace
 from typing import Any
 
+import numpy as np
 import pytest
 from runtime_testlib import APPROACH_M, JUNCTION_M, junction
 
 from cosim.bus import messages as msg
-from cosim.bus.codecs import done_of_states
+from cosim.bus.codecs import STATE, STATE_COLUMNS, done_of_states
 from cosim.bus.keys import Keys
 from cosim.runtime.sim_node import SimNode
 from cosim.sumo.bridge import StepView, SumoVehicle
@@ -249,3 +251,30 @@ def test_a_lost_fleets_vehicle_is_handed_over_or_falls_back_to_sumo(second: bool
         assert ("release_control", "a", None) in bridge.calls
         assert recorder.events[-1] == (1, "a", "fallback_sumo", "fleet-1 gone; no live fleet")
     assert node.roster.pending == {}
+
+
+def test_a_carried_state_row_keeps_the_plan_and_reports_no_filter_work() -> None:
+    """Breaks if the stand-in row of a vehicle whose fleet missed a step (the sim's state
+    row, codecs.STATE_COLUMNS) does not extrapolate X with U held, keep the last state's
+    plan revision and reference (none: -1 and its own position), or reports filter
+    activity, errors or compute times it does not have."""
+    X0, U0 = np.array([1.0, 2.0, 0.0, 10.0, 0.0, 0.0]), np.array([0.5, 0.0])
+    prev = np.arange(len(STATE_COLUMNS), dtype=float)
+    node = SimpleNamespace(dt=DT_S, vehicles={"a": SimpleNamespace(state=prev)})
+    row = dict(
+        zip(STATE_COLUMNS, SimNode._carried(node, 5, 0.5, "a", X0, U0).tolist(), strict=True)
+    )
+    tol = 1e-12  # [m], [m/s]: constant acceleration along x, closed form
+    assert row["vx"] == pytest.approx(10.0 + 0.5 * DT_S, abs=tol)
+    assert row["x"] == pytest.approx(1.0 + 10.0 * DT_S + 0.5 * 0.5 * DT_S**2, abs=tol)
+    assert (row["a"], row["delta"], row["jerk"], row["steer_rate"]) == (0.5, 0.0, 0.0, 0.0)
+    assert (row["plan_revision"], row["ref_x"], row["ref_y"], row["step"]) == (
+        prev[STATE["plan_revision"]], prev[STATE["ref_x"]], prev[STATE["ref_y"]], 5,
+    )  # fmt: skip
+    assert [row[c] for c in ("cbf_active", "cbf_hold", "cbf_infeasible", "cbf_invalid")] == [0] * 4
+    assert (row["cbf_barrier"], row["cbf_distance"]) == (math.inf, math.inf)
+    assert all(math.isnan(row[c]) for c in ("err_pos", "err_lat", "err_lon", "nr_us", "qp_us"))
+    node.vehicles["a"].state = None
+    fresh = SimNode._carried(node, 5, 0.5, "a", X0, U0)
+    assert fresh[STATE["plan_revision"]] == -1
+    assert fresh[STATE["ref_x"]] == fresh[STATE["x"]] and fresh[STATE["ref_y"]] == 2.0
