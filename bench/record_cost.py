@@ -24,6 +24,7 @@ falls on both alike. Printed: the fastest pass of each.
 from __future__ import annotations
 
 import argparse
+import inspect
 import json
 import math
 import os
@@ -103,7 +104,8 @@ def steps_of(run_dir: Path) -> list[dict]:
             tracked[vid].fleet = col["fleet"][i]
         out.append(
             dict(k=k, t=t, ids=ids, X=X, U=U, automated=np.array(col["automated"], dtype=bool),
-                 changes=changes, previous=previous, lane=col["lane"], tracked=tracked)
+                 changes=changes, previous=previous, lane=col["lane"], tracked=tracked,
+                 sizes=np.array([col["length"], col["width"]], dtype=float).T.reshape(-1, 2))
         )  # fmt: skip
     return out
 
@@ -129,15 +131,19 @@ def one_pass(steps: list[dict], out: Path) -> dict:
         node.vehicles = s["tracked"]
         k, t = s["k"], s["t"]
         c0 = clock()
+        extra = ()  # a tree whose _record also takes the step's Tracked rows and sizes
+        if "sizes" in inspect.signature(SimNode._record).parameters:
+            extra = ([s["tracked"][vid] for vid in s["ids"]], s["sizes"])
         rows = SimNode._record(
-            node, k, t, s["ids"], s["X"], s["U"], s["automated"], s["changes"], s["previous"]
-        )  # type: ignore[arg-type]
+            node, k, t, s["ids"], s["X"], s["U"], s["automated"], s["changes"], s["previous"],
+            *extra,
+        )  # type: ignore[arg-type]  # fmt: skip
         if isinstance(rows, tuple):  # a tree with Recorder.vehicle_rows: (numbers, strings)
             rows[1]["lane"] = s["lane"]
         else:  # a tree whose _record gives the columns
             rows["lane"] = s["lane"]
         c1 = clock()
-        SimNode._monitor(node, k, t, s["ids"], s["X"], s["automated"])  # type: ignore[arg-type]
+        SimNode._monitor(node, k, t, s["ids"], s["X"], s["automated"], *extra[1:])  # type: ignore[arg-type]
         c2 = clock()
         if isinstance(rows, tuple):
             recorder.vehicle_rows(*rows)
