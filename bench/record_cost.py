@@ -4,7 +4,8 @@
 
 Replays every step of ``RUN_DIR``'s vehicle table through each source tree's own
 ``SimNode._record`` (the step's columns, with the fleets' reports of the step before
-as :class:`~cosim.bus.messages.VehicleState` messages), ``Recorder.vehicles`` and
+as :class:`~cosim.bus.messages.VehicleState` messages, or as the sim's state rows of
+:data:`cosim.bus.codecs.STATE_COLUMNS` in a tree that has them), ``Recorder.vehicles`` and
 ``Recorder.step`` (Parquet parts every 600 steps, and the last one at the end) and
 ``SimNode._monitor`` (spacing and footprints), in a process of its own per tree and
 round, the trees one after the other for ``--repeat`` rounds. Printed: CPU
@@ -23,7 +24,9 @@ falls on both alike. Printed: the fastest pass of each.
 from __future__ import annotations
 
 import argparse
+import inspect
 import json
+import math
 import os
 import statistics
 import subprocess
@@ -40,6 +43,11 @@ import numpy as np  # noqa: E402
 from record_equal import table_diffs  # noqa: E402
 
 from cosim.bus import messages as msg  # noqa: E402
+
+try:  # a tree of schema 2 (binary columns): the sim's state rows
+    from cosim.bus.codecs import STATE_COLUMNS  # type: ignore[attr-defined,unused-ignore]
+except ImportError:
+    STATE_COLUMNS = None  # type: ignore[assignment,unused-ignore]
 from cosim.report.recorder import Recorder, read_table  # noqa: E402
 from cosim.runtime.monitor import SafetyMonitor  # noqa: E402
 from cosim.runtime.sim_node import SimNode, Tracked  # noqa: E402
@@ -63,6 +71,12 @@ def steps_of(run_dir: Path) -> list[dict]:
         for i, vid in enumerate(ids):
             known = (col["jerk"][i], col["steer_rate"][i], col["ref_x"][i], col["ref_y"][i])
             if not np.isfinite(known).all():  # no report with this row
+                continue
+            if STATE_COLUMNS is not None:  # schema 2: the sim keeps one float row per state
+                row = {c: col[c][i] for c in STATE_COLUMNS if c in col}
+                previous[vid] = np.array(
+                    [row.get(c, math.nan) for c in STATE_COLUMNS[:-1]] + [max(k - 1, 0)]
+                )
                 continue
             previous[vid] = msg.VehicleState(
                 schema=msg.SCHEMA, run="replay", step=max(k - 1, 0), t=t, id=vid,
@@ -90,7 +104,8 @@ def steps_of(run_dir: Path) -> list[dict]:
             tracked[vid].fleet = col["fleet"][i]
         out.append(
             dict(k=k, t=t, ids=ids, X=X, U=U, automated=np.array(col["automated"], dtype=bool),
-                 changes=changes, previous=previous, lane=col["lane"], tracked=tracked)
+                 changes=changes, previous=previous, lane=col["lane"], tracked=tracked,
+                 sizes=np.array([col["length"], col["width"]], dtype=float).T.reshape(-1, 2))
         )  # fmt: skip
     return out
 
@@ -116,15 +131,19 @@ def one_pass(steps: list[dict], out: Path) -> dict:
         node.vehicles = s["tracked"]
         k, t = s["k"], s["t"]
         c0 = clock()
+        extra = ()  # a tree whose _record also takes the step's Tracked rows and sizes
+        if "sizes" in inspect.signature(SimNode._record).parameters:
+            extra = ([s["tracked"][vid] for vid in s["ids"]], s["sizes"])
         rows = SimNode._record(
-            node, k, t, s["ids"], s["X"], s["U"], s["automated"], s["changes"], s["previous"]
-        )  # type: ignore[arg-type]
+            node, k, t, s["ids"], s["X"], s["U"], s["automated"], s["changes"], s["previous"],
+            *extra,
+        )  # type: ignore[arg-type]  # fmt: skip
         if isinstance(rows, tuple):  # a tree with Recorder.vehicle_rows: (numbers, strings)
             rows[1]["lane"] = s["lane"]
         else:  # a tree whose _record gives the columns
             rows["lane"] = s["lane"]
         c1 = clock()
-        SimNode._monitor(node, k, t, s["ids"], s["X"], s["automated"])  # type: ignore[arg-type]
+        SimNode._monitor(node, k, t, s["ids"], s["X"], s["automated"], *extra[1:])  # type: ignore[arg-type]
         c2 = clock()
         if isinstance(rows, tuple):
             recorder.vehicle_rows(*rows)

@@ -22,8 +22,6 @@ import json
 import logging
 import time
 
-import numpy as np
-
 from cosim.bus import messages as msg
 from cosim.bus.keys import Keys
 from cosim.bus.session import Bus, Inbox
@@ -106,18 +104,16 @@ class LiveSource(Source):
         elif self.board.ended == SIM_GONE:
             self.board.on_end(None)
 
-    def apply_state(self, s: msg.VehicleState) -> None:
-        err = s.error if len(s.error) == 3 else [float("nan")] * 3
-        self.board.on_state(  # the state after step k is the pose of snapshot k + 1
-            s.id,
-            s.step + 1,
-            err[0],
-            err[1],
-            s.filter.active > 0,
-            s.filter.hold > 0,
-            s.fleet,
-            (s.reference[0], s.reference[1]) if len(s.reference) >= 2 else None,
-        )
+    def apply_done(self, done: msg.FleetDone) -> None:
+        """Every vehicle state of one fleet's answer (its rows, each column read once)."""
+        col = {name: j for j, name in enumerate(msg.DONE_COLUMNS)}
+        rows = msg.floats(done.states, msg.DONE_WIDTH)
+        some = ("err_pos", "err_lat", "ref_x", "ref_y", "cbf_active", "cbf_hold")
+        values = rows[:, [col[c] for c in some]].tolist()
+        for vid, (err, lateral, ref_x, ref_y, active, hold) in zip(done.ids, values, strict=True):
+            self.board.on_state(  # the state after step k is the pose of snapshot k + 1
+                vid, done.step + 1, err, lateral, active > 0, hold > 0, done.fleet, (ref_x, ref_y)
+            )
 
     def handle(self, key: str, payload: bytes) -> None:
         """Decode one sample and apply it to the board (bad ones are counted)."""
@@ -150,15 +146,14 @@ class LiveSource(Source):
             w.step,
             w.t,
             w.ids,
-            np.asarray(w.X, float),
-            np.asarray(w.automated, bool),
-            np.asarray(w.controlled, bool),
+            msg.floats(w.X, msg.N_STATE),
+            msg.flags(w.automated),
+            msg.flags(w.controlled),
             count=False,
             movement=w.movement,
         )
         for done in dones:
-            for st in done.states:
-                self.apply_state(st)
+            self.apply_done(done)
         self.board.on_trail(watch.trail_ids, watch.trail_xy)
         self.board.on_spacing(
             watch.trace_t, watch.trace_min, watch.trace_low_t, watch.trace_low_pair

@@ -6,6 +6,12 @@ finiteness and raises :class:`~cosim.errors.MessageError` naming the message
 type and the field; a node counts and drops such a message (it never crashes a
 node, never moves a vehicle).
 
+The numeric columns of the per-step messages (:class:`World`, :class:`FleetDone`)
+are binary: little-endian float64 (:data:`F64`), int64 (:data:`I64`) or one byte per
+flag (:data:`FLAG`, 0 or 1) in a MessagePack ``bin``, rows of a fixed width one after
+the other; :func:`pack` writes one, :func:`floats` / :func:`ints` / :func:`flags` read
+one as a (read-only) numpy array without a Python float per value.
+
 Units: positions [m], angles [rad] counter-clockwise from east, speeds [m/s],
 plant state ``X = (x, y, psi, vx, vy, omega)`` of the centre of gravity, input
 ``U = (a [m/s^2], delta [rad])``, rate ``udot = (jerk [m/s^3], steering rate [rad/s])``.
@@ -14,14 +20,16 @@ plant state ``X = (x, y, psi, vx, vy, omega)`` of the centre of gravity, input
 from __future__ import annotations
 
 import math
+import struct
 from collections.abc import Sequence, Sized
 from typing import TypeVar
 
 import msgspec
+import numpy as np
 
 from cosim.errors import MessageError
 
-SCHEMA = 1
+SCHEMA = 2  # 2: binary columns in World and FleetDone (1: lists, FleetDone a VehicleState each)
 MAX_PAYLOAD = 4 * 1024 * 1024  # bytes: larger payloads are rejected before decoding
 N_STATE = 6
 N_INPUT = 2
@@ -38,6 +46,81 @@ def _finite(name: str, values: Sequence[float]) -> None:
 def _length(name: str, values: Sized, n: int) -> None:
     if len(values) != n:
         raise ValueError(f"{name} has {len(values)} values: expected {n}")
+
+
+F64 = np.dtype("<f8")
+I64 = np.dtype("<i8")
+FLAG = np.dtype(np.bool_)
+_KIND = {F64: "float64", I64: "int64", FLAG: "flag"}
+_STRUCT = {F64: "d", I64: "q", FLAG: "?"}
+
+
+def pack(values: object, dtype: np.dtype = F64) -> bytes:
+    """The binary column of ``values`` (any array-like; rows flattened in C order)."""
+    if isinstance(values, np.ndarray) and values.dtype == dtype:
+        return values.tobytes()  # C order whatever the strides
+    if isinstance(values, (list, tuple)) and dtype in _STRUCT:  # flat: no array needed
+        if dtype is FLAG:
+            return bytes(map(bool, values))  # one byte 0 or 1 each
+        try:
+            return struct.pack(f"<{len(values)}{_STRUCT[dtype]}", *values)
+        except struct.error:
+            pass  # nested rows, or values struct does not take: numpy's conversion
+    return np.asarray(values, dtype=dtype).tobytes()
+
+
+def floats(data: bytes, width: int = 0) -> np.ndarray:
+    """A float64 column as a read-only array: (n,) with ``width`` 0, else (n, width)."""
+    a = np.frombuffer(data, F64)
+    return a.reshape(-1, width) if width else a
+
+
+def ints(data: bytes, width: int = 0) -> np.ndarray:
+    """An int64 column as a read-only array: (n,) with ``width`` 0, else (n, width)."""
+    a = np.frombuffer(data, I64)
+    return a.reshape(-1, width) if width else a
+
+
+def flags(data: bytes) -> np.ndarray:
+    """A flag column as a read-only (n,) bool array."""
+    return np.frombuffer(data, FLAG)
+
+
+def _size(name: str, data: bytes, count: int, dtype: np.dtype = F64) -> None:
+    """A ValueError naming ``name`` unless ``data`` holds ``count`` values of ``dtype``."""
+    if len(data) != count * dtype.itemsize:
+        raise ValueError(
+            f"{name} has {len(data)} bytes: expected {count} {_KIND[dtype]} values"
+            f" ({count * dtype.itemsize} bytes)"
+        )
+    if dtype is FLAG and data.translate(None, b"\x00\x01"):
+        raise ValueError(f"{name} contains a byte other than 0 and 1: expected flags")
+
+
+_ONES = np.ones(4096)
+
+
+def _all_finite(a: np.ndarray) -> bool:
+    """Whether every value of the 1-d float64 ``a`` is finite: a NaN or an infinity makes
+    the sum non-finite (a BLAS dot with ones, a third of ``np.isfinite(a).all()``'s cost
+    on a step's few hundred values); a sum of finite values that overflowed (near 1e308)
+    is checked exactly."""
+    ones = _ONES[: a.size] if a.size <= _ONES.size else np.ones(a.size)
+    if math.isfinite(a.dot(ones)):
+        return True
+    return bool(np.isfinite(a).all())
+
+
+def _finite_columns(fields: dict[str, bytes]) -> None:
+    """A ValueError naming the first field of ``fields`` (float64 columns) with a NaN or
+    an infinity; one check for all of them when there is none."""
+    if _all_finite(np.frombuffer(b"".join(fields.values()), F64)):
+        return
+    for name, data in fields.items():
+        a = np.frombuffer(data, F64)
+        bad = np.flatnonzero(~np.isfinite(a))
+        if bad.size:
+            raise ValueError(f"{name} contains {float(a[bad[0]])!r}: expected finite numbers")
 
 
 class Header(msgspec.Struct, kw_only=True, forbid_unknown_fields=True):
@@ -87,41 +170,54 @@ class World(Header, kw_only=True):
     """
 
     ids: list[str]
-    automated: list[bool]
-    controlled: list[bool]
-    X: list[float]
-    U: list[float]
+    automated: bytes  # flag per vehicle
+    controlled: bytes  # flag per vehicle
+    X: bytes  # float64, 6 per vehicle
+    U: bytes  # float64, 2 per vehicle
     movement: list[str]
-    s: list[float]
+    s: bytes  # float64 per vehicle
     joined: list[Join] = []
     left: list[str] = []
     revisions: dict[str, int] = {}
-    fallback: list[bool] = []
+    fallback: bytes = b""  # empty, or a flag per vehicle
     lane: list[str] = []
-    size: list[float] = []
+    size: bytes = b""  # empty, or float64 length and width per vehicle
 
     def __post_init__(self) -> None:
         super().__post_init__()
         n = len(self.ids)
-        for name, n_per in (("automated", 1), ("controlled", 1), ("movement", 1), ("s", 1)):
-            _length(name, getattr(self, name), n * n_per)
+        _size("automated", self.automated, n, FLAG)
+        _size("controlled", self.controlled, n, FLAG)
+        _length("movement", self.movement, n)
+        _size("s", self.s, n)
         if self.fallback:
-            _length("fallback", self.fallback, n)
+            _size("fallback", self.fallback, n, FLAG)
         if self.lane:
             _length("lane", self.lane, n)
+        _size("X", self.X, N_STATE * n)
+        _size("U", self.U, N_INPUT * n)
         if self.size:
-            _length("size", self.size, 2 * n)
-            _finite("size", self.size)
-            bad = next((v for v in self.size if v <= 0.0), None)
-            if bad is not None:
-                raise ValueError(f"size contains {bad!r}: expected lengths and widths > 0 m")
-        _length("X", self.X, N_STATE * n)
-        _length("U", self.U, N_INPUT * n)
-        _finite("X", self.X)
-        _finite("U", self.U)
-        for i, (m, s) in enumerate(zip(self.movement, self.s, strict=True)):
-            if m and not math.isfinite(s):
-                raise ValueError(f"s[{i}] = {s!r} for movement {m!r}: expected a finite arc length")
+            _size("size", self.size, 2 * n)
+        # one check for every float column when all are finite (s usually is: NaN only
+        # off the movements); else each on its own, s against its movements
+        if not _all_finite(np.frombuffer(b"".join((self.X, self.U, self.size, self.s)), F64)):
+            _finite_columns({"X": self.X, "U": self.U, "size": self.size})
+            s = np.frombuffer(self.s, F64)
+            for i in np.flatnonzero(~np.isfinite(s)).tolist():
+                if self.movement[i]:
+                    m = self.movement[i]
+                    raise ValueError(
+                        f"s[{i}] = {float(s[i])!r} for movement {m!r}: expected a finite arc length"
+                    )
+        # lengths and widths > 0 (finite here): no sign bit set (the high byte of each
+        # little-endian float64) and no +0.0 (eight zero bytes) is that without an array
+        if self.size and (max(self.size[7::8]) >= 0x80 or bytes(8) in self.size):
+            size = np.frombuffer(self.size, F64)
+            bad = np.flatnonzero(~(size > 0.0))
+            if bad.size:
+                raise ValueError(
+                    f"size contains {float(size[bad[0]])!r}: expected lengths and widths > 0 m"
+                )
 
 
 class Plan(Header, kw_only=True):
@@ -184,6 +280,8 @@ class VehicleState(Header, kw_only=True):
 
     Complete, so that any fleet can resume the vehicle from it: plant ``X``,
     input ``U`` (the tracker's memory), last rate ``udot`` and the plan revision.
+    A fleet publishes it on ``vehicle/<id>/state`` while someone listens there (the
+    sim reads the same rows from the fleet's :class:`FleetDone`).
     """
 
     id: str
@@ -207,15 +305,49 @@ class VehicleState(Header, kw_only=True):
         _length("error", self.error, 3)
 
 
-class FleetDone(Header, kw_only=True):
-    """A fleet answered step ``step``: the states of all its vehicles after the step.
+# FleetDone.states' columns, per vehicle: plant X, input U, last rate udot, the plan
+# revision, the reference r(t) [m], the error (position, lateral, longitudinal) against it
+# [m], the safety filter's active / hold / infeasible / invalid substeps and its max
+# intervention, max slack, min barrier and min distance (FilterStats)
+DONE_COLUMNS = (
+    "x", "y", "psi", "vx", "vy", "omega", "a", "delta", "jerk", "steer_rate",
+    "plan_revision", "ref_x", "ref_y", "err_pos", "err_lat", "err_lon",
+    "cbf_active", "cbf_hold", "cbf_infeasible", "cbf_invalid",
+    "cbf_intervention", "cbf_slack", "cbf_barrier", "cbf_distance",
+)  # fmt: skip
+DONE_WIDTH = len(DONE_COLUMNS)
+DONE_FINITE = 13  # x .. ref_y must be finite; errors may be NaN, barrier and distance inf
 
-    One message per fleet and step is what the sim waits for (the same
-    :class:`VehicleState` also goes out on each vehicle's own key for dashboards).
+
+class FleetDone(Header, kw_only=True):
+    """A fleet answered step ``step``: the states of all its vehicles after the step
+    (time ``t``), one row of ``states`` per vehicle of ``ids``.
+
+    ``states`` is a float64 column of :data:`DONE_WIDTH` per vehicle, the columns of
+    :data:`DONE_COLUMNS` (the vehicle table's names; the plan revision and the substep
+    counts are integers, exact in float64); ``nr_us`` / ``qp_us``: the fleet's tracker and
+    filter compute per vehicle-substep [us] this step. One message per fleet and step is
+    what the sim waits for; the same state also goes out on each vehicle's own key as a
+    :class:`VehicleState` while someone listens there.
     """
 
     fleet: str
-    states: list[VehicleState]
+    ids: list[str]
+    states: bytes  # float64, DONE_WIDTH per vehicle
+    nr_us: float
+    qp_us: float
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        n = len(self.ids)
+        _size("states", self.states, DONE_WIDTH * n)
+        head = np.frombuffer(self.states, F64).reshape(n, DONE_WIDTH)[:, :DONE_FINITE]
+        if not _all_finite(head.dot(_ONES[:DONE_FINITE])) and not np.isfinite(head).all():
+            i, j = np.argwhere(~np.isfinite(head))[0].tolist()
+            raise ValueError(
+                f"states: {DONE_COLUMNS[j]} of {self.ids[i]!r} contains {float(head[i, j])!r}:"
+                " expected finite numbers"
+            )
 
 
 class Watch(Header, kw_only=True):
@@ -281,7 +413,29 @@ def decode(kind: type[M], data: bytes | bytearray | memoryview) -> M:
     try:
         return decoder.decode(data)
     except (msgspec.DecodeError, msgspec.ValidationError, ValueError, TypeError) as exc:
-        raise MessageError(f"{kind.__name__}: {exc}") from None
+        raise MessageError(f"{kind.__name__}: {_schema_error(data) or exc}") from None
+
+
+class _Schema(msgspec.Struct):
+    schema: int
+
+
+_SCHEMA_DECODER = msgspec.msgpack.Decoder(_Schema)
+
+
+def _schema_error(data: bytes | bytearray | memoryview) -> str:
+    """Why a message that did not decode is of another schema ("" if it is not), so that
+    a node of another version is told so rather than of the first field that changed."""
+    try:
+        schema = _SCHEMA_DECODER.decode(data).schema
+    except (msgspec.DecodeError, msgspec.ValidationError):
+        return ""
+    if schema == SCHEMA:
+        return ""
+    return (
+        f"schema = {schema}: expected {SCHEMA} (a node of another version of cosim;"
+        " every node of a run must run the same version)"
+    )
 
 
 def reason(exc: MessageError) -> str:
@@ -294,6 +448,7 @@ def reason(exc: MessageError) -> str:
         ("non_finite", "expected finite"),
         ("non_finite", "expected a finite"),  # a header's t, a moving vehicle's s
         ("bad_length", "values: expected"),
+        ("bad_length", "bytes: expected"),
         ("malformed", "truncated"),
         ("malformed", "MessagePack"),
     ):
