@@ -55,7 +55,12 @@ HEADING_CACHE_SIZE = 4096  # entries of the at-rest heading cache before it is e
 
 
 def hold_reference_ahead(
-    X: np.ndarray, R: np.ndarray, Rdot: np.ndarray, horizon: float, psi_rest: np.ndarray
+    X: np.ndarray,
+    R: np.ndarray,
+    Rdot: np.ndarray,
+    horizon: float,
+    psi_rest: np.ndarray,
+    speed: np.ndarray | None = None,
 ) -> None:
     """Move the tracker's references forward (in place) where the vehicle is far ahead of them.
 
@@ -81,19 +86,35 @@ def hold_reference_ahead(
         The tracker's horizon T [s].
     psi_rest : (N,) ndarray
         Path heading [rad] for references at rest (their direction of travel).
+    speed : (N,) ndarray, optional
+        ``hypot(Rdot[:, 0, 0], Rdot[:, 0, 1])`` when the caller has it [m/s].
     """
-    speed = np.hypot(Rdot[:, 0, 0], Rdot[:, 0, 1])
-    moving = speed > 1e-6
-    tx = np.where(moving, Rdot[:, 0, 0] / np.where(moving, speed, 1.0), np.cos(psi_rest))
-    ty = np.where(moving, Rdot[:, 0, 1] / np.where(moving, speed, 1.0), np.sin(psi_rest))
+    v0 = Rdot[:, 0]
+    if speed is None:
+        speed = np.hypot(v0[:, 0], v0[:, 1])
+    tx, ty = _direction(v0, speed, psi_rest)
     c, s = np.cos(X[:, 2]), np.sin(X[:, 2])
     gx = X[:, 0] + (X[:, 3] * c - X[:, 4] * s) * horizon
     gy = X[:, 1] + (X[:, 3] * s + X[:, 4] * c) * horizon
     ahead = (gx - R[:, 0, 0]) * tx + (gy - R[:, 0, 1]) * ty
     excess = np.maximum(ahead - AHEAD_CAP, 0.0)
-    for i in np.flatnonzero(excess):
-        R[i, :-1, 0] += excess[i] * tx[i]
-        R[i, :-1, 1] += excess[i] * ty[i]
+    if excess.any():  # rarely: the filter pushed a vehicle ahead of its plan
+        for i in np.flatnonzero(excess):
+            R[i, :-1, 0] += excess[i] * tx[i]
+            R[i, :-1, 1] += excess[i] * ty[i]
+
+
+def _direction(
+    vel: np.ndarray, speed: np.ndarray, psi_rest: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Unit direction of travel of (N, 2) velocities ``vel`` of norms ``speed``, or of the
+    headings ``psi_rest`` where at rest (``speed <= 1e-6``)."""
+    moving = speed > 1e-6
+    if moving.all():  # np.where's choice of every row, without the unused branch
+        return vel[:, 0] / speed, vel[:, 1] / speed
+    tx = np.where(moving, vel[:, 0] / np.where(moving, speed, 1.0), np.cos(psi_rest))
+    ty = np.where(moving, vel[:, 1] / np.where(moving, speed, 1.0), np.sin(psi_rest))
+    return tx, ty
 
 
 def extrapolate(X: np.ndarray, U: np.ndarray, tau: float) -> np.ndarray:
@@ -254,14 +275,27 @@ def tracking_error(
     The frame is the reference's direction of travel (``ref_vel``), or the path
     heading ``psi_ref`` when the reference is at rest.
     """
+    out = np.empty((X.shape[0], 3))
+    _tracking_error_into(X, ref, ref_vel, psi_ref, np.hypot(ref_vel[:, 0], ref_vel[:, 1]), out)
+    return out[:, 0], out[:, 1], out[:, 2]
+
+
+def _tracking_error_into(
+    X: np.ndarray,
+    ref: np.ndarray,
+    ref_vel: np.ndarray,
+    psi_ref: np.ndarray,
+    speed: np.ndarray,
+    out: np.ndarray,
+) -> None:
+    """:func:`tracking_error` into the columns of ``out`` (N, 3), with the reference's
+    speed ``hypot(ref_vel[:, 0], ref_vel[:, 1])`` given."""
     e = X[:, :2] - ref
-    speed = np.hypot(ref_vel[:, 0], ref_vel[:, 1])
-    moving = speed > 1e-6
-    tx = np.where(moving, ref_vel[:, 0] / np.where(moving, speed, 1.0), np.cos(psi_ref))
-    ty = np.where(moving, ref_vel[:, 1] / np.where(moving, speed, 1.0), np.sin(psi_ref))
-    lon = e[:, 0] * tx + e[:, 1] * ty
-    lat = -e[:, 0] * ty + e[:, 1] * tx
-    return np.hypot(e[:, 0], e[:, 1]), lat, lon
+    ex, ey = e[:, 0], e[:, 1]
+    tx, ty = _direction(ref_vel, speed, psi_ref)
+    out[:, 0] = np.hypot(ex, ey)
+    out[:, 1] = -ex * ty + ey * tx
+    out[:, 2] = ex * tx + ey * ty
 
 
 def straight_trajectory(speed: float = 10.0, duration: float = 2.0) -> Trajectory:
@@ -336,6 +370,13 @@ class Fleet:
         # step's sorted ids); a vehicle keeps its own across joins and leaves of others
         self._warm = np.full((0, 2), -1, dtype=np.int64)
         self._warm_ids: tuple[str, ...] = ()
+        # the last step's ids, states, inputs and the rows its vehicles were given (_states)
+        self._last: tuple[tuple[str, ...], np.ndarray, np.ndarray, list, list] | None = None
+        self._offsets_key: tuple[int, float] | None = None
+        self._offsets: np.ndarray = np.zeros(0)
+        # the filter's row indices of the last ids and snapshot rows (_filter_rows_of)
+        self._filter_key: tuple[tuple[str, ...], dict[str, int], int] | None = None
+        self._filter_index = (np.zeros(0, dtype=np.int64),) * 2 + (np.zeros(0, dtype=bool),)
 
     def warm_up(self, trajectory: Trajectory | None = None) -> None:
         """Run one step of a throw-away vehicle so every compiled kernel is loaded.
@@ -459,20 +500,22 @@ class Fleet:
             return StepColumns.empty()
         n, dt = self.substeps, self.dt
         vehicles = [self.vehicles[i] for i in ids]
-        X = np.array([v.X for v in vehicles])
-        U = np.array([v.U for v in vehicles])
-        times = t0 + dt * np.arange(n + 1)
+        X, U = self._states(ids, vehicles)
+        times = t0 + self._substep_offsets()
         # one evaluation: column j < n is r(t_j + T) for substep j, column n is r(t_{k+1})
         when = times + self.horizon
         when[n] = times[n]
         R, Rdot, S = self._references_and_arc_lengths(ids, when)
         R, Rdot = np.ascontiguousarray(R), np.ascontiguousarray(Rdot)
+        speed = np.hypot(Rdot[:, 0, 0], Rdot[:, 0, 1])
         psi_rest = np.zeros(N)
-        for r in np.flatnonzero(np.hypot(Rdot[:, 0, 0], Rdot[:, 0, 1]) <= 1e-6):
-            psi_rest[r] = self._rest_heading(
-                vehicles[r], when[0], S[r] if S is not None else None, 0
-            )
-        hold_reference_ahead(X, R, Rdot, self.horizon, psi_rest)
+        rest = speed <= 1e-6
+        if rest.any():
+            for r in np.flatnonzero(rest):
+                psi_rest[r] = self._rest_heading(
+                    vehicles[r], when[0], S[r] if S is not None else None, 0
+                )
+        hold_reference_ahead(X, R, Rdot, self.horizon, psi_rest, speed)
         summary = np.empty((4, N))
         summary[0:2] = -math.inf
         summary[2:4] = math.inf
@@ -494,17 +537,22 @@ class Fleet:
             )
         ref_now, vel_now = R[:, n], Rdot[:, n]
         reference = ref_now.copy()
+        speed = np.hypot(vel_now[:, 0], vel_now[:, 1])
         psi_ref = np.zeros(N)
-        for r in np.flatnonzero(np.hypot(vel_now[:, 0], vel_now[:, 1]) <= 1e-6):  # at rest only
-            psi_ref[r] = self._rest_heading(
-                vehicles[r], times[-1], S[r] if S is not None else None, n
-            )
-        e_pos, e_lat, e_lon = tracking_error(X, ref_now, vel_now, psi_ref)
-        error = np.stack([e_pos, e_lat, e_lon], axis=1)
+        rest = speed <= 1e-6
+        if rest.any():
+            for r in np.flatnonzero(rest):
+                psi_ref[r] = self._rest_heading(
+                    vehicles[r], times[-1], S[r] if S is not None else None, n
+                )
+        error = np.empty((N, 3))
+        _tracking_error_into(X, ref_now, vel_now, psi_ref, speed, error)
         per = 1e6 / (N * n)
         # rows of this step's fresh arrays (nothing writes to them after this point)
-        for v, x, u, ud in zip(vehicles, X, U, udot, strict=True):
+        xs, us = list(X), list(U)
+        for v, x, u, ud in zip(vehicles, xs, us, udot, strict=True):
             v.X, v.U, v.udot = x, u, ud
+        self._last = (ids, X, U, xs, us)
         return StepColumns(
             ids,
             X,
@@ -518,6 +566,31 @@ class Fleet:
             nr_s * per,
             qp_s * per,
         )
+
+    def _states(
+        self, ids: tuple[str, ...], vehicles: list[Vehicle]
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The (N, 6) states and (N, 2) inputs of ``vehicles`` (rows ``ids``), fresh arrays.
+
+        When every vehicle still holds the rows the last step gave it, a copy of that
+        step's arrays (the same floats, one call instead of one row per vehicle)."""
+        last = self._last
+        if last is not None and last[0] == ids:
+            _, X, U, xs, us = last
+            for v, x, u in zip(vehicles, xs, us, strict=True):
+                if v.X is not x or v.U is not u:
+                    break
+            else:
+                return X.copy(), U.copy()
+        return np.array([v.X for v in vehicles]), np.array([v.U for v in vehicles])
+
+    def _substep_offsets(self) -> np.ndarray:
+        """``dt * arange(substeps + 1)``: the substeps' times after the step's start [s]."""
+        key = (self.substeps, self.dt)
+        if self._offsets_key != key:
+            self._offsets = self.dt * np.arange(self.substeps + 1)
+            self._offsets_key = key
+        return self._offsets
 
     def _windows(self, ids: tuple[str, ...], times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The rival law's reference windows of the substeps at ``times`` (n,): positions
@@ -620,12 +693,7 @@ class Fleet:
         M = world.X.shape[0]
         # the filter's rows: this fleet's vehicles first, then every row of the snapshot
         automated = np.concatenate([np.ones(N, dtype=bool), world.cooperative])
-        controlled = np.arange(N, dtype=np.int64)
-        # ego rows: identity = their snapshot row, never a neighbour; snapshot rows: neighbours
-        identity = np.concatenate(
-            [[world.rows.get(i, -1 - q) for q, i in enumerate(ids)], np.arange(M)]
-        ).astype(np.int64)
-        neighbour = np.concatenate([np.zeros(N, dtype=bool), np.ones(M, dtype=bool)])
+        controlled, identity, neighbour = self._filter_rows_of(ids, world.rows, M)
         Xs = np.ascontiguousarray(world.X, dtype=np.float64)
         Us = np.ascontiguousarray(world.U, dtype=np.float64)
         beside = self._beside(ids, world, Xs)
@@ -701,6 +769,27 @@ class Fleet:
             nr_s += (c1 - c0) + (time.perf_counter() - c2)
             qp_s += c2 - c1
         return nr_s, qp_s
+
+    def _filter_rows_of(
+        self, ids: tuple[str, ...], rows: dict[str, int], M: int
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The filter's controlled rows (N,), and its identity and neighbour flags of the
+        N + M rows (egos first, then the snapshot's ``M``): each ego's identity is its
+        snapshot row (``-1 - q`` for none), never a neighbour; snapshot rows are
+        neighbours. Kept while the ids and the snapshot's rows stay (the compiled calls
+        only read them)."""
+        key = self._filter_key
+        if key is not None and key[0] == ids and key[2] == M and key[1] == rows:
+            return self._filter_index
+        N = len(ids)
+        controlled = np.arange(N, dtype=np.int64)
+        identity = np.concatenate(
+            [[rows.get(i, -1 - q) for q, i in enumerate(ids)], np.arange(M)]
+        ).astype(np.int64)
+        neighbour = np.concatenate([np.zeros(N, dtype=bool), np.ones(M, dtype=bool)])
+        self._filter_key = (ids, dict(rows), M)
+        self._filter_index = (controlled, identity, neighbour)
+        return self._filter_index
 
     def _fused_substeps(
         self,
