@@ -158,17 +158,19 @@ class SafetyMonitor:
         tally = self.tally
         if len(ids) < 2:
             return StepSafety(math.inf, "", ())
-        length = np.array(lengths)
-        width = np.array(widths)
+        length = np.asarray(lengths)  # only read
+        width = np.asarray(widths)
         half_diagonal = 0.5 * np.hypot(length, width)
         found = None
         if len(ids) >= BAND_VEHICLES:
             found = self._band(X, automated, max(BAND_MIN_M, tally.d_min, 2 * half_diagonal.max()))
         if found is None:
             ii, jj = _pairs(len(ids), self._triu)  # pair_distances, with the indices kept
-            keep = automated[ii] | automated[jj]
-            ii, jj = ii[keep], jj[keep]
-            d = np.hypot(X[ii, 0] - X[jj, 0], X[ii, 1] - X[jj, 1])
+            if not automated.all():  # else every pair is kept
+                keep = automated[ii] | automated[jj]
+                ii, jj = ii[keep], jj[keep]
+            delta = X[ii, :2] - X[jj, :2]  # the centres' differences, both axes in one call
+            d = np.hypot(delta[:, 0], delta[:, 1])
             if d.size == 0:
                 return StepSafety(math.inf, "", ())
             p = int(np.argmin(d))

@@ -200,6 +200,8 @@ class SimNode:
         self.left_total = 0
         self.automated_seen: set[str] = set()
         self.human_seen: set[str] = set()
+        self._fixed_ids: list[str] | None = None  # the ids of _fixed (_fixed_columns)
+        self._fixed = (np.zeros((0, 2)), np.zeros(0, dtype=bool))
 
     @property
     def live(self) -> list[str]:
@@ -246,10 +248,10 @@ class SimNode:
         # the step's vehicles in row order, and their (M, 2) lengths and widths, looked
         # up once for every part below (a vehicle's Tracked outlives the step's changes)
         tracked = [self.vehicles[vid] for vid in ids]
-        sizes = np.array([(tr.length, tr.width) for tr in tracked]).reshape(-1, 2)
-        X, U, automated, fallback = self._observe(view, ids, tracked)
+        sizes, automated = self._fixed_columns(view, ids, tracked)
+        X, U, fallback = self._observe(view, ids, tracked, automated)
         changes = self.membership.decide(
-            self._zone_view(k, t, view, ids, X), self._load(), self.roster.pending
+            self._zone_view(k, t, view, ids, tracked, X), self._load(), self.roster.pending
         )
         joined = self._apply(k, t, view, changes, left)
         world = self._world(
@@ -311,11 +313,26 @@ class SimNode:
             (self.automated_seen if automated else self.human_seen).add(vid)
         return left
 
-    def _observe(
+    def _fixed_columns(
         self, view: StepView, ids: list[str], tracked: list[Tracked]
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[bool]]:
-        """Plant states ``X`` and inputs ``U`` of the vehicles ``ids``, their automated
-        flags and their filter-fallback flags (:class:`cosim.bus.messages.World`).
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The (M, 2) lengths and widths [m] and the (M,) automated flags of the vehicles
+        ``ids``: a vehicle's never change, so they are kept while no vehicle departs or
+        arrives (the step's ``Tracked`` rows are then the last step's)."""
+        if view.departed or view.arrived or ids != self._fixed_ids:
+            M = len(ids)
+            self._fixed_ids = ids
+            self._fixed = (
+                np.array([(tr.length, tr.width) for tr in tracked]).reshape(M, 2),
+                np.array([tr.automated for tr in tracked], dtype=bool).reshape(M),
+            )
+        return self._fixed
+
+    def _observe(
+        self, view: StepView, ids: list[str], tracked: list[Tracked], automated: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, list[bool]]:
+        """Plant states ``X`` and inputs ``U`` of the vehicles ``ids`` and their
+        filter-fallback flags (:class:`cosim.bus.messages.World`).
 
         More than ``SCALAR_POSES`` SUMO-driven vehicles have their poses converted in
         one array call (the frame functions are elementwise: the same bits as one call
@@ -324,7 +341,6 @@ class SimNode:
         M = len(ids)
         X = np.zeros((M, 6))
         U = np.zeros((M, 2))
-        automated = np.array([tr.automated for tr in tracked], dtype=bool).reshape(M)
         fallback = [False] * M
         rows: list[int] = []  # driven by SUMO
         fleet_rows: list[int] = []  # with the state their fleet published
@@ -377,18 +393,26 @@ class SimNode:
             U[rows, 1] = deltas
         for tr, p in zip(tracked, X[:, 2].tolist(), strict=True):
             tr.psi_prev = p
-        return X, U, automated, fallback
+        return X, U, fallback
 
     # --- zone membership -------------------------------------------------------------
     def _zone_view(
-        self, k: int, t: float, view: StepView, ids: list[str], X: np.ndarray
+        self,
+        k: int,
+        t: float,
+        view: StepView,
+        ids: list[str],
+        tracked: list[Tracked],
+        X: np.ndarray,
     ) -> list[ZoneVehicle]:
         """The vehicles as zone membership sees them; keeps each one's movement (a
         controlled vehicle past its junction moves to the next junction's movement)."""
         out = []
         zone = self.zone
-        for i, vid in enumerate(ids):
-            sv, tr = view.vehicles[vid], self.vehicles[vid]
+        arc_length, contains = zone.arc_length, zone.contains
+        svs = view.vehicles
+        for i, (vid, tr) in enumerate(zip(ids, tracked, strict=True)):
+            sv = svs[vid]
             lane = sv.lane
             if tr.controlled and tr.movement is not None:
                 movement: Movement | None = tr.movement
@@ -405,8 +429,8 @@ class SimNode:
                     tr.next_movement = zone.next_movement(tr.route, lane, movement)
                 nxt = tr.next_movement
                 if nxt is not None:
-                    s_next = self.zone.arc_length(nxt, sv.lane, sv.lane_pos, X[i, :2])
-                    if s_next >= HANDOVER_S_M and self.zone.contains(nxt, s_next):
+                    s_next = arc_length(nxt, lane, sv.lane_pos, X, i)
+                    if s_next >= HANDOVER_S_M and contains(nxt, s_next):
                         self._junction_handover(k, t, vid, movement, nxt)
                         movement = nxt
             elif (
@@ -418,8 +442,8 @@ class SimNode:
                 tr.released = False  # released by one junction, now before another
             tr.movement = movement
             if movement is not None:
-                s = self.zone.arc_length(movement, sv.lane, sv.lane_pos, X[i, :2])
-                in_zone = self.zone.contains(movement, s)
+                s = arc_length(movement, lane, sv.lane_pos, X, i)
+                in_zone = contains(movement, s)
             out.append(
                 ZoneVehicle(
                     vid, tr.automated, tr.controlled, tr.released, tr.fleet, movement, s, in_zone

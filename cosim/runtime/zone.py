@@ -157,9 +157,13 @@ class ZoneLocator:
         found = self.geometry.movement_for(lane, ahead)
         return found if found is not None else known
 
-    def arc_length(self, movement: Movement, lane: str, lane_pos: float, xy: np.ndarray) -> float:
+    def arc_length(
+        self, movement: Movement, lane: str, lane_pos: float, xy: np.ndarray, row: int = -1
+    ) -> float:
         """Arc length [m] of the reference point; the projection of ``xy`` (the centre
-        [m]) when SUMO's lane (front bumper at ``lane_pos`` [m]) is off the path."""
+        [m]) when SUMO's lane (front bumper at ``lane_pos`` [m]) is off the path. With
+        ``row`` >= 0, ``xy`` is (M, >= 2) rows of centres first and the centre is its row
+        ``row`` (taken only when the projection needs it)."""
         key = (movement.id, lane)
         try:
             terms = self._lane_terms[key]
@@ -175,7 +179,7 @@ class ZoneLocator:
             segments = self._segments.get(movement.id)
             if segments is None:
                 segments = self._segments[movement.id] = polyline_segments(movement)
-            return project_arc_length(movement, xy, segments)
+            return project_arc_length(movement, xy[row, :2] if row >= 0 else xy, segments)
 
     def next_movement(self, route: Sequence[str], lane: str, known: Movement) -> Movement | None:
         """The next junction's movement of a vehicle on ``known`` that is past ``known``'s

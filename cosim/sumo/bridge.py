@@ -37,6 +37,7 @@ from typing import NamedTuple
 
 import libsumo
 import numpy as np
+from libsumo import _libsumo
 from libsumo import constants as tc
 
 from cosim.errors import SumoError
@@ -322,21 +323,29 @@ class SumoBridge:
         collisions = [(c.collider, c.victim, c.type) for c in libsumo.simulation.getCollisions()]
         # One getter per value, not a subscription: libsumo computes every subscription's
         # results inside simulationStep, which costs more than the getters
-        # (bench/sumo_options.py); the values and the vehicles' order are the same.
+        # (bench/sumo_options.py); the values and the vehicles' order are the same. The
+        # getters are the compiled functions libsumo.vehicle's wrappers pass through to
+        # (the same calls without a Python frame each, seven per vehicle and step).
         types = self._types
         vehicles = {}
-        for vid in v.getIDList():
-            x, y = v.getPosition(vid)
+        position = _libsumo.vehicle_getPosition
+        angle = _libsumo.vehicle_getAngle
+        speed = _libsumo.vehicle_getSpeed
+        accel = _libsumo.vehicle_getAcceleration
+        lane = _libsumo.vehicle_getLaneID
+        lane_pos = _libsumo.vehicle_getLanePosition
+        for vid in _libsumo.vehicle_getIDList():
+            x, y = position(vid, False)
             vehicles[vid] = SumoVehicle(
                 vid,
                 types[vid],
                 x,
                 y,
-                v.getAngle(vid),
-                v.getSpeed(vid),
-                v.getAcceleration(vid),
-                v.getLaneID(vid),
-                v.getLanePosition(vid),
+                angle(vid),
+                speed(vid),
+                accel(vid),
+                lane(vid),
+                lane_pos(vid),
             )
         for vid in arrived:
             self._types.pop(vid, None)
@@ -383,7 +392,9 @@ class SumoBridge:
         """Place controlled vehicles (SUMO frame) for the next step; returns ids SUMO refused."""
         refused = []
         self._moved = bool(vehicle_ids)
-        set_speed, move_to = libsumo.vehicle.setSpeed, libsumo.vehicle.moveToXY
+        # libsumo.vehicle's setSpeed and moveToXY pass through to these (moveToXY packing
+        # its arguments on the way)
+        set_speed, move_to = _libsumo.vehicle_setSpeed, _libsumo.vehicle_moveToXY
         poses = zip(
             vehicle_ids,
             np.asarray(x_front, dtype=float).tolist(),
