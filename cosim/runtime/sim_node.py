@@ -74,10 +74,28 @@ _REPORT_COLUMNS = (  # vehicle-table columns taken from the fleet's report of st
     "cbf_slack", "cbf_barrier", "cbf_distance", "nr_us", "qp_us",
 )  # fmt: skip
 _COL = {name: j for j, name in enumerate(VEHICLE_NUMBERS)}  # the record's numeric columns
-_STATE_COLS = [_COL[c] for c in ("x", "y", "psi", "vx", "vy", "omega")]
-_INPUT_COLS = [_COL["a"], _COL["delta"]]
-_SIZE_COLS = [_COL["length"], _COL["width"]]
-_REPORT_COLS = [_COL[c] for c in _REPORT_COLUMNS]
+
+
+def _runs(names: Sequence[str]) -> list[tuple[slice, slice]]:
+    """The record's columns of ``names`` as runs of consecutive columns: (the run's
+    positions in ``names``, its columns), so that a block of them is a few slice
+    assignments instead of one with a list of columns (several times its cost)."""
+    cols = [_COL[c] for c in names]
+    runs: list[tuple[slice, slice]] = []
+    start = 0
+    for q in range(1, len(cols) + 1):
+        if q == len(cols) or cols[q] != cols[q - 1] + 1:
+            runs.append((slice(start, q), slice(cols[start], cols[q - 1] + 1)))
+            start = q
+    return runs
+
+
+_STATE_RUNS = _runs(("x", "y", "psi", "vx", "vy", "omega"))
+_INPUT_RUNS = _runs(("a", "delta"))
+_SIZE_RUNS = _runs(("length", "width"))
+_REPORT_RUNS = _runs(_REPORT_COLUMNS)
+_STEP, _T, _AUTOMATED, _CONTROLLED, _S = (_COL[c] for c in ("step", "t", "automated",
+                                                            "controlled", "s"))  # fmt: skip
 SCALAR_POSES = 8  # up to this many SUMO-driven vehicles, their poses converted one by one
 _NO_REPORT = (math.nan, math.nan, -1, *(math.nan,) * 5, 0, 0, 0, 0, *(math.nan,) * 6)
 
@@ -720,15 +738,16 @@ class SimNode:
             else:
                 rows.append(_NO_REPORT)
         numbers = np.empty((n, len(VEHICLE_NUMBERS)))
-        numbers[:, _COL["step"]] = k
-        numbers[:, _COL["t"]] = t
-        numbers[:, _COL["automated"]] = automated
-        numbers[:, _COL["controlled"]] = controlled
-        numbers[:, _COL["s"]] = changes.s
-        numbers[:, _STATE_COLS] = X
-        numbers[:, _INPUT_COLS] = U
-        numbers[:, _SIZE_COLS] = sizes
-        numbers[:, _REPORT_COLS] = np.array(rows, dtype=float).reshape(n, len(_REPORT_COLUMNS))
+        numbers[:, _STEP] = k
+        numbers[:, _T] = t
+        numbers[:, _AUTOMATED] = automated
+        numbers[:, _CONTROLLED] = controlled
+        numbers[:, _S] = changes.s
+        report = np.array(rows, dtype=float).reshape(n, len(_REPORT_COLUMNS))
+        for block, runs in ((X, _STATE_RUNS), (U, _INPUT_RUNS), (sizes, _SIZE_RUNS),
+                            (report, _REPORT_RUNS)):  # fmt: skip
+            for src, dst in runs:
+                numbers[:, dst] = block[:, src]
         strings = {
             "id": ids,
             "fleet": [tr.fleet if c else "" for tr, c in zip(tracked, controlled, strict=True)],
