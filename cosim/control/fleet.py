@@ -98,10 +98,11 @@ def hold_reference_ahead(
     gy = X[:, 1] + (X[:, 3] * s + X[:, 4] * c) * horizon
     ahead = (gx - R[:, 0, 0]) * tx + (gy - R[:, 0, 1]) * ty
     excess = np.maximum(ahead - AHEAD_CAP, 0.0)
-    if excess.any():  # rarely: the filter pushed a vehicle ahead of its plan
-        for i in np.flatnonzero(excess):
-            R[i, :-1, 0] += excess[i] * tx[i]
-            R[i, :-1, 1] += excess[i] * ty[i]
+    # (ndarray.nonzero: np.flatnonzero's indices of a 1-D array, without its Python layers;
+    # rarely any: the filter pushed a vehicle ahead of its plan)
+    for i in excess.nonzero()[0]:
+        R[i, :-1, 0] += excess[i] * tx[i]
+        R[i, :-1, 1] += excess[i] * ty[i]
 
 
 def _direction(
@@ -110,7 +111,9 @@ def _direction(
     """Unit direction of travel of (N, 2) velocities ``vel`` of norms ``speed``, or of the
     headings ``psi_rest`` where at rest (``speed <= 1e-6``)."""
     moving = speed > 1e-6
-    if moving.all():  # np.where's choice of every row, without the unused branch
+    # all moving: np.where's choice of every row, without the unused branch (count_nonzero,
+    # not ndarray.all: a reduction costs several ufunc calls on a few rows)
+    if np.count_nonzero(moving) == moving.size:
         return vel[:, 0] / speed, vel[:, 1] / speed
     tx = np.where(moving, vel[:, 0] / np.where(moving, speed, 1.0), np.cos(psi_rest))
     ty = np.where(moving, vel[:, 1] / np.where(moving, speed, 1.0), np.sin(psi_rest))
@@ -236,6 +239,22 @@ class StepColumns(NamedTuple):
                 strict=True,
             )
         ]
+
+
+class _FilterRows(NamedTuple):
+    """The safety filter's row data of one step (:meth:`Fleet._filter_rows_of`)."""
+
+    automated: np.ndarray  # (N + M,) bool: takes its share of a pair row
+    controlled: np.ndarray  # (N,) int64: the egos' rows
+    identity: np.ndarray  # (N + M,) int64: the vehicle a row is (its snapshot row)
+    neighbour: np.ndarray  # (N + M,) bool
+    egos: list[int]  # (N,) each ego's snapshot row, -1 for none
+
+    @classmethod
+    def empty(cls) -> _FilterRows:
+        z = np.zeros
+        return cls(z(0, dtype=bool), z(0, dtype=np.int64), z(0, dtype=np.int64),
+                   z(0, dtype=bool), [])  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -374,9 +393,9 @@ class Fleet:
         self._last: tuple[tuple[str, ...], np.ndarray, np.ndarray, list, list] | None = None
         self._offsets_key: tuple[int, float] | None = None
         self._offsets: np.ndarray = np.zeros(0)
-        # the filter's row indices of the last ids and snapshot rows (_filter_rows_of)
-        self._filter_key: tuple[tuple[str, ...], dict[str, int], int] | None = None
-        self._filter_index = (np.zeros(0, dtype=np.int64),) * 2 + (np.zeros(0, dtype=bool),)
+        # the filter's row data of the last ids and snapshot rows (_filter_rows_of)
+        self._filter_key: tuple[tuple[str, ...], dict[str, int], int, bytes] | None = None
+        self._filter_index = _FilterRows.empty()
 
     def warm_up(self, trajectory: Trajectory | None = None) -> None:
         """Run one step of a throw-away vehicle so every compiled kernel is loaded.
@@ -509,12 +528,10 @@ class Fleet:
         R, Rdot = np.ascontiguousarray(R), np.ascontiguousarray(Rdot)
         speed = np.hypot(Rdot[:, 0, 0], Rdot[:, 0, 1])
         psi_rest = np.zeros(N)
-        rest = speed <= 1e-6
-        if rest.any():
-            for r in np.flatnonzero(rest):
-                psi_rest[r] = self._rest_heading(
-                    vehicles[r], when[0], S[r] if S is not None else None, 0
-                )
+        for r in (speed <= 1e-6).nonzero()[0]:  # at rest only
+            psi_rest[r] = self._rest_heading(
+                vehicles[r], when[0], S[r] if S is not None else None, 0
+            )
         hold_reference_ahead(X, R, Rdot, self.horizon, psi_rest, speed)
         summary = np.empty((4, N))
         summary[0:2] = -math.inf
@@ -539,12 +556,10 @@ class Fleet:
         reference = ref_now.copy()
         speed = np.hypot(vel_now[:, 0], vel_now[:, 1])
         psi_ref = np.zeros(N)
-        rest = speed <= 1e-6
-        if rest.any():
-            for r in np.flatnonzero(rest):
-                psi_ref[r] = self._rest_heading(
-                    vehicles[r], times[-1], S[r] if S is not None else None, n
-                )
+        for r in (speed <= 1e-6).nonzero()[0]:  # at rest only
+            psi_ref[r] = self._rest_heading(
+                vehicles[r], times[-1], S[r] if S is not None else None, n
+            )
         error = np.empty((N, 3))
         _tracking_error_into(X, ref_now, vel_now, psi_ref, speed, error)
         per = 1e6 / (N * n)
@@ -638,9 +653,12 @@ class Fleet:
             summary[0] = np.fmax(summary[0], np.abs(udot - phi).max(axis=1))
         return time.perf_counter() - c0
 
-    def _beside(self, ids: tuple[str, ...], world: Snapshot, Xs: np.ndarray) -> np.ndarray:
+    def _beside(
+        self, ids: tuple[str, ...], world: Snapshot, Xs: np.ndarray, egos: list[int] | None = None
+    ) -> np.ndarray:
         """The filter's beside table of this step (:func:`cosim.control.relations.beside_rows`):
-        empty without a rule or without the snapshot's lanes."""
+        empty without a rule or without the snapshot's lanes. ``egos``: each vehicle's
+        snapshot row (-1 for none), when the caller has them."""
         if (
             self.rule is None
             or world.lanes is None
@@ -649,7 +667,8 @@ class Fleet:
             or Xs.shape[0] == 0
         ):
             return np.zeros((0, N_COLUMNS))
-        egos = [world.rows.get(i, -1) for i in ids]
+        if egos is None:
+            egos = [world.rows.get(i, -1) for i in ids]
         return beside_rows(
             self.rule, egos, Xs, world.lanes, world.movements, world.sizes, offset=len(ids)
         )
@@ -692,11 +711,10 @@ class Fleet:
         N, n, dt = len(ids), self.substeps, self.dt
         M = world.X.shape[0]
         # the filter's rows: this fleet's vehicles first, then every row of the snapshot
-        automated = np.concatenate([np.ones(N, dtype=bool), world.cooperative])
-        controlled, identity, neighbour = self._filter_rows_of(ids, world.rows, M)
+        automated, controlled, identity, neighbour, egos = self._filter_rows_of(ids, world, M)
         Xs = np.ascontiguousarray(world.X, dtype=np.float64)
         Us = np.ascontiguousarray(world.U, dtype=np.float64)
-        beside = self._beside(ids, world, Xs)
+        beside = self._beside(ids, world, Xs, egos)
         fast = safety.backend == "fast"
         if fast and self._warm_ids != ids:
             self._warm = self._warm_starts(ids)
@@ -770,25 +788,33 @@ class Fleet:
             qp_s += c2 - c1
         return nr_s, qp_s
 
-    def _filter_rows_of(
-        self, ids: tuple[str, ...], rows: dict[str, int], M: int
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The filter's controlled rows (N,), and its identity and neighbour flags of the
-        N + M rows (egos first, then the snapshot's ``M``): each ego's identity is its
-        snapshot row (``-1 - q`` for none), never a neighbour; snapshot rows are
-        neighbours. Kept while the ids and the snapshot's rows stay (the compiled calls
-        only read them)."""
+    def _filter_rows_of(self, ids: tuple[str, ...], world: Snapshot, M: int) -> _FilterRows:
+        """The filter's row data of the vehicles ``ids`` and the snapshot's ``M`` rows (the
+        egos first): each ego's identity is its snapshot row (``-1 - q`` for none), never
+        a neighbour; snapshot rows are neighbours; the egos and the cooperative snapshot
+        rows take their share of a pair row. Kept while the ids, the snapshot's rows and
+        its cooperative flags stay (the compiled calls only read them)."""
+        cooperative = world.cooperative
+        flags = cooperative.tobytes()
         key = self._filter_key
-        if key is not None and key[0] == ids and key[2] == M and key[1] == rows:
+        if (
+            key is not None
+            and key[0] == ids
+            and key[2] == M
+            and key[3] == flags
+            and key[1] == world.rows
+        ):
             return self._filter_index
-        N = len(ids)
-        controlled = np.arange(N, dtype=np.int64)
-        identity = np.concatenate(
-            [[rows.get(i, -1 - q) for q, i in enumerate(ids)], np.arange(M)]
-        ).astype(np.int64)
-        neighbour = np.concatenate([np.zeros(N, dtype=bool), np.ones(M, dtype=bool)])
-        self._filter_key = (ids, dict(rows), M)
-        self._filter_index = (controlled, identity, neighbour)
+        rows, N = world.rows, len(ids)
+        identity = np.concatenate([[rows.get(i, -1 - q) for q, i in enumerate(ids)], np.arange(M)])
+        self._filter_key = (ids, dict(rows), M, flags)
+        self._filter_index = _FilterRows(
+            np.concatenate([np.ones(N, dtype=bool), cooperative]),
+            np.arange(N, dtype=np.int64),
+            identity.astype(np.int64),
+            np.concatenate([np.zeros(N, dtype=bool), np.ones(M, dtype=bool)]),
+            [rows.get(i, -1) for i in ids],
+        )
         return self._filter_index
 
     def _fused_substeps(

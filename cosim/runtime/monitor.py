@@ -166,14 +166,15 @@ class SafetyMonitor:
             found = self._band(X, automated, max(BAND_MIN_M, tally.d_min, 2 * half_diagonal.max()))
         if found is None:
             ii, jj = _pairs(len(ids), self._triu)  # pair_distances, with the indices kept
-            if not automated.all():  # else every pair is kept
+            # (count_nonzero, not ndarray.all: a reduction costs several array calls here)
+            if np.count_nonzero(automated) < automated.size:  # else every pair is kept
                 keep = automated[ii] | automated[jj]
                 ii, jj = ii[keep], jj[keep]
             delta = X[ii, :2] - X[jj, :2]  # the centres' differences, both axes in one call
             d = np.hypot(delta[:, 0], delta[:, 1])
             if d.size == 0:
                 return StepSafety(math.inf, "", ())
-            p = int(np.argmin(d))
+            p = int(d.argmin())
         else:
             ii, jj, d, p = found
         pair = f"{ids[ii[p]]}|{ids[jj[p]]}"
@@ -187,10 +188,10 @@ class SafetyMonitor:
                 float(X[ii[p], 0]),
                 float(X[ii[p], 1]),
             )
-        close = d < tally.d_min
-        if close.any():
+        close = (d < tally.d_min).nonzero()[0]
+        if close.size:
             tally.violation_steps += 1
-            for q in np.flatnonzero(close):
+            for q in close:
                 tally.violation_pairs.add((ids[ii[q]], ids[jj[q]]))
         near = d < half_diagonal[ii] + half_diagonal[jj]  # farther apart, rectangles cannot touch
         hits: list[tuple[str, str]] = []

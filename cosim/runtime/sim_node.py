@@ -398,7 +398,7 @@ class SimNode:
             prev = np.array([tracked[i].psi_prev for i in rows], dtype=float)  # None: NaN
             seen = ~np.isnan(prev)
             omegas = np.zeros(len(rows))
-            if seen.any():
+            if np.count_nonzero(seen):  # (not ndarray.any: a reduction costs more)
                 omegas[seen] = frames.wrap_pi(np.asarray(psis)[seen] - prev[seen]) / self.dt
             speeds = [sv.speed for sv in svs]
             deltas = [
