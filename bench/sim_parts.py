@@ -25,7 +25,9 @@ active; ``four_way`` about 20.
 
 With ``--tree`` (repeatable) each round runs this script once per source tree (a
 checkout or ``git archive`` export of this repository: its ``cosim`` is timed), the
-trees one after the other, for ``--repeat`` rounds; printed are the medians over the
+trees one after the other (``--together``: all at once, so that every tree's run sees
+the same load; on the shared machine the load moves by 10 % and more between runs one
+after the other), for ``--repeat`` rounds; printed are the medians over the
 rounds per part and tree and the ratio of each tree to the first.
 """
 
@@ -389,6 +391,8 @@ def side_by_side(args: argparse.Namespace) -> int:
     load0 = os.getloadavg()[0]
     runs: dict[Path, list[dict]] = {t: [] for t in trees}
     for r in range(args.repeat):
+        started: list[tuple[Path, subprocess.Popen[str]]] = []
+        results: dict[Path, tuple[str, str]] = {}
         for i, tree in enumerate(trees):
             out = base / f"r{r}-t{i}"
             cmd = [sys.executable, __file__, "--scenario", args.scenario, "--seconds",
@@ -396,21 +400,27 @@ def side_by_side(args: argparse.Namespace) -> int:
                    "--clock", args.clock, "--lo", str(args.lo),
                    "--hi", str(args.hi)]  # fmt: skip
             env = {**os.environ, "SIM_PARTS_TREE": str(tree), "PYTHONPATH": str(tree)}
-            done = subprocess.run(
-                cmd, check=False, cwd=tree, env=env, capture_output=True, text=True
+            proc = subprocess.Popen(
+                cmd, cwd=tree, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
             )
-            if done.returncode != 0:
-                raise SystemExit(f"{tree}: the run failed:\n{done.stderr[-2000:]}")
-            runs[tree].append(json.loads(done.stdout.strip().splitlines()[-1]))
+            started.append((tree, proc))
+            if not args.together:  # one after the other
+                results[tree] = proc.communicate()
+        for tree, proc in started:
+            stdout, stderr = results[tree] if tree in results else proc.communicate()
+            if proc.returncode != 0:
+                raise SystemExit(f"{tree}: the run failed:\n{stderr[-2000:]}")
+            runs[tree].append(json.loads(stdout.strip().splitlines()[-1]))
     load1 = os.getloadavg()[0]
     labels = LABELS
 
     def med(tree: Path, label: str) -> float:
         return statistics.median(x["ms_per_step"].get(label, 0.0) for x in runs[tree])
 
+    how = "started together" if args.together else "one after the other"
     print(
-        f"{args.scenario} {args.seconds:g} s, {args.repeat} rounds (the trees one after the "
-        f"other), load average {load0:.1f} -> {load1:.1f}; median over rounds of the mean "
+        f"{args.scenario} {args.seconds:g} s, {args.repeat} rounds (the trees {how}), "
+        f"load average {load0:.1f} -> {load1:.1f}; median over rounds of the mean "
         "ms per SUMO step"
     )
     print("| part | " + " | ".join(t.name for t in trees) + " | ratio to the first |")
@@ -455,6 +465,11 @@ def main() -> int:
     p.add_argument("--json", action="store_true")
     p.add_argument("--tree", action="append", type=Path, help="source tree (repeatable)")
     p.add_argument("--repeat", type=int, default=3, help="rounds with --tree")
+    p.add_argument(
+        "--together",
+        action="store_true",
+        help="with --tree: each round starts every tree's run at once (the same load)",
+    )
     p.add_argument("--clock", choices=("wall", "cpu"), default="wall", help="what a part's time is")
     p.add_argument("--lo", type=int, default=10, help="slopes over steps with lo..hi active")
     p.add_argument("--hi", type=int, default=40, help="slopes over steps with lo..hi active")
