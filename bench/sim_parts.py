@@ -120,6 +120,7 @@ PARTS: list[tuple[Any, ...]] = [
     ("fleet: warm starts (`_warm_starts`)", Fleet, "_warm_starts"),
     ("fleet: the compiled call (`_fused_substeps`)", Fleet, "_fused_substeps"),
     ("fleet: tracking error (`tracking_error`)", fleet_mod, "tracking_error"),
+    ("fleet: tracking error (`_tracking_error_into`)", fleet_mod, "_tracking_error_into"),
     ("done decode (`messages.decode`)", messages, "decode", "collect: gate, wait (`_collect`)"),
     ("collect: gate, wait (`_collect`)", SimNode, "_collect"),
     ("write-back to SUMO (`_write_back`)", SimNode, "_write_back"),
