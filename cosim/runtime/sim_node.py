@@ -75,10 +75,28 @@ _REPORT_COLUMNS = (  # vehicle-table columns taken from the fleet's report of st
     "cbf_slack", "cbf_barrier", "cbf_distance", "nr_us", "qp_us",
 )  # fmt: skip
 _COL = {name: j for j, name in enumerate(VEHICLE_NUMBERS)}  # the record's numeric columns
-_STATE_COLS = [_COL[c] for c in ("x", "y", "psi", "vx", "vy", "omega")]
-_INPUT_COLS = [_COL["a"], _COL["delta"]]
-_SIZE_COLS = [_COL["length"], _COL["width"]]
-_REPORT_COLS = [_COL[c] for c in _REPORT_COLUMNS]
+
+
+def _runs(names: Sequence[str]) -> list[tuple[slice, slice]]:
+    """The record's columns of ``names`` as runs of consecutive columns: (the run's
+    positions in ``names``, its columns), so that a block of them is a few slice
+    assignments instead of one with a list of columns (several times its cost)."""
+    cols = [_COL[c] for c in names]
+    runs: list[tuple[slice, slice]] = []
+    start = 0
+    for q in range(1, len(cols) + 1):
+        if q == len(cols) or cols[q] != cols[q - 1] + 1:
+            runs.append((slice(start, q), slice(cols[start], cols[q - 1] + 1)))
+            start = q
+    return runs
+
+
+_STATE_RUNS = _runs(("x", "y", "psi", "vx", "vy", "omega"))
+_INPUT_RUNS = _runs(("a", "delta"))
+_SIZE_RUNS = _runs(("length", "width"))
+_REPORT_RUNS = _runs(_REPORT_COLUMNS)
+_STEP, _T, _AUTOMATED, _CONTROLLED, _S = (_COL[c] for c in ("step", "t", "automated",
+                                                            "controlled", "s"))  # fmt: skip
 SCALAR_POSES = 8  # up to this many SUMO-driven vehicles, their poses converted one by one
 _NO_REPORT = (math.nan, math.nan, -1, *(math.nan,) * 5, 0, 0, 0, 0, *(math.nan,) * 6)
 _REPORT_STATE = [STATE[c] for c in _REPORT_COLUMNS]  # the same columns of a state row
@@ -203,6 +221,8 @@ class SimNode:
         self.left_total = 0
         self.automated_seen: set[str] = set()
         self.human_seen: set[str] = set()
+        self._fixed_ids: list[str] | None = None  # the ids of _fixed (_fixed_columns)
+        self._fixed = (np.zeros((0, 2)), np.zeros(0, dtype=bool))
 
     @property
     def live(self) -> list[str]:
@@ -249,10 +269,10 @@ class SimNode:
         # the step's vehicles in row order, and their (M, 2) lengths and widths, looked
         # up once for every part below (a vehicle's Tracked outlives the step's changes)
         tracked = [self.vehicles[vid] for vid in ids]
-        sizes = np.array([(tr.length, tr.width) for tr in tracked]).reshape(-1, 2)
-        X, U, automated, fallback = self._observe(view, ids, tracked)
+        sizes, automated = self._fixed_columns(view, ids, tracked)
+        X, U, fallback = self._observe(view, ids, tracked, automated)
         changes = self.membership.decide(
-            self._zone_view(k, t, view, ids, X), self._load(), self.roster.pending
+            self._zone_view(k, t, view, ids, tracked, X), self._load(), self.roster.pending
         )
         joined = self._apply(k, t, view, changes, left)
         world = self._world(
@@ -314,11 +334,26 @@ class SimNode:
             (self.automated_seen if automated else self.human_seen).add(vid)
         return left
 
-    def _observe(
+    def _fixed_columns(
         self, view: StepView, ids: list[str], tracked: list[Tracked]
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[bool]]:
-        """Plant states ``X`` and inputs ``U`` of the vehicles ``ids``, their automated
-        flags and their filter-fallback flags (:class:`cosim.bus.messages.World`).
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The (M, 2) lengths and widths [m] and the (M,) automated flags of the vehicles
+        ``ids``: a vehicle's never change, so they are kept while no vehicle departs or
+        arrives (the step's ``Tracked`` rows are then the last step's)."""
+        if view.departed or view.arrived or ids != self._fixed_ids:
+            M = len(ids)
+            self._fixed_ids = ids
+            self._fixed = (
+                np.array([(tr.length, tr.width) for tr in tracked]).reshape(M, 2),
+                np.array([tr.automated for tr in tracked], dtype=bool).reshape(M),
+            )
+        return self._fixed
+
+    def _observe(
+        self, view: StepView, ids: list[str], tracked: list[Tracked], automated: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, list[bool]]:
+        """Plant states ``X`` and inputs ``U`` of the vehicles ``ids`` and their
+        filter-fallback flags (:class:`cosim.bus.messages.World`).
 
         More than ``SCALAR_POSES`` SUMO-driven vehicles have their poses converted in
         one array call (the frame functions are elementwise: the same bits as one call
@@ -327,7 +362,6 @@ class SimNode:
         M = len(ids)
         X = np.zeros((M, 6))
         U = np.zeros((M, 2))
-        automated = np.array([tr.automated for tr in tracked], dtype=bool).reshape(M)
         fallback = [False] * M
         rows: list[int] = []  # driven by SUMO
         fleet_rows: list[int] = []  # with the state their fleet published
@@ -368,7 +402,7 @@ class SimNode:
             prev = np.array([tracked[i].psi_prev for i in rows], dtype=float)  # None: NaN
             seen = ~np.isnan(prev)
             omegas = np.zeros(len(rows))
-            if seen.any():
+            if np.count_nonzero(seen):  # (not ndarray.any: a reduction costs more)
                 omegas[seen] = frames.wrap_pi(np.asarray(psis)[seen] - prev[seen]) / self.dt
             speeds = [sv.speed for sv in svs]
             deltas = [
@@ -381,18 +415,26 @@ class SimNode:
             U[rows, 1] = deltas
         for tr, p in zip(tracked, X[:, 2].tolist(), strict=True):
             tr.psi_prev = p
-        return X, U, automated, fallback
+        return X, U, fallback
 
     # --- zone membership -------------------------------------------------------------
     def _zone_view(
-        self, k: int, t: float, view: StepView, ids: list[str], X: np.ndarray
+        self,
+        k: int,
+        t: float,
+        view: StepView,
+        ids: list[str],
+        tracked: list[Tracked],
+        X: np.ndarray,
     ) -> list[ZoneVehicle]:
         """The vehicles as zone membership sees them; keeps each one's movement (a
         controlled vehicle past its junction moves to the next junction's movement)."""
         out = []
         zone = self.zone
-        for i, vid in enumerate(ids):
-            sv, tr = view.vehicles[vid], self.vehicles[vid]
+        arc_length, contains = zone.arc_length, zone.contains
+        svs = view.vehicles
+        for i, (vid, tr) in enumerate(zip(ids, tracked, strict=True)):
+            sv = svs[vid]
             lane = sv.lane
             if tr.controlled and tr.movement is not None:
                 movement: Movement | None = tr.movement
@@ -409,8 +451,8 @@ class SimNode:
                     tr.next_movement = zone.next_movement(tr.route, lane, movement)
                 nxt = tr.next_movement
                 if nxt is not None:
-                    s_next = self.zone.arc_length(nxt, sv.lane, sv.lane_pos, X[i, :2])
-                    if s_next >= HANDOVER_S_M and self.zone.contains(nxt, s_next):
+                    s_next = arc_length(nxt, lane, sv.lane_pos, X, i)
+                    if s_next >= HANDOVER_S_M and contains(nxt, s_next):
                         self._junction_handover(k, t, vid, movement, nxt)
                         movement = nxt
             elif (
@@ -422,8 +464,8 @@ class SimNode:
                 tr.released = False  # released by one junction, now before another
             tr.movement = movement
             if movement is not None:
-                s = self.zone.arc_length(movement, sv.lane, sv.lane_pos, X[i, :2])
-                in_zone = self.zone.contains(movement, s)
+                s = arc_length(movement, lane, sv.lane_pos, X, i)
+                in_zone = contains(movement, s)
             out.append(
                 ZoneVehicle(
                     vid, tr.automated, tr.controlled, tr.released, tr.fleet, movement, s, in_zone
@@ -690,15 +732,15 @@ class SimNode:
         if states:
             report[reported] = np.stack(states)[:, _REPORT_STATE]
         numbers = np.empty((n, len(VEHICLE_NUMBERS)))
-        numbers[:, _COL["step"]] = k
-        numbers[:, _COL["t"]] = t
-        numbers[:, _COL["automated"]] = automated
-        numbers[:, _COL["controlled"]] = controlled
-        numbers[:, _COL["s"]] = changes.s
-        numbers[:, _STATE_COLS] = X
-        numbers[:, _INPUT_COLS] = U
-        numbers[:, _SIZE_COLS] = sizes
-        numbers[:, _REPORT_COLS] = report
+        numbers[:, _STEP] = k
+        numbers[:, _T] = t
+        numbers[:, _AUTOMATED] = automated
+        numbers[:, _CONTROLLED] = controlled
+        numbers[:, _S] = changes.s
+        for block, runs in ((X, _STATE_RUNS), (U, _INPUT_RUNS), (sizes, _SIZE_RUNS),
+                            (report, _REPORT_RUNS)):  # fmt: skip
+            for src, dst in runs:
+                numbers[:, dst] = block[:, src]
         strings = {
             "id": ids,
             "fleet": [tr.fleet if c else "" for tr, c in zip(tracked, controlled, strict=True)],
