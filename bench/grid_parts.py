@@ -1,7 +1,7 @@
 """CPU ms per SUMO step by part of one ``cosim run``, against active automated vehicles.
 
     python -m sumo_scenarios.district -s grid3x3 --per-entry 1200 --demand-end 200 --into DIR
-    python bench/grid_parts.py DIR --until 160 [--out FOLDER] [--json]
+    python bench/grid_parts.py DIR --until 160 [--set KEY=VALUE ...] [--out FOLDER] [--json]
 
 Runs ``cosim run`` in this process with a timer around each function named in
 :data:`PARTS` (its module, class, name): the main thread's CPU time
@@ -11,11 +11,15 @@ embedded run does SUMO, the planners, the in-process fleet and the record in tha
 thread). Each planner's update is timed under its junction's id.
 
 Prints, per bin of active automated vehicles (the step's ``controlled``, within 10 %
-of 50 / 100 / 150 / 200), the median and the mean CPU ms of each part (a part that runs
-in few steps, a slot search, has median 0), and each part's
+of 50 / 100 / 150 / 200), the median, the mean and the p90 CPU ms of each part (a part
+that runs in few steps, a slot search, has median 0), and each part's
 least-squares slope in ms per active vehicle over the steps with 1 to 200 of them
 (how it grows). Parts nest: an indented row is inside the row above it; "step" is
-the whole of ``SimNode.step``. A function a part names that is imported by name into
+the whole of ``SimNode.step``; "garbage collection" is the CPU time of the collector's
+passes (``gc.callbacks``), wherever they fell. Then the tail: per bin, each part's mean
+over the bin's steps whose whole step took more than :data:`TAIL_TIMES` times the bin's
+median (which part the long steps are). ``--set`` passes scenario settings to the run
+(``cosim run --set``). A function a part names that is imported by name into
 another module is timed there too (every module attribute that is the function).
 With ``--json`` the last line is one JSON object of the same figures.
 """
@@ -24,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import functools
+import gc
 import importlib
 import json
 import os
@@ -41,6 +46,8 @@ sys.path.insert(0, str(ROOT))
 BINS = (50, 100, 150, 200)
 BIN_HALF_WIDTH = 0.1
 SLOPE_UP_TO = 200
+TAIL_TIMES = 5.0  # a step of the tail: its whole step's CPU over this times the bin's median
+GC_LABEL = "garbage collection"
 
 # (label, module, class or "", function); indentation of the label: nesting
 PARTS: list[tuple[str, str, str, str]] = [
@@ -87,6 +94,7 @@ class Timers:
         self.acc: dict[str, float] = defaultdict(float)
         self.depth: dict[str, int] = defaultdict(int)
         self.rows: list[tuple[int, float, dict[str, float]]] = []
+        self.gc_start: float | None = None
 
     def wrap(self, label: str, fn):
         @functools.wraps(fn)
@@ -102,6 +110,13 @@ class Timers:
                 self.depth[label] -= 1
 
         return timed
+
+    def gc_callback(self, phase: str, info: dict) -> None:
+        if phase == "start":
+            self.gc_start = time.thread_time()
+        elif phase == "stop" and self.gc_start is not None:
+            self.acc[GC_LABEL] += time.thread_time() - self.gc_start
+            self.gc_start = None
 
     def wrap_update(self, fn):
         @functools.wraps(fn)
@@ -150,12 +165,40 @@ def install(timers: Timers) -> None:
 def figures(rows: list[tuple[int, float, dict[str, float]]]) -> dict:
     labels = [label for label, *_ in PARTS]
     extra = sorted({k for _, _, acc in rows for k in acc if k.strip().startswith("junction")})
-    labels = labels[:15] + extra + labels[15:]
+    labels = [*labels[:15], *extra, *labels[15:], GC_LABEL]
     active = np.array([r[0] for r in rows], dtype=float)
-    out: dict[str, dict] = {"bins": {}, "means": {}, "slope_ms_per_vehicle": {}, "steps": {}}
+    out: dict[str, dict] = {
+        "bins": {},
+        "means": {},
+        "p90": {},
+        "tail": {},
+        "tail_steps": {},
+        "slope_ms_per_vehicle": {},
+        "steps": {},
+    }
     for n in BINS:
         sel = np.flatnonzero(np.abs(active - n) <= BIN_HALF_WIDTH * n)
         out["steps"][str(n)] = int(sel.size)
+        out["p90"][str(n)] = {
+            label: (
+                float(np.percentile([1e3 * rows[i][2].get(label, 0.0) for i in sel], 90))
+                if sel.size
+                else None
+            )
+            for label in [*labels, "wall"]
+        }
+        whole = [rows[i][2].get("step", 0.0) for i in sel]
+        cut = TAIL_TIMES * statistics.median(whole) if sel.size else 0.0
+        tail = [i for i, w in zip(sel, whole, strict=True) if w > cut]
+        out["tail_steps"][str(n)] = len(tail)
+        out["tail"][str(n)] = {
+            label: (
+                float(statistics.fmean(1e3 * rows[i][2].get(label, 0.0) for i in tail))
+                if tail
+                else None
+            )
+            for label in [*labels, "wall"]
+        }
         out["bins"][str(n)] = {
             label: (
                 float(statistics.median(1e3 * rows[i][2].get(label, 0.0) for i in sel))
@@ -185,18 +228,30 @@ def figures(rows: list[tuple[int, float, dict[str, float]]]) -> dict:
 def print_table(f: dict) -> None:
     head = " | ".join(f"{n} ({f['steps'][str(n)]} steps)" for n in BINS)
     print(
-        f"| CPU ms per SUMO step, median / mean | {head} | slope ms/vehicle up to {SLOPE_UP_TO} |"
+        f"| CPU ms per SUMO step, median / mean / p90 | {head} | slope ms/vehicle up to "
+        f"{SLOPE_UP_TO} |"
     )
     print("| --- " * (len(BINS) + 2) + "|")
     for label in [*f["labels"], "wall"]:
         cells = []
         for n in BINS:
-            v, mean = f["bins"][str(n)][label], f["means"][str(n)][label]
-            cells.append("-" if v is None or mean is None else f"{v:.2f} / {mean:.2f}")
+            v, mean, p90 = (f[k][str(n)][label] for k in ("bins", "means", "p90"))
+            cells.append("-" if v is None else f"{v:.2f} / {mean:.2f} / {p90:.2f}")
         s = f["slope_ms_per_vehicle"][label]
         name = "wall ms of the step (not CPU)" if label == "wall" else label
         shown = name.replace("  ", "&nbsp;&nbsp;")
         print(f"| {shown} | {' | '.join(cells)} | {'-' if s is None else f'{s:.4f}'} |")
+    head = " | ".join(f"{n} ({f['tail_steps'][str(n)]} steps)" for n in BINS)
+    print(f"\nThe tail: mean CPU ms over the steps above {TAIL_TIMES:g} times the bin's median")
+    print(f"| part | {head} |")
+    print("| --- " * (len(BINS) + 1) + "|")
+    for label in [*f["labels"], "wall"]:
+        values = [f["tail"][str(n)][label] for n in BINS]
+        if all(v is None or v < 0.5 for v in values):
+            continue  # the parts of the tail worth reading
+        cells = ["-" if v is None else f"{v:.1f}" for v in values]
+        shown = label.replace("  ", "&nbsp;&nbsp;")
+        print(f"| {shown} | {' | '.join(cells)} |")
 
 
 def main() -> int:
@@ -204,6 +259,13 @@ def main() -> int:
     p.add_argument("scenario", help="scenario name or folder (cosim run's)")
     p.add_argument("--until", type=float, default=160.0, help="simulated s")
     p.add_argument("--out", default=None, help="run folder (default: a new /tmp folder)")
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a scenario setting of the run (cosim run --set; repeatable)",
+    )
     p.add_argument("--json", action="store_true")
     args = p.parse_args()
     if args.until <= 0:
@@ -211,24 +273,27 @@ def main() -> int:
     out = args.out or f"/tmp/grid_parts_{os.getpid()}"
     timers = Timers()
     install(timers)
+    gc.callbacks.append(timers.gc_callback)
     from cosim.cli.main import main as cosim_main
 
     load0 = os.getloadavg()
     c0, w0 = time.process_time(), time.perf_counter()
-    code = cosim_main(
-        ["run", args.scenario, "--until", f"{args.until:g}", "--out", out, "--quiet", "--no-html"]
-    )
+    sets = [arg for kv in args.set for arg in ("--set", kv)]
+    run = ["run", args.scenario, "--until", f"{args.until:g}", "--out", out, "--quiet"]
+    code = cosim_main([*run, "--no-html", *sets])
     cpu, wall = time.process_time() - c0, time.perf_counter() - w0
     f = figures(timers.rows)
     print(
         f"cosim run {args.scenario} --until {args.until:g}: exit {code}, {len(timers.rows)} "
         f"steps, most active {f['max_active']}, process CPU {cpu:.0f} s over {wall:.0f} s wall"
+        + (f"; {' '.join(args.set)}" if args.set else "")
     )
     print_table(f)
     load1 = os.getloadavg()
     print(f"load average before {load0}, after {load1}, {os.cpu_count()} cores")
     if args.json:
-        print(json.dumps({**f, "cpu_s": cpu, "wall_s": wall, "load": [load0, load1], "out": out}))
+        doc = {**f, "cpu_s": cpu, "wall_s": wall, "load": [load0, load1], "out": out}
+        print(json.dumps({**doc, "sets": args.set}))
     return 0
 
 
