@@ -41,7 +41,12 @@ from cosim.report.metrics import (
 from cosim.report.recorder import iter_parts, iter_steps, read_table, table_columns, table_rows
 from cosim.report.run_folder import DEMAND_FILE, DEPARTURES_FILE, OUTPUT_FILES, open_run, read_json
 from cosim.report.spacing import spacing_from_chunks, step_dt
-from cosim.report.sumo_outputs import ssm_from_file, sumo_collisions, traffic_from_tripinfo
+from cosim.report.sumo_outputs import (
+    ssm_from_file,
+    ssm_off,
+    sumo_collisions,
+    traffic_from_tripinfo,
+)
 from cosim.report.traffic import (
     cohort_traffic,
     entered_junction,
@@ -325,7 +330,9 @@ def build_report(
         "cbf": filt,
         "cbf_active_fraction": filt["active_fraction"] if filt else 0.0,
         "cbf_infeasible": filt["infeasible"] if filt else 0,
-        "ssm": ssm_from_file(run_dir / OUTPUT_FILES["ssm"]),
+        "ssm": (
+            ssm_from_file(run_dir / OUTPUT_FILES["ssm"]) if scenario.run.ssm_device else ssm_off()
+        ),
         "timing": {
             "wall_ms_per_step": percentiles(wall_ms),
             "sumo_ms_per_step": percentiles(steps["sumo_ms"].to_numpy()),

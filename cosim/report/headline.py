@@ -86,8 +86,13 @@ def format_value(value: object, fmt: str) -> str:
     return format(value, fmt)
 
 
+SSM_OFF = "off"  # the text of an SSM figure of a run without the device
+
+
 def headline(report: dict) -> list[dict]:
-    """The headline figures of a report: key, label, path, value, unit, text."""
+    """The headline figures of a report: key, label, path, value, unit, text (an SSM
+    figure of a run without SUMO's SSM device reads :data:`SSM_OFF`, not n/a)."""
+    ssm_on = lookup(report, ("ssm", "enabled")) is not False
     return [
         {
             "key": key,
@@ -95,7 +100,9 @@ def headline(report: dict) -> list[dict]:
             "path": ".".join(path),
             "value": lookup(report, path),
             "unit": unit,
-            "text": format_value(lookup(report, path), fmt),
+            "text": (
+                format_value(lookup(report, path), fmt) if ssm_on or path[0] != "ssm" else SSM_OFF
+            ),
         }
         for key, label, path, unit, fmt in HEADLINE
     ]

@@ -2,6 +2,11 @@
 
 from __future__ import annotations
 
+SSM_OFF_TEXT = (
+    "SSM: off (run.ssm_device = false: SUMO's SSM device was not used; the safety rule "
+    "is computed from the record)"
+)
+
 
 def _m(value: float | None, unit: str = "m", digits: int = 2) -> str:
     return "n/a" if value is None else f"{value:.{digits}f} {unit}"
@@ -69,10 +74,14 @@ def summary_text(report: dict) -> str:
     else:
         lines.append("safety filter: OFF")
     ssm = report["ssm"]["overall"]
-    lines.append(
-        f"SSM: min TTC {_m(ssm['min_ttc_s'], 's')}, max DRAC {_m(ssm['max_drac_mps2'], 'm/s^2')}, "
-        f"min PET {_m(ssm['min_pet_s'], 's')} ({ssm['conflicts']} conflicts)"
-    )
+    if report["ssm"].get("enabled", True):
+        lines.append(
+            f"SSM: min TTC {_m(ssm['min_ttc_s'], 's')}, max DRAC "
+            f"{_m(ssm['max_drac_mps2'], 'm/s^2')}, min PET {_m(ssm['min_pet_s'], 's')} "
+            f"({ssm['conflicts']} conflicts)"
+        )
+    else:
+        lines.append(SSM_OFF_TEXT)
     law = timing.get("tracker_law", "nr")
     law = "NR" if law == "nr" else f"tracker ({law})"
     lines.append(

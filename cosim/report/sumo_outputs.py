@@ -46,6 +46,12 @@ def traffic_from_tripinfo(
     return out
 
 
+def ssm_off() -> dict:
+    """The report's ``ssm`` of a run without SUMO's SSM device (``run.ssm_device =
+    false``): no figures, rather than the "no conflict" of a device that found none."""
+    return {"enabled": False, "overall": None, "per_vehicle": {}}
+
+
 def ssm_from_file(path: Path) -> dict:
     """Min TTC, max DRAC, min PET per automated vehicle and overall (SUMO SSM device)."""
     per: dict[str, dict[str, float]] = {}
@@ -93,6 +99,7 @@ def ssm_from_file(path: Path) -> dict:
     if not per:
         overall["max_drac_mps2"] = None
     return {
+        "enabled": True,
         "overall": {k: finite(v) if isinstance(v, float) else v for k, v in overall.items()},
         "per_vehicle": clean,
     }

@@ -216,6 +216,7 @@ def make_bridge(scenario: Scenario, out_dir: Path) -> SumoBridge:
         scenario.run.seed,
         scenario.automated_types,
         output_files=OUTPUT_FILES,
+        ssm=scenario.run.ssm_device,
         departures=DepartureGuard.from_envelope(routes, out_dir, scenario.envelope),
         net=scenario.files.net,
     )

@@ -141,6 +141,10 @@ class RunSettings:
         Simulated seconds [s] without a vehicle leaving the network while some vehicle
         stands still, after which the run ends as a deadlock (:mod:`cosim.runtime.watchdog`);
         0 disables the watchdog.
+    ssm_device : bool
+        SUMO's SSM device on the automated types (the report's TTC, DRAC and PET); off,
+        SUMO skips its conflict search and the report says the SSM figures were not taken.
+        The safety rule does not use it (it is computed from the record).
     """
 
     duration: float
@@ -148,6 +152,7 @@ class RunSettings:
     dt_ctrl: float
     seed: int
     deadlock_timeout: float = 60.0
+    ssm_device: bool = True
 
     def __post_init__(self) -> None:
         for name in ("duration", "dt_sumo", "dt_ctrl"):

@@ -140,6 +140,9 @@ class SumoBridge:
         folder's layout, :data:`cosim.report.run_folder.OUTPUT_FILES`).
     extra_args : tuple of str
         More SUMO options (appended last).
+    ssm : bool
+        Equip the automated types with the SSM device (``run.ssm_device``); False: no
+        vehicle has it and SUMO writes no SSM output.
     departures : cosim.departures.DepartureGuard, optional
         The sim inserts the route file's vehicles itself, each once its entry is safe
         (SUMO gets the routes without vehicles); without it SUMO inserts them.

@@ -172,6 +172,7 @@ def test_resolved_covers_every_key_of_the_file() -> None:
         "control_zone.traffic_light",
         "control_zone.junctions",
         "run.deadlock_timeout",
+        "run.ssm_device",
         "planner.update_budget",
         "planner.phase_size",
         "planner.phase_window",
