@@ -29,7 +29,10 @@ Targets (issue 19), each reported met / not met / not measured: marginal cost at
 active; peak RSS of a 3600 s grid run under 2 GiB.
 
 ``--baseline DIR|COMMIT`` runs a second source tree (``bench/source_tree.py``) on the same
-demand folder, each repeat the baseline then this tree (the same machine load).
+demand, each repeat the baseline then this tree (the same machine load). Each tree gets
+its own copy of the heavy grid, made by its own generator, so each runs with its own
+shipped ``grid3x3/scenario.toml`` (the settings are part of what is compared); the
+bench stops unless the two route files are the same bytes.
 
     python bench/scale.py [--seconds 240] [--per-entry 1000] [--fleets 2] [--repeat 1]
                           [--long-seconds 0] [--baseline DIR|COMMIT] [--json]
@@ -71,14 +74,25 @@ WARMUP_S = 2.0  # simulated seconds of the untimed first run of each tree (numba
 _RSS = re.compile(r"Maximum resident set size \(kbytes\): (\d+)")
 
 
-def heavy_grid(folder: Path, per_entry: float, seconds: float) -> Path:
-    """The bench's grid3x3 copy with ``per_entry`` veh/h on each entry (the generator's)."""
+def heavy_grid(folder: Path, per_entry: float, seconds: float, root: Path = ROOT) -> Path:
+    """The bench's grid3x3 copy with ``per_entry`` veh/h on each entry (the generator's of
+    the source tree ``root``, with that tree's shipped scenario.toml)."""
     subprocess.run(
         [sys.executable, "-m", "sumo_scenarios.district", "-s", "grid3x3",
          "--per-entry", f"{per_entry:g}", "--demand-end", f"{seconds:g}", "--into", str(folder)],
-        cwd=ROOT, check=True, env=dict(os.environ, PYTHONPATH=str(ROOT)),
+        cwd=root, check=True, env=dict(os.environ, PYTHONPATH=str(root)),
     )  # fmt: skip
     return folder
+
+
+def same_demand(grids: list[Path]) -> None:
+    """Stop unless every tree's heavy grid has the same route file (the same demand)."""
+    routes = [(g / "grid3x3.rou.xml").read_bytes() for g in grids]
+    if any(r != routes[0] for r in routes[1:]):
+        raise SystemExit(
+            f"the trees' heavy grids differ in their route files ({', '.join(map(str, grids))}):"
+            " expected the same demand in every tree"
+        )
 
 
 def bins(costs: np.ndarray) -> dict[str, float | None]:
@@ -197,16 +211,20 @@ def main() -> int:
         modes["fleets"] = ("--fleets", str(args.fleets))
     results: dict[str, dict] = {label: {} for label in trees}
     if not args.no_scale:
-        grid = heavy_grid(tmp / "grid_heavy", args.per_entry, args.seconds)
+        grids = [
+            heavy_grid(tmp / f"grid_heavy-{t}", args.per_entry, args.seconds, root)
+            for t, root in enumerate(trees.values())
+        ]
+        same_demand(grids)
         for t, root in enumerate(trees.values()):
-            run_cosim(str(grid), WARMUP_S, tmp / f"warmup-{t}", root=root)
+            run_cosim(str(grids[t]), WARMUP_S, tmp / f"warmup-{t}", root=root)
         runs: dict[tuple[str, str], list[Path]] = {}
         shares: dict[tuple[str, str], list[float]] = {}
         for r in range(args.repeat):
             for mode, extra in modes.items():
                 for t, (label, root) in enumerate(trees.items()):
                     wall, out, _, cpu = run_cosim(
-                        str(grid), args.seconds, tmp / f"{mode}-{t}-{r}", extra, root=root
+                        str(grids[t]), args.seconds, tmp / f"{mode}-{t}-{r}", extra, root=root
                     )
                     runs.setdefault((label, mode), []).append(out)
                     shares.setdefault((label, mode), []).append(cpu / wall)
