@@ -22,6 +22,7 @@ from tracker.bicycle import jacobians
 
 ROOT = Path(__file__).resolve().parents[2] / "sumo_scenarios"
 SCENARIOS = ["four_way", "four_way_mixed", "four_way_dense"]
+DISTRICTS = ["grid3x3", "grid3x3_mixed", "corridor3", "osm_district"]
 TABLES = {
     "files",
     "run",
@@ -118,12 +119,13 @@ def test_all_scenarios_share_one_key_set():
         assert keys(_config(name)) == reference
 
 
-@pytest.mark.parametrize("name", SCENARIOS)
+@pytest.mark.parametrize("name", SCENARIOS + DISTRICTS)
 def test_predictor_step_is_inside_the_euler_stability_bound(name):
-    """The shipped predictor step (0.02 s in the four_way family, docs/tracker.md
-    "Predictor step") keeps the predictor's Euler map stable at every speed: a step past
-    the bound (about 0.03 s for the default car, tests/tracker/test_predictor_step.py)
-    would amplify the stiff lateral modes just above the low-speed blend."""
+    """The shipped predictor step (0.02 s in the four_way family and the districts,
+    docs/tracker.md "Predictor step") keeps the predictor's Euler map stable at every
+    speed: a step past the bound (about 0.03 s for the default car,
+    tests/tracker/test_predictor_step.py) would amplify the stiff lateral modes just
+    above the low-speed blend."""
     sc = load_scenario(name)
     h = sc.tracker.horizon / sc.tracker.n_predictor_steps
     worst = 0.0
@@ -229,3 +231,15 @@ def test_sumo_alone_runs_300_s_without_collisions_or_teleports(tmp_path, name, v
     assert abreast > 0
     lanes = {v.get("lane") for v in ET.parse(positions).getroot().iter("vehicle")}
     assert lanes and all(lane.startswith(":") or lane[-2:] in ("_0", "_1") for lane in lanes)
+
+
+@pytest.mark.parametrize("name", DISTRICTS)
+def test_districts_ship_the_measured_step_settings(name):
+    """The districts' three step settings, each measured on the grid before it shipped
+    (docs/measured.md, "The district's settings"): the slot search's check cap and the
+    predictor step of the four_way files, and SUMO's SSM device off (the safety rule is
+    computed from the record, tests/cosim/test_ssm_switch.py)."""
+    sc = load_scenario(name)
+    assert sc.planner.search_checks == load_scenario("four_way").planner.search_checks == 30
+    assert sc.tracker.predictor_step == load_scenario("four_way").tracker.predictor_step
+    assert sc.run.ssm_device is False
