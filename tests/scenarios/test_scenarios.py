@@ -235,11 +235,12 @@ def test_sumo_alone_runs_300_s_without_collisions_or_teleports(tmp_path, name, v
 
 @pytest.mark.parametrize("name", DISTRICTS)
 def test_districts_ship_the_measured_step_settings(name):
-    """The districts' three step settings, each measured on the grid before it shipped
-    (docs/measured.md, "The district's settings"): the slot search's check cap and the
-    predictor step of the four_way files, and SUMO's SSM device off (the safety rule is
-    computed from the record, tests/cosim/test_ssm_switch.py)."""
+    """The districts' step settings, each measured on the grid before it shipped
+    (docs/measured.md, "The district's settings"): the predictor step of the four_way
+    files and SUMO's SSM device off (the safety rule is computed from the record,
+    tests/cosim/test_ssm_switch.py); the slot search's check cap stays off (on the grid
+    it raised the delay and did not cut the step's tail)."""
     sc = load_scenario(name)
-    assert sc.planner.search_checks == load_scenario("four_way").planner.search_checks == 30
     assert sc.tracker.predictor_step == load_scenario("four_way").tracker.predictor_step
     assert sc.run.ssm_device is False
+    assert sc.planner.search_checks == 0
