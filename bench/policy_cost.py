@@ -1,7 +1,8 @@
 """Cost per update and schedule of the planner's policies, the planner alone, side by side.
 
     python bench/policy_cost.py [--scenario four_way_dense] [--seconds 120] [--repeat 3]
-                                [--policies fcfs,platoon] [--json]
+                                [--policies fcfs,platoon] [--demand VEH_PER_H]
+                                [--set KEY=VALUE ...] [--json]
 
 The scenario's demand (its route file, departures due before ``--seconds``) is replayed
 into a :class:`planner.CrossingPlanner` with perfect tracking: every vehicle is where its
@@ -13,7 +14,10 @@ otherwise it is held. No SUMO, no tracker, no filter: the schedule alone.
 Each repeat runs every policy once, in turn, in this process (same load); printed per
 policy: the median over repeats of the mean and p99 CPU time per update [ms], the
 vehicles whose planned front entered the junction before the end (per hour), their mean
-wait before insertion [s] and planned delay [s]; and the ratios of each policy's mean
+wait before insertion [s] and planned delay [s], the mean entry delay of every vehicle
+due (its planned front at the junction entry, or the end if it is not there, minus its due
+time and the free-flow time from the edge start at ``v_max``: a lower bound of the total
+delay, the wait before insertion included); and the ratios of each policy's mean
 update cost to the first policy's, per repeat and their median. The last line with
 ``--json`` is one JSON object.
 """
@@ -26,9 +30,12 @@ import statistics
 import time
 import xml.etree.ElementTree as ET
 from dataclasses import replace
+from pathlib import Path
+from tempfile import mkdtemp
 
 import numpy as np
 
+from cosim.scenario.demand import with_demand
 from cosim.scenario.loader import load_scenario
 from cosim.sumo.junction import read_junction
 from planner import CrossingPlanner, VehicleState
@@ -70,6 +77,12 @@ def replay(scenario, geometry, policy: str, seconds: float) -> dict[str, float]:
     brake = -params.a_min
     entered: dict[str, float] = {}
     crossed: set[str] = set()
+    reached: dict[str, float] = {}  # s: first step with the planned front past the entry
+    due_at = {vid: t for t, vid, _ in pending}
+    free = {
+        vid: (planner.routes[m].entry - params.reference_to_front - INSERTION_S) / params.v_max
+        for _, vid, m in pending
+    }
     costs = []
     history: dict[str, object] = {}
     steps = round(seconds / dt)
@@ -83,6 +96,7 @@ def replay(scenario, geometry, policy: str, seconds: float) -> dict[str, float]:
                 continue
             if s + params.reference_to_front >= route.entry:
                 crossed.add(vid)
+                reached.setdefault(vid, t)
             raw = float(np.interp(s, route.smooth_s, route.raw_s))
             v = max(0.0, float(plan.trajectory.speed(t)))
             states.append(VehicleState(vid, plan.movement_id, raw, v))
@@ -106,6 +120,7 @@ def replay(scenario, geometry, policy: str, seconds: float) -> dict[str, float]:
         for vid in update.released:
             history.pop(vid, None)
     delays = [plan.delay for plan in history.values()]
+    late = [reached.get(v, seconds) - due_at[v] - free[v] for v in due_at]
     ms = 1e3 * np.asarray(costs)
     return {
         "update_ms_mean": float(ms.mean()),
@@ -114,6 +129,7 @@ def replay(scenario, geometry, policy: str, seconds: float) -> dict[str, float]:
         "held_mean_s": float(np.mean(list(entered.values()))) if entered else 0.0,
         "not_inserted": len(pending),
         "planned_delay_mean_s": float(np.mean(delays)) if delays else 0.0,
+        "entry_delay_mean_s": float(np.mean(late)) if late else 0.0,
     }
 
 
@@ -123,9 +139,23 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seconds", type=float, default=120.0)
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--policies", default="fcfs,platoon")
+    parser.add_argument(
+        "--demand", type=float, help="total demand [veh/h]: the route file regenerated at it"
+    )
+    parser.add_argument(
+        "--set", action="append", default=[], metavar="KEY=VALUE", help="a scenario setting"
+    )
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
-    scenario = load_scenario(args.scenario)
+    overrides = {}
+    for item in args.set:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise SystemExit(f"--set {item!r}: expected KEY=VALUE")
+        overrides[key] = value  # converted to the key's type by load_scenario
+    scenario = load_scenario(args.scenario, overrides)
+    if args.demand is not None:
+        scenario = with_demand(scenario, args.demand, Path(mkdtemp(prefix="policy_cost_")))
     p = scenario.planner
     net = scenario.files.net
     geometry = read_junction(
@@ -158,7 +188,8 @@ def main(argv: list[str] | None = None) -> int:
             f"{base}, per repeat {', '.join(f'{x:.2f}' for x in ratios)}); into the junction "
             f"{medians['into_junction_veh_per_h']:.0f} veh/h, held mean "
             f"{medians['held_mean_s']:.1f} s, not inserted {medians['not_inserted']:.0f}, "
-            f"planned delay mean {medians['planned_delay_mean_s']:.1f} s"
+            f"planned delay mean {medians['planned_delay_mean_s']:.1f} s, entry delay mean "
+            f"{medians['entry_delay_mean_s']:.1f} s"
         )
     if args.json:
         print(json.dumps(result))
