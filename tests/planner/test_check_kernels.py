@@ -18,7 +18,6 @@ import numpy as np
 import pytest
 
 from cosim.scenario.loader import sideslip_of
-from cosim.sumo.junction import read_junction
 from planner import check_kernels
 from planner.parameters import FilterBarrier, PlannerParams
 from planner.scheduler import (
@@ -30,10 +29,9 @@ from planner.scheduler import (
 )
 from planner.speed_profile import pieces_to_profile
 from planner.trajectory import Trajectory
-from tests.planner.conftest import NET
 from tests.planner.test_barrier_batch import _revisions
 from tests.planner.test_planned_spacing import LATERAL_CLEARANCE_M, _simulate
-from tests.planner.test_policy import SCENARIO_LATERAL_MARGIN_M, _dense_arrivals
+from tests.planner.test_policy import SCENARIO_LATERAL_MARGIN_M, _dense_arrivals, shipped_geometry
 from tracker.params import BicycleParams
 
 # the shipped vehicle's body-heading model, so that the curvature's part is exercised
@@ -42,13 +40,7 @@ SHIPPED_BARRIER = FilterBarrier(**sideslip_of(BicycleParams()))
 
 @pytest.fixture(scope="module")
 def geometry():
-    return read_junction(
-        NET,
-        "C",
-        vehicle_width=1.8,
-        lateral_margin=SCENARIO_LATERAL_MARGIN_M,
-        lateral_clearance=LATERAL_CLEARANCE_M,
-    )
+    return shipped_geometry()
 
 
 def _random_trajectory(rng, route, t0: float) -> Trajectory:

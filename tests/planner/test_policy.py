@@ -41,8 +41,8 @@ THROUGH_W = "W2C_0>C2E_0"
 THROUGH_N = "N2C_0>C2S_0"
 
 
-@pytest.fixture(scope="module")
-def geometry():
+def shipped_geometry():
+    """four_way's junction with the shipped planner margin and safety clearance."""
     return read_junction(
         NET,
         "C",
@@ -50,6 +50,11 @@ def geometry():
         lateral_margin=SCENARIO_LATERAL_MARGIN_M,
         lateral_clearance=LATERAL_CLEARANCE_M,
     )
+
+
+@pytest.fixture(scope="module")
+def geometry():
+    return shipped_geometry()
 
 
 @pytest.fixture(scope="module")

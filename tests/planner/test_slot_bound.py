@@ -19,15 +19,13 @@ from dataclasses import replace
 
 import pytest
 
-from cosim.sumo.junction import read_junction
 from planner import scheduler
 from planner.parameters import PlannerParams
 from planner.reservations import ForbiddenSet, earliest_allowed
 from planner.scheduler import CrossingPlanner
-from tests.planner.conftest import NET
 from tests.planner.test_barrier_batch import _revisions
 from tests.planner.test_planned_spacing import LATERAL_CLEARANCE_M, _simulate
-from tests.planner.test_policy import SCENARIO_LATERAL_MARGIN_M, _dense_arrivals
+from tests.planner.test_policy import SCENARIO_LATERAL_MARGIN_M, _dense_arrivals, shipped_geometry
 
 CASES = 3000  # random interval sets (each with many look-ups)
 
@@ -81,13 +79,7 @@ class _Sweep:
 
 @pytest.fixture(scope="module")
 def geometry():
-    return read_junction(
-        NET,
-        "C",
-        vehicle_width=1.8,
-        lateral_margin=SCENARIO_LATERAL_MARGIN_M,
-        lateral_clearance=LATERAL_CLEARANCE_M,
-    )
+    return shipped_geometry()
 
 
 @pytest.mark.parametrize(("seed", "count", "span"), [(3, 40, 20.0), (18, 40, 30.0)])

@@ -21,7 +21,6 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from cosim.sumo.junction import read_junction
 from planner.parameters import PlannerParams
 from planner.reservations import Slot, crossing_offsets
 from planner.scheduler import (
@@ -33,10 +32,9 @@ from planner.scheduler import (
 )
 from planner.speed_profile import pieces_to_profile
 from planner.trajectory import Trajectory
-from tests.planner.conftest import NET
 from tests.planner.test_barrier_batch import _revisions
 from tests.planner.test_planned_spacing import LATERAL_CLEARANCE_M, _simulate
-from tests.planner.test_policy import SCENARIO_LATERAL_MARGIN_M, _dense_arrivals
+from tests.planner.test_policy import SCENARIO_LATERAL_MARGIN_M, _dense_arrivals, shipped_geometry
 
 
 class _PerCandidate(CrossingPlanner):
@@ -115,13 +113,7 @@ class _Counting(CrossingPlanner):
 
 @pytest.fixture(scope="module")
 def geometry():
-    return read_junction(
-        NET,
-        "C",
-        vehicle_width=1.8,
-        lateral_margin=SCENARIO_LATERAL_MARGIN_M,
-        lateral_clearance=LATERAL_CLEARANCE_M,
-    )
+    return shipped_geometry()
 
 
 @pytest.mark.parametrize(("seed", "count", "span"), [(3, 40, 20.0), (18, 40, 30.0)])
