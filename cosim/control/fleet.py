@@ -39,6 +39,7 @@ import numpy as np
 
 from cbf import FilterStatus, SafetyFilter
 from cbf.filter_kernel import filter_fleet
+from cosim.control import relations
 from cosim.control.fused_step import NR_CYCLES, QP_CYCLES, fused_substeps
 from cosim.control.references import ReferenceBatch
 from cosim.control.relations import N_COLUMNS, PairRule, beside_rows
@@ -402,7 +403,9 @@ class Fleet:
 
         The first call of a numba function loads it from the on-disk cache (or
         compiles it): about a second that would otherwise land on the first step
-        with a vehicle and miss a distributed run's deadline.
+        with a vehicle and miss a distributed run's deadline. The relation rule's
+        kernel, which a lone vehicle never calls, is loaded apart
+        (:func:`cosim.control.relations.warm`).
         """
         trajectory = trajectory or straight_trajectory()
         saved = self.vehicles
@@ -417,6 +420,8 @@ class Fleet:
         finally:
             self.vehicles = saved
             self._batch = None
+        if self.rule is not None:  # a lone vehicle relates no pair
+            relations.warm(self.rule)
 
     def __len__(self) -> int:
         return len(self.vehicles)

@@ -559,6 +559,27 @@ def beside_rows(
     return rows[keep]
 
 
+def warm(rule: PairRule) -> None:
+    """Build the rule's lane arrays and load the compiled relation from numba's cache.
+
+    Both happen at the first pair a fleet relates exactly otherwise: a quarter of a second
+    on a quiet machine (`four_way_dense` step 238), more under load, inside one step.
+    """
+    tables = _tables(rule)
+    if not tables.index:
+        return
+    lane = next(iter(tables.index))
+    route, rlen = rule_kernel.routes_of(tables, [(lane, ""), (lane, "")])
+    X4 = np.array([[0.0, 0.0, 0.0, 1.8], [1.0, 0.0, 0.0, 1.8]])
+    ix = np.full(2, tables.index[lane], dtype=np.int64)
+    pairs = np.array([[0, 1]], dtype=np.int64)
+    rule_kernel.relate_arrays(tables, X4, ix, route, rlen, pairs, rule.params, _no_vehicle)
+
+
+def _no_vehicle(i: int) -> Vehicle:
+    raise AssertionError("warm: finite rows never ask for a Vehicle")
+
+
 def _tables(rule: PairRule) -> rule_kernel.RuleTables:
     found = rule._keys.get("tables")
     if found is None:
