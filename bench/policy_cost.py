@@ -35,6 +35,8 @@ from tempfile import mkdtemp
 
 import numpy as np
 
+from cosim.cli.run import parse_sets
+from cosim.errors import ScenarioError
 from cosim.scenario.demand import with_demand
 from cosim.scenario.loader import load_scenario
 from cosim.sumo.junction import read_junction
@@ -147,12 +149,10 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
-    overrides = {}
-    for item in args.set:
-        key, sep, value = item.partition("=")
-        if not sep:
-            raise SystemExit(f"--set {item!r}: expected KEY=VALUE")
-        overrides[key] = value  # converted to the key's type by load_scenario
+    try:
+        overrides: dict[str, object] = dict(parse_sets(args.set))  # typed by load_scenario
+    except ScenarioError as exc:
+        raise SystemExit(str(exc)) from None
     scenario = load_scenario(args.scenario, overrides)
     if args.demand is not None:
         scenario = with_demand(scenario, args.demand, Path(mkdtemp(prefix="policy_cost_")))
