@@ -17,20 +17,28 @@ from tests.cosim import netlib
 
 RUN_S = 30.0
 TINY_BUDGET_S = 1e-9
+
 EXIT_OK = 0
+
+
+def _run(tmp_path: Path, setting: str) -> tuple[dict, Path]:
+    """``cosim run`` of the netconvert four-way with one planner setting; its report,
+    asserted passed, and its run folder."""
+    folder = netlib.four_way(tmp_path / "x", "priority")
+    out = tmp_path / "run"
+    code = main(
+        ["run", str(folder), "--until", f"{RUN_S:g}", "--out", str(out), "--quiet",
+         "--set", setting]
+    )  # fmt: skip
+    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    assert code == EXIT_OK and report["pass"], report["reasons"]
+    return report, out
 
 
 def test_an_update_over_its_budget_is_recorded_and_holds_vehicles_before_the_entry(
     tmp_path: Path,
 ) -> None:
-    folder = netlib.four_way(tmp_path / "x", "priority")
-    out = tmp_path / "run"
-    code = main(
-        ["run", str(folder), "--until", f"{RUN_S:g}", "--out", str(out), "--quiet",
-         "--set", f"planner.update_budget={TINY_BUDGET_S:g}"]
-    )  # fmt: skip
-    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
-    assert code == EXIT_OK and report["pass"], report["reasons"]
+    report, out = _run(tmp_path, f"planner.update_budget={TINY_BUDGET_S:g}")
     assert report["collisions"]["count"] == 0
     events = read_table(out, "events").to_pylist()
     overruns = [e for e in events if e["kind"] == "planner_overrun"]
@@ -66,14 +74,7 @@ def test_a_hold_of_the_check_cap_names_the_cap_not_the_budget(tmp_path: Path) ->
     """The same junction with ``planner.search_checks = 1``: the safe plans the cap makes
     are recorded as the cap's (the planner node named the update budget for every safe
     plan, cap's included, until 2026-12-21)."""
-    folder = netlib.four_way(tmp_path / "x", "priority")
-    out = tmp_path / "run"
-    code = main(
-        ["run", str(folder), "--until", f"{RUN_S:g}", "--out", str(out), "--quiet",
-         "--set", f"planner.search_checks={TINY_CAP_CHECKS}"]
-    )  # fmt: skip
-    report = json.loads((out / "report.json").read_text(encoding="utf-8"))
-    assert code == EXIT_OK and report["pass"], report["reasons"]
+    _, out = _run(tmp_path, f"planner.search_checks={TINY_CAP_CHECKS}")
     holds = [
         e["detail"]
         for e in read_table(out, "events").to_pylist()
