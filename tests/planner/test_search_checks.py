@@ -19,21 +19,10 @@ from planner.errors import ParameterError
 from planner.parameters import PlannerParams
 from planner.scheduler import CANDIDATE_CHECKS, HOLD_MARGIN
 from tests.planner.plans_testlib import assert_same_plans
+from tests.planner.test_update_budget import ACCEL_TOL, ARRIVALS, DT_S, SAMPLE_S, STOP_TOL_M
 
-DT_S = 0.1  # the planner's step (dt_sumo)
-SAMPLE_S = 0.05  # sampling step of the profile checks
-STOP_TOL_M = 1e-9  # slack on "stops before the entry"
-ACCEL_TOL = 1e-9  # m/s^2, slack on the braking bound
 NEVER_REACHED = 10**9  # a cap no search of these tests comes near
 TINY_CAP = 4  # checks per update: most searches of the queue below reach it
-# one vehicle per approach lane, 60-100 m before the entry at 10-13 m/s: every one can stop
-ARRIVALS = (
-    ("a", "S2C_1>C2W_1", 90.0, 13.0),
-    ("b", "N2C_0>C2S_0", 95.0, 12.0),
-    ("c", "E2C_0>C2N_0", 80.0, 11.0),
-    ("d", "W2C_1>C2N_1", 70.0, 10.0),
-    ("e", "N2C_1>C2E_1", 100.0, 13.0),
-)
 # the long queue: a vehicle every STREAM_GAP_S s on each of these lanes (crossing and
 # turning streams, about 8 600 veh/h in all) for STREAM_S s, then nothing until END_S
 STREAM = (
