@@ -562,8 +562,8 @@ def beside_rows(
 def warm(rule: PairRule) -> None:
     """Build the rule's lane arrays and load the compiled relation from numba's cache.
 
-    Both happen at the first pair a fleet relates exactly otherwise: a quarter of a second
-    on a quiet machine (`four_way_dense` step 238), more under load, inside one step.
+    Both would otherwise happen inside the step of the first pair a fleet relates exactly
+    (tests/cosim/test_fleet_warm_up.py has the run that showed it).
     """
     tables = _tables(rule)
     if not tables.index:

@@ -290,8 +290,8 @@ class PlannerProcess:
         bus.subscribe(keys.end, self.inbox)
         self.done_pub = bus.publisher(keys.planner_done(self.junction))
         self.rejected = RejectCounter(f"{PLANNER_PREFIX}{self.junction}")
-        # the slot search's compiled checks load at their first call (a second or more on
-        # a loaded machine): before the token, so the first search cannot miss the deadline
+        # the slot search's compiled checks load at their first call: before the token, so
+        # the first search cannot miss the deadline
         check_kernels.warm()
         self.token = bus.token(keys.alive(f"{PLANNER_PREFIX}{self.junction}"))
         self.ended: str | None = None
