@@ -112,7 +112,9 @@ def summary_text(report: dict) -> str:
         lines.append(
             f"handovers between junction planners: {hj['count']} ({len(hj['pairs'])} pairs), "
             f"reference gap at most {_g(hj['max_reference_gap_m'])}, recorded reference "
-            f"jump at most {_g(hj['max_reference_jump_m'])}; between fleets: "
+            f"jump at most {_g(hj['max_reference_jump_m'])} (with the re-plans near them "
+            f"{_g(hj.get('max_window_jump_m'))}, {hj.get('window_replans', 0)} handovers); "
+            "between fleets: "
             f"{hf['count']} ({reasons})"
         )
     return "\n".join(lines)
