@@ -14,7 +14,10 @@ junction first, then id): each gets the earliest junction-entry time ``t_a`` tha
   standstill_gap`` to an automated leader on its lane, and the parallel-lane offset
   (``MovementRoute.parallel``) to an automated leader on a lane of its approach closer
   than the relation rule's corridor (none at ordinary lane widths: vehicles on the
-  lanes of one approach are beside each other and overtake), at every sampled instant.
+  lanes of one approach are beside each other and overtake), at every sampled instant;
+  behind a leader already closer than that (a queue the safety filter packed to its
+  5.1 m), the gap there is now, less the braking to the leader's speed
+  (:meth:`CrossingPlanner._leader_minimum`): the plan does not close in further.
 
 Then the approach is planned energy-optimally (:func:`planner.speed_profile.plan_profile`),
 the junction is crossed at constant speed and the exit lane regained with a
@@ -407,7 +410,8 @@ class _Leaders:
     hot spot in jams).
     """
 
-    def __init__(self, planner, route, s, reservations, t) -> None:
+    def __init__(self, planner, route, s, reservations, t, own) -> None:
+        # own: (position [m], speed [m/s]) of the profiles to be checked at ``t``
         self.t = t
         self.kernels = planner._kernels  # the compiled SpeedProfile.evaluate, or None
         self.minimum: list[float] = []
@@ -415,7 +419,7 @@ class _Leaders:
         for other in reservations:
             if other.human or other.profile is None or other.s <= s:
                 continue
-            minimum = planner._leader_gap(route, other)
+            minimum = planner._leader_minimum(route, other, own[0], own[1], t)
             if minimum is not None:
                 self.minimum.append(minimum)
                 self.profiles.append(other.profile)
@@ -977,7 +981,8 @@ class CrossingPlanner:
             return False  # no approach of its own (already crossing): schedule it again
         approach = SpeedProfile(profile.breaks[: k + 1], profile.coefficients[:, :k])
         route = self.routes[plan.movement_id]
-        leaders = _Leaders(self, route, s, reservations, t)
+        mine, speed, _ = approach.evaluate(t)
+        leaders = _Leaders(self, route, s, reservations, t, (float(mine), float(speed)))
         if not self._spacing_ok(route, s, approach, reservations, t, plan.arrival_time, leaders):
             return False
         crossers = _Crossers(self, route, reservations, t)
@@ -1059,7 +1064,7 @@ class CrossingPlanner:
         params = self.params
         route = self.routes[state.movement_id]
         stop = route.entry - params.reference_to_front - HOLD_MARGIN
-        limit, _ = self._stop_limit(route, s, reservations, t)
+        limit, _ = self._stop_limit(route, s, reservations, t, state.v)
         stop = min(stop, limit)
         v = state.v
         if v <= REST_SPEED:
@@ -1100,7 +1105,8 @@ class CrossingPlanner:
         leaders: _Leaders | None = None,
     ) -> bool:
         if leaders is None:
-            leaders = _Leaders(self, route, s, reservations, t)
+            mine, speed, _ = profile.evaluate(t)
+            leaders = _Leaders(self, route, s, reservations, t, (float(mine), float(speed)))
         room = self.params.insertion_room and bool(route.parallel) and t_a > t + INSERTION_GRACE
         if not leaders.profiles and not room:
             return True
@@ -1153,8 +1159,30 @@ class CrossingPlanner:
             return self.params.vehicle_length + self.params.standstill_gap
         return route.parallel.get(other.incoming)
 
+    def _leader_minimum(
+        self, route: MovementRoute, other: Slot, s: float, v: float, t: float
+    ) -> float | None:
+        """Gap [m] a plan from ``(s, v)`` at ``t`` keeps behind ``other``, None if it is not
+        a leader: :meth:`_leader_gap`, or less when the leader's plan is already closer.
+
+        Then the gap there is now less the braking to the leader's speed at ``|a_min|``
+        (what the spacing check asks at the first sample), floored at 0. Without it no
+        candidate passed the first sample and the search gave its best effort, which
+        ignores the leader: on the heavy grid (docs/measured.md) a follower re-planned
+        5.1 m behind its stopping leader got a plan that closed to 1.7 m of the leader's,
+        the filter braked both at its limits and they came to 4.95 m.
+        """
+        minimum = self._leader_gap(route, other)
+        if minimum is None:
+            return None
+        assert other.profile is not None
+        theirs, their_speed, _ = other.profile.evaluate(t)
+        closing = max(v - float(their_speed), 0.0)
+        now = float(theirs) - s - closing * closing * self._closing_scale
+        return minimum if now >= minimum else max(now, 0.0)
+
     def _stop_limit(
-        self, route: MovementRoute, s: float, reservations: list[Slot], t: float
+        self, route: MovementRoute, s: float, reservations: list[Slot], t: float, v: float
     ) -> tuple[float, list[float]]:
         """Stop limits [m] behind the automated leaders (same or parallel lane).
 
@@ -1170,7 +1198,7 @@ class CrossingPlanner:
         for other in reservations:
             if other.human or other.profile is None or other.s <= s:
                 continue
-            minimum = self._leader_gap(route, other)
+            minimum = self._leader_minimum(route, other, s, v, t)
             if minimum is None:
                 continue
             position, first_stop = self._leader_stop(t, ahead, other)
@@ -1256,7 +1284,7 @@ class CrossingPlanner:
             earliest = t + earliest_arrival(distance, state.v, v_cross, self.bounds)
             if not math.isfinite(earliest):
                 earliest = t + distance / max(state.v, 1.0)
-        stop_limit, follow_limit = self._stop_limit(route, s, reservations, t)
+        stop_limit, follow_limit = self._stop_limit(route, s, reservations, t, state.v)
         first = None
         found = None
         skip, resume_floor, resume_tried = resume or (0, -math.inf, 0)
@@ -1342,7 +1370,7 @@ class CrossingPlanner:
             intervals = intervals + self._red(route.movement.id, t, reach)
         first = None
         waits = [x for x in (stop_limit, *follow_limit) if math.isfinite(x)]
-        leaders = _Leaders(self, route, s, reservations, t)
+        leaders = _Leaders(self, route, s, reservations, t, (s, state.v))
         crossers = _Crossers(self, route, reservations, t)
         forbidden = ForbiddenSet(intervals)  # merged once: every candidate is a bisection
         for tried in range(resume_tried, MAX_RETRIES):
