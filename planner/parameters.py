@@ -183,6 +183,15 @@ class PlannerParams:
         its entry is safe (docs/cosim.md, "Departures"), so the scenarios set it false:
         with it on, a vehicle behind a queue near the boundary finds no plan and drives
         up beside the queue on its best effort.
+    packed_gap : bool
+        False (main's rule): the approach keeps ``vehicle_length + standstill_gap`` to an
+        automated leader from the first sample on, and a follower already closer (a queue
+        the safety filter packed to 5.1 m) gets the search's best effort, which ignores
+        the leader. True: behind such a leader the plan keeps the gap there is now, less
+        the braking to the leader's speed (``CrossingPlanner._leader_minimum``). Off by
+        default: on the heavy grid it removed the following episode and cut the filter's
+        infeasible substeps 12280 -> 4124, but that run failed on a spillback pair
+        instead (docs/measured.md, "The heavy grid, 240 s").
     follower_areas : bool
         True (main's rule): a vehicle is kept out of every conflict area a vehicle ahead
         of it on the same movement (same incoming and outgoing lane) occupies, plus
@@ -230,6 +239,7 @@ class PlannerParams:
     search_checks: int = 0
     insertion_room: bool = False
     follower_areas: bool = True
+    packed_gap: bool = False
     lateral_clearance: float = 0.5
     barrier: FilterBarrier = field(default_factory=FilterBarrier)
 
@@ -268,6 +278,7 @@ class PlannerParams:
                 "policy",
                 "insertion_room",
                 "follower_areas",
+                "packed_gap",
                 "barrier",
                 "platoon_size",
                 "phase_size",

@@ -15,9 +15,10 @@ junction first, then id): each gets the earliest junction-entry time ``t_a`` tha
   (``MovementRoute.parallel``) to an automated leader on a lane of its approach closer
   than the relation rule's corridor (none at ordinary lane widths: vehicles on the
   lanes of one approach are beside each other and overtake), at every sampled instant;
-  behind a leader already closer than that (a queue the safety filter packed to its
-  5.1 m), the gap there is now, less the braking to the leader's speed
-  (:meth:`CrossingPlanner._leader_minimum`): the plan does not close in further.
+  with ``packed_gap`` (off by default), behind a leader already closer than that (a
+  queue the safety filter packed to its 5.1 m), the gap there is now, less the braking to
+  the leader's speed (:meth:`CrossingPlanner._leader_minimum`): the plan does not close
+  in further.
 
 Then the approach is planned energy-optimally (:func:`planner.speed_profile.plan_profile`),
 the junction is crossed at constant speed and the exit lane regained with a
@@ -1163,7 +1164,8 @@ class CrossingPlanner:
         self, route: MovementRoute, other: Slot, s: float, v: float, t: float
     ) -> float | None:
         """Gap [m] a plan from ``(s, v)`` at ``t`` keeps behind ``other``, None if it is not
-        a leader: :meth:`_leader_gap`, or less when the leader's plan is already closer.
+        a leader: :meth:`_leader_gap`, or with ``params.packed_gap`` less when the leader's
+        plan is already closer.
 
         Then the gap there is now less the braking to the leader's speed at ``|a_min|``
         (what the spacing check asks at the first sample), floored at 0. Without it no
@@ -1173,8 +1175,8 @@ class CrossingPlanner:
         the filter braked both at its limits and they came to 4.95 m.
         """
         minimum = self._leader_gap(route, other)
-        if minimum is None:
-            return None
+        if minimum is None or not self.params.packed_gap:
+            return minimum
         assert other.profile is not None
         theirs, their_speed, _ = other.profile.evaluate(t)
         closing = max(v - float(their_speed), 0.0)

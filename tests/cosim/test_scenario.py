@@ -177,6 +177,7 @@ def test_resolved_covers_every_key_of_the_file() -> None:
         "planner.phase_size",
         "planner.phase_window",
         "planner.phase_margin",
+        "planner.packed_gap",
         "cbf.lateral_kappa",
         *(f"safety.{k}" for k in SAFETY_DEFAULTS),
     }

@@ -1,14 +1,15 @@
 """A follower already inside the standstill gap of its leader is planned not to close in.
 
-The heavy grid (docs/measured.md, "The heavy grid with the queue gap"): in a queue the
+The heavy grid (docs/measured.md, "The heavy grid, 240 s"): in a queue the
 safety filter packs to its 5.1 m (d_min + margin), the planner's spacing check asked
 ``vehicle_length + standstill_gap`` = 7.3 m from the first sample on, so no candidate of a
 follower re-planned 5.1 m behind its leader passed, and the search gave its best effort,
 which ignores the leader: its plan closed to 1.7 m of the leader's, the filter braked both
 at its limits (infeasible rows on both) and they stopped 4.95 m apart (a following
-episode, N02J20__J012S1.1 and W22J20__J102W1.0 at 183.7 s). Since then a leader's plan
-already closer than the gap asks what there is now, less the braking to its speed, so
-the follower's plan keeps it.
+episode, N02J20__J012S1.1 and W22J20__J102W1.0 at 183.7 s). With ``planner.packed_gap``
+(off by default: docs/measured.md) a leader's plan already closer than the gap asks what
+there is now, less the braking to its speed, so the follower's plan keeps it; off, the
+follower's plan is main's.
 
 Set-up: the shipped four_way junction, the default planner settings; three vehicles from
 the north cross first, so the leader on the west approach 20 m before the entry at 4 m/s
@@ -41,8 +42,8 @@ def geometry():
     return read_junction(NET, "C", vehicle_width=1.8, lateral_margin=3.7)
 
 
-def _plans(geometry, gap: float, follower_speed: float):
-    planner = CrossingPlanner(geometry, PlannerParams())
+def _plans(geometry, gap: float, follower_speed: float, packed_gap: bool = True):
+    planner = CrossingPlanner(geometry, PlannerParams(packed_gap=packed_gap))
     entry = planner.route(WEST).entry
     states = [VehicleState(f"X{i}", NORTH, entry - 8.0 - 8.0 * i, 8.0) for i in range(3)]
     lead = entry - LEADER_BEFORE_ENTRY_M
@@ -65,6 +66,13 @@ def test_a_follower_packed_inside_the_gap_keeps_the_gap_it_has(geometry):
     plans = _plans(geometry, GAP_M, SPEED)
     assert plans["L"].delay > 0.0  # the leader slows for the crossing stream
     assert _least_gap(plans) >= GAP_M - GAP_TOL_M
+
+
+def test_off_by_default_the_packed_follower_gets_mains_best_effort(geometry):
+    """The default keeps main's plans: the follower's best effort closes below 5 m."""
+    assert not PlannerParams().packed_gap
+    plans = _plans(geometry, GAP_M, SPEED, packed_gap=False)
+    assert _least_gap(plans) < 5.0
 
 
 def test_a_follower_outside_the_gap_keeps_the_standstill_gap(geometry):
