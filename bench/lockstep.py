@@ -76,8 +76,10 @@ from __future__ import annotations
 
 import argparse
 import bisect
+import contextlib
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -103,19 +105,30 @@ FLEETS = (0, 1, 2, 4)
 PING_KEY, PONG_KEY = "lockstep/ping", "lockstep/pong"
 PINGS = 2000  # round trips measured per pong count (after WARM_PINGS)
 WARM_PINGS = 200
+FLOOR_PINGS = 1000  # round trips of each payload size of the floor by size
+FLOOR_VEHICLES = (10, 20, 40)  # the floor by size: worlds of these vehicle counts
+TINY = 8  # bytes out and back of the tiny payload of the floor by size
+# Zenoh's low-latency unicast transport (QoS off, as it requires): bench/zenoh_lowlatency.json5
+LOWLATENCY = {"transport/unicast/lowlatency": "true", "transport/unicast/qos/enabled": "false"}
 TRACE_FROM = 300  # steps before this are start-up (the first joins load the fleets' kernels)
 
 
-def step_payload_sizes(run_dir: Path, fleets: int) -> tuple[int, int]:
+def step_payload_sizes(run_dir: Path, fleets: int, vehicles: int | None = None) -> tuple[int, int]:
     """Bytes of the World and of one fleet's FleetDone at the embedded run's median step
-    (by vehicle count), encoded from its record as the sim and a fleet would."""
+    (by vehicle count), encoded from its record as the sim and a fleet would; with
+    ``vehicles``, of a World of that many vehicles (the median step's rows repeated, ids
+    made unique) and the FleetDone of one fleet's share of its controlled ones."""
     v = read_table(run_dir, "vehicles").to_pydict()
     steps = np.asarray(v["step"])
     counts = np.bincount(steps)
     k = int(np.flatnonzero(counts == int(np.median(counts[counts > 0])))[0])
-    rows = np.flatnonzero(steps == k)
+    rows = np.flatnonzero(steps == k).tolist()
+    m = len(rows)
+    if vehicles is not None:
+        rows = [rows[j % m] for j in range(vehicles)]
     col = {name: [v[name][i] for i in rows] for name in v}
     n = len(rows)
+    col["id"] = [vid if j < m else f"{vid}.{j // m}" for j, vid in enumerate(col["id"])]
     X = [float(col[c][i]) for i in range(n) for c in ("x", "y", "psi", "vx", "vy", "omega")]
     U = [float(col[c][i]) for i in range(n) for c in ("a", "delta")]
     ctrl = [i for i in range(n) if col["controlled"][i]]
@@ -141,15 +154,20 @@ def step_payload_sizes(run_dir: Path, fleets: int) -> tuple[int, int]:
     return len(msg.encode(world)), len(msg.encode(done))
 
 
-def pong(endpoint: str, index: int, reply_bytes: int, busy_us: float, marks_file: str) -> int:
+def pong(
+    endpoint: str, index: int, reply_bytes: int, busy_us: float, marks_file: str, extra: str = "{}"
+) -> int:
     """A pong process: answer every ping. Idle (``busy_us`` 0, the floor): at once, from
     the subscriber callback. Busy: as a fleet does, its main thread blocked in a Zenoh FIFO
     channel takes the ping, computes for ``busy_us`` (a Python spin, holding the GIL as
     the fleet's kernels do) and puts the answer. Writes per ping ``CLOCK_MONOTONIC`` ns:
-    had the ping, put called, put returned."""
+    had the ping, put called, put returned. ``extra``: Zenoh settings (a JSON object),
+    as :func:`zenoh_round_trip` passes them."""
     import zenoh
 
-    session = zenoh.open(BusConfig(connect=(endpoint,), listen=()).to_zenoh())
+    session = zenoh.open(
+        BusConfig(connect=(endpoint,), listen=(), extra=json.loads(extra)).to_zenoh()
+    )
     pub = session.declare_publisher(f"{PONG_KEY}/{index}")
     reply = bytes(reply_bytes)
     marks: list[tuple[int, int, int]] = []
@@ -181,15 +199,38 @@ def pong(endpoint: str, index: int, reply_bytes: int, busy_us: float, marks_file
     return 0
 
 
-def zenoh_round_trip(pongs: int, ping_bytes: int, reply_bytes: int, busy_us: float = 0.0) -> dict:
+def _cpu_s(procs: list[subprocess.Popen]) -> float:
+    """CPU seconds so far of this process and of ``procs`` (every thread of each)."""
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    total = r.ru_utime + r.ru_stime
+    for p in procs:  # /proc/PID/task/*/schedstat: ns on a CPU, per thread
+        for f in Path(f"/proc/{p.pid}/task").glob("*/schedstat"):
+            with contextlib.suppress(OSError, IndexError, ValueError):  # a thread gone
+                total += int(f.read_text().split()[0]) * 1e-9
+    return total
+
+
+def zenoh_round_trip(
+    pongs: int,
+    ping_bytes: int,
+    reply_bytes: int,
+    busy_us: float = 0.0,
+    extra: dict[str, str] | None = None,
+    count: int = PINGS,
+) -> dict:
     """A raw Zenoh round trip to ``pongs`` pong processes (idle, or each computing
     ``busy_us`` per ping: :func:`pong`): median and p90 of the round trip [ms], of the
     round trip less the compute of the pong that answered last (the messaging part, as
-    :func:`messaging_ms` counts it in a run), and the stages' medians [us] (:data:`STAGES`)."""
+    :func:`messaging_ms` counts it in a run), the stages' medians [us] (:data:`STAGES`), and
+    the CPU us per round trip of the pinging process and the pongs together (every thread,
+    Zenoh's too; the pongs' compute taken off).
+    ``extra``: Zenoh settings of every session (e.g. :data:`LOWLATENCY`); ``count`` round
+    trips after :data:`WARM_PINGS`."""
     import zenoh
 
+    extra = extra or {}
     endpoint = f"tcp/127.0.0.1:{free_port()}"
-    session = zenoh.open(BusConfig(listen=(endpoint,)).to_zenoh())
+    session = zenoh.open(BusConfig(listen=(endpoint,), extra=extra).to_zenoh())
     now = time.monotonic_ns
     got: dict[int, int] = {}  # pong index -> when its reply callback ran
     lock = threading.Lock()
@@ -216,6 +257,7 @@ def zenoh_round_trip(pongs: int, ping_bytes: int, reply_bytes: int, busy_us: flo
                 str(reply_bytes),
                 str(busy_us),
                 str(tmp / f"{i}.txt"),
+                json.dumps(extra),
             ],
             stdin=subprocess.PIPE,
             cwd=ROOT,
@@ -236,7 +278,10 @@ def zenoh_round_trip(pongs: int, ping_bytes: int, reply_bytes: int, busy_us: flo
             if time.monotonic() > end:
                 raise SystemExit(f"the {pongs} pong process(es) did not answer within 60 s")
         time.sleep(0.2)  # the late answers of the pings above
-        for i in range(WARM_PINGS + PINGS):
+        cpu0 = 0.0
+        for i in range(WARM_PINGS + count):
+            if i == WARM_PINGS:
+                cpu0 = _cpu_s(procs)
             with lock:
                 got.clear()
             all_in.clear()
@@ -249,6 +294,7 @@ def zenoh_round_trip(pongs: int, ping_bytes: int, reply_bytes: int, busy_us: flo
             if i >= WARM_PINGS:
                 with lock:
                     pings.append((t0, t1, t2, dict(got)))
+        cpu_us = (_cpu_s(procs) - cpu0) / count * 1e6
     finally:
         pub.put(b"")  # the busy pongs' end
         for p in procs:
@@ -289,6 +335,7 @@ def zenoh_round_trip(pongs: int, ping_bytes: int, reply_bytes: int, busy_us: flo
         "messaging_ms": statistics.median(ms),
         "messaging_p90_ms": ms[int(0.9 * (len(ms) - 1))],
         "busy_us": busy_us,
+        "cpu_us": cpu_us - pongs * busy_us,
         "stages_us": {k: statistics.median(v) for k, v in cols.items() if v},
     }
 
@@ -357,6 +404,22 @@ def messaging_ms(trace_dir: Path) -> float:
     return statistics.median(out)
 
 
+def cpu_ms_per_step(trace_dir: Path) -> float:
+    """CPU ms per SUMO step of all processes of a traced run together (every thread's,
+    Zenoh's too; steps from :data:`TRACE_FROM`): each process's CPU time at its first and
+    last traced step (``cpu`` marks), over the steps between, summed over processes."""
+    total = 0.0
+    for p in load(trace_dir):
+        cpu: dict[int, int] = {}
+        for _, kind, step, key in p:
+            if kind == "cpu" and step >= TRACE_FROM:
+                cpu.setdefault(step, int(key))
+        if len(cpu) >= 2:
+            lo, hi = min(cpu), max(cpu)
+            total += (cpu[hi] - cpu[lo]) / (hi - lo)
+    return total * 1e-6
+
+
 def one_run(
     tree: Path,
     fleets: int,
@@ -407,13 +470,15 @@ def one_run(
         "wall_ms": wall_ms,
         "wait_ms": steps["wait_ms"].to_numpy(),
         "rtf": seconds / (wall_ms.sum() / 1e3),
+        "cpu_ms": cpu_ms_per_step(Path(env["COSIM_TRACE"])),
         "messaging_ms": messaging_ms(Path(env["COSIM_TRACE"])) if fleets else None,
         "stages_us": run_stages(Path(env["COSIM_TRACE"])) if fleets else None,
     }
 
 
-def summary(fleets, overhead, rtf, wait, own) -> dict:
+def summary(fleets, overhead, rtf, wait, own, cpu) -> dict:
     return {
+        "cpu_ms_per_step": {str(n): statistics.median(cpu[n]) for n in fleets},
         "overhead_ms_per_step": {str(n): statistics.median(overhead[n]) for n in fleets},
         "rtf": {str(n): statistics.median(rtf[n]) for n in fleets},
         "rtf_ratio_to_embedded": {
@@ -424,6 +489,7 @@ def summary(fleets, overhead, rtf, wait, own) -> dict:
         "rounds": {
             "overhead_ms_per_step": {str(n): overhead[n] for n in fleets},
             "rtf": {str(n): rtf[n] for n in fleets},
+            "cpu_ms_per_step": {str(n): cpu[n] for n in fleets},
         },
     }
 
@@ -461,14 +527,14 @@ def main() -> int:
     p.add_argument("--json", action="store_true")
     p.add_argument(
         "--pong",
-        nargs=5,
-        metavar=("ENDPOINT", "INDEX", "BYTES", "BUSY_US", "MARKS"),
+        nargs=6,
+        metavar=("ENDPOINT", "INDEX", "BYTES", "BUSY_US", "MARKS", "EXTRA"),
         help=argparse.SUPPRESS,
     )
     args = p.parse_args()
     if args.pong:
         a = args.pong
-        return pong(a[0], int(a[1]), int(a[2]), float(a[3]), a[4])
+        return pong(a[0], int(a[1]), int(a[2]), float(a[3]), a[4], a[5])
     load0 = os.getloadavg()
     fleets = tuple(sorted({0, *(int(n) for n in args.fleets.split(","))}))
     trees = args.tree or [str(ROOT)]
@@ -498,7 +564,7 @@ def main() -> int:
     data = {
         t: {
             k: {n: [] for n in fleets}
-            for k in ("overhead", "rtf", "wait", "own", "messaging", "stages")
+            for k in ("overhead", "rtf", "wait", "own", "messaging", "stages", "cpu")
         }
         for t in trees
     }
@@ -516,6 +582,7 @@ def main() -> int:
                     faults.append(f"{tree} round {r + 1}, {n} fleets: {res['faults']}")
                 wall_ms = res["wall_ms"]
                 d["rtf"][n].append(res["rtf"])
+                d["cpu"][n].append(res["cpu_ms"])
                 d["wait"][n].append(float(np.median(res["wait_ms"])))
                 d["own"][n].append(float(np.median(wall_ms - res["wait_ms"])))
                 if res["messaging_ms"] is not None:
@@ -549,7 +616,12 @@ def main() -> int:
                 t["wait"].append(float(np.median(sec["wait_ms"])))
     results = {
         str(t): summary(
-            fleets, data[t]["overhead"], data[t]["rtf"], data[t]["wait"], data[t]["own"]
+            fleets,
+            data[t]["overhead"],
+            data[t]["rtf"],
+            data[t]["wait"],
+            data[t]["own"],
+            data[t]["cpu"],
         )
         for t in trees
     }
@@ -563,14 +635,14 @@ def main() -> int:
             print(f"tree {tree}")
         print(
             "  fleets | overhead ms / SUMO step | RTF (stepping loop) | RTF / embedded "
-            "| wait ms | own ms"
+            "| wait ms | own ms | CPU ms / step, all processes"
         )
         for n in fleets:
             k = str(n)
             print(
                 f"  {n:6d} | {res['overhead_ms_per_step'][k]:23.3f} | {res['rtf'][k]:19.1f} | "
                 f"{res['rtf_ratio_to_embedded'][k]:14.2f} | {res['median_wait_ms'][k]:7.2f} | "
-                f"{res['median_own_ms'][k]:6.2f}"
+                f"{res['median_own_ms'][k]:6.2f} | {res['cpu_ms_per_step'][k]:.2f}"
             )
             t = tls.get((tree, n))
             if t is None:
@@ -600,11 +672,21 @@ def main() -> int:
         world_b, done_b = step_payload_sizes(first_embedded, n)
         # the busy pongs compute as long as the first tree's fleets did (median of rounds)
         busy = statistics.median(r["receiver: compute"] for r in data[trees[0]]["stages"][n])
+        by_size: dict[str, dict] = {}
+        for label, vehicles in (("tiny", 0), *((f"{v} vehicles", v) for v in FLOOR_VEHICLES)):
+            out_b, back_b = (
+                step_payload_sizes(first_embedded, n, vehicles) if vehicles else (TINY, TINY)
+            )
+            rt = zenoh_round_trip(n, out_b, back_b, count=FLOOR_PINGS)
+            by_size[label] = {"world_bytes": out_b, "done_bytes": back_b,
+                              "median_ms": rt["median_ms"], "p90_ms": rt["p90_ms"]}  # fmt: skip
         raw[str(n)] = {
             **zenoh_round_trip(n, world_b, done_b),
             "world_bytes": world_b,
             "done_bytes": done_b,
             "busy": zenoh_round_trip(n, world_b, done_b, busy),
+            "lowlatency": zenoh_round_trip(n, world_b, done_b, extra=LOWLATENCY),
+            "by_size": by_size,
         }
     load1 = os.getloadavg()
     print(
@@ -625,6 +707,21 @@ def main() -> int:
                 f"  {n:6d} | {statistics.median(m):.3f} ({', '.join(f'{x:.3f}' for x in m)}) "
                 f"| {rt['median_ms']:.3f} ({rt['p90_ms']:.3f}) | {rt['world_bytes']} / "
                 f"{rt['done_bytes']} x {n} | {statistics.median(m) / rt['median_ms']:.2f}"
+            )
+    print(
+        "  the raw round trip by payload size (idle pongs; the target's floor is the median step's)"
+    )
+    for n in fleets:
+        if n == 0:
+            continue
+        rt = raw[str(n)]
+        rows = [("median step (the floor)", rt), *rt["by_size"].items()]
+        rows.append(("median step, low-latency transport", {**rt["lowlatency"], "world_bytes":
+                     rt["world_bytes"], "done_bytes": rt["done_bytes"]}))  # fmt: skip
+        for label, r in rows:
+            print(
+                f"  {n:6d} | {label:36s} | {r['world_bytes']:6d} / {r['done_bytes']:6d} x {n} B "
+                f"| {r['median_ms']:.3f} ms (p90 {r['p90_ms']:.3f})"
             )
     print(
         "  (busy pongs: each computes as long as a fleet's median step before it answers, "

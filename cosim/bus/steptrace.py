@@ -16,6 +16,9 @@ callback received a sample, or, for a channel inbox (the distributed fleets' ``w
 the sim's ``fleet/*/done``), the node's own thread took it from Zenoh's channel; its
 key's last two chunks). So with a channel inbox the hop to ``cb`` includes the wake-up
 of the node's thread, and ``cb`` to the next step mark is the decode and the checks.
+``cpu`` follows each ``s_start`` and ``f_start``: its key is the process's CPU time
+(every thread's, Zenoh's too) in ns, so a step's CPU cost over all processes of a run
+can be read beside its wall time on a loaded machine (``bench/lockstep.py``).
 
 Without the variable :func:`mark` is a function that does nothing.
 """
@@ -30,8 +33,13 @@ _DIR = os.environ.get("COSIM_TRACE")
 _EVENTS: list[tuple[int, str, int, str]] = []
 
 
+_CPU_AFTER = frozenset(("s_start", "f_start"))
+
+
 def _mark(kind: str, step: int = -1, key: str = "") -> None:
     _EVENTS.append((time.monotonic_ns(), kind, step, key))
+    if kind in _CPU_AFTER:
+        _EVENTS.append((time.monotonic_ns(), "cpu", step, str(time.process_time_ns())))
 
 
 def _noop(kind: str, step: int = -1, key: str = "") -> None:

@@ -55,3 +55,33 @@ def test_a_done_is_matched_to_the_fleet_that_put_it_by_name() -> None:
     sim = [e for e in sim if e[1] != "cb"] + [(390 * US, "cb", -1, "fleet-2/done")]
     cols = step_trace.breakdown([sim, fleet], 1, 2)
     assert "fleet 1: done put called to the sim's take" not in cols  # fleet-2's done is not its
+
+
+def test_the_cpu_marks_leave_the_stages_as_they_were_and_sum_over_processes(tmp_path) -> None:
+    """Each ``s_start`` / ``f_start`` is followed by a ``cpu`` mark (the process's CPU ns in
+    its key, cosim/bus/steptrace.py): the breakdown ignores it, and bench/lockstep.py's CPU
+    per step adds each process's CPU over its steps."""
+    import lockstep
+
+    s1, f1 = _events(1, 0, fleet_waits_at=50)
+    s2, f2 = _events(2, 1000 * US, fleet_waits_at=150)
+    plain = step_trace.breakdown([s1 + s2, f1 + f2], 1, 3)
+
+    def with_cpu(events: list, start: str, cpu_ms: float) -> list:
+        out = []
+        for ev in events:
+            out.append(ev)
+            if ev[1] == start:
+                out.append((ev[0] + 1, "cpu", ev[2], str(int(ev[2] * cpu_ms * 1e6))))
+        return out
+
+    sim, fleet = with_cpu(s1 + s2, "s_start", 1.5), with_cpu(f1 + f2, "f_start", 0.25)
+    assert step_trace.breakdown([sim, fleet], 1, 3) == plain
+    for name, events in (("1.txt", sim), ("2.txt", fleet)):
+        shifted = [(ns, kind, step + lockstep.TRACE_FROM, key) for ns, kind, step, key in events]
+        shifted = [
+            (ns, kind, step, str(int(key) + 10**9) if kind == "cpu" else key)
+            for ns, kind, step, key in shifted
+        ]  # a process's CPU time at its first step is not 0: only differences count
+        (tmp_path / name).write_text("".join(f"{a} {b} {c} {d}\n" for a, b, c, d in shifted))
+    assert lockstep.cpu_ms_per_step(tmp_path) == pytest.approx(1.75, abs=1e-9)
