@@ -404,20 +404,22 @@ def messaging_ms(trace_dir: Path) -> float:
     return statistics.median(out)
 
 
-def cpu_ms_per_step(trace_dir: Path) -> float:
-    """CPU ms per SUMO step of all processes of a traced run together (every thread's,
-    Zenoh's too; steps from :data:`TRACE_FROM`): each process's CPU time at its first and
-    last traced step (``cpu`` marks), over the steps between, summed over processes."""
-    total = 0.0
+def cpu_per_step(trace_dir: Path) -> tuple[float, float, float]:
+    """CPU ms, voluntary and involuntary context switches per SUMO step of all processes of
+    a traced run together (every thread's, Zenoh's too; steps from :data:`TRACE_FROM`):
+    each process's counts at its first and last traced step (``cpu`` marks), over the
+    steps between, summed over processes. A voluntary switch is a thread blocking (each
+    wake-up of a waiting thread is one), an involuntary one a thread losing its core."""
+    total = np.zeros(3)
     for p in load(trace_dir):
-        cpu: dict[int, int] = {}
+        at: dict[int, np.ndarray] = {}
         for _, kind, step, key in p:
-            if kind == "cpu" and step >= TRACE_FROM:
-                cpu.setdefault(step, int(key))
-        if len(cpu) >= 2:
-            lo, hi = min(cpu), max(cpu)
-            total += (cpu[hi] - cpu[lo]) / (hi - lo)
-    return total * 1e-6
+            if kind == "cpu" and step >= TRACE_FROM and step not in at:
+                at[step] = np.array([float(x) for x in key.split()])
+        if len(at) >= 2:
+            lo, hi = min(at), max(at)
+            total += (at[hi] - at[lo]) / (hi - lo)
+    return total[0] * 1e-6, total[1], total[2]
 
 
 def one_run(
@@ -470,15 +472,18 @@ def one_run(
         "wall_ms": wall_ms,
         "wait_ms": steps["wait_ms"].to_numpy(),
         "rtf": seconds / (wall_ms.sum() / 1e3),
-        "cpu_ms": cpu_ms_per_step(Path(env["COSIM_TRACE"])),
+        "cpu": cpu_per_step(Path(env["COSIM_TRACE"])),
         "messaging_ms": messaging_ms(Path(env["COSIM_TRACE"])) if fleets else None,
         "stages_us": run_stages(Path(env["COSIM_TRACE"])) if fleets else None,
     }
 
 
-def summary(fleets, overhead, rtf, wait, own, cpu) -> dict:
+def summary(fleets, overhead, rtf, wait, own, cpu, switches) -> dict:
     return {
         "cpu_ms_per_step": {str(n): statistics.median(cpu[n]) for n in fleets},
+        "switches_per_step": {
+            str(n): [statistics.median(s[i] for s in switches[n]) for i in (0, 1)] for n in fleets
+        },
         "overhead_ms_per_step": {str(n): statistics.median(overhead[n]) for n in fleets},
         "rtf": {str(n): statistics.median(rtf[n]) for n in fleets},
         "rtf_ratio_to_embedded": {
@@ -564,7 +569,7 @@ def main() -> int:
     data = {
         t: {
             k: {n: [] for n in fleets}
-            for k in ("overhead", "rtf", "wait", "own", "messaging", "stages", "cpu")
+            for k in ("overhead", "rtf", "wait", "own", "messaging", "stages", "cpu", "switches")
         }
         for t in trees
     }
@@ -582,7 +587,8 @@ def main() -> int:
                     faults.append(f"{tree} round {r + 1}, {n} fleets: {res['faults']}")
                 wall_ms = res["wall_ms"]
                 d["rtf"][n].append(res["rtf"])
-                d["cpu"][n].append(res["cpu_ms"])
+                d["cpu"][n].append(res["cpu"][0])
+                d["switches"][n].append(res["cpu"][1:])
                 d["wait"][n].append(float(np.median(res["wait_ms"])))
                 d["own"][n].append(float(np.median(wall_ms - res["wait_ms"])))
                 if res["messaging_ms"] is not None:
@@ -622,6 +628,7 @@ def main() -> int:
             data[t]["wait"],
             data[t]["own"],
             data[t]["cpu"],
+            data[t]["switches"],
         )
         for t in trees
     }
@@ -635,14 +642,15 @@ def main() -> int:
             print(f"tree {tree}")
         print(
             "  fleets | overhead ms / SUMO step | RTF (stepping loop) | RTF / embedded "
-            "| wait ms | own ms | CPU ms / step, all processes"
+            "| wait ms | own ms | CPU ms | context switches (vol. / invol.) per step, all processes"
         )
         for n in fleets:
             k = str(n)
             print(
                 f"  {n:6d} | {res['overhead_ms_per_step'][k]:23.3f} | {res['rtf'][k]:19.1f} | "
                 f"{res['rtf_ratio_to_embedded'][k]:14.2f} | {res['median_wait_ms'][k]:7.2f} | "
-                f"{res['median_own_ms'][k]:6.2f} | {res['cpu_ms_per_step'][k]:.2f}"
+                f"{res['median_own_ms'][k]:6.2f} | {res['cpu_ms_per_step'][k]:6.2f} | "
+                f"{res['switches_per_step'][k][0]:.1f} / {res['switches_per_step'][k][1]:.1f}"
             )
             t = tls.get((tree, n))
             if t is None:

@@ -17,7 +17,8 @@ the sim's ``fleet/*/done``), the node's own thread took it from Zenoh's channel;
 key's last two chunks). So with a channel inbox the hop to ``cb`` includes the wake-up
 of the node's thread, and ``cb`` to the next step mark is the decode and the checks.
 ``cpu`` follows each ``s_start`` and ``f_start``: its key is the process's CPU time
-(every thread's, Zenoh's too) in ns, so a step's CPU cost over all processes of a run
+(every thread's, Zenoh's too) in ns and its voluntary and involuntary context switches
+so far (``getrusage``), so a step's CPU cost and wake-ups over all processes of a run
 can be read beside its wall time on a loaded machine (``bench/lockstep.py``).
 
 Without the variable :func:`mark` is a function that does nothing.
@@ -27,6 +28,7 @@ from __future__ import annotations
 
 import atexit
 import os
+import resource
 import time
 
 _DIR = os.environ.get("COSIM_TRACE")
@@ -39,7 +41,9 @@ _CPU_AFTER = frozenset(("s_start", "f_start"))
 def _mark(kind: str, step: int = -1, key: str = "") -> None:
     _EVENTS.append((time.monotonic_ns(), kind, step, key))
     if kind in _CPU_AFTER:
-        _EVENTS.append((time.monotonic_ns(), "cpu", step, str(time.process_time_ns())))
+        r = resource.getrusage(resource.RUSAGE_SELF)
+        cpu = round((r.ru_utime + r.ru_stime) * 1e9)
+        _EVENTS.append((time.monotonic_ns(), "cpu", step, f"{cpu} {r.ru_nvcsw} {r.ru_nivcsw}"))
 
 
 def _noop(kind: str, step: int = -1, key: str = "") -> None:

@@ -58,9 +58,9 @@ def test_a_done_is_matched_to_the_fleet_that_put_it_by_name() -> None:
 
 
 def test_the_cpu_marks_leave_the_stages_as_they_were_and_sum_over_processes(tmp_path) -> None:
-    """Each ``s_start`` / ``f_start`` is followed by a ``cpu`` mark (the process's CPU ns in
-    its key, cosim/bus/steptrace.py): the breakdown ignores it, and bench/lockstep.py's CPU
-    per step adds each process's CPU over its steps."""
+    """Each ``s_start`` / ``f_start`` is followed by a ``cpu`` mark (the process's CPU ns
+    and context switches in its key, cosim/bus/steptrace.py): the breakdown ignores it, and
+    bench/lockstep.py's figures per step add each process's counts over its steps."""
     import lockstep
 
     s1, f1 = _events(1, 0, fleet_waits_at=50)
@@ -72,7 +72,8 @@ def test_the_cpu_marks_leave_the_stages_as_they_were_and_sum_over_processes(tmp_
         for ev in events:
             out.append(ev)
             if ev[1] == start:
-                out.append((ev[0] + 1, "cpu", ev[2], str(int(ev[2] * cpu_ms * 1e6))))
+                cpu = int(ev[2] * cpu_ms * 1e6)
+                out.append((ev[0] + 1, "cpu", ev[2], f"{cpu} {3 * ev[2]} {ev[2]}"))
         return out
 
     sim, fleet = with_cpu(s1 + s2, "s_start", 1.5), with_cpu(f1 + f2, "f_start", 0.25)
@@ -80,8 +81,13 @@ def test_the_cpu_marks_leave_the_stages_as_they_were_and_sum_over_processes(tmp_
     for name, events in (("1.txt", sim), ("2.txt", fleet)):
         shifted = [(ns, kind, step + lockstep.TRACE_FROM, key) for ns, kind, step, key in events]
         shifted = [
-            (ns, kind, step, str(int(key) + 10**9) if kind == "cpu" else key)
+            (
+                ns,
+                kind,
+                step,
+                " ".join(str(int(x) + 10**9) for x in key.split()) if kind == "cpu" else key,
+            )
             for ns, kind, step, key in shifted
-        ]  # a process's CPU time at its first step is not 0: only differences count
+        ]  # a process's counts at its first step are not 0: only differences count
         (tmp_path / name).write_text("".join(f"{a} {b} {c} {d}\n" for a, b, c, d in shifted))
-    assert lockstep.cpu_ms_per_step(tmp_path) == pytest.approx(1.75, abs=1e-9)
+    assert lockstep.cpu_per_step(tmp_path) == pytest.approx((1.75, 6.0, 2.0), abs=1e-9)
