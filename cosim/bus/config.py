@@ -24,6 +24,7 @@ if TYPE_CHECKING:
 MODES = ("peer", "client")  # what nodes use; cosim router also opens "router"
 DEFAULT_LISTEN = ("tcp/127.0.0.1:0",)
 SECURE_DEFAULT_LISTEN = ("tls/127.0.0.1:0",)
+LOWLATENCY = "transport/unicast/lowlatency"  # bench/zenoh_lowlatency.json5; not with TLS here
 
 
 @dataclass(frozen=True)
@@ -92,6 +93,18 @@ class BusConfig:
                 conf.insert_json5(key, value)
             except Exception as exc:
                 raise BusError(f"Zenoh setting {key} = {value}: rejected: {exc}") from None
+        if self.security is not None and conf.get_json(LOWLATENCY) == "true":
+            from cosim.bus.security import SecurityError
+
+            # zenoh-python 1.10.2's session.info.links() panics on a low-latency
+            # transport ("no reactor running"), and the sim checks each fleet's
+            # certificate on its link (security.fleet_identity)
+            raise SecurityError(
+                f"--secure with {LOWLATENCY} = true (from {self.config_file or 'the settings'}):"
+                " the fleets' certificates cannot be checked on a low-latency transport"
+                " (zenoh-python 1.10 cannot list its links); expected a configuration"
+                " without it (the low-latency transport is for plain runs, docs/cosim.md)"
+            )
         return conf
 
     @classmethod

@@ -187,6 +187,24 @@ def test_a_node_refuses_plain_tcp_endpoints_and_foreign_files(certs, foreign_cer
         Security(mixed, "sim").check()
 
 
+def test_a_secure_node_refuses_the_low_latency_transport(certs, tmp_path) -> None:
+    """Found by a run (msg20): `cosim run four_way --fleets 2 --secure DIR -c
+    bench/zenoh_lowlatency.json5` died at the first fleet's token with zenoh-python's panic
+    "there is no reactor running" from `session.info.links()`, which the sim calls to check
+    the fleet's certificate; the same run without the file passed. The combination is now
+    a clear error before any session opens, and the plain low-latency config stays valid."""
+    low = tmp_path / "low.json5"
+    low.write_text("{ transport: { unicast: { lowlatency: true, qos: { enabled: false } } } }")
+    config = secured(BusConfig(listen=("tls/127.0.0.1:0",), config_file=low), certs, "sim")
+    with pytest.raises(SecurityError, match=r"lowlatency = true .*low.json5.*expected a config"):
+        config.to_zenoh()
+    extra = {"transport/unicast/lowlatency": "true", "transport/unicast/qos/enabled": "false"}
+    with pytest.raises(SecurityError, match="lowlatency"):
+        secured(BusConfig(listen=("tls/127.0.0.1:0",), extra=extra), certs, "sim").to_zenoh()
+    assert BusConfig(config_file=low).to_zenoh().get_json("transport/unicast/lowlatency") == "true"
+    secured(BusConfig(listen=("tls/127.0.0.1:0",)), certs, "sim").to_zenoh()  # TLS alone: fine
+
+
 # --- who can connect ----------------------------------------------------------------
 
 
