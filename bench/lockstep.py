@@ -41,6 +41,25 @@ Sizes are those of the median step of the embedded run (its World and FleetDone
 encoded from its record). Printed: messaging, the raw round trip with as many pongs as
 fleets, and their ratio.
 
+What the floor sends against a real step: zero bytes of the real messages' sizes, no
+encoding and no attachment on either (Zenoh's default; the real payloads are msgpack
+that Zenoh does not look at); the pinging session listens on loopback TCP as the sim's
+does, the pongs connect without listening (spawned fleets also listen, and so connect to
+each other); publishers with Zenoh's default congestion control (the run's: reliable,
+blocking); an idle pong answers from its callback, a fleet from its main thread woken by
+a FIFO channel. Beside it, the floor by payload size: the same round trip with a tiny
+payload (:data:`TINY` bytes each way) and with the World and a fleet's FleetDone of
+:data:`FLOOR_VEHICLES` vehicles (the median step's rows repeated), so the floor per byte
+is visible; and the floor's payloads over Zenoh's low-latency transport
+(:data:`LOWLATENCY`, what ``--tree DIR::bench/zenoh_lowlatency.json5`` runs).
+
+Every run's CPU time and context switches per step, summed over its processes (every
+thread, Zenoh's too; ``cpu`` marks of :mod:`cosim.bus.steptrace`), are printed beside
+its wall time: at a load of 10-20 on 2 cores the wall-time figures move by several times
+between rounds, the CPU and the voluntary switches (a thread blocking: each wake-up of
+a waiting thread is one) much less. The raw round trips report their CPU per round trip
+the same way.
+
 Beside the target, as evidence of what the floor is when the receivers work as fleets
 do: the same round trip to busy pongs, each taking the ping in its main thread from a
 Zenoh FIFO channel (as a fleet takes its world), computing for as long as the first
