@@ -705,8 +705,11 @@ def main() -> int:
                 step_payload_sizes(first_embedded, n, vehicles) if vehicles else (TINY, TINY)
             )
             rt = zenoh_round_trip(n, out_b, back_b, count=FLOOR_PINGS)
-            by_size[label] = {"world_bytes": out_b, "done_bytes": back_b,
-                              "median_ms": rt["median_ms"], "p90_ms": rt["p90_ms"]}  # fmt: skip
+            by_size[label] = {
+                "world_bytes": out_b,
+                "done_bytes": back_b,
+                **{k: rt[k] for k in ("median_ms", "p90_ms", "cpu_us")},
+            }
         raw[str(n)] = {
             **zenoh_round_trip(n, world_b, done_b),
             "world_bytes": world_b,
@@ -736,7 +739,8 @@ def main() -> int:
                 f"{rt['done_bytes']} x {n} | {statistics.median(m) / rt['median_ms']:.2f}"
             )
     print(
-        "  the raw round trip by payload size (idle pongs; the target's floor is the median step's)"
+        "  the raw round trip by payload size (idle pongs; the target's floor is the median "
+        "step's): bytes out / back, round trip, CPU per round trip of all its processes"
     )
     for n in fleets:
         if n == 0:
@@ -748,7 +752,7 @@ def main() -> int:
         for label, r in rows:
             print(
                 f"  {n:6d} | {label:36s} | {r['world_bytes']:6d} / {r['done_bytes']:6d} x {n} B "
-                f"| {r['median_ms']:.3f} ms (p90 {r['p90_ms']:.3f})"
+                f"| {r['median_ms']:.3f} ms (p90 {r['p90_ms']:.3f}) | CPU {r['cpu_us']:.0f} us"
             )
     print(
         "  (busy pongs: each computes as long as a fleet's median step before it answers, "
