@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import socket
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,6 +22,7 @@ if TYPE_CHECKING:
 
     from cosim.bus.security import Security
 
+log = logging.getLogger(__name__)
 MODES = ("peer", "client")  # what nodes use; cosim router also opens "router"
 DEFAULT_LISTEN = ("tcp/127.0.0.1:0",)
 SECURE_DEFAULT_LISTEN = ("tls/127.0.0.1:0",)
@@ -93,7 +95,15 @@ class BusConfig:
                 conf.insert_json5(key, value)
             except Exception as exc:
                 raise BusError(f"Zenoh setting {key} = {value}: rejected: {exc}") from None
-        if self.security is not None and conf.get_json(LOWLATENCY) == "true":
+        low = conf.get_json(LOWLATENCY) == "true"
+        if low and self.security is None:
+            log.warning(
+                "%s = true: Zenoh's low-latency transport (zenoh 1.10.2) lost reliable samples"
+                " of bursts of 30-70 kB messages on loopback where the default one lost none"
+                " (bench/zenoh_burst_loss.py); a lost world or answer is a missed deadline",
+                LOWLATENCY,
+            )
+        if low and self.security is not None:
             from cosim.bus.security import SecurityError
 
             # zenoh-python 1.10.2's session.info.links() panics on a low-latency

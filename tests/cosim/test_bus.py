@@ -93,6 +93,22 @@ def test_bad_configuration_is_a_clear_error(tmp_path) -> None:
         BusConfig(config_file=bad).to_zenoh()
 
 
+def test_the_low_latency_transport_opens_with_a_warning_of_its_lost_samples(tmp_path, caplog):
+    """bench/zenoh_burst_loss.py (msg20): with transport/unicast/lowlatency, zenoh 1.10.2
+    delivered 1-326 of 400 reliable samples of a burst of 30-70 kB puts on loopback, the
+    default transport all 400 in each round. The setting stays a user's choice (``-c
+    FILE``), named in a warning when a session is configured with it."""
+    low = tmp_path / "low.json5"
+    low.write_text("{ transport: { unicast: { lowlatency: true, qos: { enabled: false } } } }")
+    with caplog.at_level("WARNING", logger="cosim.bus.config"):
+        BusConfig().to_zenoh()
+        assert not caplog.records
+        BusConfig(config_file=low).to_zenoh()
+    assert len(caplog.records) == 1
+    assert "lost reliable samples" in caplog.records[0].getMessage()
+    assert "zenoh_burst_loss.py" in caplog.records[0].getMessage()
+
+
 def test_interest_follows_subscribers_of_a_wildcard_key() -> None:
     port = free_port()
     keys = Keys("bus-interest")
