@@ -455,6 +455,22 @@ class _Keys:
         self.key: dict[tuple[str, str], int] = {}
         self.names: list[tuple[str, str]] = []
         self.bounds = np.full((0, 0), np.nan)
+        # the last step's lanes and movements with their lane and key indices
+        self._last: tuple[list[str], list[str], np.ndarray, np.ndarray] | None = None
+
+    def indices(self, lanes: list[str], movements: list[str]) -> tuple[np.ndarray, np.ndarray]:
+        """(M,) lane index (-1: not in the table) and (M,) key index (:meth:`keys_of`) of
+        every row; the last call's arrays again while the rows' lanes and movements are
+        the same (no key is then new: the table and its bounds are as they were). The
+        arrays are only read (the compiled calls take them writable: a read-only array
+        is another numba type, compiled anew)."""
+        last = self._last
+        if last is not None and last[0] == lanes and last[1] == movements:
+            return last[2], last[3]
+        lane_ix = np.array([self.lane.get(k, -1) for k in lanes], dtype=np.int64)
+        key = self.keys_of(lanes, movements)
+        self._last = (list(lanes), list(movements), lane_ix, key)
+        return lane_ix, key
 
     def keys_of(self, lanes: list[str], movements: list[str]) -> np.ndarray:
         """(M,) key index of every row (new keys get the next index; the bounds grow)."""
@@ -511,15 +527,14 @@ def beside_rows(
     if M == 0:
         return np.zeros((0, N_COLUMNS))
     egos_a = np.asarray(egos, dtype=np.int64)
-    slots = np.flatnonzero(egos_a >= 0).astype(np.int64)
+    slots = (egos_a >= 0).nonzero()[0].astype(np.int64)  # np.flatnonzero's, at less cost
     if slots.size == 0:
         return np.zeros((0, N_COLUMNS))
     E = egos_a[slots]
     p = rule.params
     d0 = p.d_min + rule.margin
     table = _keys(rule)
-    lane_ix = np.array([table.lane.get(k, -1) for k in lanes], dtype=np.int64)
-    key = table.keys_of(lanes, movements)
+    lane_ix, key = table.indices(lanes, movements)
     X = np.ascontiguousarray(X, dtype=np.float64)
     sizes = np.ascontiguousarray(sizes, dtype=np.float64)
     vx, vy = X[:, 3] * np.cos(X[:, 2]), X[:, 3] * np.sin(X[:, 2])
@@ -536,7 +551,8 @@ def beside_rows(
 
     P = enumerate_pairs()
     missing = out[:P, 3] == pair_kernel.MISSING
-    if missing.any():  # keys met for the first time: their bounds, then once more
+    # (np.count_nonzero, not ndarray.any: a reduction through numpy's Python layer)
+    if np.count_nonzero(missing):  # keys met for the first time: their bounds, then once more
         e, j = out[:P, 1][missing], out[:P, 2][missing]
         table.fill(rule, key[e], key[j])
         P = enumerate_pairs()
@@ -552,9 +568,9 @@ def beside_rows(
         LATERAL_REACH, TURNING_YAW_RATE, PARALLEL_SIN, rows, exact,
     )  # fmt: skip
     keep = ~exact
-    if exact.any():
+    if np.count_nonzero(exact):
         keep[exact] = _exact_beside(rule, pairs[exact, 1:3], X, lanes, movements, sizes, lane_ix)
-    if not keep.any():
+    if not np.count_nonzero(keep):
         return np.zeros((0, N_COLUMNS))
     return rows[keep]
 
