@@ -374,7 +374,7 @@ class SimNode:
             else:
                 rows.append(i)
         if fleet_rows:  # one assignment per array: the rows' floats as the fleet sent them
-            S = np.stack(states)  # codecs.STATE_COLUMNS: x .. omega, then a, delta
+            S = np.array(states)  # codecs.STATE_COLUMNS (np.array: np.stack costs 4 times more)
             X[fleet_rows] = S[:, 0:6]
             U[fleet_rows] = S[:, 6:8]
             for i in np.asarray(fleet_rows)[S[:, _INFEASIBLE] > 0].tolist():
@@ -694,7 +694,7 @@ class SimNode:
         if not states:
             return
         ids = list(states)
-        X = np.stack([states[v] for v in ids])[:, 0:6]
+        X = np.array([states[v] for v in ids])[:, 0:6]
         offsets = np.array([0.5 * self.vehicles[v].length for v in ids])
         xf, yf, ang = frames.reference_pose_to_sumo(X[:, 0], X[:, 1], X[:, 2], offsets)
         self.bridge.move(ids, np.atleast_1d(xf), np.atleast_1d(yf), np.atleast_1d(ang), X[:, 3])
@@ -730,7 +730,7 @@ class SimNode:
         report = np.empty((n, len(_REPORT_COLUMNS)))
         report[:] = _NO_REPORT
         if states:
-            report[reported] = np.stack(states)[:, _REPORT_STATE]
+            report[reported] = np.array(states)[:, _REPORT_STATE]
         numbers = np.empty((n, len(VEHICLE_NUMBERS)))
         numbers[:, _STEP] = k
         numbers[:, _T] = t
