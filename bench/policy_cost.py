@@ -17,7 +17,9 @@ vehicles whose planned front entered the junction before the end (per hour), the
 wait before insertion [s] and planned delay [s], the mean entry delay of every vehicle
 due (its planned front at the junction entry, or the end if it is not there, minus its due
 time and the free-flow time from the edge start at ``v_max``: a lower bound of the total
-delay, the wait before insertion included); and the ratios of each policy's mean
+delay, the wait before insertion included); how the left turns were served (the share of
+left-turn entries with the opposing left turn entering within ``PAIR_WITHIN``, and the mean
+and median head wait of a left-turner, ``left_turn_service``); and the ratios of each policy's mean
 update cost to the first policy's, per repeat and their median. The last line with
 ``--json`` is one JSON object.
 """
@@ -25,6 +27,7 @@ update cost to the first policy's, per repeat and their median. The last line wi
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import statistics
 import time
@@ -41,9 +44,44 @@ from cosim.scenario.demand import with_demand
 from cosim.scenario.loader import load_scenario
 from cosim.sumo.junction import read_junction
 from planner import CrossingPlanner, VehicleState
+from planner.policy import opposing_left_turns
 
 INSERTION_S = 2.5  # m: raw arc length of the reference point at the edge start
 GUARD_GAP = 2.5  # m: standstill gap of the departure guard
+PAIR_WITHIN = 1.0  # s: two opposing left turns whose entries are this close crossed together
+
+
+def left_turn_service(routes, movement_of, reached, inserted, free) -> dict[str, float]:
+    """How the left turns were served: the share of left-turn entries with an opposing
+    left turn (``planner.policy.opposing_left_turns``) entering within ``PAIR_WITHIN``, and
+    the head wait of every left-turner that entered: its entry minus the later of the
+    previous entry from its incoming lane and its own free-flow entry (insertion + free
+    travel), i.e. the time it stood or crawled at the head of its lane."""
+    partners = opposing_left_turns(routes)
+    entries: dict[str, list[float]] = {}
+    lanes: dict[str, list[tuple[float, str]]] = {}
+    for vid, t in reached.items():
+        entries.setdefault(movement_of[vid], []).append(t)
+        lanes.setdefault(routes[movement_of[vid]].movement.incoming.id, []).append((t, vid))
+    previous: dict[str, float] = {}
+    for queue in lanes.values():
+        queue.sort()
+        for (t0, _), (_, vid) in itertools.pairwise(queue):
+            previous[vid] = t0
+    lefts = [v for v in reached if movement_of[v] in partners]
+    paired = 0
+    waits = []
+    for vid in lefts:
+        t = reached[vid]
+        others = [x for m in partners[movement_of[vid]] for x in entries.get(m, ())]
+        paired += any(abs(x - t) <= PAIR_WITHIN for x in others)
+        waits.append(t - max(previous.get(vid, -np.inf), inserted[vid] + free[vid]))
+    return {
+        "left_entries": len(lefts),
+        "left_paired_share": paired / len(lefts) if lefts else 0.0,
+        "left_head_wait_mean_s": float(np.mean(waits)) if waits else 0.0,
+        "left_head_wait_median_s": float(np.median(waits)) if waits else 0.0,
+    }
 
 
 def insertion_clear(routes, movement_id: str, states, params, brake: float) -> bool:
@@ -78,6 +116,8 @@ def replay(scenario, geometry, policy: str, seconds: float) -> dict[str, float]:
     ]
     brake = -params.a_min
     entered: dict[str, float] = {}
+    inserted: dict[str, float] = {}
+    movement_of = {vid: m for _, vid, m in pending}
     crossed: set[str] = set()
     reached: dict[str, float] = {}  # s: first step with the planned front past the entry
     due_at = {vid: t for t, vid, _ in pending}
@@ -111,6 +151,7 @@ def replay(scenario, geometry, policy: str, seconds: float) -> dict[str, float]:
             if insertion_clear(planner.routes, movement_id, states, params, brake):
                 states.append(VehicleState(vid, movement_id, INSERTION_S, params.v_max))
                 entered[vid] = t - due
+                inserted[vid] = t
             else:
                 waiting.append(item)
         pending = waiting
@@ -132,6 +173,7 @@ def replay(scenario, geometry, policy: str, seconds: float) -> dict[str, float]:
         "not_inserted": len(pending),
         "planned_delay_mean_s": float(np.mean(delays)) if delays else 0.0,
         "entry_delay_mean_s": float(np.mean(late)) if late else 0.0,
+        **left_turn_service(planner.routes, movement_of, reached, inserted, free),
     }
 
 
@@ -189,7 +231,10 @@ def main(argv: list[str] | None = None) -> int:
             f"{medians['into_junction_veh_per_h']:.0f} veh/h, held mean "
             f"{medians['held_mean_s']:.1f} s, not inserted {medians['not_inserted']:.0f}, "
             f"planned delay mean {medians['planned_delay_mean_s']:.1f} s, entry delay mean "
-            f"{medians['entry_delay_mean_s']:.1f} s"
+            f"{medians['entry_delay_mean_s']:.1f} s; left turns {medians['left_entries']:.0f}, "
+            f"paired within {PAIR_WITHIN:.0f} s {medians['left_paired_share']:.2f}, head wait "
+            f"mean / median {medians['left_head_wait_mean_s']:.1f} / "
+            f"{medians['left_head_wait_median_s']:.1f} s"
         )
     if args.json:
         print(json.dumps(result))

@@ -59,6 +59,7 @@ from planner.parameters import POLICIES
 
 STOP_SAMPLE = 0.5  # s: grid on which a plan's first stop is looked for (phase)
 STOP_SPEED = 0.5  # m/s: a planned speed this low is a stop (as the scheduler's stop limit)
+LEFT_TURN = np.pi / 4.0  # rad: a heading change to the left above this is a left turn
 
 if TYPE_CHECKING:
     from planner.parameters import PlannerParams
@@ -372,6 +373,38 @@ class PhasePolicy:
             if stopped.size and positions[stopped[0]] - s <= reach:
                 return True
         return False
+
+
+def turn_angle(route: MovementRoute) -> float:
+    """Signed heading change [rad] of a movement, from the end of its incoming lane to the
+    start of its outgoing lane (positive: to the left)."""
+    lanes = route.movement.lanes
+    a = lanes[0].shape[-1] - lanes[0].shape[-2]
+    b = lanes[-1].shape[1] - lanes[-1].shape[0]
+    return float(np.arctan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]))
+
+
+def opposing_left_turns(routes: dict[str, MovementRoute]) -> dict[str, tuple[str, ...]]:
+    """Per left-turn movement, the left turns it can cross with: left turns (heading change
+    over ``LEFT_TURN`` to the left) from another incoming edge that share no conflict area
+    with it (the opposing left turn of a four-way junction). Movements with none are left
+    out."""
+    left = [m for m, r in routes.items() if turn_angle(r) > LEFT_TURN]
+    partners: dict[str, tuple[str, ...]] = {}
+    for m in left:
+        rm = routes[m]
+        edge = rm.movement.incoming.edge_id
+        found = tuple(
+            sorted(
+                o
+                for o in left
+                if routes[o].movement.incoming.edge_id != edge
+                and not (set(rm.conflicts) & set(routes[o].conflicts))
+            )
+        )
+        if found:
+            partners[m] = found
+    return partners
 
 
 def make_policy(params: PlannerParams) -> Policy:
