@@ -20,6 +20,11 @@ from the four-way routes' approach and exit):
   inserted too late to enter within ``LATE_S`` of their leader even at free flow (their
   insertion + the approach's length / its speed limit after the leader's entry + 2 s): a
   follower that was there in time waited for the schedule, not for the departure guard;
+* ``left``: the left turns (whole run): the share of left-turn entries with a left-turner
+  from the opposite approach entering within ``PAIR_WITHIN`` (the two cross together), and
+  a left-turner's head wait, its entry minus the later of the previous entry from its lane
+  and its insertion + the approach's length / its speed limit (the time it stood or
+  crawled at the head of its lane): mean and median;
 * ``guard``: while the departure guard holds a vehicle for a lane, the held
   vehicle-seconds, the vehicles on that lane (mean) and its last vehicle's distance
   from the lane's start (mean; the lane empty counts its length).
@@ -46,6 +51,36 @@ HOLD_STEP = 0.1  # s: a vehicle inserted later than this after its depart was he
 LATE_S = 2.0  # s: a follower that could not enter this soon after its leader was late
 APPROACH_M = 230.4  # m: the four-way approach edges' length
 V_LIMIT_MPS = 13.89  # m/s: their speed limit
+PAIR_WITHIN = 1.0  # s: opposing left turns entering this close crossed together
+
+
+def left_turn_service(entry: dict[str, float], inserted: dict[str, float]) -> dict:
+    """``left`` of the module docstring, from the junction entries and insertions."""
+    lefts = [v for v in entry if kind(v) == "L"]
+    by_origin: dict[str, list[float]] = collections.defaultdict(list)
+    for vid in lefts:
+        by_origin[vid.split("_")[0]].append(entry[vid])
+    queues: dict[str, list[tuple[float, str]]] = collections.defaultdict(list)
+    for vid, tt in entry.items():
+        queues[lane_of(vid)].append((tt, vid))
+    previous: dict[str, float] = {}
+    for queue in queues.values():
+        queue.sort()
+        for (t0, _), (_, vid) in itertools.pairwise(queue):
+            previous[vid] = t0
+    free = APPROACH_M / V_LIMIT_MPS
+    paired = 0
+    waits = []
+    for vid in lefts:
+        opposite = by_origin.get(OPPOSITE[vid.split("_")[0]], [])
+        paired += any(abs(x - entry[vid]) <= PAIR_WITHIN for x in opposite)
+        waits.append(entry[vid] - max(previous.get(vid, -np.inf), inserted[vid] + free))
+    return {
+        "entries": len(lefts),
+        "paired_share": paired / len(lefts) if lefts else 0.0,
+        "head_wait_mean_s": float(np.mean(waits)) if waits else None,
+        "head_wait_median_s": float(np.median(waits)) if waits else None,
+    }
 
 
 def kind(vehicle: str) -> str:
@@ -153,6 +188,7 @@ def lane_service(run: Path) -> dict:
             for k, v in sorted(gaps.items())
         },
         "late": {k: {"late": v[0], "followers": v[1]} for k, v in sorted(late.items())},
+        "left": left_turn_service(entry, inserted),
         "guard": guard,
     }
 
@@ -183,6 +219,13 @@ def main(argv: list[str] | None = None) -> int:
                 f"enter within {LATE_S:g} s of their leader",
                 file=sys.stderr,
             )
+        left = r["left"]
+        print(
+            f"  left turns: {left['entries']} entries, {left['paired_share']:.2f} with the "
+            f"opposing left turn within {PAIR_WITHIN:g} s; head wait mean / median "
+            f"{left['head_wait_mean_s'] or 0:.1f} / {left['head_wait_median_s'] or 0:.1f} s",
+            file=sys.stderr,
+        )
         for k, v in r["gaps"].items():
             print(
                 f"  same-lane entries {k}: {v['n']:3d}, mean {v['mean_s']:.2f} s, median "
