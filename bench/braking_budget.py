@@ -1,0 +1,365 @@
+"""What the filter's braking budget A sets: the arrival gap of a crossing pair, and the
+closed-loop spacing of the filter's worst cases, per value of A.
+
+    python bench/braking_budget.py [--decels 4,4.5,5,5.5] [--scenario four_way]
+                                   [--left-speed 5.74] [--no-closed-loop] [--json]
+
+**Gap.** A crossing pair whose first vehicle is at the conflict point while the second
+still closes on it at its full speed is outside the braking-aware barrier
+``h1 = rdot + sqrt(2 A (r - d + z0)) - sqrt(2 A z0) >= 0`` until the second is far enough
+back. For each A this finds, by the planner's own check
+(:func:`planner.scheduler.barrier_violations`, samples every 0.01 s, the scenario's
+``[cbf]`` barrier with its cone gate and sideslip model), the smallest gap T [s] between
+the two arrivals at the crossing point such that every T' >= T is accepted:
+
+* ``straight``: two straight perpendicular paths, both at 13.89 m/s, and one at 13.89 m/s
+  against one at ``--left-speed``;
+* ``four_way``: every pair of the scenario's movements whose smoothed paths cross (at more
+  than 20 degrees), each at constant speed: through movements at ``v_max``, turns at
+  ``--left-speed`` (left) and their route's crossing speed (right); the shipped crossing
+  speeds of the turns are printed beside.
+
+The binding sample's h1 is recomputed with the filter's own ``cbf.barriers.pair_barrier``
+(same value to 1e-9 m/s, else the bench fails). The closed form for the first sample at
+the conflict point, ``r* = d - z0 + (v + sqrt(2 A z0))^2 / (2 A)``, is printed beside
+(``r* / v`` is a lower bound of the straight pair's gap: the binding instant is a little
+before the first vehicle reaches the point).
+
+**Closed loop.** The filter's closed-loop cases of ``tests/cbf/cbf_scenarios.py`` (the
+real tracker and plant with its jerk limit, ``limits`` of ``tracker.params``) and harder
+ones at the junction's speed (a crossing at 13.89 m/s with the second car 0-10 m behind,
+also starting at full acceleration; a rear end at 13.89 and 16 m/s onto a stopped car; a
+head-on at 13.89 m/s), each with ``FilterParams(braking_decel=A)``: the minimum centre
+distance reached (against d_min = 5 m) and the infeasible vehicle-steps.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from cbf import FilterParams, FilterStatus
+from cbf.barriers import pair_barrier
+from cosim.cli.run import parse_sets
+from cosim.errors import ScenarioError
+from cosim.scenario.loader import load_scenario
+from cosim.sumo.junction import read_junction
+from planner import CrossingPlanner
+from planner.reservations import crossing_offsets
+from planner.scheduler import BARRIER_LEAD, barrier_violations, body_headings
+
+DT = 0.01  # s: the planner's barrier samples
+GAP_STEP = 0.01  # s: resolution of the gap scan
+GAP_MAX = 15.0  # s: gaps scanned in [-GAP_MAX, GAP_MAX]
+WINDOW = 8.0  # s: samples before the first and after the second arrival
+CROSS_ANGLE = math.radians(20.0)  # paths meeting at less than this are merges, not crossings
+H1_TOL = 1e-9  # m/s: the planner's h1 against the filter's pair_barrier
+V_THROUGH = 13.89  # m/s
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _scenarios():
+    """The filter's closed-loop harness of its tests (``tests/cbf/cbf_scenarios.py``)."""
+    sys.path.insert(0, str(ROOT / "tests" / "cbf"))
+    import cbf_scenarios
+
+    return cbf_scenarios
+
+
+class Straight:
+    """A straight path through ``point`` along unit ``direction`` (the SmoothPath calls
+    that :func:`planner.scheduler.body_headings` and the motion below use)."""
+
+    def __init__(self, point, direction):
+        self.p0 = np.asarray(point, float)
+        self.e = np.asarray(direction, float) / np.hypot(*direction)
+
+    def point(self, s):
+        return self.p0 + np.asarray(s)[..., None] * self.e
+
+    def tangent(self, s):
+        return np.broadcast_to(self.e, (*np.shape(s), 2)).copy()
+
+    def curvature(self, s):
+        return np.zeros(np.shape(s))
+
+
+def motion(path, s_cross, v, t_arrive, times, barrier):
+    """Positions, velocities and body headings of a vehicle at constant speed v that
+    passes arc length ``s_cross`` at ``t_arrive``."""
+    s = s_cross + v * (times - t_arrive)
+    tangent = path.tangent(s)
+    tangent = tangent / np.hypot(tangent[:, :1], tangent[:, 1:])
+    speed = np.full(times.shape, v)
+    return path.point(s), tangent * v, body_headings(path, s, tangent, speed, barrier)
+
+
+def window(a, b, gap, params):
+    """The planner's check window of the pair (``CrossingPlanner._their_samples``): from
+    ``BARRIER_LEAD`` before the first of the two enters a shared conflict area until the
+    first is out of the shared areas (then the pair is beside and the filter has no spacing
+    row for it). Straight paths (no route): the whole scan."""
+    ra, rb = a[3], b[3]
+    if ra is None or rb is None:
+        return -math.inf, math.inf
+    shared = set(ra.conflicts) & set(rb.conflicts)
+    ins, outs = [], []
+    for (_, s_cross, v, route), t_arrive in ((a, 0.0), (b, gap)):
+        offsets, _ = crossing_offsets(route, params, v)
+        t_a = t_arrive + (route.entry - params.reference_to_front - s_cross) / v
+        ins.append(t_a + min(offsets[c][0] for c in shared))
+        outs.append(t_a + max(offsets[c][1] for c in shared))
+    return min(ins) - BARRIER_LEAD, min(outs)
+
+
+def violations(a, b, gap, barrier, params=None):
+    """Sample mask of the pair: ``a`` at its crossing point at t = 0, ``b`` at t = gap
+    (each ``(path, crossing arc length, speed, route or None)``), inside the window."""
+    t0, t1 = min(0.0, gap) - WINDOW, max(0.0, gap) + WINDOW
+    lo, hi = window(a, b, gap, params)
+    t0, t1 = max(t0, lo), min(t1, hi)
+    times = np.arange(max(round((t1 - t0) / DT), 0) + 1) * DT + t0
+    pa = motion(a[0], a[1], a[2], 0.0, times, barrier)
+    pb = motion(b[0], b[1], b[2], gap, times, barrier)
+    return barrier_violations(*pa, *pb, barrier), pa, pb
+
+
+def last_rejected(a, b, sign: float, barrier, params) -> float:
+    """Largest rejected gap [s] of ``b`` after ``a`` (``sign`` 1) or of ``a`` after ``b``
+    (``sign`` -1), scanned down from ``GAP_MAX`` by 0.1 s and refined by ``GAP_STEP``;
+    0 when none is rejected."""
+
+    def rejected(g: float) -> bool:
+        return bool(np.any(violations(a, b, sign * g, barrier, params)[0]))
+
+    if rejected(GAP_MAX):
+        return math.inf
+    coarse = 10 * GAP_STEP
+    g = GAP_MAX
+    while g > 0.0 and not rejected(g):
+        g = round(g - coarse, 6)
+    if g <= 0.0:
+        return 0.0
+    while rejected(round(g + GAP_STEP, 6)):
+        g = round(g + GAP_STEP, 6)
+    return g
+
+
+def min_gap(a, b, barrier, params=None) -> dict[str, float]:
+    """Smallest gap (b after a, and a after b) from which on every gap (on the scan's
+    grid) is accepted, and the filter's h1 at the binding sample of the last rejected
+    gap of b after a."""
+    after = last_rejected(a, b, 1.0, barrier, params)
+    before = last_rejected(a, b, -1.0, barrier, params)
+    check = math.nan
+    mask, pa, pb = violations(a, b, min(after, GAP_MAX), barrier, params)
+    if np.any(mask):
+        k = int(np.flatnonzero(mask)[0])
+        dp, dv = pa[0][k] - pb[0][k], pa[1][k] - pb[1][k]
+        z = np.zeros(2)
+        d, A, z0 = barrier.distance, barrier.braking_decel, barrier.offset
+        r = float(np.hypot(*dp))
+        h1_planner = (
+            float(dp @ dv / r)
+            + math.sqrt(2 * A * max(r - d + z0, barrier.distance_floor))
+            - math.sqrt(2 * A * z0)
+        )
+        h1_filter = pair_barrier(dp, dv, z, z, d, A, 3.0, z0, barrier.distance_floor)[2]
+        check = abs(h1_planner - h1_filter)
+        if not check <= H1_TOL:
+            raise SystemExit(f"h1: planner {h1_planner!r} against filter {h1_filter!r}")
+    return {
+        "b_after_a_s": round(after + GAP_STEP, 6) if after > 0 else 0.0,
+        "a_after_b_s": round(before + GAP_STEP, 6) if before > 0 else 0.0,
+        "h1_check": check,
+    }
+
+
+def crossing_point(ra, rb):
+    """Arc lengths where two movements' smoothed paths cross, or None."""
+    sa = np.arange(ra.entry - 5.0, ra.exit + 5.0, 0.05)
+    sb = np.arange(rb.entry - 5.0, rb.exit + 5.0, 0.05)
+    pa, pb = ra.path.point(sa), rb.path.point(sb)
+    dist = np.hypot(pa[:, None, 0] - pb[None, :, 0], pa[:, None, 1] - pb[None, :, 1])
+    i, j = np.unravel_index(int(np.argmin(dist)), dist.shape)
+    if dist[i, j] > 0.1:
+        return None
+    ta, tb = ra.path.tangent(sa[i]), rb.path.tangent(sb[j])
+    cos = float(ta @ tb / np.hypot(*ta) / np.hypot(*tb))
+    if math.acos(min(1.0, abs(cos))) < CROSS_ANGLE:
+        return None
+    return float(sa[i]), float(sb[j])
+
+
+def kind(route) -> str:
+    psi = route.path.heading(np.array([route.entry, route.exit]))
+    turn = math.remainder(float(psi[1] - psi[0]), 2 * math.pi)
+    return "through" if abs(turn) < 0.5 else ("left" if turn > 0 else "right")
+
+
+def gap_figures(scenario, decel: float, left_speed: float) -> dict[str, object]:
+    barrier = dataclasses.replace(scenario.planner.barrier, braking_decel=decel)
+    d, z0 = barrier.distance, barrier.offset
+    out: dict[str, object] = {"A": decel}
+    for name, v_b in (("straight_through", V_THROUGH), ("straight_left", left_speed)):
+        a = (Straight((0.0, 0.0), (1.0, 0.0)), 0.0, V_THROUGH, None)
+        b = (Straight((0.0, 0.0), (0.0, 1.0)), 0.0, v_b, None)
+        out[name] = min_gap(a, b, barrier)
+    out["r_star_m"] = d - z0 + (V_THROUGH + math.sqrt(2 * decel * z0)) ** 2 / (2 * decel)
+    out["r_star_over_v_s"] = out["r_star_m"] / V_THROUGH
+    p = scenario.planner
+    geometry = read_junction(
+        scenario.files.net,
+        scenario.control_zone.junction,
+        p.vehicle_width,
+        p.lateral_margin,
+        lateral_clearance=scenario.envelope.lateral_clearance,
+    )
+    routes = CrossingPlanner(geometry, p).routes
+    kinds = {m: kind(r) for m, r in routes.items()}
+    speed = {"through": V_THROUGH, "left": left_speed}
+    pairs: dict[str, list[float]] = {}
+    for ma, ra in routes.items():
+        for mb, rb in routes.items():
+            if mb <= ma or ra.movement.incoming.id == rb.movement.incoming.id:
+                continue
+            if ra.movement.outgoing.id == rb.movement.outgoing.id:
+                continue
+            point = crossing_point(ra, rb)
+            if point is None:
+                continue
+            a = (ra.path, point[0], speed.get(kinds[ma], ra.v_cross), ra)
+            b = (rb.path, point[1], speed.get(kinds[mb], rb.v_cross), rb)
+            g = min_gap(a, b, barrier, p)
+            ha, hb = (r.path.tangent(np.array([r.entry]))[0] for r in (ra, rb))
+            cos = float(ha @ hb / np.hypot(*ha) / np.hypot(*hb))
+            relation = "opposing" if cos < -0.5 else "crossing"
+            key = relation + " " + "-".join(sorted((kinds[ma], kinds[mb])))
+            pairs.setdefault(key, []).extend((g["b_after_a_s"], g["a_after_b_s"]))
+    out["four_way"] = {
+        k: {"min_s": min(v), "max_s": max(v), "n": len(v) // 2} for k, v in pairs.items()
+    }
+    out["v_cross"] = sorted(
+        {round(r.v_cross, 2) for m, r in routes.items() if kinds[m] != "through"}
+    )
+    return out
+
+
+def closed_loop_cases() -> list[tuple[object, dict[str, np.ndarray]]]:
+    """The test file's cases and harder ones at the junction's speed."""
+    cs = _scenarios()
+    cases: list[tuple[object, dict[str, np.ndarray]]] = [(make(), {}) for make in cs.CASES]
+    v = V_THROUGH
+    for offset in (0.0, 3.0, 6.0, 10.0):
+        case = cs.Case(
+            f"crossing_13.89_offset{offset:g}",
+            np.array([[-6 * v, 0.0], [0.0, -6 * v - offset]]),
+            np.array([[v, 0.0], [0.0, v]]),
+            np.array([12 * v, 12 * v + offset]),
+            25.0,
+            np.array([True, True]),
+        )
+        cases.append((case, {}))
+        accel = dataclasses.replace(case, name=case.name + "_accel3")
+        cases.append((accel, {"accel0": np.array([3.0, 3.0])}))
+    for speed in (v, 16.0):
+        cases.append(
+            (
+                cs.Case(
+                    f"rear_end_{speed:g}",
+                    np.array([[0.0, 0.0], [80.0, 0.0]]),
+                    np.array([[speed, 0.0], [0.0, 0.0]]),
+                    np.array([150.0, 0.0]),
+                    15.0,
+                    np.array([True, False]),
+                ),
+                {},
+            )
+        )
+    cases.append(
+        (
+            cs.Case(
+                "head_on_13.89",
+                np.array([[-6 * v, 0.0], [6 * v, 0.0]]),
+                np.array([[v, 0.0], [-v, 0.0]]),
+                np.array([12 * v, 12 * v]),
+                20.0,
+                np.array([True, True]),
+            ),
+            {},
+        )
+    )
+    return cases
+
+
+def closed_loop(decel: float) -> dict[str, dict[str, float]]:
+    cs = _scenarios()
+    params = FilterParams(braking_decel=decel)
+    out = {}
+    for case, extra in closed_loop_cases():
+        run = cs.simulate(case, use_filter=True, params=params, **extra)
+        statuses = np.concatenate([r.status for r in run.results])
+        out[case.name] = {
+            "min_distance_m": run.min_distance(),
+            "infeasible_steps": int(np.count_nonzero(statuses == FilterStatus.INFEASIBLE)),
+            "max_slack": float(max(np.max(r.slack) for r in run.results)),
+            "min_accel": float(run.U[:, np.flatnonzero(case.tracked), 0].min()),
+        }
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--decels", default="4,4.5,5,5.5")
+    parser.add_argument("--scenario", default="four_way")
+    parser.add_argument("--left-speed", type=float, default=5.74)
+    parser.add_argument("--no-closed-loop", action="store_true")
+    parser.add_argument(
+        "--set", action="append", default=[], metavar="KEY=VALUE", help="a scenario setting"
+    )
+    parser.add_argument("--json", action="store_true")
+    args = parser.parse_args(argv)
+    try:
+        decels = [float(x) for x in args.decels.split(",")]
+    except ValueError:
+        raise SystemExit(f"--decels {args.decels!r}: expected numbers [m/s^2], e.g. 4,5") from None
+    try:
+        scenario = load_scenario(args.scenario, dict(parse_sets(args.set)))
+    except ScenarioError as exc:
+        raise SystemExit(str(exc)) from None
+    result: dict[str, object] = {"scenario": args.scenario, "left_speed": args.left_speed}
+    rows = []
+    for decel in decels:
+        g = gap_figures(scenario, decel, args.left_speed)
+        if not args.no_closed_loop:
+            g["closed_loop"] = closed_loop(decel)
+        rows.append(g)
+        fw = g["four_way"]
+        print(
+            f"A = {decel:g}: straight through-through "
+            f"{g['straight_through']['b_after_a_s']:.2f} s, "
+            f"through-left({args.left_speed:g}) {g['straight_left']['b_after_a_s']:.2f} / "
+            f"{g['straight_left']['a_after_b_s']:.2f} s, r* {g['r_star_m']:.2f} m "
+            f"({g['r_star_over_v_s']:.2f} s); four_way "
+            + ", ".join(f"{k} {v['min_s']:.2f}-{v['max_s']:.2f} s" for k, v in sorted(fw.items()))
+        )
+        for name, c in g.get("closed_loop", {}).items():
+            print(
+                f"    {name}: min {c['min_distance_m']:.3f} m, infeasible "
+                f"{c['infeasible_steps']}, max slack {c['max_slack']:.3g}, "
+                f"min accel {c['min_accel']:.2f}"
+            )
+    result["rows"] = rows
+    if args.json:
+        print(json.dumps(result))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
