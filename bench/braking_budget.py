@@ -15,9 +15,21 @@ the two arrivals at the crossing point such that every T' >= T is accepted:
 * ``straight``: two straight perpendicular paths, both at 13.89 m/s, and one at 13.89 m/s
   against one at ``--left-speed``;
 * ``four_way``: every pair of the scenario's movements whose smoothed paths cross (at more
-  than 20 degrees), each at constant speed: through movements at ``v_max``, turns at
-  ``--left-speed`` (left) and their route's crossing speed (right); the shipped crossing
-  speeds of the turns are printed beside.
+  than 20 degrees), each at constant speed: through movements at 13.89 m/s, left turns at
+  ``--left-speed`` and right turns at their route's crossing speed (the shipped crossing
+  speeds of the turns are printed beside), sampled over the planner's own window
+  (``CrossingPlanner._their_samples``: from ``BARRIER_LEAD`` before the first shared
+  conflict area until the first of the two is out of them), per order ("through after
+  left": the through vehicle arrives second). Pairs whose approaches are antiparallel are
+  listed as ``opposing``: there the binding samples are the two approaching head-on on
+  lanes 3.2 m apart (no cone: the miss is below d), not the crossing itself.
+
+**Tangential credit (an estimate, not a filter).** The same straight pairs against the set
+"the later vehicle, braking at A from any instant on (no jerk ramp), while the first holds
+its speed, stays >= d from it": the smallest gap for which every instant of the approach
+is in that set. This is what a barrier that credits the first vehicle moving off the line
+of centres could allow at most (docs/efficiency.md, "The filter's braking budget and the
+capacity").
 
 The binding sample's h1 is recomputed with the filter's own ``cbf.barriers.pair_barrier``
 (same value to 1e-9 m/s, else the bench fails). The closed form for the first sample at
@@ -181,6 +193,30 @@ def min_gap(a, b, barrier, params=None) -> dict[str, float]:
     }
 
 
+def yield_gap(v1: float, v2: float, decel: float, d: float) -> float:
+    """Smallest gap [s] (on a 0.01 s grid, every larger gap up to 0.3 s beyond also
+    accepted) for which the later of two straight perpendicular vehicles, braking at
+    ``decel`` from any instant of its approach while the first holds ``v1``, stays >= d
+    from the first (the first at the crossing point at t = 0, the second at t = gap)."""
+
+    def ok(gap: float) -> bool:
+        s = np.arange(0.0, 12.0, DT)
+        stop = v2 / decel
+        braked = np.where(s < stop, v2 * s - 0.5 * decel * s * s, v2 * stop / 2)
+        for tau in np.arange(-WINDOW, gap + DT, 2 * DT):
+            x1 = v1 * (tau + s)
+            y2 = v2 * (tau - gap) + braked
+            if np.min(np.hypot(x1, y2)) < d:
+                return False
+        return True
+
+    for k in range(round(GAP_MAX / GAP_STEP)):
+        gap = round(k * GAP_STEP, 6)
+        if all(ok(round(gap + j * GAP_STEP, 6)) for j in range(0, 31, 3)):
+            return gap
+    return math.inf
+
+
 def crossing_point(ra, rb):
     """Arc lengths where two movements' smoothed paths cross, or None."""
     sa = np.arange(ra.entry - 5.0, ra.exit + 5.0, 0.05)
@@ -211,6 +247,11 @@ def gap_figures(scenario, decel: float, left_speed: float) -> dict[str, object]:
         a = (Straight((0.0, 0.0), (1.0, 0.0)), 0.0, V_THROUGH, None)
         b = (Straight((0.0, 0.0), (0.0, 1.0)), 0.0, v_b, None)
         out[name] = min_gap(a, b, barrier)
+    out["tangential_estimate_s"] = {
+        "through": yield_gap(V_THROUGH, V_THROUGH, decel, d),
+        "left": yield_gap(V_THROUGH, left_speed, decel, d),
+        "through_after_left": yield_gap(left_speed, V_THROUGH, decel, d),
+    }
     out["r_star_m"] = d - z0 + (V_THROUGH + math.sqrt(2 * decel * z0)) ** 2 / (2 * decel)
     out["r_star_over_v_s"] = out["r_star_m"] / V_THROUGH
     p = scenario.planner
@@ -240,11 +281,12 @@ def gap_figures(scenario, decel: float, left_speed: float) -> dict[str, object]:
             ha, hb = (r.path.tangent(np.array([r.entry]))[0] for r in (ra, rb))
             cos = float(ha @ hb / np.hypot(*ha) / np.hypot(*hb))
             relation = "opposing" if cos < -0.5 else "crossing"
-            key = relation + " " + "-".join(sorted((kinds[ma], kinds[mb])))
-            pairs.setdefault(key, []).extend((g["b_after_a_s"], g["a_after_b_s"]))
-    out["four_way"] = {
-        k: {"min_s": min(v), "max_s": max(v), "n": len(v) // 2} for k, v in pairs.items()
-    }
+            for first, second, gap in (
+                (kinds[ma], kinds[mb], g["b_after_a_s"]),
+                (kinds[mb], kinds[ma], g["a_after_b_s"]),
+            ):
+                pairs.setdefault(f"{relation}: {second} after {first}", []).append(gap)
+    out["four_way"] = {k: {"min_s": min(v), "max_s": max(v), "n": len(v)} for k, v in pairs.items()}
     out["v_cross"] = sorted(
         {round(r.v_cross, 2) for m, r in routes.items() if kinds[m] != "through"}
     )
@@ -348,6 +390,8 @@ def main(argv: list[str] | None = None) -> int:
             f"{g['straight_left']['a_after_b_s']:.2f} s, r* {g['r_star_m']:.2f} m "
             f"({g['r_star_over_v_s']:.2f} s); four_way "
             + ", ".join(f"{k} {v['min_s']:.2f}-{v['max_s']:.2f} s" for k, v in sorted(fw.items()))
+            + "; tangential credit: through {through:.2f} s, left {left:.2f} s, "
+            "through after left {through_after_left:.2f} s".format(**g["tangential_estimate_s"])
         )
         for name, c in g.get("closed_loop", {}).items():
             print(
