@@ -2,7 +2,8 @@
 closed-loop spacing of the filter's worst cases, per value of A.
 
     python bench/braking_budget.py [--decels 4,4.5,5,5.5] [--scenario four_way]
-                                   [--left-speed 5.74] [--no-closed-loop] [--json]
+                                   [--left-speed 5.74] [--no-closed-loop | --boundary-only]
+                                   [--json]
 
 **Gap.** A crossing pair whose first vehicle is at the conflict point while the second
 still closes on it at its full speed is outside the braking-aware barrier
@@ -293,6 +294,49 @@ def gap_figures(scenario, decel: float, left_speed: float) -> dict[str, object]:
     return out
 
 
+def boundary_cases(decel: float, d: float, z0: float) -> list[tuple[object, dict]]:
+    """Pairs that start on the boundary h1 = 0 of the barrier with budget ``decel`` (the
+    state a plan on the edge of the set hands the filter): a car at v closing on a stopped,
+    non-cooperative one at ``r = d - z0 + (v + sqrt(2 A z0))^2 / (2 A)``, at 13.89 and
+    16 m/s, cruising and at full acceleration (3 m/s^2, so the jerk-limited ramp to
+    -6 m/s^2 takes 0.3 s); and a crossing pair at 13.89 m/s whose first car is at the
+    crossing point while the second is that far back (both references keep going)."""
+    cs = _scenarios()
+    out: list[tuple[object, dict]] = []
+    for v in (V_THROUGH, 16.0):
+        r = d - z0 + (v + math.sqrt(2 * decel * z0)) ** 2 / (2 * decel)
+        case = cs.Case(
+            f"boundary_rear_end_{v:g}",
+            np.array([[0.0, 0.0], [r, 0.0]]),
+            np.array([[v, 0.0], [0.0, 0.0]]),
+            np.array([r + 100.0, 0.0]),
+            10.0,
+            np.array([True, False]),
+        )
+        out.append((case, {}))
+        out.append(
+            (
+                dataclasses.replace(case, name=case.name + "_accel3"),
+                {"accel0": np.array([3.0, 0.0])},
+            )
+        )
+    v = V_THROUGH
+    r = d - z0 + (v + math.sqrt(2 * decel * z0)) ** 2 / (2 * decel)
+    case = cs.Case(
+        "boundary_crossing_13.89",
+        np.array([[0.0, 0.0], [0.0, -r]]),
+        np.array([[v, 0.0], [0.0, v]]),
+        np.array([150.0, r + 100.0]),
+        10.0,
+        np.array([True, True]),
+    )
+    out.append((case, {}))
+    out.append(
+        (dataclasses.replace(case, name=case.name + "_accel3"), {"accel0": np.array([3.0, 3.0])})
+    )
+    return out
+
+
 def closed_loop_cases() -> list[tuple[object, dict[str, np.ndarray]]]:
     """The test file's cases and harder ones at the junction's speed."""
     cs = _scenarios()
@@ -340,11 +384,13 @@ def closed_loop_cases() -> list[tuple[object, dict[str, np.ndarray]]]:
     return cases
 
 
-def closed_loop(decel: float) -> dict[str, dict[str, float]]:
+def closed_loop(decel: float, boundary_only: bool = False) -> dict[str, dict[str, float]]:
     cs = _scenarios()
     params = FilterParams(braking_decel=decel)
     out = {}
-    for case, extra in closed_loop_cases():
+    cases = [] if boundary_only else closed_loop_cases()
+    cases += boundary_cases(decel, params.d_min + params.margin, params.barrier_offset)
+    for case, extra in cases:
         run = cs.simulate(case, use_filter=True, params=params, **extra)
         statuses = np.concatenate([r.status for r in run.results])
         out[case.name] = {
@@ -363,6 +409,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--left-speed", type=float, default=5.74)
     parser.add_argument("--no-closed-loop", action="store_true")
     parser.add_argument(
+        "--boundary-only",
+        action="store_true",
+        help="no gap scan; of the closed loops only the cases that start on h1 = 0",
+    )
+    parser.add_argument(
         "--set", action="append", default=[], metavar="KEY=VALUE", help="a scenario setting"
     )
     parser.add_argument("--json", action="store_true")
@@ -378,21 +429,27 @@ def main(argv: list[str] | None = None) -> int:
     result: dict[str, object] = {"scenario": args.scenario, "left_speed": args.left_speed}
     rows = []
     for decel in decels:
-        g = gap_figures(scenario, decel, args.left_speed)
-        if not args.no_closed_loop:
-            g["closed_loop"] = closed_loop(decel)
+        if args.boundary_only:
+            g: dict[str, object] = {"A": decel, "closed_loop": closed_loop(decel, True)}
+            print(f"A = {decel:g}:")
+        else:
+            g = gap_figures(scenario, decel, args.left_speed)
+            if not args.no_closed_loop:
+                g["closed_loop"] = closed_loop(decel)
+            fw = g["four_way"]
+            print(
+                f"A = {decel:g}: straight through-through "
+                f"{g['straight_through']['b_after_a_s']:.2f} s, "
+                f"through-left({args.left_speed:g}) {g['straight_left']['b_after_a_s']:.2f} / "
+                f"{g['straight_left']['a_after_b_s']:.2f} s, r* {g['r_star_m']:.2f} m "
+                f"({g['r_star_over_v_s']:.2f} s); four_way "
+                + ", ".join(
+                    f"{k} {v['min_s']:.2f}-{v['max_s']:.2f} s" for k, v in sorted(fw.items())
+                )
+                + "; tangential credit: through {through:.2f} s, left {left:.2f} s, "
+                "through after left {through_after_left:.2f} s".format(**g["tangential_estimate_s"])
+            )
         rows.append(g)
-        fw = g["four_way"]
-        print(
-            f"A = {decel:g}: straight through-through "
-            f"{g['straight_through']['b_after_a_s']:.2f} s, "
-            f"through-left({args.left_speed:g}) {g['straight_left']['b_after_a_s']:.2f} / "
-            f"{g['straight_left']['a_after_b_s']:.2f} s, r* {g['r_star_m']:.2f} m "
-            f"({g['r_star_over_v_s']:.2f} s); four_way "
-            + ", ".join(f"{k} {v['min_s']:.2f}-{v['max_s']:.2f} s" for k, v in sorted(fw.items()))
-            + "; tangential credit: through {through:.2f} s, left {left:.2f} s, "
-            "through after left {through_after_left:.2f} s".format(**g["tangential_estimate_s"])
-        )
         for name, c in g.get("closed_loop", {}).items():
             print(
                 f"    {name}: min {c['min_distance_m']:.3f} m, infeasible "
