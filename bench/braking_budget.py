@@ -43,7 +43,9 @@ real tracker and plant with its jerk limit, ``limits`` of ``tracker.params``) an
 ones at the junction's speed (a crossing at 13.89 m/s with the second car 0-10 m behind,
 also starting at full acceleration; a rear end at 13.89 and 16 m/s onto a stopped car; a
 head-on at 13.89 m/s), each with ``FilterParams(braking_decel=A)``: the minimum centre
-distance reached (against d_min = 5 m) and the infeasible vehicle-steps.
+distance reached (against d_min = 5 m), the infeasible vehicle-steps and the strongest
+braking. ``--boundary-only`` runs only the cases that start on the boundary h1 = 0 of each
+A (:func:`boundary_cases`), without the gap scan.
 """
 
 from __future__ import annotations
