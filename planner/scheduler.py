@@ -44,7 +44,7 @@ import numpy as np
 from planner.errors import ScheduleError
 from planner.geometry import JunctionGeometry
 from planner.parameters import FilterBarrier, PlannerParams
-from planner.policy import Context, make_policy
+from planner.policy import Context, FcfsPolicy, make_policy
 from planner.reservations import (
     HUMAN_SPEED_FRACTION,
     ForbiddenSet,
@@ -575,8 +575,17 @@ class CrossingPlanner:
         # per plan object: (plan, incoming, outgoing, occupancy table) of its slot (_slot)
         self._slot_parts: dict[int, tuple[Plan, str, str, dict[str, tuple[float, float]]]] = {}
         # pair verdicts of the open plans' re-check, those of the latest update (_recheck)
-        self._verdicts: dict[tuple[int, int, bool, bool], tuple[bool, Plan, Plan]] = {}
+        self._verdicts: dict[tuple[int, int, bool, bool | None], tuple[bool, Plan, Plan]] = {}
         self._verdicts_params = self.params
+        # per movement: its incoming lane and the lanes whose order against it a pair's
+        # verdict reads (its own and the parallel ones: forbidden_arrivals' leaders)
+        self._incoming = {mid: r.movement.incoming.id for mid, r in self.routes.items()}
+        self._lanes = {
+            mid: tuple(sorted({r.movement.incoming.id, *r.parallel}))
+            for mid, r in self.routes.items()
+        }
+        # the latest update's inputs when it changed nothing (_quiet_key), else None
+        self._quiet: tuple | None = None
         self.counts = UpdateCounts()  # of the latest update
 
     def obey_signals(self, signals: dict[str, SignalTimes]) -> None:
@@ -634,6 +643,9 @@ class CrossingPlanner:
         smooth = {
             vid: self.route(state.movement_id).to_smooth(state.s) for vid, state in states.items()
         }
+        quiet = self._quiet_update(t, automated, human, states, smooth)
+        if quiet is not None:
+            return quiet
         released = tuple(sorted(vid for vid in self._plans if vid not in states))
         for vid in released:
             del self._plans[vid]
@@ -668,7 +680,7 @@ class CrossingPlanner:
         budget = self.params.update_budget
         scheduled = 0
         counts = [0, 0, 0]  # rechecked, pairs, evaluated
-        verdicts: dict[tuple[int, int, bool, bool], tuple[bool, Plan, Plan]] = {}
+        verdicts: dict[tuple[int, int, bool, bool | None], tuple[bool, Plan, Plan]] = {}
         if self._verdicts_params is not self.params:
             self._verdicts = {}  # the verdicts read the parameters
             self._verdicts_params = self.params
@@ -738,6 +750,7 @@ class CrossingPlanner:
         existing = sorted(self._plans.values(), key=lambda p: p.order)
         open_plans = []
         deviated = set()
+        committed: list[bool] = []  # per plan of ``existing``
         for plan in existing:
             vid = plan.vehicle_id
             lag = plan.trajectory.profile.position_at(t) - smooth[vid]
@@ -751,8 +764,11 @@ class CrossingPlanner:
                 reservations.append(self._slot(plan, smooth[vid]))
                 checks.append(reservations[-1])
                 sources.append((plan, False))
+                committed.append(True)
+                continue
             else:
                 open_plans.append(plan)
+            committed.append(False)
         newcomers = [state for vid, state in states.items() if vid not in self._plans]
         newcomers.sort(
             key=lambda st: (
@@ -823,6 +839,10 @@ class CrossingPlanner:
             sources.append((current, current.status == ProfileStatus.HOLD))
         self._verdicts = verdicts  # the pairs of this update: the others cannot recur
         self.counts = UpdateCounts(counts[0], counts[1], counts[2], scheduled, self._checks_spent)
+        # what the next update may skip (_quiet_update): an update that changed nothing
+        self._quiet = None
+        if not (changed or released or newcomers or deviated or human or capped or held or kept):
+            self._quiet = self._quiet_key(existing, smooth, committed)
         overrun = None
         if over is not None:
             overrun = Overrun(over, budget, scheduled, tuple(held), tuple(kept))
@@ -832,6 +852,105 @@ class CrossingPlanner:
 
     # -- internals ---------------------------------------------------------------------
 
+    def _quiet_key(
+        self, existing: list[Plan], smooth: dict[str, float], committed: list[bool]
+    ) -> tuple | None:
+        """What an update that changed nothing read of its inputs beyond the cached pair
+        verdicts (:meth:`_quiet_update`), None where the next update must run in full.
+
+        With FCFS, no light, no SUMO-driven vehicle, nothing held and nothing changed, an
+        update's work is the re-check of its open plans, each against the committed plans
+        and the open plans before it, and every pair's key (``_recheck``) is made of the
+        two plan objects and, for a check on the plan's lane or a parallel one, whether it
+        is ahead (``other.s > s``). So the key lists are the same at the next update when
+        the plans (objects, FCFS order), which of them are committed and those orders on
+        the lanes are.
+        """
+        if (
+            self._signals
+            or self._held
+            or self._capped
+            or not self.incremental
+            or type(self._policy) is not FcfsPolicy
+        ):
+            return None
+        ahead = self._ahead(existing, committed, smooth)
+        open_count = len(ahead)
+        committed_count = len(existing) - open_count
+        pairs = open_count * committed_count + open_count * (open_count - 1) // 2
+        counts = UpdateCounts(open_count, pairs, 0, 0, 0)
+        return (existing, tuple(committed), tuple(ahead), self.params, counts)
+
+    def _ahead(
+        self, existing: list[Plan], committed: list[bool], smooth: dict[str, float]
+    ) -> tuple[tuple[bool, ...], ...]:
+        """Per open plan of ``existing`` (FCFS order), in the order of its re-check's
+        checks on its lane and the parallel ones: whether the check is ahead of it."""
+        lanes: dict[str, list[float]] = {}
+        for plan, done in zip(existing, committed, strict=True):
+            if done:
+                lanes.setdefault(self._incoming[plan.movement_id], []).append(
+                    smooth[plan.vehicle_id]
+                )
+        ahead = []
+        for plan, done in zip(existing, committed, strict=True):
+            if done:
+                continue
+            s = smooth[plan.vehicle_id]
+            ahead.append(
+                tuple(x > s for lane in self._lanes[plan.movement_id] for x in lanes.get(lane, ()))
+            )
+            lanes.setdefault(self._incoming[plan.movement_id], []).append(s)
+        return tuple(ahead)
+
+    def _quiet_update(
+        self,
+        t: float,
+        automated: Sequence[VehicleState],
+        human: Sequence[VehicleState],
+        states: dict[str, VehicleState],
+        smooth: dict[str, float],
+    ) -> PlannerUpdate | None:
+        """The update when it would change nothing and find every pair verdict cached, else
+        None (the full update runs; it also raises on bad input).
+
+        After an update that changed nothing (:meth:`_quiet_key`), the next one with the
+        same vehicles, none off its plan, the same plans committed and the same orders on
+        the lanes makes the same pair keys, all cached from that update with the verdict
+        "allowed": it re-plans nobody and keeps the verdicts it has. Its ``counts`` are
+        the full update's (every pair a cached one). The same plans bit for bit
+        (tests/planner/test_quiet_update.py).
+        """
+        key = self._quiet
+        if (
+            key is None
+            or human
+            or len(states) != len(automated)
+            or len(states) != len(self._plans)
+            or key[3] is not self.params
+            or self._verdicts_params is not self.params
+        ):
+            return None
+        existing, committed_before, ahead_before, _, counts = key
+        deviation = self.params.replan_deviation
+        committed = []
+        for plan in existing:
+            vid = plan.vehicle_id
+            state = states.get(vid)
+            if state is None or state.movement_id != plan.movement_id:
+                return None
+            s = smooth[vid]
+            if abs(plan.trajectory.profile.position_at(t) - s) > deviation:
+                return None
+            committed.append(self._committed(plan, s, state.v))
+        if tuple(committed) != committed_before:
+            return None
+        if self._ahead(existing, committed, smooth) != ahead_before:
+            return None
+        self._checks_spent = 0
+        self.counts = counts
+        return PlannerUpdate(t=t, plans=(), released=())
+
     def _recheck(
         self,
         t: float,
@@ -840,7 +959,7 @@ class CrossingPlanner:
         checks: list[Slot],
         sources: list[tuple[Plan, bool] | None],
         windows: int,
-        verdicts: dict[tuple[int, int, bool, bool], tuple[bool, Plan, Plan]],
+        verdicts: dict[tuple[int, int, bool, bool | None], tuple[bool, Plan, Plan]],
         counts: list[int],
     ) -> bool:
         """Whether the open ``plan`` (its vehicle at smooth ``s``) still respects ``checks``.
@@ -853,11 +972,14 @@ class CrossingPlanner:
         speed, lanes and human flag, and the two arc lengths only through ``other.s > s``
         (and ``other.s < s`` for a SUMO-driven check). An automated check is the slot of a
         plan (``_slot``, or ``_any_slot`` for a safe plan): all of it but ``s`` is the
-        plan's. So with ``incremental`` the verdict of (plan, check's plan, safe-plan stop,
-        ``other.s > s``) is kept while both plans are the same objects (a re-plan is a new
-        object; the cached entries hold both, so their ids are not reused) and reused at
-        the next update. SUMO-driven windows (the first ``windows`` checks, ``sources``
-        None) move with every observation: computed always, in one call.
+        plan's, and ``other.s > s`` counts only for a check on the plan's incoming lane or
+        a parallel one (``forbidden_arrivals``' leader bounds; the areas and the exit gap
+        do not read it). So with ``incremental`` the verdict of (plan, check's plan,
+        safe-plan stop, ``other.s > s`` on those lanes, else None) is kept while both
+        plans are the same objects (a re-plan is a new object; the cached entries hold
+        both, so their ids are not reused) and reused at the next update. SUMO-driven
+        windows (the first ``windows`` checks, ``sources`` None) move with every
+        observation: computed always, in one call.
         """
         route = self.routes[plan.movement_id]
         t_a = plan.arrival_time
@@ -886,11 +1008,12 @@ class CrossingPlanner:
                 return False
         previous = self._verdicts
         mine = id(plan)
+        lanes = self._lanes[plan.movement_id]
         for k in range(windows, len(checks)):
             other, source = checks[k], sources[k]
             assert source is not None  # only the first ``windows`` checks are windows
             counts[1] += 1
-            key = (mine, id(source[0]), source[1], other.s > s)
+            key = (mine, id(source[0]), source[1], other.s > s if other.incoming in lanes else None)
             hit = previous.get(key) or verdicts.get(key)
             if hit is not None:
                 verdicts[key] = hit
