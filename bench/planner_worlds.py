@@ -149,9 +149,7 @@ def replay(scenario: str, worlds: Path, until: float, profile: str | None) -> di
         t0 = time.thread_time()
         revisions = node.handle(world)
         cpu = time.thread_time() - t0
-        active = int(
-            np.count_nonzero(msg.flags(world.automated) & msg.flags(world.controlled))
-        )
+        active = int(np.count_nonzero(msg.flags(world.automated) & msg.flags(world.controlled)))
         rows.append((active, len(published) - before, cpu, dict(per_junction)))
         for vid, payload in published[before:]:
             digest.update(vid.encode())
@@ -276,7 +274,9 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--worlds {args.worlds}: no such file (make it with `record`)")
     if args.baseline is not None:
         return _against(args)
-    runs = [replay(args.scenario, args.worlds, args.until, args.profile) for _ in range(args.repeat)]
+    runs = [
+        replay(args.scenario, args.worlds, args.until, args.profile) for _ in range(args.repeat)
+    ]
     result = _median_run(runs)
     result["digests"] = sorted({r["digest"] for r in runs})
     _print("this tree", result)
