@@ -584,6 +584,7 @@ class CrossingPlanner:
             mid: tuple(sorted({r.movement.incoming.id, *r.parallel}))
             for mid, r in self.routes.items()
         }
+        self._parallel = any(r.parallel for r in self.routes.values())
         # the latest update's inputs when it changed nothing (_quiet_key), else None
         self._quiet: tuple | None = None
         self.counts = UpdateCounts()  # of the latest update
@@ -608,6 +609,10 @@ class CrossingPlanner:
     def plans(self) -> dict[str, Plan]:
         """Current plan of every scheduled automated vehicle (a copy)."""
         return dict(self._plans)
+
+    def has_plan(self, vehicle_id: str) -> bool:
+        """Whether ``vehicle_id`` has a current plan (``vehicle_id in plans``, no copy)."""
+        return vehicle_id in self._plans
 
     def route(self, movement_id: str) -> MovementRoute:
         """The :class:`MovementRoute` of ``movement_id``."""
@@ -875,7 +880,7 @@ class CrossingPlanner:
         ):
             return None
         ahead = self._ahead(existing, committed, smooth)
-        open_count = len(ahead)
+        open_count = committed.count(False)
         committed_count = len(existing) - open_count
         pairs = open_count * committed_count + open_count * (open_count - 1) // 2
         counts = UpdateCounts(open_count, pairs, 0, 0, 0)
@@ -883,15 +888,29 @@ class CrossingPlanner:
 
     def _ahead(
         self, existing: list[Plan], committed: list[bool], smooth: dict[str, float]
-    ) -> tuple[tuple[bool, ...], ...]:
-        """Per open plan of ``existing`` (FCFS order), in the order of its re-check's
-        checks on its lane and the parallel ones: whether the check is ahead of it."""
+    ) -> tuple[tuple[bool | int, ...], ...]:
+        """What the pair keys of the re-checks read of the vehicles' order on the lanes.
+
+        Per open plan of ``existing`` (FCFS order), in the order of its re-check's checks
+        on its lane and the parallel ones: whether the check is ahead of it. Without
+        parallel lanes, per lane the stable sort of its vehicles by arc length in the
+        checks' order (committed, then open), which tells the same: with ``j`` before
+        ``i`` in that order, ``s_j > s_i`` exactly when ``j`` sorts after ``i`` (a tie
+        keeps ``j`` first and is not ahead), so equal sorts give equal keys.
+        """
         lanes: dict[str, list[float]] = {}
         for plan, done in zip(existing, committed, strict=True):
             if done:
                 lanes.setdefault(self._incoming[plan.movement_id], []).append(
                     smooth[plan.vehicle_id]
                 )
+        if not self._parallel:
+            for plan, done in zip(existing, committed, strict=True):
+                if not done:
+                    lanes.setdefault(self._incoming[plan.movement_id], []).append(
+                        smooth[plan.vehicle_id]
+                    )
+            return tuple(tuple(sorted(range(len(v)), key=v.__getitem__)) for v in lanes.values())
         ahead = []
         for plan, done in zip(existing, committed, strict=True):
             if done:

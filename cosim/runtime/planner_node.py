@@ -153,7 +153,7 @@ class PlannerNode:
                 vid = state.vehicle_id
                 if vid in entering:
                     self._base[vid] = entering[vid].revision + 1
-                elif vid not in planner.plans:
+                elif not planner.has_plan(vid):
                     self._base[vid] = 0  # a new vehicle (its fleet holds no plan of it)
                 self._owner[vid] = junction
             update = planner.update(world.t, automated, human)

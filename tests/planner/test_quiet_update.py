@@ -16,8 +16,12 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
+import pytest
 
+from cosim.sumo.junction import read_junction
 from planner import CrossingPlanner, VehicleState
+from planner.parameters import PlannerParams
+from tests.planner.conftest import NET
 from tests.planner.test_incremental import (  # noqa: F401  (the fixture)
     LAG_EVERY,
     _record,
@@ -26,6 +30,7 @@ from tests.planner.test_incremental import (  # noqa: F401  (the fixture)
     _two,
     dense,
 )
+from tests.planner.test_scheduler import NARROW_CLEARANCE_M, SCENARIO_LATERAL_MARGIN_M
 
 MOVEMENT = "W2C_0>C2E_0"  # through from the west
 CROSSING = "S2C_0>C2N_0"  # through from the south
@@ -113,15 +118,41 @@ def _step(planner, full, taken, t, states, human=()):
     return update, taken[-1]
 
 
-def test_the_quiet_update_steps_aside_when_the_order_on_a_lane_flips(geometry, params) -> None:
-    """``b`` planned right behind ``a`` on one lane; then ``a`` reported 1 m behind its
-    plan and ``b`` 1 m ahead of its own (both inside ``replan_deviation``): ``b`` is now
-    ahead of ``a``, a pair key read by the leader bound. The pair must be evaluated again."""
-    start = [VehicleState("a", MOVEMENT, 60.0, 12.0), VehicleState("b", MOVEMENT, 58.5, 12.0)]
+def _narrow():
+    """four_way with a corridor wider than its lanes' spacing: lanes 0 and 1 of an approach
+    are parallel lanes (``MovementRoute.parallel``), whose order the leader bound reads."""
+    geometry = read_junction(
+        NET,
+        "C",
+        vehicle_width=1.8,
+        lateral_margin=SCENARIO_LATERAL_MARGIN_M,
+        lateral_clearance=NARROW_CLEARANCE_M,
+    )
+    params = PlannerParams(
+        lateral_margin=SCENARIO_LATERAL_MARGIN_M, lateral_clearance=NARROW_CLEARANCE_M
+    )
+    return geometry, params
+
+
+@pytest.mark.parametrize("lanes", ["one lane", "parallel lanes"])
+def test_the_quiet_update_steps_aside_when_the_order_on_a_lane_flips(
+    geometry, params, lanes
+) -> None:
+    """``b`` planned right behind ``a``; then ``a`` reported 1 m behind its plan and ``b``
+    1 m ahead of its own (both inside ``replan_deviation``): ``b`` is now ahead of ``a``, a
+    pair key read by the leader bound (on one lane, or on a parallel lane closer than the
+    corridor). The pair must be evaluated again."""
+    first, second = MOVEMENT, MOVEMENT
+    if lanes == "parallel lanes":
+        geometry, params = _narrow()
+        first, second = "E2C_1>C2W_1", "E2C_0>C2N_0"
+    start = [VehicleState("a", first, 60.0, 12.0), VehicleState("b", second, 58.5, 12.0)]
     planner, full, taken = _steady(geometry, params, start)
+    assert bool(planner.routes[second].parallel) == (lanes == "parallel lanes")
     t = 0.4
     states = [_on_plan(planner, "a", t, ahead=-1.0), _on_plan(planner, "b", t, ahead=1.0)]
-    s_a, s_b = (planner.routes[MOVEMENT].to_smooth(st.s) for st in states)
+    s_a = planner.routes[first].to_smooth(states[0].s)
+    s_b = planner.routes[second].to_smooth(states[1].s)
     assert s_b > s_a  # the flip
     _, quiet = _step(planner, full, taken, t, states)
     assert not quiet
