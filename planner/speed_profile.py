@@ -33,6 +33,7 @@ from __future__ import annotations
 import bisect
 import enum
 import functools
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -119,6 +120,16 @@ class SpeedProfile:
         coefficients.setflags(write=False)
         object.__setattr__(self, "breaks", breaks)
         object.__setattr__(self, "coefficients", coefficients)
+
+    @classmethod
+    def _checked(cls, breaks: np.ndarray, coefficients: np.ndarray) -> SpeedProfile:
+        """A profile of float64 arrays the caller has checked as ``__post_init__`` does."""
+        breaks.setflags(write=False)
+        coefficients.setflags(write=False)
+        profile = object.__new__(cls)
+        object.__setattr__(profile, "breaks", breaks)
+        object.__setattr__(profile, "coefficients", coefficients)
+        return profile
 
     @property
     def start(self) -> float:
@@ -280,6 +291,20 @@ def pieces_to_profile(
         coefficients.append((0.0, 0.5 * a, v, s))
         s += v * duration + 0.5 * a * duration**2
         breaks.append(breaks[-1] + duration)
+    isfinite = math.isfinite
+    if (
+        all(isfinite(b) for b in breaks)
+        and all(b < after for b, after in itertools.pairwise(breaks))
+        and all(isfinite(c) for row in coefficients for c in row[1:])
+    ):
+        # what SpeedProfile's checks accept (finite breaks and coefficients, increasing
+        # breaks: for finite floats after - b > 0 exactly when b < after), tested on the
+        # Python floats: its arrays made directly, the same values and layout (the
+        # transpose of a C-ordered table, as its copy of np.array(coefficients).T), without
+        # its copies and numpy tests (a slot search makes some ten profiles per candidate)
+        return SpeedProfile._checked(
+            np.array(breaks, dtype=np.float64), np.array(coefficients, dtype=np.float64).T
+        )
     return SpeedProfile(np.array(breaks), np.array(coefficients).T)
 
 

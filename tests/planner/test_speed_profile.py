@@ -8,9 +8,11 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import quad
 
+from planner.errors import TrajectoryError
 from planner.speed_profile import (
     Bounds,
     ProfileStatus,
+    SpeedProfile,
     cubic_cost,
     earliest_arrival,
     energy_optimal_coefficients,
@@ -189,3 +191,45 @@ def test_the_earliest_arrival_is_feasible_at_any_clock(v1):
             assert s[0] == pytest.approx(3.0 + distance, abs=POSITION_TOL_M)
             assert v[0] == pytest.approx(v1, abs=SPEED_TOL_MPS)
     assert late == 0
+
+
+_piece = st.tuples(
+    st.floats(0.0, 30.0), st.floats(0.0, 20.0), st.floats(-4.0, 4.0)
+)  # duration (some <= 1e-9: dropped), start speed, acceleration
+
+
+@settings(max_examples=300, deadline=None)
+@given(t0=st.floats(-1e3, 1e5), s0=st.floats(-50.0, 500.0), pieces=st.lists(_piece, max_size=6))
+@example(t0=1e12, s0=0.0, pieces=[(2e-9, 1.0, 0.0)])  # 1e12 + 2e-9 == 1e12: not increasing
+def test_pieces_to_profile_makes_what_the_checked_constructor_makes(t0, s0, pieces) -> None:
+    """``pieces_to_profile`` builds its arrays without ``SpeedProfile.__post_init__`` when
+    its own checks on the Python floats pass: the same breaks and coefficients (values,
+    dtype, layout, read-only) as the constructor's, and the constructor's error otherwise."""
+    kept = [p for p in pieces if p[0] > 1e-9]
+    if not kept:
+        with pytest.raises(TrajectoryError):
+            pieces_to_profile(t0, s0, pieces)
+        return
+    breaks, rows, s = [t0], [], s0
+    for duration, v, a in kept:  # pieces_to_profile's arithmetic, handed to the constructor
+        rows.append((0.0, 0.5 * a, v, s))
+        s += v * duration + 0.5 * a * duration**2
+        breaks.append(breaks[-1] + duration)
+    try:
+        expected = SpeedProfile(np.array(breaks), np.array(rows).T)
+    except TrajectoryError as error:
+        with pytest.raises(TrajectoryError, match=str(error)[:20]):
+            pieces_to_profile(t0, s0, pieces)
+        return
+    made = pieces_to_profile(t0, s0, pieces)
+    for mine, theirs in (
+        (made.breaks, expected.breaks),
+        (made.coefficients, expected.coefficients),
+    ):
+        assert mine.dtype == theirs.dtype == np.float64
+        # the layout numpy and numba see (a one-piece table's strides differ on its axis
+        # of size 1, which no index steps along)
+        assert mine.flags.c_contiguous == theirs.flags.c_contiguous
+        assert mine.flags.f_contiguous == theirs.flags.f_contiguous
+        assert not mine.flags.writeable
+        assert np.array_equal(mine, theirs)
