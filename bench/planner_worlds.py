@@ -127,13 +127,17 @@ def replay(scenario: str, worlds: Path, until: float, profile: str | None) -> di
     per_junction: dict[str, float] = {}
     update = scheduler.CrossingPlanner.update
 
-    def timed(planner, *args, **kwargs):
+    updates: list[tuple[int, bool, float]] = []  # per update: vehicles, quiet, CPU s
+
+    def timed(planner, t, automated, human=()):
         t0 = time.thread_time()
-        try:
-            return update(planner, *args, **kwargs)
-        finally:
-            j = planner.geometry.junction_id
-            per_junction[j] = per_junction.get(j, 0.0) + time.thread_time() - t0
+        result = update(planner, t, automated, human)
+        cpu = time.thread_time() - t0
+        j = planner.geometry.junction_id
+        per_junction[j] = per_junction.get(j, 0.0) + cpu
+        quiet = not (result.plans or result.released)
+        updates.append((len(automated) + len(human), quiet, cpu))
+        return result
 
     scheduler.CrossingPlanner.update = timed  # type: ignore[method-assign]
     digest = hashlib.sha256()
@@ -158,7 +162,30 @@ def replay(scenario: str, worlds: Path, until: float, profile: str | None) -> di
     if profile is not None:
         profiler.disable()
         profiler.dump_stats(profile)
-    return {"digest": digest.hexdigest(), "steps": len(rows), **_figures(rows)}
+    return {
+        "digest": digest.hexdigest(),
+        "steps": len(rows),
+        **_figures(rows),
+        "per_update": _per_update(updates),
+    }
+
+
+def _per_update(updates: list[tuple[int, bool, float]]) -> dict:
+    """One planner's update against its vehicles: the least-squares fixed cost and cost per
+    vehicle [ms] of the updates that publish nothing, and the mean of those that do."""
+    n = np.array([u[0] for u in updates], dtype=float)
+    quiet = np.array([u[1] for u in updates])
+    cpu = np.array([1e3 * u[2] for u in updates])
+    slope, fixed = np.polyfit(n[quiet], cpu[quiet], 1) if quiet.sum() > 10 else (None, None)
+    return {
+        "quiet_updates": int(quiet.sum()),
+        "quiet_fixed_ms": None if fixed is None else float(fixed),
+        "quiet_per_vehicle_ms": None if slope is None else float(slope),
+        "quiet_mean_ms": float(cpu[quiet].mean()) if quiet.any() else None,
+        "quiet_mean_vehicles": float(n[quiet].mean()) if quiet.any() else None,
+        "planning_updates": int((~quiet).sum()),
+        "planning_mean_ms": float(cpu[~quiet].mean()) if (~quiet).any() else None,
+    }
 
 
 def _figures(rows) -> dict:
@@ -199,6 +226,13 @@ def _print(name: str, r: dict) -> None:
     print(
         f"  PlannerNode.handle CPU {r['cpu_s']:.2f} s; slope of a step without plans "
         f"{r['slope_quiet_ms_per_vehicle']:.4f} ms per vehicle"
+    )
+    u = r["per_update"]
+    print(
+        f"  one planner's update publishing nothing ({u['quiet_updates']}): "
+        f"{u['quiet_fixed_ms']:.3f} ms + {u['quiet_per_vehicle_ms']:.4f} ms per vehicle "
+        f"(mean {u['quiet_mean_ms']:.3f} ms at {u['quiet_mean_vehicles']:.1f} vehicles); "
+        f"publishing ({u['planning_updates']}): mean {u['planning_mean_ms']:.2f} ms"
     )
     for n in BINS:
         c = r["bins"][str(n)]
