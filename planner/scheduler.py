@@ -599,6 +599,7 @@ class CrossingPlanner:
                 f"{self.geometry.junction_id!r}"
             )
         self._signals = dict(signals)
+        self._quiet = None  # the light's red is part of every re-check
 
     def _red(self, movement_id: str, t0: float, t1: float) -> list[tuple[float, float]]:
         """Arrival times [s] the movement's light forbids over ``[t0, t1]`` (open intervals)."""
@@ -944,6 +945,8 @@ class CrossingPlanner:
         if (
             key is None
             or human
+            or self._signals
+            or not self.incremental
             or len(states) != len(automated)
             or len(states) != len(self._plans)
             or key[3] is not self.params

@@ -21,6 +21,7 @@ import pytest
 from cosim.sumo.junction import read_junction
 from planner import CrossingPlanner, VehicleState
 from planner.parameters import PlannerParams
+from planner.signals import SignalTimes
 from tests.planner.conftest import NET
 from tests.planner.test_incremental import (  # noqa: F401  (the fixture)
     LAG_EVERY,
@@ -177,8 +178,9 @@ def test_the_quiet_update_steps_aside_when_a_plan_commits(geometry, params) -> N
 
 
 def test_the_quiet_update_steps_aside_for_other_changes(geometry, params) -> None:
-    """A deviation, an arrival, a departure, a SUMO-driven vehicle and new parameters: each
-    makes the full update run (and it re-plans, plans, releases or evaluates)."""
+    """A deviation, an arrival, a departure, a SUMO-driven vehicle, new parameters and a
+    light: each makes the full update run (and it re-plans, plans, releases or
+    evaluates)."""
     start = [VehicleState("a", MOVEMENT, 60.0, 12.0), VehicleState("b", CROSSING, 40.0, 12.0)]
     # off the plan by more than replan_deviation: re-planned
     planner, full, taken = _steady(geometry, params, start)
@@ -211,6 +213,13 @@ def test_the_quiet_update_steps_aside_for_other_changes(geometry, params) -> Non
     states = [_on_plan(planner, v, 0.4) for v in ("a", "b")]
     _, quiet = _step(planner, full, taken, 0.4, states)
     assert not quiet and planner.counts.evaluated == full.counts.evaluated >= 1
+    # a light to obey from now on: its red is part of every re-check
+    planner, full, taken = _steady(geometry, params, start)
+    light = SignalTimes(start=0.0, phases=((0.2, True), (60.0, False)))
+    for p in (planner, full):
+        p.obey_signals({MOVEMENT: light})
+    update, quiet = _step(planner, full, taken, 0.4, [_on_plan(planner, v, 0.4) for v in "ab"])
+    assert not quiet and [p.vehicle_id for p in update.plans] == ["a"]
     # and nothing changed: quiet, with the full update's counts
     planner, full, taken = _steady(geometry, params, start)
     update, quiet = _step(planner, full, taken, 0.4, [_on_plan(planner, v, 0.4) for v in "ab"])
