@@ -221,18 +221,23 @@ def _figures(rows) -> dict:
     return out
 
 
+def _f(value, spec: str = ".2f") -> str:
+    """``value`` formatted, "-" for a figure with too few steps (None)."""
+    return "-" if value is None else format(value, spec)
+
+
 def _print(name: str, r: dict) -> None:
     print(f"{name}: {r['steps']} steps, {r['plans_published']} plans, digest {r['digest'][:16]}")
     print(
         f"  PlannerNode.handle CPU {r['cpu_s']:.2f} s; slope of a step without plans "
-        f"{r['slope_quiet_ms_per_vehicle']:.4f} ms per vehicle"
+        f"{_f(r['slope_quiet_ms_per_vehicle'], '.4f')} ms per vehicle"
     )
     u = r["per_update"]
     print(
         f"  one planner's update publishing nothing ({u['quiet_updates']}): "
-        f"{u['quiet_fixed_ms']:.3f} ms + {u['quiet_per_vehicle_ms']:.4f} ms per vehicle "
-        f"(mean {u['quiet_mean_ms']:.3f} ms at {u['quiet_mean_vehicles']:.1f} vehicles); "
-        f"publishing ({u['planning_updates']}): mean {u['planning_mean_ms']:.2f} ms"
+        f"{_f(u['quiet_fixed_ms'], '.3f')} ms + {_f(u['quiet_per_vehicle_ms'], '.4f')} ms per "
+        f"vehicle (mean {_f(u['quiet_mean_ms'], '.3f')} ms at {_f(u['quiet_mean_vehicles'], '.1f')}"
+        f" vehicles); publishing ({u['planning_updates']}): mean {_f(u['planning_mean_ms'])} ms"
     )
     for n in BINS:
         c = r["bins"][str(n)]
@@ -241,9 +246,9 @@ def _print(name: str, r: dict) -> None:
             continue
         print(
             f"  {n:>3} active ({c['steps']} steps): no plan ({q['steps']}) handle median "
-            f"{q['handle_median'] or 0:.2f} ms, updates {q['updates_median'] or 0:.2f}; "
-            f"plans ({p['steps']}) handle median {p['handle_median'] or 0:.2f}, mean "
-            f"{p['handle_mean'] or 0:.2f}; all steps mean {c['all_mean']:.2f}"
+            f"{_f(q['handle_median'])} ms, updates {_f(q['updates_median'])}; plans "
+            f"({p['steps']}) handle median {_f(p['handle_median'])}, mean "
+            f"{_f(p['handle_mean'])}; all steps mean {_f(c['all_mean'])}"
         )
 
 
