@@ -63,8 +63,8 @@ from cbf import FilterParams, FilterStatus
 from cbf.barriers import pair_barrier
 from cosim.cli.run import parse_sets
 from cosim.errors import ScenarioError
+from cosim.runtime.junctions import scenario_junction
 from cosim.scenario.loader import load_scenario
-from cosim.sumo.junction import read_junction
 from planner import CrossingPlanner
 from planner.reservations import crossing_offsets
 from planner.scheduler import BARRIER_LEAD, barrier_violations, body_headings
@@ -258,13 +258,7 @@ def gap_figures(scenario, decel: float, left_speed: float) -> dict[str, object]:
     out["r_star_m"] = d - z0 + (V_THROUGH + math.sqrt(2 * decel * z0)) ** 2 / (2 * decel)
     out["r_star_over_v_s"] = out["r_star_m"] / V_THROUGH
     p = scenario.planner
-    geometry = read_junction(
-        scenario.files.net,
-        scenario.control_zone.junction,
-        p.vehicle_width,
-        p.lateral_margin,
-        lateral_clearance=scenario.envelope.lateral_clearance,
-    )
+    geometry = scenario_junction(scenario)
     routes = CrossingPlanner(geometry, p).routes
     kinds = {m: kind(r) for m, r in routes.items()}
     speed = {"through": V_THROUGH, "left": left_speed}

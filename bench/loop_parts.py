@@ -32,9 +32,9 @@ sys.path.insert(0, str(ROOT))
 from cosim.bus import messages as msg  # noqa: E402
 from cosim.control.fleet import StepColumns  # noqa: E402
 from cosim.runtime.fleet_node import done_message, done_payload  # noqa: E402
+from cosim.runtime.junctions import scenario_junction  # noqa: E402
 from cosim.runtime.zone import END_MARGIN_M, ZoneLocator, ZoneVehicle  # noqa: E402
 from cosim.scenario.loader import load_scenario  # noqa: E402
-from cosim.sumo.junction import read_junction  # noqa: E402
 from planner import CrossingPlanner, VehicleState  # noqa: E402
 from planner.routes import MovementRoute  # noqa: E402
 
@@ -110,15 +110,7 @@ def main() -> int:
     scenario = load_scenario(args.scenario)
     sp = scenario.planner
     junction = scenario.control_zone.ids[0]
-    geometry = read_junction(
-        scenario.files.net,
-        junction,
-        vehicle_width=sp.vehicle_width,
-        lateral_margin=sp.lateral_margin,
-        lateral_clearance=scenario.envelope.lateral_clearance,
-        vehicle_length=sp.vehicle_length,
-        reference_to_front=sp.reference_to_front,
-    )
+    geometry = scenario_junction(scenario, junction)
     cz = scenario.control_zone
     zone = ZoneLocator(geometry, cz.radius, cz.release_distance, sp.reference_to_front)
     planner = CrossingPlanner(geometry, sp)

@@ -44,8 +44,8 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, os.environ.get("PLANNER_BENCH_TREE", str(ROOT)))
 
 from bench.policy_cost import INSERTION_S, _demand, insertion_clear  # noqa: E402
+from cosim.runtime.junctions import scenario_junction  # noqa: E402
 from cosim.scenario.loader import load_scenario  # noqa: E402
-from cosim.sumo.junction import read_junction  # noqa: E402
 from planner import CrossingPlanner, VehicleState  # noqa: E402
 
 
@@ -176,14 +176,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.baseline is not None:
         return _against(args)
     scenario = load_scenario(args.scenario)
-    p = scenario.planner
-    geometry = read_junction(
-        scenario.files.net,
-        scenario.control_zone.junction,
-        p.vehicle_width,
-        p.lateral_margin,
-        lateral_clearance=scenario.envelope.lateral_clearance,
-    )
+    geometry = scenario_junction(scenario)
     runs = [replay(scenario, geometry, args.seconds) for _ in range(args.repeat)]
     result: dict[str, object] = {
         "scenario": args.scenario,

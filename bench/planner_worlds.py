@@ -88,25 +88,14 @@ def _read(worlds: Path, until: float):
 
 def _node(scenario_name: str, published: list):
     from cosim.bus.keys import Keys
+    from cosim.runtime.junctions import scenario_junction
     from cosim.runtime.planner_node import PlannerNode
     from cosim.scenario.loader import load_scenario
-    from cosim.sumo.junction import read_junction
     from planner import CrossingPlanner
 
     scenario = load_scenario(scenario_name)
     p = scenario.planner
-    geometries = [
-        read_junction(
-            scenario.files.net,
-            junction,
-            vehicle_width=p.vehicle_width,
-            lateral_margin=p.lateral_margin,
-            lateral_clearance=scenario.envelope.lateral_clearance,
-            vehicle_length=p.vehicle_length,
-            reference_to_front=p.reference_to_front,
-        )
-        for junction in scenario.control_zone.ids
-    ]
+    geometries = [scenario_junction(scenario, junction) for junction in scenario.control_zone.ids]
     planners = [CrossingPlanner(g, p) for g in geometries]
     return PlannerNode(
         None,  # type: ignore[arg-type]

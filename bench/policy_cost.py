@@ -40,9 +40,9 @@ import numpy as np
 
 from cosim.cli.run import parse_sets
 from cosim.errors import ScenarioError
+from cosim.runtime.junctions import scenario_junction
 from cosim.scenario.demand import with_demand
 from cosim.scenario.loader import load_scenario
-from cosim.sumo.junction import read_junction
 from planner import CrossingPlanner, VehicleState
 from planner.policy import opposing_left_turns
 
@@ -198,15 +198,7 @@ def main(argv: list[str] | None = None) -> int:
     scenario = load_scenario(args.scenario, overrides)
     if args.demand is not None:
         scenario = with_demand(scenario, args.demand, Path(mkdtemp(prefix="policy_cost_")))
-    p = scenario.planner
-    net = scenario.files.net
-    geometry = read_junction(
-        net,
-        scenario.control_zone.junction,
-        p.vehicle_width,
-        p.lateral_margin,
-        lateral_clearance=scenario.envelope.lateral_clearance,
-    )
+    geometry = scenario_junction(scenario)
     policies = args.policies.split(",")
     runs: dict[str, list[dict[str, float]]] = {name: [] for name in policies}
     for _ in range(args.repeat):

@@ -41,9 +41,9 @@ import policy_cost
 
 from cosim.cli.run import parse_sets
 from cosim.errors import ScenarioError
+from cosim.runtime.junctions import scenario_junction
 from cosim.scenario.demand import with_demand
 from cosim.scenario.loader import load_scenario
-from cosim.sumo.junction import read_junction
 from planner import scheduler
 from planner.reservations import catch_up_time, crossing_offsets, gap_time, same_path_leader
 from sumo_scenarios.demand import CONFIGS
@@ -157,14 +157,7 @@ def main(argv: list[str] | None = None) -> int:
         flow = CONFIGS[scenario.name].veh_per_hour if args.demand is None else args.demand
         folder = Path(mkdtemp(prefix="slot_causes_"))
         scenario = with_demand(scenario, flow, folder, args.demand_seed)
-    p = scenario.planner
-    geometry = read_junction(
-        scenario.files.net,
-        scenario.control_zone.junction,
-        p.vehicle_width,
-        p.lateral_margin,
-        lateral_clearance=scenario.envelope.lateral_clearance,
-    )
+    geometry = scenario_junction(scenario)
     log = instrument()
     replay = policy_cost.replay(scenario, geometry, args.policy, args.seconds)
     due = {vid: t for t, vid, *_ in policy_cost._demand(scenario, args.seconds)}

@@ -38,8 +38,8 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, os.environ.get("PLANNER_BENCH_TREE", str(ROOT)))
 
 from bench.planner_incremental import replay  # noqa: E402
+from cosim.runtime.junctions import scenario_junction  # noqa: E402
 from cosim.scenario.loader import load_scenario  # noqa: E402
-from cosim.sumo.junction import read_junction  # noqa: E402
 from planner import scheduler  # noqa: E402
 
 PARTS = ("plan_profile", "stop_and_go_profiles", "_spacing_ok", "_barrier_ok")
@@ -229,14 +229,7 @@ def timed(
     try:
         pairs = dict(item.split("=", 1) for item in overrides)
         scenario = load_scenario(scenario_name, pairs)
-        p = scenario.planner
-        geometry = read_junction(
-            scenario.files.net,
-            scenario.control_zone.junction,
-            p.vehicle_width,
-            p.lateral_margin,
-            lateral_clearance=scenario.envelope.lateral_clearance,
-        )
+        geometry = scenario_junction(scenario)
         if cosim:
             from cosim.cli.main import main as cosim_main
 

@@ -45,9 +45,9 @@ def run(args: argparse.Namespace) -> ExitCode:
     args.error_label = f"cosim planner {args.junction}"
     keys = Keys(args.run_name)
     from cosim.bus.session import Bus  # Zenoh and SUMO's tools: only to run
+    from cosim.runtime.junctions import scenario_junction
     from cosim.runtime.planner_node import PlannerNode
     from cosim.runtime.planner_remote import PlannerProcess
-    from cosim.sumo.junction import read_junction
     from planner import CrossingPlanner
 
     config = secured(BusConfig.from_args(args), args.secure, planner_node_name(args.junction))
@@ -65,15 +65,7 @@ def run(args: argparse.Namespace) -> ExitCode:
                 f"--junction {args.junction!r}: expected one of the run's controlled junctions "
                 f"{', '.join(scenario.control_zone.ids)}"
             )
-        geometry = read_junction(
-            scenario.files.net,
-            args.junction,
-            vehicle_width=scenario.planner.vehicle_width,
-            lateral_margin=scenario.planner.lateral_margin,
-            lateral_clearance=scenario.envelope.lateral_clearance,
-            vehicle_length=scenario.planner.vehicle_length,
-            reference_to_front=scenario.planner.reference_to_front,
-        )
+        geometry = scenario_junction(scenario, args.junction)
         node = PlannerNode(bus, keys, CrossingPlanner(geometry, scenario.planner))
         process = PlannerProcess(bus, keys, node)
         sim_alive = bus.watch_liveliness(keys.alive("sim"))

@@ -40,9 +40,9 @@ import sys
 import tempfile
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
 
 from cosim.cli.preflight_cache import ROOT, KeyHash, stamp
+from cosim.runtime.junctions import read_arguments
 from cosim.safety.lanes import LaneRelations
 from cosim.scenario.loader import Scenario
 from planner.geometry import JunctionGeometry
@@ -81,17 +81,6 @@ def enabled() -> bool:
     return os.environ.get(ENABLE, "1") not in ("0", "")
 
 
-def _read_arguments(scenario: Scenario) -> dict[str, Any]:
-    """The keyword arguments the launcher reads each junction with."""
-    return {
-        "vehicle_width": scenario.planner.vehicle_width,
-        "lateral_margin": scenario.planner.lateral_margin,
-        "lateral_clearance": scenario.envelope.lateral_clearance,
-        "vehicle_length": scenario.planner.vehicle_length,
-        "reference_to_front": scenario.planner.reference_to_front,
-    }
-
-
 def _code_files() -> list[Path]:
     files: list[Path] = []
     for name in CODE:
@@ -115,7 +104,7 @@ def cache_key(scenario: Scenario) -> str:
     part("format", str(FORMAT).encode())
     part("net", Path(scenario.files.net).read_bytes())
     part("junctions", repr(tuple(scenario.control_zone.ids)).encode())
-    part("read", repr(sorted(_read_arguments(scenario).items())).encode())
+    part("read", repr(sorted(read_arguments(scenario).items())).encode())
     part("planner", repr(scenario.planner).encode())
     for path in _code_files():
         part(f"code {path.relative_to(ROOT)}", path.read_bytes())
@@ -126,13 +115,12 @@ def cache_key(scenario: Scenario) -> str:
 def built(scenario: Scenario) -> SetupProducts:
     """The products as the launcher gets them: through the process's memos, so after a
     run (or :func:`install`) nothing is built again."""
-    from cosim.sumo.junction import lane_relations, read_junction
+    from cosim.runtime.junctions import scenario_junctions
+    from cosim.sumo.junction import lane_relations
     from planner.routes import build_route
 
     net = scenario.files.net
-    geometries = tuple(
-        read_junction(net, j, **_read_arguments(scenario)) for j in scenario.control_zone.ids
-    )
+    geometries = tuple(scenario_junctions(scenario))
     routes = tuple(
         tuple(build_route(m, g, scenario.planner) for m in g.movements) for g in geometries
     )
@@ -183,7 +171,7 @@ def install(scenario: Scenario) -> bool:
     for junction, geometry, routes in zip(
         scenario.control_zone.ids, products.geometries, products.routes, strict=True
     ):
-        remember_junction(geometry, net, junction, **_read_arguments(scenario))
+        remember_junction(geometry, net, junction, **read_arguments(scenario))
         for movement, route in zip(geometry.movements, routes, strict=True):
             remember_route(movement, geometry, scenario.planner, route)
     remember_lane_relations(products.relations, net)

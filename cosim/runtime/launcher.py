@@ -51,6 +51,7 @@ from cosim.runtime.defaults import (
     DEFAULT_FLEET_TIMEOUT_S,
 )
 from cosim.runtime.fleet_node import FleetNode
+from cosim.runtime.junctions import scenario_junctions
 from cosim.runtime.planner_node import PlannerNode
 from cosim.runtime.planner_remote import PlannerClients
 from cosim.runtime.roster import region_partition
@@ -62,7 +63,7 @@ from cosim.scenario.loader import Scenario
 from cosim.sumo.bridge import SumoBridge
 from cosim.sumo.demand import expand_demand, needs_expansion
 from cosim.sumo.departures import DepartureGuard
-from cosim.sumo.junction import lane_relations, read_junction
+from cosim.sumo.junction import lane_relations
 from planner import CrossingPlanner, JunctionGeometry
 from planner.signals import SignalTimes
 from tracker.fleet_kernel import FleetKernel
@@ -437,18 +438,7 @@ def run_scenario(
     }
     write_json(out_dir / "manifest.json", man)
     write_json(out_dir / LANES_FILE, lane_relations(scenario.files.net).to_json())  # for the report
-    geometries = [
-        read_junction(
-            scenario.files.net,
-            junction,
-            vehicle_width=scenario.planner.vehicle_width,
-            lateral_margin=scenario.planner.lateral_margin,
-            lateral_clearance=scenario.envelope.lateral_clearance,
-            vehicle_length=scenario.planner.vehicle_length,
-            reference_to_front=scenario.planner.reference_to_front,
-        )
-        for junction in scenario.control_zone.ids
-    ]
+    geometries = scenario_junctions(scenario)
     district = District(geometries)
     regions = fleet_regions(geometries, fleets)
     if regions:

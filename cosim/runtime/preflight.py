@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from cosim.runtime.junctions import scenario_junction
 from cosim.scenario.loader import Scenario
 from cosim.sumo.checks import (
     ERROR,
@@ -24,7 +25,6 @@ from cosim.sumo.checks import (
     check_network,
     check_signals,
 )
-from cosim.sumo.junction import read_junction
 from planner.conflicts import extended_polyline, footprint_gaps
 from planner.path import SmoothPath
 from planner.routes import build_route
@@ -88,15 +88,7 @@ def check_turns(scenario: Scenario, junction: str) -> list[Finding]:
     pair, docs/safety_filter.md): the rule cannot be met there (docs/your_network.md,
     "What the checks refuse"). A sharp movement that reaches nothing is a warning.
     """
-    geometry = read_junction(
-        scenario.files.net,
-        junction,
-        vehicle_width=scenario.planner.vehicle_width,
-        lateral_margin=scenario.planner.lateral_margin,
-        lateral_clearance=scenario.envelope.lateral_clearance,
-        vehicle_length=scenario.planner.vehicle_length,
-        reference_to_front=scenario.planner.reference_to_front,
-    )
+    geometry = scenario_junction(scenario, junction)
     wheelbase = scenario.plant.lf + scenario.plant.lr
     limit = math.tan(scenario.limits.delta_max) / wheelbase
     steers = (

@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 
 from cosim.cli.main import main
+from cosim.runtime.junctions import scenario_junction
 from cosim.runtime.preflight import run_wide
 from cosim.scenario.loader import load_scenario
-from cosim.sumo.junction import read_junction
 from planner.routes import build_route
 from tests.cosim import netlib
 
@@ -309,15 +309,7 @@ def test_the_run_wide_estimate_matches_the_tracker(tmp_path: Path) -> None:
     estimate is the path itself."""
     skewed = netlib.NETWORKS["skewed_four_way"](tmp_path / "skewed")
     scenario = load_scenario(skewed)
-    geometry = read_junction(
-        scenario.files.net,
-        "C",
-        vehicle_width=scenario.planner.vehicle_width,
-        lateral_margin=scenario.planner.lateral_margin,
-        lateral_clearance=scenario.envelope.lateral_clearance,
-        vehicle_length=scenario.planner.vehicle_length,
-        reference_to_front=scenario.planner.reference_to_front,
-    )
+    geometry = scenario_junction(scenario, "C")
     routes = {m.id: build_route(m, geometry, scenario.planner) for m in geometry.movements}
     turn = routes["E2C_0>C2N_0"]
     wide, points, headings = run_wide(turn.path, turn.entry - 10.0, turn.exit + 20.0, 0.195)

@@ -90,18 +90,12 @@ def test_the_guard_and_the_planner_agree_on_the_lanes_beside(tmp_path: Path, cle
     the same longitudinal offset, 4.47 m at 3.2 m across). Shipped: lanes 3.2 m apart are
     beside (corridor 2.3 m). With a lateral clearance of 1.6 m they are not. Fails if the
     two derive the relation or the abreast spacing from different numbers."""
-    from cosim.sumo.junction import read_junction
+    from cosim.runtime.junctions import scenario_junction
     from planner.routes import parallel_offsets
 
     overrides = {} if clearance is None else {"safety.lateral_clearance": clearance}
     s = load_scenario("four_way", overrides)
-    geometry = read_junction(
-        s.files.net,
-        s.control_zone.junction,
-        vehicle_width=s.planner.vehicle_width,
-        lateral_margin=s.planner.lateral_margin,
-        lateral_clearance=s.envelope.lateral_clearance,
-    )
+    geometry = scenario_junction(s)
     movement = next(m for m in geometry.movements if m.incoming.id == "E2C_0")
     offsets = parallel_offsets(movement, geometry, s.planner)
     guard = DepartureGuard.from_envelope(s.files.routes, tmp_path, s.envelope)

@@ -22,8 +22,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from cosim.runtime.junctions import scenario_junction
 from cosim.scenario.loader import load_scenario
-from cosim.sumo.junction import read_junction
 from planner import CrossingPlanner, VehicleState
 from planner.signals import SignalTimes
 
@@ -58,14 +58,7 @@ def _to_raw(route, s: float) -> float:
 @pytest.fixture(scope="module")
 def dense():
     scenario = load_scenario("four_way_dense")
-    p = scenario.planner
-    geometry = read_junction(
-        scenario.files.net,
-        scenario.control_zone.junction,
-        p.vehicle_width,
-        p.lateral_margin,
-        lateral_clearance=scenario.envelope.lateral_clearance,
-    )
+    geometry = scenario_junction(scenario)
     root = ET.parse(scenario.files.routes).getroot()
     routes = {r.get("id"): r.get("edges").split() for r in root.iter("route")}
     demand = []

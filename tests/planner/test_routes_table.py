@@ -16,8 +16,8 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from cosim.runtime.junctions import scenario_junction
 from cosim.scenario.loader import available_scenarios, load_scenario
-from cosim.sumo.junction import read_junction
 from planner.geometry import polyline_lengths
 from planner.path import SmoothPath, smooth_path
 from planner.routes import MovementRoute, _raw_to_smooth
@@ -76,15 +76,7 @@ def junctions():
 @pytest.mark.parametrize(("scenario", "junction"), list(junctions()))
 def test_every_movement_of_the_shipped_junctions_gets_the_loops_table(scenario, junction):
     p = scenario.planner
-    geometry = read_junction(
-        scenario.files.net,
-        junction,
-        vehicle_width=p.vehicle_width,
-        lateral_margin=p.lateral_margin,
-        lateral_clearance=scenario.envelope.lateral_clearance,
-        vehicle_length=p.vehicle_length,
-        reference_to_front=p.reference_to_front,
-    )
+    geometry = scenario_junction(scenario, junction)
     for movement in geometry.movements:
         path = smooth_path(
             movement.polyline(),
@@ -143,15 +135,7 @@ def test_to_smooth_in_python_floats_is_np_interp_bit_for_bit(scenario, junction)
     shipped tables: the knots, one ulp either side of them, midpoints and random
     points (and beyond the ends)."""
     p = scenario.planner
-    geometry = read_junction(
-        scenario.files.net,
-        junction,
-        vehicle_width=p.vehicle_width,
-        lateral_margin=p.lateral_margin,
-        lateral_clearance=scenario.envelope.lateral_clearance,
-        vehicle_length=p.vehicle_length,
-        reference_to_front=p.reference_to_front,
-    )
+    geometry = scenario_junction(scenario, junction)
     rng = np.random.default_rng(20)
     for movement in geometry.movements:
         path = smooth_path(
