@@ -21,11 +21,10 @@ from cosim.bus.config import BusConfig, add_zenoh_arguments
 from cosim.bus.keys import Keys
 from cosim.bus.security import add_security_arguments, secured
 from cosim.cli.exit_codes import ExitCode
-from cosim.cli.joining import fetch_scenario
+from cosim.cli.joining import fetch_scenario, serve
 from cosim.errors import UsageError
 
 log = logging.getLogger(__name__)
-POLL_S = 0.2
 
 
 def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
@@ -62,20 +61,10 @@ def run(args: argparse.Namespace) -> ExitCode:
         node = FleetNode(
             bus, keys, name, make_fleet(scenario, scenario.cbf_enabled), scenario.run.dt_sumo
         )
-        sim_alive = bus.watch_liveliness(keys.alive("sim"))
-        seen_sim = False
         log.info("%s joined run %s", name, args.run_name)
-        while node.ended is None:
-            node.pump(timeout=POLL_S)
-            for _, alive in sim_alive.drain():
-                if alive:
-                    seen_sim = True
-                elif seen_sim:
-                    print(
-                        f"cosim fleet {name}: the sim of {args.run_name!r} is gone",
-                        file=sys.stderr,
-                    )
-                    return ExitCode.FAILED
+        if not serve(bus, keys, node):
+            print(f"cosim fleet {name}: the sim of {args.run_name!r} is gone", file=sys.stderr)
+            return ExitCode.FAILED
         print(
             f"cosim fleet {name}: run {args.run_name!r} ended ({node.ended}); "
             f"{node.steps} steps answered",

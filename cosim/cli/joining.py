@@ -1,5 +1,6 @@
-"""What a process joining a run (``cosim fleet``, ``cosim planner``) does first: fetch the
-run's resolved scenario from the sim's queryable and load it."""
+"""What a process joining a run (``cosim fleet``, ``cosim planner``) does: fetch the run's
+resolved scenario from the sim's queryable and load it, then serve until the run ends or
+its sim is gone."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ import json
 import tempfile
 import time
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol
 
 from cosim.bus.keys import Keys
 from cosim.errors import UsageError
@@ -17,6 +18,7 @@ if TYPE_CHECKING:  # the session imports Zenoh: not at parse time
     from cosim.bus.session import Bus
 
 FETCH_POLL_S = 2.0  # longest single query; repeated until the timeout
+SERVE_POLL_S = 0.2  # longest wait for a message before the sim's liveliness is read again
 
 
 def fetch_scenario(
@@ -38,3 +40,26 @@ def fetch_scenario(
         path = Path(tmp) / "config.json"
         path.write_text(json.dumps(json.loads(payload)))
         return load_scenario(path)
+
+
+class _Served(Protocol):
+    """A fleet node or a planner process: ``ended`` is set when the sim ends the run."""
+
+    ended: str | None
+
+    def pump(self, timeout: float | None = 0.0) -> int: ...
+
+
+def serve(bus: Bus, keys: Keys, node: _Served) -> bool:
+    """Pump ``node`` until it reports the run's end (True) or the sim's liveliness token,
+    once seen, goes away (False: the sim is gone without ending the run)."""
+    sim_alive = bus.watch_liveliness(keys.alive("sim"))
+    seen_sim = False
+    while node.ended is None:
+        node.pump(timeout=SERVE_POLL_S)
+        for _, alive in sim_alive.drain():
+            if alive:
+                seen_sim = True
+            elif seen_sim:
+                return False
+    return True

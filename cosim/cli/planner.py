@@ -23,11 +23,10 @@ from cosim.bus.config import BusConfig, add_zenoh_arguments
 from cosim.bus.keys import Keys
 from cosim.bus.security import add_security_arguments, planner_node_name, secured
 from cosim.cli.exit_codes import ExitCode
-from cosim.cli.joining import fetch_scenario
+from cosim.cli.joining import fetch_scenario, serve
 from cosim.errors import UsageError
 
 log = logging.getLogger(__name__)
-POLL_S = 0.2
 
 
 def add_parser(sub: argparse._SubParsersAction, name: str) -> None:
@@ -68,20 +67,13 @@ def run(args: argparse.Namespace) -> ExitCode:
         geometry = scenario_junction(scenario, args.junction)
         node = PlannerNode(bus, keys, CrossingPlanner(geometry, scenario.planner))
         process = PlannerProcess(bus, keys, node)
-        sim_alive = bus.watch_liveliness(keys.alive("sim"))
-        seen_sim = False
         log.info("planner %s joined run %s", args.junction, args.run_name)
-        while process.ended is None:
-            process.pump(timeout=POLL_S)
-            for _, alive in sim_alive.drain():
-                if alive:
-                    seen_sim = True
-                elif seen_sim:
-                    print(
-                        f"cosim planner {args.junction}: the sim of {args.run_name!r} is gone",
-                        file=sys.stderr,
-                    )
-                    return ExitCode.FAILED
+        if not serve(bus, keys, process):
+            print(
+                f"cosim planner {args.junction}: the sim of {args.run_name!r} is gone",
+                file=sys.stderr,
+            )
+            return ExitCode.FAILED
         print(
             f"cosim planner {args.junction}: run {args.run_name!r} ended ({process.ended}); "
             f"{process.steps} steps planned",

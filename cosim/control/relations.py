@@ -122,6 +122,33 @@ def dv_reach(rdot: np.ndarray, rule: PairRule) -> np.ndarray:
     return closing * closing / (2.0 * rule.braking_decel)
 
 
+def _beside_row(
+    q: int,
+    e: int,
+    j: int,
+    offset: int,
+    X: np.ndarray,
+    sizes: np.ndarray,
+    lateral_clearance: float,
+    margin: float,
+) -> tuple[float, ...]:
+    """One beside row (ego slot, other's column, unit normal towards the ego, lateral
+    distance, reach): the normal of the ego's heading, the footprints' half widths plus
+    the rule's clearance and margin, and no longitudinal reach while either turns or the
+    two are not parallel. :mod:`cosim.control.pair_kernel` repeats it operation for
+    operation."""
+    psi = float(X[e, 2])
+    mx, my = -math.sin(psi), math.cos(psi)
+    if mx * (X[e, 0] - X[j, 0]) + my * (X[e, 1] - X[j, 1]) < 0.0:
+        mx, my = -mx, -my
+    d_lat = 0.5 * (sizes[e, 1] + sizes[j, 1]) + lateral_clearance + margin
+    reach = 0.5 * (sizes[e, 0] + sizes[j, 0]) + LATERAL_REACH
+    turning = max(abs(X[e, 5]), abs(X[j, 5])) > TURNING_YAW_RATE
+    if turning or abs(math.sin(X[e, 2] - X[j, 2])) > PARALLEL_SIN:
+        reach = 0.0
+    return (float(q), float(offset + j), mx, my, float(d_lat), float(reach))
+
+
 def beside_rows_reference(
     rule: PairRule,
     egos: list[int],
@@ -194,16 +221,7 @@ def beside_rows_reference(
     for (q, e, j), rel in zip(pairs, relations, strict=True):
         if rel.kind != "beside":
             continue
-        psi = float(X[e, 2])
-        mx, my = -math.sin(psi), math.cos(psi)
-        if mx * (X[e, 0] - X[j, 0]) + my * (X[e, 1] - X[j, 1]) < 0.0:
-            mx, my = -mx, -my
-        d_lat = 0.5 * (sizes[e, 1] + sizes[j, 1]) + p.lateral_clearance + rule.margin
-        reach = 0.5 * (sizes[e, 0] + sizes[j, 0]) + LATERAL_REACH
-        turning = max(abs(X[e, 5]), abs(X[j, 5])) > TURNING_YAW_RATE
-        if turning or abs(math.sin(X[e, 2] - X[j, 2])) > PARALLEL_SIN:
-            reach = 0.0
-        rows.append((float(q), float(offset + j), mx, my, float(d_lat), float(reach)))
+        rows.append(_beside_row(q, e, j, offset, X, sizes, p.lateral_clearance, rule.margin))
     if not rows:
         return np.zeros((0, N_COLUMNS))
     return np.array(rows, dtype=np.float64)
@@ -430,16 +448,7 @@ def beside_rows_python(
             rel = relate(rule.lanes, vehicle(e), vehicle(j), p, (paths[e], paths[j]))
             if rel.kind != "beside":
                 continue
-        psi = float(X[e, 2])
-        mx, my = -math.sin(psi), math.cos(psi)
-        if mx * (X[e, 0] - X[j, 0]) + my * (X[e, 1] - X[j, 1]) < 0.0:
-            mx, my = -mx, -my
-        d_lat = 0.5 * (sizes[e, 1] + sizes[j, 1]) + p.lateral_clearance + rule.margin
-        reach = 0.5 * (sizes[e, 0] + sizes[j, 0]) + LATERAL_REACH
-        turning = max(abs(X[e, 5]), abs(X[j, 5])) > TURNING_YAW_RATE
-        if turning or abs(math.sin(X[e, 2] - X[j, 2])) > PARALLEL_SIN:
-            reach = 0.0
-        rows.append((float(q), float(offset + j), mx, my, float(d_lat), float(reach)))
+        rows.append(_beside_row(q, e, j, offset, X, sizes, p.lateral_clearance, rule.margin))
     if not rows:
         return np.zeros((0, N_COLUMNS))
     return np.array(rows, dtype=np.float64)

@@ -128,21 +128,30 @@ def fleet_process_command(name: str, config: BusConfig, fleet: str) -> list[str]
     Peer mode: the fleet connects to the sim's listening endpoint. Client mode: it
     connects, as a client too, to the same router(s) as the sim. The sim's ``-c FILE``
     goes along (its endpoints overridden by these flags): the spawned nodes run with the
-    sim's Zenoh settings (``transport/unicast/lowlatency`` helps only on both ends).
+    sim's Zenoh settings (``transport/unicast/lowlatency`` helps only on both ends). Its
+    own certificate is ``<folder>/<fleet>.crt``.
     """
     cmd = [sys.executable, "-m", "cosim", "fleet", "--run", name, "--name", fleet]
+    return [*cmd, *_joining_flags(config)]
+
+
+def _joining_flags(config: BusConfig) -> list[str]:
+    """Zenoh flags of a spawned node joining the sim's bus: peer mode connects to the
+    sim's listening endpoint, client mode to the same routers; the sim's Zenoh settings
+    file and security folder go along."""
+    flags: list[str] = []
     if config.mode == "client":
-        cmd += ["-m", "client"]
+        flags += ["-m", "client"]
         for endpoint in config.connect:
-            cmd += ["-e", endpoint]
+            flags += ["-e", endpoint]
     else:
         proto = "tls" if config.security is not None else "tcp"
-        cmd += ["-e", (config.listen or config.connect)[0], "-l", f"{proto}/127.0.0.1:0"]
-    if config.config_file is not None:  # the sim's Zenoh settings
-        cmd += ["-c", str(Path(config.config_file).resolve())]
-    if config.security is not None:  # its own certificate, <folder>/<fleet>.crt
-        cmd += ["--secure", str(Path(config.security.folder).resolve())]
-    return [*cmd, "--no-multicast-scouting"]
+        flags += ["-e", (config.listen or config.connect)[0], "-l", f"{proto}/127.0.0.1:0"]
+    if config.config_file is not None:
+        flags += ["-c", str(Path(config.config_file).resolve())]
+    if config.security is not None:
+        flags += ["--secure", str(Path(config.security.folder).resolve())]
+    return [*flags, "--no-multicast-scouting"]
 
 
 class _StopOnSigint:
@@ -225,20 +234,10 @@ def make_bridge(scenario: Scenario, out_dir: Path) -> SumoBridge:
 
 def planner_process_command(name: str, config: BusConfig, junction: str) -> list[str]:
     """Command line of a planner process for ``junction`` joining run ``name`` (peer mode:
-    it connects to the sim's listening endpoint; client mode: to the same routers)."""
+    it connects to the sim's listening endpoint; client mode: to the same routers); its
+    own certificate is ``<folder>/planner-<junction>.crt``."""
     cmd = [sys.executable, "-m", "cosim", "planner", "--run", name, "--junction", junction]
-    if config.mode == "client":
-        cmd += ["-m", "client"]
-        for endpoint in config.connect:
-            cmd += ["-e", endpoint]
-    else:
-        proto = "tls" if config.security is not None else "tcp"
-        cmd += ["-e", (config.listen or config.connect)[0], "-l", f"{proto}/127.0.0.1:0"]
-    if config.config_file is not None:  # the sim's Zenoh settings
-        cmd += ["-c", str(Path(config.config_file).resolve())]
-    if config.security is not None:  # its own certificate, <folder>/planner-<junction>.crt
-        cmd += ["--secure", str(Path(config.security.folder).resolve())]
-    return [*cmd, "--no-multicast-scouting"]
+    return [*cmd, *_joining_flags(config)]
 
 
 class ChildProcesses:
