@@ -721,10 +721,19 @@ class CrossingPlanner:
             resume = self._resume.get(vid)
             if allowance <= 0 and resume is not None and vid in self._plans:
                 # held, and nothing left to search with: it keeps its safe plan (as an
-                # already held vehicle does under the update budget)
+                # already held vehicle does under the update budget), unless the plan has
+                # gone stale: its vehicle is off it (the filter holds it behind a queue
+                # that is not where its leaders' plans are) or a leader's plan changed in
+                # this update; then the safe plan is made again from where it is (no
+                # search: it costs no checks)
                 self._capped[vid] += 1
                 capped.append(vid)
-                return self._plans[vid]
+                kept = self._plans[vid]
+                if self._stale_hold(t, kept, smooth[vid], reservations, changed):
+                    hold = self._hold(t, state, smooth[vid], order, revision, reservations)
+                    if hold is not None:
+                        return hold
+                return kept
             self._checks_left = allowance
             before = self._checks_spent
             try:
@@ -758,6 +767,7 @@ class CrossingPlanner:
                     over = elapsed
             return over is not None
 
+        changed: list[Plan] = []  # the plans made in this update, in order
         existing = sorted(self._plans.values(), key=lambda p: p.order)
         open_plans = []
         deviated = set()
@@ -792,7 +802,6 @@ class CrossingPlanner:
         arrangement = self._policy.arrange(
             self._policy_context(t, human, smooth), open_plans, newcomers
         )
-        changed: list[Plan] = []
         for item in arrangement.items:
             if isinstance(item, VehicleState):
                 state = item
@@ -1210,21 +1219,35 @@ class CrossingPlanner:
         params = self.params
         route = self.routes[state.movement_id]
         stop = route.entry - params.reference_to_front - HOLD_MARGIN
-        limit, _ = self._stop_limit(route, s, reservations, t, state.v)
+        limit, follow = self._stop_limit(route, s, reservations, t, state.v)
         stop = min(stop, limit)
         v = state.v
         if v <= REST_SPEED:
             if s >= route.entry - params.reference_to_front:
                 return None  # at rest inside the junction: it must get out, not hold
-            pieces = [(HOLD_STAND, 0.0, 0.0)]
+            profile = pieces_to_profile(t, s, [(HOLD_STAND, 0.0, 0.0)])
         else:
-            distance = stop - s
-            if distance <= 0.0:
+            # the stop behind the leaders' planned stops, else nearer ones (behind where
+            # the leaders will be 16 ... 0 s from now): the first whose braking keeps the
+            # spacing check against the leaders' plans, else the nearest one it can brake
+            # to. A leader that does not stop where it planned to (slower, held back) is
+            # not run into: a stop at the entry behind a leader crawling at 2 m/s took a
+            # queued follower's reference past that leader (docs/efficiency.md, "The
+            # four following episodes")
+            profile = None
+            for x in (stop, *(x for x in follow if x < stop)):
+                distance = x - s
+                if distance <= 0.0:
+                    break
+                decel = v * v / (2.0 * distance)
+                if decel > -params.a_min + 1e-9:
+                    break
+                pieces = [(v / decel, v, -decel), (HOLD_STAND, 0.0, 0.0)]
+                profile = pieces_to_profile(t, s, pieces)
+                if self._spacing_ok(route, s, profile, reservations, t, t + v / decel + HOLD_STAND):
+                    break
+            if profile is None:
                 return None
-            decel = v * v / (2.0 * distance)
-            if decel > -params.a_min + 1e-9:
-                return None
-            pieces = [(v / decel, v, -decel), (HOLD_STAND, 0.0, 0.0)]
         return Plan(
             vehicle_id=state.vehicle_id,
             movement_id=state.movement_id,
@@ -1236,8 +1259,35 @@ class CrossingPlanner:
             exit_time=math.inf,
             earliest_arrival=math.inf,
             occupancies=(),
-            trajectory=Trajectory(route.path, pieces_to_profile(t, s, pieces)),
+            trajectory=Trajectory(route.path, profile),
             status=ProfileStatus.HOLD,
+        )
+
+    def _stale_hold(
+        self, t: float, plan: Plan, s: float, reservations: list[Slot], changed: list[Plan]
+    ) -> bool:
+        """Whether the safe plan ``plan`` of a held vehicle at smooth ``s`` is to be made
+        again: its vehicle is off it by more than ``replan_deviation``, or an automated
+        leader's plan (same lane, or a parallel one inside the corridor) is one of the
+        ``changed`` plans of this update.
+
+        The seed-1 four_way run at 3500 veh/h (docs/efficiency.md): vehicles the check cap
+        held kept safe plans made at the zone's edge for 20 s, 10-45 m ahead of where the
+        filter held them behind a queue crawling at 2 m/s, and a follower's reference ran
+        past its leader; the filter alone kept them apart, down to 4.82-4.99 m.
+        """
+        if abs(plan.trajectory.profile.position_at(t) - s) > self.params.replan_deviation:
+            return True
+        if not changed:
+            return False
+        route = self.routes[plan.movement_id]
+        ids = {p.vehicle_id for p in changed}
+        return any(
+            other.vehicle_id in ids
+            and not other.human
+            and other.s > s
+            and self._leader_gap(route, other) is not None
+            for other in reservations
         )
 
     def _spacing_ok(
