@@ -411,8 +411,10 @@ class _Leaders:
     hot spot in jams).
     """
 
-    def __init__(self, planner, route, s, reservations, t, own) -> None:
-        # own: (position [m], speed [m/s]) of the profiles to be checked at ``t``
+    def __init__(self, planner, route, s, reservations, t, own, packed=None) -> None:
+        # own: (position [m], speed [m/s]) of the profiles to be checked at ``t``; packed:
+        # the gap behind a leader already inside it as with ``params.packed_gap`` (None:
+        # as the parameters say; _leader_minimum)
         self.t = t
         self.kernels = planner._kernels  # the compiled SpeedProfile.evaluate, or None
         self.minimum: list[float] = []
@@ -420,7 +422,7 @@ class _Leaders:
         for other in reservations:
             if other.human or other.profile is None or other.s <= s:
                 continue
-            minimum = planner._leader_minimum(route, other, own[0], own[1], t)
+            minimum = planner._leader_minimum(route, other, own[0], own[1], t, packed)
             if minimum is not None:
                 self.minimum.append(minimum)
                 self.profiles.append(other.profile)
@@ -1233,7 +1235,10 @@ class CrossingPlanner:
             # to. A leader that does not stop where it planned to (slower, held back) is
             # not run into: a stop at the entry behind a leader crawling at 2 m/s took a
             # queued follower's reference past that leader (docs/efficiency.md, "The
-            # four following episodes")
+            # four following episodes"). The check keeps the gap there is behind a
+            # leader already inside the standstill gap (a queue the filter packed to
+            # 5.1 m), as planner.packed_gap does: a safe plan does not close in
+            leaders = _Leaders(self, route, s, reservations, t, (s, v), packed=True)
             profile = None
             for x in (stop, *(x for x in follow if x < stop)):
                 distance = x - s
@@ -1244,7 +1249,8 @@ class CrossingPlanner:
                     break
                 pieces = [(v / decel, v, -decel), (HOLD_STAND, 0.0, 0.0)]
                 profile = pieces_to_profile(t, s, pieces)
-                if self._spacing_ok(route, s, profile, reservations, t, t + v / decel + HOLD_STAND):
+                end = t + v / decel + HOLD_STAND
+                if self._spacing_ok(route, s, profile, reservations, t, end, leaders):
                     break
             if profile is None:
                 return None
@@ -1356,7 +1362,13 @@ class CrossingPlanner:
         return route.parallel.get(other.incoming)
 
     def _leader_minimum(
-        self, route: MovementRoute, other: Slot, s: float, v: float, t: float
+        self,
+        route: MovementRoute,
+        other: Slot,
+        s: float,
+        v: float,
+        t: float,
+        packed: bool | None = None,
     ) -> float | None:
         """Gap [m] a plan from ``(s, v)`` at ``t`` keeps behind ``other``, None if it is not
         a leader: :meth:`_leader_gap`, or with ``params.packed_gap`` less when the leader's
@@ -1367,10 +1379,13 @@ class CrossingPlanner:
         candidate passed the first sample and the search gave its best effort, which
         ignores the leader: on the heavy grid (docs/measured.md) a follower re-planned
         5.1 m behind its stopping leader got a plan that closed to 1.7 m of the leader's,
-        the filter braked both at its limits and they came to 4.95 m.
+        the filter braked both at its limits and they came to 4.95 m. ``packed``: that
+        rule on or off whatever ``params.packed_gap`` says (None: as it says).
         """
         minimum = self._leader_gap(route, other)
-        if minimum is None or not self.params.packed_gap:
+        if packed is None:
+            packed = self.params.packed_gap
+        if minimum is None or not packed:
             return minimum
         assert other.profile is not None
         theirs, their_speed, _ = other.profile.evaluate(t)
