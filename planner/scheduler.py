@@ -1235,11 +1235,12 @@ class CrossingPlanner:
             # to. A leader that does not stop where it planned to (slower, held back) is
             # not run into: a stop at the entry behind a leader crawling at 2 m/s took a
             # queued follower's reference past that leader (docs/efficiency.md, "The
-            # four following episodes"). The check keeps the gap there is behind a
-            # leader already inside the standstill gap (a queue the filter packed to
-            # 5.1 m), as planner.packed_gap does: a safe plan does not close in
+            # four episodes: safe plans the check cap kept"). The check keeps the gap
+            # there is behind a leader already inside the standstill gap (a queue the
+            # filter packed to 5.1 m), as planner.packed_gap does: a safe plan does not
+            # close in
             leaders = _Leaders(self, route, s, reservations, t, (s, v), packed=True)
-            profile = None
+            braking: SpeedProfile | None = None
             for x in (stop, *(x for x in follow if x < stop)):
                 distance = x - s
                 if distance <= 0.0:
@@ -1248,12 +1249,13 @@ class CrossingPlanner:
                 if decel > -params.a_min + 1e-9:
                     break
                 pieces = [(v / decel, v, -decel), (HOLD_STAND, 0.0, 0.0)]
-                profile = pieces_to_profile(t, s, pieces)
+                braking = pieces_to_profile(t, s, pieces)
                 end = t + v / decel + HOLD_STAND
-                if self._spacing_ok(route, s, profile, reservations, t, end, leaders):
+                if self._spacing_ok(route, s, braking, reservations, t, end, leaders):
                     break
-            if profile is None:
+            if braking is None:
                 return None
+            profile = braking
         return Plan(
             vehicle_id=state.vehicle_id,
             movement_id=state.movement_id,
