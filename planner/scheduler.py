@@ -411,8 +411,10 @@ class _Leaders:
     hot spot in jams).
     """
 
-    def __init__(self, planner, route, s, reservations, t, own) -> None:
-        # own: (position [m], speed [m/s]) of the profiles to be checked at ``t``
+    def __init__(self, planner, route, s, reservations, t, own, packed=None) -> None:
+        # own: (position [m], speed [m/s]) of the profiles to be checked at ``t``; packed:
+        # the gap behind a leader already inside it as with ``params.packed_gap`` (None:
+        # as the parameters say; _leader_minimum)
         self.t = t
         self.kernels = planner._kernels  # the compiled SpeedProfile.evaluate, or None
         self.minimum: list[float] = []
@@ -420,7 +422,7 @@ class _Leaders:
         for other in reservations:
             if other.human or other.profile is None or other.s <= s:
                 continue
-            minimum = planner._leader_minimum(route, other, own[0], own[1], t)
+            minimum = planner._leader_minimum(route, other, own[0], own[1], t, packed)
             if minimum is not None:
                 self.minimum.append(minimum)
                 self.profiles.append(other.profile)
@@ -721,10 +723,19 @@ class CrossingPlanner:
             resume = self._resume.get(vid)
             if allowance <= 0 and resume is not None and vid in self._plans:
                 # held, and nothing left to search with: it keeps its safe plan (as an
-                # already held vehicle does under the update budget)
+                # already held vehicle does under the update budget), unless the plan has
+                # gone stale: its vehicle is off it (the filter holds it behind a queue
+                # that is not where its leaders' plans are) or a leader's plan changed in
+                # this update; then the safe plan is made again from where it is (no
+                # search: it costs no checks)
                 self._capped[vid] += 1
                 capped.append(vid)
-                return self._plans[vid]
+                kept = self._plans[vid]
+                if self._stale_hold(t, kept, smooth[vid], reservations, changed):
+                    hold = self._hold(t, state, smooth[vid], order, revision, reservations)
+                    if hold is not None:
+                        return hold
+                return kept
             self._checks_left = allowance
             before = self._checks_spent
             try:
@@ -758,6 +769,7 @@ class CrossingPlanner:
                     over = elapsed
             return over is not None
 
+        changed: list[Plan] = []  # the plans made in this update, in order
         existing = sorted(self._plans.values(), key=lambda p: p.order)
         open_plans = []
         deviated = set()
@@ -792,7 +804,6 @@ class CrossingPlanner:
         arrangement = self._policy.arrange(
             self._policy_context(t, human, smooth), open_plans, newcomers
         )
-        changed: list[Plan] = []
         for item in arrangement.items:
             if isinstance(item, VehicleState):
                 state = item
@@ -1210,21 +1221,41 @@ class CrossingPlanner:
         params = self.params
         route = self.routes[state.movement_id]
         stop = route.entry - params.reference_to_front - HOLD_MARGIN
-        limit, _ = self._stop_limit(route, s, reservations, t, state.v)
+        limit, follow = self._stop_limit(route, s, reservations, t, state.v)
         stop = min(stop, limit)
         v = state.v
         if v <= REST_SPEED:
             if s >= route.entry - params.reference_to_front:
                 return None  # at rest inside the junction: it must get out, not hold
-            pieces = [(HOLD_STAND, 0.0, 0.0)]
+            profile = pieces_to_profile(t, s, [(HOLD_STAND, 0.0, 0.0)])
         else:
-            distance = stop - s
-            if distance <= 0.0:
+            # the stop behind the leaders' planned stops, else nearer ones (behind where
+            # the leaders will be 16 ... 0 s from now): the first whose braking keeps the
+            # spacing check against the leaders' plans, else the nearest one it can brake
+            # to. A leader that does not stop where it planned to (slower, held back) is
+            # not run into: a stop at the entry behind a leader crawling at 2 m/s took a
+            # queued follower's reference past that leader (docs/efficiency.md, "The
+            # four episodes: safe plans the check cap kept"). The check keeps the gap
+            # there is behind a leader already inside the standstill gap (a queue the
+            # filter packed to 5.1 m), as planner.packed_gap does: a safe plan does not
+            # close in
+            leaders = _Leaders(self, route, s, reservations, t, (s, v), packed=True)
+            braking: SpeedProfile | None = None
+            for x in (stop, *(x for x in follow if x < stop)):
+                distance = x - s
+                if distance <= 0.0:
+                    break
+                decel = v * v / (2.0 * distance)
+                if decel > -params.a_min + 1e-9:
+                    break
+                pieces = [(v / decel, v, -decel), (HOLD_STAND, 0.0, 0.0)]
+                braking = pieces_to_profile(t, s, pieces)
+                end = t + v / decel + HOLD_STAND
+                if self._spacing_ok(route, s, braking, reservations, t, end, leaders):
+                    break
+            if braking is None:
                 return None
-            decel = v * v / (2.0 * distance)
-            if decel > -params.a_min + 1e-9:
-                return None
-            pieces = [(v / decel, v, -decel), (HOLD_STAND, 0.0, 0.0)]
+            profile = braking
         return Plan(
             vehicle_id=state.vehicle_id,
             movement_id=state.movement_id,
@@ -1236,8 +1267,35 @@ class CrossingPlanner:
             exit_time=math.inf,
             earliest_arrival=math.inf,
             occupancies=(),
-            trajectory=Trajectory(route.path, pieces_to_profile(t, s, pieces)),
+            trajectory=Trajectory(route.path, profile),
             status=ProfileStatus.HOLD,
+        )
+
+    def _stale_hold(
+        self, t: float, plan: Plan, s: float, reservations: list[Slot], changed: list[Plan]
+    ) -> bool:
+        """Whether the safe plan ``plan`` of a held vehicle at smooth ``s`` is to be made
+        again: its vehicle is off it by more than ``replan_deviation``, or an automated
+        leader's plan (same lane, or a parallel one inside the corridor) is one of the
+        ``changed`` plans of this update.
+
+        The seed-1 four_way run at 3500 veh/h (docs/efficiency.md): vehicles the check cap
+        held kept safe plans made at the zone's edge for 20 s, 10-45 m ahead of where the
+        filter held them behind a queue crawling at 2 m/s, and a follower's reference ran
+        past its leader; the filter alone kept them apart, down to 4.82-4.99 m.
+        """
+        if abs(plan.trajectory.profile.position_at(t) - s) > self.params.replan_deviation:
+            return True
+        if not changed:
+            return False
+        route = self.routes[plan.movement_id]
+        ids = {p.vehicle_id for p in changed}
+        return any(
+            other.vehicle_id in ids
+            and not other.human
+            and other.s > s
+            and self._leader_gap(route, other) is not None
+            for other in reservations
         )
 
     def _spacing_ok(
@@ -1306,7 +1364,13 @@ class CrossingPlanner:
         return route.parallel.get(other.incoming)
 
     def _leader_minimum(
-        self, route: MovementRoute, other: Slot, s: float, v: float, t: float
+        self,
+        route: MovementRoute,
+        other: Slot,
+        s: float,
+        v: float,
+        t: float,
+        packed: bool | None = None,
     ) -> float | None:
         """Gap [m] a plan from ``(s, v)`` at ``t`` keeps behind ``other``, None if it is not
         a leader: :meth:`_leader_gap`, or with ``params.packed_gap`` less when the leader's
@@ -1317,10 +1381,13 @@ class CrossingPlanner:
         candidate passed the first sample and the search gave its best effort, which
         ignores the leader: on the heavy grid (docs/measured.md) a follower re-planned
         5.1 m behind its stopping leader got a plan that closed to 1.7 m of the leader's,
-        the filter braked both at its limits and they came to 4.95 m.
+        the filter braked both at its limits and they came to 4.95 m. ``packed``: that
+        rule on or off whatever ``params.packed_gap`` says (None: as it says).
         """
         minimum = self._leader_gap(route, other)
-        if minimum is None or not self.params.packed_gap:
+        if packed is None:
+            packed = self.params.packed_gap
+        if minimum is None or not packed:
             return minimum
         assert other.profile is not None
         theirs, their_speed, _ = other.profile.evaluate(t)
