@@ -721,10 +721,12 @@ class CrossingPlanner:
             resume = self._resume.get(vid)
             if allowance <= 0 and resume is not None and vid in self._plans:
                 # held, and nothing left to search with: it keeps its safe plan (as an
-                # already held vehicle does under the update budget)
+                # already held vehicle does under the update budget), re-based where it is
+                # once it is off that plan (the filter holds it behind its queue): a kept
+                # plan runs on ahead of it, and the tracker chases it
                 self._capped[vid] += 1
                 capped.append(vid)
-                return self._plans[vid]
+                return self._kept_hold(t, state, smooth[vid], revision, reservations)
             self._checks_left = allowance
             before = self._checks_spent
             try:
@@ -833,7 +835,8 @@ class CrossingPlanner:
                     kept.append(vid)
                 else:
                     held.append(vid)
-                    if vid not in self._held:  # an already held vehicle keeps its hold plan
+                    # an already held vehicle keeps its hold plan while it is on it
+                    if vid not in self._held or self._off_plan(plan, t, smooth[vid]):
                         current = hold
                         self._plans[vid] = current
                         changed.append(current)
@@ -1190,6 +1193,22 @@ class CrossingPlanner:
             occupancies={},
             profile=profile,
         )
+
+    def _off_plan(self, plan: Plan, t: float, s: float) -> bool:
+        """Whether the vehicle at smooth ``s`` is more than ``replan_deviation`` off ``plan``."""
+        return abs(plan.trajectory.profile.position_at(t) - s) > self.params.replan_deviation
+
+    def _kept_hold(
+        self, t: float, state: VehicleState, s: float, revision: int, reservations: list[Slot]
+    ) -> Plan:
+        """The safe plan a held vehicle keeps while the check cap leaves it no search: its
+        current one, or, once the vehicle is off it, a safe plan from where it is (no
+        check spent; the current one if the new stop needs more than ``|a_min|``)."""
+        plan = self._plans[state.vehicle_id]
+        if not self._off_plan(plan, t, s):
+            return plan
+        fresh = self._hold(t, state, s, plan.order, revision, reservations)
+        return plan if fresh is None else fresh
 
     def _hold(
         self,

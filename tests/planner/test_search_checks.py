@@ -190,3 +190,49 @@ def test_a_vehicle_that_cannot_stop_before_the_entry_is_searched_to_the_end(shar
     assert statuses["close"] != ProfileStatus.HOLD
     assert statuses["far"] == ProfileStatus.HOLD
     assert planner.counts.checks > 1  # the search of "close" ran past the cap
+
+
+BEHIND_M = 3.0  # how far the filter held the last vehicle back (replan_deviation is 2 m)
+REBASE_TOL_M = 1e-9  # a re-based safe plan starts where its vehicle is
+
+
+def test_a_held_vehicle_off_its_kept_safe_plan_gets_one_from_where_it_is(shared_planner):
+    """A held vehicle that keeps its safe plan for lack of checks is re-based on its
+    state once it is off that plan, and keeps it while it is on it.
+
+    Found by the 600 s run of four_way at 3500 veh/h on demand seed 1 with
+    ``cbf.braking_decel = 5`` (docs/efficiency.md, "The filter's braking budget"): its
+    35.3 m tracking peak was N_S_1.29, held by the check cap from t = 589.1 s to the end
+    of the run. The filter held it behind its queue's leader while its safe plan of
+    589.1 s (a slow stop at the entry, 0.34 m/s^2) ran on ahead; the planner kept that
+    plan at every update (no checks left, not the vehicle held longest), so the
+    reference was 35 m ahead at 600 s, the tracker pulled forward against the filter,
+    and the filter was infeasible for whole steps (N_S_1.29 and N_E_1.24 behind it).
+    Cap 1 here: at the second update the vehicle held longest spends the update's
+    checks and the others keep their safe plans; the last one is 3 m behind its own.
+    """
+    planner = _planner(shared_planner, 1)
+    planner.update(0.0, [VehicleState(*a) for a in ARRIVALS])
+    first = planner.plans
+    assert all(p.status == ProfileStatus.HOLD for p in first.values())
+    t = DT_S
+    last = max(first.values(), key=lambda p: p.order)
+    states = []
+    for vid, plan in first.items():
+        s = float(plan.trajectory.arc_length(t)) - (BEHIND_M if plan is last else 0.0)
+        states.append(VehicleState(vid, plan.movement_id, s, float(plan.trajectory.speed(t))))
+    update = planner.update(t, states)
+    kept = [v for v in update.capped if v != last.vehicle_id and planner.plans[v] is first[v]]
+    assert last.vehicle_id in update.capped and kept  # held, and others kept theirs
+    state = next(s for s in states if s.vehicle_id == last.vehicle_id)
+    plan = planner.plans[last.vehicle_id]
+    route = planner.routes[plan.movement_id]
+    assert plan.status == ProfileStatus.HOLD and plan.revision == last.revision + 1
+    assert plan.order == last.order
+    s, v, a = plan.trajectory.profile.evaluate(np.array([t]))
+    assert abs(s[0] - route.to_smooth(state.s)) < REBASE_TOL_M
+    assert abs(v[0] - state.v) < REBASE_TOL_M
+    stop = route.entry - planner.params.reference_to_front - HOLD_MARGIN
+    times = np.arange(t, t + 60.0, SAMPLE_S)
+    s, v, a = plan.trajectory.profile.evaluate(times)
+    assert np.all(s <= stop + STOP_TOL_M) and np.all(a >= planner.params.a_min - ACCEL_TOL)

@@ -136,3 +136,39 @@ def test_a_vehicle_that_cannot_stop_before_the_entry_is_planned_anyway(shared_pl
     statuses = {p.vehicle_id: p.status for p in update.plans}
     assert statuses["close"] != ProfileStatus.HOLD
     assert statuses["far"] == ProfileStatus.HOLD
+
+
+BEHIND_M = 3.0  # how far the filter held the last vehicle back (replan_deviation is 2 m)
+REBASE_TOL_M = 1e-9  # a re-based safe plan starts where its vehicle is
+
+
+def test_an_already_held_vehicle_off_its_safe_plan_gets_one_from_where_it_is(shared_planner):
+    """Past the budget an already held vehicle keeps its safe plan while it is on it, and
+    gets a safe plan from its state once it is off it: a kept plan runs on ahead of a
+    vehicle the filter holds back (the check cap's case, tests/planner/
+    test_search_checks.py, found by four_way at 3500 veh/h, where a 35 m reference lead
+    kept the filter infeasible for whole steps)."""
+    planner = _planner(shared_planner, TINY_BUDGET_S)
+    planner.update(0.0, _states(planner, 0.0, True))
+    first = planner.plans
+    held = [p for p in first.values() if p.status == ProfileStatus.HOLD]
+    last = max(held, key=lambda p: p.order)
+    t = DT_S
+    states = []
+    for vid, plan in first.items():
+        s = float(plan.trajectory.arc_length(t)) - (BEHIND_M if plan is last else 0.0)
+        states.append(VehicleState(vid, plan.movement_id, s, float(plan.trajectory.speed(t))))
+    update = planner.update(t, states)
+    assert update.overrun is not None and last.vehicle_id in update.overrun.held
+    on_plan = [p for p in held if p is not last and p.vehicle_id in update.overrun.held]
+    assert on_plan and all(planner.plans[p.vehicle_id] is p for p in on_plan)
+    plan = planner.plans[last.vehicle_id]
+    route = planner.routes[plan.movement_id]
+    state = next(s for s in states if s.vehicle_id == last.vehicle_id)
+    assert plan.status == ProfileStatus.HOLD and plan.revision == last.revision + 1
+    s, v, _ = plan.trajectory.profile.evaluate(np.array([t]))
+    assert abs(s[0] - route.to_smooth(state.s)) < REBASE_TOL_M
+    assert abs(v[0] - state.v) < REBASE_TOL_M
+    stop = route.entry - planner.params.reference_to_front - HOLD_MARGIN
+    s, _, a = plan.trajectory.profile.evaluate(np.arange(t, t + 60.0, SAMPLE_S))
+    assert np.all(s <= stop + STOP_TOL_M) and np.all(a >= planner.params.a_min - ACCEL_TOL)
