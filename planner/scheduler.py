@@ -829,14 +829,19 @@ class CrossingPlanner:
                 hold = self._hold(
                     t, states[vid], smooth[vid], plan.order, plan.revision + 1, reservations
                 )
+                # an already held vehicle keeps its hold plan while it is on it
+                rebase = vid in self._held and self._off_plan(plan, t, smooth[vid])
+                if rebase:
+                    hold = self._rebased_hold(
+                        t, states[vid], smooth[vid], plan.revision + 1, reservations, hold
+                    )
                 if hold is None:
                     # cannot stop before the entry: keeps its plan (a held one stays held,
                     # so that it is re-planned first at the next update)
                     kept.append(vid)
                 else:
                     held.append(vid)
-                    # an already held vehicle keeps its hold plan while it is on it
-                    if vid not in self._held or self._off_plan(plan, t, smooth[vid]):
+                    if vid not in self._held or rebase:
                         current = hold
                         self._plans[vid] = current
                         changed.append(current)
@@ -1208,7 +1213,26 @@ class CrossingPlanner:
         if not self._off_plan(plan, t, s):
             return plan
         fresh = self._hold(t, state, s, plan.order, revision, reservations)
+        fresh = self._rebased_hold(t, state, s, revision, reservations, fresh)
         return plan if fresh is None else fresh
+
+    def _rebased_hold(
+        self,
+        t: float,
+        state: VehicleState,
+        s: float,
+        revision: int,
+        reservations: list[Slot],
+        fresh: Plan | None,
+    ) -> Plan | None:
+        """The safe plan of a held vehicle off its own: ``fresh`` (:meth:`_hold` from its
+        state), or where that is None because the vehicle is already nearer its leader's
+        planned stop than the queue's spacing (the filter holds it closer), the stop at
+        ``|a_min|`` from where it is (None if that is past the entry's stop too)."""
+        if fresh is not None:
+            return fresh
+        order = self._plans[state.vehicle_id].order
+        return self._hold(t, state, s, order, revision, reservations, nearest=True)
 
     def _hold(
         self,
@@ -1218,20 +1242,24 @@ class CrossingPlanner:
         order: int,
         revision: int,
         reservations: list[Slot],
+        nearest: bool = False,
     ) -> Plan | None:
         """The safe plan of an update over its budget, None if it cannot be driven.
 
         Constant deceleration to a stop ``HOLD_MARGIN`` before the junction entry (or
         behind the first planned stop of an automated leader, whichever is nearer), then at
         rest until it is re-planned. None when the stop needs more than ``|a_min|`` or the
-        vehicle is already at or past the entry while moving.
+        vehicle is already at or past the entry while moving. ``nearest``: a leader's stop
+        nearer than the braking distance at ``|a_min|`` moves the stop to that distance.
         """
         params = self.params
         route = self.routes[state.movement_id]
         stop = route.entry - params.reference_to_front - HOLD_MARGIN
         limit, _ = self._stop_limit(route, s, reservations, t, state.v)
-        stop = min(stop, limit)
         v = state.v
+        if nearest:
+            limit = max(limit, s + v * v / (2.0 * -params.a_min))
+        stop = min(stop, limit)
         if v <= REST_SPEED:
             if s >= route.entry - params.reference_to_front:
                 return None  # at rest inside the junction: it must get out, not hold
