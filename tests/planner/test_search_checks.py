@@ -236,3 +236,45 @@ def test_a_held_vehicle_off_its_kept_safe_plan_gets_one_from_where_it_is(shared_
     times = np.arange(t, t + 60.0, SAMPLE_S)
     s, v, a = plan.trajectory.profile.evaluate(times)
     assert np.all(s <= stop + STOP_TOL_M) and np.all(a >= planner.params.a_min - ACCEL_TOL)
+
+
+FILTER_GAP_M = 5.5  # centre distance the filter holds a follower at (its barrier: 5.1 m)
+CREEP_V = 3.0  # m/s: the follower's speed there
+
+
+def test_a_held_follower_closer_than_the_queue_spacing_stops_within_its_braking_limit(
+    shared_planner,
+):
+    """The re-based safe plan of a held vehicle the filter holds closer behind its
+    leader's planned stop than the planner's queue spacing: the stop at ``|a_min|`` from
+    where it is.
+
+    The first version of the re-base (a safe plan from the vehicle's state, else the old
+    plan) left the 3500 veh/h run of the test above unchanged: every held vehicle off its
+    plan there was a follower at the filter's 5.1-5.5 m behind a leader at its planned
+    stop, nearer than the spacing the safe plan keeps behind that stop, so no safe plan
+    from its state existed and it kept the plan that ran ahead of it.
+    """
+    planner = _planner(shared_planner, 1)
+    lane = "N2C_0>C2S_0"
+    planner.update(0.0, [VehicleState("lead", lane, 150.0, 10.0)])
+    lead = planner.plans["lead"]
+    assert lead.status == ProfileStatus.HOLD
+    t = 20.0  # the leader is at rest at its planned stop
+    route = planner.routes[lane]
+    s_lead = float(lead.trajectory.arc_length(t))
+    assert float(lead.trajectory.speed(t)) == 0.0
+    reservations = [planner._any_slot(lead, route.to_smooth(s_lead))]
+    follower = VehicleState("follower", lane, s_lead - FILTER_GAP_M, CREEP_V)
+    s = route.to_smooth(follower.s)
+    assert planner._hold(t, follower, s, 1, 1, reservations) is None  # past the queue's stop
+    plan = planner._hold(t, follower, s, 1, 1, reservations, nearest=True)
+    assert plan is not None and plan.status == ProfileStatus.HOLD
+    a_min = planner.params.a_min
+    times = np.arange(t, t + 10.0, SAMPLE_S)
+    pos, v, a = plan.trajectory.profile.evaluate(times)
+    assert abs(pos[0] - s) < REBASE_TOL_M and abs(v[0] - CREEP_V) < REBASE_TOL_M
+    assert np.all(a >= a_min - ACCEL_TOL) and v[-1] == 0.0
+    assert abs(pos[-1] - (s + CREEP_V**2 / (2.0 * -a_min))) < STOP_TOL_M
+    stop = route.entry - planner.params.reference_to_front - HOLD_MARGIN
+    assert pos[-1] <= stop + STOP_TOL_M
