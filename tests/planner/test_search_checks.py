@@ -249,11 +249,11 @@ def test_a_held_follower_closer_than_the_queue_spacing_stops_within_its_braking_
     leader's planned stop than the planner's queue spacing: the stop at ``|a_min|`` from
     where it is.
 
-    The first version of the re-base (a safe plan from the vehicle's state, else the old
-    plan) left the 3500 veh/h run of the test above unchanged: every held vehicle off its
-    plan there was a follower at the filter's 5.1-5.5 m behind a leader at its planned
-    stop, nearer than the spacing the safe plan keeps behind that stop, so no safe plan
-    from its state existed and it kept the plan that ran ahead of it.
+    In the queues of the 3500 veh/h run of the test above the filter held the followers
+    5.1-5.5 m (centre distance) behind their leaders, nearer than the spacing a safe plan
+    keeps behind a leader's planned stop: there no safe plan from the vehicle's state
+    exists, and a re-base that fell back on the old plan would keep the plan that runs
+    ahead of it.
     """
     planner = _planner(shared_planner, 1)
     lane = "N2C_0>C2S_0"
