@@ -732,7 +732,9 @@ class CrossingPlanner:
                 capped.append(vid)
                 kept = self._plans[vid]
                 if self._stale_hold(t, kept, smooth[vid], reservations, changed):
-                    hold = self._hold(t, state, smooth[vid], order, revision, reservations)
+                    hold = self._hold(
+                        t, state, smooth[vid], order, revision, reservations, nearest=True
+                    )
                     if hold is not None:
                         return hold
                 return kept
@@ -838,13 +840,23 @@ class CrossingPlanner:
                 hold = self._hold(
                     t, states[vid], smooth[vid], plan.order, plan.revision + 1, reservations
                 )
+                # an already held vehicle keeps its hold plan while it is still good (as
+                # under the check cap: made again once stale, _stale_hold)
+                stale = vid in self._held and self._stale_hold(
+                    t, plan, smooth[vid], reservations, changed
+                )
+                if hold is None and stale:
+                    hold = self._hold(
+                        t, states[vid], smooth[vid], plan.order, plan.revision + 1,
+                        reservations, nearest=True,
+                    )  # fmt: skip
                 if hold is None:
                     # cannot stop before the entry: keeps its plan (a held one stays held,
                     # so that it is re-planned first at the next update)
                     kept.append(vid)
                 else:
                     held.append(vid)
-                    if vid not in self._held:  # an already held vehicle keeps its hold plan
+                    if vid not in self._held or stale:
                         current = hold
                         self._plans[vid] = current
                         changed.append(current)
@@ -1210,17 +1222,21 @@ class CrossingPlanner:
         order: int,
         revision: int,
         reservations: list[Slot],
+        nearest: bool = False,
     ) -> Plan | None:
         """The safe plan of an update over its budget, None if it cannot be driven.
 
         Constant deceleration to a stop ``HOLD_MARGIN`` before the junction entry (or
         behind the first planned stop of an automated leader, whichever is nearer), then at
         rest until it is re-planned. None when the stop needs more than ``|a_min|`` or the
-        vehicle is already at or past the entry while moving.
+        vehicle is already at or past the entry while moving. ``nearest`` (a held vehicle's
+        stale safe plan made again): where no such stop is ahead of the vehicle (the filter
+        holds it nearer its leader's planned stop than the queue spacing), the stop at
+        ``|a_min|`` from where it is, if that is before the entry's stop.
         """
         params = self.params
         route = self.routes[state.movement_id]
-        stop = route.entry - params.reference_to_front - HOLD_MARGIN
+        entry_stop = stop = route.entry - params.reference_to_front - HOLD_MARGIN
         limit, follow = self._stop_limit(route, s, reservations, t, state.v)
         stop = min(stop, limit)
         v = state.v
@@ -1253,6 +1269,9 @@ class CrossingPlanner:
                 end = t + v / decel + HOLD_STAND
                 if self._spacing_ok(route, s, braking, reservations, t, end, leaders):
                     break
+            if braking is None and nearest and s + v * v / (2.0 * -params.a_min) <= entry_stop:
+                pieces = [(v / -params.a_min, v, params.a_min), (HOLD_STAND, 0.0, 0.0)]
+                braking = pieces_to_profile(t, s, pieces)
             if braking is None:
                 return None
             profile = braking
