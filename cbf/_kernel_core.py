@@ -1132,3 +1132,139 @@ def filter_fleet(
         if not valid[m_]:
             n_invalid += 1
     return n_invalid
+
+
+# ---------------------------------------------------------------------------
+# Backup-set barrier of a crossing pair (cbf.barriers.backup_barrier is its face)
+# ---------------------------------------------------------------------------
+
+BACKUP_GRID = 97  # samples of the min over tau on [0, T_stop] before the refine
+BACKUP_REFINE = 48  # golden-section steps on the grid minimum's bracket (0.618^48 ~ 1e-10)
+GOLDEN = 0.6180339887498949  # (sqrt(5) - 1) / 2
+
+
+@njit(cache=True)
+def brake_arc(tau, V, a, b, J):
+    """Arc length of the backup manoeuvre at ``tau`` and its sensitivities (scalar).
+
+    From speed V >= 0 and acceleration a, the acceleration moves to -b at jerk J (inf: at
+    once), then holds -b; the speed stops at 0 and stays. Returns ``(s, ds_dV, ds_da,
+    T_stop)``: ``ds_dV = min(tau, T_stop)``, ``ds_da = int_0^min(tau, T_stop) min(t, t1)
+    dt`` with ``t1 = |a + b| / J`` (docs/safety_filter.md, section 3).
+    """
+    V = max(V, 0.0)
+    if V <= 0.0 and a <= 0.0:
+        return 0.0, 0.0, 0.0, 0.0
+    if math.isinf(J):
+        t1 = 0.0
+        sg = 0.0
+    else:
+        t1 = abs(a + b) / J
+        sg = -J if a > -b else J
+    T = -1.0
+    if t1 > 0.0:
+        disc = a * a - 2.0 * sg * V
+        if disc >= 0.0:
+            root = (a + math.sqrt(disc)) / -sg if sg < 0.0 else (-a - math.sqrt(disc)) / sg
+            if 0.0 <= root <= t1:
+                T = root
+    v1 = max(V + a * t1 + 0.5 * sg * t1 * t1, 0.0)
+    s1 = V * t1 + 0.5 * a * t1 * t1 + sg * t1 * t1 * t1 / 6.0
+    if T < 0.0:
+        T = t1 + v1 / b
+    tc = min(tau, T)
+    if tc <= t1:
+        return V * tc + 0.5 * a * tc * tc + sg * tc * tc * tc / 6.0, tc, 0.5 * tc * tc, T
+    u = tc - t1
+    return s1 + v1 * u - 0.5 * b * u * u, tc, 0.5 * t1 * t1 + t1 * u, T
+
+
+@njit(cache=True)
+def _backup_dist(tau, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf):
+    """Distance at ``tau`` from the later's braked position to the first's ray."""
+    s_l = brake_arc(tau, Vl, al, A, J)[0]
+    s_f = brake_arc(tau, Vf, af, bf, math.inf)[0]
+    qx = xl + cl * s_l - xf
+    qy = yl + sl_ * s_l - yf
+    sigma = max(qx * cf + qy * sf_, s_f)
+    return math.hypot(qx - sigma * cf, qy - sigma * sf_)
+
+
+@njit(cache=True)
+def backup_pair(xl, yl, pl, Vl, al, xf, yf, pf, Vf, af, d, A, J, a_first, gl, gf):
+    """The backup barrier h_b of one crossing pair, its minimiser tau and gradients.
+
+    ``(x, y, psi, V, a)`` of the later and of the first vehicle; writes the gradients over
+    these five into ``gl``, ``gf`` (5,) and returns ``(h_b, tau)`` (:func:`cbf.barriers.
+    backup_barrier` has the definition).
+    """
+    cl, sl_ = math.cos(pl), math.sin(pl)
+    cf, sf_ = math.cos(pf), math.sin(pf)
+    bf = -a_first
+    T = max(brake_arc(0.0, Vl, al, A, J)[3], 0.0)
+    best_t = 0.0
+    best = _backup_dist(0.0, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf)
+    step = T / (BACKUP_GRID - 1)
+    for k in range(1, BACKUP_GRID):
+        t = k * step
+        f = _backup_dist(t, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf)
+        if f < best:
+            best, best_t = f, t
+    if T > 0.0:
+        lo = max(best_t - step, 0.0)
+        hi = min(best_t + step, T)
+        c = hi - GOLDEN * (hi - lo)
+        e = lo + GOLDEN * (hi - lo)
+        fc = _backup_dist(c, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf)
+        fe = _backup_dist(e, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf)
+        for _ in range(BACKUP_REFINE):
+            if fc < fe:
+                hi, e, fe = e, c, fc
+                c = hi - GOLDEN * (hi - lo)
+                fc = _backup_dist(c, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf)
+            else:
+                lo, c, fc = c, e, fe
+                e = lo + GOLDEN * (hi - lo)
+                fe = _backup_dist(e, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf)
+        mid = 0.5 * (lo + hi)
+        f = _backup_dist(mid, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf)
+        if f < best:
+            best, best_t = f, mid
+    tau = best_t
+    # the gradient at tau (Danskin: the partial derivatives at fixed tau)
+    s_l, dl_dV, dl_da, _ = brake_arc(tau, Vl, al, A, J)
+    s_f, df_dV, df_da, _ = brake_arc(tau, Vf, af, bf, math.inf)
+    qx = xl + cl * s_l - xf
+    qy = yl + sl_ * s_l - yf
+    sigma_foot = qx * cf + qy * sf_
+    at_start = sigma_foot <= s_f
+    sigma = s_f if at_start else sigma_foot
+    wx = qx - sigma * cf
+    wy = qy - sigma * sf_
+    r = max(math.hypot(wx, wy), 1.0e-12)
+    nx, ny = wx / r, wy / r
+    n_el = nx * cl + ny * sl_
+    n_ef = nx * cf + ny * sf_
+    gl[0] = nx
+    gl[1] = ny
+    gl[2] = (-nx * sl_ + ny * cl) * s_l
+    gl[3] = n_el * dl_dV
+    gl[4] = n_el * dl_da
+    gf[0] = -nx
+    gf[1] = -ny
+    gf[2] = -(-nx * sf_ + ny * cf) * sigma
+    gf[3] = -n_ef * df_dV if at_start else 0.0
+    gf[4] = -n_ef * df_da if at_start else 0.0
+    return best - d, tau
+
+
+@njit(cache=True)
+def backup_batch(L, F, d, A, J, a_first, h, tau, GL, GF):
+    """:func:`backup_pair` of n pairs: ``L``, ``F`` (n, 5) the later's and the first's
+    ``(x, y, psi, V, a)``; writes ``h``, ``tau`` (n,) and ``GL``, ``GF`` (n, 5)."""
+    for k in range(L.shape[0]):
+        h[k], tau[k] = backup_pair(
+            L[k, 0], L[k, 1], L[k, 2], L[k, 3], L[k, 4],
+            F[k, 0], F[k, 1], F[k, 2], F[k, 3], F[k, 4],
+            d, A, J, a_first, GL[k], GF[k],
+        )  # fmt: skip

@@ -53,6 +53,7 @@ import numpy as np
 
 from cbf._kernel_core import (
     assemble_rows,
+    backup_batch,
     input_box,
     lateral_barrier,
     pair_barrier,
@@ -63,16 +64,13 @@ __all__ = ["assemble_rows", "input_box", "lateral_barrier", "pair_barrier", "veh
 
 
 # ---------------------------------------------------------------------------
-# Backup-set barrier of a crossing pair (numpy; docs/safety_filter.md, section 3,
-# "The backup barrier of a crossing pair"). Not compiled: the filter calls it only with
-# ``FilterParams.crossing_barrier = "backup"``.
+# Backup-set barrier of a crossing pair (docs/safety_filter.md, section 3, "The backup
+# barrier of a crossing pair"): the compiled core is cbf._kernel_core.backup_pair; the rows
+# are placed in numpy, only with ``FilterParams.crossing_barrier = "backup"``.
 # ---------------------------------------------------------------------------
 
 
-BACKUP_GRID = 97  # samples of the min over tau on [0, T_stop] before the refine
-BACKUP_REFINE = 48  # golden-section steps on the grid minimum's bracket (0.618^48 ~ 1e-10)
 CROSSING_SIN_MIN = 0.15  # |sin| of the heading difference below which a pair is not crossing
-_GOLDEN = 0.5 * (math.sqrt(5.0) - 1.0)
 
 
 def brake_profile(tau, V, a, b, J):
@@ -139,14 +137,6 @@ def crossing_roles(p_i, psi_i, V_i, p_j, psi_j, V_j, sin_min=CROSSING_SIN_MIN):
     return crossing, t_i >= t_j
 
 
-def _ray_distance(qx, qy, px, py, ex, ey, s0):
-    """Distance from q to the ray ``{p + sigma e : sigma >= s0}`` and the closest sigma."""
-    sigma = np.maximum((qx - px) * ex + (qy - py) * ey, s0)
-    wx = qx - px - sigma * ex
-    wy = qy - py - sigma * ey
-    return np.hypot(wx, wy), sigma, wx, wy
-
-
 def backup_barrier(later, first, d, A, J, a_first):
     r"""Backup-set barrier ``h_b`` of a crossing pair and its gradient (numpy, vectorised).
 
@@ -167,71 +157,14 @@ def backup_barrier(later, first, d, A, J, a_first):
     ``(x, y, psi, V, a)``, from the minimiser ``tau*`` (Danskin: where the minimiser is
     unique, dh/dx is the partial at fixed ``tau*``).
     """
-    xl, yl, pl, Vl, al = (np.atleast_1d(np.asarray(q, float)) for q in later)
-    xf, yf, pf, Vf, af = (np.atleast_1d(np.asarray(q, float)) for q in first)
-    el = np.cos(pl), np.sin(pl)
-    ef = np.cos(pf), np.sin(pf)
-    _, _, _, T = brake_profile(0.0, Vl, al, A, J)
-    T = np.maximum(T, 0.0)
-
-    def h_at(tau):
-        sl, _, _, _ = brake_profile(tau, Vl[..., None], al[..., None], A, J)
-        sf, _, _, _ = brake_profile(tau, Vf[..., None], af[..., None], -a_first, math.inf)
-        qx = xl[..., None] + el[0][..., None] * sl
-        qy = yl[..., None] + el[1][..., None] * sl
-        dist, _, _, _ = _ray_distance(
-            qx, qy, xf[..., None], yf[..., None], ef[0][..., None], ef[1][..., None], sf
-        )
-        return dist
-
-    grid = T[..., None] * np.linspace(0.0, 1.0, BACKUP_GRID)
-    k = np.argmin(h_at(grid), axis=-1)
-    t_grid = np.take_along_axis(grid, k[..., None], -1)[..., 0]
-    step = T / (BACKUP_GRID - 1)
-    lo = np.maximum(t_grid - step, 0.0)
-    hi = np.minimum(t_grid + step, T)
-
-    def f(t):
-        return h_at(t[..., None])[..., 0]
-
-    # golden section on the grid minimum's two neighbouring cells
-    c = hi - _GOLDEN * (hi - lo)
-    e = lo + _GOLDEN * (hi - lo)
-    fc, fe = f(c), f(e)
-    for _ in range(BACKUP_REFINE):
-        left = fc < fe
-        lo = np.where(left, lo, c)
-        hi = np.where(left, e, hi)
-        keep = np.where(left, c, e)  # the interior point that stays
-        fkeep = np.where(left, fc, fe)
-        new = np.where(left, hi - _GOLDEN * (hi - lo), lo + _GOLDEN * (hi - lo))
-        fnew = f(new)
-        c = np.where(left, new, keep)
-        e = np.where(left, keep, new)
-        fc = np.where(left, fnew, fkeep)
-        fe = np.where(left, fkeep, fnew)
-    cand = np.stack([np.zeros_like(T), 0.5 * (lo + hi), T, t_grid], -1)
-    best = np.argmin(h_at(cand), axis=-1)
-    tau = np.take_along_axis(cand, best[..., None], -1)[..., 0]
-    # the gradient at tau* (Danskin)
-    sl, dsl_dV, dsl_da, _ = brake_profile(tau, Vl, al, A, J)
-    sf, dsf_dV, dsf_da, _ = brake_profile(tau, Vf, af, -a_first, math.inf)
-    qx = xl + el[0] * sl
-    qy = yl + el[1] * sl
-    dist, sigma, wx, wy = _ray_distance(qx, qy, xf, yf, ef[0], ef[1], sf)
-    r = np.maximum(dist, 1e-12)
-    nx, ny = wx / r, wy / r
-    at_start = sigma <= sf  # the closest point is the ray's start (its motion counts)
-    n_el = nx * el[0] + ny * el[1]
-    n_elp = -nx * el[1] + ny * el[0]
-    n_ef = nx * ef[0] + ny * ef[1]
-    n_efp = -nx * ef[1] + ny * ef[0]
-    grad_l = np.stack([nx, ny, n_elp * sl, n_el * dsl_dV, n_el * dsl_da], -1)
-    start = np.where(at_start, 1.0, 0.0)
-    grad_f = np.stack(
-        [-nx, -ny, -n_efp * sigma, -start * n_ef * dsf_dV, -start * n_ef * dsf_da], -1
-    )
-    return dist - d, tau, grad_l, grad_f
+    Ls = np.broadcast_arrays(*(np.atleast_1d(np.asarray(q, float)) for q in (*later, *first)))
+    shape = Ls[0].shape
+    Lm = np.ascontiguousarray(np.stack([q.reshape(-1) for q in Ls[:5]], -1))
+    Fm = np.ascontiguousarray(np.stack([q.reshape(-1) for q in Ls[5:]], -1))
+    n = Lm.shape[0]
+    h, tau, gl, gf = np.empty(n), np.empty(n), np.empty((n, 5)), np.empty((n, 5))
+    backup_batch(Lm, Fm, float(d), float(A), float(J), float(a_first), h, tau, gl, gf)
+    return h.reshape(shape), tau.reshape(shape), gl.reshape(*shape, 5), gf.reshape(*shape, 5)
 
 
 def backup_barrier_dot(grad_l, grad_f, later_rate, first_rate):
@@ -240,3 +173,86 @@ def backup_barrier_dot(grad_l, grad_f, later_rate, first_rate):
     return (grad_l * np.asarray(later_rate, float)).sum(-1) + (
         grad_f * np.asarray(first_rate, float)
     ).sum(-1)
+
+
+def backup_rows(X, U, Udot, ctrl, nbr, beside, params, G, b, hold):
+    r"""Replace the spacing rows of crossing pairs by backup-barrier rows (in place).
+
+    ``X, U, Udot``: the filter call's rows (plant states, inputs, rates); ``ctrl``,
+    ``nbr``: the egos and their row neighbours from :func:`assemble_rows`, whose ``G, b``
+    (N, K, 2), (N, K) and ``hold`` (N,) are rewritten where the pair is crossing: headings
+    outside the cone's gates (``|sin dpsi| > sin(cone_heading_tol)`` and not an opposing
+    pair within ``CONE_OPPOSING_TOL``) and not a beside pair. The later vehicle
+    (:func:`crossing_roles`) gets the row, affine in its jerk correction v_a::
+
+        dh_b/dt + kappa1 h_b >= 0,   dh_b/dt = grad_L . (pdot, psidot, a, Phi_a + v_a)_L
+                                             + grad_F . (pdot, psidot, a, .)_F
+
+    (``psidot`` the measured yaw rate, ``dV/dt = a``; the first's hardest braking is at
+    once, so its jerk does not enter). The first vehicle's row is neutral: every motion it
+    can make is in the later one's set. A later vehicle standing on its brakes (no
+    authority) with a violated row gets the hold row ``adot <= -gamma a``, as in
+    :func:`assemble_rows`. Returns the number of rows replaced.
+    """
+    from cbf._kernel_core import CONE_OPPOSING_TOL, NEUTRAL_RHS, NO_AUTHORITY
+
+    q_idx, k_idx = np.nonzero(nbr >= 0)
+    if q_idx.size == 0:
+        return 0
+    i = np.asarray(ctrl)[q_idx]
+    j = nbr[q_idx, k_idx]
+    if beside.shape[0]:
+        pairs = {(int(r[0]), int(r[1])) for r in beside}
+        keep = np.array([(int(q), int(jj)) not in pairs for q, jj in zip(q_idx, j, strict=True)])
+        q_idx, k_idx, i, j = q_idx[keep], k_idx[keep], i[keep], j[keep]
+    dpsi = X[i, 2] - X[j, 2]
+    sin_d, cos_d = np.abs(np.sin(dpsi)), np.cos(dpsi)
+    opposing = (cos_d < 0.0) & (sin_d <= math.sin(CONE_OPPOSING_TOL))
+    crossing = (sin_d > math.sin(params.cone_heading_tol)) & ~opposing
+    q_idx, k_idx, i, j = q_idx[crossing], k_idx[crossing], i[crossing], j[crossing]
+    if q_idx.size == 0:
+        return 0
+    still_v = params.standstill_speed
+
+    def state(m):
+        V = np.where((X[m, 3] <= still_v) & (U[m, 0] < 0.0), 0.0, X[m, 3])
+        return X[m, 0], X[m, 1], X[m, 2], V, U[m, 0]
+
+    _, ego_later = crossing_roles(X[i, :2], X[i, 2], X[i, 3], X[j, :2], X[j, 2], X[j, 3], 0.0)
+    first_rows = ~ego_later
+    G[q_idx[first_rows], k_idx[first_rows]] = 0.0
+    b[q_idx[first_rows], k_idx[first_rows]] = NEUTRAL_RHS
+    q_idx, k_idx, i, j = q_idx[ego_later], k_idx[ego_later], i[ego_later], j[ego_later]
+    if q_idx.size == 0:
+        return int(first_rows.sum())
+    bnd = params.bounds
+    h, _, gl, gf = backup_barrier(
+        state(i), state(j), params.d_min + params.margin, params.braking_decel,
+        params.backup_jerk, bnd.a_min,
+    )  # fmt: skip
+
+    def rate(m, adot):
+        c, s = np.cos(X[m, 2]), np.sin(X[m, 2])
+        vx = c * X[m, 3] - s * X[m, 4]
+        vy = s * X[m, 3] + c * X[m, 4]
+        moving = ~((X[m, 3] <= still_v) & (U[m, 0] < 0.0))
+        adot = np.broadcast_to(adot, vx.shape)
+        return np.stack([vx, vy, X[m, 5], np.where(moving, U[m, 0], 0.0), adot], -1)
+
+    hdot0 = backup_barrier_dot(gl, gf, rate(i, Udot[i, 0]), rate(j, 0.0))
+    g_a = gl[:, 4]
+    rhs = -(hdot0 + params.kappa1 * h)
+    G[q_idx, k_idx, 0] = g_a
+    G[q_idx, k_idx, 1] = 0.0
+    b[q_idx, k_idx] = rhs
+    # standing on the brakes with a violated row: hold (assemble_rows' standstill rule)
+    stand = (X[i, 3] <= still_v) & (U[i, 0] < 0.0) & (g_a * g_a <= NO_AUTHORITY) & (rhs > 0.0)
+    if np.any(stand):
+        gam, jmax = params.gamma_input, bnd.jerk_max
+        a_hold = np.where(X[i, 3] <= 0.0, 0.0, 0.5 * bnd.a_min)
+        ub = np.minimum(np.maximum(-gam * (U[i, 0] - a_hold), -jmax), jmax)
+        qs, ks = q_idx[stand], k_idx[stand]
+        G[qs, ks, 0] = -1.0
+        b[qs, ks] = Udot[i[stand], 0] - ub[stand]
+        hold[qs] = True
+    return int(q_idx.size + first_rows.sum())

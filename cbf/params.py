@@ -42,6 +42,8 @@ from cbf._kernel_core import (
 )
 from cbf.errors import FilterParameterError
 
+CROSSING_BARRIERS = ("h1", "backup")
+
 # The slots F_* of FilterParams.vector() are defined in cbf._kernel_core, next to
 # the compiled code that reads them (numba freezes globals into cached code).
 
@@ -188,6 +190,13 @@ class FilterParams:
         Class-K gain alpha [1/s] of the lateral-clearance barrier of a beside pair,
         ``psi1 = ydot + alpha (y - d_lat)``: a car may drift towards its neighbour at
         no more than alpha times its spare lateral gap (docs/safety_filter.md, section 3).
+    crossing_barrier : {"h1", "backup"}
+        Row of a crossing pair (headings neither parallel nor antiparallel within the cone
+        gates). "h1" (default): the braking-aware chain, as for every pair. "backup": the
+        backup-set barrier :func:`cbf.barriers.backup_barrier` on the later vehicle (the
+        first gets none), row ``dh_b/dt + kappa1 h_b >= 0``; the rows are then assembled
+        in Python (both backends; docs/safety_filter.md, section 3, "The backup barrier
+        of a crossing pair"). Off by default: measured, not shipped.
     """
 
     d_min: float = 5.0
@@ -211,6 +220,7 @@ class FilterParams:
     steer_correction_max: float = 0.05
     cone_heading_tol: float = 0.15
     lateral_kappa: float = 1.0
+    crossing_barrier: str = "h1"
 
     def __post_init__(self) -> None:
         _positive(
@@ -262,6 +272,11 @@ class FilterParams:
                 f"FilterParams.responsibility = {self.responsibility!r}: expected "
                 "'authority' or 'fixed'"
             )
+        if self.crossing_barrier not in CROSSING_BARRIERS:
+            raise FilterParameterError(
+                f"FilterParams.crossing_barrier = {self.crossing_barrier!r}: expected one of "
+                f"{CROSSING_BARRIERS}"
+            )
         if self.shared_responsibility > 1.0:
             raise FilterParameterError(
                 f"FilterParams.shared_responsibility = {self.shared_responsibility!r}: "
@@ -283,6 +298,14 @@ class FilterParams:
     def cone_opposing_tol(self) -> float:
         """Heading gate [rad] of the cone for opposing pairs (a constant of the kernel)."""
         return _CONE_OPPOSING_TOL
+
+    @property
+    def backup_jerk(self) -> float:
+        """J [m/s^3] of the backup manoeuvre's brake ramp: the rate the input box allows all
+        the way down to ``-braking_decel``, ``min(jerk_max, gamma_input (-a_min -
+        braking_decel))`` (20 m/s^3 as shipped: the box's ``-gamma (a - a_min)``)."""
+        b = self.bounds
+        return min(b.jerk_max, self.gamma_input * (-b.a_min - self.braking_decel))
 
     @property
     def n_rows(self) -> int:

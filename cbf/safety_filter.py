@@ -26,8 +26,20 @@ import time
 
 import numpy as np
 
-from cbf._kernel_core import BDLAT, BJ, BMX, BMY, BQ, BREACH, N_BESIDE, check_beside, finite_rows
-from cbf.barriers import assemble_rows
+from cbf._kernel_core import (
+    BDLAT,
+    BJ,
+    BMX,
+    BMY,
+    BQ,
+    BREACH,
+    N_BESIDE,
+    STATUS_OPTIMAL,
+    check_beside,
+    finite_rows,
+    solve_batch,
+)
+from cbf.barriers import assemble_rows, backup_rows
 from cbf.errors import FilterInputError
 from cbf.filter_kernel import fallback, filter_fleet
 from cbf.params import FilterParams
@@ -146,6 +158,9 @@ class SafetyFilter:
         self._reference = ReferenceQP(self._K, self._sw) if backend == "reference" else None
         self._warm = np.full((0, 2), -1, dtype=np.int64)
         self._automated = np.ones(0, dtype=np.bool_)
+        # crossing_barrier = "backup": the rows are assembled, then the crossing pairs'
+        # rows replaced in Python (cbf.barriers.backup_rows), on either backend
+        self.python_rows = self.params.crossing_barrier == "backup"
 
     def filter(
         self, X, U, Phi, automated=None, controlled=None, identity=None, neighbour=None,
@@ -228,7 +243,7 @@ class SafetyFilter:
         H1 = np.empty((N, K))
         H2 = np.empty((N, K))
         dropped = np.empty(N, dtype=np.int64)
-        if self._reference is None:
+        if self._reference is None and not self.python_rows:
             n_invalid = filter_fleet(
                 X,
                 U,
@@ -322,7 +337,9 @@ class SafetyFilter:
         dropped,
         beside,
     ) -> int:
-        """Same rows, statuses and fallback as the fast path; QPs solved by cvxpy."""
+        """Same rows, statuses and fallback as the fast path; QPs solved by cvxpy (the
+        reference backend) or by the compiled planar QP (the fast backend with
+        ``python_rows``: the backup rows of crossing pairs replace their spacing rows)."""
         M, N, K = X.shape[0], ctrl.shape[0], self._K
         if N and (ctrl.min() < 0 or ctrl.max() >= M):
             return -1
@@ -352,19 +369,33 @@ class SafetyFilter:
             hold,
             beside,
         )
+        if self.python_rows:
+            backup_rows(X, U, Phi, ctrl, nbr, beside, self.params, G, b, hold)
         reference = self._reference
-        if reference is None:  # only reachable on the reference backend
-            raise FilterInputError("reference call without a reference QP")
         ego_ok = valid[ctrl]
         lam = np.zeros((N, K + 4))
         V[:] = 0.0
         optimal = np.zeros(N, dtype=bool)
-        for q in np.flatnonzero(ego_ok):
-            sol = reference.solve(G[q], b[q], lo[q], hi[q])
-            optimal[q] = sol.optimal
-            # interior-point noise below REFERENCE_ZERO counts as "unchanged"
-            V[q] = np.where(np.abs(sol.v) < REFERENCE_ZERO, 0.0, sol.v)
-            lam[q] = np.where(sol.multipliers < REFERENCE_ZERO, 0.0, sol.multipliers)
+        if reference is None:
+            qs = np.flatnonzero(ego_ok)
+            code = np.empty(qs.size, dtype=np.int64)
+            Vq, lamq = np.empty((qs.size, 2)), np.empty((qs.size, K + 4))
+            warm = np.ascontiguousarray(self._warm[qs])
+            solve_batch(
+                np.ascontiguousarray(G[qs]), np.ascontiguousarray(b[qs]),
+                np.ascontiguousarray(lo[qs]), np.ascontiguousarray(hi[qs]),
+                self._sw, warm, Vq, lamq, code,
+            )  # fmt: skip
+            self._warm[qs] = warm
+            optimal[qs] = code == STATUS_OPTIMAL
+            V[qs], lam[qs] = Vq, lamq
+        else:
+            for q in np.flatnonzero(ego_ok):
+                sol = reference.solve(G[q], b[q], lo[q], hi[q])
+                optimal[q] = sol.optimal
+                # interior-point noise below REFERENCE_ZERO counts as "unchanged"
+                V[q] = np.where(np.abs(sol.v) < REFERENCE_ZERO, 0.0, sol.v)
+                lam[q] = np.where(sol.multipliers < REFERENCE_ZERO, 0.0, sol.multipliers)
         udot[:] = Phi[ctrl] + V
         status[:] = np.where(np.all(V == 0.0, axis=1), FilterStatus.INACTIVE, FilterStatus.ACTIVE)
         status[hold] = FilterStatus.HOLD
