@@ -15,6 +15,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from cbf import FilterParams, FilterStatus, SafetyFilter
+from cbf._kernel_core import brake_arc
 from cbf.barriers import backup_barrier, backup_barrier_dot, brake_profile, crossing_roles
 
 D_M = 5.1
@@ -53,9 +54,12 @@ def test_brake_profile_matches_integration(V, a):
 
 
 @settings(max_examples=100, deadline=None)
-@given(st.floats(0.0, 20.0), st.floats(-5.5, 3.0), st.floats(0.0, 5.0))
+@given(st.floats(0.01, 20.0), st.floats(-5.5, 3.0), st.floats(0.0, 5.0))
 def test_brake_profile_sensitivities_match_finite_differences(V, a, tau):
-    _, ds_dV, ds_da, _ = brake_profile(tau, V, a, A_MPS2, J_MPS3)
+    """(V = 0 with a <= 0 is the standstill: no authority by definition, a one-sided kink.)"""
+    s, ds_dV, ds_da, T = brake_profile(tau, V, a, A_MPS2, J_MPS3)
+    # the compiled core (cbf._kernel_core.brake_arc) is the same function
+    assert np.allclose(brake_arc(tau, V, a, A_MPS2, J_MPS3), (s, ds_dV, ds_da, T), atol=1e-12)
     h = 1.0e-6
     fd_V = (
         brake_profile(tau, V + h, a, A_MPS2, J_MPS3)[0]
@@ -108,8 +112,11 @@ def test_gradient_matches_finite_differences(c):
 
 
 def _is_kink(x):
-    """True if h_b has a kink at x (one-sided derivatives differ along some coordinate)."""
+    """True if h_b has a kink at x (one-sided derivatives differ along some coordinate), or
+    the smallest distance is ~0 (|w| has no gradient there: deep inside, h_b ~ -d)."""
     h0 = barrier_of(x)[0][0]
+    if h0 < -D_M + 0.5:
+        return True
     for e in np.eye(10):
         up = (barrier_of(x + 1e-4 * e)[0][0] - h0) / 1e-4
         down = (h0 - barrier_of(x - 1e-4 * e)[0][0]) / 1e-4
@@ -195,18 +202,27 @@ def test_perpendicular_through_pair_needs_about_1_2_s():
 
 
 def test_the_filter_gives_the_row_to_the_later_vehicle_only():
-    """Two automated vehicles converging perpendicularly, the second 1.0 s behind at the
-    point: with the option on, the later's row is the backup row (jerk only) and the first
-    gets a neutral row; with h1 both share the braking-aware row."""
+    """Two automated vehicles converging perpendicularly at 13.89 m/s, 1.0 and 2.0 s from the
+    point (h_b < 0 for the later): with the option on, the later brakes on its backup row
+    and the first is left alone; with h1 the pair is deep inside and both are braked."""
     v = V_THROUGH
-    X = np.array([[-2.0 * v, 0.0, 0.0, v, 0.0, 0.0], [0.0, -3.0 * v, math.pi / 2, v, 0.0, 0.0]])
+    X = np.array([[-1.0 * v, 0.0, 0.0, v, 0.0, 0.0], [0.0, -2.0 * v, math.pi / 2, v, 0.0, 0.0]])
     U = np.zeros((2, 2))
     Phi = np.zeros((2, 2))
+    h = backup_barrier(
+        (0.0, -2.0 * v, math.pi / 2, v, 0.0),
+        (-v, 0.0, 0.0, v, 0.0),
+        D_M,
+        A_MPS2,
+        J_MPS3,
+        A_FIRST_MPS2,
+    )[0]
+    assert h[0] < 0.0
     res = SafetyFilter(FilterParams(crossing_barrier="backup")).filter(X, U, Phi)
     res_h1 = SafetyFilter(FilterParams()).filter(X, U, Phi)
     assert res.status[0] == FilterStatus.INACTIVE  # the first: nothing to do
-    assert res_h1.status[0] == FilterStatus.ACTIVE  # h1 brakes the first too
-    assert res.udot[1, 0] < 0.0  # the later brakes
+    assert res.status[1] == FilterStatus.ACTIVE and res.udot[1, 0] < 0.0  # the later brakes
+    assert all(s != FilterStatus.INACTIVE for s in res_h1.status)  # h1 brakes both
 
 
 def test_bad_option_is_named():
