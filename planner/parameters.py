@@ -49,6 +49,15 @@ class FilterBarrier:
         which is the path tangent turned by ``-beta`` (``lr`` [m] and ``m lf / (Cr L)``
         [s^2/m] of a linear-tyre bicycle; the co-simulation takes them from ``[predictor]``).
         0 and 0: the heading is the tangent.
+    crossing : {"h1", "backup"}
+        The filter's row of a crossing pair (``cbf.crossing_barrier``): "backup" checks
+        crossing samples (headings outside the cone's gates) against the backup barrier
+        ``cbf.barriers.backup_barrier`` instead of h1 (docs/safety_filter.md, section 3).
+    backup_jerk : float
+        J [m/s^3] of the later vehicle's brake ramp in the backup barrier
+        (``FilterParams.backup_jerk``).
+    first_decel : float
+        The first vehicle's hardest braking [m/s^2] > 0 in the backup barrier (``-limits.a_min``).
     """
 
     distance: float = 5.1
@@ -59,8 +68,17 @@ class FilterBarrier:
     cone_opposing_tol: float = 1.0
     sideslip_length: float = 0.0
     sideslip_understeer: float = 0.0
+    crossing: str = "h1"
+    backup_jerk: float = 20.0
+    first_decel: float = 6.0
 
     def __post_init__(self) -> None:
+        if self.crossing not in ("h1", "backup"):
+            raise ParameterError(
+                f"FilterBarrier.crossing = {self.crossing!r}: expected 'h1' or 'backup'"
+            )
+        for name in ("backup_jerk", "first_decel"):
+            require_positive(self, name, getattr(self, name), ParameterError)
         for name in ("distance", "braking_decel", "offset", "distance_floor"):
             require_positive(self, name, getattr(self, name), ParameterError)
         for name in ("sideslip_length", "sideslip_understeer"):

@@ -45,6 +45,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from planner.backup import backup_values, later_is_a
 from planner.errors import ScheduleError
 from planner.geometry import JunctionGeometry
 from planner.parameters import FilterBarrier, PlannerParams
@@ -134,7 +135,8 @@ def barrier_violations(
     z = np.maximum(r - d + z0, barrier.distance_floor)
     h1 = rdot + np.sqrt(2.0 * A * z) - math.sqrt(2.0 * A * z0)
     bad = h1 < 0.0
-    if not np.any(bad):
+    backup = barrier.crossing == "backup"
+    if not backup and not np.any(bad):
         return bad
     cos_d = (e_a * e_b).sum(axis=1)
     sin_d = np.abs(e_a[:, 0] * e_b[:, 1] - e_a[:, 1] * e_b[:, 0])
@@ -144,7 +146,23 @@ def barrier_violations(
     w = np.hypot(dv[:, 0], dv[:, 1])
     hc = (dp * dv).sum(axis=1) + w * np.sqrt(np.maximum(q, 0.0))
     cone_ok = gate & (q > 1e-6) & (w > 1e-6) & (hc > 0.0)
-    return bad & ~cone_ok
+    if not backup:
+        return bad & ~cone_ok
+    # crossing samples (outside the cone's gates): the filter's backup row instead of h1
+    # (cbf.crossing_barrier = "backup"; planner.backup, the plans' accelerations taken as 0)
+    out = bad & ~cone_ok
+    cross = np.flatnonzero(~gate)
+    if cross.size:
+        pa, pb, ea, eb = p_a[cross], p_b[cross], e_a[cross], e_b[cross]
+        Va = np.hypot(v_a[cross, 0], v_a[cross, 1])
+        Vb = np.hypot(v_b[cross, 0], v_b[cross, 1])
+        hb = np.empty(cross.size)
+        backup_values(
+            pa, ea, Va, pb, eb, Vb, later_is_a(pa, ea, Va, pb, eb, Vb),
+            d, A, barrier.backup_jerk, -barrier.first_decel, hb,
+        )  # fmt: skip
+        out[cross] = hb < 0.0
+    return out
 
 
 def body_headings(
@@ -1712,6 +1730,8 @@ class CrossingPlanner:
         _, tail, times, p_b, v_b, e_b, owners, edges = samples
         kernels = self._kernels
         assert kernels is not None
+        if self.params.barrier.crossing != "h1":
+            return None  # the backup check: barrier_violations (numpy and planner.backup)
         if abs(tail.start - approach.end) > 1e-9:
             return None  # SpeedProfile.then refuses it: the reference raises
         constants, sideslip = self._barrier_constants()

@@ -734,7 +734,9 @@ def _build(
         control_zone=zone,
         planner=replace(
             planner,
-            barrier=replace(envelope.planner_barrier(), **sideslip_of(predictor)),
+            barrier=replace(
+                envelope.planner_barrier(), **sideslip_of(predictor), **crossing_of(cbf)
+            ),
             lateral_clearance=envelope.lateral_clearance,
         ),
         tracker=tracker,
@@ -750,6 +752,18 @@ def _build(
     _check_across_tables(problems, scenario, touched)
     problems.raise_if_any()
     return scenario
+
+
+def crossing_of(cbf: FilterParams) -> dict[str, object]:
+    """The planner barrier's crossing row (``cbf.crossing_barrier``): nothing for the
+    default h1, the backup barrier's constants for ``"backup"``."""
+    if cbf.crossing_barrier == "h1":
+        return {}
+    return {
+        "crossing": cbf.crossing_barrier,
+        "backup_jerk": cbf.backup_jerk,
+        "first_decel": -cbf.bounds.a_min,
+    }
 
 
 def sideslip_of(vehicle: BicycleParams) -> dict[str, float]:

@@ -1,0 +1,60 @@
+"""The planner's copy of the filter's backup barrier (planner.backup) and its check."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from cbf.barriers import backup_barrier
+from planner.backup import backup_values, later_is_a
+from planner.parameters import FilterBarrier
+from planner.scheduler import barrier_violations
+
+V_THROUGH = 13.89
+BACKUP = FilterBarrier(crossing="backup")
+
+side = st.tuples(
+    st.floats(-60, 60), st.floats(-60, 60), st.floats(-math.pi, math.pi), st.floats(0.0, 18.0)
+)
+
+
+@settings(max_examples=200, deadline=None)
+@given(side, side)
+def test_the_planner_copy_equals_the_filters_barrier(a, b):
+    p_a = np.array([[a[0], a[1]]])
+    p_b = np.array([[b[0], b[1]]])
+    e_a = np.array([[math.cos(a[2]), math.sin(a[2])]])
+    e_b = np.array([[math.cos(b[2]), math.sin(b[2])]])
+    V_a, V_b = np.array([a[3]]), np.array([b[3]])
+    out = np.empty(1)
+    a_later = later_is_a(p_a, e_a, V_a, p_b, e_b, V_b)
+    backup_values(p_a, e_a, V_a, p_b, e_b, V_b, a_later, 5.1, 4.0, 20.0, -6.0, out)
+    psi_a = math.atan2(e_a[0, 1], e_a[0, 0])
+    psi_b = math.atan2(e_b[0, 1], e_b[0, 0])
+    A_ = (a[0], a[1], psi_a, a[3], 0.0)
+    B_ = (b[0], b[1], psi_b, b[3], 0.0)
+    later, first = (A_, B_) if a_later[0] else (B_, A_)
+    assert out[0] == backup_barrier(later, first, 5.1, 4.0, 20.0, -6.0)[0][0]
+
+
+def perpendicular(gap, barrier):
+    """Violations of two perpendicular through approaches at 13.89 m/s, the second at the
+    crossing point ``gap`` [s] after the first."""
+    t = np.arange(-6.0, gap + 3.0, 0.1)
+    v = V_THROUGH
+    p_a = np.stack([v * t, 0 * t], -1)
+    p_b = np.stack([0 * t, v * (t - gap)], -1)
+    e_a = np.tile([1.0, 0.0], (t.size, 1))
+    e_b = np.tile([0.0, 1.0], (t.size, 1))
+    return barrier_violations(p_a, v * e_a, e_a, p_b, v * e_b, e_b, barrier)
+
+
+def test_backup_check_accepts_the_gap_h1_rejects():
+    """h1 needs 2.69 s between two perpendicular through arrivals; the backup set 1.2 s."""
+    assert perpendicular(1.3, FilterBarrier()).any()
+    assert not perpendicular(1.3, BACKUP).any()
+    assert perpendicular(1.0, BACKUP).any()
+    assert not perpendicular(2.8, FilterBarrier()).any()
