@@ -44,8 +44,12 @@ ones at the junction's speed (a crossing at 13.89 m/s with the second car 0-10 m
 also starting at full acceleration; a rear end at 13.89 and 16 m/s onto a stopped car; a
 head-on at 13.89 m/s), each with ``FilterParams(braking_decel=A)``: the minimum centre
 distance reached (against d_min = 5 m), the infeasible vehicle-steps and the strongest
-braking. ``--boundary-only`` runs only the cases that start on the boundary h1 = 0 of each
-A (:func:`boundary_cases`), without the gap scan.
+braking. With ``--set cbf.crossing_barrier=backup`` the gap scan checks crossing samples
+against the filter's backup barrier (``planner.backup``, the planner's check) and the closed
+loops run ``FilterParams(crossing_barrier="backup")``; the crossings 14-20 m behind (1.0-1.44
+s at the point) are the gaps the backup set allows and h1 does not. ``--boundary-only``
+runs only the cases that start on the boundary h1 = 0 of each A (:func:`boundary_cases`),
+without the gap scan.
 """
 
 from __future__ import annotations
@@ -344,7 +348,7 @@ def closed_loop_cases() -> list[tuple[object, dict[str, np.ndarray]]]:
     cs = _scenarios()
     cases: list[tuple[object, dict[str, np.ndarray]]] = [(make(), {}) for make in cs.CASES]
     v = V_THROUGH
-    for offset in (0.0, 3.0, 6.0, 10.0):
+    for offset in (0.0, 3.0, 6.0, 10.0, 14.0, 17.0, 20.0):
         case = cs.Case(
             f"crossing_13.89_offset{offset:g}",
             np.array([[-6 * v, 0.0], [0.0, -6 * v - offset]]),
@@ -386,9 +390,11 @@ def closed_loop_cases() -> list[tuple[object, dict[str, np.ndarray]]]:
     return cases
 
 
-def closed_loop(decel: float, boundary_only: bool = False) -> dict[str, dict[str, float]]:
+def closed_loop(
+    decel: float, boundary_only: bool = False, crossing: str = "h1"
+) -> dict[str, dict[str, float]]:
     cs = _scenarios()
-    params = FilterParams(braking_decel=decel)
+    params = FilterParams(braking_decel=decel, crossing_barrier=crossing)
     out = {}
     cases = [] if boundary_only else closed_loop_cases()
     cases += boundary_cases(decel, params.d_min + params.margin, params.barrier_offset)
@@ -432,12 +438,15 @@ def main(argv: list[str] | None = None) -> int:
     rows = []
     for decel in decels:
         if args.boundary_only:
-            g: dict[str, object] = {"A": decel, "closed_loop": closed_loop(decel, True)}
+            g: dict[str, object] = {
+                "A": decel,
+                "closed_loop": closed_loop(decel, True, scenario.cbf.crossing_barrier),
+            }
             print(f"A = {decel:g}:")
         else:
             g = gap_figures(scenario, decel, args.left_speed)
             if not args.no_closed_loop:
-                g["closed_loop"] = closed_loop(decel)
+                g["closed_loop"] = closed_loop(decel, False, scenario.cbf.crossing_barrier)
             fw = g["four_way"]
             print(
                 f"A = {decel:g}: straight through-through "
