@@ -175,14 +175,15 @@ def backup_barrier_dot(grad_l, grad_f, later_rate, first_rate):
     ).sum(-1)
 
 
-def backup_rows(X, U, Udot, ctrl, nbr, beside, params, G, b, hold):
+def backup_rows(X, U, Udot, coop, ctrl, nbr, beside, params, G, b, hold):
     r"""Replace the spacing rows of crossing pairs by backup-barrier rows (in place).
 
     ``X, U, Udot``: the filter call's rows (plant states, inputs, rates); ``ctrl``,
     ``nbr``: the egos and their row neighbours from :func:`assemble_rows`, whose ``G, b``
     (N, K, 2), (N, K) and ``hold`` (N,) are rewritten where the pair is crossing: headings
     outside the cone's gates (``|sin dpsi| > sin(cone_heading_tol)`` and not an opposing
-    pair within ``CONE_OPPOSING_TOL``) and not a beside pair. The later vehicle
+    pair within ``CONE_OPPOSING_TOL``), not a beside pair, and both vehicles automated
+    (``coop``: a SUMO-driven vehicle does not yield, so against it h1 stays). The later vehicle
     (:func:`crossing_roles`) gets the row, affine in its jerk correction v_a::
 
         dh_b/dt + kappa1 h_b >= 0,   dh_b/dt = grad_L . (pdot, psidot, a, Phi_a + v_a)_L
@@ -208,7 +209,7 @@ def backup_rows(X, U, Udot, ctrl, nbr, beside, params, G, b, hold):
     dpsi = X[i, 2] - X[j, 2]
     sin_d, cos_d = np.abs(np.sin(dpsi)), np.cos(dpsi)
     opposing = (cos_d < 0.0) & (sin_d <= math.sin(CONE_OPPOSING_TOL))
-    crossing = (sin_d > math.sin(params.cone_heading_tol)) & ~opposing
+    crossing = (sin_d > math.sin(params.cone_heading_tol)) & ~opposing & coop[i] & coop[j]
     q_idx, k_idx, i, j = q_idx[crossing], k_idx[crossing], i[crossing], j[crossing]
     if q_idx.size == 0:
         return 0

@@ -370,7 +370,7 @@ class SafetyFilter:
             beside,
         )
         if self.python_rows:
-            backup_rows(X, U, Phi, ctrl, nbr, beside, self.params, G, b, hold)
+            backup_rows(X, U, Phi, coop, ctrl, nbr, beside, self.params, G, b, hold)
         reference = self._reference
         ego_ok = valid[ctrl]
         lam = np.zeros((N, K + 4))
