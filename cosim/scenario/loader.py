@@ -51,7 +51,7 @@ from cbf.params import FilterParams, InputBounds
 from cosim.errors import ScenarioError
 from cosim.safety.envelope import SafetyEnvelope
 from cosim.scenario import sumo_files
-from planner.parameters import PlannerParams
+from planner.parameters import FilterBarrier, PlannerParams
 from tracker.params import BicycleParams, InputLimits, Law, TrackerParams
 from tracker.rival_laws import RIVAL_LAWS
 
@@ -734,9 +734,7 @@ def _build(
         control_zone=zone,
         planner=replace(
             planner,
-            barrier=replace(
-                envelope.planner_barrier(), **sideslip_of(predictor), **crossing_of(cbf)
-            ),
+            barrier=with_crossing(envelope.planner_barrier(), cbf, sideslip_of(predictor)),
             lateral_clearance=envelope.lateral_clearance,
         ),
         tracker=tracker,
@@ -754,16 +752,25 @@ def _build(
     return scenario
 
 
-def crossing_of(cbf: FilterParams) -> dict[str, object]:
-    """The planner barrier's crossing row (``cbf.crossing_barrier``): nothing for the
-    default h1, the backup barrier's constants for ``"backup"``."""
+def with_crossing(
+    barrier: FilterBarrier, cbf: FilterParams, sideslip: dict[str, float]
+) -> FilterBarrier:
+    """The planner barrier with its sideslip model (:func:`sideslip_of`) and the filter's
+    crossing row (``cbf.crossing_barrier``): h1 (the default) as it is, the backup
+    barrier's constants for ``"backup"``."""
+    barrier = replace(
+        barrier,
+        sideslip_length=sideslip["sideslip_length"],
+        sideslip_understeer=sideslip["sideslip_understeer"],
+    )
     if cbf.crossing_barrier == "h1":
-        return {}
-    return {
-        "crossing": cbf.crossing_barrier,
-        "backup_jerk": cbf.backup_jerk,
-        "first_decel": -cbf.bounds.a_min,
-    }
+        return barrier
+    return replace(
+        barrier,
+        crossing=cbf.crossing_barrier,
+        backup_jerk=cbf.backup_jerk,
+        first_decel=-cbf.bounds.a_min,
+    )
 
 
 def sideslip_of(vehicle: BicycleParams) -> dict[str, float]:
