@@ -14,6 +14,7 @@ from planner.geometry import ConflictArea, JunctionGeometry, Lane, Movement
 from planner.parameters import PlannerParams
 from planner.scheduler import (
     CrossingPlanner,
+    ExitVehicle,
     Occupancy,
     Overrun,
     Plan,
@@ -26,6 +27,7 @@ from planner.trajectory import Trajectory, TrajectoryBatch
 __all__ = [
     "ConflictArea",
     "CrossingPlanner",
+    "ExitVehicle",
     "GeometryError",
     "JunctionGeometry",
     "Lane",

@@ -192,6 +192,14 @@ class PlannerParams:
         default: on the heavy grid it removed the following episode and cut the filter's
         infeasible substeps 12280 -> 4124, but that run failed on a spillback pair
         instead (docs/measured.md, "The heavy grid, 240 s").
+    exit_room : bool
+        True (the default): a vehicle is scheduled to cross only while its exit lane has
+        room for it to stand clear of the junction behind the vehicles on that lane (a
+        queue of the next junction: the caller passes them, ``update(exits=...)``) and
+        the vehicles of this junction bound for it ahead of it; else it gets the safe
+        plan (stop before the entry) and is planned again at every update
+        (``CrossingPlanner._exit_blocked``; docs/planner.md, "Room on the exit lane").
+        Without ``exits`` the rule has nothing to read and is off. False: main's rule.
     follower_areas : bool
         True (main's rule): a vehicle is kept out of every conflict area a vehicle ahead
         of it on the same movement (same incoming and outgoing lane) occupies, plus
@@ -240,6 +248,7 @@ class PlannerParams:
     insertion_room: bool = False
     follower_areas: bool = True
     packed_gap: bool = False
+    exit_room: bool = True
     lateral_clearance: float = 0.5
     barrier: FilterBarrier = field(default_factory=FilterBarrier)
 
@@ -279,6 +288,7 @@ class PlannerParams:
                 "insertion_room",
                 "follower_areas",
                 "packed_gap",
+                "exit_room",
                 "barrier",
                 "platoon_size",
                 "phase_size",

@@ -109,6 +109,14 @@ _DEFAULT_BARRIER = FilterBarrier()
 # at least this many, so its resumed search passes at least one candidate per update.
 CANDIDATE_CHECKS = 2 * (1 + (len(RAMP_FRACTIONS) - 1) * (1 + len(FOLLOW_LOOKAHEAD)))
 BARRIER_DISTANCE = _DEFAULT_BARRIER.distance  # m: the default barrier's d (callers, tests)
+# The exit-room rule (CrossingPlanner._exit_blocked; docs/planner.md, "Room on the exit lane"):
+# a vehicle on an exit lane slower than this is (the tail of) a queue that stays where it is
+QUEUE_SPEED = 3.0  # m/s
+EXIT_ROOM_MARGIN = 0.5  # m: a vehicle standing at the queue's tail keeps its rear this far out
+# m: a vehicle of the junction counts as on its exit lane (observed there) once its front is
+# this far past the junction exit; before that it counts as bound for the lane (both may
+# count near the line: the rule errs on the side of less room)
+EXIT_ON_TOLERANCE = 1.0
 
 
 def barrier_violations(
@@ -273,6 +281,36 @@ class VehicleState:
 
 
 @dataclass(frozen=True)
+class ExitVehicle:
+    """A vehicle on one of the junction's outgoing lanes, whoever drives it (the next
+    junction's queue, a vehicle released to SUMO, one of this junction's own).
+
+    Parameters
+    ----------
+    vehicle_id : str
+    lane_id : str
+        The outgoing lane (``Movement.outgoing.id`` of a movement of the junction).
+    position : float
+        Distance [m] of the reference point from the lane's start along its shape.
+    v : float
+        Speed [m/s], >= 0.
+    """
+
+    vehicle_id: str
+    lane_id: str
+    position: float
+    v: float
+
+    def __post_init__(self) -> None:
+        require_text(self, "vehicle_id", self.vehicle_id, ScheduleError)
+        require_text(self, "lane_id", self.lane_id, ScheduleError)
+        object.__setattr__(
+            self, "position", require_finite(self, "position", self.position, ScheduleError)
+        )
+        object.__setattr__(self, "v", require_non_negative(self, "v", self.v, ScheduleError))
+
+
+@dataclass(frozen=True)
 class Occupancy:
     """Planned occupancy [s] of one conflict area by a vehicle's footprint."""
 
@@ -380,6 +418,8 @@ class PlannerUpdate:
     ``overrun``: set when the update ran over its budget (:class:`Overrun`), else None.
     ``capped``: vehicles whose slot search reached the update's allowance of checks
     (``PlannerParams.search_checks``) and that got the safe plan instead, in FCFS order.
+    ``blocked``: vehicles held before the entry because their exit lane has no room for
+    them (``PlannerParams.exit_room``), in the update's order.
     """
 
     t: float
@@ -387,6 +427,7 @@ class PlannerUpdate:
     released: tuple[str, ...]
     overrun: Overrun | None = None
     capped: tuple[str, ...] = ()
+    blocked: tuple[str, ...] = ()
 
 
 class _CapReachedError(Exception):
@@ -593,6 +634,13 @@ class CrossingPlanner:
         # the latest update's inputs when it changed nothing (_quiet_key), else None
         self._quiet: tuple | None = None
         self.counts = UpdateCounts()  # of the latest update
+        # the exit-room rule: the outgoing lanes' geometric lengths, and the vehicles held
+        # by it in the latest update (_exit_blocked, _blocked_hold)
+        self._exit_lengths = {
+            r.movement.outgoing.id: r.movement.outgoing.geometric_length
+            for r in self.routes.values()
+        }
+        self._blocked: set[str] = set()
 
     def obey_signals(self, signals: dict[str, SignalTimes]) -> None:
         """Schedule the arrivals of these movements only in their green (movement id ->
@@ -631,7 +679,11 @@ class CrossingPlanner:
             ) from None
 
     def update(
-        self, t: float, automated: Sequence[VehicleState], human: Sequence[VehicleState] = ()
+        self,
+        t: float,
+        automated: Sequence[VehicleState],
+        human: Sequence[VehicleState] = (),
+        exits: Sequence[ExitVehicle] | None = None,
     ) -> PlannerUpdate:
         """Schedule new automated vehicles, re-check uncommitted plans, release departed ones.
 
@@ -641,6 +693,9 @@ class CrossingPlanner:
             Current time [s].
         automated, human : sequence of VehicleState
             Automated vehicles to plan for and SUMO-driven vehicles to reserve room for.
+        exits : sequence of ExitVehicle, optional
+            Every vehicle on the junction's outgoing lanes, for the exit-room rule
+            (``PlannerParams.exit_room``); None: the rule is off for this update.
 
         Returns
         -------
@@ -654,9 +709,14 @@ class CrossingPlanner:
         smooth = {
             vid: self.route(state.movement_id).to_smooth(state.s) for vid, state in states.items()
         }
-        quiet = self._quiet_update(t, automated, human, states, smooth)
+        room = None
+        if exits is not None and self.params.exit_room:
+            room = self._exit_rooms(t, exits, states, smooth, human)
+        quiet = self._quiet_update(t, automated, human, states, smooth, room)
         if quiet is not None:
             return quiet
+        blocked: list[str] = []
+        blocked_before = self._blocked
         released = tuple(sorted(vid for vid in self._plans if vid not in states))
         for vid in released:
             del self._plans[vid]
@@ -715,6 +775,14 @@ class CrossingPlanner:
             its allowance (only for a vehicle that can stop before the entry)."""
             nonlocal pool, scheduled
             vid = state.vehicle_id
+            if room is not None and self._exit_blocked(state, smooth[vid], reservations, room):
+                hold = self._blocked_hold(
+                    t, state, smooth[vid], order, revision, reservations, vid in blocked_before
+                )
+                if hold is not None:
+                    blocked.append(vid)
+                    self._held.add(vid)  # planned again at every update until there is room
+                    return hold
             allowance: float = math.inf
             if cap:
                 allowance = max(pool, cap, CANDIDATE_CHECKS) if vid == favored else pool
@@ -823,6 +891,8 @@ class CrossingPlanner:
                 )
             if not due and (vid in arrangement.replan or (arrangement.recheck_behind and changed)):
                 due = not self._still_clear(t, plan, smooth[vid], reservations)
+            if not due and room is not None:
+                due = self._exit_blocked(states[vid], smooth[vid], reservations, room)
             if due and out_of_budget():
                 hold = self._hold(
                     t, states[vid], smooth[vid], plan.order, plan.revision + 1, reservations
@@ -840,7 +910,7 @@ class CrossingPlanner:
                         self._held.add(vid)
             elif due:
                 current = schedule(states[vid], plan.order, plan.revision + 1)
-                if vid not in capped:
+                if vid not in capped and (not blocked or blocked[-1] != vid):
                     self._held.discard(vid)
                 if current is not plan:  # a held vehicle may keep its safe plan
                     self._plans[vid] = current
@@ -849,16 +919,25 @@ class CrossingPlanner:
             checks.append(reservations[-1])
             sources.append((current, current.status == ProfileStatus.HOLD))
         self._verdicts = verdicts  # the pairs of this update: the others cannot recur
+        self._blocked = set(blocked)
         self.counts = UpdateCounts(counts[0], counts[1], counts[2], scheduled, self._checks_spent)
         # what the next update may skip (_quiet_update): an update that changed nothing
         self._quiet = None
-        if not (changed or released or newcomers or deviated or human or capped or held or kept):
+        if (
+            not (changed or released or newcomers or deviated or human or capped or held or kept)
+            and not blocked
+        ):
             self._quiet = self._quiet_key(existing, smooth, committed)
         overrun = None
         if over is not None:
             overrun = Overrun(over, budget, scheduled, tuple(held), tuple(kept))
         return PlannerUpdate(
-            t=t, plans=tuple(changed), released=released, overrun=overrun, capped=tuple(capped)
+            t=t,
+            plans=tuple(changed),
+            released=released,
+            overrun=overrun,
+            capped=tuple(capped),
+            blocked=tuple(blocked),
         )
 
     # -- internals ---------------------------------------------------------------------
@@ -935,9 +1014,13 @@ class CrossingPlanner:
         human: Sequence[VehicleState],
         states: dict[str, VehicleState],
         smooth: dict[str, float],
+        room: tuple | None = None,
     ) -> PlannerUpdate | None:
         """The update when it would change nothing and find every pair verdict cached, else
         None (the full update runs; it also raises on bad input).
+
+        With the exit-room rule (``room``, :meth:`_exit_rooms`) only when it holds nobody:
+        every exit lane has room for all the vehicles bound for it.
 
         After an update that changed nothing (:meth:`_quiet_key`), the next one with the
         same vehicles, none off its plan, the same plans committed and the same orders on
@@ -958,6 +1041,8 @@ class CrossingPlanner:
             or self._verdicts_params is not self.params
         ):
             return None
+        if room is not None and room[3]:
+            return None  # some exit lane is short of room: the rule may hold a vehicle
         existing, committed_before, ahead_before, _, counts = key
         deviation = self.params.replan_deviation
         committed = []
@@ -1135,6 +1220,141 @@ class CrossingPlanner:
         return self._barrier_ok(
             t, route, plan.arrival_time, plan.crossing_speed, approach, crossers
         )
+
+    def _exit_rooms(
+        self,
+        t: float,
+        exits: Sequence[ExitVehicle],
+        states: dict[str, VehicleState],
+        smooth: dict[str, float],
+        human: Sequence[VehicleState],
+    ) -> tuple[dict[str, float], dict[str, int], set[str], bool]:
+        """What the exit-room rule (:meth:`_exit_blocked`) reads of one update.
+
+        Per outgoing lane, ``room``: the farthest point [m from the lane's start] the front
+        of the next vehicle to join the lane's queue can stand at, the lesser of
+
+        * the lane's length less ``vehicle_length + standstill_gap`` per vehicle on it (all
+          of them standing packed at its end, the next junction's entry), and
+        * behind the queue's tail: from the first vehicle slower than ``QUEUE_SPEED`` (its
+          front plus its braking distance at ``|a_min|``), back through every vehicle
+          behind it (each standing where it brakes to, or closed up to the one ahead),
+          each ``vehicle_length + standstill_gap`` long; vehicles ahead of that first slow
+          one are leaving and do not count (inf: no queue on the lane);
+
+        ``bound``: per lane, this junction's vehicles (automated and SUMO-driven) bound for
+        it and not on it yet (front before ``EXIT_ON_TOLERANCE`` past the junction exit);
+        ``on``: those already on it (the caller observed them there); and whether some
+        lane with vehicles bound for it is short of room for all of them.
+        """
+        params = self.params
+        step = params.vehicle_length + params.standstill_gap
+        lanes: dict[str, list[tuple[float, float]]] = {lane: [] for lane in self._exit_lengths}
+        for vehicle in exits:
+            queue = lanes.get(vehicle.lane_id)
+            if queue is None:
+                raise ScheduleError(
+                    f"ExitVehicle.lane_id = {vehicle.lane_id!r} for {vehicle.vehicle_id!r}: "
+                    f"expected an outgoing lane of junction {self.geometry.junction_id!r} "
+                    f"({', '.join(sorted(self._exit_lengths))})"
+                )
+            queue.append((vehicle.position, vehicle.v))
+        room: dict[str, float] = {}
+        for lane, queue in lanes.items():
+            packed = self._exit_lengths[lane] - step * len(queue)
+            tail = math.inf
+            for position, v in sorted(queue, reverse=True):
+                front = position + params.reference_to_front
+                if v >= QUEUE_SPEED:
+                    if math.isinf(tail):
+                        continue  # ahead of any queue: leaving
+                    stop = tail  # it closes up to the queue
+                else:
+                    stop = min(front + v * v * self._closing_scale, tail)
+                tail = stop - step
+            room[lane] = min(packed, tail)
+        bound: dict[str, int] = {}
+        on: set[str] = set()
+        rows = [(vid, self.routes[st.movement_id], smooth[vid]) for vid, st in states.items()]
+        for state in human:
+            route = self.route(state.movement_id)
+            rows.append((state.vehicle_id, route, route.to_smooth(state.s)))
+        for vid, route, s in rows:
+            if s + params.reference_to_front >= route.exit + EXIT_ON_TOLERANCE:
+                on.add(vid)
+            else:
+                lane = route.movement.outgoing.id
+                bound[lane] = bound.get(lane, 0) + 1
+        need = params.vehicle_length + EXIT_ROOM_MARGIN
+        short = any(room[lane] - step * count < need for lane, count in bound.items())
+        return room, bound, on, short
+
+    def _exit_blocked(
+        self, state: VehicleState, s: float, reservations: list[Slot], room: tuple
+    ) -> bool:
+        """Whether the exit-room rule holds ``state``'s vehicle (smooth ``s``) before its
+        entry: its exit lane's ``room`` (:meth:`_exit_rooms`), less ``vehicle_length +
+        standstill_gap`` per vehicle of ``reservations`` bound for the lane and not on it
+        (the plans made or kept before it, committed ones and SUMO-driven windows),
+        leaves its front no room to stand with its rear ``EXIT_ROOM_MARGIN`` clear of the
+        junction. False for a vehicle already past its entry (it cannot be held).
+
+        The queue is taken to stay where it is, and every vehicle bound for the lane ahead
+        of this one to join it: the rule errs on the side of holding. Regression: the
+        heavy grid with ``packed_gap`` (docs/measured.md, "The heavy grid, 240 s"): J02
+        let ``S22J02__J002W0.0`` in while the queue of J01 stood 6.7 m into its exit lane;
+        it stopped inside J02 and ``S02J00__J222E2.1`` came to 2.60 m of it.
+        """
+        rooms, bound, on, _ = room
+        route = self.routes[state.movement_id]
+        lane = route.movement.outgoing.id
+        params = self.params
+        step = params.vehicle_length + params.standstill_gap
+        need = params.vehicle_length + EXIT_ROOM_MARGIN
+        free = rooms[lane]
+        if free - step * bound.get(lane, 0) >= need:
+            return False  # room for every vehicle bound for the lane
+        if s + params.reference_to_front >= route.entry:
+            return False
+        vid = state.vehicle_id
+        ahead = sum(
+            1
+            for slot in reservations
+            if slot.outgoing == lane and slot.vehicle_id != vid and slot.vehicle_id not in on
+        )
+        return free - step * ahead < need
+
+    def _blocked_hold(
+        self,
+        t: float,
+        state: VehicleState,
+        s: float,
+        order: int,
+        revision: int,
+        reservations: list[Slot],
+        held_before: bool,
+    ) -> Plan | None:
+        """The safe plan of a vehicle the exit-room rule holds (:meth:`_hold`), None if it
+        cannot stop before the entry (then it is scheduled as usual).
+
+        A vehicle held by the rule in the previous update keeps that plan while it follows
+        it (within ``replan_deviation``) and it stops no farther than the new one would:
+        a new safe plan at every update would be a new plan message at every step.
+        """
+        hold = self._hold(t, state, s, order, revision, reservations)
+        if hold is None:
+            return None
+        old = self._plans.get(state.vehicle_id)
+        if (
+            held_before
+            and old is not None
+            and old.status == ProfileStatus.HOLD
+            and abs(old.trajectory.profile.position_at(t) - s) <= self.params.replan_deviation
+        ):
+            profile, new = old.trajectory.profile, hold.trajectory.profile
+            if profile.position_at(profile.end) <= new.position_at(new.end) + 1e-9:
+                return old
+        return hold
 
     def _committed(self, plan: Plan, s: float, v: float) -> bool:
         route = self.routes[plan.movement_id]

@@ -19,6 +19,11 @@ the entry profile of the next (no jump in the reference; the gap is recorded wit
 handover, ``handoffs``). A vehicle's plan revisions keep increasing across planners
 (each planner counts from 0: the node adds an offset per vehicle), since fleets take
 a plan only when its revision is higher than the one they hold.
+
+Each planner also gets every vehicle on its junction's outgoing lanes, whoever drives it
+(the next junction's queue, SUMO-driven or released vehicles), for the exit-room rule
+(``planner.exit_room``, docs/planner.md, "Room on the exit lane"): the world's lane column
+names the lane, the position is the vehicle's projection on the lane's shape.
 """
 
 from __future__ import annotations
@@ -34,13 +39,26 @@ from cosim.bus import messages as msg
 from cosim.bus.codecs import plan_message
 from cosim.bus.keys import Keys
 from cosim.bus.session import Bus
-from cosim.runtime.zone import project_arc_length
-from planner import CrossingPlanner, Overrun, Plan, ProfileStatus, Trajectory, VehicleState
+from cosim.runtime.zone import Polyline, project_arc_length, project_on, shape_segments
+from planner import (
+    CrossingPlanner,
+    ExitVehicle,
+    Overrun,
+    Plan,
+    ProfileStatus,
+    Trajectory,
+    VehicleState,
+)
 
 log = logging.getLogger(__name__)
 
 
 FOREIGN = "-"  # the junction of a plan another process published (the message has none)
+HOLD_REASONS = {
+    "": "update over budget",
+    "capped": "slot search over its check cap",
+    "blocked": "exit lane full",
+}
 
 
 @dataclass(frozen=True)
@@ -113,6 +131,15 @@ class PlannerNode:
         self._published: dict[str, int] = {}  # vehicle -> last revision published
         self._foreign: dict[str, tuple[int, Trajectory]] = {}  # vehicle -> others' last plan
         self.handoffs: list[Handoff] = []
+        # outgoing lane -> (its junction, the segments of its shape), for the exit-room rule
+        self._exit_lanes: dict[str, tuple[str, Polyline]] = {}
+        for j, p in self.planners.items():
+            for route in p.routes.values():
+                lane = route.movement.outgoing
+                self._exit_lanes.setdefault(
+                    lane.id, (j, shape_segments(np.asarray(lane.shape, dtype=float)))
+                )
+        self.blocked = 0  # plans the exit-room rule made (vehicles held before an entry)
 
     def handle(self, world: msg.World) -> dict[str, int]:
         """Plan for one snapshot, publish the new plans; the plan revision of every vehicle."""
@@ -139,6 +166,7 @@ class PlannerNode:
                 automated.append(state)
             elif not is_automated[i]:
                 human.append(state)
+        exits = self._exits(world, velocity)
         # every entry state before any planner forgets the plans its vehicles leave
         entering: dict[str, Previous] = {}
         for junction, (automated, _) in rows.items():
@@ -156,16 +184,42 @@ class PlannerNode:
                 elif not planner.has_plan(vid):
                     self._base[vid] = 0  # a new vehicle (its fleet holds no plan of it)
                 self._owner[vid] = junction
-            update = planner.update(world.t, automated, human)
+            update = planner.update(world.t, automated, human, exits.get(junction))
             if update.overrun is not None:
                 self._overrun(world, junction, update.overrun)
             for plan in update.plans:
-                self._publish(world, plan, junction, entering, plan.vehicle_id in update.capped)
+                vid = plan.vehicle_id
+                reason = "capped" if vid in update.capped else ""
+                if vid in update.blocked:
+                    reason = "blocked"
+                    self.blocked += 1
+                self._publish(world, plan, junction, entering, reason)
         return {
             vid: self._base.get(vid, 0) + p.revision
             for planner in self.planners.values()
             for vid, p in planner.plans.items()
         }
+
+    def _exits(self, world: msg.World, velocity: list[list[float]]) -> dict[str, list[ExitVehicle]]:
+        """Per junction, every vehicle of the snapshot on one of its outgoing lanes
+        (:class:`planner.ExitVehicle`); empty when the snapshot has no lane column (the
+        planners then get no ``exits`` and the rule is off)."""
+        if not world.lane:
+            return {}
+        exits: dict[str, list[ExitVehicle]] = {j: [] for j in self.planners}
+        lanes = self._exit_lanes
+        xy = None
+        for i, lane in enumerate(world.lane):
+            hit = lanes.get(lane)
+            if hit is None:
+                continue
+            if xy is None:
+                xy = msg.floats(world.X, msg.N_STATE)[:, :2]
+            junction, segments = hit
+            vx, vy = velocity[i]
+            position = project_on(segments, xy[i])
+            exits[junction].append(ExitVehicle(world.ids[i], lane, position, math.hypot(vx, vy)))
+        return exits
 
     def note_plan(self, vehicle: str, revision: int, trajectory: Trajectory) -> None:
         """A plan another process's planner published (a planner process hears every
@@ -213,7 +267,7 @@ class PlannerNode:
         plan: Plan,
         junction: str,
         entering: dict[str, Previous],
-        capped: bool = False,
+        reason: str = "",
     ) -> None:
         vid = plan.vehicle_id
         revision = self._base.get(vid, 0) + plan.revision
@@ -230,8 +284,7 @@ class PlannerNode:
                 world.t,
                 vid,
                 "plan",
-                f"revision {plan.revision} hold: stop before the entry "
-                f"({'slot search over its check cap' if capped else 'update over budget'})",
+                f"revision {plan.revision} hold: stop before the entry ({HOLD_REASONS[reason]})",
             )
         elif self.on_event is not None:
             self.on_event(

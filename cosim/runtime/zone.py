@@ -96,7 +96,11 @@ Polyline = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 def polyline_segments(movement: Movement) -> Polyline:
     """What :func:`project_arc_length` needs of ``movement``'s polyline: the segments'
     starts, vectors, lengths, squared lengths (floored) and start arc lengths."""
-    poly = movement.polyline()
+    return shape_segments(movement.polyline())
+
+
+def shape_segments(poly: np.ndarray) -> Polyline:
+    """:func:`polyline_segments` of any polyline ``poly`` (n, 2) [m] (a lane's shape)."""
     seg = np.diff(poly, axis=0)
     seg_len = np.hypot(seg[:, 0], seg[:, 1])
     starts = np.concatenate(([0.0], np.cumsum(seg_len)))
@@ -108,7 +112,13 @@ def project_arc_length(
 ) -> float:
     """Raw arc length [m] of the point of ``movement``'s polyline nearest ``xy`` [m]
     (``segments``: its :func:`polyline_segments`, when the caller keeps them)."""
-    base, seg, seg_len, seg_sq, starts = segments or polyline_segments(movement)
+    return project_on(segments or polyline_segments(movement), xy)
+
+
+def project_on(segments: Polyline, xy: np.ndarray) -> float:
+    """Arc length [m] of the point nearest ``xy`` [m] of the polyline of ``segments``
+    (:func:`shape_segments`)."""
+    base, seg, seg_len, seg_sq, starts = segments
     rel = xy - base
     u = np.clip(np.einsum("ij,ij->i", rel, seg) / seg_sq, 0, 1)
     d = np.hypot(*(base + u[:, None] * seg - xy).T)
