@@ -200,6 +200,13 @@ class PlannerParams:
         plan (stop before the entry) and is planned again at every update
         (``CrossingPlanner._exit_blocked``; docs/planner.md, "Room on the exit lane").
         Without ``exits`` the rule has nothing to read and is off. False: main's rule.
+    standing_reservation : bool
+        True (the default): while an automated vehicle stands (at most 0.5 m/s) inside the
+        junction, no other vehicle is scheduled through the conflict areas it is in: one
+        whose movement shares such an area gets the safe plan (stop before the entry)
+        until it moves (``CrossingPlanner._standing``; docs/planner.md, "A vehicle standing
+        inside the junction"). False: main's rule (its plan, "already crossing" at
+        ``max(v, 1 m/s)``, is all the others are scheduled against).
     follower_areas : bool
         True (main's rule): a vehicle is kept out of every conflict area a vehicle ahead
         of it on the same movement (same incoming and outgoing lane) occupies, plus
@@ -249,6 +256,7 @@ class PlannerParams:
     follower_areas: bool = True
     packed_gap: bool = False
     exit_room: bool = True
+    standing_reservation: bool = True
     lateral_clearance: float = 0.5
     barrier: FilterBarrier = field(default_factory=FilterBarrier)
 
@@ -289,6 +297,7 @@ class PlannerParams:
                 "follower_areas",
                 "packed_gap",
                 "exit_room",
+                "standing_reservation",
                 "barrier",
                 "platoon_size",
                 "phase_size",

@@ -117,6 +117,11 @@ EXIT_ROOM_MARGIN = 0.5  # m: a vehicle standing at the queue's tail keeps its re
 # this far past the junction exit; before that it counts as bound for the lane (both may
 # count near the line: the rule errs on the side of less room)
 EXIT_ON_TOLERANCE = 1.0
+# The standing reservation (CrossingPlanner._standing; docs/planner.md, "A vehicle standing
+# inside the junction"): a vehicle past its entry and not out of the junction at this speed
+# or less holds the conflict areas its footprint (and this much ahead of its front) is in
+STAND_SPEED = 0.5  # m/s
+STAND_AHEAD = 1.0  # m
 
 
 def barrier_violations(
@@ -419,7 +424,9 @@ class PlannerUpdate:
     ``capped``: vehicles whose slot search reached the update's allowance of checks
     (``PlannerParams.search_checks``) and that got the safe plan instead, in FCFS order.
     ``blocked``: vehicles held before the entry because their exit lane has no room for
-    them (``PlannerParams.exit_room``), in the update's order.
+    them (``PlannerParams.exit_room``), in the update's order; ``standing``: vehicles held
+    before the entry because a vehicle stands inside the junction in a conflict area of
+    their movement (``PlannerParams.standing_reservation``).
     """
 
     t: float
@@ -428,6 +435,7 @@ class PlannerUpdate:
     overrun: Overrun | None = None
     capped: tuple[str, ...] = ()
     blocked: tuple[str, ...] = ()
+    standing: tuple[str, ...] = ()
 
 
 class _CapReachedError(Exception):
@@ -712,10 +720,12 @@ class CrossingPlanner:
         room = None
         if exits is not None and self.params.exit_room:
             room = self._exit_rooms(t, exits, states, smooth, human)
-        quiet = self._quiet_update(t, automated, human, states, smooth, room)
+        standing = self._standing(states, smooth) if self.params.standing_reservation else {}
+        quiet = self._quiet_update(t, automated, human, states, smooth, room, bool(standing))
         if quiet is not None:
             return quiet
         blocked: list[str] = []
+        stood: list[str] = []  # held by the standing reservation
         blocked_before = self._blocked
         released = tuple(sorted(vid for vid in self._plans if vid not in states))
         for vid in released:
@@ -775,13 +785,14 @@ class CrossingPlanner:
             its allowance (only for a vehicle that can stop before the entry)."""
             nonlocal pool, scheduled
             vid = state.vehicle_id
-            if room is not None and self._exit_blocked(state, smooth[vid], reservations, room):
+            reason = self._hold_reason(state, smooth[vid], reservations, room, standing)
+            if reason:
                 hold = self._blocked_hold(
                     t, state, smooth[vid], order, revision, reservations, vid in blocked_before
                 )
                 if hold is not None:
-                    blocked.append(vid)
-                    self._held.add(vid)  # planned again at every update until there is room
+                    (blocked if reason == "exit" else stood).append(vid)
+                    self._held.add(vid)  # planned again at every update until it may go
                     return hold
             allowance: float = math.inf
             if cap:
@@ -891,8 +902,10 @@ class CrossingPlanner:
                 )
             if not due and (vid in arrangement.replan or (arrangement.recheck_behind and changed)):
                 due = not self._still_clear(t, plan, smooth[vid], reservations)
-            if not due and room is not None:
-                due = self._exit_blocked(states[vid], smooth[vid], reservations, room)
+            if not due and (room is not None or standing):
+                due = bool(
+                    self._hold_reason(states[vid], smooth[vid], reservations, room, standing)
+                )
             if due and out_of_budget():
                 hold = self._hold(
                     t, states[vid], smooth[vid], plan.order, plan.revision + 1, reservations
@@ -910,7 +923,7 @@ class CrossingPlanner:
                         self._held.add(vid)
             elif due:
                 current = schedule(states[vid], plan.order, plan.revision + 1)
-                if vid not in capped and (not blocked or blocked[-1] != vid):
+                if vid not in capped and vid not in blocked[-1:] and vid not in stood[-1:]:
                     self._held.discard(vid)
                 if current is not plan:  # a held vehicle may keep its safe plan
                     self._plans[vid] = current
@@ -919,13 +932,14 @@ class CrossingPlanner:
             checks.append(reservations[-1])
             sources.append((current, current.status == ProfileStatus.HOLD))
         self._verdicts = verdicts  # the pairs of this update: the others cannot recur
-        self._blocked = set(blocked)
+        self._blocked = {*blocked, *stood}
         self.counts = UpdateCounts(counts[0], counts[1], counts[2], scheduled, self._checks_spent)
         # what the next update may skip (_quiet_update): an update that changed nothing
         self._quiet = None
         if (
             not (changed or released or newcomers or deviated or human or capped or held or kept)
             and not blocked
+            and not stood
         ):
             self._quiet = self._quiet_key(existing, smooth, committed)
         overrun = None
@@ -938,6 +952,7 @@ class CrossingPlanner:
             overrun=overrun,
             capped=tuple(capped),
             blocked=tuple(blocked),
+            standing=tuple(stood),
         )
 
     # -- internals ---------------------------------------------------------------------
@@ -1015,12 +1030,14 @@ class CrossingPlanner:
         states: dict[str, VehicleState],
         smooth: dict[str, float],
         room: tuple | None = None,
+        standing: bool = False,
     ) -> PlannerUpdate | None:
         """The update when it would change nothing and find every pair verdict cached, else
         None (the full update runs; it also raises on bad input).
 
         With the exit-room rule (``room``, :meth:`_exit_rooms`) only when it holds nobody:
-        every exit lane has room for all the vehicles bound for it.
+        every exit lane has room for all the vehicles bound for it; and only when no
+        vehicle stands inside the junction (``standing``, :meth:`_standing`).
 
         After an update that changed nothing (:meth:`_quiet_key`), the next one with the
         same vehicles, none off its plan, the same plans committed and the same orders on
@@ -1041,8 +1058,9 @@ class CrossingPlanner:
             or self._verdicts_params is not self.params
         ):
             return None
-        if room is not None and room[3]:
-            return None  # some exit lane is short of room: the rule may hold a vehicle
+        if standing or (room is not None and room[3]):
+            return None  # a rule may hold a vehicle: some exit lane is short of room, or
+            # a vehicle stands inside the junction
         existing, committed_before, ahead_before, _, counts = key
         deviation = self.params.replan_deviation
         committed = []
@@ -1323,6 +1341,59 @@ class CrossingPlanner:
             if slot.outgoing == lane and slot.vehicle_id != vid and slot.vehicle_id not in on
         )
         return free - step * ahead < need
+
+    def _standing(
+        self, states: dict[str, VehicleState], smooth: dict[str, float]
+    ) -> dict[str, str]:
+        """The standing reservation: conflict area id -> the automated vehicle that stands
+        in it inside the junction (past its entry, rear not out of the exit, at most
+        ``STAND_SPEED``; its footprint, and ``STAND_AHEAD`` ahead of its front, overlaps
+        the area's interval on its path).
+
+        Such a vehicle's plan is "already crossing" at ``max(v, 1 m/s)`` (no slot search):
+        it says the vehicle leaves the areas, and the slots of others were placed after
+        that, while it stood (held by the filter behind a queue on its exit lane). While it
+        stands nobody is scheduled through the areas it is in (:meth:`_hold_reason`).
+        Regression: the heavy grid with ``packed_gap`` (docs/measured.md, "The heavy grid,
+        240 s"): ``S22J02__J002W0.0`` at rest in J02's area with J012J02_0>J022J12_0,
+        which J02 let ``S02J00__J222E2.1`` cross 2.60 m from it, footprints overlapping.
+        """
+        params = self.params
+        held: dict[str, str] = {}
+        for vid, state in states.items():
+            if state.v > STAND_SPEED:
+                continue
+            route = self.routes[state.movement_id]
+            front = smooth[vid] + params.reference_to_front
+            rear = front - params.vehicle_length
+            if front < route.entry or rear >= route.exit:
+                continue
+            for cid, (c_in, c_out) in route.conflicts.items():
+                if front + STAND_AHEAD >= c_in and rear <= c_out:
+                    held.setdefault(cid, vid)
+        return held
+
+    def _hold_reason(
+        self,
+        state: VehicleState,
+        s: float,
+        reservations: list[Slot],
+        room: tuple | None,
+        standing: dict[str, str],
+    ) -> str:
+        """Why ``state``'s vehicle (smooth ``s``) must hold before its entry: ``"exit"``
+        (:meth:`_exit_blocked`), ``"standing"`` (a vehicle stands in a conflict area of its
+        movement, :meth:`_standing`), or ``""``: it may be scheduled."""
+        if standing:
+            route = self.routes[state.movement_id]
+            vid = state.vehicle_id
+            if s + self.params.reference_to_front < route.entry and any(
+                standing.get(cid, vid) != vid for cid in route.conflicts
+            ):
+                return "standing"
+        if room is not None and self._exit_blocked(state, s, reservations, room):
+            return "exit"
+        return ""
 
     def _blocked_hold(
         self,

@@ -58,6 +58,7 @@ HOLD_REASONS = {
     "": "update over budget",
     "capped": "slot search over its check cap",
     "blocked": "exit lane full",
+    "standing": "a vehicle stands in its conflict area inside the junction",
 }
 
 
@@ -140,6 +141,7 @@ class PlannerNode:
                     lane.id, (j, shape_segments(np.asarray(lane.shape, dtype=float)))
                 )
         self.blocked = 0  # plans the exit-room rule made (vehicles held before an entry)
+        self.standing = 0  # plans the standing reservation made (the same)
 
     def handle(self, world: msg.World) -> dict[str, int]:
         """Plan for one snapshot, publish the new plans; the plan revision of every vehicle."""
@@ -193,6 +195,9 @@ class PlannerNode:
                 if vid in update.blocked:
                     reason = "blocked"
                     self.blocked += 1
+                elif vid in update.standing:
+                    reason = "standing"
+                    self.standing += 1
                 self._publish(world, plan, junction, entering, reason)
         return {
             vid: self._base.get(vid, 0) + p.revision

@@ -179,6 +179,7 @@ def test_resolved_covers_every_key_of_the_file() -> None:
         "planner.phase_margin",
         "planner.packed_gap",
         "planner.exit_room",
+        "planner.standing_reservation",
         "cbf.lateral_kappa",
         *(f"safety.{k}" for k in SAFETY_DEFAULTS),
     }

@@ -18,6 +18,7 @@ default planner settings; the vehicles come from S2 and turn left onto J022J01_0
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -142,3 +143,51 @@ def test_an_exit_vehicle_on_a_lane_the_junction_does_not_leave_by_is_refused(geo
         planner.update(0.0, [], exits=[ExitVehicle("Q", "J012J02_0", 10.0, 0.0)])
     with pytest.raises(ScheduleError, match="position"):
         ExitVehicle("Q", EXIT, float("nan"), 0.0)
+
+
+# -- the standing reservation ------------------------------------------------------------
+
+CROSSER = "J012J02_0>J022J12_0"  # S02J00__J222E2.1's movement at J02
+AREA = f"{CROSSER}|{LEFT}"  # their crossing area: the last 15 m of the left turn
+CLEAR = "J122J02_0>J022E0_0"  # a movement sharing no area the stander is in
+
+
+def _raw(route, smooth: float) -> float:
+    return float(np.interp(smooth, route.smooth_s, route.raw_s))
+
+
+def _stander(planner, v=0.0):
+    """S22J02__J002W0.0: at rest in its left turn, its front 3 m before the exit."""
+    route = planner.route(LEFT)
+    assert AREA in route.conflicts
+    return VehicleState("S", LEFT, _raw(route, route.exit - 3.0 - 2.4), v)
+
+
+def test_nobody_is_scheduled_through_the_area_a_vehicle_stands_in(geometry):
+    """The spillback's pair: with S22J02__J002W0.0 standing inside J02 its "already
+    crossing" plan (1 m/s) said it would leave, and J02 let S02J00__J222E2.1 cross
+    through their area. With the standing reservation the crosser holds before its entry;
+    with it off it gets main's crossing plan."""
+    on = CrossingPlanner(geometry, PlannerParams())
+    crosser = VehicleState("C", CROSSER, on.route(CROSSER).entry - 2.4 - 40.0, 10.0)
+    update = on.update(0.0, [_stander(on), crosser])
+    assert update.standing == ("C",)
+    assert on.plans["C"].status == ProfileStatus.HOLD
+    assert _stop(on.plans["C"]) <= on.route(CROSSER).entry - 2.4 + TOL
+    off = CrossingPlanner(geometry, PlannerParams(standing_reservation=False))
+    off.update(0.0, [_stander(off), crosser])
+    assert off.plans["C"].status != ProfileStatus.HOLD
+    assert math.isfinite(off.plans["C"].arrival_time)
+
+
+def test_the_standing_reservation_holds_only_the_areas_it_is_in_and_ends_when_it_moves(
+    geometry,
+):
+    planner = CrossingPlanner(geometry, PlannerParams())
+    clear = VehicleState("K", CLEAR, planner.route(CLEAR).entry - 2.4 - 40.0, 10.0)
+    assert planner.update(0.0, [_stander(planner), clear]).standing == ()
+    assert planner.plans["K"].status != ProfileStatus.HOLD
+    moving = CrossingPlanner(geometry, PlannerParams())
+    crosser = VehicleState("C", CROSSER, moving.route(CROSSER).entry - 2.4 - 40.0, 10.0)
+    assert moving.update(0.0, [_stander(moving, v=2.0), crosser]).standing == ()
+    assert moving.plans["C"].status != ProfileStatus.HOLD

@@ -156,3 +156,54 @@ def test_a_planner_per_junction_is_required():
             Keys("district"),
             [CrossingPlanner(GEOMETRIES[0], SCENARIO.planner)] * 2,
         )
+
+
+def test_the_node_passes_the_next_junctions_queue_to_the_junction_it_leaves():
+    """The exit-room rule in the node (docs/planner.md, "Room on the exit lane"): J1's
+    queue standing from the start of J02J1_0 (J0's exit lane, J1's approach; J1's
+    vehicles, which J0's planner does not plan) reaches J0's planner from the world's lane
+    column, and the vehicle approaching J0 gets the safe plan, with its reason in the
+    event. Without the lane column the node passes nothing and J0's plan is main's."""
+    first = DISTRICT.movement(FIRST)
+    second = DISTRICT.movement(SECOND)
+    exit_lane = first.outgoing
+    start, end = np.asarray(exit_lane.shape[0]), np.asarray(exit_lane.shape[-1])
+    along = (end - start) / np.linalg.norm(end - start)
+    # three cars at rest, the last one's rear 1 m into the lane; the approaching vehicle
+    queue = [1.0 + 2.4 + 7.3 * k for k in range(3)]
+    ids = ["v", "q0", "q1", "q2"]
+    lanes = ["W2J0_0"] + [exit_lane.id] * 3
+    xy = [first.polyline()[0]] + [start + p * along for p in queue]
+    speeds = [13.89, 0.0, 0.0, 0.0]
+    s = [60.0] + [second.arc_length(exit_lane.id, p + 2.4) - 2.4 for p in queue]
+    columns = dict(
+        schema=msg.SCHEMA,
+        run="district",
+        step=0,
+        t=0.0,
+        ids=ids,
+        automated=msg.pack([True] * 4, msg.FLAG),
+        controlled=msg.pack([True] * 4, msg.FLAG),
+        X=msg.pack(
+            [x for p, v in zip(xy, speeds, strict=True) for x in (p[0], p[1], 0.0, v, 0.0, 0.0)]
+        ),
+        U=msg.pack([0.0] * 8),
+        movement=[FIRST, SECOND, SECOND, SECOND],
+        s=msg.pack(s),
+    )
+    plans = {}
+    for lane_column in (lanes, []):
+        events: list[tuple] = []
+        node = PlannerNode(
+            RecordingBus(),  # type: ignore[arg-type]
+            Keys("district"),
+            [CrossingPlanner(g, SCENARIO.planner) for g in GEOMETRIES],
+            on_event=lambda *e, into=events: into.append(e),
+        )
+        node.handle(msg.World(**columns, lane=lane_column))
+        plans[bool(lane_column)] = node.planners["J0"].plans["v"]
+        held = [e for e in events if e[2] == "v" and "exit lane full" in e[4]]
+        assert len(held) == (1 if lane_column else 0)
+        assert node.blocked == len(held)
+    assert plans[True].status.name == "HOLD"
+    assert plans[False].status.name != "HOLD"
