@@ -307,6 +307,18 @@ class ExitVehicle:
     v: float
 
     def __post_init__(self) -> None:
+        p, v = self.position, self.v
+        if (
+            type(p) is float
+            and type(v) is float
+            and math.isfinite(p)
+            and 0.0 <= v <= _FLOAT_MAX
+            and type(self.vehicle_id) is str
+            and type(self.lane_id) is str
+            and self.vehicle_id
+            and self.lane_id
+        ):
+            return  # what the checks below accept unchanged (the planner node's every row)
         require_text(self, "vehicle_id", self.vehicle_id, ScheduleError)
         require_text(self, "lane_id", self.lane_id, ScheduleError)
         object.__setattr__(

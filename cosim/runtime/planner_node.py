@@ -39,7 +39,7 @@ from cosim.bus import messages as msg
 from cosim.bus.codecs import plan_message
 from cosim.bus.keys import Keys
 from cosim.bus.session import Bus
-from cosim.runtime.zone import Polyline, project_arc_length, project_on, shape_segments
+from cosim.runtime.zone import Polyline, project_arc_length, shape_segments
 from planner import (
     CrossingPlanner,
     ExitVehicle,
@@ -60,6 +60,17 @@ HOLD_REASONS = {
     "blocked": "exit lane full",
     "standing": "a vehicle stands in its conflict area inside the junction",
 }
+
+
+def positions_on(segments: Polyline, points: np.ndarray) -> np.ndarray:
+    """:func:`cosim.runtime.zone.project_on` of each row of ``points`` (k, 2) [m] at once:
+    the arc lengths [m] of their nearest points on the polyline of ``segments``."""
+    base, seg, seg_len, seg_sq, starts = segments
+    rel = points[:, None, :] - base[None, :, :]
+    u = np.clip(np.einsum("kij,ij->ki", rel, seg) / seg_sq, 0, 1)
+    d = np.hypot(*np.moveaxis(base + u[:, :, None] * seg - points[:, None, :], 2, 0))
+    i = np.argmin(d, axis=1)
+    return starts[i] + u[np.arange(len(points)), i] * seg_len[i]
 
 
 @dataclass(frozen=True)
@@ -213,17 +224,21 @@ class PlannerNode:
             return {}
         exits: dict[str, list[ExitVehicle]] = {j: [] for j in self.planners}
         lanes = self._exit_lanes
-        xy = None
+        rows: dict[str, list[int]] = {}
         for i, lane in enumerate(world.lane):
-            hit = lanes.get(lane)
-            if hit is None:
-                continue
-            if xy is None:
-                xy = msg.floats(world.X, msg.N_STATE)[:, :2]
-            junction, segments = hit
-            vx, vy = velocity[i]
-            position = project_on(segments, xy[i])
-            exits[junction].append(ExitVehicle(world.ids[i], lane, position, math.hypot(vx, vy)))
+            if lane in lanes:
+                rows.setdefault(lane, []).append(i)
+        if not rows:
+            return exits
+        xy = msg.floats(world.X, msg.N_STATE)[:, :2]
+        ids = world.ids
+        for lane, index in rows.items():
+            junction, segments = lanes[lane]
+            positions = positions_on(segments, xy[index]).tolist()
+            into = exits[junction]
+            for i, position in zip(index, positions, strict=True):
+                vx, vy = velocity[i]
+                into.append(ExitVehicle(ids[i], lane, position, math.hypot(vx, vy)))
         return exits
 
     def note_plan(self, vehicle: str, revision: int, trajectory: Trajectory) -> None:
