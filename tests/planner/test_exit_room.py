@@ -1,4 +1,5 @@
-"""A junction lets a vehicle cross only while its exit lane has room for it (exit room).
+"""A junction lets a vehicle cross only while its exit lane has room for it (exit room),
+and nobody through the conflict areas a vehicle stands in (the standing reservation).
 
 The heavy grid with ``planner.packed_gap`` (docs/measured.md, "The heavy grid, 240 s"):
 the queue of J01 stood on J02's exit lane J022J01_0 (the first car 6.7 m in, all at
@@ -11,6 +12,12 @@ and let ``S02J00__J222E2.1`` cross past it: 2.60 m, 18 footprint-overlap steps. 
 outgoing lanes (``update(exits=...)``), and a vehicle whose exit lane has no room for it
 to stand clear of the junction, behind that queue and the vehicles of the junction bound
 for the lane ahead of it, gets the safe plan (stop before the entry) until there is room.
+
+The same pair also shows the second rule, the standing reservation
+(``planner.standing_reservation``): standing in J02, S22J02__J002W0.0 was "already
+crossing" (planned at ``max(v, 1 m/s)``), a plan that said it would leave its area with
+J012J02_0>J022J12_0, and J02 placed the crosser's slot after that. While a vehicle stands
+inside the junction nobody is scheduled through the areas it is in.
 
 Set-up: the shipped grid3x3 network's J02 (the heavy grid's network is the same grid),
 default planner settings; the vehicles come from S2 and turn left onto J022J01_0.
