@@ -151,6 +151,7 @@ class PlannerNode:
                 self._exit_lanes.setdefault(
                     lane.id, (j, shape_segments(np.asarray(lane.shape, dtype=float)))
                 )
+        self._exit_room = any(p.params.exit_room for p in planners)
         self.blocked = 0  # plans the exit-room rule made (vehicles held before an entry)
         self.standing = 0  # plans the standing reservation made (the same)
 
@@ -179,7 +180,7 @@ class PlannerNode:
                 automated.append(state)
             elif not is_automated[i]:
                 human.append(state)
-        exits = self._exits(world, velocity)
+        exits = self._exits(world, velocity) if self._exit_room else {}
         # every entry state before any planner forgets the plans its vehicles leave
         entering: dict[str, Previous] = {}
         for junction, (automated, _) in rows.items():

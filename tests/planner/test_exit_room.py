@@ -8,8 +8,8 @@ junction's entry is free flow (crossing, exit ramp, tail), and the vehicles on t
 lane belong to the next junction's planner, which J02's never saw. It stopped inside J02
 (``:J02_8_0``) behind the queue, held there by the filter, while J02 planned it as leaving
 and let ``S02J00__J222E2.1`` cross past it: 2.60 m, 18 footprint-overlap steps. With
-``planner.exit_room`` (the default) the planner node passes every vehicle on a junction's
-outgoing lanes (``update(exits=...)``), and a vehicle whose exit lane has no room for it
+``planner.exit_room`` (off by default: docs/measured.md) the planner node passes every
+vehicle on a junction's outgoing lanes (``update(exits=...)``), and a vehicle whose exit lane has no room for it
 to stand clear of the junction, behind that queue and the vehicles of the junction bound
 for the lane ahead of it, gets the safe plan (stop before the entry) until there is room.
 
@@ -20,7 +20,7 @@ J012J02_0>J022J12_0, and J02 placed the crosser's slot after that. While a vehic
 inside the junction nobody is scheduled through the areas it is in.
 
 Set-up: the shipped grid3x3 network's J02 (the heavy grid's network is the same grid),
-default planner settings; the vehicles come from S2 and turn left onto J022J01_0.
+default planner settings with both rules on; the vehicles come from S2 and turn left onto J022J01_0.
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ import pytest
 
 from cosim.sumo.junction import read_junction
 from planner import ExitVehicle, ProfileStatus, ScheduleError
-from planner.parameters import PlannerParams
+from planner.parameters import PlannerParams as _Params
 from planner.scheduler import CrossingPlanner, VehicleState
 
 NET = Path(__file__).resolve().parents[2] / "sumo_scenarios" / "grid3x3" / "grid3x3.net.xml"
@@ -44,6 +44,10 @@ L_PLUS_GAP = 7.3  # m: vehicle_length + standstill_gap (the defaults)
 # reference points of a queue standing packed from 6.7 m in (the front of the last car)
 QUEUE = (6.7 - 2.4 + 2 * L_PLUS_GAP, 6.7 - 2.4 + L_PLUS_GAP, 6.7 - 2.4)
 TOL = 1e-9
+
+
+def PlannerParams(**changes):  # the rules under test on (both are off by default)
+    return _Params(**{"exit_room": True, "standing_reservation": True, **changes})
 
 
 @pytest.fixture(scope="module")
@@ -142,6 +146,12 @@ def test_moving_traffic_ahead_of_any_queue_leaves_room(geometry):
     assert moving.blocked == ()
     off = CrossingPlanner(geometry, PlannerParams(exit_room=False))
     assert off.update(0.0, [state], exits=_standing(QUEUE)).blocked == ()
+
+
+def test_both_rules_are_off_by_default():
+    """Off by default: on the heavy grid the exit-room rule's abrupt holds ran a follower
+    into its leader (docs/measured.md, "The heavy grid, 240 s")."""
+    assert not _Params().exit_room and not _Params().standing_reservation
 
 
 def test_an_exit_vehicle_on_a_lane_the_junction_does_not_leave_by_is_refused(geometry):

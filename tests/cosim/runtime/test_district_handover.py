@@ -6,6 +6,7 @@ read from the shipped corridor3 network and the planners are the real CrossingPl
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -163,7 +164,8 @@ def test_the_node_passes_the_next_junctions_queue_to_the_junction_it_leaves():
     queue standing from the start of J02J1_0 (J0's exit lane, J1's approach; J1's
     vehicles, which J0's planner does not plan) reaches J0's planner from the world's lane
     column, and the vehicle approaching J0 gets the safe plan, with its reason in the
-    event. Without the lane column the node passes nothing and J0's plan is main's."""
+    event (the rule on; off by default). Without the lane column the node passes nothing
+    and J0's plan is main's."""
     first = DISTRICT.movement(FIRST)
     second = DISTRICT.movement(SECOND)
     exit_lane = first.outgoing
@@ -197,7 +199,7 @@ def test_the_node_passes_the_next_junctions_queue_to_the_junction_it_leaves():
         node = PlannerNode(
             RecordingBus(),  # type: ignore[arg-type]
             Keys("district"),
-            [CrossingPlanner(g, SCENARIO.planner) for g in GEOMETRIES],
+            [CrossingPlanner(g, replace(SCENARIO.planner, exit_room=True)) for g in GEOMETRIES],
             on_event=lambda *e, into=events: into.append(e),
         )
         node.handle(msg.World(**columns, lane=lane_column))
