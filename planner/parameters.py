@@ -193,24 +193,25 @@ class PlannerParams:
         infeasible substeps 12280 -> 4124, but that run failed on a spillback pair
         instead (docs/measured.md, "The heavy grid, 240 s").
     exit_room : bool
-        False (the default: main's rule). True: a vehicle is scheduled to cross only
-        while its exit lane has room for it to stand clear of the junction behind the vehicles on that lane (a
-        queue of the next junction: the caller passes them, ``update(exits=...)``) and
-        the vehicles of this junction bound for it ahead of it; else it gets the safe
-        plan (stop before the entry) and is planned again at every update
-        (``CrossingPlanner._exit_blocked``; docs/planner.md, "Room on the exit lane").
-        Without ``exits`` the rule has nothing to read and is off. Off by default: on the
-        heavy grid it held a moving vehicle so abruptly that its follower, which could not
-        stop behind it within ``a_min``, ran into it (docs/measured.md, "The heavy grid,
-        240 s").
+        False (the default: main's rule). True: a vehicle is scheduled to cross only while
+        its exit lane has room for it to stand clear of the junction behind the vehicles on
+        that lane (a queue of the next junction: the caller passes them,
+        ``update(exits=...)``) and the vehicles of this junction bound for it ahead of it;
+        else it gets the safe plan (stop before the entry) and is planned again at every
+        update (``CrossingPlanner._exit_blocked``; docs/planner.md, "Room on the exit
+        lane"). Without ``exits`` the rule has nothing to read and is off. Off by default:
+        on the heavy grid it held a moving vehicle so abruptly that its follower, which
+        could not stop behind it within ``a_min``, ran into it (docs/measured.md, "The heavy
+        grid, 240 s").
     standing_reservation : bool
-        False (the default: main's rule). True: while an automated vehicle stands (at
-        most 0.5 m/s) inside the junction, no other vehicle is scheduled through the conflict areas it is in: one
-        whose movement shares such an area gets the safe plan (stop before the entry)
-        until it moves (``CrossingPlanner._standing``; docs/planner.md, "A vehicle standing
-        inside the junction"). Off, the stander's plan ("already crossing" at ``max(v, 1
-        m/s)``) is all the others are scheduled against. Off by default: it holds with the
-        same safe plan as ``exit_room``, not measured on its own (docs/measured.md).
+        False (the default: main's rule). True: while an automated vehicle stands (at most
+        0.5 m/s) inside the junction, no other vehicle is scheduled through the conflict
+        areas it is in: one whose movement shares such an area gets the safe plan (stop
+        before the entry) until it moves (``CrossingPlanner._standing``; docs/planner.md, "A
+        vehicle standing inside the junction"). Off, the stander's plan ("already crossing"
+        at ``max(v, 1 m/s)``) is all the others are scheduled against. Off by default: it
+        holds with the same safe plan as ``exit_room``, not measured on its own
+        (docs/measured.md).
     follower_areas : bool
         True (main's rule): a vehicle is kept out of every conflict area a vehicle ahead
         of it on the same movement (same incoming and outgoing lane) occupies, plus

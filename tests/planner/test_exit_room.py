@@ -9,9 +9,10 @@ lane belong to the next junction's planner, which J02's never saw. It stopped in
 (``:J02_8_0``) behind the queue, held there by the filter, while J02 planned it as leaving
 and let ``S02J00__J222E2.1`` cross past it: 2.60 m, 18 footprint-overlap steps. With
 ``planner.exit_room`` (off by default: docs/measured.md) the planner node passes every
-vehicle on a junction's outgoing lanes (``update(exits=...)``), and a vehicle whose exit lane has no room for it
-to stand clear of the junction, behind that queue and the vehicles of the junction bound
-for the lane ahead of it, gets the safe plan (stop before the entry) until there is room.
+vehicle on a junction's outgoing lanes (``update(exits=...)``), and a vehicle whose exit
+lane has no room for it to stand clear of the junction, behind that queue and the vehicles
+of the junction bound for the lane ahead of it, gets the safe plan (stop before the entry)
+until there is room.
 
 The same pair also shows the second rule, the standing reservation
 (``planner.standing_reservation``): standing in J02, S22J02__J002W0.0 was "already
