@@ -19,6 +19,11 @@ the entry profile of the next (no jump in the reference; the gap is recorded wit
 handover, ``handoffs``). A vehicle's plan revisions keep increasing across planners
 (each planner counts from 0: the node adds an offset per vehicle), since fleets take
 a plan only when its revision is higher than the one they hold.
+
+Each planner also gets every vehicle on its junction's outgoing lanes, whoever drives it
+(the next junction's queue, SUMO-driven or released vehicles), for the exit-room rule
+(``planner.exit_room``, docs/planner.md, "Room on the exit lane"): the world's lane column
+names the lane, the position is the vehicle's projection on the lane's shape.
 """
 
 from __future__ import annotations
@@ -34,13 +39,38 @@ from cosim.bus import messages as msg
 from cosim.bus.codecs import plan_message
 from cosim.bus.keys import Keys
 from cosim.bus.session import Bus
-from cosim.runtime.zone import project_arc_length
-from planner import CrossingPlanner, Overrun, Plan, ProfileStatus, Trajectory, VehicleState
+from cosim.runtime.zone import Polyline, project_arc_length, shape_segments
+from planner import (
+    CrossingPlanner,
+    ExitVehicle,
+    Overrun,
+    Plan,
+    ProfileStatus,
+    Trajectory,
+    VehicleState,
+)
 
 log = logging.getLogger(__name__)
 
 
 FOREIGN = "-"  # the junction of a plan another process published (the message has none)
+HOLD_REASONS = {
+    "": "update over budget",
+    "capped": "slot search over its check cap",
+    "blocked": "exit lane full",
+    "standing": "a vehicle stands in its conflict area inside the junction",
+}
+
+
+def positions_on(segments: Polyline, points: np.ndarray) -> np.ndarray:
+    """:func:`cosim.runtime.zone.project_on` of each row of ``points`` (k, 2) [m] at once:
+    the arc lengths [m] of their nearest points on the polyline of ``segments``."""
+    base, seg, seg_len, seg_sq, starts = segments
+    rel = points[:, None, :] - base[None, :, :]
+    u = np.clip(np.einsum("kij,ij->ki", rel, seg) / seg_sq, 0, 1)
+    d = np.hypot(*np.moveaxis(base + u[:, :, None] * seg - points[:, None, :], 2, 0))
+    i = np.argmin(d, axis=1)
+    return starts[i] + u[np.arange(len(points)), i] * seg_len[i]
 
 
 @dataclass(frozen=True)
@@ -113,6 +143,17 @@ class PlannerNode:
         self._published: dict[str, int] = {}  # vehicle -> last revision published
         self._foreign: dict[str, tuple[int, Trajectory]] = {}  # vehicle -> others' last plan
         self.handoffs: list[Handoff] = []
+        # outgoing lane -> (its junction, the segments of its shape), for the exit-room rule
+        self._exit_lanes: dict[str, tuple[str, Polyline]] = {}
+        for j, p in self.planners.items():
+            for route in p.routes.values():
+                lane = route.movement.outgoing
+                self._exit_lanes.setdefault(
+                    lane.id, (j, shape_segments(np.asarray(lane.shape, dtype=float)))
+                )
+        self._exit_room = any(p.params.exit_room for p in planners)
+        self.blocked = 0  # plans the exit-room rule made (vehicles held before an entry)
+        self.standing = 0  # plans the standing reservation made (the same)
 
     def handle(self, world: msg.World) -> dict[str, int]:
         """Plan for one snapshot, publish the new plans; the plan revision of every vehicle."""
@@ -139,6 +180,7 @@ class PlannerNode:
                 automated.append(state)
             elif not is_automated[i]:
                 human.append(state)
+        exits = self._exits(world, velocity) if self._exit_room else {}
         # every entry state before any planner forgets the plans its vehicles leave
         entering: dict[str, Previous] = {}
         for junction, (automated, _) in rows.items():
@@ -156,16 +198,49 @@ class PlannerNode:
                 elif not planner.has_plan(vid):
                     self._base[vid] = 0  # a new vehicle (its fleet holds no plan of it)
                 self._owner[vid] = junction
-            update = planner.update(world.t, automated, human)
+            update = planner.update(world.t, automated, human, exits.get(junction))
             if update.overrun is not None:
                 self._overrun(world, junction, update.overrun)
             for plan in update.plans:
-                self._publish(world, plan, junction, entering, plan.vehicle_id in update.capped)
+                vid = plan.vehicle_id
+                reason = "capped" if vid in update.capped else ""
+                if vid in update.blocked:
+                    reason = "blocked"
+                    self.blocked += 1
+                elif vid in update.standing:
+                    reason = "standing"
+                    self.standing += 1
+                self._publish(world, plan, junction, entering, reason)
         return {
             vid: self._base.get(vid, 0) + p.revision
             for planner in self.planners.values()
             for vid, p in planner.plans.items()
         }
+
+    def _exits(self, world: msg.World, velocity: list[list[float]]) -> dict[str, list[ExitVehicle]]:
+        """Per junction, every vehicle of the snapshot on one of its outgoing lanes
+        (:class:`planner.ExitVehicle`); empty when the snapshot has no lane column (the
+        planners then get no ``exits`` and the rule is off)."""
+        if not world.lane:
+            return {}
+        exits: dict[str, list[ExitVehicle]] = {j: [] for j in self.planners}
+        lanes = self._exit_lanes
+        rows: dict[str, list[int]] = {}
+        for i, lane in enumerate(world.lane):
+            if lane in lanes:
+                rows.setdefault(lane, []).append(i)
+        if not rows:
+            return exits
+        xy = msg.floats(world.X, msg.N_STATE)[:, :2]
+        ids = world.ids
+        for lane, index in rows.items():
+            junction, segments = lanes[lane]
+            positions = positions_on(segments, xy[index]).tolist()
+            into = exits[junction]
+            for i, position in zip(index, positions, strict=True):
+                vx, vy = velocity[i]
+                into.append(ExitVehicle(ids[i], lane, position, math.hypot(vx, vy)))
+        return exits
 
     def note_plan(self, vehicle: str, revision: int, trajectory: Trajectory) -> None:
         """A plan another process's planner published (a planner process hears every
@@ -213,7 +288,7 @@ class PlannerNode:
         plan: Plan,
         junction: str,
         entering: dict[str, Previous],
-        capped: bool = False,
+        reason: str = "",
     ) -> None:
         vid = plan.vehicle_id
         revision = self._base.get(vid, 0) + plan.revision
@@ -230,8 +305,7 @@ class PlannerNode:
                 world.t,
                 vid,
                 "plan",
-                f"revision {plan.revision} hold: stop before the entry "
-                f"({'slot search over its check cap' if capped else 'update over budget'})",
+                f"revision {plan.revision} hold: stop before the entry ({HOLD_REASONS[reason]})",
             )
         elif self.on_event is not None:
             self.on_event(
