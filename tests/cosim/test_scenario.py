@@ -181,6 +181,7 @@ def test_resolved_covers_every_key_of_the_file() -> None:
         "planner.exit_room",
         "planner.standing_reservation",
         "cbf.lateral_kappa",
+        "cbf.crossing_barrier",
         *(f"safety.{k}" for k in SAFETY_DEFAULTS),
     }
     assert scenario.resolved()["safety"] == SAFETY_DEFAULTS
