@@ -109,6 +109,10 @@ _DEFAULT_BARRIER = FilterBarrier()
 # at least this many, so its resumed search passes at least one candidate per update.
 CANDIDATE_CHECKS = 2 * (1 + (len(RAMP_FRACTIONS) - 1) * (1 + len(FOLLOW_LOOKAHEAD)))
 BARRIER_DISTANCE = _DEFAULT_BARRIER.distance  # m: the default barrier's d (callers, tests)
+# s: an approach's speed at its start is the vehicle's within this times the larger
+# acceleration bound (pieces_to_profile drops a ramp of at most 1e-9 s; twice that for the
+# rounding of its duration): the blocked search's bound (CrossingPlanner._blocked)
+START_SPEED_MARGIN = 2e-9
 
 
 def barrier_violations(
@@ -431,6 +435,25 @@ class _Leaders:
         self.position_table = np.empty((0, 0))
         self.speed_table = np.empty((0, 0))
         self.minimum_array = np.empty(0)
+
+    def blocked(self, s: float, v_low: float, closing_scale: float) -> bool:
+        """Whether every approach from ``s`` at ``t`` whose speed at ``t`` is at least
+        ``v_low`` fails the spacing check at its first sample (``_spacing_ok``).
+
+        An approach's position at ``t`` is ``s`` exactly (its first piece's constant, at
+        ``h = 0``), and the check's needed gap at a sample does not decrease with the
+        approach's speed there (each operation is monotone under rounding), so failing
+        with ``v_low`` at the first sample is failing for every such approach.
+        """
+        if not self.profiles:
+            return False
+        self.ensure(1)
+        for k, minimum in enumerate(self.minimum):
+            closing = max(v_low - float(self.speeds[k][0]), 0.0)
+            needed = minimum + closing * closing * closing_scale
+            if float(self.positions[k][0]) - s < needed - 1e-6:
+                return True
+        return False
 
     def ensure(self, n: int) -> None:
         """Extend the grid (and the leaders' samples) to at least ``n`` points."""
@@ -1520,11 +1543,15 @@ class CrossingPlanner:
         leaders = _Leaders(self, route, s, reservations, t, (s, state.v))
         crossers = _Crossers(self, route, reservations, t)
         forbidden = ForbiddenSet(intervals)  # merged once: every candidate is a bisection
+        blocked = self._blocked(s, state.v, leaders)
         for tried in range(resume_tried, MAX_RETRIES):
             t_a = forbidden.earliest(floor)
             if t_a > earliest + params.max_delay:
                 break
             result = plan_profile(t, s, state.v, t_a, start, v_cross, self.bounds, stop_limit)
+            if blocked:
+                # no candidate can pass: the search's answer is its first one, as best effort
+                return (t_a, result), None
             if result.status != ProfileStatus.INFEASIBLE:
                 try:
                     found = self._candidate(
@@ -1553,6 +1580,24 @@ class CrossingPlanner:
             t_a = forbidden.earliest(floor)
             first = (t_a, plan_profile(t, s, state.v, t_a, start, v_cross, self.bounds, stop_limit))
         return first, None
+
+    def _blocked(self, s: float, v: float, leaders: _Leaders) -> bool:
+        """Whether no approach of this slot search can pass its spacing check (a sound
+        bound: the search then tries no candidate; docs/planner.md, "The blocked search").
+
+        Every approach a search checks starts at ``(t, s)`` with the vehicle's speed ``v``,
+        or a speed within ``START_SPEED_MARGIN`` of it (a ramp or a brake of at most 1e-9 s
+        is dropped by ``pieces_to_profile``, and a vehicle at ``v <= 1e-9 |a_min|`` may start
+        at rest), so it is at least ``v_low`` below. When the leaders' first sample rejects
+        ``v_low`` it rejects every candidate at every crossing speed, and the search's
+        answer is its first candidate (the best effort), whatever the others. Only with
+        ``incremental`` (False is the reference, which tries them all) and no check cap in
+        force (the cap counts the checks a search spends: they are made there).
+        """
+        if not self.incremental or math.isfinite(self._checks_left):
+            return False
+        margin = START_SPEED_MARGIN * max(self.bounds.a_max, -self.bounds.a_min)
+        return leaders.blocked(s, max(v - margin, 0.0), self._closing_scale)
 
     def _candidate(
         self,
