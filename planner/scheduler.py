@@ -63,6 +63,7 @@ from planner.reservations import (
 from planner.routes import MovementRoute, build_route
 from planner.signals import SignalTimes
 from planner.speed_profile import (
+    BOUND_TOL,
     RAMP_FRACTIONS,
     REST_SPEED,
     Bounds,
@@ -109,10 +110,15 @@ _DEFAULT_BARRIER = FilterBarrier()
 # at least this many, so its resumed search passes at least one candidate per update.
 CANDIDATE_CHECKS = 2 * (1 + (len(RAMP_FRACTIONS) - 1) * (1 + len(FOLLOW_LOOKAHEAD)))
 BARRIER_DISTANCE = _DEFAULT_BARRIER.distance  # m: the default barrier's d (callers, tests)
-# s: an approach's speed at its start is the vehicle's within this times the larger
-# acceleration bound (pieces_to_profile drops a ramp of at most 1e-9 s; twice that for the
-# rounding of its duration): the blocked search's bound (CrossingPlanner._blocked)
+# The blocked search's bound (CrossingPlanner._blocked, approach_floor): an approach's speed
+# at its start is the vehicle's within START_SPEED_MARGIN [s] times the larger acceleration
+# bound (pieces_to_profile drops a ramp of at most 1e-9 s; twice that for the rounding of its
+# duration); SPEED_SLACK [m/s] and POSITION_SLACK [m] cover the speed steps such dropped
+# pieces leave later in a profile (at most 1e-9 s times an acceleration bound each, a few
+# per profile) and the rounding of the evaluations, with a margin of 50 or more
 START_SPEED_MARGIN = 2e-9
+SPEED_SLACK = 1e-6
+POSITION_SLACK = 1e-4
 
 
 def barrier_violations(
@@ -235,6 +241,32 @@ def reachable_crossing_speed(v_cross: float, v: float, distance: float, params) 
         return v_cross
     reach = math.sqrt(v * v + 2.0 * GO_FRACTION * params.a_max * distance)
     return min(v_cross, max(reach, MIN_CROSSING_SPEED))
+
+
+def approach_floor(
+    s: float, v: float, tau: np.ndarray, bounds: Bounds
+) -> tuple[np.ndarray, np.ndarray]:
+    """Lower bounds of the position [m] and speed [m/s], ``tau`` [s] after its start, of
+    every approach a slot search checks for a vehicle at ``s`` and ``v``.
+
+    Every such approach (``plan_profile``'s cubic within its bounds or its fallback pieces,
+    ``stop_and_go_profiles``' pieces) starts at ``s`` exactly at a speed within
+    ``START_SPEED_MARGIN * max(a_max, |a_min|)`` of ``v``, never accelerates below
+    ``a_min - BOUND_TOL`` and never runs slower than ``-BOUND_TOL`` (the cubic's checks; the
+    pieces' ramps use a fraction of ``a_min`` and stop at 0), and runs at constant speed
+    after its end. So its speed is at least ``max(v_low + a tau, floor)`` and its position
+    ``s`` plus that speed's integral, with ``SPEED_SLACK`` taken off ``v_low`` and the floor
+    (``tests/planner/test_blocked_search.py`` holds the profile makers to it).
+    """
+    a = bounds.a_min - BOUND_TOL
+    margin = START_SPEED_MARGIN * max(bounds.a_max, -bounds.a_min)
+    v_low = max(v - margin, 0.0) - SPEED_SLACK
+    floor = -BOUND_TOL - SPEED_SLACK
+    stop = (v_low - floor) / -a
+    moving = np.minimum(tau, stop)
+    speed = np.maximum(v_low + a * tau, floor)
+    position = s + v_low * moving + 0.5 * a * moving * moving + floor * (tau - moving)
+    return position, speed
 
 
 @dataclass(frozen=True)
@@ -436,24 +468,24 @@ class _Leaders:
         self.speed_table = np.empty((0, 0))
         self.minimum_array = np.empty(0)
 
-    def blocked(self, s: float, v_low: float, closing_scale: float) -> bool:
-        """Whether every approach from ``s`` at ``t`` whose speed at ``t`` is at least
-        ``v_low`` fails the spacing check at its first sample (``_spacing_ok``).
+    def blocked(self, s: float, v: float, n: int, bounds: Bounds, closing_scale: float) -> bool:
+        """Whether every approach the search checks for a vehicle at ``s`` and ``v`` fails
+        the spacing check (``_spacing_ok``) within its first ``n`` samples.
 
-        An approach's position at ``t`` is ``s`` exactly (its first piece's constant, at
-        ``h = 0``), and the check's needed gap at a sample does not decrease with the
-        approach's speed there (each operation is monotone under rounding), so failing
-        with ``v_low`` at the first sample is failing for every such approach.
+        At each sample the check asks ``gap >= minimum + closing^2 scale - 1e-6``; the gap
+        is at most the leader's position less :func:`approach_floor`'s position bound, and
+        the needed gap at least the one at its speed bound (it does not decrease with the
+        approach's speed). Failing with those by ``POSITION_SLACK`` more is failing for
+        every approach.
         """
         if not self.profiles:
             return False
-        self.ensure(1)
-        for k, minimum in enumerate(self.minimum):
-            closing = max(v_low - float(self.speeds[k][0]), 0.0)
-            needed = minimum + closing * closing * closing_scale
-            if float(self.positions[k][0]) - s < needed - 1e-6:
-                return True
-        return False
+        self.ensure(n)
+        position, speed = approach_floor(s, v, self.grid[:n] - self.t, bounds)
+        closing = np.maximum(speed - self.speed_table[:, :n], 0.0)
+        needed = self.minimum_array[:, None] + closing * closing * closing_scale
+        gap = self.position_table[:, :n] - position
+        return bool(np.any(gap < needed - 1e-6 - POSITION_SLACK))
 
     def ensure(self, n: int) -> None:
         """Extend the grid (and the leaders' samples) to at least ``n`` points."""
@@ -1543,12 +1575,14 @@ class CrossingPlanner:
         leaders = _Leaders(self, route, s, reservations, t, (s, state.v))
         crossers = _Crossers(self, route, reservations, t)
         forbidden = ForbiddenSet(intervals)  # merged once: every candidate is a bisection
-        blocked = self._blocked(s, state.v, leaders)
+        blocked = None
         for tried in range(resume_tried, MAX_RETRIES):
             t_a = forbidden.earliest(floor)
             if t_a > earliest + params.max_delay:
                 break
             result = plan_profile(t, s, state.v, t_a, start, v_cross, self.bounds, stop_limit)
+            if blocked is None:  # at the first candidate, whose check has the fewest samples
+                blocked = self._blocked(t, s, state.v, t_a, leaders)
             if blocked:
                 # no candidate can pass: the search's answer is its first one, as best effort
                 return (t_a, result), None
@@ -1581,23 +1615,23 @@ class CrossingPlanner:
             first = (t_a, plan_profile(t, s, state.v, t_a, start, v_cross, self.bounds, stop_limit))
         return first, None
 
-    def _blocked(self, s: float, v: float, leaders: _Leaders) -> bool:
+    def _blocked(self, t: float, s: float, v: float, t_a: float, leaders: _Leaders) -> bool:
         """Whether no approach of this slot search can pass its spacing check (a sound
         bound: the search then tries no candidate; docs/planner.md, "The blocked search").
 
-        Every approach a search checks starts at ``(t, s)`` with the vehicle's speed ``v``,
-        or a speed within ``START_SPEED_MARGIN`` of it (a ramp or a brake of at most 1e-9 s
-        is dropped by ``pieces_to_profile``, and a vehicle at ``v <= 1e-9 |a_min|`` may start
-        at rest), so it is at least ``v_low`` below. When the leaders' first sample rejects
-        ``v_low`` it rejects every candidate at every crossing speed, and the search's
-        answer is its first candidate (the best effort), whatever the others. Only with
-        ``incremental`` (False is the reference, which tries them all) and no check cap in
-        force (the cap counts the checks a search spends: they are made there).
+        ``t_a``: the search's first candidate arrival. Its check samples
+        ``ceil((t_a - t) / SPACING_SAMPLE)`` instants after ``t``, and every later
+        candidate's at least those, so when the leaders reject every approach
+        (:meth:`_Leaders.blocked`, on :func:`approach_floor`) within them, every candidate
+        fails, and the search's answer is its first candidate (the best effort), whatever
+        the others. Only with ``incremental`` (False is the reference, which tries them
+        all) and no check cap in force (the cap counts the checks a search spends: they
+        are made there).
         """
-        if not self.incremental or math.isfinite(self._checks_left):
+        if not self.incremental or math.isfinite(self._checks_left) or not leaders.profiles:
             return False
-        margin = START_SPEED_MARGIN * max(self.bounds.a_max, -self.bounds.a_min)
-        return leaders.blocked(s, max(v - margin, 0.0), self._closing_scale)
+        n = math.ceil((t_a - t) / SPACING_SAMPLE - 1e-9) + 1  # _spacing_ok's samples
+        return leaders.blocked(s, v, n, self.bounds, self._closing_scale)
 
     def _candidate(
         self,

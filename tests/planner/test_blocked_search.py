@@ -28,7 +28,12 @@ from hypothesis import strategies as st
 
 from planner import check_kernels
 from planner.parameters import PlannerParams
-from planner.scheduler import START_SPEED_MARGIN, CrossingPlanner, VehicleState
+from planner.scheduler import (
+    SPACING_SAMPLE,
+    CrossingPlanner,
+    VehicleState,
+    approach_floor,
+)
 from planner.speed_profile import (
     Bounds,
     ProfileStatus,
@@ -62,26 +67,31 @@ _speed = st.one_of(
     v1=st.floats(1.0, PARAMS.v_max),
     stop=st.one_of(st.just(float("inf")), st.floats(-5.0, 300.0)),
 )
-def test_every_approach_starts_where_the_vehicle_is(t0, s0, v0, duration, distance, v1, stop):
-    """What ``_blocked`` reads: at ``t0`` every approach a search checks (the candidate's
-    profile and its stop-and-wait alternatives) is at ``s0`` exactly, at a speed no lower
-    than ``v0 - START_SPEED_MARGIN * max(a_max, |a_min|)`` (and not negative), in the
-    compiled loops and in numpy."""
+def test_every_approach_stays_above_the_floor_the_bound_reads(
+    t0, s0, v0, duration, distance, v1, stop
+):
+    """What ``_blocked`` reads: on the spacing check's samples (to a sample past the
+    arrival), every approach a search checks (the candidate's profile and its stop-and-wait
+    alternatives) is at or above :func:`approach_floor` in position and speed, in the
+    compiled loops and in numpy, and at its first sample exactly at ``s0``. Held with no
+    slack beyond the floor's own (``POSITION_SLACK`` is the bound's further margin)."""
     t1 = t0 + duration
     if not t1 > t0:
         return
-    low = max(v0 - START_SPEED_MARGIN * max(BOUNDS.a_max, -BOUNDS.a_min), 0.0)
     result = plan_profile(t0, s0, v0, t1, s0 + distance, v1, BOUNDS, s0 + stop)
     approaches = [] if result.status == ProfileStatus.INFEASIBLE else [result]
     approaches += list(stop_and_go_profiles(t0, s0, v0, t1, s0 + distance, v1, BOUNDS, s0 + stop))
-    times = np.array([t0])
+    n = math.ceil((t1 - t0) / SPACING_SAMPLE - 1e-9) + 2
+    times = t0 + SPACING_SAMPLE * np.arange(n)
+    low_position, low_speed = approach_floor(s0, v0, times - t0, BOUNDS)
     for approach in approaches:
         profile = approach.profile
         s, v, _ = profile.evaluate(times)
         compiled = check_kernels.profile_samples(times, profile.breaks, profile.coefficients)
-        for position, speed in ((s[0], v[0]), (compiled[0][0], compiled[1][0])):
-            assert position == s0, (position, s0)
-            assert speed >= low, (speed, v0, profile.breaks, profile.coefficients)
+        for position, speed in ((s, v), compiled):
+            assert position[0] == s0, (position[0], s0)
+            assert np.all(position >= low_position), (np.min(position - low_position), profile)
+            assert np.all(speed >= low_speed), (np.min(speed - low_speed), profile)
 
 
 class _Counting(CrossingPlanner):
@@ -90,8 +100,8 @@ class _Counting(CrossingPlanner):
     blocked = 0
     searched = 0
 
-    def _blocked(self, s, v, leaders) -> bool:
-        verdict = super()._blocked(s, v, leaders)
+    def _blocked(self, t, s, v, t_a, leaders) -> bool:
+        verdict = super()._blocked(t, s, v, t_a, leaders)
         if verdict:
             type(self).blocked += 1
         elif leaders.profiles:
@@ -187,11 +197,11 @@ class _Allowance(CrossingPlanner):
     under_allowance = 0
     decided_under_allowance = 0
 
-    def _blocked(self, s, v, leaders) -> bool:
-        verdict = super()._blocked(s, v, leaders)
+    def _blocked(self, t, s, v, t_a, leaders) -> bool:
+        verdict = super()._blocked(t, s, v, t_a, leaders)
         if math.isfinite(self._checks_left):
-            margin = START_SPEED_MARGIN * max(self.bounds.a_max, -self.bounds.a_min)
-            if leaders.blocked(s, max(v - margin, 0.0), self._closing_scale):
+            n = math.ceil((t_a - t) / SPACING_SAMPLE - 1e-9) + 1
+            if leaders.blocked(s, v, n, self.bounds, self._closing_scale):
                 type(self).under_allowance += 1
                 type(self).decided_under_allowance += verdict
         return verdict
