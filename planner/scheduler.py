@@ -1573,7 +1573,7 @@ class CrossingPlanner:
         first = None
         waits = [x for x in (stop_limit, *follow_limit) if math.isfinite(x)]
         leaders = _Leaders(self, route, s, reservations, t, (s, state.v))
-        crossers = _Crossers(self, route, reservations, t)
+        crossers: _Crossers | None = None  # made at the first candidate checked
         forbidden = ForbiddenSet(intervals)  # merged once: every candidate is a bisection
         blocked = None
         for tried in range(resume_tried, MAX_RETRIES):
@@ -1587,6 +1587,8 @@ class CrossingPlanner:
                 # no candidate can pass: the search's answer is its first one, as best effort
                 return (t_a, result), None
             if result.status != ProfileStatus.INFEASIBLE:
+                if crossers is None:
+                    crossers = _Crossers(self, route, reservations, t)
                 try:
                     found = self._candidate(
                         t,
