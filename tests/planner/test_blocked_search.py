@@ -6,13 +6,14 @@ filter packs queues to its 5.1 m (d_min + margin) where the planner's spacing ch
 re-planned in such a queue failed every candidate at the first sample: 4 crossing speeds
 x 80 candidate arrivals x up to 13 approaches, 4160 spacing checks, before its best effort
 (the first candidate at the top speed). Those searches were 467 of the replay's 1583 and
-97 % of its searches' CPU time, 771 827 of its 807 196 spacing checks failing at the first
-sample. The bound (``CrossingPlanner._blocked``) proves from the leaders' first sample that
-every approach fails and returns the first candidate at once. It rests on two facts the
-first test holds the profile makers to (every approach starts at the vehicle's position
-exactly, at a speed within ``START_SPEED_MARGIN`` of its own); the others hold the plans to
-the reference's (``incremental=False``, which tries every candidate) bit for bit on packed
-queues, and the bound to the cap's searches (off there: the cap counts the checks).
+most of its searches' CPU time, 771 827 of its 807 196 spacing checks failing at the first
+sample. The bound (``CrossingPlanner._blocked``) proves from the leaders' samples that
+every approach fails within the first candidate's samples and returns the first candidate
+at once. It rests on the approaches' floor (``approach_floor``: every approach starts at the
+vehicle's position exactly, at a speed within ``START_SPEED_MARGIN`` of its own, and brakes
+no harder than ``a_min``), which the first test holds the profile makers to; the others hold
+the plans to the reference's (``incremental=False``, which tries every candidate) bit for bit
+on packed queues, and keep the bound out of the cap's allowance (the cap counts the checks).
 """
 
 from __future__ import annotations
