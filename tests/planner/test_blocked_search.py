@@ -5,9 +5,9 @@ filter packs queues to its 5.1 m (d_min + margin) where the planner's spacing ch
 ``vehicle_length + standstill_gap`` = 7.3 m from the first sample on, so a follower
 re-planned in such a queue failed every candidate at the first sample: 4 crossing speeds
 x 80 candidate arrivals x up to 13 approaches, 4160 spacing checks, before its best effort
-(the first candidate at the top speed). Those searches were 467 of the replay's 1583 and
-most of its searches' CPU time, 771 827 of its 807 196 spacing checks failing at the first
-sample. The bound (``CrossingPlanner._blocked``) proves from the leaders' samples that
+(the first candidate at the top speed). On the grid's recorded snapshots (120 s) 311 of
+the 1427 searches gave their best effort, 300 of them failing every check at the first
+sample; they made 792 517 of the 807 196 spacing checks and most of the searches' CPU time. The bound (``CrossingPlanner._blocked``) proves from the leaders' samples that
 every approach fails within the first candidate's samples and returns the first candidate
 at once. It rests on the approaches' floor (``approach_floor``: every approach starts at the
 vehicle's position exactly, at a speed within ``START_SPEED_MARGIN`` of its own, and brakes
