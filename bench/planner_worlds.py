@@ -286,8 +286,8 @@ def _median_run(runs: list[dict]) -> dict:
     def med(values):
         if isinstance(values[0], dict):
             return {k: med([v[k] for v in values]) for k in values[0]}
-        if values[0] is None or isinstance(values[0], str):
-            return values[0]
+        if values[0] is None or isinstance(values[0], (str, list)):
+            return values[0]  # a digest or the list of a run's digests: the first run's
         return statistics.median(values)
 
     return med(runs)
