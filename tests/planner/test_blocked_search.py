@@ -7,9 +7,10 @@ re-planned in such a queue failed every candidate at the first sample: 4 crossin
 x 80 candidate arrivals x up to 13 approaches, 4160 spacing checks, before its best effort
 (the first candidate at the top speed). On the grid's recorded snapshots (120 s) 311 of
 the 1427 searches gave their best effort, 300 of them failing every check at the first
-sample; they made 792 517 of the 807 196 spacing checks and most of the searches' CPU time. The bound (``CrossingPlanner._blocked``) proves from the leaders' samples that
-every approach fails within the first candidate's samples and returns the first candidate
-at once. It rests on the approaches' floor (``approach_floor``: every approach starts at the
+sample; they made 792 517 of the 807 196 spacing checks and most of the searches' CPU
+time. The bound (``CrossingPlanner._blocked``) proves from the leaders' samples that every
+approach fails within the first candidate's samples and returns the first candidate at
+once. It rests on the approaches' floor (``approach_floor``: every approach starts at the
 vehicle's position exactly, at a speed within ``START_SPEED_MARGIN`` of its own, and brakes
 no harder than ``a_min``), which the first test holds the profile makers to; the others hold
 the plans to the reference's (``incremental=False``, which tries every candidate) bit for bit
