@@ -399,7 +399,8 @@ class UpdateCounts:
     of them computed (the others were cached verdicts of unchanged pairs; all of them
     without ``incremental``); ``scheduled``: vehicles (re-)planned (``_schedule``);
     ``checks``: spacing and barrier checks of the update's slot searches (what
-    ``PlannerParams.search_checks`` counts, searches cut by it included).
+    ``PlannerParams.search_checks`` counts, searches cut by it included; a blocked search,
+    ``CrossingPlanner._blocked``, makes none).
     """
 
     rechecked: int = 0
