@@ -1427,10 +1427,9 @@ class CrossingPlanner:
         junction. False for a vehicle already past its entry (it cannot be held).
 
         The queue is taken to stay where it is, and every vehicle bound for the lane ahead
-        of this one to join it: the rule errs on the side of holding. Regression: the
-        heavy grid with ``packed_gap`` (docs/measured.md, "The heavy grid, 240 s"): J02
-        let ``S22J02__J002W0.0`` in while the queue of J01 stood 6.7 m into its exit lane;
-        it stopped inside J02 and ``S02J00__J222E2.1`` came to 2.60 m of it.
+        of this one to join it: the rule errs on the side of holding (a vehicle let in
+        onto a full exit lane stops inside the junction, in others' conflict areas:
+        tests/planner/test_exit_room.py, docs/measured.md "The heavy grid, 240 s").
         """
         rooms, bound, on, _ = room
         route = self.routes[state.movement_id]
@@ -1462,10 +1461,8 @@ class CrossingPlanner:
         Such a vehicle's plan is "already crossing" at ``max(v, 1 m/s)`` (no slot search):
         it says the vehicle leaves the areas, and the slots of others were placed after
         that, while it stood (held by the filter behind a queue on its exit lane). While it
-        stands nobody is scheduled through the areas it is in (:meth:`_hold_reason`).
-        Regression: the heavy grid with ``packed_gap`` (docs/measured.md, "The heavy grid,
-        240 s"): ``S22J02__J002W0.0`` at rest in J02's area with J012J02_0>J022J12_0,
-        which J02 let ``S02J00__J222E2.1`` cross 2.60 m from it, footprints overlapping.
+        stands nobody is scheduled through the areas it is in (:meth:`_hold_reason`;
+        tests/planner/test_exit_room.py, docs/measured.md "The heavy grid, 240 s").
         """
         params = self.params
         held: dict[str, str] = {}
@@ -1625,13 +1622,10 @@ class CrossingPlanner:
             # the stop behind the leaders' planned stops, else nearer ones (behind where
             # the leaders will be 16 ... 0 s from now): the first whose braking keeps the
             # spacing check against the leaders' plans, else the nearest one it can brake
-            # to. A leader that does not stop where it planned to (slower, held back) is
-            # not run into: a stop at the entry behind a leader crawling at 2 m/s took a
-            # queued follower's reference past that leader (docs/efficiency.md, "The
-            # four episodes: safe plans the check cap kept"). The check keeps the gap
-            # there is behind a leader already inside the standstill gap (a queue the
-            # filter packed to 5.1 m), as planner.packed_gap does: a safe plan does not
-            # close in
+            # to, so that a leader slower than its plan (held back) is not run into
+            # (tests/planner/test_held_queue.py). The check keeps the gap there is behind
+            # a leader already inside the standstill gap, as planner.packed_gap does: a
+            # safe plan does not close in
             leaders = _Leaders(self, route, s, reservations, t, (s, v), packed=True)
             braking: SpeedProfile | None = None
             for x in (stop, *(x for x in follow if x < stop)):
@@ -1673,12 +1667,9 @@ class CrossingPlanner:
         """Whether the safe plan ``plan`` of a held vehicle at smooth ``s`` is to be made
         again: its vehicle is off it by more than ``replan_deviation``, or an automated
         leader's plan (same lane, or a parallel one inside the corridor) is one of the
-        ``changed`` plans of this update.
-
-        The seed-1 four_way run at 3500 veh/h (docs/efficiency.md): vehicles the check cap
-        held kept safe plans made at the zone's edge for 20 s, 10-45 m ahead of where the
-        filter held them behind a queue crawling at 2 m/s, and a follower's reference ran
-        past its leader; the filter alone kept them apart, down to 4.82-4.99 m.
+        ``changed`` plans of this update: a kept safe plan runs on ahead of a vehicle the
+        filter holds behind a slow queue, and the tracker pulls it into its leader
+        (tests/planner/test_held_queue.py; docs/efficiency.md, "The four episodes").
         """
         if abs(plan.trajectory.profile.position_at(t) - s) > self.params.replan_deviation:
             return True
