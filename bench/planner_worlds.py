@@ -118,9 +118,9 @@ def replay(scenario: str, worlds: Path, until: float, profile: str | None) -> di
 
     updates: list[tuple[int, bool, float]] = []  # per update: vehicles, quiet, CPU s
 
-    def timed(planner, t, automated, human=()):
+    def timed(planner, t, automated, human=(), exits=None):
         t0 = time.thread_time()
-        result = update(planner, t, automated, human)
+        result = update(planner, t, automated, human, exits)
         cpu = time.thread_time() - t0
         j = planner.geometry.junction_id
         per_junction[j] = per_junction.get(j, 0.0) + cpu

@@ -242,6 +242,75 @@ def first_stop(times, breaks, coefficients, below):
     return found, least
 
 
+@njit(cache=True)
+def quiet_unchanged(
+    t, s_raw, v, route_of, raw, smooth, table_lo, table_hi, breaks, coefficients, pieces_lo,
+    start, committed, order, position, lane_lo, deviation, a_min, commit_margin,
+):  # fmt: skip
+    """Whether the plans of a quiet update are as its key recorded them
+    (``CrossingPlanner._quiet_update``'s loop and ``_ahead``'s lane orders, no parallel
+    lanes), with the same operations in the same order, so the same verdict bit for bit.
+
+    Per plan ``k``: its vehicle's raw arc length ``s_raw[k]`` and speed ``v[k]``, its route
+    ``route_of[k]`` (the raw -> smooth table ``raw``, ``smooth`` over
+    ``[table_lo[r], table_hi[r])``: ``MovementRoute.to_smooth``), its profile (breaks
+    ``breaks[pieces_lo[k] + k : pieces_lo[k + 1] + k + 1]``, coefficients
+    ``coefficients[:, pieces_lo[k] : pieces_lo[k + 1]]``: ``SpeedProfile.position_at``),
+    the arc length its commitment begins at ``start[k]`` and whether it was committed
+    (``_committed``). False when a vehicle is more than ``deviation`` off its plan, a
+    plan's commitment changed, or the stable order by smooth arc length of a lane's
+    vehicles is not the recorded one: lane ``l``'s plans in that order are
+    ``order[lane_lo[l] : lane_lo[l + 1]]``, their places in the lane's list
+    ``position[...]`` (ties keep the list's order). False too where ``to_smooth`` would
+    fall back to ``np.interp`` (a NaN): the caller then runs the Python path.
+    """
+    n = s_raw.size
+    out = np.empty(n)
+    braking_scale = 2.0 * -a_min
+    for k in range(n):
+        x = s_raw[k]
+        r = route_of[k]
+        lo = table_lo[r]
+        hi = table_hi[r]
+        if x <= raw[lo]:
+            sm = smooth[lo] + (x - raw[lo])
+        elif x >= raw[hi - 1]:
+            sm = smooth[hi - 1] + (x - raw[hi - 1])
+        else:
+            a = lo
+            b = hi
+            while a < b:  # bisect.bisect_right
+                mid = (a + b) // 2
+                if x < raw[mid]:
+                    b = mid
+                else:
+                    a = mid + 1
+            j = a - 1
+            if raw[j] == x:
+                sm = smooth[j]
+            else:
+                slope = (smooth[j + 1] - smooth[j]) / (raw[j + 1] - raw[j])
+                sm = slope * (x - raw[j]) + smooth[j]
+                if math.isnan(sm):
+                    return False
+        out[k] = sm
+        p0 = pieces_lo[k]
+        p1 = pieces_lo[k + 1]
+        planned, _, _ = _profile_at(breaks[p0 + k : p1 + k + 1], coefficients[:, p0:p1], t, 0)
+        if abs(planned - sm) > deviation:
+            return False
+        braking = v[k] * v[k] / braking_scale + commit_margin
+        if (sm >= start[k] - braking) != committed[k]:
+            return False
+    for lane in range(lane_lo.size - 1):
+        for q in range(lane_lo[lane], lane_lo[lane + 1] - 1):
+            a_s = out[order[q]]
+            b_s = out[order[q + 1]]
+            if not (a_s < b_s or (a_s == b_s and position[q] < position[q + 1])):
+                return False
+    return True
+
+
 def warm() -> None:
     """Load (or compile) every kernel for the argument types the scheduler passes.
 
@@ -274,3 +343,10 @@ def warm() -> None:
     first_violation(
         point, tangent, speed, cross, norm, sideslip, point, point, point, constants, 0, 0
     )
+    zero, none = np.zeros(1, dtype=np.int64), np.zeros(0, dtype=np.int64)
+    table = np.array([0.0, 1.0])
+    quiet_unchanged(
+        0.0, np.zeros(1), np.zeros(1), zero, table, table, zero, zero + 2, table,
+        np.zeros((4, 1)), np.array([0, 1]), np.zeros(1), np.zeros(1, dtype=np.bool_), none,
+        none, zero, 2.0, -3.0, 1.0,
+    )  # fmt: skip

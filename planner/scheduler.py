@@ -653,6 +653,16 @@ class _Crossers:
         return hit
 
 
+def _smooth_tables(routes: list[MovementRoute]) -> tuple[np.ndarray, ...]:
+    """The routes' raw -> smooth arc-length tables end to end (``raw_s``, ``smooth_s``) and
+    where each route's begins and ends, for :func:`planner.check_kernels.quiet_unchanged`."""
+    lengths = [r.raw_s.size for r in routes]
+    hi = np.cumsum(lengths, dtype=np.int64)
+    raw = np.concatenate([np.asarray(r.raw_s, dtype=np.float64) for r in routes])
+    smooth = np.concatenate([np.asarray(r.smooth_s, dtype=np.float64) for r in routes])
+    return raw, smooth, hi - np.asarray(lengths, dtype=np.int64), hi
+
+
 class CrossingPlanner:
     """FCFS crossing scheduler for one junction (see the module docstring).
 
@@ -729,6 +739,11 @@ class CrossingPlanner:
         self._parallel = any(r.parallel for r in self.routes.values())
         # the latest update's inputs when it changed nothing (_quiet_key), else None
         self._quiet: tuple | None = None
+        # the compiled quiet check's arrays of that key's plans, made at its first use
+        # (_quiet_arrays; reset with every new key), and the routes' raw -> smooth tables
+        self._quiet_packed: tuple | None = None
+        self._route_index = {mid: k for k, mid in enumerate(self.routes)}
+        self._smooth_tables = _smooth_tables(list(self.routes.values()))
         self.counts = UpdateCounts()  # of the latest update
         # the exit-room rule: the outgoing lanes' geometric lengths, and the vehicles held
         # by it in the latest update (_exit_blocked, _blocked_hold)
@@ -749,6 +764,7 @@ class CrossingPlanner:
             )
         self._signals = dict(signals)
         self._quiet = None  # the light's red is part of every re-check
+        self._quiet_packed = None
 
     def _red(self, movement_id: str, t0: float, t1: float) -> list[tuple[float, float]]:
         """Arrival times [s] the movement's light forbids over ``[t0, t1]`` (open intervals)."""
@@ -802,6 +818,11 @@ class CrossingPlanner:
         if len(set(ids)) != len(ids):
             raise ScheduleError(f"CrossingPlanner.update: duplicate vehicle ids in {sorted(ids)}")
         states = {state.vehicle_id: state for state in automated}
+        rules = (exits is not None and self.params.exit_room) or self.params.standing_reservation
+        if not rules:  # the quiet update maps only its plans' vehicles to smooth arc lengths
+            quiet = self._quiet_update(t, automated, human, states, None)
+            if quiet is not None:
+                return quiet
         smooth = {
             vid: self.route(state.movement_id).to_smooth(state.s) for vid, state in states.items()
         }
@@ -809,9 +830,10 @@ class CrossingPlanner:
         if exits is not None and self.params.exit_room:
             room = self._exit_rooms(t, exits, states, smooth, human)
         standing = self._standing(states, smooth) if self.params.standing_reservation else {}
-        quiet = self._quiet_update(t, automated, human, states, smooth, room, bool(standing))
-        if quiet is not None:
-            return quiet
+        if rules:
+            quiet = self._quiet_update(t, automated, human, states, smooth, room, bool(standing))
+            if quiet is not None:
+                return quiet
         blocked: list[str] = []
         stood: list[str] = []  # held by the standing reservation
         blocked_before = self._blocked
@@ -1045,6 +1067,7 @@ class CrossingPlanner:
         self.counts = UpdateCounts(counts[0], counts[1], counts[2], scheduled, self._checks_spent)
         # what the next update may skip (_quiet_update): an update that changed nothing
         self._quiet = None
+        self._quiet_packed = None
         if (
             not (changed or released or newcomers or deviated or human or capped or held or kept)
             and not blocked
@@ -1137,12 +1160,16 @@ class CrossingPlanner:
         automated: Sequence[VehicleState],
         human: Sequence[VehicleState],
         states: dict[str, VehicleState],
-        smooth: dict[str, float],
+        smooth: dict[str, float] | None,
         room: tuple | None = None,
         standing: bool = False,
     ) -> PlannerUpdate | None:
         """The update when it would change nothing and find every pair verdict cached, else
         None (the full update runs; it also raises on bad input).
+
+        ``smooth`` None (no rule on): the plans' vehicles are mapped to smooth arc lengths
+        here, and with ``compiled`` and no parallel lanes the whole test is one compiled
+        call (:meth:`_quiet_compiled`).
 
         With the exit-room rule (``room``, :meth:`_exit_rooms`) only when it holds nobody:
         every exit lane has room for all the vehicles bound for it; and only when no
@@ -1171,24 +1198,110 @@ class CrossingPlanner:
             return None  # a rule may hold a vehicle: some exit lane is short of room, or
             # a vehicle stands inside the junction
         existing, committed_before, ahead_before, _, counts = key
-        deviation = self.params.replan_deviation
-        committed = []
-        for plan in existing:
-            vid = plan.vehicle_id
-            state = states.get(vid)
-            if state is None or state.movement_id != plan.movement_id:
+        if smooth is None and self.compiled and not self._parallel:
+            if not self._quiet_compiled(t, states, existing):
                 return None
-            s = smooth[vid]
-            if abs(plan.trajectory.profile.position_at(t) - s) > deviation:
+        else:
+            deviation = self.params.replan_deviation
+            committed = []
+            mapped: dict[str, float] = {}
+            for plan in existing:
+                vid = plan.vehicle_id
+                state = states.get(vid)
+                if state is None or state.movement_id != plan.movement_id:
+                    return None
+                if smooth is None:
+                    s = self.routes[plan.movement_id].to_smooth(state.s)
+                else:
+                    s = smooth[vid]
+                mapped[vid] = s
+                if abs(plan.trajectory.profile.position_at(t) - s) > deviation:
+                    return None
+                committed.append(self._committed(plan, s, state.v))
+            if tuple(committed) != committed_before:
                 return None
-            committed.append(self._committed(plan, s, state.v))
-        if tuple(committed) != committed_before:
-            return None
-        if self._ahead(existing, committed, smooth) != ahead_before:
-            return None
+            if self._ahead(existing, committed, mapped) != ahead_before:
+                return None
         self._checks_spent = 0
         self.counts = counts
         return PlannerUpdate(t=t, plans=(), released=())
+
+    def _quiet_compiled(
+        self, t: float, states: dict[str, VehicleState], existing: list[Plan]
+    ) -> bool:
+        """:meth:`_quiet_update`'s test of the plans in one compiled call
+        (:func:`planner.check_kernels.quiet_unchanged`: the same operations, the same
+        verdict bit for bit): every plan's vehicle there on its movement, none off its
+        plan by more than ``replan_deviation``, the same plans committed, the same orders
+        on the lanes (no parallel lanes)."""
+        s_raw, v = [], []
+        for plan in existing:
+            state = states.get(plan.vehicle_id)
+            if state is None or state.movement_id != plan.movement_id:
+                return False
+            s_raw.append(state.s)
+            v.append(state.v)
+        packed = self._quiet_packed
+        if packed is None:
+            packed = self._quiet_packed = self._quiet_arrays(existing)
+        params = self.params
+        return bool(
+            self._kernels.quiet_unchanged(
+                t,
+                np.array(s_raw),
+                np.array(v),
+                *packed,
+                params.replan_deviation,
+                params.a_min,
+                params.commit_margin,
+            )
+        )
+
+    def _quiet_arrays(self, existing: list[Plan]) -> tuple:
+        """What :func:`~planner.check_kernels.quiet_unchanged` reads of the quiet key's plans
+        (``existing``, FCFS order) beside the states: their routes' raw -> smooth tables,
+        profiles, commitment starts, commitments and the recorded orders on the lanes."""
+        _, committed, ahead, _, _ = self._quiet
+        profiles = [plan.trajectory.profile for plan in existing]
+        pieces = np.zeros(len(existing) + 1, dtype=np.int64)
+        pieces[1:] = np.cumsum([p.breaks.size - 1 for p in profiles])
+        breaks = np.concatenate([p.breaks for p in profiles]) if profiles else np.zeros(0)
+        coefficients = (
+            np.concatenate([p.coefficients for p in profiles], axis=1)
+            if profiles
+            else np.zeros((4, 0))
+        )
+        reference = self.params.reference_to_front
+        start = [self.routes[plan.movement_id].entry - reference for plan in existing]
+        # the lanes' lists as _ahead makes them: committed plans first, then open ones
+        lanes: dict[str, list[int]] = {}
+        for done in (True, False):
+            for k, plan in enumerate(existing):
+                if committed[k] == done:
+                    lanes.setdefault(self._incoming[plan.movement_id], []).append(k)
+        order: list[int] = []
+        position: list[int] = []
+        lane_lo = [0]
+        for members, sort in zip(lanes.values(), ahead, strict=True):
+            order.extend(members[q] for q in sort)
+            position.extend(sort)
+            lane_lo.append(len(order))
+        raw, smooth, table_lo, table_hi = self._smooth_tables
+        return (
+            np.array([self._route_index[plan.movement_id] for plan in existing], dtype=np.int64),
+            raw,
+            smooth,
+            table_lo,
+            table_hi,
+            np.ascontiguousarray(breaks, dtype=np.float64),
+            np.ascontiguousarray(coefficients, dtype=np.float64),
+            pieces,
+            np.array(start, dtype=np.float64),
+            np.array(committed, dtype=np.bool_),
+            np.array(order, dtype=np.int64),
+            np.array(position, dtype=np.int64),
+            np.array(lane_lo, dtype=np.int64),
+        )
 
     def _recheck(
         self,

@@ -143,6 +143,7 @@ class PlannerNode:
         self._published: dict[str, int] = {}  # vehicle -> last revision published
         self._foreign: dict[str, tuple[int, Trajectory]] = {}  # vehicle -> others' last plan
         self.handoffs: list[Handoff] = []
+        self._states: dict[str, VehicleState] = {}  # the last snapshot's (handle)
         # outgoing lane -> (its junction, the segments of its shape), for the exit-room rule
         self._exit_lanes: dict[str, tuple[str, Polyline]] = {}
         for j, p in self.planners.items():
@@ -166,12 +167,26 @@ class PlannerNode:
         arc = msg.floats(world.s).tolist()
         is_automated = msg.flags(world.automated).tolist()
         is_controlled = msg.flags(world.controlled).tolist()
+        # a vehicle's state of the last step again while its movement, arc length and speed
+        # are (a vehicle at rest in a queue): a VehicleState is frozen, and its check costs
+        # more than the comparison (a zero arc length is made anew: -0.0 == 0.0)
+        last, states = self._states, {}
         for i, vid in enumerate(world.ids):
             movement = world.movement[i]
             if not movement:
                 continue
             vx, vy = velocity[i]
-            state = VehicleState(vid, movement, arc[i], max(0.0, math.hypot(vx, vy)))
+            s, v = arc[i], max(0.0, math.hypot(vx, vy))
+            state = last.get(vid)
+            if (
+                state is None
+                or state.s != s
+                or state.v != v
+                or state.movement_id != movement
+                or s == 0.0
+            ):
+                state = VehicleState(vid, movement, s, v)
+            states[vid] = state
             junction = self._junction.get(movement)
             if junction is None:
                 continue  # another process's junction
@@ -180,6 +195,7 @@ class PlannerNode:
                 automated.append(state)
             elif not is_automated[i]:
                 human.append(state)
+        self._states = states
         exits = self._exits(world, velocity) if self._exit_room else {}
         # every entry state before any planner forgets the plans its vehicles leave
         entering: dict[str, Previous] = {}
@@ -261,7 +277,7 @@ class PlannerNode:
             plan = self.planners[old].plans.get(vid)
             if plan is not None:
                 return Previous(old, plan.trajectory, self._published[vid])
-        if vid in self.planners[junction].plans or vid not in self._foreign:
+        if vid not in self._foreign or self.planners[junction].has_plan(vid):
             return None
         revision, trajectory = self._foreign[vid]
         # the request names the revision the vehicle followed; a later one heard was
