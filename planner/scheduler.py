@@ -1244,9 +1244,10 @@ class CrossingPlanner:
         packed = self._quiet_packed
         if packed is None:
             packed = self._quiet_packed = self._quiet_arrays(existing)
-        params = self.params
+        params, kernels = self.params, self._kernels
+        assert kernels is not None  # only a compiled planner calls this
         return bool(
-            self._kernels.quiet_unchanged(
+            kernels.quiet_unchanged(
                 t,
                 np.array(s_raw),
                 np.array(v),
@@ -1261,6 +1262,7 @@ class CrossingPlanner:
         """What :func:`~planner.check_kernels.quiet_unchanged` reads of the quiet key's plans
         (``existing``, FCFS order) beside the states: their routes' raw -> smooth tables,
         profiles, commitment starts, commitments and the recorded orders on the lanes."""
+        assert self._quiet is not None  # the key whose plans these are
         _, committed, ahead, _, _ = self._quiet
         profiles = [plan.trajectory.profile for plan in existing]
         pieces = np.zeros(len(existing) + 1, dtype=np.int64)
