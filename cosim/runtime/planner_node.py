@@ -199,9 +199,14 @@ class PlannerNode:
         exits = self._exits(world, velocity) if self._exit_room else {}
         # every entry state before any planner forgets the plans its vehicles leave
         entering: dict[str, Previous] = {}
+        owner, foreign = self._owner, self._foreign
         for junction, (automated, _) in rows.items():
             for index, state in enumerate(automated):
-                previous = self._previous(junction, state.vehicle_id, world.revisions)
+                vid = state.vehicle_id
+                old = owner.get(vid)
+                if (old is None or old == junction) and vid not in foreign:
+                    continue  # what _previous answers None without a look at the plans
+                previous = self._previous(junction, vid, world.revisions)
                 if previous is not None:
                     automated[index] = self._entry_state(junction, state, previous, world.t)
                     entering[state.vehicle_id] = previous
