@@ -493,7 +493,10 @@ class PlannerUpdate:
     ``blocked``: vehicles held before the entry because their exit lane has no room for
     them (``PlannerParams.exit_room``), in the update's order; ``standing``: vehicles held
     before the entry because a vehicle stands inside the junction in a conflict area of
-    their movement (``PlannerParams.standing_reservation``).
+    their movement (``PlannerParams.standing_reservation``). ``closed_in``: vehicles
+    re-planned because a leader's plan made in the update broke their plan's spacing
+    (docs/planner.md, "A leader's new plan"), in the update's order; those of them with
+    a safe plan found no slot behind it.
     """
 
     t: float
@@ -503,6 +506,7 @@ class PlannerUpdate:
     capped: tuple[str, ...] = ()
     blocked: tuple[str, ...] = ()
     standing: tuple[str, ...] = ()
+    closed_in: tuple[str, ...] = ()
 
 
 class _CapReachedError(Exception):
@@ -700,6 +704,10 @@ class CrossingPlanner:
         # that search stood (_CapReachedError.resume; docs/planner.md, "The slot search's bound")
         self._capped: dict[str, int] = {}
         self._resume: dict[str, tuple[int, float, int]] = {}
+        # vehicles due a search because a leader's new plan broke their plan's spacing
+        # (_behind_changed): searched keeping the gap there is behind it, until planned
+        self._closed_in: set[str] = set()
+        self._best_effort = False  # the last _schedule found no feasible slot
         self._checks_left: float = math.inf  # of the running search (_spend)
         self._checks_spent = 0  # by the running update's searches
         # per leader's profile and arrival, at the update's time: _leader_stop
@@ -821,6 +829,7 @@ class CrossingPlanner:
             self._held.discard(vid)
             self._capped.pop(vid, None)
             self._resume.pop(vid, None)
+            self._closed_in.discard(vid)
         # reservations: what new and re-planned vehicles are scheduled against (SUMO-driven
         # windows padded by HUMAN_REPLAN_PAD); checks: what open plans are re-checked against
         reservations: list[Slot] = []
@@ -863,6 +872,8 @@ class CrossingPlanner:
         cap = self.params.search_checks
         pool = cap
         capped: list[str] = []
+        closed_in: list[str] = []  # re-planned behind a leader's new plan (_behind_changed)
+        closed_held: list[str] = []  # of them, those given the safe plan: no slot
         favored = None
         if cap and self._capped:
             favored = max(self._capped, key=lambda v: (self._capped[v], -self._plans[v].order, v))
@@ -905,8 +916,11 @@ class CrossingPlanner:
                 return kept
             self._checks_left = allowance
             before = self._checks_spent
+            packed = True if vid in self._closed_in else None
             try:
-                plan = self._schedule(t, state, smooth[vid], order, revision, reservations, resume)
+                plan = self._schedule(
+                    t, state, smooth[vid], order, revision, reservations, resume, packed
+                )
             except _CapReachedError as cut:
                 pool = 0
                 hold = self._hold(t, state, smooth[vid], order, revision, reservations)
@@ -919,13 +933,27 @@ class CrossingPlanner:
                 # it cannot stop before the entry within a_min: searched to the end (the
                 # search is deterministic, so this is the search the cap cut, whole)
                 self._checks_left = math.inf
-                plan = self._schedule(t, state, smooth[vid], order, revision, reservations, resume)
+                plan = self._schedule(
+                    t, state, smooth[vid], order, revision, reservations, resume, packed
+                )
             finally:
                 self._checks_left = math.inf
             pool = max(pool - (self._checks_spent - before), 0)
             scheduled += 1
             self._capped.pop(vid, None)
             self._resume.pop(vid, None)
+            if packed and self._best_effort:
+                # no slot keeps the gap behind the leader's new plan: the best effort
+                # ignores the leader, the safe plan brakes behind it (made again at every
+                # update, searched in its FCFS place, until a slot is found)
+                hold = self._hold(
+                    t, state, smooth[vid], order, revision, reservations, nearest=True
+                )
+                if hold is not None:
+                    self._held.add(vid)
+                    closed_held.append(vid)
+                    return hold
+            self._closed_in.discard(vid)
             return plan
 
         def out_of_budget() -> bool:
@@ -999,6 +1027,14 @@ class CrossingPlanner:
                 due = not self._recheck(
                     t, plan, smooth[vid], checks, sources, windows, verdicts, counts
                 )
+            if (
+                not due
+                and changed
+                and self._behind_changed(t, plan, smooth[vid], reservations, changed)
+            ):
+                due = True
+                self._closed_in.add(vid)
+                closed_in.append(vid)
             if not due and (vid in arrangement.replan or (arrangement.recheck_behind and changed)):
                 due = not self._still_clear(t, plan, smooth[vid], reservations)
             if not due and (room is not None or standing):
@@ -1032,7 +1068,12 @@ class CrossingPlanner:
                         self._held.add(vid)
             elif due:
                 current = schedule(states[vid], plan.order, plan.revision + 1)
-                if vid not in capped and vid not in blocked[-1:] and vid not in stood[-1:]:
+                if (
+                    vid not in capped
+                    and vid not in blocked[-1:]
+                    and vid not in stood[-1:]
+                    and vid not in closed_held[-1:]
+                ):
                     self._held.discard(vid)
                 if current is not plan:  # a held vehicle may keep its safe plan
                     self._plans[vid] = current
@@ -1062,6 +1103,7 @@ class CrossingPlanner:
             capped=tuple(capped),
             blocked=tuple(blocked),
             standing=tuple(stood),
+            closed_in=tuple(closed_in),
         )
 
     # -- internals ---------------------------------------------------------------------
@@ -1346,6 +1388,39 @@ class CrossingPlanner:
         crossers = _Crossers(self, route, reservations, t)
         return self._barrier_ok(
             t, route, plan.arrival_time, plan.crossing_speed, approach, crossers
+        )
+
+    def _behind_changed(
+        self, t: float, plan: Plan, s: float, reservations: list[Slot], changed: list[Plan]
+    ) -> bool:
+        """Whether the open ``plan`` (its vehicle at smooth ``s``) fails the spacing check
+        against a leader's plan made in this update (``changed``; same lane, or a parallel
+        one inside the corridor): the check its slot search made, against the leader's new
+        plan. A follower searched against its leader's old plan otherwise kept it until it
+        was off it by ``replan_deviation`` (docs/planner.md, "Incremental updates").
+        """
+        route = self.routes[plan.movement_id]
+        ids = {p.vehicle_id for p in changed}
+        new = [
+            other
+            for other in reservations
+            if other.vehicle_id in ids
+            and not other.human
+            and other.profile is not None
+            and other.s > s
+            and self._leader_gap(route, other) is not None
+        ]
+        if not new:
+            return False
+        profile = plan.trajectory.profile
+        k = int(np.searchsorted(profile.breaks, plan.arrival_time - 1e-9))
+        if k == 0 or k >= profile.breaks.size or abs(profile.breaks[k] - plan.arrival_time) > 1e-9:
+            return False  # no approach of its own (already crossing): no spacing to keep
+        approach = SpeedProfile(profile.breaks[: k + 1], profile.coefficients[:, :k])
+        mine, speed, _ = approach.evaluate(t)
+        leaders = _Leaders(self, route, s, new, t, (float(mine), float(speed)), packed=True)
+        return not self._spacing_ok(
+            route, s, approach, new, t, plan.arrival_time, leaders, insertion=False
         )
 
     def _exit_rooms(
@@ -1694,11 +1769,17 @@ class CrossingPlanner:
         t: float,
         t_a: float,
         leaders: _Leaders | None = None,
+        insertion: bool = True,
     ) -> bool:
         if leaders is None:
             mine, speed, _ = profile.evaluate(t)
             leaders = _Leaders(self, route, s, reservations, t, (float(mine), float(speed)))
-        room = self.params.insertion_room and bool(route.parallel) and t_a > t + INSERTION_GRACE
+        room = (
+            insertion
+            and self.params.insertion_room
+            and bool(route.parallel)
+            and t_a > t + INSERTION_GRACE
+        )
         if not leaders.profiles and not room:
             return True
         n = math.ceil((t_a - t) / SPACING_SAMPLE - 1e-9) + 1
@@ -1783,7 +1864,13 @@ class CrossingPlanner:
         return minimum if now >= minimum else max(now, 0.0)
 
     def _stop_limit(
-        self, route: MovementRoute, s: float, reservations: list[Slot], t: float, v: float
+        self,
+        route: MovementRoute,
+        s: float,
+        reservations: list[Slot],
+        t: float,
+        v: float,
+        packed: bool | None = None,
     ) -> tuple[float, list[float]]:
         """Stop limits [m] behind the automated leaders (same or parallel lane).
 
@@ -1799,7 +1886,7 @@ class CrossingPlanner:
         for other in reservations:
             if other.human or other.profile is None or other.s <= s:
                 continue
-            minimum = self._leader_minimum(route, other, s, v, t)
+            minimum = self._leader_minimum(route, other, s, v, t, packed)
             if minimum is None:
                 continue
             position, first_stop = self._leader_stop(t, ahead, other)
@@ -1853,6 +1940,7 @@ class CrossingPlanner:
         revision: int,
         reservations: list[Slot],
         resume: tuple[int, float, int] | None = None,
+        packed: bool | None = None,
     ) -> Plan:
         """The plan of the earliest feasible slot (best effort if none).
 
@@ -1866,6 +1954,7 @@ class CrossingPlanner:
         start = route.entry - params.reference_to_front
         v_cross = route.v_cross
         distance = start - s
+        self._best_effort = False
         if distance <= 0.0:
             # already crossing: keep going at the current speed (no slot search)
             v_cross = max(state.v, 1.0)
@@ -1885,7 +1974,7 @@ class CrossingPlanner:
             earliest = t + earliest_arrival(distance, state.v, v_cross, self.bounds)
             if not math.isfinite(earliest):
                 earliest = t + distance / max(state.v, 1.0)
-        stop_limit, follow_limit = self._stop_limit(route, s, reservations, t, state.v)
+        stop_limit, follow_limit = self._stop_limit(route, s, reservations, t, state.v, packed)
         first = None
         found = None
         skip, resume_floor, resume_tried = resume or (0, -math.inf, 0)
@@ -1917,6 +2006,7 @@ class CrossingPlanner:
                     follow_limit,
                     resume_floor,
                     resume_tried,
+                    packed,
                 )
             except _CapReachedError as cut:
                 cut.resume = (index, *cut.resume[1:])
@@ -1926,6 +2016,7 @@ class CrossingPlanner:
             if candidate is not None:
                 found = (candidate, v_try)
                 break
+        self._best_effort = found is None
         if found is None:
             # no feasible slot at any crossing speed: best effort at the top speed
             assert first is not None
@@ -1952,6 +2043,7 @@ class CrossingPlanner:
         follow_limit: Sequence[float] = (),
         resume_floor: float = -math.inf,
         resume_tried: int = 0,
+        packed: bool | None = None,
     ):
         """Earliest allowed arrival with a feasible, well-spaced approach at ``v_cross``.
 
@@ -1971,7 +2063,7 @@ class CrossingPlanner:
             intervals = intervals + self._red(route.movement.id, t, reach)
         first = None
         waits = [x for x in (stop_limit, *follow_limit) if math.isfinite(x)]
-        leaders = _Leaders(self, route, s, reservations, t, (s, state.v))
+        leaders = _Leaders(self, route, s, reservations, t, (s, state.v), packed)
         crossers: _Crossers | None = None  # made at the first candidate checked
         forbidden = ForbiddenSet(intervals)  # merged once: every candidate is a bisection
         blocked = None

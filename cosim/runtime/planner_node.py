@@ -59,6 +59,7 @@ HOLD_REASONS = {
     "capped": "slot search over its check cap",
     "blocked": "exit lane full",
     "standing": "a vehicle stands in its conflict area inside the junction",
+    "closed": "no slot behind its leader's new plan",
 }
 
 
@@ -204,6 +205,8 @@ class PlannerNode:
             for plan in update.plans:
                 vid = plan.vehicle_id
                 reason = "capped" if vid in update.capped else ""
+                if vid in update.closed_in:
+                    reason = "closed"
                 if vid in update.blocked:
                     reason = "blocked"
                     self.blocked += 1
