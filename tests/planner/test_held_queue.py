@@ -47,6 +47,10 @@ HORIZON_S = 30.0
 SAMPLE_S = 0.05
 GAP_TOL_M = 1e-6  # m: the spacing check's tolerance
 DRIFT_M = HELD_SPEED * STEP_S  # m: how far a vehicle falls behind its plan in one step
+# updates with a held follower: the cap holds the queue until its leader is re-planned at
+# 2.9 s, then the followers' plans are searched again behind the leader's new plan
+# (test_leader_replanned.py); before that rule the queue stayed held all 5 s
+HELD_UPDATES_MIN = 25
 
 
 @pytest.fixture(scope="module")
@@ -82,6 +86,7 @@ def test_a_held_follower_keeps_behind_its_leaders_plan(geometry):
     plans = planner.plans
     # the cap holds the whole queue (else this test would check nothing)
     assert all(plans[n].status == ProfileStatus.HOLD for n in names)
+    held_updates = 0
     for k in range(1, STEPS + 1):
         t = STEP_S * k
         crossing = []
@@ -106,9 +111,10 @@ def test_a_held_follower_keeps_behind_its_leaders_plan(geometry):
             held += 1
             gap = _least_gap(plans[leader], plans[follower], t)
             assert gap >= QUEUE_GAP_M - GAP_TOL_M, (t, follower)
-        assert held  # the queue stays held over the test's 5 s
+        held_updates += held > 0
         for state in queue:
             lag = plans[state.vehicle_id].trajectory.profile.position_at(t) - west.to_smooth(
                 state.s
             )
             assert abs(lag) <= planner.params.replan_deviation + DRIFT_M, (t, state.vehicle_id)
+    assert held_updates >= HELD_UPDATES_MIN  # else the test checks few safe plans
