@@ -7,12 +7,13 @@ open follower plan was re-checked only for its arrival (the headway, ``_recheck`
 kept running into the leader's new plan until the follower itself fell off it: in
 test_held_queue.py's queue (three vehicles 5.5 m apart, inside the 7.3 m standstill gap,
 held by the filter to 1 m/s) the middle vehicle's searched plan of 2.6 s came to 1.91 m of
-its leader's plan re-made at 2.9 s, and with it the shape of the backup barrier's 4000
-veh/h queue on the south approach (docs/efficiency.md, "A follower planned against its
-leader's old plan"). Now a follower whose plan fails the spacing check against a leader's
-plan made in the update (the gap there is kept, as for a safe plan) is searched again in
-the same update, keeping that gap; if no slot keeps it, it gets the safe plan instead of
-the best effort, which ignores the leader.
+its leader's plan re-made at 2.9 s. (The backup barrier's 4000 veh/h chain on the south
+approach had the same shape with safe plans, which queue18 already makes again:
+docs/efficiency.md, "A follower planned against its leader's old plan".) Now a follower
+whose plan fails the spacing check against a leader's plan made in the update (the gap
+there is kept, as for a safe plan) is searched again in the same update, keeping that
+gap; if no slot keeps it, it gets the safe plan instead of the best effort, which ignores
+the leader.
 """
 
 from __future__ import annotations
