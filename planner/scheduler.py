@@ -1396,8 +1396,8 @@ class CrossingPlanner:
         """Whether the open ``plan`` (its vehicle at smooth ``s``) fails the spacing check
         against a leader's plan made in this update (``changed``; same lane, or a parallel
         one inside the corridor): the check its slot search made, against the leader's new
-        plan. A follower searched against its leader's old plan otherwise kept it until it
-        was off it by ``replan_deviation`` (docs/planner.md, "Incremental updates").
+        plan, with the gap there is kept behind a leader already inside the standstill gap
+        (docs/planner.md, "A leader's new plan"; tests/planner/test_leader_replanned.py).
         """
         route = self.routes[plan.movement_id]
         ids = {p.vehicle_id for p in changed}
