@@ -19,7 +19,9 @@ Contents, with the equations in docs/safety_filter.md:
 * input box from the integral input barriers (``input_box``);
 * row assembly of a fleet, with the standstill rule (``assemble_rows``);
 * the exact two-variable QP (``solve_scaled``, ``solve_one``, ``solve_batch``);
-* one fleet filter call: rows, QPs, statuses, fallback (``filter_fleet``).
+* one fleet filter call: rows, QPs, statuses, fallback (``filter_fleet``);
+* the backup-set barrier of a crossing pair (``backup_pair``) and its rows
+  (``place_backup_rows``, called by ``assemble_rows`` when the option is on).
 
 The hot path uses scalar cores that return tuples, so it allocates no small
 arrays per vehicle or per pair; the array-returning functions
@@ -60,8 +62,10 @@ from numba import njit
     F_STEERCORR,
     F_CONETOL,
     F_LATK,
-) = range(21)
-N_FILTER = 21
+    F_BACKUP,
+    F_BJERK,
+) = range(23)
+N_FILTER = 23
 
 # FilterStatus codes (cbf.results.FilterStatus has the same values; a test checks).
 INACTIVE, ACTIVE, INFEASIBLE, INVALID_INPUT, HOLD = 0, 1, 2, 3, 4
@@ -737,6 +741,8 @@ def assemble_rows(
             H1[q, slot] = h1
             H2[q, slot] = h2
         hold[q] = hold[q] or inside_hold
+    if prm[F_BACKUP] > 0.0:
+        place_backup_rows(X, U, Udot, coop, ctrl, nbr, beside, prm, G, b, hold)
     return dropped
 
 
@@ -1268,3 +1274,107 @@ def backup_batch(L, F, d, A, J, a_first, h, tau, GL, GF):
             F[k, 0], F[k, 1], F[k, 2], F[k, 3], F[k, 4],
             d, A, J, a_first, GL[k], GF[k],
         )  # fmt: skip
+
+
+@njit(cache=True)
+def _sum5(a0, a1, a2, a3, a4):
+    """``np.sum`` of five floats along an axis (numpy adds them in order from 0.0)."""
+    return ((((0.0 + a0) + a1) + a2) + a3) + a4
+
+
+@njit(cache=True)
+def place_backup_rows(X, U, Udot, coop, ctrl, nbr, beside, prm, G, b, hold):
+    """Replace the spacing rows of crossing pairs by backup-barrier rows (in place).
+
+    The compiled twin of :func:`cbf.barriers.backup_rows` (its docstring has the rule),
+    operation for operation, so the rows are the same bits
+    (``tests/cbf/test_backup_rows_compiled.py``); :func:`assemble_rows` calls it last when
+    ``prm[F_BACKUP] > 0`` (``FilterParams(crossing_barrier="backup")``), so the compiled
+    filter and the fused fleet step carry the option. Returns the number of rows replaced.
+    """
+    N = ctrl.shape[0]
+    K = nbr.shape[1]
+    P = beside.shape[0]
+    still_v = prm[F_VSTILL]
+    sin_tol = prm[F_CONETOL]
+    d = prm[F_DMIN]
+    A = prm[F_BRAKE]
+    J = prm[F_BJERK]
+    a_min = prm[F_AMIN]
+    k1 = prm[F_KAPPA1]
+    gam = prm[F_GAMMA_U]
+    jmax = prm[F_JERK]
+    gl = np.empty(5)
+    gf = np.empty(5)
+    n_rows = 0
+    for q in range(N):
+        i = ctrl[q]
+        for k in range(K):
+            j = nbr[q, k]
+            if j < 0:
+                continue
+            beside_pair = False
+            for pp in range(P):
+                if int(beside[pp, BQ]) == q and int(beside[pp, BJ]) == j:
+                    beside_pair = True
+                    break
+            if beside_pair:
+                continue
+            dpsi = X[i, 2] - X[j, 2]
+            sin_d = abs(math.sin(dpsi))
+            cos_d = math.cos(dpsi)
+            opposing = cos_d < 0.0 and sin_d <= SIN_OPPOSING
+            if not (sin_d > sin_tol) or opposing or not coop[i] or not coop[j]:
+                continue
+            # the roles (cbf.barriers.crossing_roles with sin_min = 0)
+            psi_i, psi_j = X[i, 2], X[j, 2]
+            cross = math.sin(psi_j - psi_i)
+            c = cross if abs(cross) >= 0.0 else 1.0
+            dx = X[j, 0] - X[i, 0]
+            dy = X[j, 1] - X[i, 1]
+            lam_i = (dx * math.sin(psi_j) - dy * math.cos(psi_j)) / c
+            lam_j = (dx * math.sin(psi_i) - dy * math.cos(psi_i)) / c
+            t_i = lam_i / max(X[i, 3], 1.0e-6) if lam_i > 0.0 else -np.inf
+            t_j = lam_j / max(X[j, 3], 1.0e-6) if lam_j > 0.0 else -np.inf
+            n_rows += 1
+            if not t_i >= t_j:
+                # the first vehicle: every motion it can make is in the later one's set
+                G[q, k, 0] = 0.0
+                G[q, k, 1] = 0.0
+                b[q, k] = NEUTRAL_RHS
+                continue
+            stand_i = X[i, 3] <= still_v and U[i, 0] < 0.0
+            stand_j = X[j, 3] <= still_v and U[j, 0] < 0.0
+            h, _ = backup_pair(
+                X[i, 0], X[i, 1], X[i, 2], 0.0 if stand_i else X[i, 3], U[i, 0],
+                X[j, 0], X[j, 1], X[j, 2], 0.0 if stand_j else X[j, 3], U[j, 0],
+                d, A, J, a_min, gl, gf,
+            )  # fmt: skip
+            ci, si = math.cos(X[i, 2]), math.sin(X[i, 2])
+            cj, sj = math.cos(X[j, 2]), math.sin(X[j, 2])
+            hdot0 = _sum5(
+                gl[0] * (ci * X[i, 3] - si * X[i, 4]),
+                gl[1] * (si * X[i, 3] + ci * X[i, 4]),
+                gl[2] * X[i, 5],
+                gl[3] * (0.0 if stand_i else U[i, 0]),
+                gl[4] * Udot[i, 0],
+            ) + _sum5(
+                gf[0] * (cj * X[j, 3] - sj * X[j, 4]),
+                gf[1] * (sj * X[j, 3] + cj * X[j, 4]),
+                gf[2] * X[j, 5],
+                gf[3] * (0.0 if stand_j else U[j, 0]),
+                gf[4] * 0.0,
+            )
+            g_a = gl[4]
+            rhs = -(hdot0 + k1 * h)
+            G[q, k, 0] = g_a
+            G[q, k, 1] = 0.0
+            b[q, k] = rhs
+            if stand_i and g_a * g_a <= NO_AUTHORITY and rhs > 0.0:
+                # standing on the brakes with a violated row: hold (the standstill rule)
+                a_hold = 0.0 if X[i, 3] <= 0.0 else 0.5 * a_min
+                ub = min(max(-gam * (U[i, 0] - a_hold), -jmax), jmax)
+                G[q, k, 0] = -1.0
+                b[q, k] = Udot[i, 0] - ub
+                hold[q] = True
+    return n_rows

@@ -65,8 +65,9 @@ __all__ = ["assemble_rows", "input_box", "lateral_barrier", "pair_barrier", "veh
 
 # ---------------------------------------------------------------------------
 # Backup-set barrier of a crossing pair (docs/safety_filter.md, section 3, "The backup
-# barrier of a crossing pair"): the compiled core is cbf._kernel_core.backup_pair; the rows
-# are placed in numpy, only with ``FilterParams.crossing_barrier = "backup"``.
+# barrier of a crossing pair"): the compiled core is cbf._kernel_core.backup_pair; the
+# rows are placed by cbf._kernel_core.place_backup_rows inside the compiled assembly, or
+# (``FilterParams.backup_rows = "python"``, the reference) by backup_rows below.
 # ---------------------------------------------------------------------------
 
 

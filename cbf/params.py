@@ -19,6 +19,8 @@ from cbf._kernel_core import CONE_OPPOSING_TOL as _CONE_OPPOSING_TOL
 from cbf._kernel_core import (
     F_AMAX,
     F_AMIN,
+    F_BACKUP,
+    F_BJERK,
     F_BRAKE,
     F_CONETOL,
     F_DMAX,
@@ -43,6 +45,7 @@ from cbf._kernel_core import (
 from cbf.errors import FilterParameterError
 
 CROSSING_BARRIERS = ("h1", "backup")
+BACKUP_ROWS = ("compiled", "python")
 
 # The slots F_* of FilterParams.vector() are defined in cbf._kernel_core, next to
 # the compiled code that reads them (numba freezes globals into cached code).
@@ -194,9 +197,15 @@ class FilterParams:
         Row of a crossing pair (headings neither parallel nor antiparallel within the cone
         gates). "h1" (default): the braking-aware chain, as for every pair. "backup": the
         backup-set barrier :func:`cbf.barriers.backup_barrier` on the later vehicle (the
-        first gets none), row ``dh_b/dt + kappa1 h_b >= 0``; the rows are then assembled
-        in Python (both backends; docs/safety_filter.md, section 3, "The backup barrier
-        of a crossing pair"). Off by default: measured, not shipped.
+        first gets none), row ``dh_b/dt + kappa1 h_b >= 0`` (docs/safety_filter.md,
+        section 3, "The backup barrier of a crossing pair"). Off by default: measured, not
+        shipped.
+    backup_rows : {"compiled", "python"}
+        Where the backup rows are placed (only with ``crossing_barrier = "backup"``):
+        "compiled" (default) in the compiled row assembly
+        (:func:`cbf._kernel_core.place_backup_rows`), so the fleet keeps its fused step;
+        "python" after it, by the reference :func:`cbf.barriers.backup_rows` (the
+        fleet then calls :meth:`cbf.SafetyFilter.filter` per substep). The same rows.
     """
 
     d_min: float = 5.0
@@ -221,6 +230,7 @@ class FilterParams:
     cone_heading_tol: float = 0.15
     lateral_kappa: float = 1.0
     crossing_barrier: str = "h1"
+    backup_rows: str = "compiled"
 
     def __post_init__(self) -> None:
         _positive(
@@ -276,6 +286,10 @@ class FilterParams:
             raise FilterParameterError(
                 f"FilterParams.crossing_barrier = {self.crossing_barrier!r}: expected one of "
                 f"{CROSSING_BARRIERS}"
+            )
+        if self.backup_rows not in BACKUP_ROWS:
+            raise FilterParameterError(
+                f"FilterParams.backup_rows = {self.backup_rows!r}: expected one of {BACKUP_ROWS}"
             )
         if self.shared_responsibility > 1.0:
             raise FilterParameterError(
@@ -337,6 +351,9 @@ class FilterParams:
         v[F_STEERCORR] = self.steer_correction_max
         v[F_CONETOL] = math.sin(self.cone_heading_tol)
         v[F_LATK] = self.lateral_kappa
+        compiled = self.crossing_barrier == "backup" and self.backup_rows == "compiled"
+        v[F_BACKUP] = 1.0 if compiled else 0.0
+        v[F_BJERK] = self.backup_jerk
         return v
 
     def sqrt_weights(self) -> np.ndarray:

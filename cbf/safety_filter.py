@@ -158,9 +158,12 @@ class SafetyFilter:
         self._reference = ReferenceQP(self._K, self._sw) if backend == "reference" else None
         self._warm = np.full((0, 2), -1, dtype=np.int64)
         self._automated = np.ones(0, dtype=np.bool_)
-        # crossing_barrier = "backup": the rows are assembled, then the crossing pairs'
-        # rows replaced in Python (cbf.barriers.backup_rows), on either backend
-        self.python_rows = self.params.crossing_barrier == "backup"
+        # crossing_barrier = "backup" with backup_rows = "python": the rows are assembled,
+        # then the crossing pairs' rows replaced in Python (cbf.barriers.backup_rows, the
+        # reference), on either backend; "compiled" places them in assemble_rows
+        self.python_rows = (
+            self.params.crossing_barrier == "backup" and self.params.backup_rows == "python"
+        )
 
     def filter(
         self, X, U, Phi, automated=None, controlled=None, identity=None, neighbour=None,

@@ -720,7 +720,7 @@ class Fleet:
         Xs = np.ascontiguousarray(world.X, dtype=np.float64)
         Us = np.ascontiguousarray(world.U, dtype=np.float64)
         beside = self._beside(ids, world, Xs, egos)
-        # crossing_barrier = "backup" assembles its rows in Python: SafetyFilter.filter
+        # cbf.backup_rows = "python" places the backup rows in Python: SafetyFilter.filter
         fast = safety.backend == "fast" and not safety.python_rows
         if fast and self._warm_ids != ids:
             self._warm = self._warm_starts(ids)
