@@ -12,16 +12,17 @@ vehicles ahead on its lane and the parallel lane (cosim's departure guard, docs/
 otherwise it is held. No SUMO, no tracker, no filter: the schedule alone.
 
 Each repeat runs every policy once, in turn, in this process (same load); printed per
-policy: the median over repeats of the mean and p99 CPU time per update [ms], the
-vehicles whose planned front entered the junction before the end (per hour), their mean
-wait before insertion [s] and planned delay [s], the mean entry delay of every vehicle
-due (its planned front at the junction entry, or the end if it is not there, minus its due
-time and the free-flow time from the edge start at ``v_max``: a lower bound of the total
-delay, the wait before insertion included); how the left turns were served (the share of
-left-turn entries with the opposing left turn entering within ``PAIR_WITHIN``, and the mean
-and median head wait of a left-turner, ``left_turn_service``); and the ratios of each policy's mean
-update cost to the first policy's, per repeat and their median. The last line with
-``--json`` is one JSON object.
+policy: the median over repeats of the mean and p99 CPU time per update [ms], the vehicles
+whose planned front entered the junction before the end (per hour), their mean wait before
+insertion [s] and planned delay [s] (over the last plans that have a slot; the vehicles
+held before the entry at the end, whose safe plan has none, are counted apart), the mean
+entry delay of every vehicle due (its planned front at the junction entry, or the end if
+it is not there, minus its due time and the free-flow time from the edge start at
+``v_max``: a lower bound of the total delay, the wait before insertion included); how the
+left turns were served (the share of left-turn entries with the opposing left turn
+entering within ``PAIR_WITHIN``, and the mean and median head wait of a left-turner,
+``left_turn_service``); and the ratios of each policy's mean update cost to the first
+policy's, per repeat and their median. The last line with ``--json`` is one JSON object.
 """
 
 from __future__ import annotations
@@ -29,6 +30,7 @@ from __future__ import annotations
 import argparse
 import itertools
 import json
+import math
 import statistics
 import time
 import xml.etree.ElementTree as ET
@@ -106,6 +108,22 @@ def _demand(scenario, seconds: float):
     ]
 
 
+def planned_delays(plans) -> tuple[list[float], int]:
+    """The planned delay of every plan that has a slot, and the number of plans without one.
+
+    A vehicle held before the entry (the check cap's or the stale hold's safe plan,
+    ``ProfileStatus.HOLD``) has no slot: its plan's arrival and earliest arrival are both
+    ``inf`` and its ``delay`` is NaN, which made the mean NaN (``held_plans_at_end``
+    counts them instead)."""
+    delays, held = [], 0
+    for plan in plans:
+        if math.isfinite(plan.arrival_time) and math.isfinite(plan.earliest_arrival):
+            delays.append(plan.delay)
+        else:
+            held += 1
+    return delays, held
+
+
 def replay(scenario, geometry, policy: str, seconds: float) -> dict[str, float]:
     params = replace(scenario.planner, policy=policy)
     planner = CrossingPlanner(geometry, params)
@@ -162,7 +180,7 @@ def replay(scenario, geometry, policy: str, seconds: float) -> dict[str, float]:
             history[plan.vehicle_id] = plan
         for vid in update.released:
             history.pop(vid, None)
-    delays = [plan.delay for plan in history.values()]
+    delays, held_plans = planned_delays(history.values())
     late = [reached.get(v, seconds) - due_at[v] - free[v] for v in due_at]
     ms = 1e3 * np.asarray(costs)
     return {
@@ -172,6 +190,7 @@ def replay(scenario, geometry, policy: str, seconds: float) -> dict[str, float]:
         "held_mean_s": float(np.mean(list(entered.values()))) if entered else 0.0,
         "not_inserted": len(pending),
         "planned_delay_mean_s": float(np.mean(delays)) if delays else 0.0,
+        "held_plans_at_end": held_plans,
         "entry_delay_mean_s": float(np.mean(late)) if late else 0.0,
         **left_turn_service(planner.routes, movement_of, reached, inserted, free),
     }
@@ -222,7 +241,8 @@ def main(argv: list[str] | None = None) -> int:
             f"{base}, per repeat {', '.join(f'{x:.2f}' for x in ratios)}); into the junction "
             f"{medians['into_junction_veh_per_h']:.0f} veh/h, held mean "
             f"{medians['held_mean_s']:.1f} s, not inserted {medians['not_inserted']:.0f}, "
-            f"planned delay mean {medians['planned_delay_mean_s']:.1f} s, entry delay mean "
+            f"planned delay mean {medians['planned_delay_mean_s']:.1f} s (held at the end "
+            f"{medians['held_plans_at_end']:.0f}), entry delay mean "
             f"{medians['entry_delay_mean_s']:.1f} s; left turns {medians['left_entries']:.0f}, "
             f"paired within {PAIR_WITHIN:.0f} s {medians['left_paired_share']:.2f}, head wait "
             f"mean / median {medians['left_head_wait_mean_s']:.1f} / "
