@@ -182,6 +182,7 @@ def test_resolved_covers_every_key_of_the_file() -> None:
         "planner.standing_reservation",
         "cbf.lateral_kappa",
         "cbf.crossing_barrier",
+        "cbf.backup_rows",
         *(f"safety.{k}" for k in SAFETY_DEFAULTS),
     }
     assert scenario.resolved()["safety"] == SAFETY_DEFAULTS
