@@ -1,6 +1,7 @@
 """The fleet filter's compiled call, another tree's against this tree's, in one process.
 
     python bench/filter_old_new.py /tmp/dense150.pkl --old /path/to/tree [--reps 5]
+    python bench/filter_old_new.py /tmp/grid100.pkl --old /path/to/tree --vehicles 135:165
 
 The filter's code is one self-contained file (``cbf/_kernel_core.py``: it imports only
 math, numpy and numba), so the other tree's copy is loaded beside this one under its own
@@ -115,9 +116,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--old", type=Path, required=True, help="the other tree (a folder)")
     ap.add_argument("--steps", type=int, default=0)
     ap.add_argument("--reps", type=int, default=5)
+    ap.add_argument("--vehicles", help="LO:HI, only the steps with LO to HI vehicles in the fleet")
     args = ap.parse_args(argv)
+    vehicles = None
+    if args.vehicles:
+        try:
+            lo, hi = (int(x) for x in args.vehicles.split(":"))
+        except ValueError:
+            ap.error(f"--vehicles {args.vehicles!r}: expected LO:HI, two integers")
+        vehicles = (lo, hi)
     print(f"load average at start: {os.getloadavg()}")
-    calls, meta = capture(args.recording, args.steps)
+    calls, meta = capture(args.recording, args.steps, vehicles)
     calls = [c for c in calls if c[19] > 0]
     traces = [traced(c) for c in calls]
     vsub = sum(c[0].shape[0] * c[19] for c in calls)

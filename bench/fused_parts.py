@@ -70,8 +70,11 @@ STATUS_NAMES = {0: "inactive", 1: "active", 4: "hold", 2: "infeasible", 3: "inva
 MUTABLE = (0, 1, 23, 24, 25, 26, 27)  # X, U, warm, udot, counts, summary, cycles
 
 
-def capture(path: Path, limit: int) -> tuple[list[tuple], dict]:
-    """The fused call's arguments of every recorded step (copies taken before the call)."""
+def capture(
+    path: Path, limit: int, vehicles: tuple[int, int] | None = None
+) -> tuple[list[tuple], dict]:
+    """The fused call's arguments of every recorded step (copies taken before the call);
+    ``vehicles`` (lo, hi): only the steps with lo <= N <= hi vehicles in the fleet."""
     rec = load(path)
     f = make_replay_fleet(rec, True)
     calls: list[tuple] = []
@@ -90,6 +93,8 @@ def capture(path: Path, limit: int) -> tuple[list[tuple], dict]:
     plans: dict = {}
     try:
         for k, s in enumerate(rec.steps[:limit] if limit else rec.steps):
+            if vehicles is not None and not vehicles[0] <= len(s.ids) <= vehicles[1]:
+                continue
             fleet_at(f, rec, k, plans).step_columns(s.t0, s.world)
     finally:
         fleet_mod.fused_substeps = real
@@ -434,9 +439,9 @@ def traced(call: tuple) -> dict:
     return t
 
 
-def profile(path: Path, steps: int, reps: int) -> dict:
+def profile(path: Path, steps: int, reps: int, vehicles: tuple[int, int] | None = None) -> dict:
     """The figures of this process's tree (module docstring)."""
-    calls, meta = capture(path, steps)
+    calls, meta = capture(path, steps, vehicles)
     calls = [c for c in calls if c[19] > 0]
     traces = [traced(c) for c in calls]
     vsub = sum(c[0].shape[0] * c[19] for c in calls)
@@ -700,6 +705,8 @@ def start_in_tree(tree: Path, args: argparse.Namespace) -> subprocess.Popen:
     env = dict(os.environ, PYTHONPATH=str(tree))
     cmd = [sys.executable, str(Path(__file__).resolve()), str(args.recording.resolve()),
            "--steps", str(args.steps), "--reps", str(args.reps), "--child"]  # fmt: skip
+    if args.vehicles:
+        cmd += ["--vehicles", args.vehicles]
     return subprocess.Popen(
         cmd, env=env, cwd=tree, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
     )
@@ -735,6 +742,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--steps", type=int, default=0, help="first steps only (0: all)")
     ap.add_argument("--reps", type=int, default=5, help="repeats of each part (median)")
     ap.add_argument("--baseline", help="a folder or a commit (bench/source_tree.py)")
+    ap.add_argument(
+        "--vehicles",
+        help="LO:HI, only the recorded steps with LO to HI vehicles in the fleet (e.g. 135:165)",
+    )
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument(
@@ -743,6 +754,13 @@ def main(argv: list[str] | None = None) -> int:
         "(e.g. 0.01,0.02,0.02f): those side by side in this process instead",
     )
     args = ap.parse_args(argv)
+    vehicles = None
+    if args.vehicles:
+        try:
+            lo, hi = (int(x) for x in args.vehicles.split(":"))
+        except ValueError:
+            ap.error(f"--vehicles {args.vehicles!r}: expected LO:HI, two integers")
+        vehicles = (lo, hi)
     if args.variants:
         print(f"load average at start: {os.getloadavg()}")
         res = profile_variants(args.recording, args.steps, args.reps, args.variants.split(","))
@@ -752,7 +770,7 @@ def main(argv: list[str] | None = None) -> int:
             print(json.dumps(res))
         return 0
     if args.child:
-        print(json.dumps(profile(args.recording, args.steps, args.reps)))
+        print(json.dumps(profile(args.recording, args.steps, args.reps, vehicles)))
         return 0
     print(f"load average at start: {os.getloadavg()}")
     trees = {"this": ROOT}

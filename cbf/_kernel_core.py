@@ -85,6 +85,7 @@ SIN_OPPOSING = math.sin(CONE_OPPOSING_TOL)
 BQ, BJ, BMX, BMY, BDLAT, BREACH = range(6)
 N_BESIDE = 6
 KIND_LATERAL = 3  # pair_row kinds 1, 2; a beside pair's lateral row
+COPY_TABLE_MAX = 1 << 14  # most entries of assemble_rows' table of the copies' rows
 
 # Columns of the per-vehicle kinematics work array (see _fleet_kinematics).
 KX, KY, KVX, KVY, KAX, KAY, KJX, KJY, KB00, KB10, KB01, KB11, KSTILL = range(13)
@@ -561,13 +562,52 @@ def assemble_rows(
     dropped = np.zeros(N, dtype=np.int64)
     kin = np.empty((M, N_KIN))
     _fleet_kinematics(X, U, Udot, valid, prm[F_WHEELBASE], prm[F_VSTILL], kin)
-    # the rows of the egos' copies (the share both vehicles of a pair see), by the two
-    # rows and the kind asked for: a pair of this fleet's vehicles asks for the same
-    # row once from each side (copy_typ 0: not computed yet)
-    copy_typ = np.zeros((M, M), dtype=np.int8)
-    copy_h2 = np.empty((M, M))
-    copy_h2dot = np.empty((M, M))
-    copy_ok = np.empty((M, M), dtype=np.int64)
+    # the rows of the egos' copies (the share both vehicles of a pair see), by the pair
+    # of rows (either order: the same bits, below) and the kind asked for: a pair of
+    # this fleet's vehicles asks for the same row once from each side. A small hash
+    # table (open addressing, key a * M + b with a < b, -1 empty), not (M, M) arrays
+    # (2.3 MB per substep at 300 rows: docs/measured.md, fleet19); a full table
+    # computes the row again
+    copy_cap = 64
+    while copy_cap < 8 * N and copy_cap < COPY_TABLE_MAX:
+        copy_cap *= 2
+    copy_mask = copy_cap - 1
+    copy_key = np.full(copy_cap, -1, dtype=np.int64)
+    copy_typ = np.empty(copy_cap, dtype=np.int8)
+    copy_h2 = np.empty(copy_cap)
+    copy_h2dot = np.empty(copy_cap)
+    copy_ok = np.empty(copy_cap, dtype=np.int64)
+    copy_used = 0
+    # the rows that can be a neighbour (valid, allowed), ascending, and their positions:
+    # each ego's scan below visits these only, in the same order, with the distance test
+    # of all of them first in one loop (the same values: the rows' own kin[:, KX], KY)
+    cand = np.empty(M, dtype=np.int64)
+    cand_x = np.empty(M)
+    cand_y = np.empty(M)
+    d2 = np.empty(M)
+    n_cand = 0
+    for j in range(M):
+        if valid[j] and nbok[j]:
+            cand[n_cand] = j
+            cand_x[n_cand] = kin[j, KX]
+            cand_y[n_cand] = kin[j, KY]
+            n_cand += 1
+    # each identity's first such row (an ego's neighbour copy), where the identities
+    # span a small range; else the scan of the candidates
+    id_lo = 0
+    id_hi = -1
+    if n_cand > 0:
+        id_lo = ident[cand[0]]
+        id_hi = id_lo
+        for c in range(n_cand):
+            id_lo = min(id_lo, ident[cand[c]])
+            id_hi = max(id_hi, ident[cand[c]])
+    copy_of = np.empty(0, dtype=np.int64)
+    if id_hi - id_lo <= 4 * M + 16:
+        copy_of = np.full(id_hi - id_lo + 1, -1, dtype=np.int64)
+        for c in range(n_cand - 1, -1, -1):
+            copy_of[ident[cand[c]] - id_lo] = cand[c]
+    RR = R * R
     for q in range(N):
         i = ctrl[q]
         hold[q] = False
@@ -587,10 +627,16 @@ def assemble_rows(
         # (same identity); -1 if nobody sees it
         seen = i if nbok[i] else -1
         if seen < 0:
-            for c in range(M):
-                if c != i and ident[c] == ident[i] and nbok[c] and valid[c]:
-                    seen = c
-                    break
+            # the first row c != i with ident[c] == ident[i], nbok[c] and valid[c]: a
+            # candidate (i, not a neighbour itself, is none)
+            if copy_of.shape[0] > 0:
+                if id_lo <= ident[i] <= id_hi:
+                    seen = copy_of[ident[i] - id_lo]
+            else:
+                for c in range(n_cand):
+                    if ident[cand[c]] == ident[i]:
+                        seen = cand[c]
+                        break
         inside_hold = False
         count = 0
         while p0 < P and beside[p0, BQ] < q:
@@ -598,13 +644,20 @@ def assemble_rows(
         p1 = p0
         while p1 < P and beside[p1, BQ] == q:
             p1 += 1
-        for j in range(M):
-            if j == i or not valid[j] or not nbok[j] or ident[j] == ident[i]:
+        xi = kin[i, KX]
+        yi = kin[i, KY]
+        for c in range(n_cand):
+            ex = xi - cand_x[c]
+            ey = yi - cand_y[c]
+            d2[c] = ex * ex + ey * ey
+        for c in range(n_cand):
+            if d2[c] > RR:
+                continue
+            j = cand[c]
+            if j == i or ident[j] == ident[i]:
                 continue
             dx = kin[i, KX] - kin[j, KX]
             dy = kin[i, KY] - kin[j, KY]
-            if dx * dx + dy * dy > R * R:
-                continue
             lat = -1
             mx = 0.0
             my = 0.0
@@ -657,21 +710,30 @@ def assemble_rows(
                 if typ == KIND_LATERAL:
                     _, _, h2s, h2ds = lateral(kin, seen, j, mx, my, dlat, alat, k1)
                     ok_s = 1
-                elif copy_typ[seen, j] == typ:
-                    h2s, h2ds, ok_s = copy_h2[seen, j], copy_h2dot[seen, j], copy_ok[seen, j]
                 else:
-                    _, _, _, _, h2s, h2ds, _, _, ok_s = pair_row(
-                        kin, X, seen, j, d_min, A, k1, k2, z0, zf, ctol, typ
-                    )
                     # the same row for the other order of the two snapshot rows (the
                     # neighbour's ego, seen as `j`, against this ego's copy): every term
                     # of h2 and h2dot is a product of two differences of the rows, whose
                     # signs both flip (IEEE: a - b = -(b - a)), so it is the same bits
-                    for a_, b_ in ((seen, j), (j, seen)):
-                        copy_typ[a_, b_] = typ
-                        copy_h2[a_, b_] = h2s
-                        copy_h2dot[a_, b_] = h2ds
-                        copy_ok[a_, b_] = ok_s
+                    key = min(seen, j) * M + max(seen, j)
+                    slot_c = (key * 2654435761) & copy_mask
+                    while copy_key[slot_c] != -1 and copy_key[slot_c] != key:
+                        slot_c = (slot_c + 1) & copy_mask
+                    if copy_key[slot_c] == key and copy_typ[slot_c] == typ:
+                        h2s, h2ds = copy_h2[slot_c], copy_h2dot[slot_c]
+                        ok_s = copy_ok[slot_c]
+                    else:
+                        _, _, _, _, h2s, h2ds, _, _, ok_s = pair_row(
+                            kin, X, seen, j, d_min, A, k1, k2, z0, zf, ctol, typ
+                        )
+                        if copy_key[slot_c] == key or 2 * copy_used < copy_cap:
+                            if copy_key[slot_c] != key:
+                                copy_used += 1
+                            copy_key[slot_c] = key
+                            copy_typ[slot_c] = typ
+                            copy_h2[slot_c] = h2s
+                            copy_h2dot[slot_c] = h2ds
+                            copy_ok[slot_c] = ok_s
                 if ok_s > 0:
                     rhs = -(h2dot + k2 * h2) + (1.0 - rho) * (h2ds + k2 * h2s)
             replaced = False
