@@ -79,6 +79,8 @@ PARTS: list[tuple[str, str, str, str]] = [
     ("        beside rows", "cosim.control.relations", "", "beside_rows"),
     ("        fused substeps", "cosim.control.fleet", "Fleet", "_fused_substeps"),
     ("      done message", "cosim.runtime.fleet_node", "", "done_message"),
+    ("      done payload (columns, encode)", "cosim.runtime.fleet_node", "", "done_payload"),
+    ("      world snapshot (the fleet's view)", "cosim.runtime.fleet_node", "", "world_snapshot"),
     ("    gate admit", "cosim.runtime.gate", "StateGate", "admit"),
     ("  write back (moveToXY)", "cosim.runtime.sim_node", "SimNode", "_write_back"),
     ("  record rows", "cosim.runtime.sim_node", "SimNode", "_record"),
