@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import os
+import resource
 import statistics
 import sys
 import time
@@ -154,13 +155,16 @@ def main(argv: list[str] | None = None) -> int:
     print(f"substeps whose filter outputs differ in any bit: {differing}")
     empty = np.zeros((0, 0))
     samples: dict[str, list[float]] = {f"{n}_{p}": [] for n in codes for p in ("filter", "rows")}
+    faults: dict[str, list[int]] = {n: [] for n in codes}  # minor page faults, filter_fleet
     for r in range(args.reps):
         for name in list(codes) if r % 2 == 0 else list(codes)[::-1]:
             run_filter, run_rows = codes[name]
+            f0 = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
             t0 = time.process_time()
             for c, t in zip(calls, traces, strict=True):
                 run_filter(*filter_args(c, t), empty)
             samples[f"{name}_filter"].append(time.process_time() - t0)
+            faults[name].append(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - f0)
             t0 = time.process_time()
             for c, t in zip(calls, traces, strict=True):
                 run_rows(*rows_args(c, t))
@@ -174,6 +178,11 @@ def main(argv: list[str] | None = None) -> int:
     for part in ("rows", "filter"):
         o, n = us[f"old_{part}"], us[f"new_{part}"]
         print(f"  {part:8s} old {o:7.3f}  new {n:7.3f}  new / old {n / o:5.3f}")
+    n_sub = sum(c[19] for c in calls)
+    print(
+        "  minor page faults per substep in filter_fleet (median): "
+        + ", ".join(f"{n} {statistics.median(v) / n_sub:.1f}" for n, v in faults.items())
+    )
     qo = us["old_filter"] - us["old_rows"]
     qn = us["new_filter"] - us["new_rows"]
     print(f"  QP etc.  old {qo:7.3f}  new {qn:7.3f}  new / old {qn / qo:5.3f}")

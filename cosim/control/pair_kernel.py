@@ -22,6 +22,8 @@ from numba import njit
 APART = 1  # beside by the lane bound alone (offsets still to check)
 CLOSE = 0  # the lane bound is within the corridor: related exactly
 MISSING = -1  # the bound of this pair of keys is not known yet (the caller fills it)
+SCREEN_REL = 1.0 + 1.0e-9  # the far-pair screen's margins over rounding: relative,
+SCREEN_ABS = 1.0e-6  # and absolute [m]
 
 
 @njit(cache=True, inline="always")
@@ -68,6 +70,11 @@ def candidates(
     floor = math.sqrt(a2 * offset_b)
     inside_d = d0 + offset_b
     reach0 = d0 + buffer
+    # a pair farther apart than its reach with the whole relative speed closing fails
+    # the reach test below (closing <= |v_j - v_e|): skipped before the hypot, the
+    # square root and the division, with a margin over their rounding (a NaN is not
+    # skipped here and fails below as before)
+    screen = decel > 0.0 and math.isfinite(reach0)
     P = 0
     for k in range(egos.shape[0]):
         e = egos[k]
@@ -77,6 +84,12 @@ def candidates(
                 continue
             dx = X[j, 0] - xe
             dy = X[j, 1] - ye
+            if screen:
+                wx = vx[j] - vxe
+                wy = vy[j] - vye
+                far = (reach0 + (wx * wx + wy * wy) / a2) * SCREEN_REL + SCREEN_ABS
+                if dx * dx + dy * dy > far * far:
+                    continue
             d = _np_maximum(np.hypot(dx, dy), 1e-9)
             rdot = ((vx[j] - vxe) * dx + (vy[j] - vye) * dy) / d
             z = _np_maximum(d - d0 + offset_b, 0.0)

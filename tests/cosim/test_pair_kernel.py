@@ -16,7 +16,7 @@ import numpy as np
 from cosim.control import pair_kernel, relations
 from cosim.control.relations import PairRule, beside_rows, beside_rows_python, beside_rows_reference
 from cosim.safety.rule import RuleParams
-from tests.cosim.test_pair_rows_fast import LANES, MARGIN_M, fleet
+from tests.cosim.test_pair_rows_fast import CENTRE, LANES, MARGIN_M, fleet
 
 FLEETS = 200
 MIN_ROWS = 500  # the random fleets must give rows by both ways (bound and exact)
@@ -78,3 +78,35 @@ def test_no_egos_or_no_snapshot_give_an_empty_table():
     empty = np.zeros((0, 6))
     assert beside_rows(rule(), [0], empty, [], [], np.zeros((0, 2)), 1).shape == (0, 6)
     assert relations.N_COLUMNS == 6
+
+
+def test_far_pairs_screened_before_the_reach_test_give_the_python_table():
+    """The enumeration skips a pair farther apart than its reach with the whole relative
+    speed closing, before the hypot, square root and division of the reach test (issue
+    19: on the heavy grid most of an ego's 150 pairs are hundreds of metres apart, and
+    the enumeration ran twice in a step that met new lanes). A skipped pair fails the
+    reach test anyway; here the fleets are spread about the junction so that many pairs
+    are beyond it and some within a metre of it, and the tables stay the Python's bit
+    for bit."""
+    rng = np.random.default_rng(19)
+    screened = near_edge = rows = 0
+    centre = np.array(CENTRE)
+    decel = 4.0
+    reach0 = RuleParams().d_min + MARGIN_M + relations.RELEVANCE_BUFFER
+    for _ in range(80):
+        n = int(rng.integers(10, 40))
+        X, lanes, moves, sizes = fleet(rng, n)
+        X[:, :2] = centre + (X[:, :2] - centre) * rng.uniform(1.0, 8.0)
+        X[:, 3] *= rng.uniform(0.0, 1.0)
+        egos = [int(r) for r in rng.permutation(n)[: n // 2 + 1]]
+        args = (egos, X, lanes, moves, sizes, len(egos))
+        fast = beside_rows(rule(), *args)
+        assert np.array_equal(fast, beside_rows_python(rule(), *args))
+        rows += fast.shape[0]
+        v = np.column_stack([X[:, 3] * np.cos(X[:, 2]), X[:, 3] * np.sin(X[:, 2])])
+        for e in egos:
+            d = np.hypot(*(X[:, :2] - X[e, :2]).T)
+            far = reach0 + np.sum((v - v[e]) ** 2, axis=1) / (2.0 * decel)
+            screened += int(np.count_nonzero(d > far * (1.0 + 1e-6)))
+            near_edge += int(np.count_nonzero(np.abs(d - far) < 1.0))
+    assert screened > 5_000 and near_edge > 20 and rows > 50, (screened, near_edge, rows)
