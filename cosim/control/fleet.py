@@ -380,6 +380,7 @@ class Fleet:
         self.vehicles: dict[str, Vehicle] = {}
         self._batch: TrajectoryBatch | ReferenceBatch | None = None
         self._batch_ids: tuple[str, ...] = ()
+        self._blocks: dict = {}  # ReferenceBatch's rows of each trajectory, by its id
         self._headings: dict[tuple, tuple[float, Trajectory]] = {}  # see _rest_heading
         # the compiled filter's constants and warm starts (SafetyFilter's, for its fast path)
         fp = safety.params if safety is not None else None
@@ -453,8 +454,11 @@ class Fleet:
         """:meth:`_references` and the arc lengths (N, k), or None without the compiled batch."""
         if self._batch is None or self._batch_ids != ids:
             # the fused path's compiled evaluation equals TrajectoryBatch's bit for bit
-            batch = ReferenceBatch if self.fused else TrajectoryBatch
-            self._batch = batch([self.vehicles[i].trajectory for i in ids])
+            trajectories = [self.vehicles[i].trajectory for i in ids]
+            if self.fused:  # each trajectory's stacked rows kept from the last batch
+                self._batch = ReferenceBatch(trajectories, self._blocks)
+            else:
+                self._batch = TrajectoryBatch(trajectories)
             self._batch_ids = ids
         if isinstance(self._batch, ReferenceBatch):
             return self._batch.evaluate_with_arc_length(times)

@@ -16,6 +16,7 @@ the same piece: the piece with ``start <= t < end`` is unique).
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -70,6 +71,27 @@ def _evaluate(pb, pstart, pc, sb, sstart, sc, t, R, Rdot, S):
                 Rdot[i, j, d] = tangent * v
 
 
+class _Blocks(NamedTuple):
+    """One trajectory's rows of a :class:`ReferenceBatch`: its breaks, and its
+    coefficients in the batch's layout (pieces first), contiguous."""
+
+    trajectory: Trajectory
+    profile_breaks: np.ndarray
+    profile_rows: np.ndarray
+    path_breaks: np.ndarray
+    path_rows: np.ndarray
+
+
+def _blocks_of(t: Trajectory) -> _Blocks:
+    return _Blocks(
+        t,
+        t.profile.breaks,
+        np.ascontiguousarray(t.profile.coefficients.T),
+        t.path.breaks,
+        np.ascontiguousarray(t.path.coefficients.transpose(1, 0, 2)),
+    )
+
+
 class ReferenceBatch:
     """The trajectories of a fleet stacked for one compiled evaluation (one row each).
 
@@ -78,20 +100,36 @@ class ReferenceBatch:
     trajectories : sequence of Trajectory
     """
 
-    def __init__(self, trajectories: Sequence[Trajectory]) -> None:
+    def __init__(
+        self, trajectories: Sequence[Trajectory], blocks: dict[int, _Blocks] | None = None
+    ) -> None:
+        """``blocks``: each trajectory's stacked rows from an earlier batch, by ``id`` of the
+        trajectory (updated in place to this batch's trajectories only). A trajectory is
+        frozen with read-only arrays, and an entry holds its trajectory, so an ``id`` is
+        not reused while its entry exists: the rows are those this batch would stack."""
         self.size = len(trajectories)
-        profile_breaks = [t.profile.breaks for t in trajectories]
-        path_breaks = [t.path.breaks for t in trajectories]
+        if blocks is None:
+            parts = [_blocks_of(t) for t in trajectories]
+        else:
+            parts = []
+            for t in trajectories:
+                found = blocks.get(id(t))
+                if found is None or found.trajectory is not t:
+                    found = _blocks_of(t)
+                parts.append(found)
+            blocks.clear()
+            blocks.update((id(b.trajectory), b) for b in parts)
+        profile_breaks = [b.profile_breaks for b in parts]
+        path_breaks = [b.path_breaks for b in parts]
         self._pb = np.ascontiguousarray(np.concatenate(profile_breaks), dtype=np.float64)
         self._pstart = np.concatenate(([0], np.cumsum([b.size for b in profile_breaks])))
         self._pc = np.ascontiguousarray(
-            np.concatenate([t.profile.coefficients.T for t in trajectories]), dtype=np.float64
+            np.concatenate([b.profile_rows for b in parts]), dtype=np.float64
         )
         self._sb = np.ascontiguousarray(np.concatenate(path_breaks), dtype=np.float64)
         self._sstart = np.concatenate(([0], np.cumsum([b.size for b in path_breaks])))
         self._sc = np.ascontiguousarray(
-            np.concatenate([t.path.coefficients.transpose(1, 0, 2) for t in trajectories]),
-            dtype=np.float64,
+            np.concatenate([b.path_rows for b in parts]), dtype=np.float64
         )
 
     def evaluate(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -8,7 +8,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from cosim.control.references import ReferenceBatch
+from cosim.control.references import ReferenceBatch, _blocks_of
 from planner import Trajectory, TrajectoryBatch
 from tests.cosim.test_fleet_speedpath import line
 
@@ -85,3 +85,42 @@ def test_arc_lengths_and_rest_headings_equal_the_trajectory() -> None:
         for j, t in enumerate(times):
             assert S[row, j] == plan.profile.position(t)
             assert float(plan.path.heading(S[row, j])) == float(plan.heading(t))
+
+
+def _arrays(batch: ReferenceBatch) -> list[np.ndarray]:
+    return [batch._pb, batch._pstart, batch._pc, batch._sb, batch._sstart, batch._sc]
+
+
+def test_the_kept_rows_of_each_trajectory_are_never_stale() -> None:
+    """The fleet rebuilds its batch whenever a vehicle joins, leaves or gets a new plan
+    (on the heavy grid at 150 active the references' mean step is 1.1-1.2 ms against a
+    median of 0.2-0.3 ms: the rebuilds, 0.85 ms each at load 8); each trajectory's
+    stacked rows are now kept between batches by the trajectory's id (issue 19). A batch
+    built from the kept rows must be the fresh batch's arrays bit for bit after every
+    change (a plan replaced, a vehicle gone, one added, the order changed), keep only the
+    current trajectories, and never take the rows of an entry whose trajectory is another
+    object (an id of a trajectory gone, reused)."""
+    plans = [curve(seed, 3 + seed % 5, start=seed * 0.1) for seed in range(8)]
+    kept: dict = {}
+    changes = [
+        plans[:5],
+        [*plans[:4], curve(50, 6, 0.0)],  # vehicle 4's plan replaced
+        plans[1:4],  # one gone
+        plans[1:4] + plans[6:8],  # two added
+        plans[7:0:-2],  # another order
+    ]
+    for trajectories in changes:
+        fresh, cached = ReferenceBatch(trajectories), ReferenceBatch(trajectories, kept)
+        for a, b in zip(_arrays(fresh), _arrays(cached), strict=True):
+            assert a.dtype == b.dtype and np.array_equal(a.view(np.uint8), b.view(np.uint8))
+        assert set(kept) == {id(t) for t in trajectories}
+        r0, v0, s0 = fresh.evaluate_with_arc_length(STEP_TIMES)
+        r1, v1, s1 = cached.evaluate_with_arc_length(STEP_TIMES)
+        assert np.array_equal(r0, r1) and np.array_equal(v0, v1) and np.array_equal(s0, s1)
+    # an entry under a trajectory's id that holds another trajectory is not used
+    other = curve(99, 4, 0.0)
+    target = plans[2]
+    kept = {id(target): _blocks_of(other)}
+    batch = ReferenceBatch([target], kept)
+    assert np.array_equal(batch._sc, ReferenceBatch([target])._sc)
+    assert kept[id(target)].trajectory is target
