@@ -20,8 +20,10 @@ import argparse
 import importlib.util
 import os
 import resource
+import shutil
 import statistics
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -36,9 +38,12 @@ from cbf import _kernel_core as new_core  # noqa: E402
 
 
 def load_core(tree: Path):  # type: ignore[no-untyped-def]
-    spec = importlib.util.spec_from_file_location(
-        "cbf_kernel_core_old", tree / "cbf" / "_kernel_core.py"
-    )
+    """The other tree's filter code, loaded from a copy in a fresh folder: numba caches a
+    module loaded this way beside its file under a name it cannot import again, so a
+    second run from the same file failed to load its own cache."""
+    path = Path(tempfile.mkdtemp(prefix="filter_old_new_")) / "cbf_kernel_core_old.py"
+    shutil.copy(tree / "cbf" / "_kernel_core.py", path)
+    spec = importlib.util.spec_from_file_location("cbf_kernel_core_old", path)
     assert spec is not None and spec.loader is not None
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
