@@ -1,6 +1,7 @@
 """The fleet filter's compiled call, another tree's against this tree's, in one process.
 
     python bench/filter_old_new.py /tmp/dense150.pkl --old /path/to/tree [--reps 5]
+    python bench/filter_old_new.py /tmp/grid100.pkl --old /path/to/tree --vehicles 135:165
 
 The filter's code is one self-contained file (``cbf/_kernel_core.py``: it imports only
 math, numpy and numba), so the other tree's copy is loaded beside this one under its own
@@ -18,8 +19,11 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import os
+import resource
+import shutil
 import statistics
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -34,9 +38,12 @@ from cbf import _kernel_core as new_core  # noqa: E402
 
 
 def load_core(tree: Path):  # type: ignore[no-untyped-def]
-    spec = importlib.util.spec_from_file_location(
-        "cbf_kernel_core_old", tree / "cbf" / "_kernel_core.py"
-    )
+    """The other tree's filter code, loaded from a copy in a fresh folder: numba caches a
+    module loaded this way beside its file under a name it cannot import again, so a
+    second run from the same file failed to load its own cache."""
+    path = Path(tempfile.mkdtemp(prefix="filter_old_new_")) / "cbf_kernel_core_old.py"
+    shutil.copy(tree / "cbf" / "_kernel_core.py", path)
+    spec = importlib.util.spec_from_file_location("cbf_kernel_core_old", path)
     assert spec is not None and spec.loader is not None
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
@@ -115,9 +122,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--old", type=Path, required=True, help="the other tree (a folder)")
     ap.add_argument("--steps", type=int, default=0)
     ap.add_argument("--reps", type=int, default=5)
+    ap.add_argument("--vehicles", help="LO:HI, only the steps with LO to HI vehicles in the fleet")
     args = ap.parse_args(argv)
+    vehicles = None
+    if args.vehicles:
+        try:
+            lo, hi = (int(x) for x in args.vehicles.split(":"))
+        except ValueError:
+            ap.error(f"--vehicles {args.vehicles!r}: expected LO:HI, two integers")
+        vehicles = (lo, hi)
     print(f"load average at start: {os.getloadavg()}")
-    calls, meta = capture(args.recording, args.steps)
+    calls, meta = capture(args.recording, args.steps, vehicles)
     calls = [c for c in calls if c[19] > 0]
     traces = [traced(c) for c in calls]
     vsub = sum(c[0].shape[0] * c[19] for c in calls)
@@ -145,13 +160,16 @@ def main(argv: list[str] | None = None) -> int:
     print(f"substeps whose filter outputs differ in any bit: {differing}")
     empty = np.zeros((0, 0))
     samples: dict[str, list[float]] = {f"{n}_{p}": [] for n in codes for p in ("filter", "rows")}
+    faults: dict[str, list[int]] = {n: [] for n in codes}  # minor page faults, filter_fleet
     for r in range(args.reps):
         for name in list(codes) if r % 2 == 0 else list(codes)[::-1]:
             run_filter, run_rows = codes[name]
+            f0 = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
             t0 = time.process_time()
             for c, t in zip(calls, traces, strict=True):
                 run_filter(*filter_args(c, t), empty)
             samples[f"{name}_filter"].append(time.process_time() - t0)
+            faults[name].append(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - f0)
             t0 = time.process_time()
             for c, t in zip(calls, traces, strict=True):
                 run_rows(*rows_args(c, t))
@@ -165,6 +183,11 @@ def main(argv: list[str] | None = None) -> int:
     for part in ("rows", "filter"):
         o, n = us[f"old_{part}"], us[f"new_{part}"]
         print(f"  {part:8s} old {o:7.3f}  new {n:7.3f}  new / old {n / o:5.3f}")
+    n_sub = sum(c[19] for c in calls)
+    print(
+        "  minor page faults per substep in filter_fleet (median): "
+        + ", ".join(f"{n} {statistics.median(v) / n_sub:.1f}" for n, v in faults.items())
+    )
     qo = us["old_filter"] - us["old_rows"]
     qn = us["new_filter"] - us["new_rows"]
     print(f"  QP etc.  old {qo:7.3f}  new {qn:7.3f}  new / old {qn / qo:5.3f}")
