@@ -230,6 +230,14 @@ class PlannerParams:
         at ``max(v, 1 m/s)``) is all the others are scheduled against. Off by default: it
         holds with the same safe plan as ``exit_room``, not measured on its own
         (docs/measured.md).
+    exit_window : float
+        0 (the default: spill19's rule): a vehicle the exit-room rule or the standing
+        reservation holds gets the safe plan (constant deceleration to a stop before the
+        entry or behind its leader's stop). > 0 [s]: it gets the late-arrival window
+        instead, the earliest feasible slot arriving no earlier than this long from now,
+        made again while it is held once its arrival is less than half of it ahead
+        (``CrossingPlanner._window_plan``; docs/planner.md, "The late-arrival window");
+        the safe plan only where the search finds no feasible slot.
     follower_areas : bool
         True (main's rule): a vehicle is kept out of every conflict area a vehicle ahead
         of it on the same movement (same incoming and outgoing lane) occupies, plus
@@ -280,6 +288,7 @@ class PlannerParams:
     packed_gap: bool = False
     exit_room: bool = False
     standing_reservation: bool = False
+    exit_window: float = 0.0
     lateral_clearance: float = 0.5
     barrier: FilterBarrier = field(default_factory=FilterBarrier)
 
@@ -312,6 +321,7 @@ class PlannerParams:
             "platoon_gap",
             "yaw_rate_max",
             "phase_margin",
+            "exit_window",
         }
         for item in fields(self):
             if item.name in (

@@ -875,9 +875,19 @@ class CrossingPlanner:
             vid = state.vehicle_id
             reason = self._hold_reason(state, smooth[vid], reservations, room, standing)
             if reason:
-                hold = self._blocked_hold(
-                    t, state, smooth[vid], order, revision, reservations, vid in blocked_before
-                )
+                hold = None
+                if self.params.exit_window > 0.0:
+                    hold = self._window_plan(
+                        t, state, smooth[vid], order, revision, reservations,
+                        vid in blocked_before, changed,
+                        lambda old: self._recheck(
+                            t, old, smooth[vid], checks, sources, windows, verdicts, counts
+                        ),
+                    )  # fmt: skip
+                if hold is None:
+                    hold = self._blocked_hold(
+                        t, state, smooth[vid], order, revision, reservations, vid in blocked_before
+                    )
                 if hold is not None:
                     (blocked if reason == "exit" else stood).append(vid)
                     self._held.add(vid)  # planned again at every update until it may go
@@ -1533,6 +1543,54 @@ class CrossingPlanner:
                 return old
         return hold
 
+    def _window_plan(
+        self,
+        t: float,
+        state: VehicleState,
+        s: float,
+        order: int,
+        revision: int,
+        reservations: list[Slot],
+        held_before: bool,
+        changed: list[Plan],
+        still_allowed: Callable[[Plan], bool],
+    ) -> Plan | None:
+        """The late-arrival window (``params.exit_window`` > 0) of a vehicle the exit-room
+        rule or the standing reservation holds: the earliest feasible slot that arrives
+        at the entry no earlier than ``t + exit_window``, found by the slot search as for a
+        red light (a far vehicle keeps its approach, a near one slows or stops at the stop
+        line on the search's own profiles). Its plan is an ordinary crossing plan, so the
+        vehicles behind it are searched behind it as behind any leader; the safe plan's
+        stop (:meth:`_hold`) is not, and a follower that could not stop behind it was
+        searched against a leader that never arrives (docs/measured.md, the heavy grid's
+        collision). None when the search finds no feasible slot (the caller falls back to
+        the safe plan).
+
+        A vehicle held in the previous update keeps its window plan while its arrival is
+        at least ``exit_window / 2`` ahead, it follows it (:meth:`_stale_hold`: within
+        ``replan_deviation``, no leader re-planned in this update) and the plan still
+        passes the re-check of open plans (``still_allowed``); else the window is made
+        again from ``t``, so a vehicle still held is re-planned while far enough from its
+        arrival to stop before the entry.
+        """
+        window = self.params.exit_window
+        old = self._plans.get(state.vehicle_id)
+        if (
+            held_before
+            and old is not None
+            and old.status != ProfileStatus.HOLD
+            and old.arrival_time >= t + 0.5 * window
+            and not self._stale_hold(t, old, s, reservations, changed)
+            and still_allowed(old)
+        ):
+            return old
+        plan, found = self._schedule_found(
+            t, state, s, order, revision, reservations, not_before=t + window
+        )
+        if not found or plan.arrival_time < t + window - 1e-9:
+            return None
+        return plan
+
     def _committed(self, plan: Plan, s: float, v: float) -> bool:
         route = self.routes[plan.movement_id]
         start = route.entry - self.params.reference_to_front
@@ -1861,6 +1919,22 @@ class CrossingPlanner:
         arrival, with its count of candidates tried (their verdicts were those of an
         earlier update; docs/planner.md, "The slot search's bound").
         """
+        return self._schedule_found(t, state, s, order, revision, reservations, resume)[0]
+
+    def _schedule_found(
+        self,
+        t: float,
+        state: VehicleState,
+        s: float,
+        order: int,
+        revision: int,
+        reservations: list[Slot],
+        resume: tuple[int, float, int] | None = None,
+        not_before: float = -math.inf,
+    ) -> tuple[Plan, bool]:
+        """:meth:`_schedule`, and whether its slot was found feasible (False: best effort,
+        or already crossing). ``not_before``: no arrival earlier than this (the
+        late-arrival window, :meth:`_window_plan`)."""
         route = self.routes[state.movement_id]
         params = self.params
         start = route.entry - params.reference_to_front
@@ -1872,7 +1946,7 @@ class CrossingPlanner:
             t_a = t - (s - start) / v_cross
             return self._assemble(
                 t, state, route, order, revision, t_a, t_a, v_cross, None, ProfileStatus.OPTIMAL
-            )
+            ), False
         v_cross = reachable_crossing_speed(v_cross, state.v, distance, params)
         earliest = t + earliest_arrival(distance, state.v, v_cross, self.bounds)
         if not math.isfinite(earliest):
@@ -1911,7 +1985,7 @@ class CrossingPlanner:
                     s,
                     route,
                     v_try,
-                    earliest_try,
+                    max(earliest_try, not_before),
                     reservations,
                     stop_limit,
                     follow_limit,
@@ -1935,9 +2009,10 @@ class CrossingPlanner:
             )
         else:
             (t_a, result), v_try = found
-        return self._assemble(
+        plan = self._assemble(
             t, state, route, order, revision, t_a, earliest, v_try, result.profile, result.status
         )
+        return plan, found is not None
 
     def _search(
         self,

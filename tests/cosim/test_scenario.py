@@ -180,6 +180,7 @@ def test_resolved_covers_every_key_of_the_file() -> None:
         "planner.packed_gap",
         "planner.exit_room",
         "planner.standing_reservation",
+        "planner.exit_window",
         "cbf.lateral_kappa",
         "cbf.crossing_barrier",
         *(f"safety.{k}" for k in SAFETY_DEFAULTS),
