@@ -307,6 +307,16 @@ class PlannerNode:
                 "plan",
                 f"revision {plan.revision} hold: stop before the entry ({HOLD_REASONS[reason]})",
             )
+        elif self.on_event is not None and reason in ("blocked", "standing"):
+            # planner.exit_window: a held vehicle's late-arrival window, a crossing plan
+            self.on_event(
+                world.step,
+                world.t,
+                vid,
+                "plan",
+                f"revision {plan.revision} window: {plan.status.name.lower()} arrival "
+                f"{plan.arrival_time:.2f} s delay {plan.delay:.2f} s ({HOLD_REASONS[reason]})",
+            )
         elif self.on_event is not None:
             self.on_event(
                 world.step,
