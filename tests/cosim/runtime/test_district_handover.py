@@ -159,13 +159,9 @@ def test_a_planner_per_junction_is_required():
         )
 
 
-def test_the_node_passes_the_next_junctions_queue_to_the_junction_it_leaves():
-    """The exit-room rule in the node (docs/planner.md, "Room on the exit lane"): J1's
-    queue standing from the start of J02J1_0 (J0's exit lane, J1's approach; J1's
-    vehicles, which J0's planner does not plan) reaches J0's planner from the world's lane
-    column, and the vehicle approaching J0 gets the safe plan, with its reason in the
-    event (the rule on; off by default). Without the lane column the node passes nothing
-    and J0's plan is main's."""
+def _queue_world() -> tuple[dict, list[str]]:
+    """A world of J1's queue standing from the start of J02J1_0 (J0's exit lane, J1's
+    approach) and a vehicle approaching J0 bound for it: its columns and lane column."""
     first = DISTRICT.movement(FIRST)
     second = DISTRICT.movement(SECOND)
     exit_lane = first.outgoing
@@ -193,6 +189,17 @@ def test_the_node_passes_the_next_junctions_queue_to_the_junction_it_leaves():
         movement=[FIRST, SECOND, SECOND, SECOND],
         s=msg.pack(s),
     )
+    return columns, lanes
+
+
+def test_the_node_passes_the_next_junctions_queue_to_the_junction_it_leaves():
+    """The exit-room rule in the node (docs/planner.md, "Room on the exit lane"): J1's
+    queue standing from the start of J02J1_0 (J0's exit lane, J1's approach; J1's
+    vehicles, which J0's planner does not plan) reaches J0's planner from the world's lane
+    column, and the vehicle approaching J0 gets the safe plan, with its reason in the
+    event (the rule on; off by default). Without the lane column the node passes nothing
+    and J0's plan is main's."""
+    columns, lanes = _queue_world()
     plans = {}
     for lane_column in (lanes, []):
         events: list[tuple] = []
@@ -209,3 +216,25 @@ def test_the_node_passes_the_next_junctions_queue_to_the_junction_it_leaves():
         assert node.blocked == len(held)
     assert plans[True].status.name == "HOLD"
     assert plans[False].status.name != "HOLD"
+
+
+def test_the_node_records_a_held_vehicles_late_arrival_window():
+    """With ``planner.exit_window`` the same held vehicle gets a crossing plan arriving no
+    earlier than the window (docs/planner.md, "The late-arrival window"), published and
+    recorded as a ``window:`` event with its hold reason, and counted as held."""
+    columns, lanes = _queue_world()
+    events: list[tuple] = []
+    params = replace(SCENARIO.planner, exit_room=True, exit_window=8.0)
+    node = PlannerNode(
+        RecordingBus(),  # type: ignore[arg-type]
+        Keys("district"),
+        [CrossingPlanner(g, params) for g in GEOMETRIES],
+        on_event=lambda *e: events.append(e),
+    )
+    node.handle(msg.World(**columns, lane=lanes))
+    plan = node.planners["J0"].plans["v"]
+    assert plan.status.name != "HOLD"
+    assert plan.arrival_time >= 8.0 - 1e-9
+    window = [e for e in events if e[2] == "v" and "exit lane full" in e[4]]
+    assert len(window) == 1 and " window: " in window[0][4]
+    assert node.blocked == 1
