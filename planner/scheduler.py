@@ -2122,7 +2122,9 @@ class CrossingPlanner:
         arrival, with its count of candidates tried (their verdicts were those of an
         earlier update; docs/planner.md, "The slot search's bound").
         """
-        return self._schedule_found(t, state, s, order, revision, reservations, resume)[0]
+        return self._schedule_found(
+            t, state, s, order, revision, reservations, resume, packed=packed
+        )[0]
 
     def _schedule_found(
         self,
@@ -2134,10 +2136,11 @@ class CrossingPlanner:
         reservations: list[Slot],
         resume: tuple[int, float, int] | None = None,
         not_before: float = -math.inf,
+        packed: bool | None = None,
     ) -> tuple[Plan, bool]:
         """:meth:`_schedule`, and whether its slot was found feasible (False: best effort,
         or already crossing). ``not_before``: no arrival earlier than this (the
-        late-arrival window, :meth:`_window_plan`)."""
+        late-arrival window, :meth:`_window_plan`); ``packed`` as in :meth:`_schedule`."""
         route = self.routes[state.movement_id]
         params = self.params
         start = route.entry - params.reference_to_front
