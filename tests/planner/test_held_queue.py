@@ -51,6 +51,7 @@ DRIFT_M = HELD_SPEED * STEP_S  # m: how far a vehicle falls behind its plan in o
 # 2.9 s, then the followers' plans are searched again behind the leader's new plan
 # (test_leader_replanned.py); before that rule the queue stayed held all 5 s
 HELD_UPDATES_MIN = 25
+NAMES = ("A", "L", "F")  # the queue: leader, middle, last
 
 
 @pytest.fixture(scope="module")
@@ -67,7 +68,10 @@ def _least_gap(leader, follower, t: float) -> float:
     )
 
 
-def test_a_held_follower_keeps_behind_its_leaders_plan(geometry):
+def queue_updates(geometry, steps: int):
+    """The held queue's updates: the crossing streams on their plans, the queue ``NAMES``
+    held by the filter to ``HELD_SPEED``; yields ``(t, update, planner, queue)`` per update,
+    the first at t = 0 (also test_leader_replanned.py's queue)."""
     planner = CrossingPlanner(geometry, PlannerParams(search_checks=SEARCH_CHECKS))
     west = planner.route(WEST)
     streams = [
@@ -78,17 +82,13 @@ def test_a_held_follower_keeps_behind_its_leaders_plan(geometry):
         for i in range(STREAM)
     ]
     front = west.entry - QUEUE_BEFORE_ENTRY_M
-    names = ("A", "L", "F")
     queue = [
-        VehicleState(n, WEST, front - QUEUE_GAP_M * i, QUEUE_SPEED) for i, n in enumerate(names)
+        VehicleState(n, WEST, front - QUEUE_GAP_M * i, QUEUE_SPEED) for i, n in enumerate(NAMES)
     ]
-    planner.update(0.0, streams + queue)
-    plans = planner.plans
-    # the cap holds the whole queue (else this test would check nothing)
-    assert all(plans[n].status == ProfileStatus.HOLD for n in names)
-    held_updates = 0
-    for k in range(1, STEPS + 1):
+    yield 0.0, planner.update(0.0, streams + queue), planner, queue
+    for k in range(1, steps + 1):
         t = STEP_S * k
+        plans = planner.plans
         crossing = []
         for state in streams:
             plan = plans.get(state.vehicle_id)
@@ -100,9 +100,20 @@ def test_a_held_follower_keeps_behind_its_leaders_plan(geometry):
         # the filter holds the queue behind its plans
         queue = [
             VehicleState(n, WEST, front + HELD_SPEED * t - QUEUE_GAP_M * i, HELD_SPEED)
-            for i, n in enumerate(names)
+            for i, n in enumerate(NAMES)
         ]
-        planner.update(t, crossing + queue)
+        yield t, planner.update(t, crossing + queue), planner, queue
+
+
+def test_a_held_follower_keeps_behind_its_leaders_plan(geometry):
+    updates = queue_updates(geometry, STEPS)
+    _, _, planner, _ = next(updates)
+    west = planner.route(WEST)
+    plans = planner.plans
+    # the cap holds the whole queue (else this test would check nothing)
+    assert all(plans[n].status == ProfileStatus.HOLD for n in NAMES)
+    held_updates = 0
+    for t, _, _, queue in updates:
         plans = planner.plans
         held = 0
         for leader, follower in (("A", "L"), ("L", "F")):

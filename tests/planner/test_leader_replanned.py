@@ -24,26 +24,18 @@ import numpy as np
 import pytest
 
 from cosim.sumo.junction import read_junction
-from planner.parameters import PlannerParams
-from planner.scheduler import CrossingPlanner, ProfileStatus, VehicleState
+from planner.scheduler import ProfileStatus
 from tests.planner.conftest import NET
+from tests.planner.test_held_queue import (
+    GAP_TOL_M,
+    NAMES,
+    QUEUE_GAP_M,
+    STEPS,  # 5 s: the leader is re-planned at 2.9 s
+    queue_updates,
+)
 
-WEST = "W2C_0>C2E_0"  # the queue's movement
-CROSSING = ("N2C_0>C2S_0", "S2C_0>C2N_0")  # the streams that keep the junction busy
-SEARCH_CHECKS = 30  # the shipped four_way cap (scenario.toml)
-STREAM = 10  # vehicles per crossing stream
-STREAM_SPACING_M = 12.0
-STREAM_SPEED = 10.0  # m/s
-QUEUE_BEFORE_ENTRY_M = 60.0
-QUEUE_GAP_M = 5.5  # m: centre distance in the queue, inside the 7.3 m standstill gap
-QUEUE_SPEED = 2.0  # m/s at the first update
-HELD_SPEED = 1.0  # m/s: the queue as the filter holds it, slower than its plans
-STEP_S = 0.1
-STEPS = 50  # 5 s: the leader is re-planned at 2.9 s
 SAFE_STEPS = 75  # 7.5 s: the last vehicle finds no slot behind its leader at 7.1 s
 SAMPLE_S = 0.05
-GAP_TOL_M = 1e-6  # m: the spacing check's tolerance
-NAMES = ("A", "L", "F")  # leader, middle, last
 
 
 @pytest.fixture(scope="module")
@@ -64,40 +56,10 @@ def _least_gap(leader, follower, t: float) -> float:
 
 
 def _run(geometry, steps: int):
-    """The held queue of test_held_queue.py; yields (t, update, plans) per update."""
-    planner = CrossingPlanner(geometry, PlannerParams(search_checks=SEARCH_CHECKS))
-    west = planner.route(WEST)
-    streams = [
-        VehicleState(
-            f"{m[0]}{i}", m, planner.route(m).entry - 10.0 - STREAM_SPACING_M * i, STREAM_SPEED
-        )
-        for m in CROSSING
-        for i in range(STREAM)
-    ]
-    front = west.entry - QUEUE_BEFORE_ENTRY_M
-    queue = [
-        VehicleState(n, WEST, front - QUEUE_GAP_M * i, QUEUE_SPEED) for i, n in enumerate(NAMES)
-    ]
-    planner.update(0.0, streams + queue)
-    plans = planner.plans
-    for k in range(1, steps + 1):
-        t = STEP_S * k
-        crossing = []
-        for state in streams:
-            plan = plans.get(state.vehicle_id)
-            if plan is not None:  # on its plan
-                s, v, _ = plan.trajectory.profile.evaluate(t)
-                crossing.append(
-                    VehicleState(state.vehicle_id, state.movement_id, float(s), max(float(v), 0.0))
-                )
-        # the filter holds the queue behind its plans
-        queue = [
-            VehicleState(n, WEST, front + HELD_SPEED * t - QUEUE_GAP_M * i, HELD_SPEED)
-            for i, n in enumerate(NAMES)
-        ]
-        update = planner.update(t, crossing + queue)
-        plans = planner.plans
-        yield t, update, plans
+    """The held queue of test_held_queue.py; yields (t, update, plans) per update after the
+    first."""
+    for t, update, planner, _ in itertools.islice(queue_updates(geometry, steps), 1, None):
+        yield t, update, planner.plans
 
 
 def test_a_searched_follower_keeps_behind_its_leaders_new_plan(geometry):
