@@ -570,8 +570,8 @@ def assemble_rows(
     # of rows (either order: the same bits, below) and the kind asked for: a pair of
     # this fleet's vehicles asks for the same row once from each side. A small hash
     # table (open addressing, key a * M + b with a < b, -1 empty), not (M, M) arrays
-    # (2.3 MB per substep at 300 rows: docs/measured.md, fleet19); a full table
-    # computes the row again
+    # (2.3 MB per substep at 300 rows: docs/measured.md, "The fleet's step on the
+    # grid"); a full table computes the row again
     copy_cap = 64
     while copy_cap < 8 * N and copy_cap < COPY_TABLE_MAX:
         copy_cap *= 2
