@@ -21,8 +21,10 @@ the later and of the first vehicle, with the shipped filter's ``d``, ``A``, ``J`
   lines' meeting point, the standstill rule's speed). Beside pairs are not in the record;
   they are parallel, so the heading gate drops them.
 
-Every output (h, tau, both gradients) of the two trees is compared bit for bit first
-(exit 1 if any differs). Then per repeat the two in turn (the order swapped every
+The planner's copy (``planner/backup.py``'s ``backup_values``, value only, the plans'
+accelerations taken as 0) of both trees runs on the same pairs too (``planner`` rows).
+Every output (h, tau, both gradients; the planner's h) of the two trees is compared bit
+for bit first (exit 1 if any differs). Then per repeat the two in turn (the order swapped every
 repeat), CPU time per pair; medians over ``--reps``. ``--runs NEW OLD`` adds the two
 runs' ``report.json`` ``timing`` side by side (the filter per vehicle-substep, ``qp_us``,
 is the QP and the rows with the backup rows in them). The last line is one JSON object.
@@ -31,11 +33,14 @@ is the QP and the rows with the backup rows in them). The last line is one JSON 
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import math
 import os
+import shutil
 import statistics
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -48,6 +53,7 @@ from bench.filter_old_new import load_core  # noqa: E402
 from bench.source_tree import baseline_tree  # noqa: E402
 from cbf import FilterParams  # noqa: E402
 from cbf import _kernel_core as new_core  # noqa: E402
+from planner import backup as new_planner  # noqa: E402
 
 
 def random_pairs(n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
@@ -106,6 +112,28 @@ def recorded_pairs(run: Path, params: FilterParams) -> tuple[np.ndarray, np.ndar
     return np.ascontiguousarray(np.array(L)), np.ascontiguousarray(np.array(F)), meta
 
 
+def load_planner_backup(tree: Path):  # type: ignore[no-untyped-def]
+    """The other tree's ``planner/backup.py`` (math, numpy and numba only), as
+    :func:`load_core` loads its filter code."""
+    path = Path(tempfile.mkdtemp(prefix="backup_old_new_")) / "planner_backup_old.py"
+    shutil.copy(tree / "planner" / "backup.py", path)
+    spec = importlib.util.spec_from_file_location("planner_backup_old", path)
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def planner_outputs(mod, L, F, args):  # type: ignore[no-untyped-def]
+    e_l = np.column_stack([np.cos(L[:, 2]), np.sin(L[:, 2])])
+    e_f = np.column_stack([np.cos(F[:, 2]), np.sin(F[:, 2])])
+    out = np.empty(L.shape[0])
+    mod.backup_values(np.ascontiguousarray(L[:, :2]), e_l, np.ascontiguousarray(L[:, 3]),
+                      np.ascontiguousarray(F[:, :2]), e_f, np.ascontiguousarray(F[:, 3]),
+                      np.ones(L.shape[0], dtype=np.bool_), *args, out)  # fmt: skip
+    return out[:, None]
+
+
 def outputs(core, L, F, args):  # type: ignore[no-untyped-def]
     n = L.shape[0]
     h, tau, GL, GF = np.empty(n), np.empty(n), np.empty((n, 5)), np.empty((n, 5))
@@ -144,7 +172,6 @@ def main(argv: list[str] | None = None) -> int:
     fargs = (prm[new_core.F_DMIN], prm[new_core.F_BRAKE], prm[new_core.F_BJERK],
              prm[new_core.F_AMIN])  # fmt: skip
     old_tree = baseline_tree(args.old)
-    codes = {"old": load_core(old_tree), "new": new_core}
     sets = {"random": random_pairs(args.pairs, args.seed)}
     meta: dict = {}
     if args.record is not None:
@@ -152,31 +179,36 @@ def main(argv: list[str] | None = None) -> int:
         sets["recorded"] = (L, F)
     result: dict = {"old": str(old_tree), "load_start": load0, "sets": {}}
     differing = 0
+    runners = {
+        "filter": ({"old": load_core(old_tree), "new": new_core}, outputs),
+        "planner": ({"old": load_planner_backup(old_tree), "new": new_planner}, planner_outputs),
+    }
     for name, (L, F) in sets.items():
-        o = {c: outputs(m, L, F, fargs) for c, m in codes.items()}
-        diff = int((o["old"].view(np.int64) != o["new"].view(np.int64)).any(axis=1).sum())
-        differing += diff
-        cpu: dict[str, list[float]] = {c: [] for c in codes}
-        for r in range(args.reps):
-            for c in list(codes) if r % 2 == 0 else list(codes)[::-1]:
-                t0 = time.process_time()
-                outputs(codes[c], L, F, fargs)
-                cpu[c].append(time.process_time() - t0)
-        us = {c: statistics.median(v) / L.shape[0] * 1e6 for c, v in cpu.items()}
-        result["sets"][name] = {
-            "pairs": int(L.shape[0]),
-            "differing": diff,
-            "old_us": us["old"],
-            "new_us": us["new"],
-            "new_over_old": us["new"] / us["old"],
-            "old_us_reps": [x / L.shape[0] * 1e6 for x in cpu["old"]],
-            "new_us_reps": [x / L.shape[0] * 1e6 for x in cpu["new"]],
-        }
-        print(
-            f"{name}: {L.shape[0]} pairs, {diff} differing in any bit; CPU us per pair, median "
-            f"of {args.reps}: old {us['old']:.3f}  new {us['new']:.3f}  new / old "
-            f"{us['new'] / us['old']:.3f}"
-        )
+        for part, (codes, run) in runners.items():
+            o = {c: run(m, L, F, fargs) for c, m in codes.items()}
+            diff = int((o["old"].view(np.int64) != o["new"].view(np.int64)).any(axis=1).sum())
+            differing += diff
+            cpu: dict[str, list[float]] = {c: [] for c in codes}
+            for r in range(args.reps):
+                for c in list(codes) if r % 2 == 0 else list(codes)[::-1]:
+                    t0 = time.process_time()
+                    run(codes[c], L, F, fargs)
+                    cpu[c].append(time.process_time() - t0)
+            us = {c: statistics.median(v) / L.shape[0] * 1e6 for c, v in cpu.items()}
+            result["sets"][f"{name}_{part}"] = {
+                "pairs": int(L.shape[0]),
+                "differing": diff,
+                "old_us": us["old"],
+                "new_us": us["new"],
+                "new_over_old": us["new"] / us["old"],
+                "old_us_reps": [x / L.shape[0] * 1e6 for x in cpu["old"]],
+                "new_us_reps": [x / L.shape[0] * 1e6 for x in cpu["new"]],
+            }
+            print(
+                f"{name} {part}: {L.shape[0]} pairs, {diff} differing in any bit; CPU us per "
+                f"pair, median of {args.reps}: old {us['old']:.3f}  new {us['new']:.3f}  "
+                f"new / old {us['new'] / us['old']:.3f}"
+            )
     if meta:
         result["recorded"] = meta
         print(

@@ -1,10 +1,10 @@
 """The filter's backup barrier of a crossing pair, for the planner's barrier check.
 
-A copy of ``cbf._kernel_core.brake_arc`` and the distance of ``backup_pair`` (the planner
-never imports ``cbf``), value only: ``tests/planner/test_backup_barrier.py`` checks it
-equals the filter's ``cbf.barriers.backup_barrier`` bit for bit. Used only with
-``FilterBarrier.crossing = "backup"`` (docs/safety_filter.md, section 3, "The backup
-barrier of a crossing pair").
+A copy of ``cbf._kernel_core``'s arc of the manoeuvre (``brake_arc_setup``,
+``brake_arc_s``) and of the search of ``backup_pair`` (the planner never imports ``cbf``),
+value only: ``tests/planner/test_backup_barrier.py`` checks it equals the filter's
+``cbf.barriers.backup_barrier`` bit for bit. Used only with ``FilterBarrier.crossing =
+"backup"`` (docs/safety_filter.md, section 3, "The backup barrier of a crossing pair").
 """
 
 from __future__ import annotations
@@ -19,18 +19,25 @@ BACKUP_REFINE = 48
 GOLDEN = 0.6180339887498949
 
 
-@njit(cache=True)
-def brake_arc(tau, V, a, b, J):
-    """Arc length of the backup manoeuvre at ``tau`` and its sensitivities (scalar).
+# backup_pair's search compares squared distances and takes the distances (libm's hypot)
+# only where two squares are within a factor 1 + SQ_TIE: outside it the squares' order is
+# the distances' order, so each comparison, and h_b and tau, are the bits of comparing the
+# distances themselves. 1e-12 is about 10^4 times what the rounding of the squares (2 ulp)
+# and of hypot (under 1 ulp) can move the two apart; between SQ_LO and SQ_HI a square
+# neither underflows nor overflows (outside, the distances are compared).
+SQ_TIE = 1.0e-12
+SQ_LO = 1.0e-280
+SQ_HI = 1.0e280
 
-    From speed V >= 0 and acceleration a, the acceleration moves to -b at jerk J (inf: at
-    once), then holds -b; the speed stops at 0 and stays. Returns ``(s, ds_dV, ds_da,
-    T_stop)``: ``ds_dV = min(tau, T_stop)``, ``ds_da = int_0^min(tau, T_stop) min(t, t1)
-    dt`` with ``t1 = |a + b| / J`` (docs/safety_filter.md, section 3).
-    """
+
+@njit(cache=True)
+def brake_arc_setup(V, a, b, J):
+    """The part of ``cbf._kernel_core.brake_arc`` that does not depend on ``tau``:
+    ``(still, V, a, t1, sg, T, v1, s1)``, ``still`` when the vehicle neither moves nor
+    accelerates (no arc)."""
     V = max(V, 0.0)
     if V <= 0.0 and a <= 0.0:
-        return 0.0, 0.0, 0.0, 0.0
+        return True, V, a, 0.0, 0.0, 0.0, 0.0, 0.0
     if math.isinf(J):
         t1 = 0.0
         sg = 0.0
@@ -48,22 +55,43 @@ def brake_arc(tau, V, a, b, J):
     s1 = V * t1 + 0.5 * a * t1 * t1 + sg * t1 * t1 * t1 / 6.0
     if T < 0.0:
         T = t1 + v1 / b
-    tc = min(tau, T)
-    if tc <= t1:
-        return V * tc + 0.5 * a * tc * tc + sg * tc * tc * tc / 6.0, tc, 0.5 * tc * tc, T
-    u = tc - t1
-    return s1 + v1 * u - 0.5 * b * u * u, tc, 0.5 * t1 * t1 + t1 * u, T
+    return False, V, a, t1, sg, T, v1, s1
 
 
 @njit(cache=True)
-def _backup_dist(tau, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf):
-    """Distance at ``tau`` from the later's braked position to the first's ray."""
-    s_l = brake_arc(tau, Vl, al, A, J)[0]
-    s_f = brake_arc(tau, Vf, af, bf, math.inf)[0]
+def brake_arc_s(tau, b, arc):
+    """The arc length of ``cbf._kernel_core.brake_arc`` at ``tau`` from its
+    :func:`brake_arc_setup` ``arc`` (the same operations: the same bits)."""
+    still, V, a, t1, sg, T, v1, s1 = arc
+    if still:
+        return 0.0
+    tc = min(tau, T)
+    if tc <= t1:
+        return V * tc + 0.5 * a * tc * tc + sg * tc * tc * tc / 6.0
+    u = tc - t1
+    return s1 + v1 * u - 0.5 * b * u * u
+
+
+@njit(cache=True)
+def _backup_w(tau, xl, yl, cl, sl_, arc_l, A, xf, yf, cf, sf_, arc_f, bf):
+    """The vector at ``tau`` from the first's ray to the later's braked position (its
+    length is the distance) and its squared length; ``arc_l``, ``arc_f`` the two
+    vehicles' :func:`brake_arc_setup`."""
+    s_l = brake_arc_s(tau, A, arc_l)
+    s_f = brake_arc_s(tau, bf, arc_f)
     qx = xl + cl * s_l - xf
     qy = yl + sl_ * s_l - yf
     sigma = max(qx * cf + qy * sf_, s_f)
-    return math.hypot(qx - sigma * cf, qy - sigma * sf_)
+    wx = qx - sigma * cf
+    wy = qy - sigma * sf_
+    return wx, wy, wx * wx + wy * wy
+
+
+@njit(cache=True)
+def _sq_below(qa, qb):
+    """Whether squared distances ``qa``, ``qb`` put the first distance below the second
+    beyond rounding (``SQ_TIE``); False says nothing."""
+    return qa >= SQ_LO and qb <= SQ_HI and qa * (1.0 + SQ_TIE) < qb
 
 
 @njit(cache=True)
@@ -72,33 +100,56 @@ def backup_value(xl, yl, pl, Vl, al, xf, yf, pf, Vf, af, d, A, J, a_first):
     cl, sl_ = math.cos(pl), math.sin(pl)
     cf, sf_ = math.cos(pf), math.sin(pf)
     bf = -a_first
-    T = max(brake_arc(0.0, Vl, al, A, J)[3], 0.0)
+    arc_l = brake_arc_setup(Vl, al, A, J)
+    arc_f = brake_arc_setup(Vf, af, bf, math.inf)
+    T = max(arc_l[5], 0.0)
     best_t = 0.0
-    best = _backup_dist(0.0, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf)
+    bx, by, bq = _backup_w(0.0, xl, yl, cl, sl_, arc_l, A, xf, yf, cf, sf_, arc_f, bf)
+    best = -1.0  # the distance of the best sample, once taken (a distance is >= 0)
     step = T / (BACKUP_GRID - 1)
     for k in range(1, BACKUP_GRID):
         t = k * step
-        f = _backup_dist(t, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf)
-        if f < best:
-            best, best_t = f, t
+        wx, wy, q = _backup_w(t, xl, yl, cl, sl_, arc_l, A, xf, yf, cf, sf_, arc_f, bf)
+        if _sq_below(q, bq):
+            bx, by, bq, best, best_t = wx, wy, q, -1.0, t
+        elif not _sq_below(bq, q):
+            if best < 0.0:
+                best = math.hypot(bx, by)
+            f = math.hypot(wx, wy)
+            if f < best:
+                bx, by, bq, best, best_t = wx, wy, q, f, t
+    if best < 0.0:
+        best = math.hypot(bx, by)
     if T > 0.0:
         lo = max(best_t - step, 0.0)
         hi = min(best_t + step, T)
         c = hi - GOLDEN * (hi - lo)
         e = lo + GOLDEN * (hi - lo)
-        fc = _backup_dist(c, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf)
-        fe = _backup_dist(e, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf)
+        cx, cy, qc = _backup_w(c, xl, yl, cl, sl_, arc_l, A, xf, yf, cf, sf_, arc_f, bf)
+        ex, ey, qe = _backup_w(e, xl, yl, cl, sl_, arc_l, A, xf, yf, cf, sf_, arc_f, bf)
+        fc = -1.0
+        fe = -1.0
         for _ in range(BACKUP_REFINE):
-            if fc < fe:
-                hi, e, fe = e, c, fc
+            c_below = _sq_below(qc, qe)
+            if not c_below and not _sq_below(qe, qc):
+                if fc < 0.0:
+                    fc = math.hypot(cx, cy)
+                if fe < 0.0:
+                    fe = math.hypot(ex, ey)
+                c_below = fc < fe
+            if c_below:
+                hi, e, ex, ey, qe, fe = e, c, cx, cy, qc, fc
                 c = hi - GOLDEN * (hi - lo)
-                fc = _backup_dist(c, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf)
+                cx, cy, qc = _backup_w(c, xl, yl, cl, sl_, arc_l, A, xf, yf, cf, sf_, arc_f, bf)
+                fc = -1.0
             else:
-                lo, c, fc = c, e, fe
+                lo, c, cx, cy, qc, fc = c, e, ex, ey, qe, fe
                 e = lo + GOLDEN * (hi - lo)
-                fe = _backup_dist(e, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf)
+                ex, ey, qe = _backup_w(e, xl, yl, cl, sl_, arc_l, A, xf, yf, cf, sf_, arc_f, bf)
+                fe = -1.0
         mid = 0.5 * (lo + hi)
-        f = _backup_dist(mid, xl, yl, cl, sl_, Vl, al, xf, yf, cf, sf_, Vf, af, A, J, bf)
+        wx, wy, _ = _backup_w(mid, xl, yl, cl, sl_, arc_l, A, xf, yf, cf, sf_, arc_f, bf)
+        f = math.hypot(wx, wy)
         best = min(best, f)
     return best - d
 

@@ -5,13 +5,16 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from numba import njit
 
 from cbf.barriers import backup_barrier
-from planner.backup import backup_values, later_is_a
+from planner.backup import backup_value, backup_values, later_is_a
 from planner.parameters import FilterBarrier
 from planner.scheduler import barrier_violations
+from tests.cbf.backup_reference import KINDS, family, ref_backup_pair
 
 V_THROUGH = 13.89
 BACKUP = FilterBarrier(crossing="backup")
@@ -58,3 +61,27 @@ def test_backup_check_accepts_the_gap_h1_rejects():
     assert not perpendicular(1.3, BACKUP).any()
     assert perpendicular(1.0, BACKUP).any()
     assert not perpendicular(2.8, FilterBarrier()).any()
+
+
+@njit(cache=False)
+def _values_and_reference(L, F, d, A, J, a_first, out, ref):
+    gl, gf = np.empty(5), np.empty(5)
+    for k in range(L.shape[0]):
+        xl, yl, pl, Vl, al = L[k, 0], L[k, 1], L[k, 2], L[k, 3], L[k, 4]
+        xf, yf, pf, Vf, af = F[k, 0], F[k, 1], F[k, 2], F[k, 3], F[k, 4]
+        out[k] = backup_value(xl, yl, pl, Vl, al, xf, yf, pf, Vf, af, d, A, J, a_first)
+        ref[k] = ref_backup_pair(xl, yl, pl, Vl, al, xf, yf, pf, Vf, af, d, A, J, a_first, gl, gf)[
+            0
+        ]
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_the_planner_copy_gives_the_bits_of_the_search_of_before(kind):
+    """Issue 18's cut of the filter's search (squared distances, each arc's stop once per
+    pair) is made in the planner's copy too: its h_b is the search of before's, bit for
+    bit, on the filter test's random pairs (``tests/cbf/backup_reference.py``)."""
+    rng = np.random.default_rng([18, KINDS.index(kind)])
+    L, F = family(kind, rng, 5000)
+    out, ref = np.empty(L.shape[0]), np.empty(L.shape[0])
+    _values_and_reference(L, F, 5.1, 4.0, 20.0, -6.0, out, ref)
+    assert np.array_equal(out.view(np.int64), ref.view(np.int64))
