@@ -1212,9 +1212,9 @@ GOLDEN = 0.6180339887498949  # (sqrt(5) - 1) / 2
 # backup_pair's search compares squared distances and takes the distances (libm's hypot)
 # only where two squares are within a factor 1 + SQ_TIE: outside it the squares' order is
 # the distances' order, so each comparison, and h_b and tau, are the bits of comparing the
-# distances themselves. 1e-12 is about 10^4 times what the rounding of the squares (2 ulp)
-# and of hypot (under 1 ulp) can move the two apart; between SQ_LO and SQ_HI a square
-# neither underflows nor overflows (outside, the distances are compared).
+# distances themselves. 1e-12 (about 4500 ulp) is some 700 times what the rounding of two
+# squares (2 ulp each) and of two hypots (under 1 ulp each) can need; between SQ_LO and
+# SQ_HI a square neither underflows nor overflows (outside, the distances are compared).
 SQ_TIE = 1.0e-12
 SQ_LO = 1.0e-280
 SQ_HI = 1.0e280
