@@ -3,6 +3,7 @@ tree's, in one process, on random and on recorded pairs.
 
     python bench/backup_pair_old_new.py --old COMMIT_OR_DIR [--record RUN] [--reps 7]
     python bench/backup_pair_old_new.py --old main --record /tmp/run/cosim --runs NEW OLD
+    python bench/backup_pair_old_new.py --old main --replay /tmp/rec.pkl
 
 The other tree's ``cbf/_kernel_core.py`` (self-contained: it imports only math, numpy and
 numba) is loaded beside this one under its own name (``bench/filter_old_new.py``'s
@@ -27,7 +28,12 @@ Every output (h, tau, both gradients; the planner's h) of the two trees is compa
 for bit first (exit 1 if any differs). Then per repeat the two in turn (the order swapped every
 repeat), CPU time per pair; medians over ``--reps``. ``--runs NEW OLD`` adds the two
 runs' ``report.json`` ``timing`` side by side (the filter per vehicle-substep, ``qp_us``,
-is the QP and the rows with the backup rows in them). The last line is one JSON object.
+is the QP and the rows with the backup rows in them). ``--replay PKL`` (a
+``bench/fleet_replay.py`` recording of a run with the option) times this tree's
+``filter_fleet`` on every substep of its fused calls (``bench/fused_parts.py``'s capture
+and trace) with the option and with it off (h1, the parameter vector's ``F_BACKUP``
+slot 0), CPU time per vehicle-substep, alternated, medians over ``--reps``: what the
+option still costs against h1 on the same states. The last line is one JSON object.
 """
 
 from __future__ import annotations
@@ -141,6 +147,41 @@ def outputs(core, L, F, args):  # type: ignore[no-untyped-def]
     return np.column_stack([h, tau, GL, GF])
 
 
+def replay_h1_against_backup(path: Path, reps: int) -> dict:
+    """This tree's ``filter_fleet`` on a recording's substeps, option on and off."""
+    from bench.filter_old_new import drivers
+    from bench.fused_parts import capture, traced
+
+    calls, _ = capture(path, 0, None)
+    calls = [c for c in calls if c[19] > 0]
+    traces = [traced(c) for c in calls]
+    vsub = sum(c[0].shape[0] * c[19] for c in calls)
+    run_filter, _ = drivers(new_core)
+    empty = np.zeros((0, 0))
+
+    def fargs(c, t, h1):  # type: ignore[no-untyped-def]
+        prm = c[20].copy()
+        if h1:
+            prm[new_core.F_BACKUP] = 0.0
+        return (t["tXall"], t["tUall"], t["tPhiall"], t["twarm"], *c[6:10], prm, c[21], c[22],
+                c[28])  # fmt: skip
+
+    if not calls or calls[0][20][new_core.F_BACKUP] != 1.0:
+        raise SystemExit(f"--replay {path}: expected a recording of a run with the option")
+    cpu: dict[str, list[float]] = {"backup": [], "h1": []}
+    for name in cpu:  # the driver compiles on its first call
+        run_filter(*fargs(calls[0], traces[0], name == "h1"), empty)
+    for r in range(reps):
+        for name in list(cpu) if r % 2 == 0 else list(cpu)[::-1]:
+            t0 = time.process_time()
+            for c, t in zip(calls, traces, strict=True):
+                run_filter(*fargs(c, t, name == "h1"), empty)
+            cpu[name].append(time.process_time() - t0)
+    us = {k: statistics.median(v) / vsub * 1e6 for k, v in cpu.items()}
+    return {"vehicle_substeps": vsub, "backup_us": us["backup"], "h1_us": us["h1"],
+            "backup_over_h1": us["backup"] / us["h1"]}  # fmt: skip
+
+
 def timing_of(run: Path) -> dict:
     tm = json.loads((run / "report.json").read_text())["timing"]
     return {
@@ -161,9 +202,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=18)
     ap.add_argument("--reps", type=int, default=7)
     ap.add_argument("--runs", type=Path, nargs=2, metavar=("NEW", "OLD"))
+    ap.add_argument("--replay", type=Path, help="a bench/fleet_replay.py recording")
     args = ap.parse_args(argv)
     if args.reps < 1 or args.pairs < 1:
         ap.error(f"--reps {args.reps}, --pairs {args.pairs}: expected integers >= 1")
+    if args.replay is not None and not args.replay.is_file():
+        ap.error(f"--replay {args.replay}: expected a bench/fleet_replay.py recording (a file)")
     if args.record is not None and not (args.record / "record").is_dir():
         ap.error(f"--record {args.record}: expected a run folder with a record/ folder")
     load0 = os.getloadavg()
@@ -224,6 +268,13 @@ def main(argv: list[str] | None = None) -> int:
                 f"{tm['filter_us_p50']:.2f} / {tm['filter_us_mean']:.2f} us, NR p50 "
                 f"{tm['nr_us_p50']:.2f} us"
             )
+    if args.replay:
+        result["replay"] = rp = replay_h1_against_backup(args.replay, args.reps)
+        print(
+            f"replay {args.replay}: filter_fleet CPU us per vehicle-substep, median of "
+            f"{args.reps}: option {rp['backup_us']:.3f}  h1 {rp['h1_us']:.3f}  option / h1 "
+            f"{rp['backup_over_h1']:.2f} ({rp['vehicle_substeps']} vehicle-substeps)"
+        )
     result["load_end"] = os.getloadavg()
     print(f"load average: start {load0}, end {result['load_end']}")
     print(json.dumps(result))
