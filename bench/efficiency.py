@@ -24,7 +24,9 @@ With ``--json`` the last line is one JSON object: ``rows`` (per demand: ``contro
 ``capacity_veh_per_h`` (per controller, the highest swept demand under 30 s),
 ``capacity`` (per controller, what the sweep bounds: :func:`capacity_bounds`),
 ``targets`` (with the capacity ratio co-simulation / actuated, its bounds and the 1.25
-target met, not met or undecided: :func:`capacity_verdict`) and ``sweep_dir``.
+target met, not met or undecided: :func:`capacity_verdict`; at 2000 veh/h the throughput
+target on the whole-run throughput and, ``served_2000_at_least_0.98_reachable``, on the
+served share of the reachable cohort, ``cosim/report/traffic.py``) and ``sweep_dir``.
 Capacity is only ever read off swept demands: the true capacity of a controller lies
 between its highest demand under 30 s and its next swept demand (none: not bounded
 above by this sweep); the interpolated figure is a labelled estimate, not the verdict.
@@ -137,6 +139,10 @@ def targets(rows: list[dict]) -> dict:
         c, a = r2["controllers"]["cosim"], r2["controllers"]["actuated"]
         out["throughput_2000_at_least_0.98_demand"] = (
             c["throughput_veh_per_h"] >= THROUGHPUT_TARGET * 2000.0
+        )
+        share = c.get("reachable_share")
+        out["served_2000_at_least_0.98_reachable"] = (
+            share >= THROUGHPUT_TARGET if share is not None else None
         )
         out["delay_2000_at_most_actuated"] = c["mean_total_delay_s"] <= a["mean_total_delay_s"]
     r1 = by.get(1000.0)

@@ -59,6 +59,13 @@ def _use(key: str, digits: int = 1) -> Callable[[dict], str]:
     return lambda c: _num(c.get("junction_use", {}).get(key), digits)
 
 
+def _reachable(c: dict) -> str:
+    r = c["traffic"].get("reachable")
+    if not r or r.get("share") is None:
+        return "-"
+    return f"{r['share']:.3f} ({r['entered_junction']} of {r['due']})"
+
+
 def _crashes(c: dict) -> str:
     return f"{c['safety']['footprint_overlaps']} / {c['safety']['sumo_collisions']}"
 
@@ -67,6 +74,7 @@ ROWS: tuple[tuple[str, Callable[[dict], str]], ...] = (
     ("vehicles due / inserted / through", _counts),
     ("entered the junction", _t("entered_junction")),
     ("throughput into the junction [veh/h]", _t("throughput_veh_per_h", 0)),
+    ("served share of the reachable cohort", _reachable),
     ("total delay mean / p95 / max [s]", lambda c: _delay(c["traffic"])),
     ("  of which wait before insertion, mean [s]", _wait),
     ("stops per inserted vehicle (waitingCount)", _t("stops_mean", 2)),

@@ -50,6 +50,7 @@ from cosim.report.sumo_outputs import (
 from cosim.report.traffic import (
     cohort_traffic,
     entered_junction,
+    free_flow_to_junction,
     read_tripinfo,
     scheduled_departures,
 )
@@ -127,11 +128,13 @@ def _cohort(run_dir: Path, scenario: Any, has_lanes: bool, simulated: float) -> 
         ids, lanes = inner["id"].to_pylist(), inner["lane"].to_pylist()
         for j in scenario.control_zone.ids:
             entered |= entered_junction(ids, lanes, j)
+    reach = free_flow_to_junction(routes, Path(scenario.files.net), scenario.control_zone.ids)
     return cohort_traffic(
         read_tripinfo(run_dir / OUTPUT_FILES["tripinfo"]),
         scheduled_departures(routes),
         simulated,
         entered,
+        reach,
     )
 
 

@@ -24,6 +24,16 @@ Per vehicle of the cohort:
 **Throughput into the junction** [veh/h]: vehicles of the cohort that entered the
 junction (were seen on one of its internal lanes, or completed the trip) per simulated
 hour.
+
+**Served share of the reachable cohort**: a vehicle scheduled in a run's last seconds
+cannot reach the junction before the end under any controller (on four_way the 231.6 m
+approach takes 16.7 s at the speed limit), so throughput over the run's duration stays
+below the demand by about that fraction (0.97 of it over 600 s) whatever the junction
+does. The *reachable* cohort is the vehicles that, inserted on time and driving at the
+speed limit of each edge, would reach a controlled junction before the end (scheduled
+depart + :func:`free_flow_to_junction` <= duration); the share is the fraction of them
+that entered one. It is computed from the scenario's own network for every column, so
+it is over the same vehicles in each.
 """
 
 from __future__ import annotations
@@ -109,6 +119,53 @@ def scheduled_departures(routes: Path) -> dict[str, float]:
     return out
 
 
+def free_flow_to_junction(routes: Path, net: Path, junctions: Iterable[str]) -> dict[str, float]:
+    """Vehicle id -> the time [s] its route takes from the start of its first edge to a
+    controlled junction at each edge's speed limit (the fastest lane's; the edge ending at
+    the first junction of ``junctions`` on the route counts whole), for every explicit
+    ``<vehicle>`` of ``routes`` whose route reaches one. A route given by id
+    (``route="..."``) or nested (``<route edges="..."/>``) both count."""
+    targets = set(junctions)
+    try:
+        net_root = ET.parse(net).getroot()
+        route_root = ET.parse(routes).getroot()
+    except (ET.ParseError, OSError) as exc:
+        raise ScenarioError(
+            f"{exc} (expected a SUMO network {net} and route file {routes})"
+        ) from None
+    edges: dict[str, tuple[float, str]] = {}  # id -> (free-flow time [s], to-node)
+    for el in net_root.iter("edge"):
+        if el.get("function") == "internal":
+            continue
+        lanes = [
+            (float(ln.get("length", "nan")), float(ln.get("speed", "nan")))
+            for ln in el.iter("lane")
+        ]
+        usable = [(length, speed) for length, speed in lanes if speed > 0]
+        if usable:
+            length, speed = max(usable, key=lambda ls: ls[1])
+            edges[el.get("id", "")] = (length / speed, el.get("to", ""))
+    named = {
+        el.get("id", ""): el.get("edges", "") for el in route_root.iter("route") if el.get("id")
+    }
+    out: dict[str, float] = {}
+    for el in route_root.iter("vehicle"):
+        nested = el.find("route")
+        ids = (
+            nested.get("edges", "") if nested is not None else named.get(el.get("route", ""), "")
+        ).split()
+        total = 0.0
+        for edge in ids:
+            if edge not in edges:
+                break
+            time_s, to_node = edges[edge]
+            total += time_s
+            if to_node in targets:
+                out[el.get("id", "")] = total
+                break
+    return out
+
+
 def _stats(values: list[float]) -> dict[str, float | None]:
     if not values:
         return {"mean": None, "p95": None, "max": None}
@@ -145,6 +202,7 @@ def cohort_traffic(
     scheduled: dict[str, float],
     duration: float,
     entered: Iterable[str] = (),
+    reach: dict[str, float] | None = None,
 ) -> dict:
     """The traffic figures of the cohort of a run of ``duration`` seconds (module docstring).
 
@@ -158,6 +216,9 @@ def cohort_traffic(
         Simulated seconds of the run.
     entered : iterable of str
         Vehicles seen on an internal lane of the junction; a completed trip counts too.
+    reach : dict, optional
+        :func:`free_flow_to_junction` of the route file: adds ``reachable`` (the served
+        share of the reachable cohort, module docstring).
     """
     if not duration > 0 or not math.isfinite(duration):
         raise ValueError(f"duration = {duration!r}: expected simulated seconds > 0")
@@ -168,6 +229,16 @@ def cohort_traffic(
     into = [v for v in cohort if v in seen]
     delays = total_delays(trips, scheduled, duration)
     waits = [delays[v] - trips[v].time_loss if v in trips else delays[v] for v in cohort]
+    reachable = None
+    if reach is not None:
+        can = [v for v in cohort if v in reach and scheduled[v] + reach[v] <= duration]
+        served = sum(1 for v in can if v in seen)
+        reachable = {
+            "definition": "scheduled depart + free-flow time to a controlled junction <= duration",
+            "due": len(can),
+            "entered_junction": served,
+            "share": served / len(can) if can else None,
+        }
     return {
         "cohort": "vehicles scheduled before the end (route file depart < duration)",
         "duration_s": duration,
@@ -177,6 +248,7 @@ def cohort_traffic(
         "through": len(through),
         "entered_junction": len(into),
         "throughput_veh_per_h": 3600.0 * len(into) / duration,
+        "reachable": reachable,
         "total_delay_s": _stats([delays[v] for v in cohort]),
         "wait_before_insertion_s": _stats(waits),
         "time_loss_s": _stats([trips[v].time_loss for v in inserted]),

@@ -42,6 +42,7 @@ from cosim.report.traffic import (
     cohort_traffic,
     common_energy,
     entered_junction,
+    free_flow_to_junction,
     junction_use,
     per_junction_traffic,
     per_vehicle,
@@ -143,7 +144,8 @@ def run_alone_column(scenario: Scenario, controller: str, out_dir: Path) -> dict
     ids, lanes = run.record["id"].tolist(), run.record["lane"].tolist()
     entered = set().union(*(entered_junction(ids, lanes, j) for j in junctions))
     trips, scheduled = read_tripinfo(run.tripinfo), scheduled_departures(routes)
-    traffic = cohort_traffic(trips, scheduled, scenario.run.duration, entered)
+    reach = free_flow_to_junction(routes, Path(scenario.files.net), junctions)
+    traffic = cohort_traffic(trips, scheduled, scenario.run.duration, entered, reach)
     safety = _safety(run.record, net, scenario, run.collisions)
     column = {
         "controller": controller,
@@ -414,6 +416,7 @@ def sweep_summary(runs: Sequence[dict]) -> list[dict]:
             row["controllers"][name] = {
                 "throughput_veh_per_h": t["throughput_veh_per_h"],
                 "mean_total_delay_s": t["total_delay_s"]["mean"],
+                "reachable_share": (t.get("reachable") or {}).get("share"),
             }
         row["ratios_cosim_to_actuated"] = {
             "throughput": run["comparison"].get("throughput_ratio_cosim_to_actuated"),

@@ -13,7 +13,13 @@ import pytest
 
 from cosim.cli.main import main
 from cosim.report.netgeom import read_junction_lanes
-from cosim.report.traffic import Trip, cohort_traffic, junction_use, per_junction_traffic
+from cosim.report.traffic import (
+    Trip,
+    cohort_traffic,
+    free_flow_to_junction,
+    junction_use,
+    per_junction_traffic,
+)
 from cosim.runtime.baseline import run_alone_column
 from cosim.scenario.demand import check_demand, with_demand
 from cosim.scenario.loader import load_scenario
@@ -25,6 +31,8 @@ RUN_S = 60.0  # simulated seconds of the SUMO-alone runs
 TRIPINFO_TOL_S = 0.011  # tripinfo times are written to 0.01 s
 FIGURE_TOL = 1e-9  # the same numbers summed in another order
 DEMAND_COUNT_TOL = 0.05  # relative: vehicles in an hour of generated demand
+FOUR_WAY_APPROACH_S = 231.6 / 13.89  # the approach edge's length [m] over its speed limit
+FREE_FLOW_TOL_S = 0.01  # the net's lane lengths are written to 0.01 m
 
 
 def _junction_type(net: Path, junction: str) -> str | None:
@@ -213,6 +221,38 @@ def test_a_folder_scenario_without_a_generator_has_no_demand_option(tmp_path, ca
 
 
 @pytest.mark.slow
+def test_the_reachable_cohort_leaves_out_vehicles_due_too_late_to_reach_the_junction() -> None:
+    """Four vehicles due before the 100 s end, 20 s from the junction at free flow: a and b
+    can reach it (a entered, b did not), c (due at 85 s) and d (never inserted, 90 s)
+    cannot; e has no time to the junction (its route reaches none) and is left out. The
+    throughput counts a (and c, which the junction saw) over the whole cohort; the served
+    share counts a of a and b."""
+    trips = {
+        "a": Trip("a", "automated", 10.0, 0.0, 50.0, 4.0, 0, None, None),
+        "b": Trip("b", "automated", 30.0, 0.0, -1.0, 9.0, 1, None, None),
+        "c": Trip("c", "automated", 85.0, 0.0, -1.0, 0.0, 0, None, None),
+    }
+    scheduled = {"a": 10.0, "b": 30.0, "c": 85.0, "d": 90.0, "e": 5.0}
+    reach = {"a": 20.0, "b": 20.0, "c": 20.0, "d": 20.0}
+    t = cohort_traffic(trips, scheduled, 100.0, entered={"c"}, reach=reach)
+    assert t["entered_junction"] == 2
+    r = t["reachable"]
+    assert (r["due"], r["entered_junction"]) == (2, 1)
+    assert r["share"] == pytest.approx(0.5)
+    assert cohort_traffic(trips, scheduled, 100.0)["reachable"] is None
+
+
+def test_the_free_flow_time_to_the_junction_is_the_approach_at_its_speed_limit() -> None:
+    """Every four_way vehicle starts on a 231.6 m approach with a 13.89 m/s limit that ends
+    at the junction C; a route reaching no listed junction has no time."""
+    files = load_scenario("four_way").files
+    reach = free_flow_to_junction(Path(files.routes), Path(files.net), ["C"])
+    scheduled = ET.parse(files.routes).getroot().findall("vehicle")
+    assert len(reach) == len(scheduled) > 0
+    assert max(abs(v - FOUR_WAY_APPROACH_S) for v in reach.values()) < FREE_FLOW_TOL_S
+    assert free_flow_to_junction(Path(files.routes), Path(files.net), ["nowhere"]) == {}
+
+
 def test_the_comparison_writes_one_table_over_one_cohort(tmp_path) -> None:
     """The whole command: the co-simulation and the actuated signal, 30 s of four_way."""
     out = tmp_path / "cmp"
@@ -225,12 +265,18 @@ def test_the_comparison_writes_one_table_over_one_cohort(tmp_path) -> None:
     assert cols["cosim"]["traffic"]["due"] == cols["actuated"]["traffic"]["due"] > 0
     report = json.loads((out / "cosim" / "report.json").read_text())
     assert cols["cosim"]["traffic"] == report["traffic"]["cohort"]
+    for name in cols:  # the same reachable cohort in every column
+        assert (
+            cols[name]["traffic"]["reachable"]["due"]
+            == cols["cosim"]["traffic"]["reachable"]["due"]
+        )
     assert cols["cosim"]["safety"]["pass"] == report["pass"]
     for name in cols:
         routes = load_scenario("four_way").files.routes
         _check_against_tripinfo(cols[name]["traffic"], out / name / "tripinfo.xml", routes, 30.0)
     text = (out / "baseline.txt").read_text()
     assert "co-simulation" in text and "actuated signal" in text and "cohort" in text
+    assert "served share of the reachable cohort" in text
     page = (out / "baseline.html").read_text()
     assert "data:image/png;base64," in page and "<script" not in page
 

@@ -173,3 +173,12 @@ def test_a_setting_reaches_every_baseline_command() -> None:
     cmd = efficiency._baseline_cmd(args, "3000", efficiency.Path("/tmp/x"))
     assert cmd[cmd.index("--demand") + 1] == "3000"
     assert [cmd[k + 1] for k, c in enumerate(cmd) if c == "--set"] == args.set
+
+
+@pytest.mark.parametrize(("share", "met"), [(0.99, True), (0.97, False), (None, None)])
+def test_the_2000_throughput_target_on_the_reachable_cohort(share, met) -> None:
+    """At 2000 veh/h the served share of the reachable cohort decides the 0.98 target
+    (None when the sweep's runs carry no share: written before the figure existed)."""
+    rows = _rows({"cosim": {2000.0: 8.0}, "actuated": {2000.0: 9.0}})
+    rows[0]["controllers"]["cosim"]["reachable_share"] = share
+    assert efficiency.targets(rows)["served_2000_at_least_0.98_reachable"] is met
