@@ -70,6 +70,7 @@ from cosim.errors import ScenarioError
 from cosim.runtime.junctions import scenario_junction
 from cosim.scenario.loader import load_scenario
 from planner import CrossingPlanner
+from planner.backup import backup_values, later_is_a
 from planner.reservations import crossing_offsets
 from planner.scheduler import BARRIER_LEAD, barrier_violations, body_headings
 
@@ -80,6 +81,7 @@ WINDOW = 8.0  # s: samples before the first and after the second arrival
 CROSS_ANGLE = math.radians(20.0)  # paths meeting at less than this are merges, not crossings
 H1_TOL = 1e-9  # m/s: the planner's h1 against the filter's pair_barrier
 V_THROUGH = 13.89  # m/s
+LOOK_AHEAD = 40.0  # m: the relation rule's path ahead ([safety] look_ahead, shipped)
 ROOT = Path(__file__).resolve().parent.parent
 
 
@@ -198,6 +200,143 @@ def min_gap(a, b, barrier, params=None) -> dict[str, float]:
         "a_after_b_s": round(before + GAP_STEP, 6) if before > 0 else 0.0,
         "h1_check": check,
     }
+
+
+def sample_detail(a, b, gap: float, barrier, params) -> dict[str, object] | None:
+    """The binding sample of ``b`` ``gap`` s after ``a`` (``a`` at its crossing point at
+    t = 0): the first rejected sample of the planner's check at that gap, and what
+    rejected it, or None when the gap is accepted.
+
+    ``row``: ``backup`` (a crossing sample, outside both cone gates, under the backup
+    option: h_b < 0), ``h1, cone gate open`` (headings within the cone's gate, the
+    opposing one for antiparallel headings, but the constant-velocity miss below d or the
+    pair closing too fast for the cone: h1 < 0 and hc's chain not valid) or ``h1`` (outside
+    the gates, the braking-aware row). ``lateral_m``: the offset of ``b`` from ``a``'s
+    heading line; ``miss_m``: the constant-velocity closest approach; ``*_to_cross_m``:
+    each vehicle's arc length past its crossing point (negative: before it)."""
+    mask, pa, pb = violations(a, b, gap, barrier, params)
+    bad = np.flatnonzero(mask)
+    if not bad.size:
+        return None
+    k = int(bad[0])
+    d, A, z0 = barrier.distance, barrier.braking_decel, barrier.offset
+    dp, dv = pa[0][k] - pb[0][k], pa[1][k] - pb[1][k]
+    r = float(np.hypot(*dp))
+    rdot = float(dp @ dv) / r
+    h1 = rdot + math.sqrt(2 * A * max(r - d + z0, barrier.distance_floor)) - math.sqrt(2 * A * z0)
+    ea, eb = pa[2][k], pb[2][k]
+    cos_d = float(ea @ eb)
+    sin_d = abs(float(ea[0] * eb[1] - ea[1] * eb[0]))
+    opposing = cos_d < 0.0 and sin_d <= math.sin(barrier.cone_opposing_tol)
+    gate = sin_d <= math.sin(barrier.cone_heading_tol) or opposing
+    w = float(np.hypot(*dv))
+    hc = float(dp @ dv) + w * math.sqrt(max(r * r - d * d, 0.0))
+    along = float(dp @ dv) / w if w > 1e-9 else 0.0
+    miss = math.sqrt(max(r * r - along * along, 0.0)) if along < 0.0 else r
+    va = pa[1][k] / max(float(np.hypot(*pa[1][k])), 1e-12)
+    lateral = abs(float(va[0] * dp[1] - va[1] * dp[0]))
+    t0 = max(min(0.0, gap) - WINDOW, window(a, b, gap, params)[0])
+    t = t0 + k * DT
+    out: dict[str, object] = {
+        "gap_s": round(gap, 6),
+        "t_s": round(t, 3),
+        "rejected_samples": int(bad.size),
+        "rejected_from_to_s": [round(t0 + int(bad[0]) * DT, 3), round(t0 + int(bad[-1]) * DT, 3)],
+        "a_to_cross_m": round(a[2] * t, 2),
+        "b_to_cross_m": round(b[2] * (t - gap), 2),
+        "r_m": round(r, 3),
+        "lateral_m": round(lateral, 3),
+        "miss_m": round(miss, 3),
+        "closing_speed_mps": round(-rdot, 3),
+        "heading_angle_deg": round(math.degrees(math.atan2(sin_d, cos_d)), 2),
+        "h1_mps": round(h1, 4),
+        "hc": round(hc, 4),
+    }
+    if a[3] is not None and b[3] is not None:
+        look = params.look_ahead if hasattr(params, "look_ahead") else LOOK_AHEAD
+        width = params.relation_distance
+        ca, cb = corridor(a[3], b[3], width), corridor(b[3], a[3], width)
+        sa, sb = a[1] + a[2] * t, b[1] + b[2] * (t - gap)
+        out["corridor_a_m"] = [round(ca[0] - sa, 2), round(ca[1] - sa, 2)]
+        out["corridor_b_m"] = [round(cb[0] - sb, 2), round(cb[1] - sb, 2)]
+        # the relation rule's crossing needs both paths ahead (look_ahead) to reach the
+        # part of their path within the corridor width of the other's path
+        out["rule_may_cross"] = bool(
+            sa <= ca[1] and sa + look >= ca[0] and sb <= cb[1] and sb + look >= cb[0]
+        )
+    if barrier.crossing == "backup" and not gate:
+        out["row"] = "backup"
+        hb = np.empty(1)
+        P, Q = pa[0][k : k + 1], pb[0][k : k + 1]
+        Ea, Eb = ea[None, :], eb[None, :]
+        Va = np.hypot(pa[1][k : k + 1, 0], pa[1][k : k + 1, 1])
+        Vb = np.hypot(pb[1][k : k + 1, 0], pb[1][k : k + 1, 1])
+        backup_values(
+            P, Ea, Va, Q, Eb, Vb, later_is_a(P, Ea, Va, Q, Eb, Vb),
+            d, A, barrier.backup_jerk, -barrier.first_decel, hb,
+        )  # fmt: skip
+        out["hb_m"] = round(float(hb[0]), 4)
+    elif gate:
+        out["row"] = "h1, cone gate open" + (" (opposing)" if opposing else "")
+    else:
+        out["row"] = "h1"
+    return out
+
+
+def corridor(ra, rb, width: float) -> tuple[float, float]:
+    """The hull [m] of the arc lengths of ``ra``'s smoothed path within ``width`` of
+    ``rb``'s (sampled every 0.1 m over both junction spans and 60 m either side)."""
+    sa = np.arange(ra.entry - 60.0, ra.exit + 60.0, 0.1)
+    sb = np.arange(rb.entry - 60.0, rb.exit + 60.0, 0.1)
+    pa, pb = ra.path.point(sa), rb.path.point(sb)
+    near = np.zeros(sa.size, bool)
+    for k in range(0, sb.size, 400):
+        q = pb[k : k + 400]
+        dist = np.hypot(pa[:, None, 0] - q[None, :, 0], pa[:, None, 1] - q[None, :, 1])
+        near |= dist.min(axis=1) < width
+    idx = np.flatnonzero(near)
+    return (float(sa[idx[0]]), float(sa[idx[-1]])) if idx.size else (math.nan, math.nan)
+
+
+def pair_rows(scenario, decel: float, left_speed: float) -> list[dict[str, object]]:
+    """Per four_way movement pair whose paths cross and per order of arrival: the smallest
+    accepted gap (every larger gap on the scan's grid accepted too) and the binding sample
+    of the largest rejected gap (:func:`sample_detail`)."""
+    barrier = dataclasses.replace(scenario.planner.barrier, braking_decel=decel)
+    p = scenario.planner
+    routes = CrossingPlanner(scenario_junction(scenario), p).routes
+    kinds = {m: kind(r) for m, r in routes.items()}
+    speed = {"through": V_THROUGH, "left": left_speed}
+    rows = []
+    for ma, ra in routes.items():
+        for mb, rb in routes.items():
+            if mb <= ma or ra.movement.incoming.id == rb.movement.incoming.id:
+                continue
+            if ra.movement.outgoing.id == rb.movement.outgoing.id:
+                continue
+            point = crossing_point(ra, rb)
+            if point is None:
+                continue
+            a = (ra.path, point[0], speed.get(kinds[ma], ra.v_cross), ra)
+            b = (rb.path, point[1], speed.get(kinds[mb], rb.v_cross), rb)
+            ha, hb = (r.path.tangent(np.array([r.entry]))[0] for r in (ra, rb))
+            cos = float(ha @ hb / np.hypot(*ha) / np.hypot(*hb))
+            relation = "opposing" if cos < -0.5 else "crossing"
+            for first, second, (mf, ms) in ((a, b, (ma, mb)), (b, a, (mb, ma))):
+                rejected = last_rejected(first, second, 1.0, barrier, p)
+                row: dict[str, object] = {
+                    "first": mf,
+                    "second": ms,
+                    "kinds": f"{kinds[ms]} after {kinds[mf]}",
+                    "relation": relation,
+                    "gap_s": round(rejected + GAP_STEP, 6) if rejected > 0 else 0.0,
+                }
+                if rejected > 0:
+                    row["binding"] = sample_detail(
+                        first, second, min(rejected, GAP_MAX), barrier, p
+                    )
+                rows.append(row)
+    return rows
 
 
 def yield_gap(v1: float, v2: float, decel: float, d: float) -> float:
@@ -418,6 +557,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--set", action="append", default=[], metavar="KEY=VALUE", help="a scenario setting"
     )
+    parser.add_argument(
+        "--pairs",
+        action="store_true",
+        help="per movement pair and order: the gap and its binding sample (no closed loops)",
+    )
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     try:
@@ -429,6 +573,33 @@ def main(argv: list[str] | None = None) -> int:
     except ScenarioError as exc:
         raise SystemExit(str(exc)) from None
     result: dict[str, object] = {"scenario": args.scenario, "left_speed": args.left_speed}
+    if args.pairs:
+        result["pairs"] = {}
+        for decel in decels:
+            table = pair_rows(scenario, decel, args.left_speed)
+            result["pairs"][str(decel)] = table
+            print(f"A = {decel:g}:")
+            for row in table:
+                c = row.get("binding") or {}
+                print(
+                    f"  {row['relation']:8s} {row['kinds']:20s} {row['second']:>14s} after "
+                    f"{row['first']:<14s} {row['gap_s']:5.2f} s"
+                    + (
+                        f"  t {c['t_s']:6.2f} s, to cross {c['a_to_cross_m']:7.2f} / "
+                        f"{c['b_to_cross_m']:7.2f} m, r {c['r_m']:6.2f} m, lateral "
+                        f"{c['lateral_m']:5.2f} m, miss {c['miss_m']:5.2f} m, closing "
+                        f"{c['closing_speed_mps']:6.2f} m/s, {c['heading_angle_deg']:6.1f} deg, "
+                        f"{c['row']}, h1 {c['h1_mps']:.3f}"
+                        + (f", hb {c['hb_m']:.3f}" if "hb_m" in c else "")
+                        + f"; corridor ahead {c['corridor_a_m']} / {c['corridor_b_m']} m, "
+                        f"rule may cross: {c['rule_may_cross']}"
+                        if c
+                        else ""
+                    )
+                )
+        if args.json:
+            print(json.dumps(result))
+        return 0
     rows = []
     for decel in decels:
         if args.boundary_only:

@@ -2,7 +2,7 @@
 
     python bench/policy_cost.py [--scenario four_way_dense] [--seconds 120] [--repeat 3]
                                 [--policies fcfs,platoon] [--demand VEH_PER_H]
-                                [--set KEY=VALUE ...] [--json]
+                                [--set KEY=VALUE ...] [--drop-head-on] [--json]
 
 The scenario's demand (its route file, departures due before ``--seconds``) is replayed
 into a :class:`planner.CrossingPlanner` with perfect tracking: every vehicle is where its
@@ -23,6 +23,8 @@ left turns were served (the share of left-turn entries with the opposing left tu
 entering within ``PAIR_WITHIN``, and the mean and median head wait of a left-turner,
 ``left_turn_service``); and the ratios of each policy's mean update cost to the first
 policy's, per repeat and their median. The last line with ``--json`` is one JSON object.
+``--drop-head-on`` (NOT SAFE, an experiment, with ``cbf.crossing_barrier=backup``): the
+barrier check accepts the opposing head-on samples (``bench/head_on.py``).
 """
 
 from __future__ import annotations
@@ -32,6 +34,7 @@ import itertools
 import json
 import math
 import statistics
+import sys
 import time
 import xml.etree.ElementTree as ET
 from dataclasses import replace
@@ -208,6 +211,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--set", action="append", default=[], metavar="KEY=VALUE", help="a scenario setting"
     )
+    parser.add_argument(
+        "--drop-head-on",
+        action="store_true",
+        help="NOT SAFE, an experiment: the barrier check accepts the opposing head-on "
+        "samples (bench/head_on.py); needs cbf.crossing_barrier=backup",
+    )
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     try:
@@ -218,6 +227,13 @@ def main(argv: list[str] | None = None) -> int:
     if args.demand is not None:
         scenario = with_demand(scenario, args.demand, Path(mkdtemp(prefix="policy_cost_")))
     geometry = scenario_junction(scenario)
+    if args.drop_head_on:
+        if scenario.planner.barrier.crossing != "backup":
+            raise SystemExit("--drop-head-on: expected --set cbf.crossing_barrier=backup")
+        sys.path.insert(0, str(Path(__file__).resolve().parent))
+        import head_on
+
+        head_on.drop_head_on()
     policies = args.policies.split(",")
     runs: dict[str, list[dict[str, float]]] = {name: [] for name in policies}
     for _ in range(args.repeat):

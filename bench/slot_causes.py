@@ -2,7 +2,7 @@
 
     python bench/slot_causes.py [--scenario four_way_dense] [--seconds 300]
                                 [--policy fcfs] [--demand VEH_PER_H] [--demand-seed N]
-                                [--set KEY=VALUE] [--json]
+                                [--set KEY=VALUE] [--drop-head-on] [--json]
 
 Replays the scenario's demand into the planner with perfect tracking (the replay of
 ``bench/policy_cost.py``: every vehicle where its plan says, the departure guard at the
@@ -14,14 +14,20 @@ earliest reachable arrival:
 * ``headway``: the same-lane headway behind its leader's slot (``parallel``: a leader on a
   parallel lane inside the corridor);
 * ``exit``: the exit gap on a shared outgoing lane;
-* ``retry(barrier)`` / ``retry(spacing)``: none of these; earlier allowed candidates were
-  rejected by the barrier check (the safety filter's set against crossers) or the
-  spacing check (behind a leader's approach), the one that rejected more named;
+* ``retry(barrier, last: K)`` / ``retry(spacing)``: none of these; earlier allowed
+  candidates were rejected by the barrier check (the safety filter's set against
+  crossers) or the spacing check (behind a leader's approach), the one that rejected more
+  named; K is what rejected the barrier check's last rejected candidate: ``head_on`` when
+  every rejected sample was an opposing head-on sample (``bench/head_on.py``: antiparallel
+  within the opposing cone gate, closest approach below d), else ``other``;
 * ``free``: no delay.
 
-Printed: per tag the vehicles and their summed planned delay [s], the rejections of each
-check, and the planned entries (front at the junction entry): median gap over the second
+Printed: per tag the vehicles and their summed planned delay [s], the same for the
+left-turners alone, the rejections of each check (the barrier's split into ``head_on`` and
+``other``), and the planned entries (front at the junction entry): median gap over the second
 half and mean delay. No SUMO, no tracker, no filter: the schedule's own rules only.
+``--drop-head-on`` (NOT SAFE, an experiment, with ``cbf.crossing_barrier=backup``): the
+barrier check accepts the head-on samples (``bench/head_on.py``).
 """
 
 from __future__ import annotations
@@ -37,6 +43,7 @@ from tempfile import mkdtemp
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+import head_on
 import policy_cost
 
 from cosim.cli.run import parse_sets
@@ -96,17 +103,23 @@ def instrument():
 
     def counting(check, name):
         def wrapped(self, *a, **k):
+            head_on.LAST["kind"] = None
             ok = check(self, *a, **k)
             if not ok and getattr(self, "_slot_fails", None) is not None:
                 self._slot_fails[name] += 1
+                if name == "barrier":
+                    kind = head_on.LAST["kind"] or "other"
+                    self._slot_fails["barrier:" + kind] += 1
+                    self._slot_last_barrier = kind
             return ok
 
         return wrapped
 
-    def logged(self, t, state, s, route, v_cross, earliest, reservations, stop, follow=()):
+    def logged(self, t, state, s, route, v_cross, earliest, reservations, stop, *rest, **kw):
         self._slot_fails = collections.Counter()
+        self._slot_last_barrier = None
         first, found = search(
-            self, t, state, s, route, v_cross, earliest, reservations, stop, follow
+            self, t, state, s, route, v_cross, earliest, reservations, stop, *rest, **kw
         )
         fails, self._slot_fails = self._slot_fails, None
         t_a = (found or first)[0]
@@ -120,10 +133,22 @@ def instrument():
                 tag = lower_tag
             elif fails:
                 tag = "retry(" + max(("barrier", "spacing"), key=lambda k: fails[k]) + ")"
+                if tag == "retry(barrier)":
+                    # what rejected the last candidate before the slot: only head-on
+                    # samples of an opposing pair (bench/head_on.py), or others
+                    tag = f"retry(barrier, last: {self._slot_last_barrier or 'other'})"
             else:
                 tag = "other"
         log.append(
-            dict(vid=state.vehicle_id, t=t, t_a=t_a, earliest=earliest, tag=tag, fails=fails)
+            dict(
+                vid=state.vehicle_id,
+                movement=route.movement.id,
+                t=t,
+                t_a=t_a,
+                earliest=earliest,
+                tag=tag,
+                fails=fails,
+            )
         )
         return first, found
 
@@ -145,6 +170,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--set", action="append", default=[], metavar="KEY=VALUE", help="a scenario setting"
     )
+    parser.add_argument(
+        "--drop-head-on",
+        action="store_true",
+        help="NOT SAFE, an experiment: the barrier check accepts the opposing head-on "
+        "samples (bench/head_on.py); needs cbf.crossing_barrier=backup",
+    )
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     try:
@@ -158,6 +189,12 @@ def main(argv: list[str] | None = None) -> int:
         folder = Path(mkdtemp(prefix="slot_causes_"))
         scenario = with_demand(scenario, flow, folder, args.demand_seed)
     geometry = scenario_junction(scenario)
+    if args.drop_head_on:
+        if scenario.planner.barrier.crossing != "backup":
+            raise SystemExit("--drop-head-on: expected --set cbf.crossing_barrier=backup")
+        head_on.drop_head_on()
+    else:
+        head_on.classify()
     log = instrument()
     replay = policy_cost.replay(scenario, geometry, args.policy, args.seconds)
     due = {vid: t for t, vid, *_ in policy_cost._demand(scenario, args.seconds)}
@@ -172,6 +209,16 @@ def main(argv: list[str] | None = None) -> int:
         delay[row["tag"]] += row["t_a"] - row["earliest"]
     for row in log:
         fails.update(row["fails"])
+    # the left-turners' first slots (bench/braking_budget.py's kind: heading turned > 0.5 rad)
+    lefts: collections.Counter = collections.Counter()
+    left_delay: dict[str, float] = collections.defaultdict(float)
+    routes = scheduler.CrossingPlanner(geometry, scenario.planner).routes
+    for row in first.values():
+        route = routes[row["movement"]]
+        psi = route.path.heading(np.array([route.entry, route.exit]))
+        if math.remainder(float(psi[1] - psi[0]), 2 * math.pi) > 0.5:
+            lefts[row["tag"]] += 1
+            left_delay[row["tag"]] += row["t_a"] - row["earliest"]
     ends = sorted(r["t_a"] for r in first.values() if r["t_a"] < args.seconds)
     gaps = np.diff(ends[len(ends) // 2 :])
     total = [r["t_a"] - r["earliest"] + (r["t"] - due[v]) for v, r in first.items()]
@@ -183,6 +230,9 @@ def main(argv: list[str] | None = None) -> int:
         "policy": args.policy,
         "vehicles": len(first),
         "by_rule": {k: {"vehicles": n, "planned_delay_s": delay[k]} for k, n in count.items()},
+        "left_turns_by_rule": {
+            k: {"vehicles": n, "planned_delay_s": left_delay[k]} for k, n in lefts.items()
+        },
         "rejections": dict(fails),
         "entry_gap_median_s": float(np.median(gaps)) if gaps.size else None,
         "mean_delay_s": float(np.mean(total)) if total else None,
@@ -191,6 +241,9 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{len(first)} vehicles; first slots by the rule that set them:")
     for k, n in count.most_common():
         print(f"  {k:32s} {n:4d} vehicles, {delay[k]:8.1f} s planned delay")
+    print("left-turners' first slots:")
+    for k, n in lefts.most_common():
+        print(f"  {k:32s} {n:4d} vehicles, {left_delay[k]:8.1f} s planned delay")
     print(f"rejections: {dict(fails)}")
     print(
         f"planned entries: median gap (second half) {result['entry_gap_median_s']:.2f} s; "
