@@ -82,6 +82,8 @@ CROSS_ANGLE = math.radians(20.0)  # paths meeting at less than this are merges, 
 H1_TOL = 1e-9  # m/s: the planner's h1 against the filter's pair_barrier
 V_THROUGH = 13.89  # m/s
 LOOK_AHEAD = 40.0  # m: the relation rule's path ahead ([safety] look_ahead, shipped)
+RULE_MARGIN = 2.5  # m: --rule-window widens the rule's crossing interval by this at both ends
+RULE_WINDOW = {"on": False}  # --rule-window
 ROOT = Path(__file__).resolve().parent.parent
 
 
@@ -148,7 +150,25 @@ def violations(a, b, gap, barrier, params=None):
     times = np.arange(max(round((t1 - t0) / DT), 0) + 1) * DT + t0
     pa = motion(a[0], a[1], a[2], 0.0, times, barrier)
     pb = motion(b[0], b[1], b[2], gap, times, barrier)
-    return barrier_violations(*pa, *pb, barrier), pa, pb
+    bad = barrier_violations(*pa, *pb, barrier)
+    if RULE_WINDOW["on"] and a[3] is not None and b[3] is not None:
+        bad &= rule_may_cross(a, b, times, gap, params)
+    return bad, pa, pb
+
+
+def rule_may_cross(a, b, times, gap: float, params) -> np.ndarray:
+    """Per sample, whether the relation rule may relate the pair as crossing: each path
+    ahead (``LOOK_AHEAD`` from the reference point) reaches the part of its path within the
+    rule's corridor width (``params.relation_distance``) of the other's path, and neither
+    is past that part, both ends widened by ``RULE_MARGIN`` (necessary for ``crossing``;
+    pairs of one lane or merging are not scanned here)."""
+    width = params.relation_distance
+    ok = np.ones(times.shape, bool)
+    for (_, s_cross, v, route), other, t_arrive in ((a, b, 0.0), (b, a, gap)):
+        c_in, c_out = corridor(route, other[3], width)
+        s = s_cross + v * (times - t_arrive)
+        ok &= (s + LOOK_AHEAD + RULE_MARGIN >= c_in) & (s <= c_out + RULE_MARGIN)
+    return ok
 
 
 def last_rejected(a, b, sign: float, barrier, params) -> float:
@@ -253,7 +273,7 @@ def sample_detail(a, b, gap: float, barrier, params) -> dict[str, object] | None
         "hc": round(hc, 4),
     }
     if a[3] is not None and b[3] is not None:
-        look = params.look_ahead if hasattr(params, "look_ahead") else LOOK_AHEAD
+        look = LOOK_AHEAD
         width = params.relation_distance
         ca, cb = corridor(a[3], b[3], width), corridor(b[3], a[3], width)
         sa, sb = a[1] + a[2] * t, b[1] + b[2] * (t - gap)
@@ -286,6 +306,16 @@ def sample_detail(a, b, gap: float, barrier, params) -> dict[str, object] | None
 def corridor(ra, rb, width: float) -> tuple[float, float]:
     """The hull [m] of the arc lengths of ``ra``'s smoothed path within ``width`` of
     ``rb``'s (sampled every 0.1 m over both junction spans and 60 m either side)."""
+    key = (ra.movement.id, rb.movement.id, width)
+    if key not in _CORRIDORS:
+        _CORRIDORS[key] = _corridor(ra, rb, width)
+    return _CORRIDORS[key]
+
+
+_CORRIDORS: dict[tuple[str, str, float], tuple[float, float]] = {}
+
+
+def _corridor(ra, rb, width: float) -> tuple[float, float]:
     sa = np.arange(ra.entry - 60.0, ra.exit + 60.0, 0.1)
     sb = np.arange(rb.entry - 60.0, rb.exit + 60.0, 0.1)
     pa, pb = ra.path.point(sa), rb.path.point(sb)
@@ -562,8 +592,15 @@ def main(argv: list[str] | None = None) -> int:
         action="store_true",
         help="per movement pair and order: the gap and its binding sample (no closed loops)",
     )
+    parser.add_argument(
+        "--rule-window",
+        action="store_true",
+        help="an experiment: check only the samples where the relation rule may relate the "
+        "pair as crossing (rule_may_cross), not the planner's whole window",
+    )
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
+    RULE_WINDOW["on"] = args.rule_window
     try:
         decels = [float(x) for x in args.decels.split(",")]
     except ValueError:

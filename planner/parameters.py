@@ -18,6 +18,7 @@ from planner.errors import ParameterError
 from planner.validation import require_finite, require_non_negative, require_positive
 
 POLICIES = ("fcfs", "platoon", "phase")  # planner.policy
+BARRIER_WINDOWS = ("areas", "rule")  # planner.barrier_window
 
 
 @dataclass(frozen=True)
@@ -154,6 +155,17 @@ class PlannerParams:
         ``[planner]`` key): two paths conflict only where they come closer than
         ``vehicle_width + lateral_clearance`` (the relation rule's corridor); lanes
         farther apart are beside each other and are neither offset nor ordered.
+    look_ahead : float
+        Length [m] of the relation rule's path ahead (``[safety] look_ahead``, not a
+        ``[planner]`` key), for ``barrier_window = "rule"``.
+    barrier_window : str
+        Which samples of a crossing pair the barrier check judges: ``"areas"`` (default)
+        from ``BARRIER_LEAD`` before the first shared conflict area until the first of the
+        two is out of the shared areas; ``"rule"`` (off by default) only those of that
+        window where the relation rule may relate the pair as crossing (both paths ahead
+        reach the part of the path within the rule's corridor of the other's, neither past
+        it; widened by ``RULE_WINDOW_MARGIN``): the samples the safety filter has a spacing
+        row for (docs/planner.md, "The rule's window").
     vehicle_length, vehicle_width : float
         Footprint [m] assumed for every vehicle.
     reference_to_front : float
@@ -290,9 +302,16 @@ class PlannerParams:
     standing_reservation: bool = False
     exit_window: float = 0.0
     lateral_clearance: float = 0.5
+    look_ahead: float = 40.0
+    barrier_window: str = "areas"
     barrier: FilterBarrier = field(default_factory=FilterBarrier)
 
     def __post_init__(self) -> None:
+        if self.barrier_window not in BARRIER_WINDOWS:
+            raise ParameterError(
+                f"PlannerParams.barrier_window = {self.barrier_window!r}: expected one of "
+                f"{', '.join(BARRIER_WINDOWS)}"
+            )
         if self.policy not in POLICIES:
             raise ParameterError(
                 f"PlannerParams.policy = {self.policy!r}: expected one of {', '.join(POLICIES)}"
@@ -326,6 +345,7 @@ class PlannerParams:
         for item in fields(self):
             if item.name in (
                 "policy",
+                "barrier_window",
                 "insertion_room",
                 "follower_areas",
                 "packed_gap",

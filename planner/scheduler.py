@@ -104,6 +104,11 @@ HOLD_STAND = 1.0  # s: the stand piece of a safe plan (the profile extrapolates 
 # (test_crossing_plans_stay_inside_the_filters_braking_barrier).
 BARRIER_SAMPLE = 0.1  # s: sampling step of the barrier check
 BARRIER_LEAD = 6.0  # s: the check starts this long before the first shared conflict area
+# m: planner.barrier_window = "rule" widens the relation rule's crossing interval of a pair
+# by this at both ends (the rule's centre against the plan's reference point, its raw lane
+# shapes against the smoothed paths, the tracking error; docs/planner.md, "The rule's window")
+RULE_WINDOW_MARGIN = 2.5
+RULE_WINDOW_SAMPLE = 0.1  # m: path samples of the corridor intervals (_rule_corridor)
 _DEFAULT_BARRIER = FilterBarrier()
 # most spacing + barrier checks of one candidate arrival: its optimal approach and the
 # stop-and-wait alternatives (a stop limit and one per look-ahead, two ramp fractions each;
@@ -186,6 +191,16 @@ def barrier_violations(
         )  # fmt: skip
         out[cross] = hb < 0.0
     return out
+
+
+def rule_window(corridor: tuple[float, float], look_ahead: float) -> tuple[float, float]:
+    """The arc lengths [m] of a vehicle's reference point within which the relation rule
+    may relate it as crossing with another (``planner.barrier_window = "rule"``): its path
+    ahead (``look_ahead``) reaches ``corridor`` (the part of its path within the rule's
+    corridor width of the other's path) and it is not past it, widened by
+    ``RULE_WINDOW_MARGIN`` at both ends."""
+    c_in, c_out = corridor
+    return c_in - look_ahead - RULE_WINDOW_MARGIN, c_out + RULE_WINDOW_MARGIN
 
 
 def body_headings(
@@ -609,6 +624,7 @@ class _Crossers:
 
     def __init__(self, planner, route, reservations, t) -> None:
         self.others: list[tuple[Trajectory, tuple[str, ...], float, float]] = []
+        self.movements: list[str] = []  # per entry of ``others``: its movement
         incoming = route.movement.incoming.id
         for other in reservations:
             if other.human or other.profile is None:
@@ -624,6 +640,7 @@ class _Crossers:
             t_in = min(other.occupancies[cid][0] for cid in shared)
             t_out = max(other.occupancies[cid][1] for cid in shared)
             self.others.append((plan.trajectory, shared, t_in, t_out))
+            self.movements.append(plan.movement_id)
         self._windows: dict[float, list[tuple[Trajectory, float, float, float, float]]] = {}
         # per candidate (t_a, v_cross): CrossingPlanner._their_samples
         self.samples: dict[tuple[float, float], tuple] = {}
@@ -732,6 +749,7 @@ class CrossingPlanner:
         # the others' sampled motions of the barrier check (_their_motion)
         self._motions: dict[tuple[int, float], tuple] = {}
         self._motions_t = math.nan
+        self._corridors: dict[tuple[str, str], tuple[float, float]] = {}  # _rule_corridor
         # per plan object: (plan, incoming, outgoing, occupancy table) of its slot (_slot)
         self._slot_parts: dict[int, tuple[Plan, str, str, dict[str, tuple[float, float]]]] = {}
         # pair verdicts of the open plans' re-check, those of the latest update (_recheck)
@@ -2405,16 +2423,24 @@ class CrossingPlanner:
         if samples is None:
             samples = self._their_samples(t, route, t_a, v_cross, crossers)
             crossers.samples[(t_a, v_cross)] = samples
-        grids, tail, times, p_b, v_b, e_b, owners, edges = samples
+        grids, tail, times, p_b, v_b, e_b, owners, edges, rule = samples
         if not grids:
             return True
-        if self._kernels is not None:
+        if self._kernels is not None and rule is None:
             verdict = self._barrier_compiled(route, approach, samples, crossers)
             if verdict is not None:
                 return verdict
         profile = approach.then(tail)
         mine = Trajectory(route.path, profile)
         barrier = self.params.barrier
+        may_cross = None
+        if rule is not None:
+            # planner.barrier_window = "rule": only the samples where the relation rule
+            # may relate the pair as crossing (_rule_samples); the filter has no spacing
+            # row for the others
+            theirs_ok, mine_lo, mine_hi = rule
+            s_mine = profile.evaluate(times)[0]
+            may_cross = theirs_ok & (s_mine >= mine_lo) & (s_mine <= mine_hi)
         # Every value below is per sample (profile, path and barrier alike), so the verdict
         # is the AND of one verdict per sample and any split of the samples gives it. The
         # crosser that rejected the last candidate of this search is checked first: in
@@ -2428,12 +2454,15 @@ class CrossingPlanner:
             p_a, v_a, e_a = _candidate_motion(
                 route, mine, profile, times[lo:hi], grids[k : k + 1], barrier
             )
-            if np.any(
-                barrier_violations(p_a, v_a, e_a, p_b[lo:hi], v_b[lo:hi], e_b[lo:hi], barrier)
-            ):
+            bad = barrier_violations(p_a, v_a, e_a, p_b[lo:hi], v_b[lo:hi], e_b[lo:hi], barrier)
+            if may_cross is not None:
+                bad &= may_cross[lo:hi]
+            if np.any(bad):
                 return False
         p_a, v_a, e_a = _candidate_motion(route, mine, profile, times, grids, barrier)
         bad = barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, barrier)
+        if may_cross is not None:
+            bad &= may_cross
         if not np.any(bad):
             return True
         crossers.rejecting = owners[bisect.bisect_right(edges, int(np.argmax(bad))) - 1]
@@ -2474,7 +2503,7 @@ class CrossingPlanner:
         rejection there leaves it), then the others, and the crosser of the first sample
         rejected over all becomes ``crossers.rejecting``.
         """
-        _, tail, times, p_b, v_b, e_b, owners, edges = samples
+        _, tail, times, p_b, v_b, e_b, owners, edges, _ = samples
         kernels = self._kernels
         assert kernels is not None
         if self.params.barrier.crossing != "h1":
@@ -2542,11 +2571,65 @@ class CrossingPlanner:
             owners.append(owner)
             edges.append(edges[-1] + n)
         if not grids:
-            return grids, None, None, None, None, None, owners, edges
+            return grids, None, None, None, None, None, owners, edges, None
         start = route.entry - self.params.reference_to_front
         tail = pieces_to_profile(t_a, start, self._crossing_tail(route, t_a, v_cross))
         p_b, v_b, e_b = (np.concatenate([m[k] for m in theirs_at]) for k in range(3))
-        return grids, tail, np.concatenate(grids), p_b, v_b, e_b, owners, edges
+        rule = None
+        if self.params.barrier_window == "rule":
+            rule = self._rule_samples(route, crossers, owners, grids)
+        return grids, tail, np.concatenate(grids), p_b, v_b, e_b, owners, edges, rule
+
+    def _rule_samples(self, route: MovementRoute, crossers: _Crossers, owners, grids):
+        """Per sample of the barrier check's grids (``planner.barrier_window = "rule"``):
+        whether the crosser may still be in the relation rule's crossing with the
+        candidate, and the bounds of the candidate's arc length [m] within which it may.
+
+        The rule (``cosim.safety.rule.relate``) relates a pair as crossing only while both
+        paths ahead (its ``look_ahead`` from the vehicle) come within the corridor width
+        ``relation_distance`` of each other: so only while each vehicle's path ahead
+        reaches the part of its path within that width of the other's path, and the
+        vehicle is not past that part (:meth:`_rule_corridor`). Outside these samples the
+        pair is beside (or unrelated) and the safety filter has no spacing row for it.
+        Both ends widened by ``RULE_WINDOW_MARGIN``.
+        """
+        look = self.params.look_ahead
+        theirs_ok, lo, hi = [], [], []
+        for owner, grid in zip(owners, grids, strict=True):
+            theirs, *_ = crossers.others[owner]
+            other = crossers.movements[owner]
+            t_lo, t_hi = rule_window(self._rule_corridor(other, route.movement.id), look)
+            s_theirs = theirs.profile.evaluate(grid)[0]
+            theirs_ok.append((s_theirs >= t_lo) & (s_theirs <= t_hi))
+            m_lo, m_hi = rule_window(self._rule_corridor(route.movement.id, other), look)
+            lo.append(np.full(grid.size, m_lo))
+            hi.append(np.full(grid.size, m_hi))
+        return np.concatenate(theirs_ok), np.concatenate(lo), np.concatenate(hi)
+
+    def _rule_corridor(self, mine: str, other: str) -> tuple[float, float]:
+        """The hull [m] of the arc lengths of movement ``mine``'s smoothed path within
+        ``relation_distance`` of movement ``other``'s path (sampled every
+        ``RULE_WINDOW_SAMPLE``), cached per pair; ``(inf, -inf)`` when none is."""
+        key = (mine, other)
+        hit = self._corridors.get(key)
+        if hit is None:
+            a, b = self.routes[mine].path, self.routes[other].path
+            sa = np.arange(a.breaks[0], a.breaks[-1], RULE_WINDOW_SAMPLE)
+            sb = np.arange(b.breaks[0], b.breaks[-1], RULE_WINDOW_SAMPLE)
+            pa, pb = a.point(sa), b.point(sb)
+            width = self.params.relation_distance
+            near = np.zeros(sa.size, bool)
+            lo, hi = pb.min(axis=0) - width, pb.max(axis=0) + width
+            box = np.flatnonzero(((pa >= lo) & (pa <= hi)).all(axis=1))
+            for k in range(0, sb.size, 256):
+                q = pb[k : k + 256]
+                dx = pa[box, None, 0] - q[None, :, 0]
+                dy = pa[box, None, 1] - q[None, :, 1]
+                near[box] |= (dx * dx + dy * dy).min(axis=1) < width * width
+            idx = np.flatnonzero(near)
+            hit = (float(sa[idx[0]]), float(sa[idx[-1]])) if idx.size else (math.inf, -math.inf)
+            self._corridors[key] = hit
+        return hit
 
     def _their_motion(self, t: float, theirs: Trajectory, lo: float, n: int):
         """``_motion(theirs, lo + BARRIER_SAMPLE * arange(n))``, from a cache.

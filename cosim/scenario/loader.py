@@ -340,7 +340,7 @@ _SCHEMA: dict[str, dict[str, str]] = {
     "vehicles": {"automated_types": STRS},
     "control_zone": _kinds(ControlZone),
     # barrier and lateral_clearance are built from the envelope ([cbf], [safety])
-    "planner": _kinds(PlannerParams, skip={"barrier", "lateral_clearance"}),
+    "planner": _kinds(PlannerParams, skip={"barrier", "lateral_clearance", "look_ahead"}),
     "tracker": _kinds(TrackerParams),
     "cbf": {"enabled": BOOL, **_kinds(FilterParams, skip={"bounds"})},
     "plant": _kinds(BicycleParams),
@@ -736,6 +736,7 @@ def _build(
             planner,
             barrier=with_crossing(envelope.planner_barrier(), cbf, sideslip_of(predictor)),
             lateral_clearance=envelope.lateral_clearance,
+            look_ahead=envelope.look_ahead,
         ),
         tracker=tracker,
         cbf_enabled=doc["cbf"]["enabled"],

@@ -181,6 +181,7 @@ def test_resolved_covers_every_key_of_the_file() -> None:
         "planner.exit_room",
         "planner.standing_reservation",
         "planner.exit_window",
+        "planner.barrier_window",
         "cbf.lateral_kappa",
         "cbf.crossing_barrier",
         "cbf.backup_rows",
