@@ -59,6 +59,12 @@ class FilterBarrier:
         (``FilterParams.backup_jerk``).
     first_decel : float
         The first vehicle's hardest braking [m/s^2] > 0 in the backup barrier (``-limits.a_min``).
+    cone_kappa : float
+        kappa1 [1/s] of the filter's cone chain (``cbf.kappa1``): with
+        ``PlannerParams.barrier_window = "rule"`` a sample the cone accepts must also have
+        the chain the filter asks for the cone row, ``hcdot + cone_kappa hc >= 0``
+        (``hcdot`` from the samples' central differences,
+        :func:`planner.scheduler.cone_chain_violations`).
     """
 
     distance: float = 5.1
@@ -72,13 +78,14 @@ class FilterBarrier:
     crossing: str = "h1"
     backup_jerk: float = 20.0
     first_decel: float = 6.0
+    cone_kappa: float = 3.0
 
     def __post_init__(self) -> None:
         if self.crossing not in ("h1", "backup"):
             raise ParameterError(
                 f"FilterBarrier.crossing = {self.crossing!r}: expected 'h1' or 'backup'"
             )
-        for name in ("backup_jerk", "first_decel"):
+        for name in ("backup_jerk", "first_decel", "cone_kappa"):
             require_positive(self, name, getattr(self, name), ParameterError)
         for name in ("distance", "braking_decel", "offset", "distance_floor"):
             require_positive(self, name, getattr(self, name), ParameterError)

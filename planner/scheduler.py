@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import bisect
 import importlib
+import itertools
 import logging
 import math
 import sys
@@ -191,6 +192,41 @@ def barrier_violations(
         )  # fmt: skip
         out[cross] = hb < 0.0
     return out
+
+
+def cone_chain_violations(
+    p_a, v_a, e_a, p_b, v_b, e_b, barrier: FilterBarrier, edges: Sequence[int]
+) -> np.ndarray:
+    """Samples that :func:`barrier_violations` accepts by the cone alone (h1 < 0, headings
+    within a cone gate, ``hc > 0``) where the filter's cone chain is not valid,
+    ``hcdot + cone_kappa hc < 0`` (bool array; ``planner.barrier_window = "rule"``).
+
+    The filter takes the cone's row only while that chain holds (docs/safety_filter.md,
+    "Passing traffic": condition 3), else the braking-aware row. ``hcdot`` is the central
+    difference of ``hc`` over ``BARRIER_SAMPLE`` within each grid ``[edges[k],
+    edges[k + 1])`` (one-sided at a grid's ends, ``np.gradient``), so it carries the turn
+    of a vehicle's velocity, which the plans' samples hold no acceleration for.
+    """
+    d, A, z0 = barrier.distance, barrier.braking_decel, barrier.offset
+    dp = p_a - p_b
+    dv = v_a - v_b
+    r = np.maximum(np.hypot(dp[:, 0], dp[:, 1]), 1e-9)
+    rdot = (dp * dv).sum(axis=1) / r
+    z = np.maximum(r - d + z0, barrier.distance_floor)
+    h1_bad = rdot + np.sqrt(2.0 * A * z) - math.sqrt(2.0 * A * z0) < 0.0
+    cos_d = (e_a * e_b).sum(axis=1)
+    sin_d = np.abs(e_a[:, 0] * e_b[:, 1] - e_a[:, 1] * e_b[:, 0])
+    opposing = (cos_d < 0.0) & (sin_d <= math.sin(barrier.cone_opposing_tol))
+    gate = (sin_d <= math.sin(barrier.cone_heading_tol)) | opposing
+    q = r * r - d**2
+    w = np.hypot(dv[:, 0], dv[:, 1])
+    hc = (dp * dv).sum(axis=1) + w * np.sqrt(np.maximum(q, 0.0))
+    by_cone = h1_bad & gate & (q > 1e-6) & (w > 1e-6) & (hc > 0.0)
+    hcdot = np.zeros(hc.shape)
+    for lo, hi in itertools.pairwise(edges):
+        if hi - lo >= 2:
+            hcdot[lo:hi] = np.gradient(hc[lo:hi], BARRIER_SAMPLE)
+    return by_cone & (hcdot + barrier.cone_kappa * hc < 0.0)
 
 
 def rule_window(corridor: tuple[float, float], look_ahead: float) -> tuple[float, float]:
@@ -2456,12 +2492,15 @@ class CrossingPlanner:
             )
             bad = barrier_violations(p_a, v_a, e_a, p_b[lo:hi], v_b[lo:hi], e_b[lo:hi], barrier)
             if may_cross is not None:
+                pair = (p_a, v_a, e_a, p_b[lo:hi], v_b[lo:hi], e_b[lo:hi])
+                bad |= cone_chain_violations(*pair, barrier, (0, hi - lo))
                 bad &= may_cross[lo:hi]
             if np.any(bad):
                 return False
         p_a, v_a, e_a = _candidate_motion(route, mine, profile, times, grids, barrier)
         bad = barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, barrier)
         if may_cross is not None:
+            bad |= cone_chain_violations(p_a, v_a, e_a, p_b, v_b, e_b, barrier, edges)
             bad &= may_cross
         if not np.any(bad):
             return True

@@ -763,6 +763,7 @@ def with_crossing(
         barrier,
         sideslip_length=sideslip["sideslip_length"],
         sideslip_understeer=sideslip["sideslip_understeer"],
+        cone_kappa=cbf.kappa1,
     )
     if cbf.crossing_barrier == "h1":
         return barrier

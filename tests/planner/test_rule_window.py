@@ -158,3 +158,43 @@ def test_the_opposing_left_turner_is_planned_earlier_with_the_rule_window() -> N
 
 def test_the_window_is_off_by_default() -> None:
     assert load_scenario("four_way").planner.barrier_window == "areas"
+
+
+# The planned (reference) positions and body headings of W_E_1.7 (through, W2C_1) and
+# S_W_1.4 (left turn S2C_1 -> C2W_1, inside the junction) at t = 166.0 ... 167.0 s of
+# `cosim baseline four_way --duration 240 --demand 3500 --controllers cosim
+# --set cbf.crossing_barrier=backup --set planner.barrier_window=rule` at 28870eb.
+RECORDED_THROUGH_X = [-54.805, -54.041, -53.257, -52.452, -51.628, -50.783, -49.919,
+                      -49.035, -48.13, -47.206, -46.261]  # fmt: skip
+RECORDED_LEFT_X = [-4.285, -4.942, -5.629, -6.34, -7.076, -7.834, -8.607, -9.395, -10.196,
+                   -11.005, -11.823]  # fmt: skip
+RECORDED_LEFT_Y = [-2.68, -2.153, -1.665, -1.213, -0.804, -0.435, -0.1, 0.198, 0.459, 0.692,
+                   0.894]  # fmt: skip
+RECORDED_LEFT_PSI = [2.3611, 2.4192, 2.4772, 2.5344, 2.5899, 2.6434, 2.6948, 2.7431, 2.7886,
+                     2.8327, 2.8752]  # fmt: skip
+
+
+def test_the_rule_window_asks_the_cone_for_the_filters_chain() -> None:
+    """Regression (the run named above, without the chain condition): the rule window let
+    the through vehicle's plan approach the turner's while the turner turned out of the
+    junction towards the lane beside it; at t = 166.5-166.8 s the rule related them as
+    crossing (the through vehicle's path ahead reached the turner's corridor), h1 < 0, and
+    the planner's check accepted the samples by the cone (``hc > 0``). The filter takes
+    the cone's row only while ``hcdot + kappa1 hc >= 0``, which the turn of the turner's
+    velocity broke: it kept h1, and both vehicles went to the fallback (35 of the run's
+    89 infeasible substeps). cone_chain_violations flags those samples."""
+    from planner.parameters import FilterBarrier
+    from planner.scheduler import BARRIER_SAMPLE, cone_chain_violations
+
+    p_a = np.stack([RECORDED_THROUGH_X, np.full(11, -1.6)], 1)
+    p_b = np.stack([RECORDED_LEFT_X, RECORDED_LEFT_Y], 1)
+    v_a, v_b = (np.gradient(p, BARRIER_SAMPLE, axis=0) for p in (p_a, p_b))
+    e_a = np.tile([1.0, 0.0], (11, 1))
+    e_b = np.stack([np.cos(RECORDED_LEFT_PSI), np.sin(RECORDED_LEFT_PSI)], 1)
+    barrier = FilterBarrier()
+    plain = barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, barrier)
+    chain = cone_chain_violations(p_a, v_a, e_a, p_b, v_b, e_b, barrier, (0, 11))
+    late = np.arange(11) >= 6  # t >= 166.6 s
+    assert not np.any(plain), "the plain check accepts every sample (by h1 or the cone)"
+    assert np.any(chain & late)
+    assert not np.any(chain[:3]), "far apart the chain holds"
