@@ -72,7 +72,13 @@ from cosim.scenario.loader import load_scenario
 from planner import CrossingPlanner
 from planner.backup import backup_values, later_is_a
 from planner.reservations import crossing_offsets
-from planner.scheduler import BARRIER_LEAD, barrier_violations, body_headings
+from planner.scheduler import (
+    BARRIER_LEAD,
+    RULE_WINDOW_MARGIN,
+    barrier_violations,
+    body_headings,
+    cone_chain_violations,
+)
 
 DT = 0.01  # s: the planner's barrier samples
 GAP_STEP = 0.01  # s: resolution of the gap scan
@@ -82,7 +88,7 @@ CROSS_ANGLE = math.radians(20.0)  # paths meeting at less than this are merges, 
 H1_TOL = 1e-9  # m/s: the planner's h1 against the filter's pair_barrier
 V_THROUGH = 13.89  # m/s
 LOOK_AHEAD = 40.0  # m: the relation rule's path ahead ([safety] look_ahead, shipped)
-RULE_MARGIN = 2.5  # m: --rule-window widens the rule's crossing interval by this at both ends
+RULE_MARGIN = RULE_WINDOW_MARGIN  # m: --rule-window widens the rule's crossing interval so
 RULE_WINDOW = {"on": False}  # --rule-window
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -152,6 +158,8 @@ def violations(a, b, gap, barrier, params=None):
     pb = motion(b[0], b[1], b[2], gap, times, barrier)
     bad = barrier_violations(*pa, *pb, barrier)
     if RULE_WINDOW["on"] and a[3] is not None and b[3] is not None:
+        # the planner's check with barrier_window = "rule": the cone's chain, the rule's samples
+        bad |= cone_chain_violations(*pa, *pb, barrier, (0, times.size), DT)
         bad &= rule_may_cross(a, b, times, gap, params)
     return bad, pa, pb
 
@@ -595,8 +603,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--rule-window",
         action="store_true",
-        help="an experiment: check only the samples where the relation rule may relate the "
-        "pair as crossing (rule_may_cross), not the planner's whole window",
+        help="the planner's check with planner.barrier_window = rule: only the samples where "
+        "the relation rule may relate the pair as crossing (rule_may_cross), the cone with "
+        "the filter's chain (cone_chain_violations)",
     )
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)

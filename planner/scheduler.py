@@ -195,7 +195,15 @@ def barrier_violations(
 
 
 def cone_chain_violations(
-    p_a, v_a, e_a, p_b, v_b, e_b, barrier: FilterBarrier, edges: Sequence[int]
+    p_a,
+    v_a,
+    e_a,
+    p_b,
+    v_b,
+    e_b,
+    barrier: FilterBarrier,
+    edges: Sequence[int],
+    dt: float = BARRIER_SAMPLE,
 ) -> np.ndarray:
     """Samples that :func:`barrier_violations` accepts by the cone alone (h1 < 0, headings
     within a cone gate, ``hc > 0``) where the filter's cone chain is not valid,
@@ -203,7 +211,7 @@ def cone_chain_violations(
 
     The filter takes the cone's row only while that chain holds (docs/safety_filter.md,
     "Passing traffic": condition 3), else the braking-aware row. ``hcdot`` is the central
-    difference of ``hc`` over ``BARRIER_SAMPLE`` within each grid ``[edges[k],
+    difference of ``hc`` over the samples' step ``dt`` within each grid ``[edges[k],
     edges[k + 1])`` (one-sided at a grid's ends, ``np.gradient``), so it carries the turn
     of a vehicle's velocity, which the plans' samples hold no acceleration for.
     """
@@ -225,7 +233,7 @@ def cone_chain_violations(
     hcdot = np.zeros(hc.shape)
     for lo, hi in itertools.pairwise(edges):
         if hi - lo >= 2:
-            hcdot[lo:hi] = np.gradient(hc[lo:hi], BARRIER_SAMPLE)
+            hcdot[lo:hi] = np.gradient(hc[lo:hi], dt)
     return by_cone & (hcdot + barrier.cone_kappa * hc < 0.0)
 
 
