@@ -18,6 +18,7 @@ from planner.errors import ParameterError
 from planner.validation import require_finite, require_non_negative, require_positive
 
 POLICIES = ("fcfs", "platoon", "phase")  # planner.policy
+BARRIER_WINDOWS = ("areas", "rule")  # planner.barrier_window
 
 
 @dataclass(frozen=True)
@@ -58,6 +59,12 @@ class FilterBarrier:
         (``FilterParams.backup_jerk``).
     first_decel : float
         The first vehicle's hardest braking [m/s^2] > 0 in the backup barrier (``-limits.a_min``).
+    cone_kappa : float
+        kappa1 [1/s] of the filter's cone chain (``cbf.kappa1``): with
+        ``PlannerParams.barrier_window = "rule"`` a sample the cone accepts must also have
+        the chain the filter asks for the cone row, ``hcdot + cone_kappa hc >= 0``
+        (``hcdot`` from the samples' central differences,
+        :func:`planner.scheduler.cone_chain_violations`).
     """
 
     distance: float = 5.1
@@ -71,13 +78,14 @@ class FilterBarrier:
     crossing: str = "h1"
     backup_jerk: float = 20.0
     first_decel: float = 6.0
+    cone_kappa: float = 3.0
 
     def __post_init__(self) -> None:
         if self.crossing not in ("h1", "backup"):
             raise ParameterError(
                 f"FilterBarrier.crossing = {self.crossing!r}: expected 'h1' or 'backup'"
             )
-        for name in ("backup_jerk", "first_decel"):
+        for name in ("backup_jerk", "first_decel", "cone_kappa"):
             require_positive(self, name, getattr(self, name), ParameterError)
         for name in ("distance", "braking_decel", "offset", "distance_floor"):
             require_positive(self, name, getattr(self, name), ParameterError)
@@ -154,6 +162,17 @@ class PlannerParams:
         ``[planner]`` key): two paths conflict only where they come closer than
         ``vehicle_width + lateral_clearance`` (the relation rule's corridor); lanes
         farther apart are beside each other and are neither offset nor ordered.
+    look_ahead : float
+        Length [m] of the relation rule's path ahead (``[safety] look_ahead``, not a
+        ``[planner]`` key), for ``barrier_window = "rule"``.
+    barrier_window : str
+        Which samples of a crossing pair the barrier check judges: ``"areas"`` (default)
+        from ``BARRIER_LEAD`` before the first shared conflict area until the first of the
+        two is out of the shared areas; ``"rule"`` (off by default) only those of that
+        window where the relation rule may relate the pair as crossing (both paths ahead
+        reach the part of the path within the rule's corridor of the other's, neither past
+        it; widened by ``RULE_WINDOW_MARGIN``): the samples the safety filter has a spacing
+        row for (docs/planner.md, "The rule's window").
     vehicle_length, vehicle_width : float
         Footprint [m] assumed for every vehicle.
     reference_to_front : float
@@ -290,9 +309,16 @@ class PlannerParams:
     standing_reservation: bool = False
     exit_window: float = 0.0
     lateral_clearance: float = 0.5
+    look_ahead: float = 40.0
+    barrier_window: str = "areas"
     barrier: FilterBarrier = field(default_factory=FilterBarrier)
 
     def __post_init__(self) -> None:
+        if self.barrier_window not in BARRIER_WINDOWS:
+            raise ParameterError(
+                f"PlannerParams.barrier_window = {self.barrier_window!r}: expected one of "
+                f"{', '.join(BARRIER_WINDOWS)}"
+            )
         if self.policy not in POLICIES:
             raise ParameterError(
                 f"PlannerParams.policy = {self.policy!r}: expected one of {', '.join(POLICIES)}"
@@ -326,6 +352,7 @@ class PlannerParams:
         for item in fields(self):
             if item.name in (
                 "policy",
+                "barrier_window",
                 "insertion_room",
                 "follower_areas",
                 "packed_gap",
