@@ -141,6 +141,30 @@ SPEED_SLACK = 1e-6
 POSITION_SLACK = 1e-4
 
 
+def _h1_rejects(dp, dv, barrier: FilterBarrier) -> tuple[np.ndarray, np.ndarray]:
+    """The pair's centre distance r [m] (floored at 1e-9) and where the braking-aware
+    barrier h1 < 0, per sample (``dp``, ``dv``: ego minus other)."""
+    d, A, z0 = barrier.distance, barrier.braking_decel, barrier.offset
+    r = np.maximum(np.hypot(dp[:, 0], dp[:, 1]), 1e-9)
+    rdot = (dp * dv).sum(axis=1) / r
+    z = np.maximum(r - d + z0, barrier.distance_floor)
+    return r, rdot + np.sqrt(2.0 * A * z) - math.sqrt(2.0 * A * z0) < 0.0
+
+
+def _cone_accepts(dp, dv, r, e_a, e_b, barrier: FilterBarrier):
+    """Per sample: the headings within a cone gate, the cone accepting the pair there
+    (gate, miss >= d at constant velocity), and the cone barrier hc."""
+    d = barrier.distance
+    cos_d = (e_a * e_b).sum(axis=1)
+    sin_d = np.abs(e_a[:, 0] * e_b[:, 1] - e_a[:, 1] * e_b[:, 0])
+    opposing = (cos_d < 0.0) & (sin_d <= math.sin(barrier.cone_opposing_tol))
+    gate = (sin_d <= math.sin(barrier.cone_heading_tol)) | opposing
+    q = r * r - d**2
+    w = np.hypot(dv[:, 0], dv[:, 1])
+    hc = (dp * dv).sum(axis=1) + w * np.sqrt(np.maximum(q, 0.0))
+    return gate, gate & (q > 1e-6) & (w > 1e-6) & (hc > 0.0), hc
+
+
 def barrier_violations(
     p_a, v_a, e_a, p_b, v_b, e_b, barrier: FilterBarrier = _DEFAULT_BARRIER
 ) -> np.ndarray:
@@ -156,25 +180,14 @@ def barrier_violations(
     it on another lane at a miss >= d is inside the filter's set (docs/planner.md,
     "Waiting beside passing traffic").
     """
-    d, A, z0 = barrier.distance, barrier.braking_decel, barrier.offset
+    d, A = barrier.distance, barrier.braking_decel
     dp = p_a - p_b
     dv = v_a - v_b
-    r = np.maximum(np.hypot(dp[:, 0], dp[:, 1]), 1e-9)
-    rdot = (dp * dv).sum(axis=1) / r
-    z = np.maximum(r - d + z0, barrier.distance_floor)
-    h1 = rdot + np.sqrt(2.0 * A * z) - math.sqrt(2.0 * A * z0)
-    bad = h1 < 0.0
+    r, bad = _h1_rejects(dp, dv, barrier)
     backup = barrier.crossing == "backup"
     if not backup and not np.any(bad):
         return bad
-    cos_d = (e_a * e_b).sum(axis=1)
-    sin_d = np.abs(e_a[:, 0] * e_b[:, 1] - e_a[:, 1] * e_b[:, 0])
-    opposing = (cos_d < 0.0) & (sin_d <= math.sin(barrier.cone_opposing_tol))
-    gate = (sin_d <= math.sin(barrier.cone_heading_tol)) | opposing
-    q = r * r - d**2
-    w = np.hypot(dv[:, 0], dv[:, 1])
-    hc = (dp * dv).sum(axis=1) + w * np.sqrt(np.maximum(q, 0.0))
-    cone_ok = gate & (q > 1e-6) & (w > 1e-6) & (hc > 0.0)
+    gate, cone_ok, _ = _cone_accepts(dp, dv, r, e_a, e_b, barrier)
     if not backup:
         return bad & ~cone_ok
     # crossing samples (outside the cone's gates): the filter's backup row instead of h1
@@ -215,21 +228,11 @@ def cone_chain_violations(
     edges[k + 1])`` (one-sided at a grid's ends, ``np.gradient``), so it carries the turn
     of a vehicle's velocity, which the plans' samples hold no acceleration for.
     """
-    d, A, z0 = barrier.distance, barrier.braking_decel, barrier.offset
     dp = p_a - p_b
     dv = v_a - v_b
-    r = np.maximum(np.hypot(dp[:, 0], dp[:, 1]), 1e-9)
-    rdot = (dp * dv).sum(axis=1) / r
-    z = np.maximum(r - d + z0, barrier.distance_floor)
-    h1_bad = rdot + np.sqrt(2.0 * A * z) - math.sqrt(2.0 * A * z0) < 0.0
-    cos_d = (e_a * e_b).sum(axis=1)
-    sin_d = np.abs(e_a[:, 0] * e_b[:, 1] - e_a[:, 1] * e_b[:, 0])
-    opposing = (cos_d < 0.0) & (sin_d <= math.sin(barrier.cone_opposing_tol))
-    gate = (sin_d <= math.sin(barrier.cone_heading_tol)) | opposing
-    q = r * r - d**2
-    w = np.hypot(dv[:, 0], dv[:, 1])
-    hc = (dp * dv).sum(axis=1) + w * np.sqrt(np.maximum(q, 0.0))
-    by_cone = h1_bad & gate & (q > 1e-6) & (w > 1e-6) & (hc > 0.0)
+    r, h1_bad = _h1_rejects(dp, dv, barrier)
+    _, cone_ok, hc = _cone_accepts(dp, dv, r, e_a, e_b, barrier)
+    by_cone = h1_bad & cone_ok
     hcdot = np.zeros(hc.shape)
     for lo, hi in itertools.pairwise(edges):
         if hi - lo >= 2:
