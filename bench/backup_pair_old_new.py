@@ -164,7 +164,7 @@ def replay_h1_against_backup(path: Path, reps: int) -> dict:
         if h1:
             prm[new_core.F_BACKUP] = 0.0
         return (t["tXall"], t["tUall"], t["tPhiall"], t["twarm"], *c[6:10], prm, c[21], c[22],
-                c[28])  # fmt: skip
+                c[28], c[29], c[30])  # fmt: skip
 
     if not calls or calls[0][20][new_core.F_BACKUP] != 1.0:
         raise SystemExit(f"--replay {path}: expected a recording of a run with the option")

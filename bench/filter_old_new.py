@@ -50,17 +50,37 @@ def load_core(tree: Path):  # type: ignore[no-untyped-def]
     return mod
 
 
+def with_crossing(core):  # type: ignore[no-untyped-def]
+    """``filter_fleet`` and ``assemble_rows`` of ``core`` taking the crossing table
+    (``crossing, related`` after ``beside``): a tree from before it had none, so its
+    calls drop the two (the same rows where ``related`` is False)."""
+    if "crossing" in core.assemble_rows.py_func.__code__.co_varnames:
+        return core.filter_fleet, core.assemble_rows
+    old_filter, old_rows = core.filter_fleet, core.assemble_rows
+
+    @njit(cache=False)
+    def filter_fleet(X, U, Phi, coop, ident, nbok, ctrl, prm, sw, warm, udot, V, slack, active,
+                     status, nbr, dist, H1, H2, dropped, beside, crossing, related):  # fmt: skip
+        return old_filter(X, U, Phi, coop, ident, nbok, ctrl, prm, sw, warm, udot, V, slack,
+                          active, status, nbr, dist, H1, H2, dropped, beside)  # fmt: skip
+
+    @njit(cache=False)
+    def assemble_rows(X, U, Udot, coop, ident, nbok, valid, ctrl, prm, G, b, nbr, dist, H1, H2,
+                      lo, hi, hold, beside, crossing, related):  # fmt: skip
+        return old_rows(X, U, Udot, coop, ident, nbok, valid, ctrl, prm, G, b, nbr, dist, H1,
+                        H2, lo, hi, hold, beside)  # fmt: skip
+
+    return filter_fleet, assemble_rows
+
+
 def drivers(core):  # type: ignore[no-untyped-def]
     """Compiled loops over a call's substeps, bound to one module's functions."""
-    filter_fleet, finite_rows, assemble_rows = (
-        core.filter_fleet,
-        core.finite_rows,
-        core.assemble_rows,
-    )
+    finite_rows = core.finite_rows
+    filter_fleet, assemble_rows = with_crossing(core)
 
     @njit(cache=False)
     def run_filter(tXall, tUall, tPhiall, twarm, automated, identity, neighbour, controlled,
-                   prm, sw, K, beside, outs):  # fmt: skip
+                   prm, sw, K, beside, crossing, related, outs):  # fmt: skip
         n_sub = tXall.shape[0]
         N = controlled.shape[0]
         warm = np.empty((N, 2), dtype=np.int64)
@@ -74,7 +94,7 @@ def drivers(core):  # type: ignore[no-untyped-def]
             warm[:, :] = twarm[j]
             filter_fleet(tXall[j], tUall[j], tPhiall[j], automated, identity, neighbour,
                          controlled, prm, sw, warm, udot, V, slack, active, status, nbr, dist,
-                         H1, H2, dropped, beside)  # fmt: skip
+                         H1, H2, dropped, beside, crossing, related)  # fmt: skip
             if outs.shape[0] > 0:
                 c = 0
                 for arr in (udot.ravel(), V.ravel(), slack, dist.ravel(), H1.ravel(),
@@ -95,7 +115,7 @@ def drivers(core):  # type: ignore[no-untyped-def]
 
     @njit(cache=False)
     def run_rows(tXall, tUall, tPhiall, automated, identity, neighbour, controlled, prm, K,
-                 beside):  # fmt: skip
+                 beside, crossing, related):  # fmt: skip
         n_sub, M = tXall.shape[0], tXall.shape[1]
         N = controlled.shape[0]
         valid = np.empty(M, dtype=np.bool_)
@@ -109,7 +129,7 @@ def drivers(core):  # type: ignore[no-untyped-def]
             finite_rows(tXall[j], tUall[j], tPhiall[j], valid)
             assemble_rows(tXall[j], tUall[j], tPhiall[j], automated, identity, neighbour, valid,
                           controlled, prm, G, b, nbr, dist, H1, H2, lo, hi, hold,
-                          beside)  # fmt: skip
+                          beside, crossing, related)  # fmt: skip
             acc += b[0, 0]
         return acc
 
@@ -140,10 +160,10 @@ def main(argv: list[str] | None = None) -> int:
 
     def filter_args(c, t):  # type: ignore[no-untyped-def]
         return (t["tXall"], t["tUall"], t["tPhiall"], t["twarm"], *c[6:10], c[20], c[21],
-                c[22], c[28])  # fmt: skip
+                c[22], c[28], c[29], c[30])  # fmt: skip
 
     def rows_args(c, t):  # type: ignore[no-untyped-def]
-        return (t["tXall"], t["tUall"], t["tPhiall"], *c[6:10], c[20], c[22], c[28])
+        return (t["tXall"], t["tUall"], t["tPhiall"], *c[6:10], c[20], c[22], c[28], c[29], c[30])
 
     differing = 0
     for c, t in zip(calls, traces, strict=True):

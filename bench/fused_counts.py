@@ -141,7 +141,8 @@ def count_qp(gn, bn, used, warm, out):
 
 
 @njit(cache=False)
-def count_call(tXall, tUall, tPhiall, twarm, coop, ident, nbok, ctrl, prm, sw, K, beside, out):
+def count_call(tXall, tUall, tPhiall, twarm, coop, ident, nbok, ctrl, prm, sw, K, beside, crossing,
+               related, out):  # fmt: skip
     n_sub, M = tXall.shape[0], tXall.shape[1]
     N = ctrl.shape[0]
     m = K + 4
@@ -164,7 +165,8 @@ def count_call(tXall, tUall, tPhiall, twarm, coop, ident, nbok, ctrl, prm, sw, K
         count_rows(tXall[j], coop, ident, nbok, ctrl, prm[cbfk.F_RADIUS], K, beside, out)
         cbfk.finite_rows(tXall[j], tUall[j], tPhiall[j], valid)
         cbfk.assemble_rows(tXall[j], tUall[j], tPhiall[j], coop, ident, nbok, valid, ctrl, prm,
-                           G, b, nbr, dist, H1, H2, lo, hi, hold, beside)  # fmt: skip
+                           G, b, nbr, dist, H1, H2, lo, hi, hold, beside, crossing,
+                           related)  # fmt: skip
         for q in range(N):
             for k in range(K):
                 g[k, 0] = G[q, k, 0] / sw[0]
@@ -203,7 +205,7 @@ def counts(path: Path, steps: int, vehicles: tuple[int, int] | None) -> dict:
     for c in calls:
         t = traced(c)
         count_call(t["tXall"], t["tUall"], t["tPhiall"], t["twarm"], *c[6:10], c[20], c[21],
-                   c[22], c[28], out)  # fmt: skip
+                   c[22], c[28], c[29], c[30], out)  # fmt: skip
         n_sub, N, M = c[19], c[0].shape[0], c[4].shape[0]
         vsub += N * n_sub
         qps += N * n_sub

@@ -104,7 +104,8 @@ def capture(
 @njit(cache=False)
 def trace(X, U, R, Rdot, Xs, Us, automated, identity, neighbour, controlled, Ppred, Pplant,
           TP, LIM, law, n_pred, frozen, newton, dt, n_sub, prm, sw, K, warm, udot, counts,
-          summary, cycles, beside, tX, tU, tXall, tUall, tPhiall, tphi, tudot, twarm,
+          summary, cycles, beside, crossing, related, tX, tU, tXall, tUall, tPhiall, tphi,
+          tudot, twarm,
           tstatus, tslack, tH1, tdist):  # fmt: skip
     """The fused loop (same callees, same order), keeping each substep's inputs."""
     N = X.shape[0]
@@ -134,7 +135,7 @@ def trace(X, U, R, Rdot, Xs, Us, automated, identity, neighbour, controlled, Ppr
         tphi[j] = phi
         filter_fleet(X_all, U_all, Phi_all, automated, identity, neighbour, controlled, prm, sw,
                      warm, udot, V, slack, active, status, nbr, dist, H1, H2, dropped,
-                     beside)  # fmt: skip
+                     beside, crossing, related)  # fmt: skip
         tudot[j] = udot
         tstatus[j] = status
         tslack[j] = slack
@@ -207,7 +208,7 @@ def run_kinematics(tXall, tUall, tPhiall, prm, reps):
 
 @njit(cache=False)
 def run_assemble(tXall, tUall, tPhiall, automated, identity, neighbour, controlled, prm, K,
-                 beside, reps):  # fmt: skip
+                 beside, crossing, related, reps):  # fmt: skip
     n_sub, M = tXall.shape[0], tXall.shape[1]
     N = controlled.shape[0]
     valid = np.empty(M, dtype=np.bool_)
@@ -226,14 +227,14 @@ def run_assemble(tXall, tUall, tPhiall, automated, identity, neighbour, controll
             cbfk.finite_rows(tXall[j], tUall[j], tPhiall[j], valid)
             cbfk.assemble_rows(tXall[j], tUall[j], tPhiall[j], automated, identity, neighbour,
                                valid, controlled, prm, G, b, nbr, dist, H1, H2, lo, hi, hold,
-                               beside)  # fmt: skip
+                               beside, crossing, related)  # fmt: skip
             acc += b[0, 0]
     return acc
 
 
 @njit(cache=False)
 def run_filter(tXall, tUall, tPhiall, twarm, automated, identity, neighbour, controlled, prm,
-               sw, K, beside, reps):  # fmt: skip
+               sw, K, beside, crossing, related, reps):  # fmt: skip
     n_sub = tXall.shape[0]
     N = controlled.shape[0]
     warm = np.empty((N, 2), dtype=np.int64)
@@ -253,7 +254,7 @@ def run_filter(tXall, tUall, tPhiall, twarm, automated, identity, neighbour, con
             warm[:, :] = twarm[j]
             filter_fleet(tXall[j], tUall[j], tPhiall[j], automated, identity, neighbour,
                          controlled, prm, sw, warm, udot, V, slack, active, status, nbr, dist,
-                         H1, H2, dropped, beside)  # fmt: skip
+                         H1, H2, dropped, beside, crossing, related)  # fmt: skip
             acc += udot[0, 0]
     return acc
 
@@ -315,7 +316,7 @@ def run_end(tX, tU, tudot, tphi, tstatus, tslack, tH1, tdist, Pplant, LIM, dt, C
 @njit(cache=False)
 def by_outcome(tX, tU, R, Rdot, tXall, tUall, tPhiall, twarm, tstatus, automated, identity,
                neighbour, controlled, Ppred, TP, LIM, law, n_pred, frozen, newton, dt, prm, sw,
-               K, beside, reps, qp_cyc, nr_cyc, cnt):  # fmt: skip
+               K, beside, crossing, related, reps, qp_cyc, nr_cyc, cnt):  # fmt: skip
     """Cycles of each vehicle's QP (and fallback) and of its NR rate, by its status."""
     n_sub, M = tXall.shape[0], tXall.shape[1]
     N = controlled.shape[0]
@@ -348,7 +349,7 @@ def by_outcome(tX, tU, R, Rdot, tXall, tUall, tPhiall, twarm, tstatus, automated
         cbfk.finite_rows(tXall[j], tUall[j], tPhiall[j], valid)
         cbfk.assemble_rows(tXall[j], tUall[j], tPhiall[j], automated, identity, neighbour, valid,
                            controlled, prm, G, b, nbr, dist, H1, H2, lo, hi, hold,
-                           beside)  # fmt: skip
+                           beside, crossing, related)  # fmt: skip
         for q in range(N):
             i = controlled[q]
             s = tstatus[j, q]
@@ -502,6 +503,8 @@ def profile(path: Path, steps: int, reps: int, vehicles: tuple[int, int] | None 
                 c[20],
                 c[22],
                 c[28],
+                c[29],
+                c[30],
                 None,
             ),
         ),
@@ -517,6 +520,8 @@ def profile(path: Path, steps: int, reps: int, vehicles: tuple[int, int] | None 
                 c[21],
                 c[22],
                 c[28],
+                c[29],
+                c[30],
                 None,
             ),
         ),
@@ -577,8 +582,8 @@ def profile(path: Path, steps: int, reps: int, vehicles: tuple[int, int] | None 
     for c, t in zip(calls, traces, strict=True):
         by_outcome(
             t["tX"], t["tU"], c[2], c[3], t["tXall"], t["tUall"], t["tPhiall"], t["twarm"],
-            t["tstatus"], *c[6:10], *nr(c), c[20], c[21], c[22], c[28], 3, qp_cyc, nr_cyc,
-            cnt,
+            t["tstatus"], *c[6:10], *nr(c), c[20], c[21], c[22], c[28], c[29], c[30], 3, qp_cyc,
+            nr_cyc, cnt,
         )  # fmt: skip
     outcomes = {
         name: {

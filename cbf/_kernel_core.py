@@ -490,8 +490,9 @@ def lateral_barrier(dp, dv, da, dj, m, d_lat, alpha, k1):
 
 @njit(cache=True)
 def assemble_rows(
-    X, U, Udot, coop, ident, nbok, valid, ctrl, prm, G, b, nbr, dist, H1, H2, lo, hi, hold, beside
-):
+    X, U, Udot, coop, ident, nbok, valid, ctrl, prm, G, b, nbr, dist, H1, H2, lo, hi, hold, beside,
+    crossing, related,
+):  # fmt: skip
     """Spacing rows and input boxes of every controlled vehicle (one compiled pass).
 
     Parameters
@@ -525,6 +526,13 @@ def assemble_rows(
         the spacing row while its along-track offset ``|(p_i - p_j) . t|`` (t = m turned
         by -90 deg) is at most the reach, and no row beyond it. Every other pair gets the
         spacing row (following, crossing, or not classified).
+    crossing : (C, 2) int ndarray
+        Pairs ``(q, j)`` the relation rule relates as crossing, sorted by q
+        (``prm[F_BACKUP] > 0`` only, :func:`place_backup_rows`).
+    related : bool
+        Whether ``crossing`` is the relation's (the fleet's call): then only its pairs
+        get backup rows; False (a filter call without lanes) picks crossing pairs by
+        heading alone.
 
     Returns
     -------
@@ -804,7 +812,7 @@ def assemble_rows(
             H2[q, slot] = h2
         hold[q] = hold[q] or inside_hold
     if prm[F_BACKUP] > 0.0:
-        place_backup_rows(X, U, Udot, coop, ctrl, nbr, beside, prm, G, b, hold)
+        place_backup_rows(X, U, Udot, coop, ctrl, nbr, beside, crossing, related, prm, G, b, hold)
     return dropped
 
 
@@ -1111,6 +1119,8 @@ def filter_fleet(
     H2,
     dropped,
     beside,
+    crossing,
+    related,
 ):
     """Filter the controlled vehicles; every output array is written in place.
 
@@ -1132,6 +1142,8 @@ def filter_fleet(
         Outputs (see :class:`cbf.results.FleetResult`); K is ``nbr.shape[1]``.
     beside : (P, 6) ndarray
         Beside pairs, lateral rows (see :func:`assemble_rows`); (0, 6) for none.
+    crossing, related : (C, 2) int ndarray, bool
+        The relation's crossing pairs (see :func:`assemble_rows`).
 
     Returns
     -------
@@ -1155,7 +1167,7 @@ def filter_fleet(
     hold = np.empty(N, dtype=np.bool_)
     dropped[:] = assemble_rows(
         X, U, Phi, coop, ident, nbok, valid, ctrl, prm, G, b, nbr, dist, H1, H2, lo, hi, hold,
-        beside,
+        beside, crossing, related,
     )  # fmt: skip
     g = np.empty((m, 2))
     bb = np.empty(m)
@@ -1417,7 +1429,7 @@ def _sum5(a0, a1, a2, a3, a4):
 
 
 @njit(cache=True)
-def place_backup_rows(X, U, Udot, coop, ctrl, nbr, beside, prm, G, b, hold):
+def place_backup_rows(X, U, Udot, coop, ctrl, nbr, beside, crossing, related, prm, G, b, hold):
     """Replace the spacing rows of crossing pairs by backup-barrier rows (in place).
 
     The compiled twin of :func:`cbf.barriers.backup_rows` (its docstring has the rule),
@@ -1441,12 +1453,27 @@ def place_backup_rows(X, U, Udot, coop, ctrl, nbr, beside, prm, G, b, hold):
     gl = np.empty(5)
     gf = np.empty(5)
     n_rows = 0
+    C = crossing.shape[0]
+    c0 = 0
     for q in range(N):
         i = ctrl[q]
+        while c0 < C and crossing[c0, 0] < q:
+            c0 += 1
+        c1 = c0
+        while c1 < C and crossing[c1, 0] == q:
+            c1 += 1
         for k in range(K):
             j = nbr[q, k]
             if j < 0:
                 continue
+            if related:
+                listed = False
+                for cc in range(c0, c1):
+                    if crossing[cc, 1] == j:
+                        listed = True
+                        break
+                if not listed:
+                    continue  # following (a merge, a turned leader), beside or unrelated: h1
             beside_pair = False
             for pp in range(P):
                 if int(beside[pp, BQ]) == q and int(beside[pp, BJ]) == j:

@@ -176,7 +176,7 @@ def backup_barrier_dot(grad_l, grad_f, later_rate, first_rate):
     ).sum(-1)
 
 
-def backup_rows(X, U, Udot, coop, ctrl, nbr, beside, params, G, b, hold):
+def backup_rows(X, U, Udot, coop, ctrl, nbr, beside, params, G, b, hold, crossing=None):
     r"""Replace the spacing rows of crossing pairs by backup-barrier rows (in place).
 
     ``X, U, Udot``: the filter call's rows (plant states, inputs, rates); ``ctrl``,
@@ -184,7 +184,10 @@ def backup_rows(X, U, Udot, coop, ctrl, nbr, beside, params, G, b, hold):
     (N, K, 2), (N, K) and ``hold`` (N,) are rewritten where the pair is crossing: headings
     outside the cone's gates (``|sin dpsi| > sin(cone_heading_tol)`` and not an opposing
     pair within ``CONE_OPPOSING_TOL``), not a beside pair, and both vehicles automated
-    (``coop``: a SUMO-driven vehicle does not yield, so against it h1 stays). The later vehicle
+    (``coop``: a SUMO-driven vehicle does not yield, so against it h1 stays); and, when
+    ``crossing`` (C, 2) is given (the relation rule's crossing pairs ``(q, j)``, the fleet's
+    call), a pair listed there: a pair the rule relates as following (a merge, a leader that
+    has turned ahead of its follower) keeps h1 whatever the headings. The later vehicle
     (:func:`crossing_roles`) gets the row, affine in its jerk correction v_a::
 
         dh_b/dt + kappa1 h_b >= 0,   dh_b/dt = grad_L . (pdot, psidot, a, Phi_a + v_a)_L
@@ -206,6 +209,11 @@ def backup_rows(X, U, Udot, coop, ctrl, nbr, beside, params, G, b, hold):
     if beside.shape[0]:
         pairs = {(int(r[0]), int(r[1])) for r in beside}
         keep = np.array([(int(q), int(jj)) not in pairs for q, jj in zip(q_idx, j, strict=True)])
+        q_idx, k_idx, i, j = q_idx[keep], k_idx[keep], i[keep], j[keep]
+    if crossing is not None:
+        listed = {(int(r[0]), int(r[1])) for r in crossing}
+        keep = np.array([(int(q), int(jj)) in listed for q, jj in zip(q_idx, j, strict=True)])
+        keep = keep.astype(bool).reshape(-1)
         q_idx, k_idx, i, j = q_idx[keep], k_idx[keep], i[keep], j[keep]
     dpsi = X[i, 2] - X[j, 2]
     sin_d, cos_d = np.abs(np.sin(dpsi)), np.cos(dpsi)

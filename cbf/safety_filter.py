@@ -52,6 +52,8 @@ BACKENDS = ("fast", "reference")
 REFERENCE_ZERO = 1e-9  # |v| below this from the interior-point reference is zero
 NO_BESIDE = np.zeros((0, N_BESIDE))
 NO_BESIDE.setflags(write=False)
+NO_CROSSING = np.zeros((0, 2), dtype=np.int64)
+NO_CROSSING.setflags(write=False)
 _BESIDE_PROBLEMS = {
     1: "contains non-finite values: expected finite numbers",
     2: "column 0 (ego slot) = {q!r}: expected an integer in [0, {N})",
@@ -83,6 +85,37 @@ def beside_table(beside, N: int, M: int) -> np.ndarray:
         )  # fmt: skip
         raise FilterInputError(f"beside row {p} {text}")
     return tab
+
+
+def crossing_table(crossing, N: int, M: int) -> tuple[np.ndarray, bool]:
+    """The crossing-pair table (C, 2) of a filter call, checked, and whether it was given.
+
+    Rows ``(q, j)``: ego slot q (an index into ``controlled``), neighbour row j, the pairs
+    the relation rule relates as crossing, sorted by q. Only ``crossing_barrier =
+    "backup"`` reads it: given, only these pairs get backup rows; None, crossing pairs are
+    picked by heading alone (a call without lanes).
+    """
+    if crossing is None:
+        return NO_CROSSING, False
+    tab = np.asarray(crossing)
+    if tab.size == 0:
+        return NO_CROSSING, True
+    if tab.ndim != 2 or tab.shape[1] != 2:
+        raise FilterInputError(f"crossing has shape {tab.shape}: expected (C, 2)")
+    if not np.issubdtype(tab.dtype, np.integer):
+        raise FilterInputError(f"crossing has dtype {tab.dtype}: expected integer indices")
+    tab = np.ascontiguousarray(tab, dtype=np.int64)
+    q, j = tab[:, 0], tab[:, 1]
+    bad = np.flatnonzero((q < 0) | (q >= N) | (j < 0) | (j >= M))
+    if bad.size:
+        p = int(bad[0])
+        raise FilterInputError(
+            f"crossing row {p} = {tab[p].tolist()}: expected an ego slot in [0, {N}) and a "
+            f"row in [0, {M})"
+        )
+    if np.any(np.diff(q) < 0):
+        raise FilterInputError("crossing: rows must be sorted by the ego slot (column 0)")
+    return tab, True
 
 
 def _array(a, tail: tuple[int, ...], name: str, M: int | None = None) -> np.ndarray:
@@ -167,7 +200,7 @@ class SafetyFilter:
 
     def filter(
         self, X, U, Phi, automated=None, controlled=None, identity=None, neighbour=None,
-        beside=None,
+        beside=None, crossing=None,
     ) -> FleetResult:  # fmt: skip
         """Filter the nominal rates of the controlled vehicles.
 
@@ -198,6 +231,11 @@ class SafetyFilter:
             Pairs the relation rule classifies ``beside`` (:func:`beside_table`): the
             lateral-clearance row instead of the spacing row (docs/safety_filter.md,
             section 3). Default none: every pair keeps the spacing row.
+        crossing : (C, 2) int array_like, optional
+            Pairs ``(q, j)`` the relation rule relates as crossing, sorted by q
+            (:func:`crossing_table`): with ``crossing_barrier = "backup"`` only these get
+            the backup row (a pair the rule relates as following keeps h1 whatever its
+            headings). Default none: crossing pairs by heading alone.
 
         Returns
         -------
@@ -233,6 +271,7 @@ class SafetyFilter:
                 raise FilterInputError(f"neighbour has shape {nb.shape}: expected ({M},)")
         N, K = ctrl.shape[0], self._K
         tab = beside_table(beside, N, M)
+        xtab, related = crossing_table(crossing, N, M)
         if self._warm.shape[0] != N:
             self._warm = np.full((N, 2), -1, dtype=np.int64)
         # fresh arrays per call: the result owns them and freezes them in place
@@ -269,6 +308,8 @@ class SafetyFilter:
                 H2,
                 dropped,
                 tab,
+                xtab,
+                related,
             )
         else:
             n_invalid = self._reference_call(
@@ -290,6 +331,8 @@ class SafetyFilter:
                 H2,
                 dropped,
                 tab,
+                xtab,
+                related,
             )
         if n_invalid < 0:
             raise FilterInputError(f"controlled = {ctrl!r}: indices must lie in [0, {M})")
@@ -339,6 +382,8 @@ class SafetyFilter:
         H2,
         dropped,
         beside,
+        crossing,
+        related,
     ) -> int:
         """Same rows, statuses and fallback as the fast path; QPs solved by cvxpy (the
         reference backend) or by the compiled planar QP (the fast backend with
@@ -371,9 +416,12 @@ class SafetyFilter:
             hi,
             hold,
             beside,
+            crossing,
+            related,
         )
         if self.python_rows:
-            backup_rows(X, U, Phi, coop, ctrl, nbr, beside, self.params, G, b, hold)
+            listed = crossing if related else None
+            backup_rows(X, U, Phi, coop, ctrl, nbr, beside, self.params, G, b, hold, listed)
         reference = self._reference
         ego_ok = valid[ctrl]
         lam = np.zeros((N, K + 4))

@@ -166,7 +166,7 @@ def _cone_accepts(dp, dv, r, e_a, e_b, barrier: FilterBarrier):
 
 
 def barrier_violations(
-    p_a, v_a, e_a, p_b, v_b, e_b, barrier: FilterBarrier = _DEFAULT_BARRIER
+    p_a, v_a, e_a, p_b, v_b, e_b, barrier: FilterBarrier = _DEFAULT_BARRIER, h1_only=None
 ) -> np.ndarray:
     """Samples where the filter's barriers reject a pair of planned motions (bool array).
 
@@ -179,6 +179,10 @@ def barrier_violations(
     the velocity directions: a vehicle waiting at rest has a heading, and traffic passing
     it on another lane at a miss >= d is inside the filter's set (docs/planner.md,
     "Waiting beside passing traffic").
+
+    ``h1_only`` (bool per sample, or one bool): samples that keep h1 and the cone with
+    ``barrier.crossing = "backup"``: a merging pair, which the relation rule relates as
+    following, so the filter gives it no backup row (docs/planner.md, "The barrier check").
     """
     d, A = barrier.distance, barrier.braking_decel
     dp = p_a - p_b
@@ -193,7 +197,8 @@ def barrier_violations(
     # crossing samples (outside the cone's gates): the filter's backup row instead of h1
     # (cbf.crossing_barrier = "backup"; planner.backup, the plans' accelerations taken as 0)
     out = bad & ~cone_ok
-    cross = np.flatnonzero(~gate)
+    by_backup = ~gate if h1_only is None else ~gate & ~np.asarray(h1_only, dtype=bool)
+    cross = np.flatnonzero(by_backup)
     if cross.size:
         pa, pb, ea, eb = p_a[cross], p_b[cross], e_a[cross], e_b[cross]
         Va = np.hypot(v_a[cross, 0], v_a[cross, 1])
@@ -2480,6 +2485,16 @@ class CrossingPlanner:
         profile = approach.then(tail)
         mine = Trajectory(route.path, profile)
         barrier = self.params.barrier
+        merging = None
+        if barrier.crossing == "backup":
+            # a crosser merging into the candidate's outgoing lane: following under the
+            # rule, h1 in the filter (cosim.control.relations.crossing_pairs)
+            out_lane = route.movement.lanes[-1].id
+            merging = np.array(
+                [self.routes[crossers.movements[o]].movement.lanes[-1].id == out_lane
+                 for o in owners],
+                dtype=bool,
+            )  # fmt: skip
         may_cross = None
         if rule is not None:
             # planner.barrier_window = "rule": only the samples where the relation rule
@@ -2501,7 +2516,10 @@ class CrossingPlanner:
             p_a, v_a, e_a = _candidate_motion(
                 route, mine, profile, times[lo:hi], grids[k : k + 1], barrier
             )
-            bad = barrier_violations(p_a, v_a, e_a, p_b[lo:hi], v_b[lo:hi], e_b[lo:hi], barrier)
+            bad = barrier_violations(
+                p_a, v_a, e_a, p_b[lo:hi], v_b[lo:hi], e_b[lo:hi], barrier,
+                None if merging is None else merging[k],
+            )  # fmt: skip
             if may_cross is not None:
                 pair = (p_a, v_a, e_a, p_b[lo:hi], v_b[lo:hi], e_b[lo:hi])
                 bad |= cone_chain_violations(*pair, barrier, (0, hi - lo))
@@ -2509,7 +2527,8 @@ class CrossingPlanner:
             if np.any(bad):
                 return False
         p_a, v_a, e_a = _candidate_motion(route, mine, profile, times, grids, barrier)
-        bad = barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, barrier)
+        h1_only = None if merging is None else np.repeat(merging, np.diff(edges))
+        bad = barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, barrier, h1_only)
         if may_cross is not None:
             bad |= cone_chain_violations(p_a, v_a, e_a, p_b, v_b, e_b, barrier, edges)
             bad &= may_cross

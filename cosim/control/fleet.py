@@ -39,10 +39,11 @@ import numpy as np
 
 from cbf import FilterStatus, SafetyFilter
 from cbf.filter_kernel import filter_fleet
+from cbf.safety_filter import NO_CROSSING
 from cosim.control import relations
 from cosim.control.fused_step import NR_CYCLES, QP_CYCLES, fused_substeps
 from cosim.control.references import ReferenceBatch
-from cosim.control.relations import N_COLUMNS, PairRule, beside_rows
+from cosim.control.relations import N_COLUMNS, PairRule, beside_rows, crossing_pairs
 from planner import Trajectory, TrajectoryBatch
 from tracker.batch_law import BatchLaw, RefWindow
 from tracker.fleet_kernel import FleetKernel, extrapolate_rows
@@ -682,6 +683,30 @@ class Fleet:
             self.rule, egos, Xs, world.lanes, world.movements, world.sizes, offset=len(ids)
         )
 
+    def _crossing(
+        self, ids: tuple[str, ...], world: Snapshot, Xs: np.ndarray, egos: list[int]
+    ) -> tuple[np.ndarray, bool]:
+        """The filter's crossing table of this step and whether it is the relation's
+        (:func:`cosim.control.relations.crossing_pairs`): only with ``crossing_barrier =
+        "backup"``; without a rule or the snapshot's lanes, (empty, False): the filter then
+        picks crossing pairs by heading alone."""
+        safety = self.safety
+        if safety is None or safety.params.crossing_barrier != "backup":
+            return NO_CROSSING, False
+        if (
+            self.rule is None
+            or world.lanes is None
+            or world.movements is None
+            or world.sizes is None
+        ):
+            return NO_CROSSING, False
+        p = safety.params
+        table = crossing_pairs(
+            self.rule, egos, Xs, world.lanes, world.movements, world.sizes, len(ids),
+            world.cooperative, p.sensing_radius, p.cone_heading_tol,
+        )  # fmt: skip
+        return table, True
+
     def _warm_starts(self, ids: tuple[str, ...]) -> np.ndarray:
         """Warm starts for the vehicles ``ids``: each its own from the last step, or none.
 
@@ -724,6 +749,7 @@ class Fleet:
         Xs = np.ascontiguousarray(world.X, dtype=np.float64)
         Us = np.ascontiguousarray(world.U, dtype=np.float64)
         beside = self._beside(ids, world, Xs, egos)
+        crossing, related = self._crossing(ids, world, Xs, egos)
         # cbf.backup_rows = "python" places the backup rows in Python: SafetyFilter.filter
         fast = safety.backend == "fast" and not safety.python_rows
         if fast and self._warm_ids != ids:
@@ -731,7 +757,7 @@ class Fleet:
         if fast and self.fused and windows is None:
             return self._fused_substeps(
                 Xs, Us, automated, identity, neighbour, controlled, X, U, R, Rdot, udot, counts,
-                summary, beside,
+                summary, beside, crossing, related,
             )  # fmt: skip
         X_all = np.empty((N + M, 6))
         U_all = np.empty((N + M, 2))
@@ -783,13 +809,16 @@ class Fleet:
                     H2,
                     dropped,
                     beside,
+                    crossing,
+                    related,
                 )
                 if n_invalid:
                     log.warning("%d of %d vehicles have non-finite data; excluded", n_invalid, M)
             else:
                 res = safety.filter(
-                    X_all, U_all, Phi_all, automated, controlled, identity, neighbour, beside
-                )
+                    X_all, U_all, Phi_all, automated, controlled, identity, neighbour, beside,
+                    crossing if related else None,
+                )  # fmt: skip
                 udot[:] = res.udot
                 status, slack, H1, dist = res.status, res.slack, res.h1, res.distance
             c2 = time.perf_counter()
@@ -843,6 +872,8 @@ class Fleet:
         counts: np.ndarray,
         summary: np.ndarray,
         beside: np.ndarray,
+        crossing: np.ndarray,
+        related: bool,
     ) -> tuple[float, float]:
         """:meth:`_filtered_substeps` in one compiled call; (NR s, filter s) of wall time,
         the call's wall time split by the CPU cycles the call counted in each part."""
@@ -853,7 +884,7 @@ class Fleet:
             X, U, R, Rdot, Xs, Us, automated, identity, neighbour, controlled, pk.Ppred,
             pk.Pplant, pk.TP, pk.LIM, pk.law, pk.n, pk.frozen, pk.newton, self.dt, self.substeps,
             self._filter_prm, self._filter_sw, self._filter_rows, self._warm, udot, counts,
-            summary, cycles, beside,
+            summary, cycles, beside, crossing, related,
         )  # fmt: skip
         wall = time.perf_counter() - c0
         if n_invalid:

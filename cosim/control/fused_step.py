@@ -102,6 +102,8 @@ def _build(digest: int):
         summary,
         cycles,
         beside,
+        crossing,
+        related,
     ):
         _ = digest  # in the closure only for numba's cache key (module docstring)
         N = X.shape[0]
@@ -129,7 +131,8 @@ def _build(digest: int):
             c1 = _cycles()
             n_invalid = filter_fleet(
                 X_all, U_all, Phi_all, automated, identity, neighbour, controlled, prm, sw, warm,
-                udot, V, slack, active, status, nbr, dist, H1, H2, dropped, beside,
+                udot, V, slack, active, status, nbr, dist, H1, H2, dropped, beside, crossing,
+                related,
             )  # fmt: skip
             c2 = _cycles()
             substep_end(X, U, udot, phi, Pplant, LIM, dt, status, slack, H1, dist, counts, summary)
@@ -148,9 +151,9 @@ def fused_substeps():
 
     ``fused(X, U, R, Rdot, Xs, Us, automated, identity, neighbour, controlled,
     Ppred, Pplant, TP, LIM, law, n_pred, frozen, newton, dt, n_sub, prm, sw, K, warm,
-    udot, counts, summary, cycles, beside) -> int``: ``X`` (N, 6), ``U`` (N, 2) advance in
-    place over ``n_sub`` substeps of ``dt`` [s]; ``R``, ``Rdot`` (N, >= n_sub, 2)
-    give substep j's reference in column j; ``Xs``, ``Us`` (M, 6), (M, 2) are the
+    udot, counts, summary, cycles, beside, crossing, related) -> int``: ``X`` (N, 6),
+    ``U`` (N, 2) advance in place over ``n_sub`` substeps of ``dt`` [s]; ``R``, ``Rdot``
+    (N, >= n_sub, 2) give substep j's reference in column j; ``Xs``, ``Us`` (M, 6), (M, 2) are the
     world snapshot; ``automated``, ``identity``, ``neighbour`` (N + M,) and
     ``controlled`` (N,) are the filter's row data (ego rows first); the kernel's
     constants come from :attr:`tracker.fleet_kernel.FleetKernel.packed`, the
@@ -159,7 +162,8 @@ def fused_substeps():
     rate, ``counts`` (C, N) and ``summary`` (4, N) the tally of
     :func:`tracker.fleet_kernel.substep_end`, ``cycles`` (2,) int64 the CPU cycles
     spent in the tracker and in the filter, ``beside`` (P, 6) the beside pairs'
-    lateral rows (:func:`cbf._kernel_core.assemble_rows`). Returns the largest number of
+    lateral rows, ``crossing`` (C, 2) and ``related`` the relation's crossing pairs
+    (:func:`cbf._kernel_core.assemble_rows`). Returns the largest number of
     vehicles with non-finite data in a substep.
     """
     return _build(dependency_digest())

@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from cbf._kernel_core import CONE_OPPOSING_TOL
 from cosim.control import pair_kernel, rule_kernel
 from cosim.safety.lanes import LaneRelations
 from cosim.safety.rule import Branch, RuleParams, Vehicle, paths_ahead, relate, relate_pairs
@@ -43,6 +44,7 @@ __all__ = [
     "beside_rows",
     "beside_rows_python",
     "beside_rows_reference",
+    "crossing_pairs",
     "relevant",
 ]
 
@@ -65,6 +67,11 @@ N_COLUMNS = 6  # cbf._kernel_core.N_BESIDE
 # distance between their paths exceeds the rule's corridor width by this much (rounding of
 # the rule's own distances is below 1e-12 m; closer pairs are related exactly)
 EXACT_MARGIN = 1e-6
+# the crossing table (crossing_pairs) relates the pairs a step's substeps may give a backup
+# row: rad a vehicle may turn within a step (at 0.5 rad/s over 0.1 s, 0.05; margin 2x) and m
+# its centre may move relative to another's (2 x 20 m/s over 0.1 s, margin 2x)
+CROSSING_HEADING_SLACK = 0.1
+CROSSING_REACH_SLACK = 8.0
 # m: the reach of a lane is taken from 1 m beyond its end (a projection rounds to within
 # 1e-12 m of the lane's length; the rule's paths then never reach farther than the reach)
 REACH_SLACK = 1.0
@@ -584,6 +591,68 @@ def beside_rows(
     return rows[keep]
 
 
+def crossing_pairs(
+    rule: PairRule,
+    egos: list[int],
+    X: np.ndarray,
+    lanes: list[str],
+    movements: list[str],
+    sizes: np.ndarray,
+    offset: int,
+    cooperative: np.ndarray,
+    radius: float,
+    heading_tol: float,
+) -> np.ndarray:
+    """The filter's crossing table (C, 2) for the egos of one fleet step: the pairs
+    ``(q, offset + r)`` (ego slot q, snapshot row r) that the rule relates as crossing,
+    sorted by q then r (:func:`cbf.safety_filter.crossing_table`).
+
+    Only the pairs that can get a backup row in the step's substeps are related: both
+    cooperative, centres within ``radius`` (the filter's sensing radius; at most twice the
+    rule's look-ahead plus its corridor, beyond which it never relates a pair as crossing)
+    plus :data:`CROSSING_REACH_SLACK`, and headings outside the cone's gates by at least
+    ``heading_tol - CROSSING_HEADING_SLACK`` (the filter's test, widened by what a step
+    can turn). The rest keep h1 whatever the substeps' headings, which is the filter's
+    row without the option (docs/safety_filter.md, "The backup barrier of a crossing
+    pair": which pairs).
+    """
+    egos_a = np.asarray(egos, dtype=np.int64)
+    M = X.shape[0]
+    if M == 0 or not np.any(egos_a >= 0):
+        return np.zeros((0, 2), dtype=np.int64)
+    coop = np.asarray(cooperative, dtype=bool)
+    sin_gate = math.sin(max(heading_tol - CROSSING_HEADING_SLACK, 0.0))
+    # the rule relates a pair as crossing only where both paths ahead (look_ahead each)
+    # come within the corridor of each other: never farther apart than this
+    corridor = float(np.max(sizes[:, 1])) + rule.params.lateral_clearance
+    reach = min(radius, 2.0 * rule.params.look_ahead + corridor) + CROSSING_REACH_SLACK
+    slots, rows = [], []
+    for q, e in enumerate(egos_a.tolist()):
+        if e < 0 or not coop[e]:
+            continue
+        d = np.hypot(X[:, 0] - X[e, 0], X[:, 1] - X[e, 1])
+        dpsi = X[e, 2] - X[:, 2]
+        sin_d = np.abs(np.sin(dpsi))
+        opposing = (np.cos(dpsi) < 0.0) & (
+            sin_d <= math.sin(CONE_OPPOSING_TOL - CROSSING_HEADING_SLACK)
+        )
+        near = (d < reach) & coop & (sin_d > sin_gate) & ~opposing
+        near[e] = False
+        r = np.flatnonzero(near)
+        slots.append(np.full(r.size, q, dtype=np.int64))
+        rows.append(r)
+    if not slots:
+        return np.zeros((0, 2), dtype=np.int64)
+    q_all, r_all = np.concatenate(slots), np.concatenate(rows)
+    if q_all.size == 0:
+        return np.zeros((0, 2), dtype=np.int64)
+    lane_ix = _keys(rule).indices(lanes, movements)[0]
+    pairs = np.column_stack([egos_a[q_all], r_all])
+    kinds = _relation_kinds(rule, pairs, X, lanes, movements, sizes, lane_ix)
+    keep = kinds == rule_kernel.CROSSING
+    return np.ascontiguousarray(np.column_stack([q_all[keep], offset + r_all[keep]]))
+
+
 def warm(rule: PairRule) -> None:
     """Build the rule's lane arrays and load the compiled relation from numba's cache.
 
@@ -623,6 +692,21 @@ def _exact_beside(
 ) -> np.ndarray:
     """Whether the rule relates each snapshot pair ``(e, j)`` of ``pairs`` (n, 2) beside,
     all in one compiled call (each row's paths ahead once)."""
+    kinds = _relation_kinds(rule, pairs, X, lanes, movements, sizes, lane_ix)
+    return kinds == rule_kernel.BESIDE
+
+
+def _relation_kinds(
+    rule: PairRule,
+    pairs: np.ndarray,
+    X: np.ndarray,
+    lanes: list[str],
+    movements: list[str],
+    sizes: np.ndarray,
+    lane_ix: np.ndarray,
+) -> np.ndarray:
+    """The rule's relation (:data:`cosim.control.rule_kernel.KINDS` index) of each snapshot
+    pair ``(e, j)`` of ``pairs`` (n, 2), all in one compiled call."""
     rows, inverse = np.unique(pairs, return_inverse=True)
     tables = _tables(rule)
     route, rlen = rule_kernel.routes_of(tables, [(lanes[r], movements[r]) for r in rows.tolist()])
@@ -640,4 +724,4 @@ def _exact_beside(
     kinds, _, _ = rule_kernel.relate_arrays(
         tables, X4, lane_ix[rows], route, rlen, inverse.reshape(-1, 2), rule.params, vehicle
     )
-    return kinds == rule_kernel.BESIDE
+    return kinds

@@ -13,6 +13,7 @@ path are the same trajectories bit for bit.
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -20,16 +21,17 @@ import pytest
 from cbf import FilterParams, SafetyFilter
 from cbf._kernel_core import F_BACKUP, F_BJERK, assemble_rows, finite_rows, place_backup_rows
 from cbf.barriers import backup_rows
-from cbf.safety_filter import beside_table
+from cbf.safety_filter import NO_CROSSING, beside_table, crossing_table
 from tests.cbf import cbf_scenarios as cs
 
 SCENES = 400
 SEED = 18
 
 
-def rows(X, U, Phi, coop, params, beside=None, place=None):
+def rows(X, U, Phi, coop, params, beside=None, place=None, crossing=None):
     """``assemble_rows`` of every automated vehicle; ``place``: "python" runs the reference
-    after the assembly (whose prm then has the option off)."""
+    after the assembly (whose prm then has the option off); ``crossing``: the relation's
+    crossing table (None: pairs by heading)."""
     M = X.shape[0]
     ctrl = np.flatnonzero(coop).astype(np.int64)
     N, K = ctrl.size, params.max_neighbours
@@ -39,6 +41,7 @@ def rows(X, U, Phi, coop, params, beside=None, place=None):
     valid = np.empty(M, dtype=np.bool_)
     finite_rows(X, U, Phi, valid)
     tab = beside_table(beside, N, M)
+    xtab, related = crossing_table(crossing, N, M)
     G, b = np.empty((N, K, 2)), np.empty((N, K))
     nbr, dist, H1, H2 = (np.empty((N, K), dtype=np.int64), *(np.empty((N, K)) for _ in "abc"))
     lo, hi, hold = np.empty((N, 2)), np.empty((N, 2)), np.empty(N, dtype=np.bool_)
@@ -46,10 +49,10 @@ def rows(X, U, Phi, coop, params, beside=None, place=None):
     nbok = np.ones(M, dtype=np.bool_)
     assemble_rows(
         X, U, Phi, coop, ident, nbok, valid, ctrl, prm, G, b, nbr, dist, H1, H2, lo, hi, hold,
-        tab,
+        tab, xtab, related,
     )  # fmt: skip
     if place == "python":
-        backup_rows(X, U, Phi, coop, ctrl, nbr, tab, params, G, b, hold)
+        backup_rows(X, U, Phi, coop, ctrl, nbr, tab, params, G, b, hold, crossing)
     return G, b, hold, nbr, tab, ctrl
 
 
@@ -107,7 +110,9 @@ def test_the_compiled_rows_are_the_references_bits_on_random_scenes():
         Gx, bx, hx = Gp.copy(), bp.copy(), hp.copy()
         n_ref = backup_rows(X, U, Phi, coop, ctrl, nbr, tab, params, Gx, bx, hx)
         Gy, by, hy = Gp.copy(), bp.copy(), hp.copy()
-        n_cmp = place_backup_rows(X, U, Phi, coop, ctrl, nbr, tab, params.vector(), Gy, by, hy)
+        n_cmp = place_backup_rows(
+            X, U, Phi, coop, ctrl, nbr, tab, NO_CROSSING, False, params.vector(), Gy, by, hy
+        )
         assert n_ref == n_cmp
     # the scenes reach every branch: rows replaced, later vehicles' rows, the hold row
     assert replaced > 500 and later > 200 and held > 0
@@ -146,3 +151,88 @@ def test_the_filter_takes_the_compiled_path_unless_asked_for_the_python_rows():
 def test_bad_row_path_is_named():
     with pytest.raises(Exception, match=r"backup_rows.*compiled"):
         FilterParams(crossing_barrier="backup", backup_rows="numpy")
+
+
+def crossing_rows_of(X, coop, rng):
+    """Some pairs of the scene listed as the relation's crossing pairs (sorted by slot)."""
+    ctrl = np.flatnonzero(coop)
+    out = [
+        [q, j]
+        for q, i in enumerate(ctrl)
+        for j in range(X.shape[0])
+        if j != i and rng.random() < 0.4
+    ]
+    return np.array(out, dtype=np.int64).reshape(-1, 2)
+
+
+def test_with_the_relations_table_only_its_pairs_get_backup_rows_and_both_paths_agree():
+    """Given the relation's crossing table (the fleet's call), a pair not listed keeps its h1
+    row bit for bit whatever its headings, a listed one gets the heading rule's backup row,
+    and the compiled and Python placements are the same bits."""
+    rng = np.random.default_rng(SEED + 1)
+    params = FilterParams(crossing_barrier="backup")
+    kept = listed_replaced = 0
+    for _ in range(SCENES):
+        X, U, Phi, coop = random_scene(rng, int(rng.integers(2, 14)))
+        crossing = crossing_rows_of(X, coop, rng)
+        Gc, bc, hc, nbr, _, _ = rows(X, U, Phi, coop, params, crossing=crossing)
+        Gp, bp, hp, _, _, _ = rows(X, U, Phi, coop, params, place="python", crossing=crossing)
+        assert np.array_equal(Gc, Gp) and np.array_equal(bc, bp) and np.array_equal(hc, hp)
+        Gh, bh, _, _, _, _ = rows(X, U, Phi, coop, params)  # by heading
+        G0, b0, _, _, _, _ = rows(X, U, Phi, coop, FilterParams())  # h1
+        listed = {(int(q), int(j)) for q, j in crossing}
+        for q in range(nbr.shape[0]):
+            for k in range(nbr.shape[1]):
+                if nbr[q, k] < 0:
+                    continue
+                if (q, int(nbr[q, k])) in listed:
+                    assert np.array_equal(Gc[q, k], Gh[q, k]) and bc[q, k] == bh[q, k]
+                    listed_replaced += int(bc[q, k] != b0[q, k] or np.any(Gc[q, k] != G0[q, k]))
+                else:
+                    assert np.array_equal(Gc[q, k], G0[q, k]) and bc[q, k] == b0[q, k]
+                    kept += int(bh[q, k] != b0[q, k] or np.any(Gh[q, k] != G0[q, k]))
+    # both branches reached: unlisted pairs the heading rule would have replaced, and
+    # listed pairs replaced
+    assert kept > 100 and listed_replaced > 100
+
+
+def test_an_empty_relations_table_gives_no_backup_row_at_all():
+    rng = np.random.default_rng(SEED + 2)
+    params = FilterParams(crossing_barrier="backup")
+    for _ in range(50):
+        X, U, Phi, coop = random_scene(rng, int(rng.integers(2, 10)))
+        empty = np.zeros((0, 2), dtype=np.int64)
+        Gc, bc, hc, _, _, _ = rows(X, U, Phi, coop, params, crossing=empty)
+        G0, b0, h0, _, _, _ = rows(X, U, Phi, coop, FilterParams())
+        assert np.array_equal(Gc, G0) and np.array_equal(bc, b0) and np.array_equal(hc, h0)
+
+
+@pytest.mark.parametrize(
+    ("table", "message"),
+    [
+        (np.zeros((2, 3), dtype=np.int64), "expected (C, 2)"),
+        (np.array([[0.0, 1.0]]), "expected integer indices"),
+        (np.array([[0, 9]]), "expected an ego slot in [0, 1) and a row in [0, 2)"),
+        (np.array([[1, 0]]), "expected an ego slot in [0, 1)"),
+    ],
+)
+def test_a_bad_crossing_table_raises_a_named_error(table, message):
+    from cbf.errors import FilterInputError
+
+    X = np.array([[0.0, 0.0, 0.0, 5.0, 0.0, 0.0], [20.0, -20.0, 1.5, 5.0, 0.0, 0.0]])
+    f = SafetyFilter(FilterParams(crossing_barrier="backup"))
+    with pytest.raises(FilterInputError, match=re.escape(message)):
+        f.filter(X, np.zeros((2, 2)), np.zeros((2, 2)), controlled=[0], crossing=table)
+
+
+def test_an_unsorted_crossing_table_raises_a_named_error():
+    from cbf.errors import FilterInputError
+
+    X = np.zeros((3, 6))
+    X[:, 0] = [0.0, 10.0, 20.0]
+    f = SafetyFilter(FilterParams(crossing_barrier="backup"))
+    with pytest.raises(FilterInputError, match="sorted by the ego slot"):
+        f.filter(
+            X, np.zeros((3, 2)), np.zeros((3, 2)), controlled=[0, 1],
+            crossing=np.array([[1, 2], [0, 2]]),
+        )  # fmt: skip

@@ -72,6 +72,7 @@ def run(X, U, Udot, coop, ident, nbok, valid, ctrl, prm):
     out["dropped"] = core.assemble_rows(
         X, U, Udot, coop, ident, nbok, valid, ctrl, prm, o["G"], o["b"], o["nbr"], o["dist"],
         o["H1"], o["H2"], o["lo"], o["hi"], o["hold"], np.zeros((0, core.N_BESIDE)),
+        np.zeros((0, 2), dtype=np.int64), False,
     )  # fmt: skip
     return out
 
