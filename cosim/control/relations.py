@@ -626,24 +626,20 @@ def crossing_pairs(
     # come within the corridor of each other: never farther apart than this
     corridor = float(np.max(sizes[:, 1])) + rule.params.lateral_clearance
     reach = min(radius, 2.0 * rule.params.look_ahead + corridor) + CROSSING_REACH_SLACK
-    slots, rows = [], []
-    for q, e in enumerate(egos_a.tolist()):
-        if e < 0 or not coop[e]:
-            continue
-        d = np.hypot(X[:, 0] - X[e, 0], X[:, 1] - X[e, 1])
-        dpsi = X[e, 2] - X[:, 2]
-        sin_d = np.abs(np.sin(dpsi))
-        opposing = (np.cos(dpsi) < 0.0) & (
-            sin_d <= math.sin(CONE_OPPOSING_TOL - CROSSING_HEADING_SLACK)
-        )
-        near = (d < reach) & coop & (sin_d > sin_gate) & ~opposing
-        near[e] = False
-        r = np.flatnonzero(near)
-        slots.append(np.full(r.size, q, dtype=np.int64))
-        rows.append(r)
-    if not slots:
+    slots_a = np.flatnonzero((egos_a >= 0) & coop[np.maximum(egos_a, 0)])
+    if slots_a.size == 0:
         return np.zeros((0, 2), dtype=np.int64)
-    q_all, r_all = np.concatenate(slots), np.concatenate(rows)
+    E = egos_a[slots_a]
+    d = np.hypot(X[None, :, 0] - X[E, None, 0], X[None, :, 1] - X[E, None, 1])
+    dpsi = X[E, None, 2] - X[None, :, 2]
+    sin_d = np.abs(np.sin(dpsi))
+    opposing = (np.cos(dpsi) < 0.0) & (
+        sin_d <= math.sin(CONE_OPPOSING_TOL - CROSSING_HEADING_SLACK)
+    )
+    near = (d < reach) & coop[None, :] & (sin_d > sin_gate) & ~opposing
+    near[np.arange(E.size), E] = False
+    k, r_all = np.nonzero(near)  # row-major: by slot, then by row
+    q_all = slots_a[k]
     if q_all.size == 0:
         return np.zeros((0, 2), dtype=np.int64)
     lane_ix = _keys(rule).indices(lanes, movements)[0]
