@@ -55,6 +55,27 @@ def perpendicular(gap, barrier):
     return barrier_violations(p_a, v * e_a, e_a, p_b, v * e_b, e_b, barrier)
 
 
+def test_a_merging_crossers_samples_keep_h1_under_the_backup_option():
+    """``h1_only`` (a crosser merging into the candidate's outgoing lane, which the rule
+    relates as following, so the filter keeps h1 for it): the verdict of every sample is
+    h1's and the cone's, bit for bit, whether the headings are outside the gates or not."""
+    t = np.arange(-6.0, 4.3, 0.1)
+    v = V_THROUGH
+    p_a = np.stack([v * t, 0 * t], -1)
+    p_b = np.stack([0 * t, v * (t - 1.3)], -1)
+    e_a = np.tile([1.0, 0.0], (t.size, 1))
+    e_b = np.tile([0.0, 1.0], (t.size, 1))
+    args = (p_a, v * e_a, e_a, p_b, v * e_b, e_b)
+    h1 = barrier_violations(*args, FilterBarrier())
+    assert h1.any() and not barrier_violations(*args, BACKUP).any()
+    assert np.array_equal(barrier_violations(*args, BACKUP, True), h1)
+    assert np.array_equal(barrier_violations(*args, BACKUP, np.ones(t.size, bool)), h1)
+    # per sample: the merging samples h1's, the others the backup barrier's
+    half = np.arange(t.size) < t.size // 2
+    mixed = barrier_violations(*args, BACKUP, half)
+    assert np.array_equal(mixed, np.where(half, h1, False))
+
+
 def test_backup_check_accepts_the_gap_h1_rejects():
     """h1 needs 2.69 s between two perpendicular through arrivals; the backup set 1.2 s."""
     assert perpendicular(1.3, FilterBarrier()).any()
