@@ -2485,16 +2485,9 @@ class CrossingPlanner:
         profile = approach.then(tail)
         mine = Trajectory(route.path, profile)
         barrier = self.params.barrier
-        merging = None
+        h1_only = None
         if barrier.crossing == "backup":
-            # a crosser merging into the candidate's outgoing lane: following under the
-            # rule, h1 in the filter (cosim.control.relations.crossing_pairs)
-            out_lane = route.movement.lanes[-1].id
-            merging = np.array(
-                [self.routes[crossers.movements[o]].movement.lanes[-1].id == out_lane
-                 for o in owners],
-                dtype=bool,
-            )  # fmt: skip
+            h1_only = self._merge_followers(route, profile, times, crossers, owners, grids, edges)
         may_cross = None
         if rule is not None:
             # planner.barrier_window = "rule": only the samples where the relation rule
@@ -2518,7 +2511,7 @@ class CrossingPlanner:
             )
             bad = barrier_violations(
                 p_a, v_a, e_a, p_b[lo:hi], v_b[lo:hi], e_b[lo:hi], barrier,
-                None if merging is None else merging[k],
+                None if h1_only is None else h1_only[lo:hi],
             )  # fmt: skip
             if may_cross is not None:
                 pair = (p_a, v_a, e_a, p_b[lo:hi], v_b[lo:hi], e_b[lo:hi])
@@ -2527,7 +2520,6 @@ class CrossingPlanner:
             if np.any(bad):
                 return False
         p_a, v_a, e_a = _candidate_motion(route, mine, profile, times, grids, barrier)
-        h1_only = None if merging is None else np.repeat(merging, np.diff(edges))
         bad = barrier_violations(p_a, v_a, e_a, p_b, v_b, e_b, barrier, h1_only)
         if may_cross is not None:
             bad |= cone_chain_violations(p_a, v_a, e_a, p_b, v_b, e_b, barrier, edges)
@@ -2536,6 +2528,30 @@ class CrossingPlanner:
             return True
         crossers.rejecting = owners[bisect.bisect_right(edges, int(np.argmax(bad))) - 1]
         return False
+
+    def _merge_followers(self, route, profile, times, crossers, owners, grids, edges):
+        """Per sample of the barrier check (``cbf.crossing_barrier = "backup"``): whether
+        the pair is a merge (the crosser's movement onto the candidate's outgoing lane)
+        whose leader, the one nearer the common lane, has its front in the junction: the
+        relation rule relates it as following and the filter keeps h1 for it
+        (``cosim.control.relations.crossing_pairs``); before that the backup barrier's.
+        """
+        out = np.zeros(edges[-1], dtype=bool)
+        out_lane = route.movement.lanes[-1].id
+        front = self.params.reference_to_front
+        s_mine = None
+        for k, (owner, grid) in enumerate(zip(owners, grids, strict=True)):
+            other = self.routes[crossers.movements[owner]]
+            if other.movement.lanes[-1].id != out_lane:
+                continue
+            if s_mine is None:
+                s_mine = profile.evaluate(times)[0]
+            lo, hi = edges[k], edges[k + 1]
+            sm = s_mine[lo:hi]
+            st = crossers.others[owner][0].profile.evaluate(grid)[0]
+            mine_leads = route.exit - sm <= other.exit - st
+            out[lo:hi] = np.where(mine_leads, sm + front >= route.entry, st + front >= other.entry)
+        return out
 
     def _barrier_constants(self) -> tuple[tuple, tuple]:
         """The barrier's constants for :func:`planner.check_kernels.first_violation` and

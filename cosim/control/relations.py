@@ -644,9 +644,38 @@ def crossing_pairs(
         return np.zeros((0, 2), dtype=np.int64)
     lane_ix = _keys(rule).indices(lanes, movements)[0]
     pairs = np.column_stack([egos_a[q_all], r_all])
-    kinds = _relation_kinds(rule, pairs, X, lanes, movements, sizes, lane_ix)
-    keep = kinds == rule_kernel.CROSSING
+    kinds, leaders = _relation_kinds(rule, pairs, X, lanes, movements, sizes, lane_ix)
+    keep = (kinds == rule_kernel.CROSSING) | (
+        (kinds == rule_kernel.FOLLOWING)
+        & _merge_before_the_leader_enters(pairs, leaders, lanes, movements)
+    )
     return np.ascontiguousarray(np.column_stack([q_all[keep], offset + r_all[keep]]))
+
+
+def _merge_before_the_leader_enters(
+    pairs: np.ndarray, leaders: np.ndarray, lanes: list[str], movements: list[str]
+) -> np.ndarray:
+    """Per pair ``(a, b)`` of snapshot rows that the rule relates as following: whether it
+    is a merge (movements from different incoming lanes onto one outgoing lane) whose
+    leader (the one nearer the common lane) is still on its incoming lane. Such a pair is
+    a crossing of two approaches until the leader enters the junction: the backup
+    barrier's roles hold (a vehicle waiting at the line is passed by one that arrives
+    first), where h1 would brake the arriving one for the waiting one it passes. Once the
+    leader is inside the junction (or on the common lane) the other can only follow it:
+    h1 (a leader inside the junction is never held for the cars merging behind it).
+    """
+    out = np.zeros(pairs.shape[0], dtype=bool)
+    for k, ((a, b), lead) in enumerate(zip(pairs.tolist(), leaders.tolist(), strict=True)):
+        ma, mb = movements[a], movements[b]
+        if lead not in (0, 1) or ">" not in ma or ">" not in mb:
+            continue
+        in_a, out_a = ma.split(">", 1)
+        in_b, out_b = mb.split(">", 1)
+        if out_a != out_b or in_a == in_b:
+            continue
+        leader = a if lead == 0 else b
+        out[k] = lanes[leader] == (in_a if lead == 0 else in_b)
+    return out
 
 
 def warm(rule: PairRule) -> None:
@@ -688,7 +717,7 @@ def _exact_beside(
 ) -> np.ndarray:
     """Whether the rule relates each snapshot pair ``(e, j)`` of ``pairs`` (n, 2) beside,
     all in one compiled call (each row's paths ahead once)."""
-    kinds = _relation_kinds(rule, pairs, X, lanes, movements, sizes, lane_ix)
+    kinds, _ = _relation_kinds(rule, pairs, X, lanes, movements, sizes, lane_ix)
     return kinds == rule_kernel.BESIDE
 
 
@@ -700,9 +729,10 @@ def _relation_kinds(
     movements: list[str],
     sizes: np.ndarray,
     lane_ix: np.ndarray,
-) -> np.ndarray:
+) -> tuple[np.ndarray, np.ndarray]:
     """The rule's relation (:data:`cosim.control.rule_kernel.KINDS` index) of each snapshot
-    pair ``(e, j)`` of ``pairs`` (n, 2), all in one compiled call."""
+    pair ``(e, j)`` of ``pairs`` (n, 2) and its leader (0: e, 1: j, -1: none), all in one
+    compiled call."""
     rows, inverse = np.unique(pairs, return_inverse=True)
     tables = _tables(rule)
     route, rlen = rule_kernel.routes_of(tables, [(lanes[r], movements[r]) for r in rows.tolist()])
@@ -717,7 +747,7 @@ def _relation_kinds(
             float(X[r, 3]), float(sizes[r, 0]), float(sizes[r, 1]),
         )  # fmt: skip
 
-    kinds, _, _ = rule_kernel.relate_arrays(
+    kinds, leaders, _ = rule_kernel.relate_arrays(
         tables, X4, lane_ix[rows], route, rlen, inverse.reshape(-1, 2), rule.params, vehicle
     )
-    return kinds
+    return kinds, leaders

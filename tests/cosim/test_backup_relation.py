@@ -13,6 +13,15 @@ through D_C.1: held for good, for its own followers. The rule relates these pair
 following (a common lane ahead), so the fleet now gives backup rows only to the pairs the
 rule relates as crossing (:func:`cosim.control.relations.crossing_pairs`); the rest keep
 h1. The states below are the record's (seed 42, ``cosim run RING --until 120``).
+
+With that alone the ring still locked early (t = 60 s), at a merge inside junction C: C_B.2,
+through on C_in_0 at 11.5 m/s, was braked by its h1 row against B_A.1, standing at the line
+on B2C_0 to turn onto the same lane C2D_0 (a merge, so following under the rule, B_A.1 the
+leader: nearer the common lane), stopped 3.8 m into the junction, and B_A.1 drove up to
+5.10 m from it: both held for good. A merge whose leader is still on its incoming lane is a
+crossing of two approaches (the waiting car is passed by the arriving one), so it keeps the
+backup row until the leader enters the junction (``_merge_before_the_leader_enters``);
+with that the ring locks round the block at t = 74.7 s, as with h1 (92.2 s).
 """
 
 from __future__ import annotations
@@ -44,6 +53,7 @@ CARS = [
 LENGTH_M, WIDTH_M = 4.8, 1.8
 DRIVE_OFF_JERK = 2.0  # m/s^3
 JERK_TOL = 1e-9  # m/s^3: the exact QP's rounding
+BRAKING_JERK = 1.0  # m/s^3: h1 brakes the arriving car at least this hard at t = 27.0 s
 
 
 @pytest.fixture(scope="module")
@@ -112,3 +122,42 @@ def test_with_the_relations_table_the_turned_leader_is_not_held_for_its_follower
     free = f.filter(*args, crossing=table)
     assert held.udot[0, 0] <= scenario.cbf.gamma_input * 0.01 + JERK_TOL
     assert free.udot[0, 0] == pytest.approx(DRIVE_OFF_JERK, abs=JERK_TOL)
+
+
+# t = 27.0 s of the run with the relation's crossing pairs only (C_B.2 the ego)
+MERGE = [
+    ("C_B.2", "C_in_0", "C_in_0>C2D_0", 227.1258046444828, 201.60023814582166,
+     3.141440053407282, 11.459771404852837, -0.00294881772437101, -0.0028222390288094763,
+     0.5094643998845084, -0.0012816314424373212, 0.0, 0.0037209800320834527),
+    ("B_A.1", "B2C_0", "B2C_0>C2D_0", 201.59999998405064, 191.0593494026037,
+     1.5707963355841363, 0.0, 0.0, 0.0, -0.5000841785093176, 0.0, 0.00017179287615842753,
+     0.0),
+]  # fmt: skip
+
+
+def test_a_merge_whose_leader_waits_at_the_line_keeps_the_backup_row(ring):
+    """C_B.2 arriving at 11.5 m/s passes B_A.1 waiting at the line of the same merge: with
+    the backup row (C_B.2 the first, neutral) its filter leaves its cruise alone; with h1
+    (the pair as following) it brakes it, for the car it passes."""
+    scenario, rule = ring
+    cars = MERGE
+    Xs = np.array([c[3:9] for c in cars])
+    Us = np.array([c[9:11] for c in cars])
+    lanes, movements = [c[1] for c in cars], [c[2] for c in cars]
+    sizes = np.tile([LENGTH_M, WIDTH_M], (len(cars), 1))
+    table = crossing_pairs(
+        rule, [0], Xs, lanes, movements, sizes, 1, np.ones(len(cars), dtype=bool),
+        scenario.cbf.sensing_radius, scenario.cbf.cone_heading_tol,
+    )  # fmt: skip
+    assert table.tolist() == [[0, 2]]  # ego slot 0, B_A.1's snapshot row after the ego's
+    X_all, U_all = np.vstack([Xs[:1], Xs]), np.vstack([Us[:1], Us])
+    Phi_all = np.zeros((len(cars) + 1, 2))
+    identity = np.array([0, 0, 1])
+    neighbour = np.array([False, True, True])
+    f = SafetyFilter(scenario.cbf)
+    args = (X_all, U_all, Phi_all, None, [0], identity, neighbour)
+    with_backup = f.filter(*args, crossing=table)
+    as_following = f.filter(*args, crossing=np.zeros((0, 2), dtype=np.int64))
+    assert with_backup.status[0] == FilterStatus.INACTIVE
+    assert as_following.status[0] == FilterStatus.ACTIVE
+    assert as_following.udot[0, 0] < -BRAKING_JERK
