@@ -757,8 +757,8 @@ def with_crossing(
     barrier: FilterBarrier, cbf: FilterParams, sideslip: dict[str, float]
 ) -> FilterBarrier:
     """The planner barrier with its sideslip model (:func:`sideslip_of`) and the filter's
-    crossing row (``cbf.crossing_barrier``): h1 (the default) as it is, the backup
-    barrier's constants for ``"backup"``."""
+    crossing row (``cbf.crossing_barrier``): h1 as it is, the backup barrier's constants
+    for ``"backup"`` (the shipped default)."""
     barrier = replace(
         barrier,
         sideslip_length=sideslip["sideslip_length"],

@@ -11,11 +11,14 @@ ROOT = Path(__file__).resolve().parents[2]
 TIMEOUT_S = 900
 
 
-def run_scenario(out: Path, scenario: str, until: str) -> tuple[subprocess.CompletedProcess, dict]:
-    """``cosim run SCENARIO --until UNTIL --out OUT --quiet``: the process and its report.json."""
+def run_scenario(
+    out: Path, scenario: str, until: str, *options: str
+) -> tuple[subprocess.CompletedProcess, dict]:
+    """``cosim run SCENARIO --until UNTIL --out OUT --quiet [OPTIONS]``: the process and its
+    report.json."""
     proc = subprocess.run(
         [sys.executable, "-m", "cosim", "run", scenario, "--until", until,
-         "--out", str(out), "--quiet"],
+         "--out", str(out), "--quiet", *options],
         cwd=ROOT, capture_output=True, text=True, timeout=TIMEOUT_S, check=False,
     )  # fmt: skip
     return proc, json.loads((out / "report.json").read_text())

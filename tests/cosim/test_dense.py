@@ -10,6 +10,10 @@ import pytest
 from tests.cosim.scenario_run import run_scenario
 
 RUN_S = "300"  # simulated seconds: queues reach the network boundary from about 150 s
+# total demand [veh/h]: more than the schedule clears. The shipped file's 2000 veh/h was,
+# until the backup crossing barrier became the default: with it nobody is held in 300 s
+# nor in 600 s (docs/efficiency.md, "The backup barrier on the shipped scenarios")
+DEMAND = "3000"
 BESIDE_MIN_M = 3.1  # centres of two cars on lanes beside each other (3.2 m apart)
 pytestmark = pytest.mark.slow
 
@@ -24,9 +28,13 @@ def test_dense_demand_waits_outside_instead_of_violating_the_spacing(tmp_path) -
     lane 3.2 m away nor against the planner's 3 m/s^2. With the guard: 0 steps below 5 m,
     min 5.35 m (2026-12-14). Since the relation rule (issue 16, ordinary roads) two cars
     3.2 m apart on lanes beside each other are allowed: the guard holds what the rule
-    forbids, and the run has no episode at all (600 s: 48 held, 0 episodes)."""
+    forbids, and the run has no episode at all (600 s: 48 held, 0 episodes). With the
+    backup crossing barrier as the default (bval18) the shipped 2000 veh/h no longer
+    exceeds what the schedule clears (0 held in 300 s and in 600 s; h1 held 3 in 600 s), so
+    the demand is raised to 3000 veh/h, the same generator's draw: 22 held, 0 episodes,
+    min 3.19 m (2026-12-21)."""
     out = tmp_path / "dense"
-    proc, report = run_scenario(out, "four_way_dense", RUN_S)
+    proc, report = run_scenario(out, "four_way_dense", RUN_S, "--demand", DEMAND)
     assert proc.returncode == 0, report["reasons"]
     assert "deadlock" not in json.loads((out / "manifest.json").read_text())  # watchdog quiet
     assert report["collisions"]["count"] == 0

@@ -39,8 +39,18 @@ def test_the_envelope_is_read_from_one_key_each():
         assert (e.d_min, e.margin, e.braking_decel) == (s.cbf.d_min, s.cbf.margin, 4.0)
         assert e.stop_decel == -s.planner.a_min
         assert e.conflict_distance == s.planner.vehicle_width + s.planner.lateral_margin
-        # the envelope's set, with the body-heading model of the scenario's vehicle
-        assert s.planner.barrier == replace(e.planner_barrier(), **sideslip_of(s.predictor))
+        # the envelope's set, with the body-heading model of the scenario's vehicle and the
+        # filter's crossing row (the backup barrier, the default since bval18: no shipped
+        # file sets it)
+        assert s.cbf.crossing_barrier == "backup"
+        crossing = {
+            "crossing": "backup",
+            "backup_jerk": s.cbf.backup_jerk,
+            "first_decel": -s.cbf.bounds.a_min,
+        }
+        assert s.planner.barrier == replace(
+            e.planner_barrier(), **sideslip_of(s.predictor), **crossing
+        )
         v = s.cbf.vector()
         assert v[F_DMIN] == s.planner.barrier.distance == e.barrier_distance
         assert v[F_BRAKE] == s.planner.barrier.braking_decel

@@ -31,6 +31,11 @@ REPLAY_OVERRIDES = {
     "planner.exit_accel": 1.5,
     "planner.headway_time": 1.5,
     "planner.follower_areas": True,
+    # with the backup crossing barrier (the default since bval18) the same 120 s had 377
+    # active vehicle-substeps and no hold or infeasible one (2026-12-21): the replay keeps
+    # h1 so that those branches are compared; the backup rows' fused path is compared in
+    # tests/cosim/test_fleet_backup.py
+    "cbf.crossing_barrier": "h1",
 }
 REST_SPEED_MPS = 1e-6  # Fleet.step's "reference at rest"
 ARRAYS = ("X", "U", "udot", "reference", "error")

@@ -32,11 +32,13 @@ from cosim.report.recorder import read_table
 # four_way_dense's own turns and followers (planner.lateral_accel_max 5.5, headway_time 1.0
 # ...) gave no infeasible substep in 90-150 s (2026-12-21), so a wrong infeasible count could
 # agree by accident: the dense run takes the defaults' slower turns and followers, which give
-# some beside active and held substeps
+# some beside active and held substeps; with the backup crossing barrier (the default
+# since bval18) the same 90 s had 373 active substeps and no held or infeasible one
+# (2026-12-21), so the run keeps h1
 SLOW_TURNS = (
     "--set", "planner.lateral_accel_max=2.5", "--set", "planner.yaw_rate_max=0",
     "--set", "planner.exit_accel=1.5", "--set", "planner.headway_time=1.5",
-    "--set", "planner.follower_areas=true",
+    "--set", "planner.follower_areas=true", "--set", "cbf.crossing_barrier=h1",
 )  # fmt: skip
 RUNS = [
     pytest.param(("four_way", "40", False, ()), id="four_way_40s"),
