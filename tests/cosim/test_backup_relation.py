@@ -71,6 +71,18 @@ def ring(tmp_path_factory: pytest.TempPathFactory):
     return scenario, rule
 
 
+def relation_table(scenario, rule, cars):
+    """The fleet's crossing table for the first of ``cars`` as the ego (its snapshot row 0,
+    the others after it, every vehicle automated)."""
+    Xs = np.array([c[3:9] for c in cars])
+    lanes, movements = [c[1] for c in cars], [c[2] for c in cars]
+    sizes = np.tile([LENGTH_M, WIDTH_M], (len(cars), 1))
+    return crossing_pairs(
+        rule, [0], Xs, lanes, movements, sizes, 1, np.ones(len(cars), dtype=bool),
+        scenario.cbf.sensing_radius, scenario.cbf.cone_heading_tol,
+    )  # fmt: skip
+
+
 def filter_call():
     """The fleet's filter rows for ego D_C.1: its own row, then the snapshot's."""
     M = len(CARS)
@@ -87,26 +99,14 @@ def filter_call():
 
 def test_the_merging_followers_of_a_turned_leader_are_not_crossing_pairs(ring):
     scenario, rule = ring
-    Xs, *_ = filter_call()
-    lanes, movements = [c[1] for c in CARS], [c[2] for c in CARS]
-    sizes = np.tile([LENGTH_M, WIDTH_M], (len(CARS), 1))
-    cbf = scenario.cbf
-    table = crossing_pairs(
-        rule, [0], Xs, lanes, movements, sizes, 1, np.ones(len(CARS), dtype=bool),
-        cbf.sensing_radius, cbf.cone_heading_tol,
-    )  # fmt: skip
+    table = relation_table(scenario, rule, CARS)
     assert table.shape == (0, 2), table
 
 
 def test_with_the_relations_table_the_turned_leader_is_not_held_for_its_followers(ring):
     scenario, rule = ring
-    Xs, X_all, U_all, Phi_all, identity, neighbour = filter_call()
-    lanes, movements = [c[1] for c in CARS], [c[2] for c in CARS]
-    sizes = np.tile([LENGTH_M, WIDTH_M], (len(CARS), 1))
-    table = crossing_pairs(
-        rule, [0], Xs, lanes, movements, sizes, 1, np.ones(len(CARS), dtype=bool),
-        scenario.cbf.sensing_radius, scenario.cbf.cone_heading_tol,
-    )  # fmt: skip
+    _, X_all, U_all, Phi_all, identity, neighbour = filter_call()
+    table = relation_table(scenario, rule, CARS)
     f = SafetyFilter(scenario.cbf)
     args = (X_all, U_all, Phi_all, None, [0], identity, neighbour)
     # the fault, kept visible: by heading alone the standing leader is held
@@ -143,12 +143,7 @@ def test_a_merge_whose_leader_waits_at_the_line_keeps_the_backup_row(ring):
     cars = MERGE
     Xs = np.array([c[3:9] for c in cars])
     Us = np.array([c[9:11] for c in cars])
-    lanes, movements = [c[1] for c in cars], [c[2] for c in cars]
-    sizes = np.tile([LENGTH_M, WIDTH_M], (len(cars), 1))
-    table = crossing_pairs(
-        rule, [0], Xs, lanes, movements, sizes, 1, np.ones(len(cars), dtype=bool),
-        scenario.cbf.sensing_radius, scenario.cbf.cone_heading_tol,
-    )  # fmt: skip
+    table = relation_table(scenario, rule, cars)
     assert table.tolist() == [[0, 2]]  # ego slot 0, B_A.1's snapshot row after the ego's
     X_all, U_all = np.vstack([Xs[:1], Xs]), np.vstack([Us[:1], Us])
     Phi_all = np.zeros((len(cars) + 1, 2))
