@@ -2278,6 +2278,13 @@ class CrossingPlanner:
             if candidate is not None:
                 found = (candidate, v_try)
                 break
+        if first is None and resume is not None:
+            # the resumed speed is not tried any more: the crossing speed reachable from
+            # where the vehicle now is fell to the floor, and every slower factor with it
+            # (tests/planner/test_search_checks.py has the state of the run that showed it)
+            return self._schedule_found(
+                t, state, s, order, revision, reservations, None, not_before, packed
+            )
         self._best_effort = found is None
         if found is None:
             # no feasible slot at any crossing speed: best effort at the top speed

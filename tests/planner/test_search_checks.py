@@ -17,7 +17,14 @@ import pytest
 from planner import CrossingPlanner, ProfileStatus, VehicleState
 from planner.errors import ParameterError
 from planner.parameters import PlannerParams
-from planner.scheduler import CANDIDATE_CHECKS, HOLD_MARGIN
+from planner.scheduler import (
+    CANDIDATE_CHECKS,
+    GO_FRACTION,
+    HOLD_MARGIN,
+    MIN_CROSSING_SPEED,
+    SLOWDOWN_FACTORS,
+    reachable_crossing_speed,
+)
 from tests.planner.plans_testlib import assert_same_plans
 from tests.planner.test_update_budget import ACCEL_TOL, ARRIVALS, DT_S, SAMPLE_S, STOP_TOL_M
 
@@ -192,6 +199,7 @@ def test_a_vehicle_that_cannot_stop_before_the_entry_is_searched_to_the_end(shar
     assert planner.counts.checks > 1  # the search of "close" ran past the cap
 
 
+RESUMED_ARRIVAL_S = 7.0  # where the cut search stood (an arrival [s])
 BEHIND_M = 3.0  # how far the filter held the last vehicle back (replan_deviation is 2 m)
 REBASE_TOL_M = 1e-9  # a re-based safe plan starts where its vehicle is
 
@@ -278,3 +286,27 @@ def test_a_held_follower_closer_than_the_queue_spacing_stops_within_its_braking_
     assert abs(pos[-1] - (s + CREEP_V**2 / (2.0 * -a_min))) < STOP_TOL_M
     stop = route.entry - planner.params.reference_to_front - HOLD_MARGIN
     assert pos[-1] <= stop + STOP_TOL_M
+
+
+def test_a_search_resumed_at_a_speed_no_longer_tried_starts_again(shared_planner):
+    """four_way_mixed, seed 12, the backup barrier the default (2026-12-22): at t = 195.9 s
+    the check cap had cut E_S_1.1's search at its slowest crossing speed (resume index 3,
+    factor 0.35); at the next update it stood 0.5 m before the entry at 0.01 m/s, the
+    crossing speed it could still reach fell to the floor, so every slower factor was
+    skipped, the resumed search tried nothing and the update failed its own assertion
+    (the run ended with a traceback). Now it searches again from the start."""
+    planner = _planner(shared_planner, NEVER_REACHED)
+    route = planner.routes["E2C_1>C2S_1"]
+    start = route.entry - planner.params.reference_to_front
+    v = 0.012543328243874581
+    # close enough that the reachable crossing speed is the floor (the run's 0.5 m)
+    distance = 0.9 * (MIN_CROSSING_SPEED**2 - v * v) / (2.0 * GO_FRACTION * planner.params.a_max)
+    state = VehicleState("E_S_1.1", "E2C_1>C2S_1", start - distance, v)
+    assert reachable_crossing_speed(route.v_cross, v, distance, planner.params) == (
+        MIN_CROSSING_SPEED
+    )
+    resume = (len(SLOWDOWN_FACTORS) - 1, RESUMED_ARRIVAL_S, 14)
+    plan, _ = planner._schedule_found(0.0, state, state.s, 0, 0, [], resume)
+    fresh, _ = planner._schedule_found(0.0, state, state.s, 0, 0, [])
+    assert plan.movement_id == "E2C_1>C2S_1"
+    assert plan.arrival_time == fresh.arrival_time
