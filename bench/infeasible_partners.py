@@ -30,14 +30,15 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import math
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
-from cbf._kernel_core import finite_rows
-from cbf.barriers import assemble_rows, backup_rows
+from cbf._kernel_core import CONE_OPPOSING_TOL, finite_rows
+from cbf.barriers import assemble_rows, backup_rows, crossing_roles
 from cbf.results import FilterStatus
 from cbf.safety_filter import SafetyFilter
 from cosim.control.fleet import extrapolate
@@ -74,10 +75,13 @@ def run_scenario(run_dir: Path) -> Scenario:
 
 
 class Record:
-    """The record's ``vehicles`` table, indexed by step."""
+    """A record's ``vehicles`` table (its columns as lists: ``to_pydict()``), indexed by step."""
 
-    def __init__(self, run_dir: Path) -> None:
-        t = read_table(run_dir, "vehicles").to_pydict()
+    @classmethod
+    def of_run(cls, run_dir: Path) -> Record:
+        return cls(read_table(run_dir, "vehicles").to_pydict())
+
+    def __init__(self, t: dict[str, list]) -> None:
         self.step = np.asarray(t["step"], dtype=np.int64)
         self.t = np.asarray(t["t"], dtype=np.float64)
         self.id = list(t["id"])
@@ -174,6 +178,14 @@ def replay_step(
             kind = "backup"
         else:
             kind = "spacing"
+        xe, xp = X_all[0], X_all[j_nb + 1]
+        # a crossing pair as cbf.barriers.backup_rows tells one (headings outside the cone's
+        # gates), whoever is automated; the later one at the heading lines' meeting point
+        dpsi = xe[2] - xp[2]
+        opposing = math.cos(dpsi) < 0.0 and abs(math.sin(dpsi)) <= math.sin(CONE_OPPOSING_TOL)
+        crossing = abs(math.sin(dpsi)) > math.sin(prm.cone_heading_tol) and not opposing
+        with np.errstate(divide="ignore", invalid="ignore"):
+            _, ego_later = crossing_roles(xe[:2], xe[2], xe[3], xp[:2], xp[2], xp[3], 0.0)
         found = {
             "t": float(rec.t[row]),
             "vehicle": vid,
@@ -183,6 +195,7 @@ def replay_step(
             "partner": ids[j_nb],
             "partner_automated": bool(automated[j_nb]),
             "row": kind,
+            "role": ("later" if ego_later else "first") if crossing else "not crossing",
             "distance_m": float(dist[0, k]),
             "h1": float(H1[0, k]),
             "margin": float(marg[k]),
@@ -202,11 +215,10 @@ def replay_step(
     return best
 
 
-def partners(run_dir: Path) -> dict:
-    """The split of one run folder (module docstring)."""
-    scenario = run_scenario(run_dir)
+def replayer(scenario: Scenario) -> tuple[PairRule, SafetyFilter]:
+    """The fleet's relation rule and the run's filter (rows placed by the reference
+    :func:`cbf.barriers.backup_rows`, the same bits as the compiled ones)."""
     prm = scenario.cbf
-    flt = SafetyFilter(dataclasses.replace(prm, backup_rows="python"))
     rule = PairRule(
         lane_relations(scenario.files.net),
         scenario.envelope.rule_params(),
@@ -214,10 +226,19 @@ def partners(run_dir: Path) -> dict:
         braking_decel=prm.braking_decel,
         barrier_offset=prm.barrier_offset,
     )
-    rec = Record(run_dir)
+    return rule, SafetyFilter(dataclasses.replace(prm, backup_rows="python"))
+
+
+def partners(run_dir: Path) -> dict:
+    """The split of one run folder (module docstring)."""
+    scenario = run_scenario(run_dir)
+    prm = scenario.cbf
+    rule, flt = replayer(scenario)
+    rec = Record.of_run(run_dir)
     events = [replay_step(rec, scenario, rule, flt, int(r)) for r in np.flatnonzero(rec.infeasible)]
     split = {"sumo": 0, "automated": 0, "unresolved": 0}
     rows: dict[str, int] = {}
+    roles: dict[str, int] = {}
     nearest = {"sumo": 0, "automated": 0}
     for ev in events:
         n = ev["substeps"]
@@ -229,6 +250,8 @@ def partners(run_dir: Path) -> dict:
             split[side] += n
             key = f"{side}:{ev['row']}"
             rows[key] = rows.get(key, 0) + n
+            key = f"{side}:{ev['role']}"
+            roles[key] = roles.get(key, 0) + n
         else:
             split["unresolved"] += n
             nearest[side] += n
@@ -239,6 +262,7 @@ def partners(run_dir: Path) -> dict:
         "steps": len(events),
         "by_partner": split,
         "by_partner_and_row": dict(sorted(rows.items())),
+        "by_partner_and_role": dict(sorted(roles.items())),
         "unresolved_nearest": nearest,
         "events": events,
     }
@@ -255,7 +279,7 @@ def main(argv: list[str] | None = None) -> int:
         print(
             f"{r['run']} ({r['crossing_barrier']}): {r['infeasible_substeps']} infeasible "
             f"substeps in {r['steps']} steps; by partner {r['by_partner']}; "
-            f"by row {r['by_partner_and_row']}"
+            f"by row {r['by_partner_and_row']}; the ego's role {r['by_partner_and_role']}"
         )
         if args.events:
             for ev in r["events"]:
