@@ -19,10 +19,14 @@ two records); they are tried, in order, only when substep 0 is feasible.
 The binding row of an infeasible replay is the row with the least margin
 ``max over the input box of G v - b`` (negative: it cannot be met alone). Each step's
 substeps are counted to its binding row's partner: ``sumo`` or ``automated``, and by the
-row's kind (``spacing``: the h1 chain or the cone; ``backup``; ``lateral``: a beside pair);
-``unresolved`` where no replayed substep is infeasible (the step counted to its least-margin
-row all the same, in ``nearest``). The last line is one JSON object: a list, one entry per
-run.
+row's kind (``spacing``: the h1 chain or the cone; ``backup``; ``lateral``: a beside pair),
+by the ego's role in a crossing pair (``first`` / ``later`` at the heading lines' meeting
+point, ``not crossing``: parallel, opposing or beside), and apart the substeps against an
+automated partner flagged in the fallback at the last step (it counts as not cooperating:
+against it the ego takes the whole correction and a crossing pair keeps h1, not the backup
+row); ``unresolved`` where no replayed substep is infeasible (the step counted to its
+least-margin row all the same, in ``unresolved_nearest``). The last line is one JSON
+object: a list, one entry per run.
 """
 
 from __future__ import annotations
@@ -194,6 +198,7 @@ def replay_step(
             "replay_infeasible": infeasible,
             "partner": ids[j_nb],
             "partner_automated": bool(automated[j_nb]),
+            "partner_in_fallback": bool(fallback[j_nb]),
             "row": kind,
             "role": ("later" if ego_later else "first") if crossing else "not crossing",
             "distance_m": float(dist[0, k]),
@@ -239,6 +244,7 @@ def partners(run_dir: Path) -> dict:
     split = {"sumo": 0, "automated": 0, "unresolved": 0}
     rows: dict[str, int] = {}
     roles: dict[str, int] = {}
+    in_fallback = 0  # substeps against an automated partner flagged in the fallback
     nearest = {"sumo": 0, "automated": 0}
     for ev in events:
         n = ev["substeps"]
@@ -252,6 +258,8 @@ def partners(run_dir: Path) -> dict:
             rows[key] = rows.get(key, 0) + n
             key = f"{side}:{ev['role']}"
             roles[key] = roles.get(key, 0) + n
+            if ev["partner_in_fallback"]:
+                in_fallback += n
         else:
             split["unresolved"] += n
             nearest[side] += n
@@ -263,6 +271,7 @@ def partners(run_dir: Path) -> dict:
         "by_partner": split,
         "by_partner_and_row": dict(sorted(rows.items())),
         "by_partner_and_role": dict(sorted(roles.items())),
+        "automated_partner_in_fallback": in_fallback,
         "unresolved_nearest": nearest,
         "events": events,
     }
