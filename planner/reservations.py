@@ -19,9 +19,9 @@ each other and give neither.
 
 SUMO-driven vehicles (ours, conservative): from the observed ``(s, v)`` at time
 ``t``, the earliest entry into an area assumes full acceleration ``human_a_max`` up
-to ``human_v_max``; the latest exit assumes an average speed of
-``max(human_v_floor, v / 2)`` over the remaining distance. The windows are
-recomputed at every observation.
+to ``human_v_max`` (or on at ``v`` when it is faster already); the latest exit assumes
+an average speed of ``max(human_v_floor, v / 2)`` over the remaining distance. The
+windows are recomputed at every observation.
 """
 
 from __future__ import annotations
@@ -122,8 +122,11 @@ def human_slot(
     slow = max(params.human_v_floor, HUMAN_SPEED_FRACTION * v)
     at_entry = route.entry - front
 
+    # a car already faster than human_v_max (SUMO's speedFactor) is not assumed to slow down
+    v_top = max(params.human_v_max, v)
+
     def window(start: float, end: float) -> tuple[float, float]:
-        early = t + _earliest_time(start - s, v, params.human_a_max, params.human_v_max)
+        early = t + _earliest_time(start - s, v, params.human_a_max, v_top)
         late = t + max(end - s, 0.0) / slow
         if released is not None and s < at_entry:
             # queued: it reaches the entry no earlier than its leader lets it, then goes

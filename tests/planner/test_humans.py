@@ -108,3 +108,31 @@ def test_a_human_waiting_at_its_stop_line_keeps_its_window(shared_planner):
     for occupancy in shared:
         late = slot.occupancies[occupancy.conflict_id][1]
         assert occupancy.t_in >= late + planner.params.clearance_time - TIME_TOL_S
+
+
+def test_a_human_faster_than_human_v_max_is_not_assumed_to_slow_down(shared_planner):
+    """Regression (four_way_mixed, seed 42, settings S, 2026-12-21; docs/efficiency.md,
+    "four_way_mixed's infeasible substeps with settings S, traced"): S_W_1.4, SUMO-driven,
+    drove at 16.8 m/s, its speedFactor above the 13.89 m/s limit, and 4-6 of the 40-46
+    SUMO-driven cars of a run drive faster than ``human_v_max`` = 16 m/s (up to 19.4
+    m/s). The window's earliest entry clamped the observed speed to ``human_v_max``, as if
+    the car slowed down at once, so it came later than the car could arrive by holding its
+    speed (S_W_1.4: 363.58 s at its insertion against 362.94 s)."""
+    planner = _planner(shared_planner)
+    speed = 1.2 * planner.params.human_v_max
+    human = VehicleState("h", "S2C_1>C2W_1", 20.0, speed)
+    (slot,) = planner._human_slots(0.0, [human], {})
+    route = planner.route(human.movement_id)
+    at_entry = route.entry - planner.params.reference_to_front
+    holding = (at_entry - route.to_smooth(human.s)) / speed
+    assert slot.arrival[0] <= holding + TIME_TOL_S
+    for cid, (c_in, _) in route.conflicts.items():
+        if cid in slot.occupancies:
+            start = c_in - planner.params.reference_to_front
+            assert (
+                slot.occupancies[cid][0] <= (start - route.to_smooth(human.s)) / speed + TIME_TOL_S
+            )
+    # a car below human_v_max keeps the full-acceleration bound (earlier than holding)
+    slow = VehicleState("h", "S2C_1>C2W_1", 20.0, 10.0)
+    (slot,) = planner._human_slots(0.0, [slow], {})
+    assert slot.arrival[0] < (at_entry - route.to_smooth(slow.s)) / 10.0 - 1.0
