@@ -25,7 +25,7 @@ point, ``not crossing``: parallel, opposing or beside), and apart the substeps a
 automated partner flagged in the fallback at the last step (it counts as not cooperating:
 against it the ego takes the whole correction and a crossing pair keeps h1, not the backup
 row); ``unresolved`` where no replayed substep is infeasible (the step counted to its
-least-margin row all the same, in ``unresolved_nearest``). The last line is JSON
+least-margin row all the same, in ``unresolved_nearest``). The last line is JSON:
 a list, one object per run.
 """
 
