@@ -1485,8 +1485,10 @@ def place_backup_rows(X, U, Udot, coop, ctrl, nbr, beside, crossing, related, pr
             sin_d = abs(math.sin(dpsi))
             cos_d = math.cos(dpsi)
             opposing = cos_d < 0.0 and sin_d <= SIN_OPPOSING
-            if not (sin_d > sin_tol) or opposing or not coop[i] or not coop[j]:
+            if not (sin_d > sin_tol) or opposing:
                 continue
+            if not related and (not coop[i] or not coop[j]):
+                continue  # the relation's table lists automated pairs by vehicle type
             # the roles (cbf.barriers.crossing_roles with sin_min = 0)
             psi_i, psi_j = X[i, 2], X[j, 2]
             cross = math.sin(psi_j - psi_i)

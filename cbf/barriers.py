@@ -186,8 +186,10 @@ def backup_rows(X, U, Udot, coop, ctrl, nbr, beside, params, G, b, hold, crossin
     pair within ``CONE_OPPOSING_TOL``), not a beside pair, and both vehicles automated
     (``coop``: a SUMO-driven vehicle does not yield, so against it h1 stays); and, when
     ``crossing`` (C, 2) is given (the relation rule's crossing pairs ``(q, j)``, the fleet's
-    call), a pair listed there: a pair the rule relates as following (a merge, a leader that
-    has turned ahead of its follower) keeps h1 whatever the headings. The later vehicle
+    call), a pair listed there instead of the ``coop`` test: the table lists automated
+    pairs by vehicle type, so a partner flagged in the fallback (not cooperating) keeps the
+    backup row, which shares nothing; a pair the rule relates as following (a leader that
+    has turned ahead of its followers) keeps h1 whatever the headings. The later vehicle
     (:func:`crossing_roles`) gets the row, affine in its jerk correction v_a::
 
         dh_b/dt + kappa1 h_b >= 0,   dh_b/dt = grad_L . (pdot, psidot, a, Phi_a + v_a)_L
@@ -201,6 +203,7 @@ def backup_rows(X, U, Udot, coop, ctrl, nbr, beside, params, G, b, hold, crossin
     """
     from cbf._kernel_core import CONE_OPPOSING_TOL, NEUTRAL_RHS, NO_AUTHORITY
 
+    related = crossing is not None
     q_idx, k_idx = np.nonzero(nbr >= 0)
     if q_idx.size == 0:
         return 0
@@ -218,8 +221,15 @@ def backup_rows(X, U, Udot, coop, ctrl, nbr, beside, params, G, b, hold, crossin
     dpsi = X[i, 2] - X[j, 2]
     sin_d, cos_d = np.abs(np.sin(dpsi)), np.cos(dpsi)
     opposing = (cos_d < 0.0) & (sin_d <= math.sin(CONE_OPPOSING_TOL))
-    crossing = (sin_d > math.sin(params.cone_heading_tol)) & ~opposing & coop[i] & coop[j]
-    q_idx, k_idx, i, j = q_idx[crossing], k_idx[crossing], i[crossing], j[crossing]
+    crossing_mask = (sin_d > math.sin(params.cone_heading_tol)) & ~opposing
+    if not related:  # the relation's table lists automated pairs by vehicle type
+        crossing_mask &= coop[i] & coop[j]
+    q_idx, k_idx, i, j = (
+        q_idx[crossing_mask],
+        k_idx[crossing_mask],
+        i[crossing_mask],
+        j[crossing_mask],
+    )
     if q_idx.size == 0:
         return 0
     still_v = params.standstill_speed

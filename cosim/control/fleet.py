@@ -703,7 +703,7 @@ class Fleet:
         p = safety.params
         table = crossing_pairs(
             self.rule, egos, Xs, world.lanes, world.movements, world.sizes, len(ids),
-            world.cooperative, p.sensing_radius, p.cone_heading_tol,
+            world.automated, p.sensing_radius, p.cone_heading_tol,
         )  # fmt: skip
         return table, True
 

@@ -186,7 +186,8 @@ def test_with_the_relations_table_only_its_pairs_get_backup_rows_and_both_paths_
                 if nbr[q, k] < 0:
                     continue
                 if (q, int(nbr[q, k])) in listed:
-                    assert np.array_equal(Gc[q, k], Gh[q, k]) and bc[q, k] == bh[q, k]
+                    if coop[nbr[q, k]]:  # (a listed partner not cooperating: the next test)
+                        assert np.array_equal(Gc[q, k], Gh[q, k]) and bc[q, k] == bh[q, k]
                     listed_replaced += int(bc[q, k] != b0[q, k] or np.any(Gc[q, k] != G0[q, k]))
                 else:
                     assert np.array_equal(Gc[q, k], G0[q, k]) and bc[q, k] == b0[q, k]
@@ -194,6 +195,31 @@ def test_with_the_relations_table_only_its_pairs_get_backup_rows_and_both_paths_
     # both branches reached: unlisted pairs the heading rule would have replaced, and
     # listed pairs replaced
     assert kept > 100 and listed_replaced > 100
+
+
+def test_a_listed_partner_flagged_in_the_fallback_keeps_the_backup_row():
+    """The relation's table lists automated pairs by vehicle type: a partner that took the
+    fallback in the last step (not cooperating: it takes no share of a pair row) keeps the
+    pair's backup row, the same bits as when it cooperates. The backup row shares nothing
+    (the later one gets all of it, the first a neutral row), and an automated vehicle in
+    the fallback brakes, inside the set either way. The flag used to turn the row into h1
+    with the whole correction on the ego, which the pair spaced for the backup row could
+    not meet (four_way_mixed's fallback chains, docs/efficiency.md, mixed18's section)."""
+    params = FilterParams(crossing_barrier="backup")
+    X = np.array([[0.0, -20.0, math.pi / 2, 10.0, 0.0, 0.0], [-15.0, 0.0, 0.0, 12.0, 0.0, 0.0]])
+    U = np.array([[0.0, 0.0], [-6.0, 0.0]])
+    Phi = np.zeros((2, 2))
+    table = np.array([[0, 1]], dtype=np.int64)
+    G1, b1, h1, nbr1, _, _ = rows(X, U, Phi, np.array([True, True]), params, crossing=table)
+    G2, b2, h2, nbr2, _, _ = rows(X, U, Phi, np.array([True, False]), params, crossing=table)
+    k1, k2 = list(nbr1[0]).index(1), list(nbr2[0]).index(1)
+    assert np.array_equal(G1[0, k1], G2[0, k2]) and b1[0, k1] == b2[0, k2]
+    assert h1[0] == h2[0]
+    G0, b0, _, _, _, _ = rows(X, U, Phi, np.array([True, False]), FilterParams())
+    assert not (np.array_equal(G2[0, k2], G0[0, k2]) and b2[0, k2] == b0[0, k2])  # not h1
+    # without the table (no lanes) a partner not cooperating keeps h1, as before
+    Gh, bh, _, _, _, _ = rows(X, U, Phi, np.array([True, False]), params)
+    assert np.array_equal(Gh[0, k2], G0[0, k2]) and bh[0, k2] == b0[0, k2]
 
 
 def test_an_empty_relations_table_gives_no_backup_row_at_all():
