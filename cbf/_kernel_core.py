@@ -1473,7 +1473,7 @@ def place_backup_rows(X, U, Udot, coop, ctrl, nbr, beside, crossing, related, pr
                         listed = True
                         break
                 if not listed:
-                    continue  # following (a merge, a turned leader), beside or unrelated: h1
+                    continue  # not listed (a turned leader and its followers, beside): h1
             beside_pair = False
             for pp in range(P):
                 if int(beside[pp, BQ]) == q and int(beside[pp, BJ]) == j:
