@@ -531,8 +531,9 @@ def assemble_rows(
         (``prm[F_BACKUP] > 0`` only, :func:`place_backup_rows`).
     related : bool
         Whether ``crossing`` is the relation's (the fleet's call): then only its pairs
-        get backup rows; False (a filter call without lanes) picks crossing pairs by
-        heading alone.
+        get backup rows, whatever ``coop`` says (the table lists automated pairs by
+        vehicle type); False (a filter call without lanes) picks crossing pairs by
+        heading alone, both cooperative.
 
     Returns
     -------

@@ -215,8 +215,10 @@ def backup_rows(X, U, Udot, coop, ctrl, nbr, beside, params, G, b, hold, crossin
         q_idx, k_idx, i, j = q_idx[keep], k_idx[keep], i[keep], j[keep]
     if crossing is not None:
         listed = {(int(r[0]), int(r[1])) for r in crossing}
-        keep = np.array([(int(q), int(jj)) in listed for q, jj in zip(q_idx, j, strict=True)])
-        keep = keep.astype(bool).reshape(-1)
+        keep = np.fromiter(
+            ((int(q), int(jj)) in listed for q, jj in zip(q_idx, j, strict=True)),
+            dtype=bool, count=q_idx.size,
+        )  # fmt: skip
         q_idx, k_idx, i, j = q_idx[keep], k_idx[keep], i[keep], j[keep]
     dpsi = X[i, 2] - X[j, 2]
     sin_d, cos_d = np.abs(np.sin(dpsi)), np.cos(dpsi)

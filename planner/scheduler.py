@@ -696,6 +696,8 @@ class _Crossers:
         self._windows: dict[float, list[tuple[Trajectory, float, float, float, float]]] = {}
         # per candidate (t_a, v_cross): CrossingPlanner._their_samples
         self.samples: dict[tuple[float, float], tuple] = {}
+        # per (t_a, v_cross): the merging crossers' grids, (lo, hi, their arc lengths, route)
+        self.merges: dict[tuple[float, float], list] = {}
         # the index in ``others`` of the crosser whose samples last rejected a candidate: its
         # samples are checked first (CrossingPlanner._barrier_ok)
         self.rejecting: int | None = None
@@ -2492,16 +2494,24 @@ class CrossingPlanner:
         profile = approach.then(tail)
         mine = Trajectory(route.path, profile)
         barrier = self.params.barrier
-        h1_only = None
+        merges = None
         if barrier.crossing == "backup":
-            h1_only = self._merge_followers(route, profile, times, crossers, owners, grids, edges)
+            merges = crossers.merges.get((t_a, v_cross))
+            if merges is None:
+                merges = self._merging_grids(route, crossers, owners, grids, edges)
+                crossers.merges[(t_a, v_cross)] = merges
+        s_mine = None
+        if rule is not None or merges:
+            s_mine = profile.evaluate(times)[0]
+        h1_only = None
+        if merges:
+            h1_only = self._merge_followers(route, s_mine, merges, edges[-1])
         may_cross = None
         if rule is not None:
             # planner.barrier_window = "rule": only the samples where the relation rule
             # may relate the pair as crossing (_rule_samples); the filter has no spacing
             # row for the others
             theirs_ok, mine_lo, mine_hi = rule
-            s_mine = profile.evaluate(times)[0]
             may_cross = theirs_ok & (s_mine >= mine_lo) & (s_mine <= mine_hi)
         # Every value below is per sample (profile, path and barrier alike), so the verdict
         # is the AND of one verdict per sample and any split of the samples gives it. The
@@ -2536,26 +2546,31 @@ class CrossingPlanner:
         crossers.rejecting = owners[bisect.bisect_right(edges, int(np.argmax(bad))) - 1]
         return False
 
-    def _merge_followers(self, route, profile, times, crossers, owners, grids, edges):
-        """Per sample of the barrier check (``cbf.crossing_barrier = "backup"``): whether
-        the pair is a merge (the crosser's movement onto the candidate's outgoing lane)
-        whose leader, the one nearer the common lane, has its front in the junction: the
-        relation rule relates it as following and the filter keeps h1 for it
-        (``cosim.control.relations.crossing_pairs``); before that the backup barrier's.
-        """
-        out = np.zeros(edges[-1], dtype=bool)
+    def _merging_grids(self, route, crossers, owners, grids, edges) -> list:
+        """The barrier check's grids of the crossers whose movement merges into the
+        candidate's outgoing lane (``cbf.crossing_barrier = "backup"``): per grid ``(lo,
+        hi, their arc lengths on it, their route)``. They depend on the arrival and its
+        crossing speed only, as the grids do (``_Crossers.merges``)."""
         out_lane = route.movement.lanes[-1].id
-        front = self.params.reference_to_front
-        s_mine = None
+        merges = []
         for k, (owner, grid) in enumerate(zip(owners, grids, strict=True)):
             other = self.routes[crossers.movements[owner]]
-            if other.movement.lanes[-1].id != out_lane:
-                continue
-            if s_mine is None:
-                s_mine = profile.evaluate(times)[0]
-            lo, hi = edges[k], edges[k + 1]
+            if other.movement.lanes[-1].id == out_lane:
+                st = crossers.others[owner][0].profile.evaluate(grid)[0]
+                merges.append((edges[k], edges[k + 1], st, other))
+        return merges
+
+    def _merge_followers(self, route, s_mine, merges, n: int) -> np.ndarray:
+        """Per sample of the barrier check (``n`` samples; the candidate's arc lengths
+        ``s_mine``): whether the pair is a merge (:meth:`_merging_grids`) whose leader, the
+        one nearer the common lane, has its front in the junction: the relation rule
+        relates it as following and the filter keeps h1 for it
+        (``cosim.control.relations.crossing_pairs``); before that the backup barrier's.
+        """
+        out = np.zeros(n, dtype=bool)
+        front = self.params.reference_to_front
+        for lo, hi, st, other in merges:
             sm = s_mine[lo:hi]
-            st = crossers.others[owner][0].profile.evaluate(grid)[0]
             mine_leads = route.exit - sm <= other.exit - st
             out[lo:hi] = np.where(mine_leads, sm + front >= route.entry, st + front >= other.entry)
         return out

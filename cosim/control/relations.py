@@ -599,18 +599,21 @@ def crossing_pairs(
     movements: list[str],
     sizes: np.ndarray,
     offset: int,
-    cooperative: np.ndarray,
+    automated: np.ndarray,
     radius: float,
     heading_tol: float,
 ) -> np.ndarray:
     """The filter's crossing table (C, 2) for the egos of one fleet step: the pairs
-    ``(q, offset + r)`` (ego slot q, snapshot row r) that the rule relates as crossing,
-    sorted by q then r (:func:`cbf.safety_filter.crossing_table`).
+    ``(q, offset + r)`` (ego slot q, snapshot row r) that the rule relates as crossing, and
+    the merges whose leader has not entered the junction
+    (:func:`_merge_before_the_leader_enters`), sorted by q then r
+    (:func:`cbf.safety_filter.crossing_table`).
 
     Only the pairs that can get a backup row in the step's substeps are related: both
-    cooperative, centres within ``radius`` (the filter's sensing radius; at most twice the
-    rule's look-ahead plus its corridor, beyond which it never relates a pair as crossing)
-    plus :data:`CROSSING_REACH_SLACK`, and headings outside the cone's gates by at least
+    ``automated`` (the vehicle type: a vehicle flagged in the fallback keeps its pairs),
+    centres within ``radius`` (the filter's sensing radius; at most twice the rule's
+    look-ahead plus its corridor, beyond which it never relates a pair as crossing) plus
+    :data:`CROSSING_REACH_SLACK`, and headings outside the cone's gates by at least
     ``heading_tol - CROSSING_HEADING_SLACK`` (the filter's test, widened by what a step
     can turn). The rest keep h1 whatever the substeps' headings, which is the filter's
     row without the option (docs/safety_filter.md, "The backup barrier of a crossing
@@ -620,7 +623,7 @@ def crossing_pairs(
     M = X.shape[0]
     if M == 0 or not np.any(egos_a >= 0):
         return np.zeros((0, 2), dtype=np.int64)
-    coop = np.asarray(cooperative, dtype=bool)
+    coop = np.asarray(automated, dtype=bool)
     sin_gate = math.sin(max(heading_tol - CROSSING_HEADING_SLACK, 0.0))
     # the rule relates a pair as crossing only where both paths ahead (look_ahead each)
     # come within the corridor of each other: never farther apart than this
